@@ -1,0 +1,5 @@
+file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(washboard_render STATIC ${render_sources})
+target_include_directories(washboard_render PUBLIC ${WASHBOARD_INCLUDE_ROOT})
+target_link_libraries(washboard_render PUBLIC PNG::PNG Freetype::Freetype PkgConfig::OSMESA OpenSSL::Crypto)
+target_compile_definitions(washboard_render PRIVATE WASHBOARD_FONT_DIR="/usr/share/fonts/truetype/dejavu")

@@ -1,0 +1,8 @@
+#pragma once
+
+namespace washboard::report {
+
+// The program's version, "MAJOR.MINOR.PATCH", from the CMake project.
+const char* program_version();
+
+}  // namespace washboard::report

@@ -1,0 +1,33 @@
+# One Catch2 executable per stage, from tests/<stage>/*.cpp; every TEST_CASE becomes a CTest
+# test labelled with its stage. Tests tagged [slow] also get the label "slow", so that the
+# sanitizer job can leave them out (ctest -LE slow).
+include(Catch)
+
+add_library(washboard_catch_main OBJECT catch_main.cpp)
+target_link_libraries(washboard_catch_main PUBLIC Catch2::Catch2)
+
+foreach(stage fit sim render report app)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)
+  if(NOT test_sources)
+    continue()
+  endif()
+  add_executable(test_${stage} ${test_sources} $<TARGET_OBJECTS:washboard_catch_main>)
+  target_include_directories(test_${stage} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Stage tests link their stage only, so that fit, sim and render build and test alone;
+  # report and app tests drive the whole program.
+  if(stage STREQUAL "report" OR stage STREQUAL "app")
+    target_link_libraries(test_${stage} PRIVATE washboard_report)
+    add_dependencies(test_${stage} washboard)
+  else()
+    target_link_libraries(test_${stage} PRIVATE washboard_${stage})
+  endif()
+  target_link_libraries(test_${stage} PRIVATE Catch2::Catch2)
+  target_compile_definitions(test_${stage} PRIVATE
+    WASHBOARD_SOURCE_DIR="${WASHBOARD_SOURCE_DIR}"
+    WASHBOARD_BINARY="$<TARGET_FILE:washboard>"
+    WASHBOARD_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+  catch_discover_tests(test_${stage}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    TEST_PREFIX "${stage}: "
+    PROPERTIES LABELS ${stage})
+endforeach()
