@@ -1,10 +1,199 @@
+// The `washboard` command: parses arguments, loads the configuration, calls the stages,
+// maps failures to exit codes (0 success, 1 failed computation, 2 bad usage or input).
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "fit/fit.h"
+#include "report/config.h"
+#include "report/output_files.h"
+#include "report/pipeline.h"
 #include "report/version.h"
+#include "sim/solver.h"
+
+namespace {
+
+namespace wr = washboard::report;
+
+constexpr int kFailedComputation = 1;
+constexpr int kBadInput = 2;
+
+int error(int status, const std::string& message) {
+  std::fprintf(stderr, "washboard: error: %s\n", message.c_str());
+  return status;
+}
+
+// Options every subcommand that reads a configuration takes.
+struct ConfigOptions {
+  std::string config_file;
+  std::vector<std::string> overrides;
+
+  void add_to(CLI::App& command) {
+    command
+        .add_option("--config", config_file,
+                    "Configuration file (TOML); default: built-in paper values")
+        ->check(CLI::ExistingFile);
+    command
+        .add_option("--set", overrides, "Override a configuration key, KEY=VALUE (VALUE in TOML)")
+        ->type_name("KEY=VALUE")
+        ->take_all();
+  }
+
+  wr::Config load() const { return wr::load_config(config_file, overrides); }
+};
+
+struct SimCommand {
+  ConfigOptions config;
+  std::vector<std::string> cases;
+  std::string out_dir;
+  double wavelength_m = 0;
+  double damping_kg_s = -1;
+
+  void add_to(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "sim", "Run the road model for the configured cases; writes DIR/<case>.json");
+    config.add_to(*cmd);
+    cmd->add_option("--case", cases, "Run only this case (repeatable)");
+    cmd->add_option("--out", out_dir, "Output directory")->required();
+    auto* w = cmd->add_option("--wavelength", wavelength_m, "Ad-hoc case 'adhoc': wavelength [m]");
+    auto* d = cmd->add_option("--damping", damping_kg_s, "Ad-hoc case 'adhoc': damping [kg/s]");
+    w->needs(d);
+    d->needs(w);
+    cmd->callback([this] { run(); });
+  }
+
+  void run() const {
+    std::vector<std::string> overrides = config.overrides;
+    std::vector<std::string> names = cases;
+    if (damping_kg_s >= 0 || wavelength_m != 0) {
+      // The ad-hoc case goes through the same validation as a configured one.
+      overrides.push_back(
+          "case=[{name=\"adhoc\", wavelength_m=" + CLI::detail::to_string(wavelength_m) +
+          ", damping_kg_s=" + CLI::detail::to_string(damping_kg_s) + "}]");
+      names = {"adhoc"};
+    }
+    const wr::Config c = wr::load_config(config.config_file, overrides);
+    for (const auto& path : wr::run_sim(c, names, out_dir)) std::printf("%s\n", path.c_str());
+  }
+};
+
+struct SweepCommand {
+  ConfigOptions config;
+  std::string out_dir;
+  wr::SweepRunOptions options;
+  bool no_cache = false;
+  bool progress = false;
+
+  void add_to(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "sweep", "Sweep the [sweep] axes (phase diagram); writes DIR/phase.csv, DIR/phase.json");
+    config.add_to(*cmd);
+    cmd->add_option("--out", out_dir, "Output directory")->required();
+    cmd->add_option("--jobs", options.jobs, "Worker threads (default: all cores)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--no-cache", no_cache, "Do not reuse or keep finished cells");
+    cmd->add_option("--cache-dir", options.cache_dir,
+                    "Cell cache (default: .washboard-cache beside --out)");
+    cmd->add_flag("--progress", progress,
+                  "Show the progress line even when stderr is not a terminal");
+    cmd->callback([this] { run(); });
+  }
+
+  void run() {
+    const wr::Config c = config.load();
+    options.use_cache = !no_cache;
+    options.progress = progress || ::isatty(2);
+    wr::install_interrupt_handlers();
+    for (const auto& path : wr::run_sweep_command(c, options, out_dir))
+      std::printf("%s\n", path.c_str());
+  }
+};
+
+struct FitCommand {
+  ConfigOptions config;
+  std::string data_file;
+  std::string out_dir;
+
+  void add_to(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "fit", "Fit the consolidation data (paper method and global-ode); writes DIR/fit.json");
+    config.add_to(*cmd);
+    cmd->add_option("--data", data_file, "Consolidation CSV (mass_kg,time_s,settlement_mm)")
+        ->required();
+    cmd->add_option("--out", out_dir, "Output directory")->required();
+    cmd->callback([this] {
+      std::printf("%s\n", wr::run_fit_command(config.load(), data_file, out_dir).c_str());
+    });
+  }
+};
+
+struct SynthCommand {
+  std::string recipe_file;
+  std::string out_csv;
+
+  void add_to(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "synth", "Generate the synthetic consolidation data set (MODEL.md section 3)");
+    cmd->add_option(
+           "--config", recipe_file,
+           "Recipe (TOML [synth] table); default: the built-in one, as samples/synthetic.toml")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--out", out_csv, "Output CSV file")->required();
+    cmd->callback([this] {
+      wr::run_synth_command(recipe_file, out_csv);
+      std::printf("%s\n", out_csv.c_str());
+    });
+  }
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"washboard: corrugation of an unpaved road, from soil data to figures"};
-  app.set_version_flag("--version", std::string("washboard ") + washboard::report::program_version());
-  CLI11_PARSE(app, argc, argv);
+  CLI::App app{
+      "washboard: corrugation of an unpaved road under vehicle weight, from soil data to figures"};
+  app.set_version_flag("--version", std::string("washboard ") + wr::program_version());
+  app.require_subcommand(1);
+
+  SimCommand sim;
+  sim.add_to(app);
+  SweepCommand sweep;
+  sweep.add_to(app);
+  FitCommand fit;
+  fit.add_to(app);
+  SynthCommand synth;
+  synth.add_to(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return error(kBadInput, std::string(e.what()) + " (see washboard --help)");
+  } catch (const wr::ConfigError& e) {
+    return error(kBadInput, e.what());
+  } catch (const washboard::fit::InputError& e) {
+    return error(kBadInput, e.what());
+  } catch (const std::invalid_argument& e) {
+    return error(kBadInput, e.what());
+  } catch (const wr::Interrupted& e) {
+    return error(130, e.what());
+  } catch (const washboard::sim::SolverError& e) {
+    return error(kFailedComputation, e.what());
+  } catch (const washboard::fit::FitError& e) {
+    return error(kFailedComputation, e.what());
+  } catch (const wr::OutputError& e) {
+    return error(kFailedComputation, e.what());
+  } catch (const std::exception& e) {
+    return error(kFailedComputation, std::string("internal error: ") + e.what());
+  }
   return 0;
 }

@@ -2,6 +2,8 @@
 
 namespace washboard::report {
 
-const char* program_version() { return WASHBOARD_VERSION; }
+const char* program_version() {
+  return WASHBOARD_VERSION;
+}
 
 }  // namespace washboard::report

@@ -1,0 +1,758 @@
+#include "report/config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "report/sha256.h"
+
+namespace washboard::report {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The paper's values and cases (MODEL.md, paper sections III.C-D). samples/paper.toml
+// spells out the same; a test checks that the two agree.
+const char* const kDefaultToml = R"(
+[vehicle]
+mass_kg = 1000.0
+speed_m_s = 10.0
+contact_area_m2 = 0.16
+omega0_rad_s = 100.0
+
+[road]
+initial_amplitude_m = 0.01
+softness_argument = "height"
+
+[softness]
+source = "table1"
+alpha_per_mm = 0.09
+beta_per_mm = 3.92
+gamma_a = -8.64
+gamma_b = 26.7
+fit_method = "paper"
+
+[solver]
+method = "maccormack"
+cells = 64
+courant = 0.5
+duration_s = 3600.0
+outputs = 60
+rtol = 1e-6
+
+[[case]]
+name = "fig9"
+wavelength_m = 1.0
+damping_kg_s = 2.0e4
+snapshots_s = [0.0, 600.0, 1800.0, 3600.0]
+
+[[case]]
+name = "fig10"
+wavelength_m = 1.0
+damping_kg_s = 1.0e5
+snapshots_s = [0.0, 600.0, 1800.0, 3600.0]
+
+[sweep]
+method = "quasi-static"
+wavelength_m = { from = 0.4, to = 2.0, count = 32, spacing = "linear" }
+damping_kg_s = { from = 5.0e3, to = 2.0e5, count = 32, spacing = "log" }
+
+[fit]
+data = "samples/consolidation_synthetic.csv"
+synth_recipe = "samples/synthetic.toml"
+method = "paper"
+exclude_masses_kg = [0.4]
+right_points = 10
+left_points = 6
+monte_carlo_realisations = 200
+monte_carlo_seed = 1
+)";
+
+const char* const kDefaultsName = "<built-in defaults>";
+
+// Numeric parameters a sweep may vary, and the range each must respect.
+enum class Bound { kPositive, kNonNegative };
+struct SweepParameter {
+  const char* name;
+  Bound bound;
+};
+const SweepParameter kSweepParameters[] = {
+    {"wavelength_m", Bound::kPositive},
+    {"damping_kg_s", Bound::kNonNegative},
+    {"speed_m_s", Bound::kPositive},
+    {"omega0_rad_s", Bound::kPositive},
+    {"mass_kg", Bound::kPositive},
+    {"contact_area_m2", Bound::kPositive},
+    {"initial_amplitude_m", Bound::kNonNegative},
+};
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string nearest(const std::string& key, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const auto& candidate : candidates) {
+    const std::size_t d = edit_distance(key, candidate);
+    if (d < best_distance) best_distance = d, best = candidate;
+  }
+  return best;
+}
+
+// "FILE:LINE: " for a node, or "--set KEY=VALUE: " for an override.
+std::string where(const toml::source_region& region) {
+  if (!region.path) return kDefaultsName + std::string(": ");
+  const std::string& path = *region.path;
+  if (path.rfind("--set ", 0) == 0) return path + ": ";
+  return path + ":" + std::to_string(region.begin.line) + ": ";
+}
+
+[[noreturn]] void fail(const toml::node& node, const std::string& message) {
+  throw ConfigError(where(node.source()) + message);
+}
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(12);
+  out << value;
+  return out.str();
+}
+
+// Reads one table, remembering which keys were read, so that the rest can be refused.
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string prefix, const std::vector<std::string>& keys)
+      : table_(table), prefix_(std::move(prefix)), keys_(keys) {}
+
+  const toml::node* get(const std::string& key) {
+    used_.insert(key);
+    return table_.get(key);
+  }
+
+  double number(const std::string& key, double fallback) {
+    const toml::node* node = get(key);
+    if (!node) return fallback;
+    if (auto v = node->value_exact<double>()) return check_finite(*node, key, *v);
+    if (auto v = node->value_exact<int64_t>()) return static_cast<double>(*v);
+    fail(*node, name(key) + " must be a number (got " + type_name(*node) + ")");
+  }
+
+  double positive(const std::string& key, double fallback) {
+    const double v = number(key, fallback);
+    if (!(v > 0)) fail(*table_.get(key), name(key) + " must be > 0 (got " + format_number(v) + ")");
+    return v;
+  }
+
+  double non_negative(const std::string& key, double fallback) {
+    const double v = number(key, fallback);
+    if (!(v >= 0)) {
+      fail(*table_.get(key), name(key) + " must be >= 0 (got " + format_number(v) + ")");
+    }
+    return v;
+  }
+
+  long long integer(const std::string& key, long long fallback, long long minimum) {
+    const toml::node* node = get(key);
+    if (!node) return fallback;
+    auto v = node->value_exact<int64_t>();
+    if (!v) fail(*node, name(key) + " must be an integer (got " + type_name(*node) + ")");
+    if (*v < minimum) {
+      fail(*node, name(key) + " must be >= " + std::to_string(minimum) + " (got " +
+                      std::to_string(*v) + ")");
+    }
+    return *v;
+  }
+
+  std::string string(const std::string& key, const std::string& fallback) {
+    const toml::node* node = get(key);
+    if (!node) return fallback;
+    auto v = node->value_exact<std::string>();
+    if (!v) fail(*node, name(key) + " must be a string (got " + type_name(*node) + ")");
+    return *v;
+  }
+
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& choices) {
+    const std::string v = string(key, fallback);
+    if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+      std::string list;
+      for (const auto& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
+      fail(*table_.get(key), name(key) + " must be one of " + list + " (got \"" + v + "\")");
+    }
+    return v;
+  }
+
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback) {
+    const toml::node* node = get(key);
+    if (!node) return fallback;
+    const toml::array* array = node->as_array();
+    if (!array)
+      fail(*node, name(key) + " must be an array of numbers (got " + type_name(*node) + ")");
+    std::vector<double> out;
+    for (const toml::node& item : *array) {
+      if (auto v = item.value_exact<double>()) {
+        out.push_back(check_finite(item, key, *v));
+      } else if (auto i = item.value_exact<int64_t>()) {
+        out.push_back(static_cast<double>(*i));
+      } else {
+        fail(item, name(key) + " must hold numbers only (got " + type_name(item) + ")");
+      }
+    }
+    return out;
+  }
+
+  // A relative path in a file is relative to that file; elsewhere to the current directory.
+  std::string path(const std::string& key, const std::string& fallback) {
+    const std::string v = string(key, fallback);
+    if (v.empty()) return v;
+    fs::path p(v);
+    const toml::node* node = table_.get(key);
+    if (p.is_relative() && node && node->source().path) {
+      const std::string& source = *node->source().path;
+      if (source.rfind("--set ", 0) != 0) p = fs::path(source).parent_path() / p;
+    }
+    return fs::absolute(p).lexically_normal().string();
+  }
+
+  // Refuses every key that no read asked for, suggesting the nearest valid one.
+  void finish() const {
+    for (const auto& [key, node] : table_) {
+      const std::string k(key.str());
+      if (used_.count(k)) continue;
+      std::string message = "unknown key '" + name(k) + "'";
+      const std::string suggestion = nearest(k, keys_);
+      if (!suggestion.empty()) message += " (did you mean '" + name(suggestion) + "'?)";
+      fail(node, message);
+    }
+  }
+
+  std::string name(const std::string& key) const { return prefix_ + key; }
+
+ private:
+  static std::string type_name(const toml::node& node) {
+    switch (node.type()) {
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a number";
+      case toml::node_type::boolean:
+        return "a boolean";
+      case toml::node_type::array:
+        return "an array";
+      case toml::node_type::table:
+        return "a table";
+      default:
+        return "a date or time";
+    }
+  }
+
+  double check_finite(const toml::node& node, const std::string& key, double v) const {
+    if (!std::isfinite(v)) fail(node, name(key) + " must be finite (got " + format_number(v) + ")");
+    return v;
+  }
+
+  const toml::table& table_;
+  std::string prefix_;
+  const std::vector<std::string>& keys_;
+  std::set<std::string> used_;
+};
+
+const toml::table* section(const toml::table& root, const std::string& key) {
+  const toml::node* node = root.get(key);
+  if (!node) return nullptr;
+  if (!node->is_table()) fail(*node, "'" + key + "' must be a table");
+  return node->as_table();
+}
+
+const std::vector<std::string> kTopKeys = {"vehicle", "road",  "softness", "solver",
+                                           "case",    "sweep", "fit"};
+const std::vector<std::string> kVehicleKeys = {"mass_kg", "speed_m_s", "contact_area_m2",
+                                               "omega0_rad_s"};
+const std::vector<std::string> kRoadKeys = {"initial_amplitude_m", "softness_argument"};
+const std::vector<std::string> kSoftnessKeys = {"source",  "alpha_per_mm", "beta_per_mm", "gamma_a",
+                                                "gamma_b", "fit_file",     "fit_method"};
+const std::vector<std::string> kSolverKeys = {"method",     "cells",   "courant",
+                                              "duration_s", "outputs", "rtol"};
+const std::vector<std::string> kCaseKeys = {"name", "wavelength_m", "damping_kg_s", "snapshots_s"};
+const std::vector<std::string> kFitKeys = {"data",
+                                           "synth_recipe",
+                                           "method",
+                                           "exclude_masses_kg",
+                                           "right_points",
+                                           "left_points",
+                                           "monte_carlo_realisations",
+                                           "monte_carlo_seed"};
+const std::vector<std::string> kAxisKeys = {"from", "to", "count", "spacing", "values"};
+
+std::vector<std::string> sweep_keys() {
+  std::vector<std::string> keys{"method"};
+  for (const auto& p : kSweepParameters) keys.push_back(p.name);
+  return keys;
+}
+
+const std::vector<std::string> kMethodNames = {"maccormack", "heun-central", "quasi-static"};
+
+sim::Method method_of(const std::string& name) {
+  return *parse_method(name);
+}
+
+void read_vehicle(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "vehicle");
+  if (!t) return;
+  TableReader r(*t, "vehicle.", kVehicleKeys);
+  c.vehicle.mass_kg = r.positive("mass_kg", c.vehicle.mass_kg);
+  c.vehicle.speed_m_s = r.positive("speed_m_s", c.vehicle.speed_m_s);
+  c.vehicle.contact_area_m2 = r.positive("contact_area_m2", c.vehicle.contact_area_m2);
+  c.vehicle.omega0_rad_s = r.positive("omega0_rad_s", c.vehicle.omega0_rad_s);
+  r.finish();
+}
+
+void read_road(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "road");
+  if (!t) return;
+  TableReader r(*t, "road.", kRoadKeys);
+  c.road.initial_amplitude_m = r.non_negative("initial_amplitude_m", c.road.initial_amplitude_m);
+  const std::string arg = r.choice("softness_argument", "height", {"height", "settlement"});
+  c.road.softness_argument =
+      arg == "height" ? sim::SoftnessArgument::kHeight : sim::SoftnessArgument::kSettlement;
+  r.finish();
+}
+
+void read_softness(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "softness");
+  if (!t) return;
+  TableReader r(*t, "softness.", kSoftnessKeys);
+  const std::string source = r.choice("source", "table1", {"table1", "fit", "custom"});
+  c.softness.source = source == "table1" ? SoftnessSource::kTable1
+                      : source == "fit"  ? SoftnessSource::kFit
+                                         : SoftnessSource::kCustom;
+  sim::SoftnessLaw& law = c.softness.custom;
+  law.alpha_per_mm = r.number("alpha_per_mm", law.alpha_per_mm);
+  law.beta_per_mm = r.number("beta_per_mm", law.beta_per_mm);
+  law.gamma_a = r.number("gamma_a", law.gamma_a);
+  law.gamma_b = r.number("gamma_b", law.gamma_b);
+  c.softness.fit_file = r.path("fit_file", "");
+  c.softness.fit_method = r.string("fit_method", c.softness.fit_method);
+  if (c.softness.source == SoftnessSource::kFit && c.softness.fit_file.empty()) {
+    fail(*t->get("source"), "softness.source = \"fit\" needs softness.fit_file (a fit.json)");
+  }
+  r.finish();
+}
+
+void read_solver(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "solver");
+  if (!t) return;
+  TableReader r(*t, "solver.", kSolverKeys);
+  c.solver.method = method_of(r.choice("method", "maccormack", kMethodNames));
+  c.solver.cells = static_cast<int>(r.integer("cells", c.solver.cells, 8));
+  const double courant = r.number("courant", c.solver.courant);
+  if (!(courant > 0 && courant <= 1)) {
+    fail(*t->get("courant"),
+         "solver.courant must be in (0, 1] (got " + format_number(courant) + ")");
+  }
+  c.solver.courant = courant;
+  c.solver.duration_s = r.positive("duration_s", c.solver.duration_s);
+  c.solver.outputs = static_cast<int>(r.integer("outputs", c.solver.outputs, 2));
+  c.solver.rtol = r.positive("rtol", c.solver.rtol);
+  r.finish();
+}
+
+bool valid_case_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name[0] == '.') return false;
+  return std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+  });
+}
+
+void read_cases(const toml::table& root, Config& c) {
+  const toml::node* node = root.get("case");
+  if (!node) return;
+  const toml::array* array = node->as_array();
+  if (!array) fail(*node, "'case' must be an array of tables ([[case]])");
+  c.cases.clear();
+  std::set<std::string> names;
+  for (const toml::node& item : *array) {
+    const toml::table* t = item.as_table();
+    if (!t) fail(item, "each [[case]] must be a table");
+    TableReader r(*t, "case.", kCaseKeys);
+    sim::Case k;
+    const toml::node* name_node = t->get("name");
+    if (!name_node) fail(item, "a [[case]] needs a name");
+    k.name = r.string("name", "");
+    if (!valid_case_name(k.name)) {
+      fail(*name_node, "case.name \"" + k.name +
+                           "\" must be 1-64 letters, digits, '_', '-' or '.' (it names a file)");
+    }
+    if (!names.insert(k.name).second) fail(*name_node, "duplicate case name \"" + k.name + "\"");
+    if (!t->get("wavelength_m")) fail(item, "case \"" + k.name + "\" needs wavelength_m");
+    if (!t->get("damping_kg_s")) fail(item, "case \"" + k.name + "\" needs damping_kg_s");
+    k.wavelength_m = r.positive("wavelength_m", 0);
+    k.damping_kg_s = r.non_negative("damping_kg_s", 0);
+    k.snapshots_s = r.numbers("snapshots_s", {});
+    for (double s : k.snapshots_s) {
+      if (!(s >= 0 && s <= c.solver.duration_s)) {
+        fail(*t->get("snapshots_s"), "case \"" + k.name + "\": snapshot time " + format_number(s) +
+                                         " s is outside the run [0, " +
+                                         format_number(c.solver.duration_s) + "] s");
+      }
+    }
+    r.finish();
+    c.cases.push_back(std::move(k));
+  }
+}
+
+SweepAxis read_axis(const toml::node& node, const std::string& parameter, Bound bound) {
+  const toml::table* t = node.as_table();
+  if (!t) {
+    fail(node, "sweep." + parameter + " must be a table {from, to, count, spacing} or {values}");
+  }
+  TableReader r(*t, "sweep." + parameter + ".", kAxisKeys);
+  SweepAxis axis;
+  axis.parameter = parameter;
+  if (t->get("values")) {
+    axis.values = r.numbers("values", {});
+    axis.spacing = "values";
+    if (axis.values.empty()) fail(node, "sweep." + parameter + ".values must not be empty");
+    for (const char* k : {"from", "to", "count", "spacing"}) {
+      if (t->get(k))
+        fail(*t->get(k), "sweep." + parameter + ": give either values or from/to/count, not both");
+    }
+  } else {
+    for (const char* k : {"from", "to", "count"}) {
+      if (!t->get(k)) fail(node, "sweep." + parameter + " needs '" + k + "' (or 'values')");
+    }
+    const double from = r.number("from", 0);
+    const double to = r.number("to", 0);
+    const long long count = r.integer("count", 1, 1);
+    if (count > 100000)
+      fail(*t->get("count"),
+           "sweep." + parameter + ".count is absurd (" + std::to_string(count) + ")");
+    axis.spacing = r.choice("spacing", "linear", {"linear", "log"});
+    if (axis.spacing == "log" && !(from > 0 && to > 0)) {
+      fail(node, "sweep." + parameter + ": log spacing needs from > 0 and to > 0 (got " +
+                     format_number(from) + " to " + format_number(to) + ")");
+    }
+    if (count == 1 && from != to) {
+      fail(*t->get("count"), "sweep." + parameter + ": count = 1 needs from == to");
+    }
+    for (long long i = 0; i < count; ++i) {
+      const double f = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
+      axis.values.push_back(axis.spacing == "log"
+                                ? std::exp(std::log(from) + f * (std::log(to) - std::log(from)))
+                                : from + f * (to - from));
+    }
+    // Land the ends exactly, whatever the rounding of exp/log.
+    axis.values.front() = from;
+    axis.values.back() = to;
+  }
+  r.finish();
+  for (double v : axis.values) {
+    const bool ok = bound == Bound::kPositive ? v > 0 : v >= 0;
+    if (!ok) {
+      fail(node, "sweep." + parameter + " values must be " +
+                     (bound == Bound::kPositive ? "> 0" : ">= 0") + " (got " + format_number(v) +
+                     ")");
+    }
+  }
+  return axis;
+}
+
+void read_sweep(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "sweep");
+  if (!t) return;
+  static const std::vector<std::string> keys = sweep_keys();
+  TableReader r(*t, "sweep.", keys);
+  c.sweep.method = method_of(r.choice("method", "quasi-static", kMethodNames));
+  c.sweep.axes.clear();
+  // Axes in the order the file lists them: the first varies slowest.
+  std::vector<std::pair<std::size_t, SweepAxis>> ordered;
+  for (const auto& p : kSweepParameters) {
+    if (const toml::node* node = r.get(p.name)) {
+      ordered.emplace_back(node->source().begin.line * 1000 + node->source().begin.column,
+                           read_axis(*node, p.name, p.bound));
+    }
+  }
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [_, axis] : ordered) c.sweep.axes.push_back(std::move(axis));
+  r.finish();
+}
+
+void read_fit(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "fit");
+  if (!t) return;
+  TableReader r(*t, "fit.", kFitKeys);
+  c.fit.data_file = r.path("data", "");
+  c.fit.synth_recipe_file = r.path("synth_recipe", "");
+  c.fit.method = r.string("method", c.fit.method);
+  c.fit.exclude_masses_kg = r.numbers("exclude_masses_kg", c.fit.exclude_masses_kg);
+  for (double m : c.fit.exclude_masses_kg) {
+    if (!(m > 0)) fail(*t->get("exclude_masses_kg"), "fit.exclude_masses_kg must hold masses > 0");
+  }
+  c.fit.right_points = static_cast<int>(r.integer("right_points", c.fit.right_points, 2));
+  c.fit.left_points = static_cast<int>(r.integer("left_points", c.fit.left_points, 2));
+  c.fit.monte_carlo_realisations =
+      static_cast<int>(r.integer("monte_carlo_realisations", c.fit.monte_carlo_realisations, 0));
+  c.fit.monte_carlo_seed = r.integer("monte_carlo_seed", c.fit.monte_carlo_seed, 0);
+  r.finish();
+}
+
+// Later tables win key by key; [[case]] lists and [sweep] are replaced whole, since a
+// file that lists its cases or its axes means those and no others. Nodes are moved, not
+// copied: a copy in toml++ forgets its source position, and errors must name the line.
+void merge(toml::table& into, toml::table&& from) {
+  for (auto&& [key, node] : from) {
+    const std::string k(key.str());
+    toml::node* existing = into.get(k);
+    if (existing && existing->is_table() && node.is_table() && k != "sweep") {
+      merge(*existing->as_table(), std::move(*node.as_table()));
+    } else {
+      into.insert_or_assign(k, std::move(node));
+    }
+  }
+}
+
+toml::table parse_toml(const std::string& text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(where(e.source()) + std::string(e.description()));
+  }
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot read the configuration file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Applies KEY=VALUE, VALUE a TOML value. A segment that is a number indexes an array
+// ("case.0.damping_kg_s"); a segment naming a [[case]] selects it ("case.fig9.damping_kg_s").
+void apply_override(toml::table& root, const std::string& assignment) {
+  const std::string origin = "--set " + assignment;
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError(origin + ": expected KEY=VALUE");
+  }
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + value, origin);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(origin + ": VALUE is not a TOML value (" + std::string(e.description()) +
+                      "; strings need quotes, e.g. method=\\\"quasi-static\\\")");
+  }
+  std::vector<std::string> parts;
+  std::stringstream ks(key);
+  for (std::string part; std::getline(ks, part, '.');) {
+    if (part.empty()) throw ConfigError(origin + ": empty segment in KEY");
+    parts.push_back(part);
+  }
+  toml::node* here = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    if (toml::table* t = here->as_table()) {
+      if (!t->get(part)) {
+        if (i == 0 && std::find(kTopKeys.begin(), kTopKeys.end(), part) == kTopKeys.end()) {
+          throw ConfigError(origin + ": unknown key '" + part + "' (did you mean '" +
+                            nearest(part, kTopKeys) + "'?)");
+        }
+        t->insert(part, toml::table{});
+      }
+      here = t->get(part);
+    } else if (toml::array* a = here->as_array()) {
+      toml::node* next = nullptr;
+      if (std::all_of(part.begin(), part.end(), ::isdigit)) {
+        const std::size_t index = std::stoul(part);
+        if (index < a->size()) next = a->get(index);
+      } else {
+        for (toml::node& item : *a) {
+          if (item.is_table() && item.as_table()->get("name") &&
+              item.as_table()->get("name")->value_or(std::string()) == part) {
+            next = &item;
+          }
+        }
+      }
+      if (!next) throw ConfigError(origin + ": no entry '" + part + "' in '" + parts[i - 1] + "'");
+      here = next;
+    } else {
+      throw ConfigError(origin + ": '" + part + "' is not a table");
+    }
+  }
+  toml::table* target = here->as_table();
+  if (!target) throw ConfigError(origin + ": '" + parts[parts.size() - 2] + "' is not a table");
+  target->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
+}
+
+const std::vector<std::string> kSynthKeys = {"masses_kg",
+                                             "times_s",
+                                             "specimen_diameter_m",
+                                             "specimen_height_m",
+                                             "smooth_min_s",
+                                             "pressure_scale_Pa",
+                                             "alpha_per_mm",
+                                             "beta_per_mm",
+                                             "gamma_a",
+                                             "gamma_b",
+                                             "noise_sigma_mm",
+                                             "resolution_mm",
+                                             "seed",
+                                             "ode_rtol",
+                                             "soil"};
+
+fit::QuadraticHighFirst quadratic(TableReader& r, const toml::table& t, const std::string& key,
+                                  const fit::QuadraticHighFirst& fallback) {
+  const std::vector<double> v = r.numbers(key, {fallback.begin(), fallback.end()});
+  if (v.size() != 3)
+    fail(*t.get(key), r.name(key) + " must hold 3 coefficients, highest power first");
+  return {v[0], v[1], v[2]};
+}
+
+std::vector<double> increasing_positive(TableReader& r, const toml::table& t,
+                                        const std::string& key,
+                                        const std::vector<double>& fallback) {
+  const std::vector<double> v = r.numbers(key, fallback);
+  if (v.empty()) fail(*t.get(key), r.name(key) + " must not be empty");
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!(v[i] > 0) || (i > 0 && !(v[i] > v[i - 1]))) {
+      fail(*t.get(key), r.name(key) + " must be positive and increasing");
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
+fit::SynthRecipe load_synth_recipe(const std::string& path) {
+  fit::SynthRecipe recipe;
+  if (path.empty()) return recipe;
+  const toml::table root = parse_toml(read_text(path), path);
+  static const std::vector<std::string> top = {"synth"};
+  TableReader outer(root, "", top);
+  const toml::node* node = outer.get("synth");
+  outer.finish();
+  if (!node) return recipe;
+  if (!node->is_table()) fail(*node, "'synth' must be a table");
+  const toml::table& t = *node->as_table();
+  TableReader r(t, "synth.", kSynthKeys);
+  recipe.masses_kg = increasing_positive(r, t, "masses_kg", recipe.masses_kg);
+  recipe.times_s = increasing_positive(r, t, "times_s", recipe.times_s);
+  recipe.specimen_diameter_m = r.positive("specimen_diameter_m", recipe.specimen_diameter_m);
+  recipe.specimen_height_m = r.positive("specimen_height_m", recipe.specimen_height_m);
+  recipe.smooth_min_s = r.positive("smooth_min_s", recipe.smooth_min_s);
+  recipe.pressure_scale_Pa = r.positive("pressure_scale_Pa", recipe.pressure_scale_Pa);
+  recipe.alpha_per_mm = quadratic(r, t, "alpha_per_mm", recipe.alpha_per_mm);
+  recipe.beta_per_mm = quadratic(r, t, "beta_per_mm", recipe.beta_per_mm);
+  recipe.gamma_a = quadratic(r, t, "gamma_a", recipe.gamma_a);
+  recipe.gamma_b = quadratic(r, t, "gamma_b", recipe.gamma_b);
+  recipe.noise_sigma_mm = r.non_negative("noise_sigma_mm", recipe.noise_sigma_mm);
+  recipe.resolution_mm = r.positive("resolution_mm", recipe.resolution_mm);
+  recipe.seed =
+      static_cast<std::uint64_t>(r.integer("seed", static_cast<long long>(recipe.seed), 0));
+  recipe.ode_rtol = r.positive("ode_rtol", recipe.ode_rtol);
+  recipe.soil = r.string("soil", recipe.soil);
+  r.finish();
+  return recipe;
+}
+
+const sim::Case* Config::find_case(const std::string& name) const {
+  for (const auto& c : cases) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+std::optional<sim::Method> parse_method(const std::string& name) {
+  if (name == "maccormack") return sim::Method::kMacCormack;
+  if (name == "heun-central") return sim::Method::kHeunCentral;
+  if (name == "quasi-static") return sim::Method::kQuasiStatic;
+  return std::nullopt;
+}
+
+const std::string& default_config_toml() {
+  static const std::string text = kDefaultToml;
+  return text;
+}
+
+const std::vector<std::string>& valid_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> out;
+    auto add = [&](const std::string& section, const std::vector<std::string>& names) {
+      for (const auto& n : names) out.push_back(section + "." + n);
+    };
+    add("vehicle", kVehicleKeys);
+    add("road", kRoadKeys);
+    add("softness", kSoftnessKeys);
+    add("solver", kSolverKeys);
+    add("case", kCaseKeys);
+    add("sweep", sweep_keys());
+    add("fit", kFitKeys);
+    return out;
+  }();
+  return keys;
+}
+
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  toml::table root = parse_toml(kDefaultToml, kDefaultsName);
+  Config c;
+  if (!path.empty()) {
+    c.source_file = path;
+    c.source_text = read_text(path);
+    toml::table file = parse_toml(c.source_text, path);
+    for (const auto& [key, node] : file) {
+      const std::string k(key.str());
+      if (std::find(kTopKeys.begin(), kTopKeys.end(), k) == kTopKeys.end()) {
+        fail(node, "unknown key '" + k + "' (did you mean '" + nearest(k, kTopKeys) + "'?)");
+      }
+    }
+    merge(root, std::move(file));
+  }
+  for (const auto& assignment : overrides) apply_override(root, assignment);
+  c.overrides = overrides;
+
+  for (const auto& [key, node] : root) {
+    const std::string k(key.str());
+    if (std::find(kTopKeys.begin(), kTopKeys.end(), k) == kTopKeys.end()) {
+      fail(node, "unknown key '" + k + "' (did you mean '" + nearest(k, kTopKeys) + "'?)");
+    }
+  }
+  // Solver first: case snapshot times are checked against its duration.
+  read_vehicle(root, c);
+  read_road(root, c);
+  read_softness(root, c);
+  read_solver(root, c);
+  read_cases(root, c);
+  read_sweep(root, c);
+  read_fit(root, c);
+
+  std::ostringstream effective;
+  effective << root;
+  c.effective_toml = effective.str();
+  c.sha256 = sha256_hex(c.effective_toml);
+  return c;
+}
+
+}  // namespace washboard::report

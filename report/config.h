@@ -1,0 +1,98 @@
+// The run configuration: TOML in, validated plain structs out.
+//
+// A configuration starts from built-in defaults (the paper's values and cases, spelled out
+// in samples/paper.toml), then a file (--config), then each --set KEY=VALUE in order.
+// Every key is checked: unknown keys are refused with the nearest valid key suggested,
+// values of the wrong type or outside their range are refused, and the error names the
+// file and line (or the --set argument) it came from. Nothing is clamped.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fit/synthetic.h"
+#include "sim/parameters.h"
+
+namespace washboard::report {
+
+// Bad configuration: the program prints "washboard: error: <what()>" and exits with 2.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Where the vehicle softness law comes from.
+enum class SoftnessSource { kTable1, kFit, kCustom };
+
+struct SoftnessConfig {
+  SoftnessSource source = SoftnessSource::kTable1;
+  sim::SoftnessLaw custom;           // used when source = custom (defaults: Table 1)
+  std::string fit_file;              // fit.json to read when source = fit (sim, sweep); absolute
+  std::string fit_method = "paper";  // which method's vehicle law to take from a fit
+};
+
+// One swept parameter: its name (a [vehicle], [road] or [[case]] numeric key) and values.
+struct SweepAxis {
+  std::string parameter;
+  std::vector<double> values;
+  std::string spacing;  // "linear", "log" or "values"
+};
+
+struct SweepConfig {
+  std::vector<SweepAxis> axes;  // the grid is their product, first axis slowest
+  sim::Method method = sim::Method::kQuasiStatic;
+  std::vector<double> marks_wavelength_m;  // points marked on the phase diagram
+  std::vector<double> marks_damping_kg_s;
+};
+
+struct FitConfig {
+  std::string data_file;  // consolidation CSV; absolute
+  std::string method = "paper";
+  std::vector<double> exclude_masses_kg{0.4};
+  int right_points = 10;
+  int left_points = 6;
+  int monte_carlo_realisations = 200;
+  long long monte_carlo_seed = 1;
+  std::string synth_recipe_file;  // recipe the data came from, for the Monte-Carlo re-fit
+};
+
+struct Config {
+  sim::Vehicle vehicle;
+  sim::Road road;
+  SoftnessConfig softness;
+  sim::SolverOptions solver;
+  std::vector<sim::Case> cases;
+  SweepConfig sweep;
+  FitConfig fit;
+
+  // Provenance: the file it came from ("" for built-in defaults), its text, the --set
+  // arguments applied, and a SHA-256 over the effective configuration.
+  std::string source_file;
+  std::string source_text;
+  std::vector<std::string> overrides;
+  std::string effective_toml;
+  std::string sha256;
+
+  const sim::Case* find_case(const std::string& name) const;
+};
+
+// Loads a configuration: defaults, then `path` (empty: none), then each "KEY=VALUE" of
+// `overrides`. Throws ConfigError. Relative paths in a file are relative to that file;
+// built-in and --set paths to the current directory.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides);
+
+// The synthetic data set's recipe (MODEL.md section 3) from a TOML file with one [synth]
+// table (samples/synthetic.toml); empty path: the built-in recipe. Throws ConfigError.
+fit::SynthRecipe load_synth_recipe(const std::string& path);
+
+// The built-in defaults as TOML text: what `load_config("", {})` parses.
+const std::string& default_config_toml();
+
+// Every valid dotted key, for suggestions and documentation.
+const std::vector<std::string>& valid_keys();
+
+std::optional<sim::Method> parse_method(const std::string& name);
+
+}  // namespace washboard::report

@@ -1,0 +1,322 @@
+#include "report/pipeline.h"
+
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "report/output_files.h"
+#include "report/version.h"
+#include "sim/case_json.h"
+#include "sim/solver.h"
+
+namespace washboard::report {
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json read_json_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot read " + what);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError(path + ": " + what + " is not valid JSON (" + e.what() + ")");
+  }
+}
+
+double law_number(const nlohmann::json& vehicle, const char* key, const std::string& where) {
+  const auto it = vehicle.find(key);
+  if (it == vehicle.end() || !it->is_object() || !(*it)["value"].is_number()) {
+    throw ConfigError(where + ": vehicle." + key + ".value is missing or not a number");
+  }
+  return (*it)["value"].get<double>();
+}
+
+}  // namespace
+
+sim::SoftnessLaw vehicle_softness(const Config& config) {
+  switch (config.softness.source) {
+    case SoftnessSource::kTable1:
+      return sim::SoftnessLaw{};
+    case SoftnessSource::kCustom:
+      return config.softness.custom;
+    case SoftnessSource::kFit:
+      break;
+  }
+  const std::string& path = config.softness.fit_file;
+  const nlohmann::json fit = read_json_file(path, "the fit results (softness.fit_file)");
+  const std::string& method = config.softness.fit_method;
+  if (!fit.contains("methods") || !fit["methods"].contains(method)) {
+    throw ConfigError(path + ": no fit method \"" + method + "\" (softness.fit_method)");
+  }
+  const nlohmann::json& vehicle = fit["methods"][method]["vehicle"];
+  const std::string where = path + ": methods." + method;
+  sim::SoftnessLaw law;
+  law.alpha_per_mm = law_number(vehicle, "alpha", where);
+  law.beta_per_mm = law_number(vehicle, "beta", where);
+  law.gamma_a = law_number(vehicle, "gamma_a", where);
+  law.gamma_b = law_number(vehicle, "gamma_b", where);
+  return law;
+}
+
+fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
+  const fit::Dataset data = fit::read_consolidation_csv(data_file);
+  fit::FitOptions options;
+  options.exclude_masses_kg = config.fit.exclude_masses_kg;
+  options.right_points = config.fit.right_points;
+  options.left_points = config.fit.left_points;
+  options.monte_carlo_realisations = config.fit.monte_carlo_realisations;
+  options.monte_carlo_seed = static_cast<std::uint64_t>(config.fit.monte_carlo_seed);
+  options.vehicle_pressure_Pa =
+      config.vehicle.mass_kg * fit::kStandardGravity_m_s2 / config.vehicle.contact_area_m2;
+  // The truth is known only for data this recipe made: same seed, said so in the header.
+  std::optional<fit::SynthRecipe> recipe;
+  if (data.synthetic && !config.fit.synth_recipe_file.empty()) {
+    recipe = load_synth_recipe(config.fit.synth_recipe_file);
+    const auto seed = data.metadata.find("seed");
+    if (seed == data.metadata.end() || seed->second != std::to_string(recipe->seed)) recipe.reset();
+  }
+  return fit::fit_consolidation(data, options, recipe ? &*recipe : nullptr);
+}
+
+std::string run_fit_command(const Config& config, const std::string& data_file,
+                            const std::string& out_dir) {
+  const fit::FitReport report = compute_fit(config, data_file);
+  const std::string text = fit::to_json(report).dump(1) + "\n";
+  ensure_directory(out_dir);
+  const std::string path = (fs::path(out_dir) / "fit.json").string();
+  write_file_atomic(path, text);
+  return path;
+}
+
+void run_synth_command(const std::string& recipe_file, const std::string& out_csv) {
+  const std::string text = fit::synthesize_csv(load_synth_recipe(recipe_file));
+  const fs::path out(out_csv);
+  if (out.has_parent_path()) ensure_directory(out.parent_path().string());
+  write_file_atomic(out_csv, text);
+}
+
+std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
+                                 const std::string& out_dir) {
+  std::vector<const sim::Case*> cases;
+  if (case_names.empty()) {
+    for (const auto& c : config.cases) cases.push_back(&c);
+  } else {
+    for (const auto& name : case_names) {
+      const sim::Case* c = config.find_case(name);
+      if (!c) throw ConfigError("--case " + name + ": no such case in the configuration");
+      cases.push_back(c);
+    }
+  }
+  if (cases.empty()) throw ConfigError("the configuration has no [[case]] to run");
+  const sim::SoftnessLaw law = vehicle_softness(config);
+
+  std::vector<std::pair<std::string, std::string>> outputs;
+  for (const sim::Case* c : cases) {
+    const sim::CaseResult result =
+        sim::run_case(config.vehicle, config.road, law, config.solver, *c);
+    const nlohmann::json json =
+        sim::case_to_json(config.vehicle, config.road, law, config.solver, *c, result);
+    outputs.emplace_back((fs::path(out_dir) / (c->name + ".json")).string(), json.dump(1) + "\n");
+  }
+  ensure_directory(out_dir);
+  std::vector<std::string> written;
+  for (const auto& [path, text] : outputs) {
+    write_file_atomic(path, text);
+    written.push_back(path);
+  }
+  return written;
+}
+
+}  // namespace washboard::report
+
+namespace washboard::report {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_interrupt(int) {
+  g_interrupted.store(true);
+}
+
+std::string number(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+// One line, rewritten in place: cells done, rate, ETA.
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::string stage) : stage_(std::move(stage)), start_(clock::now()) {}
+  void update(std::size_t done, std::size_t total) {
+    const double elapsed = std::chrono::duration<double>(clock::now() - start_).count();
+    if (done < total && elapsed - last_ < 0.2) return;
+    last_ = elapsed;
+    const double rate = elapsed > 0 ? done / elapsed : 0;
+    const double eta = rate > 0 ? (total - done) / rate : 0;
+    std::fprintf(stderr, "\r%s: %zu/%zu cells, %.1f cells/s, ETA %.0f s   ", stage_.c_str(), done,
+                 total, rate, eta);
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  std::string stage_;
+  clock::time_point start_;
+  double last_ = -1;
+};
+
+std::string default_cache_dir(const std::string& out_dir) {
+  fs::path out = fs::absolute(out_dir).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();
+  return (out.parent_path() / ".washboard-cache").string();
+}
+
+}  // namespace
+
+const std::atomic<bool>& interrupt_flag() {
+  return g_interrupted;
+}
+
+void install_interrupt_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
+                           const std::string& out_dir) {
+  if (config.sweep.axes.empty()) throw ConfigError("the configuration has no [sweep] axes");
+  sim::SweepInputs inputs;
+  inputs.vehicle = config.vehicle;
+  inputs.road = config.road;
+  inputs.law = vehicle_softness(config);
+  inputs.solver = config.solver;
+  inputs.solver.method = config.sweep.method;
+  if (!config.cases.empty()) {
+    inputs.base.wavelength_m = config.cases.front().wavelength_m;
+    inputs.base.damping_kg_s = config.cases.front().damping_kg_s;
+  }
+  SweepOutcome outcome;
+  for (const auto& axis : config.sweep.axes) {
+    inputs.axes.push_back({axis.parameter, axis.values});
+    outcome.parameters.push_back(axis.parameter);
+    outcome.axis_values.push_back(axis.values);
+  }
+  sim::SweepOptions sweep;
+  sweep.jobs = options.jobs;
+  sweep.rank = options.rank;
+  sweep.ranks = options.ranks;
+  sweep.cache_salt = std::string("washboard ") + program_version();
+  if (options.use_cache) {
+    sweep.cache_dir = options.cache_dir.empty() ? default_cache_dir(out_dir) : options.cache_dir;
+  }
+  sweep.stop = &g_interrupted;
+  ProgressLine line("sweep");
+  if (options.progress) {
+    sweep.progress = [&line](std::size_t done, std::size_t total) { line.update(done, total); };
+  }
+  outcome.result = sim::run_sweep(inputs, sweep);
+  if (outcome.result.interrupted) {
+    std::size_t done = 0;
+    for (bool d : outcome.result.done) done += d;
+    throw Interrupted(
+        "interrupted after " + std::to_string(done) + " of " +
+        std::to_string(outcome.result.done.size()) +
+        " cells; the finished cells are cached: run the same command again to resume");
+  }
+  return outcome;
+}
+
+std::string phase_csv(const Config& config, const SweepOutcome& sweep) {
+  auto axis_of = [&](const std::string& name) -> int {
+    for (std::size_t a = 0; a < sweep.parameters.size(); ++a) {
+      if (sweep.parameters[a] == name) return static_cast<int>(a);
+    }
+    return -1;
+  };
+  const int wavelength_axis = axis_of("wavelength_m");
+  const int damping_axis = axis_of("damping_kg_s");
+  const double base_wavelength = config.cases.empty() ? 1.0 : config.cases.front().wavelength_m;
+  const double base_damping = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
+  std::ostringstream out;
+  out << "wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m,half_amplitude_time_s";
+  for (const auto& p : sweep.parameters) {
+    if (p != "wavelength_m" && p != "damping_kg_s") out << ',' << p;
+  }
+  out << '\n';
+  for (const sim::SweepCell& cell : sweep.result.cells) {
+    out << number(wavelength_axis >= 0 ? cell.values[wavelength_axis] : base_wavelength) << ','
+        << number(damping_axis >= 0 ? cell.values[damping_axis] : base_damping) << ','
+        << sim::to_string(cell.phase) << ',' << number(cell.growth_ratio) << ','
+        << number(cell.final_amplitude_m) << ',' << number(cell.half_amplitude_time_s);
+    for (std::size_t a = 0; a < sweep.parameters.size(); ++a) {
+      if (static_cast<int>(a) != wavelength_axis && static_cast<int>(a) != damping_axis) {
+        out << ',' << number(cell.values[a]);
+      }
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string phase_json(const Config& config, const SweepOutcome& sweep) {
+  nlohmann::json j;
+  j["solver"] = sim::to_string(config.sweep.method);
+  j["softness_argument"] =
+      config.road.softness_argument == sim::SoftnessArgument::kHeight ? "height" : "settlement";
+  nlohmann::json axes = nlohmann::json::array();
+  for (std::size_t a = 0; a < sweep.parameters.size(); ++a) {
+    axes.push_back({{"parameter", sweep.parameters[a]}, {"values", sweep.axis_values[a]}});
+  }
+  j["axes"] = axes;
+  nlohmann::json cells = nlohmann::json::array();
+  long long updates = 0;
+  double compute_s = 0;
+  for (const sim::SweepCell& cell : sweep.result.cells) {
+    cells.push_back({{"values", cell.values},
+                     {"phase", sim::to_string(cell.phase)},
+                     {"growth_ratio", cell.growth_ratio},
+                     {"final_amplitude_m", cell.final_amplitude_m},
+                     {"half_amplitude_time_s", cell.half_amplitude_time_s},
+                     {"steps", cell.steps},
+                     {"cell_updates", cell.cell_updates}});
+    updates += cell.cell_updates;
+    compute_s += cell.wall_s;
+  }
+  j["cells"] = cells;
+  // Timings vary from run to run; everything above this key does not.
+  j["timings"] = {{"wall_s", sweep.result.wall_s},
+                  {"cell_compute_s", compute_s},
+                  {"cells_computed", sweep.result.computed},
+                  {"cells_from_cache", sweep.result.cached},
+                  {"cell_updates", updates}};
+  return j.dump(1) + "\n";
+}
+
+std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
+                                           const std::string& out_dir) {
+  const SweepOutcome sweep = compute_sweep(config, options, out_dir);
+  const std::string csv = phase_csv(config, sweep);
+  const std::string json = phase_json(config, sweep);
+  ensure_directory(out_dir);
+  const std::string csv_path = (fs::path(out_dir) / "phase.csv").string();
+  const std::string json_path = (fs::path(out_dir) / "phase.json").string();
+  write_file_atomic(csv_path, csv);
+  write_file_atomic(json_path, json);
+  return {csv_path, json_path};
+}
+
+}  // namespace washboard::report

@@ -1,0 +1,81 @@
+// The stages composed: what each subcommand of `washboard` does, as library calls.
+//
+// Each function computes everything first and writes its outputs only when all of it
+// succeeded, so that a failure leaves no partial output. Failures are exceptions:
+// ConfigError and fit::InputError (bad input, exit 2); sim::SolverError, fit::FitError
+// and OutputError (failed computation or output, exit 1).
+#pragma once
+
+#include <atomic>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fit/fit.h"
+#include "report/config.h"
+#include "sim/parameters.h"
+#include "sim/sweep.h"
+
+namespace washboard::report {
+
+// The vehicle softness law the configuration asks for: Table 1, custom lines, or a
+// method's vehicle law read from a fit.json.
+sim::SoftnessLaw vehicle_softness(const Config& config);
+
+// `washboard sim`: runs `case_names` (all cases when empty) and writes DIR/<case>.json.
+// Returns the files written.
+std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
+                                 const std::string& out_dir);
+
+// The fit stage on `data_file` with the configuration's [fit] options, the vehicle
+// pressure M g / S of [vehicle], and, when the data say they are synthetic with the seed
+// of [fit].synth_recipe, that recipe as the truth (Monte-Carlo re-fit, truth columns).
+fit::FitReport compute_fit(const Config& config, const std::string& data_file);
+
+// `washboard fit`: writes DIR/fit.json (whole, or not at all).
+std::string run_fit_command(const Config& config, const std::string& data_file,
+                            const std::string& out_dir);
+
+// `washboard synth`: the recipe's data set, written to `out_csv`.
+void run_synth_command(const std::string& recipe_file, const std::string& out_csv);
+
+struct SweepRunOptions {
+  int jobs = 0;  // 0: all cores
+  bool use_cache = true;
+  std::string cache_dir;    // empty: .washboard-cache beside the output directory
+  bool progress = false;    // a progress line on stderr
+  int rank = 0, ranks = 1;  // MPI: this process computes cells i % ranks == rank
+};
+
+// The sweep's cells with their inputs, as sim::run_sweep returns them.
+struct SweepOutcome {
+  std::vector<std::string> parameters;  // axis names, in axis order
+  std::vector<std::vector<double>> axis_values;
+  sim::SweepResult result;
+};
+
+// Thrown when a sweep was interrupted (SIGINT, SIGTERM): finished cells are cached.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Runs the configured sweep (throws Interrupted if stopped early).
+SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
+                           const std::string& out_dir);
+
+// phase.csv: wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m,
+// half_amplitude_time_s, then one column per other swept parameter.
+std::string phase_csv(const Config& config, const SweepOutcome& sweep);
+// phase.json: axes, cells, timings.
+std::string phase_json(const Config& config, const SweepOutcome& sweep);
+
+// `washboard sweep`: computes, then writes DIR/phase.csv and DIR/phase.json.
+std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
+                                           const std::string& out_dir);
+
+// Set by SIGINT/SIGTERM once install_interrupt_handlers() ran; long stages poll it.
+const std::atomic<bool>& interrupt_flag();
+void install_interrupt_handlers();
+
+}  // namespace washboard::report

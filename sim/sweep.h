@@ -1,0 +1,83 @@
+// Sweeps: the road model run over a grid of parameters, in parallel, resumable.
+//
+// A sweep is the product of its axes (the first varies slowest); each cell is one full run
+// of `run_case` with the axis values put into the vehicle, road or case. Cells are
+// independent and deterministic, so the results do not depend on the number of jobs, the
+// order of completion, the cache, or (with SweepOptions::rank/ranks) the number of MPI
+// ranks.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/parameters.h"
+#include "sim/solver.h"
+
+namespace washboard::sim {
+
+// One swept parameter: a numeric key of [vehicle], [road] or [[case]] (see
+// kSweepParameters) and its values.
+struct SweepAxis {
+  std::string parameter;
+  std::vector<double> values;
+};
+
+// The names a SweepAxis may take.
+const std::vector<std::string>& sweep_parameters();
+
+struct SweepInputs {
+  Vehicle vehicle;
+  Road road;
+  SoftnessLaw law;
+  SolverOptions solver;
+  Case base;  // wavelength and damping for cells that do not sweep them; no snapshots
+  std::vector<SweepAxis> axes;
+};
+
+struct SweepCell {
+  std::vector<double> values;  // one per axis, in axis order
+  Phase phase = Phase::kMarginal;
+  double growth_ratio = 0;
+  double final_amplitude_m = 0;
+  double half_amplitude_time_s = -1;  // first time G < G(0)/2, -1 if never
+  long long steps = 0;
+  long long cell_updates = 0;
+  double wall_s = 0;  // of the computation, also when it came from the cache
+  bool from_cache = false;
+};
+
+struct SweepOptions {
+  int jobs = 0;            // worker threads; 0: all cores
+  std::string cache_dir;   // one file per finished cell; empty: no cache
+  std::string cache_salt;  // e.g. the program version: part of every cell's key
+  // Called from worker threads, serialised, after each cell: (cells done, cells total).
+  std::function<void(std::size_t, std::size_t)> progress;
+  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT): finish no new cell
+  int rank = 0, ranks = 1;                  // compute only cells i with i % ranks == rank
+};
+
+struct SweepResult {
+  std::vector<SweepCell> cells;  // all cells in grid order (only this rank's filled)
+  std::vector<bool> done;        // which cells were computed or loaded
+  bool interrupted = false;
+  std::size_t computed = 0, cached = 0;
+  double wall_s = 0;
+};
+
+std::size_t sweep_size(const SweepInputs& inputs);
+
+// The vehicle, road and case of cell `index` (grid order).
+void cell_inputs(const SweepInputs& inputs, std::size_t index, Vehicle& vehicle, Road& road,
+                 Case& c, std::vector<double>& values);
+
+// Runs (or loads) every cell of this rank. A SolverError in any cell stops the sweep and is
+// rethrown with the cell's parameters in its message.
+SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options);
+
+// The canonical text that determines a cell's result: every input, exactly.
+std::string cell_key(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                     const SolverOptions& solver, const Case& c, const std::string& salt);
+
+}  // namespace washboard::sim

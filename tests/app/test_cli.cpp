@@ -1,0 +1,70 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "run_washboard.h"
+
+using washboard::testing::count_lines;
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+namespace fs = std::filesystem;
+
+TEST_CASE("cli: --version and --help", "[cli]") {
+  const auto version = run_washboard("--version");
+  CHECK(version.status == 0);
+  CHECK(version.out.rfind("washboard ", 0) == 0);
+  const auto help = run_washboard("--help");
+  CHECK(help.status == 0);
+  CHECK(help.out.find("sim") != std::string::npos);
+  const auto sim_help = run_washboard("sim --help");
+  CHECK(sim_help.status == 0);
+  CHECK(sim_help.out.find("--wavelength") != std::string::npos);
+}
+
+TEST_CASE("cli: bad usage exits 2 with one line", "[cli]") {
+  const auto none = run_washboard("");
+  CHECK(none.status == 2);
+  const auto unknown = run_washboard("frobnicate");
+  CHECK(unknown.status == 2);
+  CHECK(count_lines(unknown.err) == 1);
+  CHECK(unknown.err.rfind("washboard: error: ", 0) == 0);
+}
+
+namespace {
+
+// Each bad configuration: exit 2, one line naming the problem, no output directory.
+void expect_refused(const std::string& args, const std::string& expected_fragment) {
+  const fs::path out = fresh_dir("cli-refused") / "out";
+  const auto r = run_washboard(args + " --out " + out.string());
+  INFO(args << " -> " << r.err);
+  CHECK(r.status == 2);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.err.rfind("washboard: error: ", 0) == 0);
+  CHECK(r.err.find(expected_fragment) != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+}
+
+}  // namespace
+
+TEST_CASE("cli: sim refuses bad configuration before any work", "[cli]") {
+  const fs::path dir = fresh_dir("cli-configs");
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  expect_refused("sim --config " + write("unknown.toml", "[solver]\ncourrant = 0.5\n"),
+                 "unknown.toml:2: unknown key 'solver.courrant' (did you mean 'solver.courant'?)");
+  expect_refused("sim --config " + write("type.toml", "[solver]\ncells = \"many\"\n"),
+                 "type.toml:2: solver.cells must be an integer (got a string)");
+  expect_refused("sim --config " + write("range.toml", "[vehicle]\nspeed_m_s = -3\n"),
+                 "range.toml:2: vehicle.speed_m_s must be > 0 (got -3)");
+  expect_refused("sim --config " + (dir / "missing.toml").string(), "missing.toml");
+  expect_refused("sim --set solver.courant=2",
+                 "--set solver.courant=2: solver.courant must be in (0, 1]");
+  expect_refused("sim --wavelength -1 --damping 2e4", "case.wavelength_m must be > 0 (got -1)");
+  expect_refused("sim --case nosuch", "--case nosuch: no such case");
+  expect_refused(
+      "sim --set softness.source='\"fit\"' --set softness.fit_file='\"/nonexistent/fit.json\"'",
+      "/nonexistent/fit.json: cannot read");
+}

@@ -1,0 +1,169 @@
+#include "report/config.h"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace wr = washboard::report;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string write_config(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "config";
+  fs::create_directories(dir);
+  const fs::path path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string error_of(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  try {
+    wr::load_config(path, overrides);
+  } catch (const wr::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("config: built-in defaults are the paper's values", "[config]") {
+  const wr::Config c = wr::load_config("", {});
+  CHECK(c.vehicle.mass_kg == 1000.0);
+  CHECK(c.vehicle.speed_m_s == 10.0);
+  CHECK(c.vehicle.contact_area_m2 == 0.16);
+  CHECK(c.vehicle.omega0_rad_s == 100.0);
+  CHECK(c.road.initial_amplitude_m == 0.01);
+  CHECK(c.road.softness_argument == washboard::sim::SoftnessArgument::kHeight);
+  CHECK(c.solver.method == washboard::sim::Method::kMacCormack);
+  CHECK(c.solver.cells == 64);
+  REQUIRE(c.cases.size() == 2);
+  CHECK(c.cases[0].wavelength_m == 1.0);
+  CHECK(c.cases[0].damping_kg_s == 2.0e4);
+  CHECK(c.cases[1].damping_kg_s == 1.0e5);
+  REQUIRE(c.sweep.axes.size() == 2);
+  CHECK(c.sweep.axes[0].parameter == "wavelength_m");
+  CHECK(c.sweep.axes[0].values.size() == 32);
+  CHECK(c.sweep.axes[1].values.front() == 5.0e3);
+  CHECK(c.sweep.axes[1].values.back() == 2.0e5);
+  CHECK(c.sha256.size() == 64);
+}
+
+TEST_CASE("config: samples/paper.toml spells out the built-in defaults", "[config]") {
+  const wr::Config file = wr::load_config(WASHBOARD_SOURCE_DIR "/samples/paper.toml", {});
+  const wr::Config defaults = wr::load_config("", {});
+  CHECK(file.vehicle.mass_kg == defaults.vehicle.mass_kg);
+  CHECK(file.road.initial_amplitude_m == defaults.road.initial_amplitude_m);
+  CHECK(file.solver.duration_s == defaults.solver.duration_s);
+  CHECK(file.solver.outputs == defaults.solver.outputs);
+  REQUIRE(file.cases.size() == defaults.cases.size());
+  for (std::size_t i = 0; i < file.cases.size(); ++i) {
+    CHECK(file.cases[i].name == defaults.cases[i].name);
+    CHECK(file.cases[i].snapshots_s == defaults.cases[i].snapshots_s);
+  }
+  REQUIRE(file.sweep.axes.size() == defaults.sweep.axes.size());
+  for (std::size_t i = 0; i < file.sweep.axes.size(); ++i) {
+    CHECK(file.sweep.axes[i].values == defaults.sweep.axes[i].values);
+  }
+  // Paths: relative to the file there, to the current directory for the defaults.
+  CHECK(fs::path(file.fit.data_file).filename() == "consolidation_synthetic.csv");
+  CHECK(fs::path(file.fit.data_file) ==
+        fs::path(WASHBOARD_SOURCE_DIR "/samples/consolidation_synthetic.csv").lexically_normal());
+}
+
+TEST_CASE("config: an unknown key is refused with its line and the nearest valid key", "[config]") {
+  const std::string path = write_config("unknown.toml", "[solver]\ncells = 64\ncell = 32\n");
+  const std::string e = error_of(path);
+  CHECK(e == path + ":3: unknown key 'solver.cell' (did you mean 'solver.cells'?)");
+  const std::string top = write_config("unknown_top.toml", "[vehicel]\nmass_kg = 1\n");
+  CHECK(error_of(top) == top + ":1: unknown key 'vehicel' (did you mean 'vehicle'?)");
+}
+
+TEST_CASE("config: wrong types and out-of-range values are refused, not clamped", "[config]") {
+  const std::string wrong = write_config("type.toml", "[vehicle]\nmass_kg = \"heavy\"\n");
+  CHECK(error_of(wrong) == wrong + ":2: vehicle.mass_kg must be a number (got a string)");
+  CHECK(error_of(write_config("mass.toml", "[vehicle]\nmass_kg = -1\n"))
+            .find("vehicle.mass_kg must be > 0 (got -1)") != std::string::npos);
+  CHECK(error_of(write_config("damp.toml", "[[case]]\nname='a'\nwavelength_m=1\ndamping_kg_s=-5\n"))
+            .find(":4: case.damping_kg_s must be >= 0") != std::string::npos);
+  CHECK(error_of(write_config("courant.toml", "[solver]\ncourant = 1.5\n"))
+            .find("solver.courant must be in (0, 1]") != std::string::npos);
+  CHECK(error_of(write_config("cells.toml", "[solver]\ncells = 4\n"))
+            .find("solver.cells must be >= 8 (got 4)") != std::string::npos);
+  CHECK(error_of(write_config("cellsf.toml", "[solver]\ncells = 64.5\n"))
+            .find("solver.cells must be an integer") != std::string::npos);
+  CHECK(error_of(write_config("outputs.toml", "[solver]\noutputs = 1\n"))
+            .find("solver.outputs must be >= 2") != std::string::npos);
+  CHECK(error_of(write_config("freq.toml", "[vehicle]\nomega0_rad_s = 0\n"))
+            .find("omega0_rad_s must be > 0") != std::string::npos);
+  CHECK(error_of(write_config("area.toml", "[vehicle]\ncontact_area_m2 = 0\n"))
+            .find("contact_area_m2 must be > 0") != std::string::npos);
+  CHECK(error_of(write_config("speed.toml", "[vehicle]\nspeed_m_s = nan\n"))
+            .find("speed_m_s must be finite") != std::string::npos);
+  CHECK(error_of(write_config("method.toml", "[solver]\nmethod = \"euler\"\n"))
+            .find("solver.method must be one of \"maccormack\", \"heun-central\", \"quasi-static\" "
+                  "(got \"euler\")") != std::string::npos);
+  CHECK(error_of(write_config(
+                     "snap.toml",
+                     "[[case]]\nname='a'\nwavelength_m=1\ndamping_kg_s=5\nsnapshots_s=[9999]\n"))
+            .find("outside the run") != std::string::npos);
+  CHECK(error_of(write_config("syntax.toml", "[solver\n"))
+            .rfind(write_config("syntax.toml", "[solver\n") + ":1:", 0) == 0);
+}
+
+TEST_CASE("config: a missing file is refused", "[config]") {
+  CHECK(error_of("/nonexistent/washboard.toml") ==
+        "/nonexistent/washboard.toml: cannot read the configuration file");
+}
+
+TEST_CASE("config: --set overrides any key with a TOML value", "[config]") {
+  const wr::Config c = wr::load_config(
+      "", {"solver.method=\"quasi-static\"", "softness.alpha_per_mm=0", "solver.cells=128",
+           "case.fig10.damping_kg_s=5e4", "case.0.snapshots_s=[0, 60]",
+           "sweep={damping_kg_s={values=[1e4, 2e4]}}"});
+  CHECK(c.solver.method == washboard::sim::Method::kQuasiStatic);
+  CHECK(c.softness.custom.alpha_per_mm == 0.0);
+  CHECK(c.solver.cells == 128);
+  CHECK(c.cases[1].damping_kg_s == 5e4);
+  CHECK(c.cases[0].snapshots_s == std::vector<double>{0, 60});
+  REQUIRE(c.sweep.axes.size() == 1);
+  CHECK(c.sweep.axes[0].values == std::vector<double>{1e4, 2e4});
+  CHECK(c.sha256 != wr::load_config("", {}).sha256);
+}
+
+TEST_CASE("config: a bad --set names the argument", "[config]") {
+  CHECK(error_of("", {"solver.cells=4"}) ==
+        "--set solver.cells=4: solver.cells must be >= 8 (got 4)");
+  CHECK(error_of("", {"solver.cels=80"})
+            .find("unknown key 'solver.cels' (did you mean 'solver.cells'?)") != std::string::npos);
+  CHECK(error_of("", {"solver.method=quasi-static"})
+            .rfind("--set solver.method=quasi-static: VALUE is not a TOML value", 0) == 0);
+  CHECK(error_of("", {"nonsense"}) == "--set nonsense: expected KEY=VALUE");
+  CHECK(error_of("", {"case.nosuch.damping_kg_s=1"}) ==
+        "--set case.nosuch.damping_kg_s=1: no entry 'nosuch' in 'case'");
+}
+
+TEST_CASE("config: sweep axes are checked", "[config]") {
+  CHECK(error_of("", {"sweep.wavelength_m={from=1, to=2, count=0}"})
+            .find("sweep.wavelength_m.count must be >= 1") != std::string::npos);
+  CHECK(error_of("", {"sweep.damping_kg_s={from=0, to=1e5, count=4, spacing=\"log\"}"})
+            .find("log spacing needs from > 0 and to > 0") != std::string::npos);
+  CHECK(error_of("", {"sweep.wavelength_m={from=-1, to=2, count=3}"})
+            .find("sweep.wavelength_m values must be > 0") != std::string::npos);
+  CHECK(
+      error_of("", {"sweep.gravity={from=1, to=2, count=3}"}).find("unknown key 'sweep.gravity'") !=
+      std::string::npos);
+  const wr::Config c = wr::load_config(
+      "", {"sweep={speed_m_s={from=5, to=15, count=3}, damping_kg_s={values=[1e4]}}"});
+  REQUIRE(c.sweep.axes.size() == 2);
+  CHECK(c.sweep.axes[0].values == std::vector<double>{5, 10, 15});
+}
+
+TEST_CASE("config: every listed valid key is accepted", "[config]") {
+  CHECK(std::find(wr::valid_keys().begin(), wr::valid_keys().end(), "solver.cells") !=
+        wr::valid_keys().end());
+  CHECK(std::find(wr::valid_keys().begin(), wr::valid_keys().end(), "sweep.damping_kg_s") !=
+        wr::valid_keys().end());
+}
