@@ -410,10 +410,8 @@ void read_cases(const toml::table& root, Config& c) {
     k.damping_kg_s = r.non_negative("damping_kg_s", 0);
     k.snapshots_s = r.numbers("snapshots_s", {});
     for (double s : k.snapshots_s) {
-      if (!(s >= 0 && s <= c.solver.duration_s)) {
-        fail(*t->get("snapshots_s"), "case \"" + k.name + "\": snapshot time " + format_number(s) +
-                                         " s is outside the run [0, " +
-                                         format_number(c.solver.duration_s) + "] s");
+      if (!(s >= 0)) {
+        fail(*t->get("snapshots_s"), "case \"" + k.name + "\": snapshot time " + format_number(s) + " s must be >= 0");
       }
     }
     r.finish();
@@ -739,7 +737,6 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
       fail(node, "unknown key '" + k + "' (did you mean '" + nearest(k, kTopKeys) + "'?)");
     }
   }
-  // Solver first: case snapshot times are checked against its duration.
   read_vehicle(root, c);
   read_road(root, c);
   read_softness(root, c);

@@ -116,6 +116,15 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
     }
   }
   if (cases.empty()) throw ConfigError("the configuration has no [[case]] to run");
+  for (const sim::Case* c : cases) {
+    for (double t : c->snapshots_s) {
+      if (t > config.solver.duration_s) {
+        throw ConfigError("case \"" + c->name + "\": snapshot time " + std::to_string(t) +
+                          " s is after the end of the run (solver.duration_s = " +
+                          std::to_string(config.solver.duration_s) + " s)");
+      }
+    }
+  }
   const sim::SoftnessLaw law = vehicle_softness(config);
 
   std::vector<std::pair<std::string, std::string>> outputs;

@@ -2,3 +2,13 @@ file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(washboard_sim STATIC ${sim_sources})
 target_include_directories(washboard_sim PUBLIC ${WASHBOARD_INCLUDE_ROOT})
 target_link_libraries(washboard_sim PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE PkgConfig::FFTW OpenMP::OpenMP_CXX)
+# The hot loops select between computed values (softness line, clamps, max(0, F)); under
+# the default -ftrapping-math GCC will not if-convert them and the loops stay scalar. No
+# code here reads floating-point exception flags, so results are unchanged.
+target_compile_options(washboard_sim PRIVATE -fno-trapping-math)
+# The MacCormack kernel is built a second time for AVX2 and chosen at run time. AVX2 only,
+# no FMA: the same IEEE operations as the baseline build, so the same bits.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i[3-6]86")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/maccormack_kernel_avx2.cpp
+                              PROPERTIES COMPILE_OPTIONS "-mavx2")
+endif()

@@ -107,8 +107,8 @@ TEST_CASE("config: wrong types and out-of-range values are refused, not clamped"
                   "(got \"euler\")") != std::string::npos);
   CHECK(error_of(write_config(
                      "snap.toml",
-                     "[[case]]\nname='a'\nwavelength_m=1\ndamping_kg_s=5\nsnapshots_s=[9999]\n"))
-            .find("outside the run") != std::string::npos);
+                     "[[case]]\nname='a'\nwavelength_m=1\ndamping_kg_s=5\nsnapshots_s=[-1]\n"))
+            .find("snapshot time -1 s must be >= 0") != std::string::npos);
   CHECK(error_of(write_config("syntax.toml", "[solver\n"))
             .rfind(write_config("syntax.toml", "[solver\n") + ":1:", 0) == 0);
 }

@@ -1,0 +1,73 @@
+#include "sim/case_json.h"
+
+#include <cmath>
+#include <string>
+
+namespace washboard::sim {
+namespace {
+
+void require_finite(double v, const std::string& what) {
+  if (!std::isfinite(v)) throw SolverError("case result has a non-finite " + what);
+}
+
+nlohmann::json finite_array(const std::vector<double>& v, const std::string& what) {
+  for (double x : v) require_finite(x, what);
+  return nlohmann::json(v);
+}
+
+}  // namespace
+
+nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                            const SolverOptions& options, const Case& c, const CaseResult& result) {
+  using nlohmann::json;
+  json parameters = {
+      {"mass_kg", vehicle.mass_kg},
+      {"speed_m_s", vehicle.speed_m_s},
+      {"contact_area_m2", vehicle.contact_area_m2},
+      {"omega0_rad_s", vehicle.omega0_rad_s},
+      {"initial_amplitude_m", road.initial_amplitude_m},
+      {"softness_argument",
+       road.softness_argument == SoftnessArgument::kHeight ? "height" : "settlement"},
+      {"alpha_per_mm", law.alpha_per_mm},
+      {"beta_per_mm", law.beta_per_mm},
+      {"gamma_a", law.gamma_a},
+      {"gamma_b", law.gamma_b},
+      {"wavelength_m", c.wavelength_m},
+      {"damping_kg_s", c.damping_kg_s},
+      {"cells", options.cells},
+      {"courant", options.courant},
+      {"duration_s", options.duration_s},
+      {"outputs", options.outputs},
+      {"rtol", options.rtol},
+  };
+  for (const auto& [key, value] : parameters.items()) {
+    if (value.is_number()) require_finite(value.get<double>(), "parameter " + key);
+  }
+  json snapshots = json::array();
+  for (const Snapshot& s : result.snapshots) {
+    require_finite(s.t_s, "snapshot time");
+    snapshots.push_back({{"t_s", s.t_s},
+                         {"x_m", finite_array(s.x_m, "snapshot x_m")},
+                         {"H_m", finite_array(s.H_m, "snapshot H_m")},
+                         {"Z_m", finite_array(s.Z_m, "snapshot Z_m")}});
+  }
+  require_finite(result.growth_ratio, "growth_ratio");
+  require_finite(result.stats.wall_s, "wall_s");
+  return json{
+      {"case", result.case_name},
+      {"solver", to_string(result.method)},
+      {"parameters", parameters},
+      {"t_s", finite_array(result.t_s, "t_s")},
+      {"amplitude_m", finite_array(result.amplitude_m, "amplitude_m")},
+      {"mean_height_m", finite_array(result.mean_height_m, "mean_height_m")},
+      {"phase", to_string(result.phase)},
+      {"growth_ratio", result.growth_ratio},
+      {"snapshots", snapshots},
+      {"stats",
+       {{"steps", result.stats.steps},
+        {"cell_updates", result.stats.cell_updates},
+        {"wall_s", result.stats.wall_s}}},
+  };
+}
+
+}  // namespace washboard::sim

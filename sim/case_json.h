@@ -1,0 +1,18 @@
+// A case result as the case JSON of ARCHITECTURE.md ("Files": case result JSON).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "sim/parameters.h"
+#include "sim/solver.h"
+
+namespace washboard::sim {
+
+// Keys: case, solver, parameters (SI, unit-suffixed names), t_s, amplitude_m, mean_height_m,
+// phase, growth_ratio, snapshots[] {t_s, x_m, H_m, Z_m}, stats {steps, cell_updates, wall_s}.
+// Throws SolverError if any number is not finite: JSON has no NaN, and a result with one is
+// a failed computation, not a result.
+nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                            const SolverOptions& options, const Case& c, const CaseResult& result);
+
+}  // namespace washboard::sim

@@ -1,0 +1,34 @@
+// The MacCormack step loop, built twice: for the baseline ISA and for AVX2 (selected at run
+// time). Both builds use the same IEEE operations element by element (no FMA contraction,
+// no reductions), so they give bitwise identical results; only the vector width differs.
+#pragma once
+
+#include "sim/model.h"
+
+namespace washboard::sim::detail {
+
+// N cells at [1, N] with one ghost cell each side ([0] = cell N-1, [N+1] = cell 0), so both
+// stencils run over one uniform loop with no index wrapping.
+struct MacCormackArrays {
+  int n = 0;
+  double *H = nullptr, *Z = nullptr, *Y = nullptr;
+  double *Hs = nullptr, *Zs = nullptr, *Ys = nullptr;  // predictor
+  const double* shift = nullptr;                       // subtracted from H in mu's argument
+};
+
+// Per-segment constants, hoisted so the loops see plain scalars.
+struct MacCormackConstants {
+  double dt = 0, r = 0, two_gamma = 0, two_gamma_r = 0;  // r = dt / dx
+  Softness softness;
+};
+
+void maccormack_steps_baseline(const MacCormackArrays& a, const MacCormackConstants& k,
+                               long long count);
+void maccormack_steps_avx2(const MacCormackArrays& a, const MacCormackConstants& k,
+                           long long count);
+
+// The kernel for this CPU (AVX2 if it has it).
+using MacCormackKernel = void (*)(const MacCormackArrays&, const MacCormackConstants&, long long);
+MacCormackKernel maccormack_kernel();
+
+}  // namespace washboard::sim::detail

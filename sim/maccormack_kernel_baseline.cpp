@@ -1,0 +1,19 @@
+#include "sim/maccormack_kernel.h"
+
+#include "sim/maccormack_kernel.inc"
+
+namespace washboard::sim::detail {
+
+void maccormack_steps_baseline(const MacCormackArrays& a, const MacCormackConstants& k,
+                               long long count) {
+  steps(a, k, count);
+}
+
+MacCormackKernel maccormack_kernel() {
+#if defined(__x86_64__) || defined(__i386__)
+  if (__builtin_cpu_supports("avx2")) return &maccormack_steps_avx2;
+#endif
+  return &maccormack_steps_baseline;
+}
+
+}  // namespace washboard::sim::detail

@@ -1,0 +1,152 @@
+#include "sim/model.h"
+
+#include <algorithm>
+#include <cassert>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace washboard::sim::detail {
+
+Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                 const SolverOptions& options, const Case& c) {
+  assert(options.cells >= 8);
+  Model m;
+  const double w0 = vehicle.omega0_rad_s;
+  m.time_unit_s = 1.0 / w0;
+  m.length_unit_m = vehicle.speed_m_s / w0;
+  m.height_unit_m = kStandardGravity / (w0 * w0);
+  m.cells = options.cells;
+  m.wavelength_m = c.wavelength_m;
+  m.length = c.wavelength_m / m.length_unit_m;
+  m.dx = m.length / m.cells;
+  m.gamma = c.damping_kg_s / (2.0 * vehicle.mass_kg * w0);
+
+  // ln mu = ln10 * log10 c + ln(M w0 / S), log10 c linear in dH [mm] = a * height_unit_mm.
+  const double ln10 = std::numbers::ln10;
+  const double unit_mm = m.height_unit_m * 1e3;
+  const double ln_scale = std::log(vehicle.mass_kg * w0 / vehicle.contact_area_m2);
+  m.softness.slope_a = ln10 * law.alpha_per_mm * unit_mm;
+  m.softness.offset_a = ln10 * law.gamma_a + ln_scale;
+  m.softness.slope_b = ln10 * law.beta_per_mm * unit_mm;
+  m.softness.offset_b = ln10 * law.gamma_b + ln_scale;
+  // Parallel lines (e.g. constant softness, alpha = beta = 0) never cross: the primary
+  // line then holds everywhere.
+  if (law.alpha_per_mm != law.beta_per_mm) {
+    const double cross_mm = (law.gamma_b - law.gamma_a) / (law.alpha_per_mm - law.beta_per_mm);
+    m.softness.a_cross = cross_mm / unit_mm;
+  }
+
+  const double h0 = road.initial_amplitude_m / m.height_unit_m;
+  m.H0.resize(m.cells);
+  m.softness_shift.assign(m.cells, 0.0);
+  for (int j = 0; j < m.cells; ++j) {
+    m.H0[j] = h0 * std::sin(2.0 * std::numbers::pi * j / m.cells);
+    if (road.softness_argument == SoftnessArgument::kSettlement) m.softness_shift[j] = m.H0[j];
+  }
+  return m;
+}
+
+Recorder::Recorder(const Model& model, const SolverOptions& options, const Case& c)
+    : model_(model) {
+  assert(options.outputs >= 1 && options.duration_s > 0);
+  const int K = options.outputs;
+  const double T = options.duration_s;
+  for (double s : c.snapshots_s) {
+    if (!(s >= 0.0 && s <= T)) {
+      std::ostringstream msg;
+      msg << "case '" << c.name << "': snapshot time " << s << " s lies outside the run [0, " << T
+          << "] s";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+
+  // Output k and a snapshot closer than this share one event: no needless tiny step.
+  const double merge_s = 1e-9 * T;
+  struct Event {
+    double t_s;
+    int output;
+    int snapshot;
+  };
+  std::vector<Event> all;
+  for (int k = 1; k <= K; ++k) all.push_back({T * k / K, k, -1});
+  for (std::size_t s = 0; s < c.snapshots_s.size(); ++s) {
+    if (c.snapshots_s[s] <= merge_s) {
+      initial_snapshots_.push_back(static_cast<int>(s));
+    } else {
+      all.push_back({c.snapshots_s[s], 0, static_cast<int>(s)});
+    }
+  }
+  std::stable_sort(all.begin(), all.end(),
+                   [](const Event& a, const Event& b) { return a.t_s < b.t_s; });
+  std::vector<double> event_s;
+  for (const Event& e : all) {
+    if (event_s.empty() || e.t_s - event_s.back() > merge_s) {
+      event_s.push_back(e.t_s);
+      event_output_.push_back(0);
+      event_snapshots_.emplace_back();
+    } else if (e.output > 0) {
+      event_s.back() = e.t_s;  // land on the output time itself
+    }
+    if (e.output > 0) event_output_.back() = e.output;
+    if (e.snapshot >= 0) event_snapshots_.back().push_back(e.snapshot);
+  }
+  events_.reserve(event_s.size());
+  for (double t : event_s) events_.push_back(t / model.time_unit_s);
+
+  result_.case_name = c.name;
+  result_.method = options.method;
+  result_.t_s.resize(K + 1);
+  result_.amplitude_m.resize(K + 1);
+  result_.mean_height_m.resize(K + 1);
+  for (int k = 0; k <= K; ++k) result_.t_s[k] = T * k / K;
+  result_.snapshots.resize(c.snapshots_s.size());
+  for (std::size_t s = 0; s < c.snapshots_s.size(); ++s) {
+    result_.snapshots[s].t_s = c.snapshots_s[s];
+  }
+}
+
+void Recorder::sample(int k, const double* H) {
+  double lo = H[0], hi = H[0], sum = 0;
+  for (int j = 0; j < model_.cells; ++j) {
+    lo = std::min(lo, H[j]);
+    hi = std::max(hi, H[j]);
+    sum += H[j];
+  }
+  result_.amplitude_m[k] = (hi - lo) * model_.height_unit_m;
+  result_.mean_height_m[k] = sum / model_.cells * model_.height_unit_m;
+}
+
+void Recorder::snapshot(int s, const double* H, const double* Z) {
+  Snapshot& snap = result_.snapshots[s];
+  const int n = model_.cells;
+  snap.x_m.resize(n);
+  snap.H_m.resize(n);
+  snap.Z_m.resize(n);
+  for (int j = 0; j < n; ++j) {
+    snap.x_m[j] = model_.wavelength_m * j / n;
+    snap.H_m[j] = H[j] * model_.height_unit_m;
+    snap.Z_m[j] = Z[j] * model_.height_unit_m;
+  }
+}
+
+void Recorder::record_initial(const double* H, const double* Z) {
+  sample(0, H);
+  for (int s : initial_snapshots_) snapshot(s, H, Z);
+}
+
+void Recorder::record(std::size_t event_index, const double* H, const double* Z) {
+  if (event_output_[event_index] > 0) sample(event_output_[event_index], H);
+  for (int s : event_snapshots_[event_index]) snapshot(s, H, Z);
+}
+
+void throw_unstable(const char* scheme, double t_dimensionless, long long step, const Model& model,
+                    const std::string& what) {
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << scheme << " scheme went unstable at t = " << t_dimensionless * model.time_unit_s
+      << " s (step " << step << "): " << what;
+  throw SolverError(msg.str());
+}
+
+}  // namespace washboard::sim::detail

@@ -1,0 +1,141 @@
+// The road model in the dimensionless units of appendix A, shared by the three solvers.
+//
+// Units: time 1/w0, horizontal length v/w0, vertical length g/w0^2. One wavelength is the
+// periodic domain [0, L), N cells at x_j = j dx. Not part of the public interface.
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sim/parameters.h"
+#include "sim/solver.h"
+
+namespace washboard::sim::detail {
+
+inline constexpr double kStandardGravity = 9.80665;  // m/s^2, as in MODEL.md section 1
+
+// exp(x) from arithmetic and bit operations only, so that loops calling it vectorise with
+// the baseline ISA (glibc's exp is a scalar call without -ffast-math). Relative error
+// below 2e-16 on [-708, 709]; outside, clamped (mu underflows to ~1e-308, harmless).
+// Always inlined: the AVX2 kernel's translation unit must never leave an out-of-line copy
+// that the linker could hand to baseline callers.
+[[gnu::always_inline]] inline double fast_exp(double x) {
+  x = x < -708.0 ? -708.0 : x;
+  x = x > 709.0 ? 709.0 : x;
+  constexpr double kLog2e = 1.4426950408889634;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01;
+  constexpr double kLn2Lo = 1.90821492927058770002e-10;
+  constexpr double kShifter = 6755399441055744.0;  // 1.5 * 2^52: rounds to an integer
+  const double kd = x * kLog2e + kShifter;
+  const double n = kd - kShifter;
+  const double r = (x - n * kLn2Hi) - n * kLn2Lo;  // |r| <= ln2 / 2
+  // Taylor to r^12 (remainder below 2e-16 on |r| <= 0.347), in Estrin's form: a Horner
+  // chain's latency, not its arithmetic, would bound the short loops over cells.
+  const double r2 = r * r;
+  const double r4 = r2 * r2;
+  const double r8 = r4 * r4;
+  const double q0 = 1.0 + r;
+  const double q1 = 1.0 / 2 + r * (1.0 / 6);
+  const double q2 = 1.0 / 24 + r * (1.0 / 120);
+  const double q3 = 1.0 / 720 + r * (1.0 / 5040);
+  const double q4 = 1.0 / 40320 + r * (1.0 / 362880);
+  const double q5 = 1.0 / 3628800 + r * (1.0 / 39916800);
+  const double q6 = 1.0 / 479001600;
+  const double s0 = q0 + r2 * q1;
+  const double s1 = q2 + r2 * q3;
+  const double s2 = q4 + r2 * q5;
+  const double p = (s0 + r4 * s1) + r8 * (s2 + r4 * q6);
+  // The low bits of kd hold n; shifting them into the exponent field builds 2^n.
+  const std::uint64_t bits = (std::bit_cast<std::uint64_t>(kd) + 1023u) << 52;
+  return p * std::bit_cast<double>(bits);
+}
+
+// mu(a) = exp(A a + B) on either line of paper eq. (2), a the softness argument in
+// vertical units (H, or H - H0 for the settlement reading); precomputed once per run.
+struct Softness {
+  double a_cross = -std::numeric_limits<double>::infinity();  // dHc in vertical units
+  double slope_a = 0, offset_a = 0;                           // primary line, a > a_cross
+  double slope_b = 0, offset_b = 0;                           // secondary line, a < a_cross
+
+  [[gnu::always_inline]] double mu(double a) const {
+    // Both lines computed, then selected: a branch would keep the loop scalar (GCC does not
+    // speculate floating-point arithmetic under the default -ftrapping-math).
+    const double ea = slope_a * a + offset_a;
+    const double eb = slope_b * a + offset_b;
+    return fast_exp(a > a_cross ? ea : eb);
+  }
+};
+
+struct Model {
+  // Unit conversions, SI per dimensionless unit.
+  double time_unit_s = 0, length_unit_m = 0, height_unit_m = 0;
+  int cells = 0;
+  double length = 0;  // L, one wavelength
+  double dx = 0;
+  double gamma = 0;  // Gamma = b / (2 M w0)
+  Softness softness;
+  std::vector<double> H0;              // initial height, N values
+  std::vector<double> softness_shift;  // subtracted from H to give c's argument: 0 or H0
+  double wavelength_m = 0;
+};
+
+Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                 const SolverOptions& options, const Case& c);
+
+// The times a solver must land on exactly (dimensionless, increasing, last = duration), and
+// the bookkeeping of what to record there. Memory: K samples plus the requested snapshots.
+class Recorder {
+ public:
+  Recorder(const Model& model, const SolverOptions& options, const Case& c);
+
+  const std::vector<double>& event_times() const { return events_; }
+
+  // Called at t = 0 and at each event time, in order, with the N-cell profiles.
+  void record(std::size_t event_index, const double* H, const double* Z);
+  void record_initial(const double* H, const double* Z);
+
+  CaseResult& result() { return result_; }
+
+ private:
+  const Model& model_;
+  std::vector<double> events_;
+  std::vector<int> event_output_;                  // output index k (1..K) at each event, or 0
+  std::vector<std::vector<int>> event_snapshots_;  // snapshot indices at each event
+  std::vector<int> initial_snapshots_;             // snapshots requested at t = 0
+  CaseResult result_;
+
+  void sample(int k, const double* H);
+  void snapshot(int s, const double* H, const double* Z);
+};
+
+// "<scheme> scheme went unstable at t = X s (step N): <what>"
+[[noreturn]] void throw_unstable(const char* scheme, double t_dimensionless, long long step,
+                                 const Model& model, const std::string& what);
+
+// Largest |value| over n values, or infinity if any is NaN: one pass for the blow-up check.
+inline double max_abs_or_inf(const double* v, int n) {
+  double m = 0;
+  for (int j = 0; j < n; ++j) {
+    const double a = std::fabs(v[j]);
+    m = a > m ? a : m;
+    if (a != a) return std::numeric_limits<double>::infinity();
+  }
+  return m;
+}
+
+// Beyond this many vertical units (about 1 km) a state is a blow-up, not a road.
+inline constexpr double kAbsurd = 1e6;
+
+// The solvers: advance from the initial state through every event of the recorder.
+void run_maccormack(const Model& model, const SolverOptions& options, Recorder& recorder,
+                    RunStats& stats);
+void run_heun_central(const Model& model, const SolverOptions& options, Recorder& recorder,
+                      RunStats& stats);
+void run_quasi_static(const Model& model, const SolverOptions& options, Recorder& recorder,
+                      RunStats& stats);
+
+}  // namespace washboard::sim::detail

@@ -1,0 +1,84 @@
+#include "sim/solver.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "sim/model.h"
+
+namespace washboard::sim {
+
+const char* to_string(Phase phase) {
+  switch (phase) {
+    case Phase::kCorrugated:
+      return "corrugated";
+    case Phase::kFlattened:
+      return "flattened";
+    case Phase::kMarginal:
+      return "marginal";
+  }
+  return "marginal";
+}
+
+const char* to_string(Method method) {
+  switch (method) {
+    case Method::kMacCormack:
+      return "maccormack";
+    case Method::kHeunCentral:
+      return "heun-central";
+    case Method::kQuasiStatic:
+      return "quasi-static";
+  }
+  return "maccormack";
+}
+
+Phase classify(const std::vector<double>& G) {
+  constexpr double kTol = 1e-6;
+  if (G.size() < 3) return Phase::kMarginal;
+  bool never_down = true, never_up = true;
+  for (std::size_t k = 1; k + 1 < G.size(); ++k) {
+    if (G[k + 1] < G[k] * (1.0 - kTol)) never_down = false;
+    if (G[k + 1] > G[k] * (1.0 + kTol)) never_up = false;
+  }
+  if (never_down && G.back() > G[1]) return Phase::kCorrugated;
+  if (never_up && G.back() < G[1]) return Phase::kFlattened;
+  return Phase::kMarginal;
+}
+
+CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                    const SolverOptions& options, const Case& c) {
+  const auto start = std::chrono::steady_clock::now();
+  const detail::Model model = detail::make_model(vehicle, road, law, options, c);
+  detail::Recorder recorder(model, options, c);
+  RunStats stats;
+  switch (options.method) {
+    case Method::kMacCormack:
+      detail::run_maccormack(model, options, recorder, stats);
+      break;
+    case Method::kHeunCentral:
+      detail::run_heun_central(model, options, recorder, stats);
+      break;
+    case Method::kQuasiStatic:
+      detail::run_quasi_static(model, options, recorder, stats);
+      break;
+  }
+  CaseResult result = std::move(recorder.result());
+  const std::vector<double>& G = result.amplitude_m;
+  result.phase = classify(G);
+  result.final_amplitude_m = G.back();
+  result.growth_ratio = G.front() > 0 ? G.back() / G.front() : 0.0;
+  result.half_amplitude_time_s = -1;
+  for (std::size_t k = 1; k < G.size(); ++k) {
+    const double half = 0.5 * G.front();
+    if (G[k] < half) {
+      // Linear between the bracketing samples: the crossing, not the sample after it.
+      const double f = (G[k - 1] - half) / (G[k - 1] - G[k]);
+      result.half_amplitude_time_s = result.t_s[k - 1] + f * (result.t_s[k] - result.t_s[k - 1]);
+      break;
+    }
+  }
+  stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.stats = stats;
+  return result;
+}
+
+}  // namespace washboard::sim

@@ -1,0 +1,65 @@
+// The road model of MODEL.md section 2: one case in (SI), its time series out (SI).
+//
+// Three solvers share this interface (SolverOptions::method):
+//   maccormack    the full system H, Z, Y; predictor forward, corrector backward differences
+//   heun-central  appendix B as printed (Heun, central differences); unstable, and says so
+//   quasi-static  Z as the exact periodic steady response to H (FFT), H by adaptive RK
+// Internally every solver works in the dimensionless units of appendix A (sim/model.h).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/parameters.h"
+
+namespace washboard::sim {
+
+enum class Phase { kCorrugated, kFlattened, kMarginal };
+
+const char* to_string(Phase phase);    // "corrugated" | "flattened" | "marginal"
+const char* to_string(Method method);  // "maccormack" | "heun-central" | "quasi-static"
+
+// H and Z over one wavelength at one time; x_m[j] = j * wavelength / cells.
+struct Snapshot {
+  double t_s = 0;
+  std::vector<double> x_m, H_m, Z_m;
+};
+
+struct RunStats {
+  long long steps = 0;         // accepted time steps
+  long long cell_updates = 0;  // cells x steps
+  double wall_s = 0;
+};
+
+struct CaseResult {
+  std::string case_name;
+  Method method = Method::kMacCormack;
+  std::vector<double> t_s, amplitude_m, mean_height_m;  // t_s[0] = 0, then k*T/K, k = 1..K
+  Phase phase = Phase::kMarginal;
+  double growth_ratio = 0;            // G(T) / G(0)
+  double final_amplitude_m = 0;       // G(T)
+  double half_amplitude_time_s = -1;  // first time G < G(0)/2 (interpolated), -1 if never
+  std::vector<Snapshot> snapshots;    // in the order of Case::snapshots_s
+  RunStats stats;
+};
+
+// A computation that failed at run time (a blow-up): what() is one line naming the scheme,
+// the time [s] and the step.
+class SolverError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Runs one case. Throws SolverError on a blow-up, std::invalid_argument for a snapshot time
+// outside [0, duration]. Ranges of the other inputs are the configuration layer's job.
+CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                    const SolverOptions& options, const Case& c);
+
+// MODEL.md's rule on samples 1..K of G (index 0, t = 0, is left out: the full solver's
+// start-up transient): corrugated if G never decreases from one sample to the next (relative
+// tolerance 1e-6) and ends above G(t_1); flattened if it never increases and ends below;
+// marginal otherwise (also for fewer than two samples after t = 0).
+Phase classify(const std::vector<double>& amplitude_m);
+
+}  // namespace washboard::sim

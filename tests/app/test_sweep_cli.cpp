@@ -1,0 +1,110 @@
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "run_washboard.h"
+
+using washboard::testing::count_lines;
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSmall =
+    " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=1.5, count=4}, "
+    "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}' --set solver.duration_s=900";
+
+}  // namespace
+
+TEST_CASE("sweep cli: the same files for --jobs 1 and --jobs 2", "[sweep][cli]") {
+  const fs::path dir = fresh_dir("sweep-jobs");
+  const auto one = run_washboard("sweep --no-cache --jobs 1 --out " + (dir / "one").string() + kSmall);
+  const auto two = run_washboard("sweep --no-cache --jobs 2 --out " + (dir / "two").string() + kSmall);
+  REQUIRE(one.status == 0);
+  REQUIRE(two.status == 0);
+  const std::string csv = slurp(dir / "one" / "phase.csv");
+  CHECK(count_lines(csv) == 13);
+  CHECK(csv.rfind("wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m", 0) == 0);
+  CHECK(csv == slurp(dir / "two" / "phase.csv"));
+  // phase.json is identical except for its timings.
+  const std::string a = slurp(dir / "one" / "phase.json"), b = slurp(dir / "two" / "phase.json");
+  CHECK(a.substr(0, a.find("\"timings\"")) == b.substr(0, b.find("\"timings\"")));
+}
+
+TEST_CASE("sweep cli: extra swept parameters get their own column", "[sweep][cli]") {
+  const fs::path dir = fresh_dir("sweep-speed");
+  const auto r = run_washboard(
+      "sweep --no-cache --out " + dir.string() +
+      " --set 'sweep={speed_m_s={values=[8, 12]}, damping_kg_s={values=[2e4]}}' --set solver.duration_s=300"
+      " --set solver.method='\"quasi-static\"'");
+  REQUIRE(r.status == 0);
+  const std::string csv = slurp(dir / "phase.csv");
+  CHECK(csv.rfind("wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m,half_amplitude_time_s,speed_m_s\n", 0) == 0);
+  CHECK(count_lines(csv) == 3);
+}
+
+TEST_CASE("sweep cli: bad axes are refused with exit 2 and nothing written", "[sweep][cli]") {
+  const fs::path dir = fresh_dir("sweep-bad");
+  for (const std::string set : {"sweep.wavelength_m={from=1, to=2, count=0}",
+                                "sweep.damping_kg_s={from=-1e4, to=1e5, count=3, spacing=\"log\"}",
+                                "sweep.gravity={from=1, to=2, count=2}"}) {
+    const auto r = run_washboard("sweep --out " + (dir / "out").string() + " --set '" + set + "'");
+    INFO(set << " -> " << r.err);
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+}
+
+TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to the same files",
+          "[sweep][cli]") {
+  const fs::path dir = fresh_dir("sweep-interrupt");
+  const std::string big =
+      " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.4, to=2.0, count=24}, "
+      "damping_kg_s={from=5e3, to=2e5, count=24, spacing=\"log\"}}' --set solver.cells=128";
+  const fs::path cache = dir / "cache";
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string command = "exec " WASHBOARD_BINARY " sweep --jobs 2 --cache-dir " +
+                                cache.string() + " --out " + (dir / "run").string() + big +
+                                " >/dev/null 2>" + (dir / "err").string();
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Interrupt once some, but surely not all, cells are done.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::size_t cells = 0;
+    if (fs::exists(cache)) {
+      for (const auto& e : fs::directory_iterator(cache)) cells += e.path().extension() == ".cell";
+    }
+    if (cells >= 3) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, SIGINT);
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  if (status == 0) {
+    WARN("the sweep finished before the interrupt arrived; interruption not exercised");
+  } else {
+    CHECK(status == 130);
+    CHECK(slurp(dir / "err").find("interrupted after") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "run" / "phase.csv"));
+  }
+  const auto resumed = run_washboard("sweep --jobs 2 --cache-dir " + cache.string() + " --out " +
+                                     (dir / "run").string() + big);
+  REQUIRE(resumed.status == 0);
+  const auto fresh = run_washboard("sweep --no-cache --jobs 2 --out " + (dir / "fresh").string() + big);
+  REQUIRE(fresh.status == 0);
+  CHECK(slurp(dir / "run" / "phase.csv") == slurp(dir / "fresh" / "phase.csv"));
+}

@@ -1,0 +1,264 @@
+// The road model against linear theory, itself (grid convergence), the other solvers, and
+// the paper's stated outcomes (MODEL.md section 2, "Checks that follow from the model").
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "sim/case_json.h"
+#include "sim/maccormack_kernel.h"
+#include "sim/model.h"
+#include "sim/solver.h"
+
+namespace ws = washboard::sim;
+
+namespace {
+
+struct Setup {
+  ws::Vehicle vehicle;
+  ws::Road road;
+  ws::SoftnessLaw law;
+  ws::SolverOptions options;
+  ws::Case c;
+  ws::CaseResult run() const { return ws::run_case(vehicle, road, law, options, c); }
+};
+
+// Least-squares slope of log G against t [s] over samples with t >= t_from.
+double log_slope(const ws::CaseResult& r, double t_from) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < r.t_s.size(); ++k) {
+    if (r.t_s[k] < t_from) continue;
+    const double x = r.t_s[k], y = std::log(r.amplitude_m[k]);
+    n += 1;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+// sigma of MODEL.md per dimensionless time unit.
+double linear_sigma(double mu, double k, double gamma) {
+  const double k2 = k * k;
+  return mu * k2 * (1 - k2) / ((1 - k2) * (1 - k2) + 4 * gamma * gamma * k2);
+}
+
+}  // namespace
+
+TEST_CASE("linear theory: growth and decay rates of G match sigma", "[sim][linear]") {
+  const auto method = GENERATE(ws::Method::kMacCormack, ws::Method::kQuasiStatic);
+  struct Pair {
+    double wavelength_m, damping_kg_s;
+  };
+  // Three growing, one decaying (lambda < 2 pi v / w0 = 0.628 m).
+  const auto pair =
+      GENERATE(Pair{1.0, 2e4}, Pair{1.0, 1e5}, Pair{2.0, 5e4}, Pair{0.8, 1e4}, Pair{0.5, 2e4});
+  Setup s;
+  s.options.method = method;
+  s.options.cells = 64;
+  s.options.outputs = 40;
+  s.options.rtol = 1e-9;
+  s.road.initial_amplitude_m = 1e-5;  // F = 1 + H - Z stays positive: the linear regime
+  // Constant softness, mu = 2e-3: a few times the paper's, so that a short run shows it.
+  const double mu = 2e-3;
+  const double c = mu * s.vehicle.contact_area_m2 / (s.vehicle.mass_kg * s.vehicle.omega0_rad_s);
+  s.law = {0.0, 0.0, std::log10(c), std::log10(c)};
+  s.c = {"linear", pair.wavelength_m, pair.damping_kg_s, {}};
+
+  const double w0 = s.vehicle.omega0_rad_s;
+  const double k = 2 * std::numbers::pi * s.vehicle.speed_m_s / (pair.wavelength_m * w0);
+  const double gamma = pair.damping_kg_s / (2 * s.vehicle.mass_kg * w0);
+  const double sigma_per_s = linear_sigma(mu, k, gamma) * w0;
+  s.options.duration_s = 2.0 / std::fabs(sigma_per_s);  // log G changes by 2
+
+  const ws::CaseResult r = s.run();
+  const double measured = log_slope(r, 0.25 * s.options.duration_s);  // after the transient
+  INFO(ws::to_string(method) << " lambda = " << pair.wavelength_m << " m, b = " << pair.damping_kg_s
+                             << " kg/s: sigma = " << sigma_per_s << " /s, measured " << measured
+                             << " /s");
+  CHECK((pair.wavelength_m < 0.628) == (sigma_per_s < 0));
+  CHECK(std::fabs(measured - sigma_per_s) < 0.03 * std::fabs(sigma_per_s));
+}
+
+TEST_CASE("maccormack converges at second order", "[sim][convergence]") {
+  Setup s;  // Table 1 softness, lambda = 1 m; b = 5e4 converges slowest (MODEL.md)
+  s.c = {"convergence", 1.0, 5e4, {10.0}};
+  s.options.duration_s = 10.0;
+  s.options.outputs = 10;
+  auto run = [&](int cells) {
+    s.options.cells = cells;
+    return s.run();
+  };
+  const ws::CaseResult r64 = run(64), r128 = run(128), r256 = run(256), ref = run(1024);
+
+  double worst = 0;
+  for (std::size_t k = 0; k < r64.amplitude_m.size(); ++k) {
+    worst = std::max(worst, std::fabs(r128.amplitude_m[k] / r64.amplitude_m[k] - 1));
+  }
+  INFO("largest change of G from 64 to 128 cells: " << worst);
+  CHECK(worst < 0.02);
+
+  // Profile error at the 64 points all grids share (x = j lambda / 64).
+  auto error = [&](const ws::CaseResult& r) {
+    const int stride = static_cast<int>(r.snapshots[0].H_m.size()) / 64;
+    const int ref_stride = static_cast<int>(ref.snapshots[0].H_m.size()) / 64;
+    double e = 0;
+    for (int j = 0; j < 64; ++j) {
+      e = std::max(
+          e, std::fabs(r.snapshots[0].Z_m[j * stride] - ref.snapshots[0].Z_m[j * ref_stride]));
+    }
+    return e;
+  };
+  const double e64 = error(r64), e128 = error(r128), e256 = error(r256);
+  const double p1 = std::log2(e64 / e128), p2 = std::log2(e128 / e256);
+  INFO("errors " << e64 << " " << e128 << " " << e256 << ", observed orders " << p1 << " " << p2);
+  CHECK(p1 > 1.6);
+  CHECK(p1 < 2.5);
+  CHECK(p2 > 1.6);
+  CHECK(p2 < 2.5);
+}
+
+TEST_CASE("quasi-static agrees with maccormack on the paper's softness", "[sim][agreement]") {
+  const double b = GENERATE(5e4, 1e5);
+  Setup s;
+  s.c = {"agreement", 1.0, b, {}};
+  s.options.duration_s = 300;
+  s.options.outputs = 30;
+  s.options.method = ws::Method::kMacCormack;
+  const ws::CaseResult full = s.run();
+  s.options.method = ws::Method::kQuasiStatic;
+  const ws::CaseResult fast = s.run();
+  REQUIRE(full.amplitude_m.size() == fast.amplitude_m.size());
+  for (std::size_t k = 0; k < full.amplitude_m.size(); ++k) {
+    INFO("b = " << b << " t = " << full.t_s[k] << " s: G " << full.amplitude_m[k] << " vs "
+                << fast.amplitude_m[k]);
+    CHECK(std::fabs(fast.amplitude_m[k] / full.amplitude_m[k] - 1) < 0.03);
+  }
+}
+
+TEST_CASE("the paper's outcomes at lambda = 1 m over 1 h", "[sim][paper]") {
+  Setup s;
+  s.options.method = ws::Method::kQuasiStatic;
+  s.options.cells = 128;
+  s.c = {"fig9", 1.0, 2e4, {}};
+  const ws::CaseResult grows = s.run();
+  CHECK(grows.phase == ws::Phase::kCorrugated);
+  CHECK(grows.growth_ratio > 1);
+  CHECK(grows.half_amplitude_time_s == -1);
+
+  s.c = {"fig10", 1.0, 1e5, {}};
+  const ws::CaseResult flattens = s.run();
+  CHECK(flattens.phase == ws::Phase::kFlattened);
+  CHECK(flattens.growth_ratio < 0.5);
+  CHECK(flattens.half_amplitude_time_s > 0);
+  CHECK(flattens.half_amplitude_time_s < 3600);
+
+  // MODEL.md: read as the settlement H - H0, the law does not flatten b = 1e5.
+  s.road.softness_argument = ws::SoftnessArgument::kSettlement;
+  const ws::CaseResult settlement = s.run();
+  CHECK(settlement.phase != ws::Phase::kFlattened);
+  CHECK(settlement.growth_ratio > 1);
+}
+
+TEST_CASE("heun-central blows up and says where", "[sim][heun]") {
+  Setup s;
+  s.options.method = ws::Method::kHeunCentral;
+  s.options.duration_s = 60;
+  s.c = {"heun", 1.0, 2e4, {}};
+  try {
+    s.run();
+    FAIL("heun-central returned a result");
+  } catch (const ws::SolverError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("heun-central scheme went unstable at t = ") == 0);
+    CHECK(what.find(" s (step ") != std::string::npos);
+    CHECK(what.find('\n') == std::string::npos);
+  }
+}
+
+TEST_CASE("outputs: times, snapshots, JSON", "[sim][outputs]") {
+  const auto method = GENERATE(ws::Method::kMacCormack, ws::Method::kQuasiStatic);
+  Setup s;
+  s.options.method = method;
+  s.options.duration_s = 20;
+  s.options.outputs = 4;
+  s.c = {"out", 1.0, 2e4, {0.0, 7.25, 20.0}};
+  const ws::CaseResult r = s.run();
+  REQUIRE(r.t_s.size() == 5);
+  CHECK(r.t_s.front() == 0.0);
+  CHECK(r.t_s.back() == 20.0);
+  CHECK(r.amplitude_m[0] == Approx(0.02).epsilon(1e-3));  // 2 h0, sampled on 64 cells
+  REQUIRE(r.snapshots.size() == 3);
+  CHECK(r.snapshots[1].t_s == 7.25);
+  CHECK(r.snapshots[0].x_m.size() == 64);
+  CHECK(r.snapshots[0].x_m[32] == Approx(0.5));
+  if (method == ws::Method::kMacCormack) {
+    CHECK(r.snapshots[0].H_m == r.snapshots[0].Z_m);  // the vehicle starts on the road
+  }
+  const auto [lo, hi] = std::minmax_element(r.snapshots[2].H_m.begin(), r.snapshots[2].H_m.end());
+  CHECK(*hi - *lo == Approx(r.amplitude_m.back()));  // the last snapshot is the last sample
+  CHECK(r.stats.steps > 0);
+  CHECK(r.stats.cell_updates == 64 * r.stats.steps);
+
+  const nlohmann::json j = ws::case_to_json(s.vehicle, s.road, s.law, s.options, s.c, r);
+  for (const char* key : {"case", "solver", "parameters", "t_s", "amplitude_m", "mean_height_m",
+                          "phase", "growth_ratio", "snapshots", "stats"}) {
+    CHECK(j.contains(key));
+  }
+  CHECK(j["solver"] == ws::to_string(method));
+  CHECK(j["parameters"]["wavelength_m"] == 1.0);
+  CHECK(j["snapshots"][1]["H_m"].size() == 64);
+  CHECK(j["stats"]["cell_updates"] == r.stats.cell_updates);
+
+  ws::CaseResult bad = r;
+  bad.amplitude_m[2] = std::nan("");
+  CHECK_THROWS_AS(ws::case_to_json(s.vehicle, s.road, s.law, s.options, s.c, bad), ws::SolverError);
+}
+
+TEST_CASE("a snapshot time outside the run is refused", "[sim][outputs]") {
+  Setup s;
+  s.options.duration_s = 10;
+  s.c = {"late", 1.0, 2e4, {11.0}};
+  CHECK_THROWS_AS(s.run(), std::invalid_argument);
+  s.c.snapshots_s = {-1.0};
+  CHECK_THROWS_AS(s.run(), std::invalid_argument);
+}
+
+TEST_CASE("the AVX2 and baseline kernels give the same bits", "[sim][kernel]") {
+  namespace d = ws::detail;
+  if (d::maccormack_kernel() == &d::maccormack_steps_baseline) {
+    SUCCEED("no AVX2 on this CPU: only the baseline kernel runs");
+    return;
+  }
+  Setup s;
+  s.c = {"bits", 1.0, 2e4, {}};
+  const d::Model m = d::make_model(s.vehicle, s.road, s.law, s.options, s.c);
+  auto advance = [&](d::MacCormackKernel kernel) {
+    const int n = m.cells;
+    std::vector<double> v(7 * (n + 2), 0.0);
+    d::MacCormackArrays a{n,
+                          &v[0],
+                          &v[n + 2],
+                          &v[2 * (n + 2)],
+                          &v[3 * (n + 2)],
+                          &v[4 * (n + 2)],
+                          &v[5 * (n + 2)],
+                          &v[6 * (n + 2)]};
+    for (int j = 0; j < n; ++j) a.H[j + 1] = a.Z[j + 1] = m.H0[j];
+    const double dt = 0.5 * m.dx;
+    kernel(a, {dt, dt / m.dx, 2 * m.gamma, 2 * m.gamma * dt / m.dx, m.softness}, 5000);
+    return v;
+  };
+  CHECK(advance(&d::maccormack_steps_avx2) == advance(&d::maccormack_steps_baseline));
+}
+
+TEST_CASE("fast_exp matches std::exp", "[sim][kernel]") {
+  for (double x = -700; x <= 700; x += 0.37) {
+    CHECK(std::fabs(ws::detail::fast_exp(x) / std::exp(x) - 1) < 1e-15);
+  }
+}

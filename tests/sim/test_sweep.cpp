@@ -1,0 +1,132 @@
+#include "sim/sweep.h"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+using namespace washboard::sim;
+namespace fs = std::filesystem;
+
+namespace {
+
+SweepInputs small_sweep() {
+  SweepInputs in;
+  in.solver.method = Method::kQuasiStatic;
+  in.solver.duration_s = 600;
+  in.solver.outputs = 10;
+  in.axes = {{"wavelength_m", {0.5, 1.0, 1.5}}, {"damping_kg_s", {2e4, 1e5}}};
+  return in;
+}
+
+}  // namespace
+
+TEST_CASE("sweep: cells are in row-major order, the last axis fastest", "[sweep]") {
+  const SweepInputs in = small_sweep();
+  REQUIRE(sweep_size(in) == 6);
+  Vehicle v;
+  Road r;
+  Case c;
+  std::vector<double> values;
+  cell_inputs(in, 1, v, r, c, values);
+  CHECK(values == std::vector<double>{0.5, 1e5});
+  CHECK(c.wavelength_m == 0.5);
+  CHECK(c.damping_kg_s == 1e5);
+  cell_inputs(in, 4, v, r, c, values);
+  CHECK(values == std::vector<double>{1.5, 2e4});
+}
+
+TEST_CASE("sweep: a small sweep's cells equal single runs of the same cases", "[sweep]") {
+  const SweepInputs in = small_sweep();
+  SweepOptions options;
+  options.jobs = 2;
+  const SweepResult result = run_sweep(in, options);
+  REQUIRE(result.cells.size() == 6);
+  CHECK_FALSE(result.interrupted);
+  CHECK(result.computed == 6);
+  for (std::size_t i = 0; i < 6; ++i) {
+    Vehicle v;
+    Road r;
+    Case c;
+    std::vector<double> values;
+    cell_inputs(in, i, v, r, c, values);
+    const CaseResult single = run_case(v, r, in.law, in.solver, c);
+    CHECK(result.cells[i].phase == single.phase);
+    CHECK(result.cells[i].growth_ratio == single.growth_ratio);  // bit for bit
+    CHECK(result.cells[i].final_amplitude_m == single.final_amplitude_m);
+    CHECK(result.cells[i].steps == single.stats.steps);
+  }
+}
+
+TEST_CASE("sweep: the paper's two cases land in their phases inside a sweep", "[sweep]") {
+  SweepInputs in;
+  in.solver.method = Method::kQuasiStatic;
+  in.axes = {{"wavelength_m", {1.0}}, {"damping_kg_s", {2.0e4, 1.0e5}}};
+  const SweepResult result = run_sweep(in, {});
+  CHECK(result.cells[0].phase == Phase::kCorrugated);
+  CHECK(result.cells[1].phase == Phase::kFlattened);
+}
+
+TEST_CASE("sweep: results do not depend on jobs, and the cache returns them exactly", "[sweep]") {
+  const SweepInputs in = small_sweep();
+  const fs::path cache = fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "sweep-cache-unit";
+  fs::remove_all(cache);
+  SweepOptions one;
+  one.jobs = 1;
+  SweepOptions two;
+  two.jobs = 2;
+  two.cache_dir = cache.string();
+  two.cache_salt = "test";
+  const SweepResult a = run_sweep(in, one);
+  const SweepResult b = run_sweep(in, two);
+  const SweepResult c = run_sweep(in, two);
+  CHECK(b.computed == 6);
+  CHECK(c.cached == 6);
+  CHECK(c.computed == 0);
+  for (std::size_t i = 0; i < a.cells.size(); ++i) {
+    CHECK(a.cells[i].growth_ratio == b.cells[i].growth_ratio);
+    CHECK(a.cells[i].growth_ratio == c.cells[i].growth_ratio);
+    CHECK(a.cells[i].half_amplitude_time_s == c.cells[i].half_amplitude_time_s);
+    CHECK(a.cells[i].phase == c.cells[i].phase);
+  }
+  // A different salt (program version) or solver setting is a different cell.
+  two.cache_salt = "other";
+  CHECK(run_sweep(in, two).computed == 6);
+}
+
+TEST_CASE("sweep: a damaged cache entry is recomputed, not trusted", "[sweep]") {
+  const SweepInputs in = small_sweep();
+  const fs::path cache = fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "sweep-cache-damaged";
+  fs::remove_all(cache);
+  SweepOptions options;
+  options.cache_dir = cache.string();
+  const SweepResult first = run_sweep(in, options);
+  for (const auto& entry : fs::directory_iterator(cache)) fs::resize_file(entry.path(), 20);
+  const SweepResult second = run_sweep(in, options);
+  CHECK(second.computed == 6);
+  CHECK(second.cells[3].growth_ratio == first.cells[3].growth_ratio);
+}
+
+TEST_CASE("sweep: a stop request finishes no new cell", "[sweep]") {
+  const SweepInputs in = small_sweep();
+  std::atomic<bool> stop{true};
+  SweepOptions options;
+  options.stop = &stop;
+  const SweepResult result = run_sweep(in, options);
+  CHECK(result.interrupted);
+  CHECK(result.computed == 0);
+}
+
+TEST_CASE("sweep: ranks split the cells and together cover the grid", "[sweep]") {
+  const SweepInputs in = small_sweep();
+  SweepOptions r0, r1;
+  r0.ranks = r1.ranks = 2;
+  r1.rank = 1;
+  const SweepResult a = run_sweep(in, r0), b = run_sweep(in, r1);
+  for (std::size_t i = 0; i < 6; ++i) CHECK(a.done[i] != b.done[i]);
+}
+
+TEST_CASE("sweep: an unknown parameter is refused", "[sweep]") {
+  SweepInputs in = small_sweep();
+  in.axes.push_back({"gravity", {9.8}});
+  CHECK_THROWS_AS(run_sweep(in, {}), std::invalid_argument);
+}
