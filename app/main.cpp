@@ -10,11 +10,16 @@
 #include <vector>
 
 #include "fit/fit.h"
+#include "render/error.h"
 #include "report/config.h"
 #include "report/output_files.h"
 #include "report/pipeline.h"
+#include "report/report.h"
 #include "report/version.h"
 #include "sim/solver.h"
+#ifdef WASHBOARD_HAVE_MPI
+#include "report/mpi_sweep.h"
+#endif
 
 namespace {
 
@@ -23,8 +28,11 @@ namespace wr = washboard::report;
 constexpr int kFailedComputation = 1;
 constexpr int kBadInput = 2;
 
+// Of an MPI run (WASHBOARD_HAVE_MPI); every rank runs the same command, only rank 0 speaks.
+int g_rank = 0, g_ranks = 1;
+
 int error(int status, const std::string& message) {
-  std::fprintf(stderr, "washboard: error: %s\n", message.c_str());
+  if (g_rank == 0) std::fprintf(stderr, "washboard: error: %s\n", message.c_str());
   return status;
 }
 
@@ -107,7 +115,9 @@ struct SweepCommand {
   void run() {
     const wr::Config c = config.load();
     options.use_cache = !no_cache;
-    options.progress = progress || ::isatty(2);
+    options.progress = (progress || ::isatty(2)) && g_rank == 0;
+    options.rank = g_rank;
+    options.ranks = g_ranks;
     wr::install_interrupt_handlers();
     for (const auto& path : wr::run_sweep_command(c, options, out_dir))
       std::printf("%s\n", path.c_str());
@@ -151,14 +161,58 @@ struct SynthCommand {
   }
 };
 
+struct ReportCommand {
+  ConfigOptions config;
+  wr::ReportOptions options;
+  bool no_cache = false;
+
+  void add_to(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "report", "Fit, simulate, sweep and draw: the HTML report (default out/report)");
+    config.add_to(*cmd);
+    cmd->add_option("--out", options.out_dir, "Report directory (replaced whole, atomically)")
+        ->capture_default_str();
+    cmd->add_option("--jobs", options.jobs, "Worker threads (default: all cores)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--quiet", options.quiet, "No stage lines on stderr");
+    cmd->add_flag("--progress", options.progress,
+                  "Sweep progress lines even when stderr is not a terminal");
+    cmd->add_flag("--single-file", options.single_file,
+                  "Embed the figures in index.html (data URIs)");
+    cmd->add_flag("--no-cache", no_cache, "Recompute every stage");
+    cmd->add_option("--cache-dir", options.cache_dir,
+                    "Stage cache (default: .washboard-cache beside --out)");
+    cmd->callback([this] { run(); });
+  }
+
+  void run() {
+    // Without --config, the paper's defaults; the data path then is relative to the
+    // current directory: samples/consolidation_synthetic.csv.
+    const wr::Config c = config.load();
+    options.use_cache = !no_cache;
+    options.progress = options.progress || (!options.quiet && ::isatty(2));
+    wr::install_interrupt_handlers();
+    std::printf("%s\n", wr::build_report(c, options).c_str());
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef WASHBOARD_HAVE_MPI
+  // Before anything else reads argv (MPI_Init may take its own arguments out of it), and
+  // alive until main returns, so every exit path below finalises MPI.
+  const wr::mpi::Session mpi(argc, argv);
+  g_rank = wr::mpi::rank();
+  g_ranks = wr::mpi::ranks();
+#endif
   CLI::App app{
       "washboard: corrugation of an unpaved road under vehicle weight, from soil data to figures"};
   app.set_version_flag("--version", std::string("washboard ") + wr::program_version());
   app.require_subcommand(1);
 
+  ReportCommand report;
+  report.add_to(app);
   SimCommand sim;
   sim.add_to(app);
   SweepCommand sweep;
@@ -171,11 +225,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return g_rank == 0 ? app.exit(e) : 0;
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return g_rank == 0 ? app.exit(e) : 0;
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return g_rank == 0 ? app.exit(e) : 0;
   } catch (const CLI::ParseError& e) {
     return error(kBadInput, std::string(e.what()) + " (see washboard --help)");
   } catch (const wr::ConfigError& e) {
@@ -192,6 +246,8 @@ int main(int argc, char** argv) {
     return error(kFailedComputation, e.what());
   } catch (const wr::OutputError& e) {
     return error(kFailedComputation, e.what());
+  } catch (const washboard::render::RenderError& e) {
+    return error(kFailedComputation, std::string("drawing a figure failed: ") + e.what());
   } catch (const std::exception& e) {
     return error(kFailedComputation, std::string("internal error: ") + e.what());
   }

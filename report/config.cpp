@@ -411,7 +411,8 @@ void read_cases(const toml::table& root, Config& c) {
     k.snapshots_s = r.numbers("snapshots_s", {});
     for (double s : k.snapshots_s) {
       if (!(s >= 0)) {
-        fail(*t->get("snapshots_s"), "case \"" + k.name + "\": snapshot time " + format_number(s) + " s must be >= 0");
+        fail(*t->get("snapshots_s"),
+             "case \"" + k.name + "\": snapshot time " + format_number(s) + " s must be >= 0");
       }
     }
     r.finish();

@@ -11,8 +11,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/budget.h"
 #include "report/output_files.h"
 #include "report/version.h"
+#ifdef WASHBOARD_HAVE_MPI
+#include "report/mpi_sweep.h"
+#endif
 #include "sim/case_json.h"
 #include "sim/solver.h"
 
@@ -125,6 +129,7 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
       }
     }
   }
+  check_sim_budget(config, case_names);
   const sim::SoftnessLaw law = vehicle_softness(config);
 
   std::vector<std::pair<std::string, std::string>> outputs;
@@ -208,6 +213,7 @@ void install_interrupt_handlers() {
 SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
                            const std::string& out_dir) {
   if (config.sweep.axes.empty()) throw ConfigError("the configuration has no [sweep] axes");
+  check_sweep_budget(config);
   sim::SweepInputs inputs;
   inputs.vehicle = config.vehicle;
   inputs.road = config.road;
@@ -233,11 +239,18 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
     sweep.cache_dir = options.cache_dir.empty() ? default_cache_dir(out_dir) : options.cache_dir;
   }
   sweep.stop = &g_interrupted;
-  ProgressLine line("sweep");
+  // Under MPI only rank 0 shows progress, and of its own share of the cells.
+  ProgressLine line(options.ranks > 1 ? "sweep, rank 0 of " + std::to_string(options.ranks)
+                                      : "sweep");
   if (options.progress) {
     sweep.progress = [&line](std::size_t done, std::size_t total) { line.update(done, total); };
   }
+#ifdef WASHBOARD_HAVE_MPI
+  outcome.result =
+      options.ranks > 1 ? mpi::run_sweep(inputs, sweep) : sim::run_sweep(inputs, sweep);
+#else
   outcome.result = sim::run_sweep(inputs, sweep);
+#endif
   if (outcome.result.interrupted) {
     std::size_t done = 0;
     for (bool d : outcome.result.done) done += d;
@@ -318,6 +331,7 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep) {
 std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
                                            const std::string& out_dir) {
   const SweepOutcome sweep = compute_sweep(config, options, out_dir);
+  if (options.rank != 0) return {};  // MPI: rank 0 has every cell and writes the files
   const std::string csv = phase_csv(config, sweep);
   const std::string json = phase_json(config, sweep);
   ensure_directory(out_dir);

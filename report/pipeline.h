@@ -70,7 +70,9 @@ std::string phase_csv(const Config& config, const SweepOutcome& sweep);
 // phase.json: axes, cells, timings.
 std::string phase_json(const Config& config, const SweepOutcome& sweep);
 
-// `washboard sweep`: computes, then writes DIR/phase.csv and DIR/phase.json.
+// `washboard sweep`: computes, then writes DIR/phase.csv and DIR/phase.json. With
+// options.ranks > 1 (MPI build) a collective call: every rank computes its share, rank 0
+// writes the files and returns them, the other ranks write and return nothing.
 std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
                                            const std::string& out_dir);
 

@@ -62,12 +62,49 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
       {"mean_height_m", finite_array(result.mean_height_m, "mean_height_m")},
       {"phase", to_string(result.phase)},
       {"growth_ratio", result.growth_ratio},
+      {"half_amplitude_time_s", result.half_amplitude_time_s},
       {"snapshots", snapshots},
       {"stats",
        {{"steps", result.stats.steps},
         {"cell_updates", result.stats.cell_updates},
         {"wall_s", result.stats.wall_s}}},
   };
+}
+
+CaseResult case_from_json(const nlohmann::json& json) {
+  CaseResult r;
+  r.case_name = json.at("case").get<std::string>();
+  const std::string solver = json.at("solver").get<std::string>();
+  bool known = false;
+  for (Method m : {Method::kMacCormack, Method::kHeunCentral, Method::kQuasiStatic}) {
+    if (solver == to_string(m)) r.method = m, known = true;
+  }
+  if (!known) throw std::runtime_error("case result: unknown solver \"" + solver + "\"");
+  r.t_s = json.at("t_s").get<std::vector<double>>();
+  r.amplitude_m = json.at("amplitude_m").get<std::vector<double>>();
+  r.mean_height_m = json.at("mean_height_m").get<std::vector<double>>();
+  if (r.amplitude_m.empty() || r.t_s.size() != r.amplitude_m.size()) {
+    throw std::runtime_error("case result: t_s and amplitude_m differ in length");
+  }
+  const std::string phase = json.at("phase").get<std::string>();
+  known = false;
+  for (Phase p : {Phase::kCorrugated, Phase::kFlattened, Phase::kMarginal}) {
+    if (phase == to_string(p)) r.phase = p, known = true;
+  }
+  if (!known) throw std::runtime_error("case result: unknown phase \"" + phase + "\"");
+  r.growth_ratio = json.at("growth_ratio").get<double>();
+  r.final_amplitude_m = r.amplitude_m.back();
+  r.half_amplitude_time_s = json.value("half_amplitude_time_s", -1.0);
+  for (const auto& s : json.at("snapshots")) {
+    r.snapshots.push_back({s.at("t_s").get<double>(), s.at("x_m").get<std::vector<double>>(),
+                           s.at("H_m").get<std::vector<double>>(),
+                           s.at("Z_m").get<std::vector<double>>()});
+  }
+  const auto& stats = json.at("stats");
+  r.stats.steps = stats.at("steps").get<long long>();
+  r.stats.cell_updates = stats.at("cell_updates").get<long long>();
+  r.stats.wall_s = stats.at("wall_s").get<double>();
+  return r;
 }
 
 }  // namespace washboard::sim

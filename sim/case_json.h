@@ -15,4 +15,8 @@ namespace washboard::sim {
 nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                             const SolverOptions& options, const Case& c, const CaseResult& result);
 
+// The inverse of case_to_json, for results kept in a cache: exact, since nlohmann::json
+// writes doubles so that they read back bit for bit. Throws std::runtime_error if malformed.
+CaseResult case_from_json(const nlohmann::json& json);
+
 }  // namespace washboard::sim

@@ -1,0 +1,325 @@
+#include "render/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "render/error.h"
+
+namespace washboard::render {
+namespace {
+
+const Marker kMarkers[] = {Marker::kCircle, Marker::kSquare, Marker::kTriangle, Marker::kDiamond};
+
+Style series_style(int i, bool line, bool markers) {
+  Style s;
+  s.color = categorical(i);
+  s.line = line ? LineStyle::kSolid : LineStyle::kNone;
+  s.marker = markers ? kMarkers[i % 4] : Marker::kNone;
+  s.marker_size = 5;
+  return s;
+}
+
+std::vector<double> linspace(double a, double b, int n) {
+  std::vector<double> v(n);
+  for (int i = 0; i < n; ++i) v[i] = a + (b - a) * i / (n - 1);
+  return v;
+}
+
+// Cell edges from centres: midpoints, half a step beyond the ends (in log space if log).
+std::vector<double> edges_of(const std::vector<double>& c, bool log) {
+  std::vector<double> t(c);
+  if (log)
+    for (double& v : t) v = std::log10(v);
+  std::vector<double> e(t.size() + 1);
+  if (t.size() == 1) {
+    e[0] = t[0] - 0.5, e[1] = t[0] + 0.5;
+  } else if (!t.empty()) {
+    for (size_t i = 1; i < t.size(); ++i) e[i] = (t[i - 1] + t[i]) / 2;
+    e.front() = t.front() - (t[1] - t[0]) / 2;
+    e.back() = t.back() + (t.back() - t[t.size() - 2]) / 2;
+  }
+  if (log)
+    for (double& v : e) v = std::pow(10.0, v);
+  return e;
+}
+
+}  // namespace
+
+Figure consolidation_figure(const ConsolidationData& d, const FigureSize& size) {
+  Figure fig(size.width, size.height, 1, 1, size.scale);
+  Panel& p = fig.panel();
+  p.x_axis({d.x_label, AxisScale::kLog10}).y_axis({d.y_label});
+  for (size_t i = 0; i < d.loads.size(); ++i)
+    p.line(d.loads[i].x, d.loads[i].y, series_style(int(i), true, true), d.loads[i].label);
+  return fig;
+}
+
+Figure softness_figure(const SoftnessData& d, const FigureSize& size) {
+  Figure fig(size.width, size.height, 1, 1, size.scale);
+  Panel& p = fig.panel();
+  p.x_axis({d.x_label}).y_axis({d.y_label, AxisScale::kLog10});
+  for (size_t i = 0; i < d.loads.size(); ++i) {
+    Style s = series_style(int(i), false, true);
+    s.filled = false;
+    p.scatter(d.loads[i].x, d.loads[i].y, s, d.loads[i].label);
+  }
+  auto draw = [&](const LogLine& l, Style s) {
+    std::vector<double> x = linspace(l.x_from, l.x_to, 2), y(2);
+    for (int k = 0; k < 2; ++k) y[k] = std::pow(10.0, l.slope * x[k] + l.intercept);
+    p.line(x, y, s, l.label);
+  };
+  for (const LogLine& l : d.fitted) draw(l, {colors::black, LineStyle::kDotted, 1.3});
+  for (const LogLine& l : d.vehicle) draw(l, {colors::black, LineStyle::kDashed, 1.5});
+  return fig;
+}
+
+Figure plaw_figure(const PLawData& d, const FigureSize& size) {
+  const int n = std::max<int>(1, int(d.panels.size()));
+  const int cols = n == 1 ? 1 : 2, rows = (n + cols - 1) / cols;
+  Figure fig(size.width, size.height, rows, cols, size.scale);
+  const Color fit_colour = categorical(0);
+  for (size_t i = 0; i < d.panels.size(); ++i) {
+    const PLawPanel& in = d.panels[i];
+    Panel& p = fig.panel(int(i) / cols, int(i) % cols);
+    p.x_axis({d.x_label}).y_axis({in.y_label});
+    p.tag("(" + std::string(1, char('a' + i)) + ")");
+    if (!in.fit_lo.empty() && in.fit_lo.size() == in.fit_hi.size())
+      p.band(in.fit_p, in.fit_lo, in.fit_hi, fit_colour.with_alpha(0.2f),
+             i == 0 ? "fit \\pm 1\\sigma" : "");
+    if (!in.fit_p.empty())
+      p.line(in.fit_p, in.fit_value, {fit_colour, LineStyle::kSolid, 1.5},
+             i == 0 ? "quadratic fit" : "");
+    std::vector<double> px[2], py[2], ps[2];
+    for (size_t k = 0; k < in.p.size() && k < in.value.size(); ++k) {
+      const int ex = k < in.excluded.size() && in.excluded[k] ? 1 : 0;
+      px[ex].push_back(in.p[k]);
+      py[ex].push_back(in.value[k]);
+      ps[ex].push_back(k < in.sigma.size() ? in.sigma[k] : 0.0);
+    }
+    p.error_bars(px[0], py[0], ps[0], ps[0],
+                 {colors::black, LineStyle::kNone, 1.2, Marker::kCircle, 6},
+                 i == 0 ? "per load" : "");
+    if (!px[1].empty())
+      p.error_bars(px[1], py[1], ps[1], ps[1],
+                   {colors::grey, LineStyle::kNone, 1.2, Marker::kCircle, 6, false},
+                   i == 0 ? "excluded" : "");
+    if (std::isfinite(in.vehicle_p) && std::isfinite(in.vehicle_value))
+      p.error_bars({in.vehicle_p}, {in.vehicle_value}, {in.vehicle_sigma}, {in.vehicle_sigma},
+                   {categorical(1), LineStyle::kNone, 1.2, Marker::kDiamond, 7},
+                   i == 0 ? d.vehicle_label : "");
+  }
+  return fig;
+}
+
+Figure phase_figure(const PhaseData& d, const FigureSize& size) {
+  const size_t nx = d.x_centres.size(), ny = d.y_centres.size();
+  if (d.category.size() != nx * ny)
+    throw RenderError("phase diagram: " + std::to_string(d.category.size()) + " categories for a " +
+                      std::to_string(nx) + " x " + std::to_string(ny) + " grid");
+  const bool shaded = !d.shade.empty();
+  if (shaded && d.shade.size() != nx * ny)
+    throw RenderError("phase diagram: shade has " + std::to_string(d.shade.size()) +
+                      " values for " + std::to_string(nx * ny) + " cells");
+  Figure fig(size.width, size.height, 1, 1, size.scale);
+  Panel& p = fig.panel();
+  const AxisScale xs = d.log_x ? AxisScale::kLog10 : AxisScale::kLinear;
+  const std::vector<double> xe = edges_of(d.x_centres, d.log_x), ye = edges_of(d.y_centres, false);
+  Axis xa{d.x_label, xs}, ya{d.y_label};
+  if (!xe.empty()) xa.min = xe.front(), xa.max = xe.back();
+  if (!ye.empty()) ya.min = ye.front(), ya.max = ye.back();
+  p.x_axis(xa).y_axis(ya);
+  // The paper's colours: corrugated red, flattened blue; a third category grey.
+  const Color cat[] = {Color::rgb(0xD55E00).lighter(0.35f), Color::rgb(0x0072B2).lighter(0.45f),
+                       Color::rgb(0xBBBBBB)};
+  double vmax = 0;
+  for (double v : d.shade)
+    if (std::isfinite(v)) vmax = std::max(vmax, std::abs(v));
+  if (vmax == 0) vmax = 1;
+  std::vector<Color> colours(nx * ny, colors::white);
+  for (size_t k = 0; k < nx * ny; ++k) {
+    const int c = d.category[k];
+    if (shaded)
+      colours[k] = colormap(Colormap::kBlueRed, 0.5 + 0.5 * d.shade[k] / vmax);
+    else if (c >= 0)
+      colours[k] = cat[std::min(c, 2)];
+    if (c < 0) colours[k] = colors::white;
+  }
+  p.cells(xe, ye, colours);
+  if (shaded) {
+    // Category boundaries: a line wherever neighbouring cells differ.
+    const Style edge{colors::black, LineStyle::kSolid, 1.6};
+    for (size_t iy = 0; iy < ny; ++iy)
+      for (size_t ix = 0; ix < nx; ++ix) {
+        const int c = d.category[iy * nx + ix];
+        if (ix + 1 < nx && d.category[iy * nx + ix + 1] != c)
+          p.line({xe[ix + 1], xe[ix + 1]}, {ye[iy], ye[iy + 1]}, edge);
+        if (iy + 1 < ny && d.category[(iy + 1) * nx + ix] != c)
+          p.line({xe[ix], xe[ix + 1]}, {ye[iy + 1], ye[iy + 1]}, edge);
+      }
+    p.colorbar(Colormap::kBlueRed, -vmax, vmax, d.shade_label);
+    p.legend(LegendPlace::kNone);
+  } else {
+    for (size_t c = 0; c < d.category_labels.size() && c < 3; ++c)
+      p.legend_patch(d.category_labels[c], cat[c]);
+    p.legend(LegendPlace::kOutside);
+  }
+  for (const PhaseMark& m : d.marks) {
+    p.scatter({m.x}, {m.y}, {colors::white, LineStyle::kNone, 1, Marker::kCircle, 9});
+    p.scatter({m.x}, {m.y}, {colors::black, LineStyle::kNone, 1.4, Marker::kCircle, 9, false});
+    p.text(m.x, m.y, "  " + m.label, HAlign::kLeft, VAlign::kCenter);
+  }
+  return fig;
+}
+
+Figure profile_figure(const ProfileData& d, const FigureSize& size) {
+  const int n = std::max<int>(1, int(d.snapshots.size()));
+  const int cols = n <= 3 ? 1 : 2, rows = (n + cols - 1) / cols;
+  Figure fig(size.width, size.height, rows, cols, size.scale);
+  // One y range for all panels, so that growth and decay read across them.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& s : d.snapshots)
+    for (const auto* v : {&s.h, &s.z})
+      for (double y : *v)
+        if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+  for (size_t i = 0; i < d.snapshots.size(); ++i) {
+    const ProfileSnapshot& s = d.snapshots[i];
+    Panel& p = fig.panel(int(i) / cols, int(i) % cols);
+    Axis ya{d.y_label};
+    if (lo < hi) {
+      const double m = 0.08 * (hi - lo);
+      ya.min = lo - m, ya.max = hi + m;
+    }
+    Axis xa{int(i) / cols == rows - 1 ? d.x_label : ""};
+    if (!s.x.empty())
+      xa.min = *std::min_element(s.x.begin(), s.x.end()),
+      xa.max = *std::max_element(s.x.begin(), s.x.end());
+    p.x_axis(xa).y_axis(ya).title(s.title).tag("(" + std::string(1, char('a' + i)) + ")");
+    p.line(s.x, s.h, {categorical(1), LineStyle::kSolid, 1.6}, i == 0 ? d.h_label : "");
+    p.line(s.x, s.z, {categorical(0), LineStyle::kDashed, 1.6}, i == 0 ? d.z_label : "");
+    p.legend(i == 0 ? LegendPlace::kBest : LegendPlace::kNone);
+  }
+  return fig;
+}
+
+Figure amplitude_figure(const AmplitudeData& d, const FigureSize& size) {
+  Figure fig(size.width, size.height, 1, 1, size.scale);
+  Panel& p = fig.panel();
+  p.x_axis({d.x_label}).y_axis({d.y_label, d.log_y ? AxisScale::kLog10 : AxisScale::kLinear});
+  const LineStyle dashes[] = {LineStyle::kSolid, LineStyle::kDashed, LineStyle::kDashDot,
+                              LineStyle::kDotted};
+  for (size_t i = 0; i < d.series.size(); ++i) {
+    Style s = series_style(int(i), true, false);
+    s.line = dashes[i % 4];
+    s.line_width = 1.8;
+    p.line(d.series[i].x, d.series[i].y, s, d.series[i].label);
+  }
+  return fig;
+}
+
+Figure comparison_figure(const ComparisonData& d, const FigureSize& size) {
+  Figure fig(size.width, size.height, 1, 1, size.scale);
+  Panel& p = fig.panel();
+  p.x_axis({d.x_label, d.log_x ? AxisScale::kLog10 : AxisScale::kLinear})
+      .y_axis({d.y_label, d.log_y ? AxisScale::kLog10 : AxisScale::kLinear});
+  p.line(d.analytic.x, d.analytic.y, {colors::black, LineStyle::kSolid, 1.5}, d.analytic.label);
+  p.scatter(d.measured.x, d.measured.y,
+            {categorical(1), LineStyle::kNone, 1.2, Marker::kCircle, 7, false}, d.measured.label);
+  return fig;
+}
+
+Figure solver_comparison_figure(const SolverComparisonData& d, const FigureSize& size) {
+  Figure fig(size.width, size.height, 2, 1, size.scale);
+  Panel& top = fig.panel(0, 0);
+  top.x_axis({}).y_axis({d.y_label});
+  top.line(d.x, d.a, {categorical(0), LineStyle::kSolid, 1.8}, d.a_label);
+  top.line(d.x, d.b, {categorical(1), LineStyle::kDashed, 1.8}, d.b_label);
+  double scale = 0;
+  for (double v : d.a)
+    if (std::isfinite(v)) scale = std::max(scale, std::abs(v));
+  std::vector<double> diff(std::min(d.a.size(), d.b.size()));
+  for (size_t i = 0; i < diff.size(); ++i)
+    diff[i] = scale > 0 ? (d.b[i] - d.a[i]) / scale : std::numeric_limits<double>::quiet_NaN();
+  Panel& bottom = fig.panel(1, 0);
+  bottom.x_axis({d.x_label}).y_axis({d.difference_label});
+  bottom.hline(0, {colors::grey, LineStyle::kDotted, 1.0});
+  bottom.line(
+      std::vector<double>(d.x.begin(), d.x.begin() + long(std::min(d.x.size(), diff.size()))), diff,
+      {colors::black, LineStyle::kSolid, 1.5});
+  bottom.legend(LegendPlace::kNone);
+  return fig;
+}
+
+Image spring_mass_sketch(const FigureSize& size) {
+  Canvas c(size.width, size.height);
+  const double s =
+      size.scale > 0 ? size.scale : std::min(size.width / 640.0, size.height / 480.0) * 1.39;
+  const double w = size.width, h = size.height;
+  const TextStyle label{FontFamily::kSerif, 13 * s, colors::black, HAlign::kLeft, VAlign::kCenter};
+  // Road: a sine over the lower part, hatched below.
+  std::vector<Vec2> road;
+  const double base = h * 0.78, amp = h * 0.04;
+  for (int i = 0; i <= 200; ++i) {
+    const double x = w * (0.05 + 0.9 * i / 200.0);
+    road.push_back({x, base - amp * std::sin(2 * std::numbers::pi * i / 100.0)});
+  }
+  for (size_t i = 0; i + 1 < road.size(); ++i)
+    c.fill_convex({road[i], road[i + 1], {road[i + 1].x, h * 0.92}, {road[i].x, h * 0.92}},
+                  Color::rgb(0xE6D3B3));
+  c.stroke(road, {Color::rgb(0x6B4F2A), 2.2 * s});
+  // Wheel contact at the crest under the mass.
+  const double cx = w * 0.45;
+  const double contact =
+      base - amp * std::sin(2 * std::numbers::pi * ((cx / w - 0.05) / 0.9 * 200) / 100.0);
+  const double mass_y0 = h * 0.22, mass_y1 = h * 0.38, mass_w = w * 0.16;
+  c.fill_rect({cx - mass_w / 2, mass_y0, cx + mass_w / 2, mass_y1}, Color::rgb(0x9ECAE1));
+  c.stroke({{cx - mass_w / 2, mass_y0},
+            {cx + mass_w / 2, mass_y0},
+            {cx + mass_w / 2, mass_y1},
+            {cx - mass_w / 2, mass_y1}},
+           {colors::black, 1.6 * s}, true);
+  c.text({cx, (mass_y0 + mass_y1) / 2}, "M",
+         {FontFamily::kSerif, 18 * s, colors::black, HAlign::kCenter, VAlign::kCenter});
+  // Spring (zigzag) on the left, damper on the right.
+  const double sx = cx - mass_w * 0.22, top = mass_y1, bottom = contact - h * 0.03;
+  std::vector<Vec2> spring{{sx, top}, {sx, top + (bottom - top) * 0.15}};
+  for (int i = 1; i <= 8; ++i)
+    spring.push_back(
+        {sx + (i % 2 ? 1 : -1) * w * 0.02, top + (bottom - top) * (0.15 + 0.7 * (i - 0.5) / 8)});
+  spring.push_back({sx, top + (bottom - top) * 0.85});
+  spring.push_back({sx, bottom});
+  c.stroke(spring, {colors::black, 1.6 * s});
+  const double dx = cx + mass_w * 0.22, mid = (top + bottom) / 2;
+  c.line({dx, top}, {dx, mid + h * 0.02}, {colors::black, 1.6 * s});
+  c.stroke({{dx - w * 0.02, mid - h * 0.03},
+            {dx - w * 0.02, mid + h * 0.05},
+            {dx + w * 0.02, mid + h * 0.05},
+            {dx + w * 0.02, mid - h * 0.03}},
+           {colors::black, 1.6 * s});
+  c.line({dx - w * 0.014, mid + h * 0.02}, {dx + w * 0.014, mid + h * 0.02},
+         {colors::black, 2.4 * s});
+  c.line({dx, mid + h * 0.05}, {dx, bottom}, {colors::black, 1.6 * s});
+  c.line({sx - w * 0.03, bottom}, {dx + w * 0.03, bottom}, {colors::black, 2.4 * s});
+  c.fill_rect({sx - w * 0.03, bottom, dx + w * 0.03, contact}, Color::rgb(0x444444));
+  c.text({sx - w * 0.09, mid}, "\\omega_0", label);
+  c.text({dx + w * 0.04, mid}, "b", label);
+  // Velocity arrow and height labels.
+  const Stroke arrow{colors::black, 1.8 * s};
+  c.line({cx + mass_w * 0.7, mass_y0 + h * 0.04}, {cx + mass_w * 1.3, mass_y0 + h * 0.04}, arrow);
+  c.fill_convex({{cx + mass_w * 1.3 + 12 * s, mass_y0 + h * 0.04},
+                 {cx + mass_w * 1.3, mass_y0 + h * 0.04 - 5 * s},
+                 {cx + mass_w * 1.3, mass_y0 + h * 0.04 + 5 * s}},
+                colors::black);
+  c.text({cx + mass_w * 1.35 + 12 * s, mass_y0 + h * 0.04}, "v_x", label);
+  c.text({cx - mass_w * 1.6, (mass_y0 + mass_y1) / 2}, "Z(x, t)", label);
+  c.text({w * 0.08, base - amp * 2.2}, "H(x, t)", label);
+  c.text({cx + mass_w * 0.35, contact + h * 0.06}, "S", label);
+  c.line({w * 0.05, h * 0.95}, {w * 0.95, h * 0.95}, {colors::black, 1.4 * s});
+  c.fill_convex(
+      {{w * 0.95 + 12 * s, h * 0.95}, {w * 0.95, h * 0.95 - 5 * s}, {w * 0.95, h * 0.95 + 5 * s}},
+      colors::black);
+  c.text({w * 0.95 - 20 * s, h * 0.95 - 14 * s}, "x", label);
+  return c.rasterize();
+}
+
+}  // namespace washboard::render

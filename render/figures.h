@@ -1,0 +1,134 @@
+#pragma once
+
+// The paper's figures, each a function from plain data to a Figure (call render() on it).
+// Nothing here knows physics: values arrive in the units their labels name.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "render/figure.h"
+
+namespace washboard::render {
+
+struct FigureSize {
+  int width = 1600;
+  int height = 1200;
+  double scale = 0;  // points to pixels; 0 = from the size
+};
+
+struct XYSeries {
+  std::string label;
+  std::vector<double> x, y;
+};
+
+// A straight line in (x, log10 y): log10 y = slope * x + intercept, drawn for x in
+// [x_from, x_to].
+struct LogLine {
+  std::string label;
+  double slope = 0, intercept = 0, x_from = 0, x_to = 0;
+};
+
+// Fig. 3: settlement against time on a log axis, one series per load.
+struct ConsolidationData {
+  std::vector<XYSeries> loads;  // x = time [s], y = settlement [mm]
+  std::string x_label = "Elapsed time t [s]";
+  std::string y_label = "Settlement \\delta H [mm]";
+};
+Figure consolidation_figure(const ConsolidationData& d, const FigureSize& size = {});
+
+// Fig. 5: softness c against settlement, log y; points per load, fitted asymptotes dotted,
+// vehicle asymptotes dashed.
+struct SoftnessData {
+  std::vector<XYSeries> loads;  // x = settlement [mm], y = c [m/(Pa s)]
+  std::vector<LogLine> fitted;
+  std::vector<LogLine> vehicle;
+  std::string x_label = "\\delta H [mm]";
+  std::string y_label = "c [m Pa^{-1} s^{-1}]";
+};
+Figure softness_figure(const SoftnessData& d, const FigureSize& size = {});
+
+// Fig. 6: one panel per P-law parameter.
+struct PLawPanel {
+  std::string y_label;  // e.g. "\\alpha [mm^{-1}]"
+  std::vector<double> p, value, sigma;
+  std::vector<bool> excluded;                            // left out of the fit: drawn open and grey
+  std::vector<double> fit_p, fit_value, fit_lo, fit_hi;  // curve and its uncertainty band
+  double vehicle_p = std::numeric_limits<double>::quiet_NaN();
+  double vehicle_value = std::numeric_limits<double>::quiet_NaN();
+  double vehicle_sigma = 0;
+};
+struct PLawData {
+  std::vector<PLawPanel> panels;  // four in the paper: alpha, beta, gamma_a, gamma_b
+  std::string x_label = "P [kPa]";
+  std::string vehicle_label = "vehicle";
+};
+Figure plaw_figure(const PLawData& d, const FigureSize& size = {});
+
+// Fig. 8: phase diagram on a grid of (x = damping, y = wavelength) cell centres.
+struct PhaseMark {
+  double x = 0, y = 0;
+  std::string label;
+};
+struct PhaseData {
+  std::vector<double> x_centres;  // nx
+  std::vector<double> y_centres;  // ny
+  std::vector<int> category;      // ny * nx, row iy * nx + ix; 0.. categories; < 0 = no data
+  std::vector<std::string> category_labels = {"corrugated", "flattened", "marginal"};
+  // Optional continuous value per cell (e.g. log10 growth ratio): a diverging colour scale
+  // with a colour bar; categories then show as boundaries between cells.
+  std::vector<double> shade;
+  std::string shade_label = "log_{10} growth ratio";
+  bool log_x = true;
+  std::vector<PhaseMark> marks;
+  std::string x_label = "Damping b [kg s^{-1}]";
+  std::string y_label = "Wavelength \\lambda [m]";
+};
+Figure phase_figure(const PhaseData& d, const FigureSize& size = {});
+
+// Figs. 9, 10: road H (solid) and vehicle Z (dashed) against x, one panel per time.
+struct ProfileSnapshot {
+  std::string title;  // e.g. "t = 10 min"
+  std::vector<double> x, h, z;
+};
+struct ProfileData {
+  std::vector<ProfileSnapshot> snapshots;
+  std::string x_label = "x [m]";
+  std::string y_label = "Height [mm]";
+  std::string h_label = "H (road)";
+  std::string z_label = "Z (vehicle)";
+};
+Figure profile_figure(const ProfileData& d, const FigureSize& size = {});
+
+// Amplitude G(t) for several cases.
+struct AmplitudeData {
+  std::vector<XYSeries> series;
+  bool log_y = true;
+  std::string x_label = "t [s]";
+  std::string y_label = "G(t) [m]";
+};
+Figure amplitude_figure(const AmplitudeData& d, const FigureSize& size = {});
+
+// Measured points against an analytic line over one variable.
+struct ComparisonData {
+  XYSeries measured;  // points
+  XYSeries analytic;  // line
+  bool log_x = false, log_y = false;
+  std::string x_label, y_label;
+};
+Figure comparison_figure(const ComparisonData& d, const FigureSize& size = {});
+
+// Two solutions on a common x, and their relative difference (b - a) / max|a| below.
+struct SolverComparisonData {
+  std::vector<double> x, a, b;
+  std::string a_label, b_label;
+  std::string x_label = "x [m]";
+  std::string y_label;
+  std::string difference_label = "(b \xE2\x88\x92 a) / max|a|";
+};
+Figure solver_comparison_figure(const SolverComparisonData& d, const FigureSize& size = {});
+
+// Fig. 7(b): the spring-mass model, drawn from primitives (no data).
+Image spring_mass_sketch(const FigureSize& size = {});
+
+}  // namespace washboard::render

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace washboard::render {
+
+// An 8-bit RGBA picture, rows from the top, no padding.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;
+
+  Image() = default;
+  Image(int w, int h);
+
+  std::uint8_t* pixel(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+  const std::uint8_t* pixel(int x, int y) const {
+    return &rgba[(static_cast<size_t>(y) * width + x) * 4];
+  }
+
+  // The checksum of ARCHITECTURE.md: SHA-256 over width and height (little-endian uint32)
+  // then the RGBA bytes row by row from the top. Lower-case hex.
+  std::string pixel_sha256() const;
+
+  // Writes an 8-bit PNG (RGB when every pixel is opaque, else RGBA) with tEXt "Software"
+  // and "Description" and no tIME, so equal pixels give equal files. Writes path.tmp and
+  // renames it, so that a reader never sees half a file. Throws RenderError.
+  void write_png(const std::string& path, const std::string& description) const;
+};
+
+// Reads an 8-bit PNG written by write_png (or any 8-bit RGB/RGBA PNG). Throws RenderError.
+Image read_png(const std::string& path);
+
+// Root-mean-square difference over all RGBA channels (0..255 scale); images of different
+// size give +infinity.
+double rms_difference(const Image& a, const Image& b);
+
+// A picture of where a and b differ: grey copy of a, changed pixels in red by magnitude.
+Image difference_image(const Image& a, const Image& b);
+
+}  // namespace washboard::render

@@ -1,0 +1,50 @@
+// Up-front cost estimates: a run that would take absurd time or memory is refused before it
+// starts, with the estimate in the message, instead of running for days or being killed by
+// the kernel's OOM killer halfway through a night.
+//
+// The explicit schemes (maccormack, heun-central) take a fixed number of steps:
+//   dimensionless L = lambda w0 / v, dx = L / cells, dt = courant dx, T = duration w0,
+//   steps = T / dt = duration_s * speed_m_s * cells / (courant * wavelength_m).
+// The paper's default case (64 cells, 1 m, 10 m/s, courant 0.5, 3600 s) is 4.6e6 steps and
+// 2.9e8 cell updates. The quasi-static solver's steps are adaptive and cannot be known in
+// advance: for it only the grid, the outputs and the memory are bounded.
+#pragma once
+
+#include <string>
+
+#include "report/config.h"
+
+namespace washboard::report {
+
+// The limits, chosen so that the paper's defaults pass by a wide margin (factor in brackets)
+// while 10^7 cells or 10^9 steps are refused.
+struct BudgetLimits {
+  double max_cells = 1 << 20;                 // grid cells per run [16384x the default 64]
+  double max_outputs = 1e6;                   // solver.outputs [16667x the default 60]
+  double max_steps = 2e8;                     // explicit steps per run [43x]
+  double max_cell_updates = 1e11;             // explicit cells x steps per run [339x]
+  double max_memory_bytes = 4.0 * (1 << 30);  // estimated peak per run, results included
+  double max_sweep_cells = 1e6;               // grid points of a sweep [977x the 32x32 default]
+  double max_sweep_cell_updates = 1e13;       // explicit, summed over a sweep
+};
+
+struct RunEstimate {
+  bool steps_known = false;  // false for quasi-static (adaptive)
+  double steps = 0;
+  double cell_updates = 0;
+  double memory_bytes = 0;
+};
+
+RunEstimate estimate_run(const sim::Vehicle& vehicle, const sim::SolverOptions& solver,
+                         const sim::Case& c);
+
+// Throws ConfigError ("... would take an estimated ...; refused before starting") when a
+// case of `config` (all when `case_names` is empty; unknown names are left to the caller)
+// exceeds a limit.
+void check_sim_budget(const Config& config, const std::vector<std::string>& case_names,
+                      const BudgetLimits& limits = {});
+
+// The same for the configured sweep: grid size, each grid point, and the sum over the grid.
+void check_sweep_budget(const Config& config, const BudgetLimits& limits = {});
+
+}  // namespace washboard::report

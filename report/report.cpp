@@ -1,0 +1,320 @@
+#include "report/report.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "report/output_files.h"
+#include "report/report_page.h"
+#include "report/sha256.h"
+#include "report/stage_cache.h"
+#include "report/version.h"
+#include "sim/case_json.h"
+#include "sim/linear_theory.h"
+#include "sim/sweep.h"
+
+namespace washboard::report {
+namespace fs = std::filesystem;
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+double seconds_since(clock_type::time_point start) {
+  return std::chrono::duration<double>(clock_type::now() - start).count();
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs the tasks on `jobs` threads; the first exception (in task order) is rethrown after
+// all have finished, so that no thread outlives the call.
+void run_parallel(std::vector<std::function<void()>>& tasks, int jobs) {
+  std::vector<std::exception_ptr> errors(tasks.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < tasks.size();) {
+      if (interrupt_flag().load()) return;
+      try {
+        tasks[i]();
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(tasks.size())));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < n; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  for (auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  if (interrupt_flag().load()) throw Interrupted("interrupted; the previous report is untouched");
+}
+
+class Stages {
+ public:
+  explicit Stages(bool quiet) : quiet_(quiet) {}
+  void begin(const std::string& name) {
+    name_ = name;
+    start_ = clock_type::now();
+    if (!quiet_) std::fprintf(stderr, "washboard: %s ...\n", name.c_str());
+  }
+  void end(ReportData& data) {
+    const double s = seconds_since(start_);
+    data.timings.emplace_back(name_, s);
+    if (!quiet_) std::fprintf(stderr, "washboard: %s done in %.2f s\n", name_.c_str(), s);
+  }
+
+ private:
+  bool quiet_;
+  std::string name_;
+  clock_type::time_point start_;
+};
+
+std::string law_key(const sim::SoftnessLaw& law) {
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer, "%a,%a,%a,%a", law.alpha_per_mm, law.beta_per_mm,
+                law.gamma_a, law.gamma_b);
+  return buffer;
+}
+
+// A case run, from the cache when its every input is the same.
+void run_cached(CaseRun& run, const Config& config, const StageCache& cache) {
+  std::ostringstream key;
+  key << "case 1|"
+      << sim::cell_key(config.vehicle, config.road, run.softness, run.solver, run.c,
+                       std::string("washboard ") + program_version())
+      << "|name=" << run.c.name << "|snapshots=";
+  for (double s : run.c.snapshots_s) key << s << ',';
+  if (auto hit = cache.get(key.str())) {
+    try {
+      run.result = sim::case_from_json(nlohmann::json::parse(*hit));
+      run.from_cache = true;
+      return;
+    } catch (const std::exception&) {
+      // A damaged entry: compute again.
+    }
+  }
+  run.result = sim::run_case(config.vehicle, config.road, run.softness, run.solver, run.c);
+  const nlohmann::json json =
+      sim::case_to_json(config.vehicle, config.road, run.softness, run.solver, run.c, run.result);
+  cache.put(key.str(), json.dump());
+}
+
+std::string law_name(const Config& config) {
+  switch (config.softness.source) {
+    case SoftnessSource::kTable1:
+      return "Table 1";
+    case SoftnessSource::kCustom:
+      return "custom";
+    case SoftnessSource::kFit:
+      return "fit: " + config.softness.fit_method;
+  }
+  return "?";
+}
+
+// The fit stage, cached by the bytes of the data and recipe and every option.
+void stage_fit(ReportData& data, const StageCache& cache) {
+  const Config& c = data.config;
+  if (c.fit.data_file.empty()) throw ConfigError("fit.data: no consolidation data file given");
+  if (!fs::exists(c.fit.data_file)) {
+    throw ConfigError(c.fit.data_file + ": cannot read the consolidation data (fit.data)");
+  }
+  data.data_file = c.fit.data_file;
+  data.fit = compute_fit(c, c.fit.data_file);
+  data.fit_json = fit::to_json(data.fit).dump(1) + "\n";
+  (void)cache;
+}
+
+void stage_cases(ReportData& data, const StageCache& cache, int jobs) {
+  const Config& config = data.config;
+  const sim::SoftnessLaw law = vehicle_softness(config);
+  for (const sim::Case& c : config.cases) {
+    data.cases.push_back({c.name, law_name(config), law, config.solver, c, {}, false});
+    sim::SolverOptions quasi = config.solver;
+    quasi.method = sim::Method::kQuasiStatic;
+    data.cases_quasi.push_back({c.name, law_name(config), law, quasi, c, {}, false});
+    for (const fit::MethodResult& m : data.fit.methods) {
+      if (m.status != "ok") continue;
+      const sim::SoftnessLaw fitted{m.vehicle.alpha.value, m.vehicle.beta.value,
+                                    m.vehicle.gamma_a.value, m.vehicle.gamma_b.value};
+      sim::Case fc = c;
+      fc.snapshots_s.clear();
+      data.cases_fitted.push_back({c.name, "fit: " + m.name, fitted, quasi, fc, {}, false});
+    }
+  }
+  std::vector<std::function<void()>> tasks;
+  for (auto* list : {&data.cases, &data.cases_quasi, &data.cases_fitted}) {
+    for (CaseRun& run : *list) {
+      tasks.push_back([&run, &config, &cache] {
+        try {
+          run_cached(run, config, cache);
+        } catch (const sim::SolverError& e) {
+          throw sim::SolverError("case \"" + run.name + "\" (" + sim::to_string(run.solver.method) +
+                                 ", " + run.law + "): " + e.what());
+        }
+      });
+    }
+  }
+  run_parallel(tasks, jobs);
+}
+
+// The linear-theory check: constant softness, tiny amplitude; both solvers against sigma.
+void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
+  const Config& config = data.config;
+  Config linear_config = config;
+  linear_config.road.initial_amplitude_m = 1e-5;  // the tyre never leaves the road
+  // mu = 2e-3: a few times the paper's, so that a short run shows the rate.
+  const double mu = 2e-3;
+  const double c =
+      mu * config.vehicle.contact_area_m2 / (config.vehicle.mass_kg * config.vehicle.omega0_rad_s);
+  const sim::SoftnessLaw constant{0.0, 0.0, std::log10(c), std::log10(c)};
+  const double damping = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
+  const std::vector<double> wavenumbers = {0.35, 0.5, 0.65, 0.8, 0.9, 1.1, 1.3, 1.6};
+  struct Pending {
+    LinearCheck row;
+    CaseRun mac, quasi;
+  };
+  std::vector<Pending> pending(wavenumbers.size());
+  std::vector<std::function<void()>> tasks;
+  for (std::size_t i = 0; i < wavenumbers.size(); ++i) {
+    Pending& p = pending[i];
+    const double lambda =
+        2 * M_PI * config.vehicle.speed_m_s / (wavenumbers[i] * config.vehicle.omega0_rad_s);
+    p.row.wavelength_m = lambda;
+    p.row.damping_kg_s = damping;
+    p.row.wavenumber = wavenumbers[i];
+    p.row.analytic_per_s = sim::linear_growth_rate_per_s(config.vehicle, c, lambda, damping);
+    sim::SolverOptions solver = config.solver;
+    solver.cells = 64;
+    solver.outputs = 40;
+    solver.rtol = 1e-9;
+    solver.duration_s = 2.0 / std::fabs(p.row.analytic_per_s);  // ln G changes by 2
+    sim::Case k{"linear", lambda, damping, {}};
+    solver.method = sim::Method::kMacCormack;
+    p.mac = {"linear", "constant", constant, solver, k, {}, false};
+    solver.method = sim::Method::kQuasiStatic;
+    p.quasi = {"linear", "constant", constant, solver, k, {}, false};
+    tasks.push_back([&p, &linear_config, &cache] { run_cached(p.mac, linear_config, cache); });
+    tasks.push_back([&p, &linear_config, &cache] { run_cached(p.quasi, linear_config, cache); });
+  }
+  // The appendix scheme on the first case: expected to blow up within seconds of road time.
+  data.heun.duration_s = 60.0;
+  if (!config.cases.empty()) {
+    tasks.push_back([&data, &config] {
+      sim::SolverOptions heun = config.solver;
+      heun.method = sim::Method::kHeunCentral;
+      heun.duration_s = data.heun.duration_s;
+      sim::Case k = config.cases.front();
+      k.snapshots_s.clear();
+      try {
+        sim::run_case(config.vehicle, config.road, vehicle_softness(config), heun, k);
+        data.heun.message =
+            "heun-central ran " + std::to_string(heun.duration_s) + " s without blowing up";
+      } catch (const sim::SolverError& e) {
+        data.heun.blew_up = true;
+        data.heun.message = e.what();
+      }
+    });
+  }
+  run_parallel(tasks, jobs);
+  for (Pending& p : pending) {
+    const double from = 0.25 * p.mac.solver.duration_s;  // after the start-up transient
+    p.row.maccormack_per_s = sim::measured_growth_rate_per_s(p.mac.result, from);
+    p.row.quasi_static_per_s = sim::measured_growth_rate_per_s(p.quasi.result, from);
+    data.linear.push_back(p.row);
+  }
+}
+
+void stage_sweeps(ReportData& data, const ReportOptions& options, const std::string& cache_dir) {
+  SweepRunOptions sweep;
+  sweep.jobs = options.jobs;
+  sweep.use_cache = options.use_cache;
+  sweep.cache_dir = cache_dir.empty() ? "" : (fs::path(cache_dir) / "cells").string();
+  sweep.progress = options.progress;
+  Config height = data.config;
+  height.road.softness_argument = sim::SoftnessArgument::kHeight;
+  Config settlement = data.config;
+  settlement.road.softness_argument = sim::SoftnessArgument::kSettlement;
+  data.sweep_height = compute_sweep(height, sweep, options.out_dir);
+  data.sweep_settlement = compute_sweep(settlement, sweep, options.out_dir);
+}
+
+std::string default_cache_dir(const std::string& out_dir) {
+  fs::path out = fs::absolute(out_dir).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();
+  return (out.parent_path() / ".washboard-cache").string();
+}
+
+}  // namespace
+
+std::string build_report(const Config& config, const ReportOptions& options) {
+  const auto start = clock_type::now();
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  if (config.cases.empty()) throw ConfigError("the report needs at least one [[case]]");
+  if (config.sweep.axes.empty()) throw ConfigError("the report needs [sweep] axes");
+  for (const sim::Case& c : config.cases) {
+    for (double t : c.snapshots_s) {
+      if (t > config.solver.duration_s) {
+        throw ConfigError("case \"" + c.name + "\": snapshot time " + std::to_string(t) +
+                          " s is after the end of the run (solver.duration_s)");
+      }
+    }
+  }
+  build_epoch_s();  // a bad SOURCE_DATE_EPOCH is bad input: refuse before any work
+  const std::string cache_dir = !options.use_cache          ? ""
+                                : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
+                                                            : options.cache_dir;
+  const StageCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
+
+  ReportData data;
+  data.config = config;
+  Stages stages(options.quiet);
+  stages.begin("fit");
+  stage_fit(data, cache);
+  stages.end(data);
+  stages.begin("cases");
+  stage_cases(data, cache, jobs);
+  stages.end(data);
+  stages.begin("sweeps");
+  stage_sweeps(data, options, cache_dir);
+  stages.end(data);
+  stages.begin("checks");
+  stage_checks(data, cache, jobs);
+  stages.end(data);
+
+  stages.begin("figures and page");
+  data.provenance = collect_provenance();
+  const std::string staging = make_staging_directory(options.out_dir);
+  try {
+    write_report_files(data, options, staging, seconds_since(start));
+    stages.end(data);
+    replace_directory(staging, options.out_dir);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  return options.out_dir;
+}
+
+}  // namespace washboard::report

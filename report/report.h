@@ -1,0 +1,76 @@
+// `washboard report`: from consolidation data and a case list to a finished HTML report.
+//
+//   fit → cases → sweeps → checks → figures → HTML + summary.json
+//
+// The report is built in a staging directory beside the target and renamed into place only
+// when complete: a failure at any stage leaves the previous report as it was. Stages whose
+// inputs did not change come from a cache (.washboard-cache beside the target), so that an
+// unchanged nightly rebuild takes seconds.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fit/fit.h"
+#include "report/config.h"
+#include "report/pipeline.h"
+#include "report/provenance.h"
+#include "sim/solver.h"
+
+namespace washboard::report {
+
+struct ReportOptions {
+  std::string out_dir = "out/report";
+  int jobs = 0;              // worker threads; 0: all cores
+  bool quiet = false;        // no stage lines on stderr
+  bool progress = false;     // sweep progress lines (default: on a terminal)
+  bool single_file = false;  // index.html with the figures embedded as data URIs
+  bool use_cache = true;
+  std::string cache_dir;  // default: .washboard-cache beside out_dir
+};
+
+// One road-model run the report shows.
+struct CaseRun {
+  std::string name;  // the case's name
+  std::string law;   // which softness law: "Table 1", "custom", "fit: paper", ...
+  sim::SoftnessLaw softness;
+  sim::SolverOptions solver;
+  sim::Case c;
+  sim::CaseResult result;
+  bool from_cache = false;
+};
+
+// Linear theory (MODEL.md): measured against analytic growth rates, per (lambda, b).
+struct LinearCheck {
+  double wavelength_m = 0, damping_kg_s = 0, wavenumber = 0;
+  double analytic_per_s = 0, maccormack_per_s = 0, quasi_static_per_s = 0;
+};
+
+// The appendix scheme run on the first case: it must blow up, and when it did.
+struct HeunCheck {
+  bool blew_up = false;
+  std::string message;
+  double duration_s = 0;  // how long it was asked to run
+};
+
+// Everything the report computed, before it is drawn.
+struct ReportData {
+  Config config;
+  Provenance provenance;
+  std::string data_file;
+  fit::FitReport fit;
+  std::string fit_json;
+  std::vector<CaseRun> cases;         // [[case]] with the configured solver and law
+  std::vector<CaseRun> cases_quasi;   // the same with quasi-static (agreement)
+  std::vector<CaseRun> cases_fitted;  // the same with each fit method's vehicle law
+  SweepOutcome sweep_height, sweep_settlement;
+  std::vector<LinearCheck> linear;
+  HeunCheck heun;
+  std::vector<std::pair<std::string, double>> timings;  // stage → seconds
+};
+
+// Builds the report; returns the directory written. Throws like the pipeline functions.
+std::string build_report(const Config& config, const ReportOptions& options);
+
+}  // namespace washboard::report

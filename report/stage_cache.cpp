@@ -1,0 +1,57 @@
+#include "report/stage_cache.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "report/output_files.h"
+#include "report/sha256.h"
+
+namespace washboard::report {
+namespace fs = std::filesystem;
+
+namespace {
+const char* const kMagic = "washboard-stage-cache 1\n";
+}
+
+StageCache::StageCache(std::string dir) : dir_(std::move(dir)) {
+  if (dir_.empty()) return;
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) dir_.clear();
+}
+
+std::string StageCache::path_of(const std::string& key) const {
+  return (fs::path(dir_) / (sha256_hex(key) + ".entry")).string();
+}
+
+std::optional<std::string> StageCache::get(const std::string& key) const {
+  if (dir_.empty()) return std::nullopt;
+  std::ifstream in(path_of(key), std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string all = text.str();
+  // Layout: magic, "KEYLENGTH VALUELENGTH\n", key, value: a torn or foreign file is a miss.
+  const std::string magic(kMagic);
+  if (all.compare(0, magic.size(), magic) != 0) return std::nullopt;
+  const std::size_t eol = all.find('\n', magic.size());
+  if (eol == std::string::npos) return std::nullopt;
+  std::size_t key_length = 0, value_length = 0;
+  std::istringstream lengths(all.substr(magic.size(), eol - magic.size()));
+  if (!(lengths >> key_length >> value_length)) return std::nullopt;
+  if (all.size() != eol + 1 + key_length + value_length) return std::nullopt;
+  if (all.compare(eol + 1, key_length, key) != 0) return std::nullopt;
+  return all.substr(eol + 1 + key_length);
+}
+
+void StageCache::put(const std::string& key, const std::string& value) const {
+  if (dir_.empty()) return;
+  try {
+    write_file_atomic(path_of(key), kMagic + std::to_string(key.size()) + " " +
+                                        std::to_string(value.size()) + "\n" + key + value);
+  } catch (const OutputError&) {
+  }
+}
+
+}  // namespace washboard::report

@@ -1,0 +1,27 @@
+// A cache of finished stage results, so that an unchanged nightly rebuild recomputes
+// nothing: one file per entry, named by the SHA-256 of its key, holding the whole key.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace washboard::report {
+
+class StageCache {
+ public:
+  // An empty directory disables the cache: get() misses, put() does nothing.
+  explicit StageCache(std::string dir);
+
+  // The value stored under exactly `key`, if any (a damaged entry is a miss).
+  std::optional<std::string> get(const std::string& key) const;
+  // Stores atomically; a cache that cannot be written only costs time later.
+  void put(const std::string& key, const std::string& value) const;
+
+  bool enabled() const { return !dir_.empty(); }
+
+ private:
+  std::string path_of(const std::string& key) const;
+  std::string dir_;
+};
+
+}  // namespace washboard::report

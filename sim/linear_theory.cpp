@@ -1,0 +1,29 @@
+#include "sim/linear_theory.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace washboard::sim {
+
+double linear_growth_rate_per_s(const Vehicle& vehicle, double c_m_per_Pa_s, double wavelength_m,
+                                double damping_kg_s) {
+  const double w0 = vehicle.omega0_rad_s;
+  const double mu = c_m_per_Pa_s * vehicle.mass_kg * w0 / vehicle.contact_area_m2;
+  const double k = 2 * std::numbers::pi * vehicle.speed_m_s / (wavelength_m * w0);
+  const double gamma = damping_kg_s / (2 * vehicle.mass_kg * w0);
+  const double k2 = k * k;
+  return mu * k2 * (1 - k2) / ((1 - k2) * (1 - k2) + 4 * gamma * gamma * k2) * w0;
+}
+
+double measured_growth_rate_per_s(const CaseResult& result, double from_s) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < result.t_s.size(); ++i) {
+    if (result.t_s[i] < from_s || !(result.amplitude_m[i] > 0)) continue;
+    const double x = result.t_s[i], y = std::log(result.amplitude_m[i]);
+    n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  if (n < 2) return std::nan("");
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace washboard::sim

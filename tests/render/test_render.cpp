@@ -1,0 +1,346 @@
+// Renderer tests: golden pixel checksums, determinism, geometry, bad input.
+//
+// Golden checksums live in tests/golden/render_checksums.txt, one line per figure:
+//   <GL renderer> | <FreeType version> <TAB> <figure name> <TAB> <pixel sha256>
+// with the reference images in tests/golden/render/<name>.png. Where this machine's key
+// (renderer and FreeType) has no entries, the golden test is skipped with a warning.
+// To accept the current pictures as golden (after looking at them!), run
+//   WASHBOARD_UPDATE_GOLDEN=1 build/tests/test_render "[golden]"
+// which rewrites this key's lines and reference images. On a mismatch the test writes the
+// new image, a difference image and the RMS difference to WASHBOARD_TEST_OUTPUT_DIR/render.
+
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "render/canvas.h"
+#include "render/error.h"
+#include "render/figure.h"
+#include "render/figures.h"
+#include "render/gl_context.h"
+#include "render/samples.h"
+#include "render/text.h"
+#include "render/ticks.h"
+
+namespace fs = std::filesystem;
+using namespace washboard::render;
+
+namespace {
+
+const FigureSize kGoldenSize{800, 600, 0};
+
+fs::path output_dir() {
+  fs::path p = fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "render";
+  fs::create_directories(p);
+  return p;
+}
+
+fs::path golden_file() {
+  return fs::path(WASHBOARD_SOURCE_DIR) / "tests/golden/render_checksums.txt";
+}
+fs::path golden_image(const std::string& name) {
+  return fs::path(WASHBOARD_SOURCE_DIR) / "tests/golden/render" / (name + ".png");
+}
+
+std::string golden_key() {
+  return shared_gl_context().renderer() + " | " + freetype_version();
+}
+
+// key -> name -> checksum, keeping other keys' lines intact on rewrite.
+std::map<std::string, std::map<std::string, std::string>> read_goldens() {
+  std::map<std::string, std::map<std::string, std::string>> out;
+  std::ifstream in(golden_file());
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    std::string key, name, sum;
+    if (std::getline(ss, key, '\t') && std::getline(ss, name, '\t') && std::getline(ss, sum))
+      out[key][name] = sum;
+  }
+  return out;
+}
+
+void write_goldens(const std::map<std::string, std::map<std::string, std::string>>& g) {
+  std::ofstream out(golden_file());
+  out << "# Golden pixel checksums (ARCHITECTURE.md, Images): renderer | FreeType <TAB> figure "
+         "<TAB> sha256.\n# Update: WASHBOARD_UPDATE_GOLDEN=1 build/tests/test_render "
+         "\"[golden]\"\n";
+  for (const auto& [key, names] : g)
+    for (const auto& [name, sum] : names) out << key << '\t' << name << '\t' << sum << '\n';
+}
+
+int count_dark(const Image& im, int x, int y0, int y1) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y) n += im.pixel(x, y)[0] < 128;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("pixel checksum follows the contract", "[render][image]") {
+  Image im(1, 1);
+  CHECK(im.pixel_sha256() == "216cdac02d66fc024131ae2a2c0a341f53c5101d096b9594fd5d0cf4841651f2");
+}
+
+TEST_CASE("PNG round trip, text chunks, no timestamp", "[render][image]") {
+  Image im = render_sample("consolidation", {320, 240, 0});
+  const fs::path path = output_dir() / "roundtrip.png";
+  im.write_png(path.string(), "round trip");
+  CHECK_FALSE(fs::exists(path.string() + ".tmp"));
+  CHECK(read_png(path.string()).pixel_sha256() == im.pixel_sha256());
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(bytes.find("tIME") == std::string::npos);
+  CHECK(bytes.find("Software") != std::string::npos);
+  CHECK(bytes.find("round trip") != std::string::npos);
+  CHECK_THROWS_AS(im.write_png("/nonexistent-dir/x.png", ""), RenderError);
+}
+
+TEST_CASE("golden checksums of every figure type", "[render][golden]") {
+  const std::string key = golden_key();
+  const bool update = std::getenv("WASHBOARD_UPDATE_GOLDEN") != nullptr;
+  auto goldens = read_goldens();
+  if (!update && goldens.find(key) == goldens.end()) {
+    WARN("no golden checksums for '" << key << "': skipped. Known keys: " << goldens.size()
+                                     << ". Add them with WASHBOARD_UPDATE_GOLDEN=1.");
+    return;
+  }
+  for (const std::string& name : sample_names()) {
+    INFO("figure " << name);
+    const Image im = render_sample(name, kGoldenSize);
+    const std::string sum = im.pixel_sha256();
+    if (update) {
+      goldens[key][name] = sum;
+      fs::create_directories(golden_image(name).parent_path());
+      im.write_png(golden_image(name).string(), "golden " + name);
+      continue;
+    }
+    const auto it = goldens[key].find(name);
+    if (it == goldens[key].end()) {
+      FAIL_CHECK("no golden checksum for " << name);
+      continue;
+    }
+    if (it->second == sum) continue;
+    const fs::path out = output_dir();
+    im.write_png((out / (name + ".new.png")).string(), "new " + name);
+    std::string rms = "no reference image";
+    if (fs::exists(golden_image(name))) {
+      const Image ref = read_png(golden_image(name).string());
+      difference_image(ref, im).write_png((out / (name + ".diff.png")).string(), "diff " + name);
+      rms = std::to_string(rms_difference(ref, im));
+    }
+    FAIL_CHECK(name << ": pixel checksum " << sum << " != golden " << it->second
+                    << "; RMS difference " << rms << "; new and diff images in " << out.string());
+  }
+  if (update) write_goldens(goldens);
+}
+
+TEST_CASE("same figure twice gives the same pixels", "[render][determinism]") {
+  for (const std::string& name : {std::string("softness"), std::string("phase_shaded")}) {
+    const std::string a = render_sample(name, kGoldenSize).pixel_sha256();
+    const std::string b = render_sample(name, kGoldenSize).pixel_sha256();
+    CHECK(a == b);
+  }
+}
+
+// Child side of the LP_NUM_THREADS test: llvmpipe reads the variable when the context is
+// made, so each thread count needs its own process.
+TEST_CASE("checksums for a child process", "[.lp_child]") {
+  const char* out = std::getenv("WASHBOARD_LP_CHILD_OUT");
+  if (!out) return;
+  std::ofstream f(out);
+  for (const std::string& name : sample_names())
+    f << name << ' ' << render_sample(name, {640, 480, 0}).pixel_sha256() << '\n';
+}
+
+TEST_CASE("LP_NUM_THREADS 1 and 4 give the same pixels", "[render][determinism]") {
+  char exe[4096] = {};
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  REQUIRE(n > 0);
+  std::string results[2];
+  const int threads[2] = {1, 4};
+  for (int i = 0; i < 2; ++i) {
+    const fs::path out = output_dir() / ("lp_threads_" + std::to_string(threads[i]) + ".txt");
+    fs::remove(out);
+    const std::string cmd = "env LP_NUM_THREADS=" + std::to_string(threads[i]) +
+                            " WASHBOARD_LP_CHILD_OUT='" + out.string() + "' '" + std::string(exe) +
+                            "' '[.lp_child]' > /dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::ifstream in(out);
+    results[i].assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    REQUIRE_FALSE(results[i].empty());
+  }
+  CHECK(results[0] == results[1]);
+}
+
+TEST_CASE("a horizontal line lands on its pixel row", "[render][geometry]") {
+  Figure fig(800, 600);
+  Panel& p = fig.panel();
+  p.x_axis({"x", AxisScale::kLinear, 0, 10}).y_axis({"y", AxisScale::kLinear, 0, 10});
+  p.line({0, 10}, {2.5, 2.5}, {colors::black, LineStyle::kSolid, 0.5});
+  p.legend(LegendPlace::kNone);
+  const Image im = fig.render();
+  const Rect a = p.plot_area();
+  const double expected = p.y_to_px(2.5);
+  CHECK(expected == Approx(a.y1 - 0.25 * a.height()));
+  const int x = int((a.x0 + a.x1) / 2);
+  double sum = 0, weight = 0;
+  for (int y = int(a.y0) + 10; y < int(a.y1) - 10; ++y) {
+    const double dark = 255.0 - im.pixel(x, y)[0];
+    sum += dark * (y + 0.5);
+    weight += dark;
+  }
+  REQUIRE(weight > 0);
+  CHECK(std::abs(sum / weight - expected) <= 1.0);
+}
+
+TEST_CASE("ticks of known axes", "[render][geometry]") {
+  std::vector<double> majors, minors;
+  for (const Tick& t : compute_ticks(0, 10, AxisScale::kLinear, 6))
+    (t.major ? majors : minors).push_back(t.value);
+  CHECK(majors == std::vector<double>{0, 2, 4, 6, 8, 10});
+  CHECK(minors.size() == 15);  // step 2 is split in four
+  std::vector<std::string> labels;
+  for (const Tick& t : compute_ticks(1, 1e4, AxisScale::kLog10, 6))
+    if (t.major) labels.push_back(t.label);
+  CHECK(labels == std::vector<std::string>{"10^{0}", "10^{1}", "10^{2}", "10^{3}", "10^{4}"});
+  CHECK(format_ticks({-0.5, 0, 0.5}) == std::vector<std::string>{"\xE2\x88\x92"
+                                                                 "0.5",
+                                                                 "0.0", "0.5"});
+
+  // Tick marks drawn where the axis puts them: inward from the bottom frame.
+  Figure fig(800, 600);
+  Panel& p = fig.panel();
+  p.x_axis({"x", AxisScale::kLinear, 0, 10}).y_axis({"y", AxisScale::kLinear, 0, 10});
+  const Image im = fig.render();
+  const Rect a = p.plot_area();
+  for (double v : {2.0, 4.0, 6.0, 8.0}) {
+    const double x = p.x_to_px(v);
+    CHECK(x == Approx(a.x0 + v / 10 * a.width()));
+    CHECK(count_dark(im, int(x), int(a.y1) - 6, int(a.y1) - 1) >= 3);      // tick
+    CHECK(count_dark(im, int(x) + 6, int(a.y1) - 6, int(a.y1) - 1) == 0);  // beside it
+  }
+}
+
+TEST_CASE("text extent and markup", "[render][text]") {
+  const TextLayout plain = layout_text("10", FontFamily::kSerif, 20);
+  const TextLayout power = layout_text("10^{-9}", FontFamily::kSerif, 20);
+  CHECK(plain.width > 15);
+  CHECK(plain.width < 30);
+  CHECK(power.width > plain.width);
+  CHECK(power.ascent > plain.ascent);
+  CHECK(layout_text("\\delta H_c", FontFamily::kSerif, 20).descent > plain.descent);
+  CHECK(layout_text("\\alpha", FontFamily::kSans, 20).glyphs.size() == 1);
+  CHECK(layout_text("\\nosuch", FontFamily::kSans, 20).glyphs.size() == 7);  // drawn as written
+  CHECK(layout_text("", FontFamily::kSans, 20).width == 0);
+
+  // Ink stays inside the reported box; rotation swaps its sides.
+  Canvas c(300, 200);
+  const TextStyle st{FontFamily::kSerif, 24, colors::black, HAlign::kCenter, VAlign::kCenter, 0};
+  const Rect box = c.text({150, 100}, "Settlement", st);
+  TextStyle rot = st;
+  rot.rotation = 90;
+  const Rect rbox = Canvas::text_box({150, 100}, layout_text("Settlement", st.family, 24), rot);
+  CHECK(rbox.width() == Approx(box.height()));
+  CHECK(rbox.height() == Approx(box.width()));
+  const Image im = c.rasterize();
+  int outside = 0, inside = 0;
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 300; ++x) {
+      if (im.pixel(x, y)[0] > 200) continue;
+      (box.inset(-2).contains({x + 0.5, y + 0.5}) ? inside : outside)++;
+    }
+  CHECK(inside > 100);
+  CHECK(outside == 0);
+}
+
+TEST_CASE("nothing is drawn outside the plot area", "[render][geometry]") {
+  Figure fig(800, 600);
+  Panel& p = fig.panel();
+  p.x_axis({"", AxisScale::kLinear, 0, 1}).y_axis({"", AxisScale::kLinear, 0, 1});
+  const Color red{1, 0, 0, 1};
+  p.line({-5, 0.5, 7}, {-3, 0.5, 9}, {red, LineStyle::kSolid, 4});
+  p.scatter({0.0, 1.0, 2.0}, {0.0, 1.0, 0.5}, {red, LineStyle::kNone, 1, Marker::kSquare, 12});
+  p.band({-1, 2}, {-1, -1}, {2, 2}, red.with_alpha(0.3f));
+  p.legend(LegendPlace::kNone);
+  const Image im = fig.render();
+  const Rect a = p.plot_area();
+  int reddish_outside = 0, reddish_inside = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const std::uint8_t* px = im.pixel(x, y);
+      if (!(px[0] > 150 && px[1] < 235 && px[0] > px[1] + 20)) continue;
+      (a.inset(-1.5).contains({x + 0.5, y + 0.5}) ? reddish_inside : reddish_outside)++;
+    }
+  CHECK(reddish_inside > 1000);
+  CHECK(reddish_outside == 0);
+}
+
+TEST_CASE("bad input is counted, not drawn, and never crashes", "[render][bad]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  {
+    Figure fig(400, 300);
+    Panel& p = fig.panel();
+    p.line({}, {}, {}, "empty");
+    p.scatter({}, {}, {});
+    p.band({}, {}, {}, colors::grey);
+    const Image im = fig.render();
+    CHECK(im.width == 400);
+    CHECK(fig.stats().nonfinite_skipped == 0);
+  }
+  {
+    Figure fig(400, 300);
+    Panel& p = fig.panel();
+    p.x_axis({"x"}).y_axis({"y", AxisScale::kLog10});
+    p.line({1, 2, 3, 4, 5, 6}, {1, nan, 10, inf, -1, 0}, {}, "bad");
+    p.error_bars({1, 2}, {1, 2}, {nan, 0.5}, {0.1, inf}, {});
+    const Image im = fig.render();
+    CHECK(fig.stats().nonfinite_skipped == 2);
+    CHECK(fig.stats().nonpositive_dropped == 2);
+    CHECK(fig.stats().warnings.size() == 2);
+    CHECK(std::isfinite(p.y_min()));
+    CHECK(p.y_min() > 0);
+  }
+  {
+    Figure fig(400, 300);
+    fig.panel().line({nan, inf}, {nan, 1}, {});
+    CHECK_NOTHROW(fig.render());
+    CHECK(fig.stats().nonfinite_skipped == 2);
+  }
+  CHECK_THROWS_AS(Figure(0, 100), RenderError);
+  CHECK_THROWS_AS(Figure(100, -5), RenderError);
+  CHECK_THROWS_AS(Figure(100000, 100000), RenderError);
+  CHECK_THROWS_AS(Canvas(20000, 10), RenderError);
+  CHECK_THROWS_AS(Figure(400, 300, 0, 1), RenderError);
+  CHECK_THROWS_AS(Figure(30, 20).render(), RenderError);  // no room for the axes
+  PhaseData bad;
+  bad.x_centres = {1, 2};
+  bad.y_centres = {1};
+  bad.category = {0};
+  CHECK_THROWS_AS(phase_figure(bad), RenderError);
+  try {
+    Figure(0, 10);
+  } catch (const RenderError& e) {
+    CHECK(std::string(e.what()).find("positive") != std::string::npos);
+  }
+}
+
+TEST_CASE("every figure type writes a PNG", "[render][samples]") {
+  const fs::path dir = output_dir() / "figures";
+  fs::create_directories(dir);
+  for (const std::string& name : sample_names()) {
+    const Image im = render_sample(name, {1600, 1200, 0});
+    im.write_png((dir / (name + ".png")).string(), "washboard sample figure: " + name);
+    CHECK(fs::file_size(dir / (name + ".png")) > 10000);
+  }
+}
