@@ -444,6 +444,7 @@ kainjow::mustache::data text_list(const std::vector<std::pair<std::string, std::
     kainjow::mustache::data item;
     item.set(k1, a);
     item.set(k2, b);
+    item.set("volatile", a == "built (UTC)");
     list << item;
   }
   return list;
@@ -495,9 +496,13 @@ std::string figure_number(const std::vector<FigureEntry>& figures, const std::st
   return "?";
 }
 
-std::vector<std::pair<std::string, std::string>> findings(const ReportData& d,
-                                                          const std::vector<FigureEntry>& figures) {
-  std::vector<std::pair<std::string, std::string>> out;
+struct Finding {
+  std::string heading, text;
+  std::string measured;  // a measured time or speed-up: differs from run to run
+};
+
+std::vector<Finding> findings(const ReportData& d, const std::vector<FigureEntry>& figures) {
+  std::vector<Finding> out;
   // The paper's cases.
   std::string cases;
   for (const CaseRun& run : d.cases) {
@@ -538,23 +543,23 @@ std::vector<std::pair<std::string, std::string>> findings(const ReportData& d,
            : "heun-central did not blow up within " + fmt("%g", d.heun.duration_s) +
                  " s: " + d.heun.message});
   // Solver agreement.
-  std::string agree;
+  std::string agree, speed;
   for (const CaseRun& run : d.cases) {
     if (const CaseRun* q = find_run(d.cases_quasi, run.name)) {
-      agree +=
-          (agree.empty() ? "" : "; ") + std::string("\"") + run.name +
-          "\": largest relative difference in G " +
-          fmt("%.2g", 100 * max_relative_difference(run.result, q->result)) + " %, " +
-          fmt("%.0f",
-              q->result.stats.wall_s > 0 ? run.result.stats.wall_s / q->result.stats.wall_s : 0) +
-          " times faster";
+      agree += (agree.empty() ? "" : "; ") + std::string("\"") + run.name +
+               "\": largest relative difference in G " +
+               fmt("%.2g", 100 * max_relative_difference(run.result, q->result)) + " %";
+      const double ratio =
+          q->result.stats.wall_s > 0 ? run.result.stats.wall_s / q->result.stats.wall_s : 0;
+      speed += (speed.empty() ? "" : ", ") + fmt("%.0f", ratio) + "×";
     }
   }
   out.push_back({"The fast solver",
                  "quasi-static (Z as the exact periodic response to H, H by adaptive "
                  "Dormand–Prince) against " +
                      std::string(sim::to_string(d.config.solver.method)) +
-                     " over the whole run: " + agree + "."});
+                     " over the whole run: " + agree + ". Measured speed-up in wall time: ",
+                 speed + "."});
   // Linear theory.
   double worst_mac = 0, worst_quasi = 0;
   for (const LinearCheck& r : d.linear) {
@@ -568,7 +573,10 @@ std::vector<std::pair<std::string, std::string>> findings(const ReportData& d,
                      fmt("%.2g", 100 * worst_mac) + " % (MacCormack, 64 cells) and " +
                      fmt("%.2g", 100 * worst_quasi) + " % (quasi-static) over " +
                      std::to_string(d.linear.size()) + " wavelengths, growing and decaying (Fig. " +
-                     figure_number(figures, "linear_theory") + ")."});
+                     figure_number(figures, "linear_theory") +
+                     "). MacCormack's largest errors lie next to the resonance k = 1, where σ "
+                     "changes fastest with k and the scheme's dispersion at 64 cells matters most; "
+                     "away from it they are about 1 %."});
   // Fitted laws.
   std::string fitted;
   for (const CaseRun& run : d.cases_fitted) {
@@ -597,6 +605,16 @@ std::vector<std::pair<std::string, std::string>> findings(const ReportData& d,
                    "largest load: β = " +
                        with_sigma(paper.vehicle.beta) + " /mm and γ_b = " +
                        with_sigma(paper.vehicle.gamma_b) + " (delta method)." + other +
+                       (paper.monte_carlo && paper.vehicle.dHc_mm.sigma
+                            ? " For δH_c at P_v the delta method gives ±" +
+                                  table_number(*paper.vehicle.dHc_mm.sigma) +
+                                  " mm, but the Monte-Carlo spread is " +
+                                  table_number(paper.monte_carlo->sigma[4]) + " mm (robust " +
+                                  table_number(paper.monte_carlo->sigma_robust[4]) +
+                                  " mm): δH_c = (γ_b − γ_a)/(α − β) is far from linear where β is "
+                                  "this uncertain, so its "
+                                  "delta-method σ is overconfident for the paper method."
+                            : std::string()) +
                        " The delta-method σ and the Monte-Carlo spread differ for a reason: the "
                        "residual scatter also "
                        "holds the misfit of straight lines to curved data, which noise alone does "
@@ -736,7 +754,15 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
                                  ", generated by washboard synth from MODEL.md section 3: the "
                                  "paper's measurements are not published)"
                            : "measurements from " + fs::path(d.data_file).filename().string());
-  view.set("findings", text_list(findings(d, figures.entries()), "heading", "text"));
+  data finding_list{data::type::list};
+  for (const Finding& f : findings(d, figures.entries())) {
+    data item;
+    item.set("heading", f.heading);
+    item.set("text", f.text);
+    item.set("measured", f.measured);
+    finding_list << item;
+  }
+  view.set("findings", finding_list);
   view.set("figures_consolidation", figures.group("consolidation"));
   view.set("figures_road", figures.group("road"));
   view.set("figures_phase", figures.group("phase"));

@@ -105,9 +105,9 @@ TEST_CASE("config: wrong types and out-of-range values are refused, not clamped"
   CHECK(error_of(write_config("method.toml", "[solver]\nmethod = \"euler\"\n"))
             .find("solver.method must be one of \"maccormack\", \"heun-central\", \"quasi-static\" "
                   "(got \"euler\")") != std::string::npos);
-  CHECK(error_of(write_config(
-                     "snap.toml",
-                     "[[case]]\nname='a'\nwavelength_m=1\ndamping_kg_s=5\nsnapshots_s=[-1]\n"))
+  CHECK(error_of(
+            write_config("snap.toml",
+                         "[[case]]\nname='a'\nwavelength_m=1\ndamping_kg_s=5\nsnapshots_s=[-1]\n"))
             .find("snapshot time -1 s must be >= 0") != std::string::npos);
   CHECK(error_of(write_config("syntax.toml", "[solver\n"))
             .rfind(write_config("syntax.toml", "[solver\n") + ":1:", 0) == 0);

@@ -1,0 +1,222 @@
+#include <cmath>
+
+#include "fit/fit.h"
+
+namespace washboard::fit {
+
+namespace {
+
+using nlohmann::json;
+
+json num(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+json est(const Estimate& e, const std::optional<double>& mc = std::nullopt) {
+  json j{{"value", num(e.value)}, {"sigma", e.sigma ? num(*e.sigma) : json(nullptr)}};
+  if (mc) j["sigma_mc"] = num(*mc);
+  return j;
+}
+
+json matrix(const std::optional<Matrix>& m) {
+  if (!m) return nullptr;
+  json rows = json::array();
+  for (const auto& r : *m) {
+    json row = json::array();
+    for (double v : r) row.push_back(num(v));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+json stats(const FitStatistics& s) {
+  json j{{"status", s.status},
+         {"covariance_scaling", s.covariance_scaling},
+         {"points", s.points},
+         {"parameters", s.parameters},
+         {"iterations", s.iterations},
+         {"chi2", num(s.chi2)},
+         {"reduced_chi2", num(s.reduced_chi2)},
+         {"aic", num(s.aic)},
+         {"bic", num(s.bic)}};
+  if (!s.parameter_names.empty()) j["parameter_names"] = s.parameter_names;
+  j["correlation"] = s.correlation.empty() ? json(nullptr) : matrix(s.correlation);
+  return j;
+}
+
+json line(const LineFit& l) {
+  json j{{"slope", num(l.slope)},
+         {"intercept", num(l.intercept)},
+         {"dH_min_mm", num(l.dH_min_mm)},
+         {"dH_max_mm", num(l.dH_max_mm)},
+         {"statistics", stats(l.statistics)}};
+  if (l.covariance) {
+    const auto& c = *l.covariance;
+    j["covariance"] = json::array({json::array({c[0], c[1]}), json::array({c[2], c[3]})});
+  } else {
+    j["covariance"] = nullptr;
+  }
+  return j;
+}
+
+json truth_params(const TruthParameters& t) {
+  return {{"alpha", t.alpha_per_mm},
+          {"beta", t.beta_per_mm},
+          {"gamma_a", t.gamma_a},
+          {"gamma_b", t.gamma_b},
+          {"dHc_mm", t.dHc_mm}};
+}
+
+json method_json(const MethodResult& m, bool with_points) {
+  json j;
+  j["description"] = m.description;
+  j["status"] = m.status;
+  j["wall_s"] = m.wall_s;
+  json loads = json::array();
+  for (const LoadResult& l : m.loads) {
+    json lj{{"mass_kg", l.mass_kg},      {"pressure_Pa", l.pressure_Pa},
+            {"excluded", l.excluded},    {"points", static_cast<int>(l.points.size())},
+            {"dropped", l.dropped},      {"alpha", est(l.alpha)},
+            {"beta", est(l.beta)},       {"gamma_a", est(l.gamma_a)},
+            {"gamma_b", est(l.gamma_b)}, {"dHc_mm", est(l.dHc_mm)}};
+    if (with_points) {
+      json pts = json::array();
+      for (const SoftnessPoint& p : l.points)
+        pts.push_back({{"dH_mid_mm", p.dH_mid_mm},
+                       {"c_m_per_Pa_s", p.c_m_per_Pa_s},
+                       {"log10_c", p.log10_c},
+                       {"interval", p.interval},
+                       {"side", p.right ? "right" : (p.left ? "left" : "none")}});
+      lj["softness_points"] = pts;
+      json rd = json::array();
+      for (const Reading& r : l.readings)
+        rd.push_back({{"time_s", r.time_s}, {"settlement_mm", r.settlement_mm}});
+      lj["readings"] = rd;
+      lj["right_fit"] = line(l.right);
+      lj["left_fit"] = line(l.left);
+    }
+    if (!l.model_settlement_mm.empty()) lj["model_settlement_mm"] = l.model_settlement_mm;
+    loads.push_back(lj);
+  }
+  j["loads"] = loads;
+  json plaws = json::object();
+  for (const PressureLaw& p : m.plaws) {
+    json pj{{"coefficients", json::array()},
+            {"covariance", matrix(p.covariance_P)},
+            {"pressure_scale_Pa", p.pressure_scale_Pa},
+            {"coefficients_scaled", json::array()},
+            {"covariance_scaled", matrix(p.covariance_p)},
+            {"masses_kg", p.masses_kg},
+            {"statistics", stats(p.statistics)}};
+    for (double c : p.coefficients_P) pj["coefficients"].push_back(num(c));
+    for (double c : p.coefficients_p) pj["coefficients_scaled"].push_back(num(c));
+    plaws[p.parameter] = pj;
+  }
+  j["plaws"] = plaws;
+  const auto& mc = m.monte_carlo;
+  auto mcs = [&](int i) -> std::optional<double> {
+    if (!mc) return std::nullopt;
+    return mc->sigma[i];
+  };
+  j["vehicle"] = {{"pressure_Pa", m.vehicle.pressure_Pa},
+                  {"alpha", est(m.vehicle.alpha, mcs(0))},
+                  {"beta", est(m.vehicle.beta, mcs(1))},
+                  {"gamma_a", est(m.vehicle.gamma_a, mcs(2))},
+                  {"gamma_b", est(m.vehicle.gamma_b, mcs(3))},
+                  {"dHc_mm", est(m.vehicle.dHc_mm, mcs(4))},
+                  {"covariance_parameters", {"alpha", "beta", "gamma_a", "gamma_b"}},
+                  {"covariance", matrix(m.vehicle.covariance)}};
+  j["statistics"] = stats(m.statistics);
+  if (mc) {
+    json mj{{"realisations", mc->realisations},
+            {"failed", mc->failed},
+            {"seed", mc->seed},
+            {"wall_s", mc->wall_s}};
+    const char* names[5] = {"alpha", "beta", "gamma_a", "gamma_b", "dHc_mm"};
+    for (int i = 0; i < 5; ++i)
+      mj["vehicle"][names[i]] = {{"mean", num(mc->mean[i])},
+                                 {"sigma", num(mc->sigma[i])},
+                                 {"sigma_robust", num(mc->sigma_robust[i])}};
+    j["monte_carlo"] = mj;
+  } else {
+    j["monte_carlo"] = nullptr;
+  }
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const FitReport& r) {
+  json j;
+  j["source"] = r.source;
+  j["synthetic"] = r.synthetic;
+  j["metadata"] = r.metadata;
+  j["specimen"] = {{"diameter_m", r.specimen_diameter_m},
+                   {"height_m", r.specimen_height_m},
+                   {"gravity_m_s2", kStandardGravity_m_s2}};
+  j["units"] = {{"dH", "mm"},
+                {"c", "m/(Pa s)"},
+                {"log", "log10 c"},
+                {"alpha_beta", "1/mm"},
+                {"plaw_coefficients", "lowest power first, in P [Pa]"}};
+  j["options"] = {{"exclude_masses_kg", r.options.exclude_masses_kg},
+                  {"right_points", r.options.right_points},
+                  {"left_points", r.options.left_points},
+                  {"vehicle_pressure_Pa", r.options.vehicle_pressure_Pa},
+                  {"monte_carlo_realisations", r.options.monte_carlo_realisations},
+                  {"monte_carlo_seed", r.options.monte_carlo_seed},
+                  {"methods", r.options.methods}};
+  json methods = json::object();
+  for (const MethodResult& m : r.methods) methods[m.name] = method_json(m, m.name == kMethodPaper);
+  j["methods"] = methods;
+  if (r.truth) {
+    json t;
+    t["seed"] = r.truth->seed;
+    t["vehicle"] = truth_params(r.truth->vehicle);
+    t["vehicle"]["pressure_Pa"] = r.truth->vehicle_pressure_Pa;
+    t["loads"] = json::array();
+    for (const auto& l : r.truth->loads) {
+      json lj = truth_params(l.parameters);
+      lj["mass_kg"] = l.mass_kg;
+      lj["pressure_Pa"] = l.pressure_Pa;
+      t["loads"].push_back(lj);
+    }
+    j["truth"] = t;
+  } else {
+    j["truth"] = nullptr;
+  }
+  return j;
+}
+
+VehicleLaw vehicle_law_from_json(const nlohmann::json& fj, const std::string& method,
+                                 const std::string& source) {
+  auto fail = [&](const std::string& what) -> VehicleLaw { throw InputError(source, 0, what); };
+  if (!fj.is_object() || !fj.contains("methods") || !fj["methods"].is_object())
+    return fail("not a fit.json: no 'methods' object");
+  const auto& ms = fj["methods"];
+  if (!ms.contains(method)) {
+    std::string known;
+    for (auto it = ms.begin(); it != ms.end(); ++it)
+      known += (known.empty() ? "" : ", ") + it.key();
+    return fail("fit method '" + method + "' not in the file (it has: " + known + ")");
+  }
+  const auto& m = ms[method];
+  if (!m.is_object() || !m.contains("vehicle") || !m["vehicle"].is_object())
+    return fail("methods." + method + ".vehicle is missing");
+  const auto& v = m["vehicle"];
+  auto get = [&](const char* key) -> double {
+    if (!v.contains(key) || !v[key].is_object() || !v[key].contains("value") ||
+        !v[key]["value"].is_number())
+      throw InputError(source, 0,
+                       "methods." + method + ".vehicle." + key +
+                           ".value is missing or not a number (the fit may have failed)");
+    const double x = v[key]["value"].get<double>();
+    if (!std::isfinite(x))
+      throw InputError(source, 0, "methods." + method + ".vehicle." + key + ".value is not finite");
+    return x;
+  };
+  VehicleLaw law{get("alpha"), get("beta"), get("gamma_a"), get("gamma_b")};
+  return law;
+}
+
+}  // namespace washboard::fit

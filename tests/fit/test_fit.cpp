@@ -1,0 +1,216 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "fit/consolidation_data.h"
+#include "fit/fit.h"
+#include "fit/fit_internal.h"
+#include "fit/synthetic.h"
+
+using namespace washboard::fit;
+
+namespace {
+
+// One fit of the shipped data with the default options (200 Monte Carlo realisations), shared
+// by the tests below: it takes about a second.
+const FitReport& shipped() {
+  static const FitReport rep = [] {
+    const Dataset d = read_consolidation_csv(
+        (std::filesystem::path(WASHBOARD_SOURCE_DIR) / "samples" / "consolidation_synthetic.csv")
+            .string());
+    const SynthRecipe recipe;
+    return fit_consolidation(d, FitOptions{}, &recipe);
+  }();
+  return rep;
+}
+
+const Estimate& vehicle_param(const MethodResult& m, int i) {
+  const Estimate* e[5] = {&m.vehicle.alpha, &m.vehicle.beta, &m.vehicle.gamma_a, &m.vehicle.gamma_b,
+                          &m.vehicle.dHc_mm};
+  return *e[i];
+}
+
+double truth_param(const TruthParameters& t, int i) {
+  const double v[5] = {t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b, t.dHc_mm};
+  return v[i];
+}
+
+const char* kNames[5] = {"alpha", "beta", "gamma_a", "gamma_b", "dHc_mm"};
+
+}  // namespace
+
+TEST_CASE("fit: paper method on the 6.4 kg load is close to its truth", "[fit]") {
+  const MethodResult& m = shipped().method("paper");
+  REQUIRE(m.status == "ok");
+  const LoadResult& l = m.loads.back();
+  REQUIRE(l.mass_kg == 6.4);
+  CHECK(l.points.size() == 19);
+  CHECK(l.dropped == 0);
+  // Tolerances: a few stated sigmas (alpha 0.0012, beta 0.11, dHc 0.016 mm) plus the bias of a
+  // straight line through points of a smooth curve: 4 % on alpha, 8 % on beta, 0.1 mm on dHc.
+  CHECK(l.alpha.value == Approx(0.12).margin(0.005));
+  CHECK(l.beta.value == Approx(3.8).margin(0.3));
+  CHECK(l.dHc_mm.value == Approx(-7.8).margin(0.1));
+  REQUIRE(l.alpha.sigma);
+  REQUIRE(l.beta.sigma);
+  REQUIRE(l.dHc_mm.sigma);
+  CHECK(std::abs(l.alpha.value - 0.12) < 4 * *l.alpha.sigma);
+  CHECK(std::abs(l.beta.value - 3.8) < 4 * *l.beta.sigma);
+  // The paper's spans for 6.4 kg: right points -4.98..0 mm, left points -8.46..-8.14 mm.
+  CHECK(l.right.dH_max_mm > -0.3);
+  CHECK(l.right.dH_min_mm == Approx(-4.9).margin(0.4));
+  CHECK(l.left.dH_min_mm == Approx(-8.46).margin(0.15));
+  CHECK(l.left.dH_max_mm == Approx(-8.14).margin(0.15));
+  CHECK(l.right.statistics.points == 10);
+  CHECK(l.left.statistics.points == 6);
+  CHECK(l.right.statistics.covariance_scaling == "scaled_by_residual_variance");
+}
+
+TEST_CASE("fit: every vehicle estimate lies within 3 sigma of the truth", "[fit]") {
+  const FitReport& r = shipped();
+  REQUIRE(r.truth);
+  for (const char* name : {"paper", "global-ode"}) {
+    const MethodResult& m = r.method(name);
+    INFO(name);
+    REQUIRE(m.status == "ok");
+    for (int i = 0; i < 5; ++i) {
+      const Estimate& e = vehicle_param(m, i);
+      const double t = truth_param(r.truth->vehicle, i);
+      INFO(kNames[i] << " = " << e.value << " +- " << e.sigma.value_or(-1) << ", truth " << t);
+      REQUIRE(e.sigma);
+      CHECK(std::isfinite(*e.sigma));
+      CHECK(*e.sigma > 0);
+      CHECK(std::abs(e.value - t) <= 3 * *e.sigma);
+    }
+  }
+}
+
+TEST_CASE("fit: global-ode is surer of beta and gamma_b than the paper recipe", "[fit]") {
+  const FitReport& r = shipped();
+  const MethodResult &p = r.method("paper"), &g = r.method("global-ode");
+  CHECK(*g.vehicle.beta.sigma < *p.vehicle.beta.sigma);
+  CHECK(*g.vehicle.gamma_b.sigma < *p.vehicle.gamma_b.sigma);
+  CHECK(g.wall_s < 1.0);
+  CHECK(g.statistics.points == 76);
+  CHECK(g.statistics.parameters == 12);
+  // Unit weights: the reduced chi-square is the residual variance, which should be the noise
+  // (0.002 mm) plus the dial-gauge rounding (0.001 mm / sqrt 12).
+  CHECK(std::sqrt(g.statistics.reduced_chi2) == Approx(0.00202).margin(0.0004));
+  CHECK(g.statistics.correlation.size() == 12);
+}
+
+TEST_CASE("fit: Monte Carlo spread is at most 1.2 times the delta-method sigma", "[fit]") {
+  const FitReport& r = shipped();
+  for (const char* name : {"paper", "global-ode"}) {
+    const MethodResult& m = r.method(name);
+    INFO(name);
+    REQUIRE(m.monte_carlo);
+    CHECK(m.monte_carlo->realisations == 200);
+    CHECK(m.monte_carlo->failed == 0);
+    for (int i = 0; i < 4; ++i) {  // the four values at P_v
+      const double delta = *vehicle_param(m, i).sigma, mc = m.monte_carlo->sigma[i];
+      INFO(kNames[i] << ": delta " << delta << ", Monte Carlo " << mc);
+      CHECK(mc <= 1.2 * delta);
+    }
+  }
+}
+
+TEST_CASE("fit: per-load uncertainties and statistics are complete", "[fit]") {
+  const MethodResult& m = shipped().method("paper");
+  for (const LoadResult& l : m.loads) {
+    for (const Estimate* e : {&l.alpha, &l.beta, &l.gamma_a, &l.gamma_b, &l.dHc_mm}) {
+      REQUIRE(e->sigma);
+      CHECK(*e->sigma > 0);
+    }
+    CHECK(l.right.statistics.status == "ok");
+    CHECK(l.right.statistics.correlation.size() == 2);
+    CHECK(std::isfinite(l.right.statistics.aic));
+    CHECK(std::isfinite(l.left.statistics.bic));
+  }
+  CHECK(m.loads.front().excluded);
+  REQUIRE(m.plaws.size() == 4);
+  for (const PressureLaw& pl : m.plaws) {
+    CHECK(pl.masses_kg.size() == 4);
+    CHECK(pl.statistics.covariance_scaling == "stated_errors");
+    CHECK(pl.statistics.points == 4);
+    REQUIRE(pl.covariance_P);
+    // Coefficients in P and in p = P/1e4 describe the same curve.
+    const double P = 61291.6, p = P / 1e4;
+    const auto& a = pl.coefficients_P;
+    const auto& b = pl.coefficients_p;
+    CHECK(a[0] + a[1] * P + a[2] * P * P == Approx(b[0] + b[1] * p + b[2] * p * p));
+  }
+  REQUIRE(m.vehicle.covariance);
+}
+
+namespace {
+struct SameX {
+  double y;
+  template <typename T>
+  bool operator()(const T* ab, T* r) const {
+    r[0] = T(y) - (ab[0] * 2.0 + ab[1]);  // every point at x = 2: slope and intercept trade off
+    return true;
+  }
+};
+}  // namespace
+
+TEST_CASE("fit: a rank-deficient fit is reported, not given a sigma", "[fit]") {
+  double ab[2] = {0, 0};
+  ceres::Problem problem;
+  for (double y : {1.0, 1.1, 0.9, 1.05})
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SameX, 1, 2>(new SameX{y}), nullptr,
+                             ab);
+  const auto s = washboard::fit::detail::solve_and_cover(problem, ab, 2, 4, false, {"a", "b"});
+  CHECK(s.statistics.status == "rank_deficient");
+  CHECK_FALSE(s.covariance);
+  CHECK(s.statistics.correlation.empty());
+}
+
+TEST_CASE("fit: fit.json has the contract's shape and feeds vehicle_law_from_json", "[fit]") {
+  const nlohmann::json j = to_json(shipped());
+  for (const char* name : {"paper", "global-ode"}) {
+    const auto& m = j.at("methods").at(name);
+    REQUIRE(m.at("loads").size() == 5);
+    const auto& l = m.at("loads")[4];
+    for (const char* k : {"mass_kg", "pressure_Pa", "points", "dropped"}) CHECK(l.contains(k));
+    for (const char* k : {"alpha", "beta", "gamma_a", "gamma_b", "dHc_mm"}) {
+      CHECK(l.at(k).contains("value"));
+      CHECK(l.at(k).contains("sigma"));
+      CHECK(m.at("vehicle").at(k).at("sigma").is_number());
+      CHECK(m.at("vehicle").at(k).at("sigma_mc").is_number());
+    }
+    for (const char* k : {"alpha", "beta", "gamma_a", "gamma_b"}) {
+      CHECK(m.at("plaws").at(k).at("coefficients").size() == 3);
+      CHECK(m.at("plaws").at(k).at("covariance").size() == 3);
+    }
+    for (const char* k : {"points", "parameters", "chi2", "reduced_chi2", "aic", "bic"})
+      CHECK(m.at("statistics").contains(k));
+    CHECK(m.at("vehicle").at("pressure_Pa") == 61291.6);
+    const VehicleLaw law = vehicle_law_from_json(j, name);
+    CHECK(law.beta_per_mm == m.at("vehicle").at("beta").at("value").get<double>());
+  }
+  CHECK(j.at("truth").at("vehicle").at("dHc_mm").get<double>() == Approx(-9.23).margin(1e-5));
+  CHECK(j.at("methods").at("paper").at("loads")[4].at("softness_points").size() == 19);
+
+  CHECK_THROWS_AS(vehicle_law_from_json(j, "nope"), InputError);
+  CHECK_THROWS_AS(vehicle_law_from_json(nlohmann::json::object(), "paper"), InputError);
+  nlohmann::json broken = j;
+  broken["methods"]["paper"]["vehicle"]["beta"]["value"] = nullptr;
+  CHECK_THROWS_AS(vehicle_law_from_json(broken, "paper"), InputError);
+}
+
+TEST_CASE("fit: dropped intervals are counted", "[fit]") {
+  Load l;
+  l.mass_kg = 1;
+  l.pressure_Pa = 1000;
+  l.readings = {{1, -0.1, 1}, {2, -0.1, 2}, {3, -0.05, 3}, {4, -0.2, 4}};
+  int dropped = -1;
+  const auto pts = softness_points(l, &dropped);
+  CHECK(dropped == 2);
+  REQUIRE(pts.size() == 2);
+  CHECK(pts[0].dH_mid_mm == Approx(-0.05));
+  CHECK(pts[0].c_m_per_Pa_s == Approx(0.1e-3 / 1000));
+  CHECK(pts[1].interval == 3);
+  CHECK(pts[1].c_m_per_Pa_s == Approx(0.15e-3 / 1000));
+}

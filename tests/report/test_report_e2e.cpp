@@ -1,0 +1,304 @@
+// washboard report, end to end, on a reduced configuration (small sweep, short runs).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "render/image.h"
+#include "report/report_page.h"
+#include "run_washboard.h"
+
+using washboard::testing::count_lines;
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// Small enough for CI: a 4 x 3 sweep, 10 minutes of road time, 20 Monte-Carlo re-fits.
+std::string reduced(const fs::path& cache) {
+  return " --config " WASHBOARD_SOURCE_DIR "/samples/paper.toml --quiet --cache-dir " +
+         cache.string() +
+         " --set solver.duration_s=600 --set 'case.fig9.snapshots_s=[0, 300, 600]'"
+         " --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20"
+         " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=2.0, count=4}, "
+         "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'";
+}
+
+// A report built once and shared by the tests that only read it.
+const fs::path& shared_report() {
+  static const fs::path dir = [] {
+    const fs::path root = fresh_dir("report-e2e");
+    const auto r =
+        run_washboard("report --out " + (root / "report").string() + reduced(root / "cache"),
+                      "SOURCE_DATE_EPOCH=1700000000");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    return root / "report";
+  }();
+  return dir;
+}
+
+// A plain scan, not std::regex: its recursion overflows the stack on a data URI.
+std::vector<std::string> image_sources(const std::string& html) {
+  std::vector<std::string> out;
+  const std::string open = "<img src=\"";
+  for (std::size_t at = html.find(open); at != std::string::npos; at = html.find(open, at + 1)) {
+    const std::size_t begin = at + open.size();
+    out.push_back(html.substr(begin, html.find('"', begin) - begin));
+  }
+  return out;
+}
+
+// Removes what is allowed to differ between two builds: measured times and cache hits.
+std::string without_volatile(std::string html) {
+  return std::regex_replace(html, std::regex("<span data-volatile=\"time\">[^<]*</span>"), "");
+}
+
+json without_timings(json j) {
+  if (j.is_object()) {
+    j.erase("timings");
+    j.erase("wall_s");
+    for (auto& [key, value] : j.items()) value = without_timings(value);
+  } else if (j.is_array()) {
+    for (auto& value : j) value = without_timings(value);
+  }
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("report: every file the contract names exists", "[report][e2e]") {
+  const fs::path& dir = shared_report();
+  for (const char* f :
+       {"index.html", "summary.json", "data/fit.json", "data/phase.csv", "data/phase.json",
+        "data/cases/fig9.json", "data/cases/fig10.json", "data/config.toml"}) {
+    INFO(f);
+    CHECK(fs::is_regular_file(dir / f));
+  }
+  CHECK(fs::is_directory(dir / "figures"));
+  // Nothing is left over from staging beside it.
+  for (const auto& e : fs::directory_iterator(dir.parent_path())) {
+    CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+  }
+}
+
+TEST_CASE("report: every image in the page resolves, and summary.json's checksums are its pixels",
+          "[report][e2e]") {
+  const fs::path& dir = shared_report();
+  const std::string html = slurp(dir / "index.html");
+  const json summary = json::parse(slurp(dir / "summary.json"));
+  const auto sources = image_sources(html);
+  REQUIRE(sources.size() >= 11);
+  std::set<std::string> listed;
+  for (const auto& f : summary["figures"]) listed.insert(f["file"].get<std::string>());
+  for (const std::string& src : sources) {
+    INFO(src);
+    CHECK(fs::is_regular_file(dir / src));
+    CHECK(listed.count(src) == 1);
+  }
+  for (const auto& f : summary["figures"]) {
+    const washboard::render::Image image =
+        washboard::render::read_png((dir / f["file"].get<std::string>()).string());
+    CHECK(image.pixel_sha256() == f["pixel_sha256"].get<std::string>());
+    CHECK(image.width == f["width"].get<int>());
+    CHECK(image.height == f["height"].get<int>());
+    CHECK_FALSE(f["caption"].get<std::string>().empty());
+  }
+  // Alt text on every figure; no external resources.
+  CHECK(std::regex_search(html, std::regex("<img src=\"[^\"]+\" alt=\"[^\"]+\"")));
+  CHECK_FALSE(std::regex_search(html, std::regex("(src|href)=\"(https?:)?//")));
+}
+
+TEST_CASE("report: the tables show the numbers of fit.json", "[report][e2e]") {
+  const fs::path& dir = shared_report();
+  const std::string html = slurp(dir / "index.html");
+  const json fit = json::parse(slurp(dir / "data/fit.json"));
+  const json& paper = fit["methods"]["paper"];
+  int checked = 0;
+  for (const auto& load : paper["loads"]) {
+    for (const char* p : {"alpha", "beta", "gamma_a", "gamma_b", "dHc_mm"}) {
+      const json& e = load[p];
+      if (!e["value"].is_number() || !e["sigma"].is_number()) continue;
+      const std::string cell = washboard::report::table_number(e["value"].get<double>()) + " ± " +
+                               washboard::report::table_number(e["sigma"].get<double>());
+      INFO(load["mass_kg"] << " " << p << ": " << cell);
+      CHECK(html.find("<td>" + cell + "</td>") != std::string::npos);
+      ++checked;
+    }
+  }
+  CHECK(checked >= 20);
+  for (const auto& [name, method] : fit["methods"].items()) {
+    for (const char* p : {"alpha", "beta", "gamma_a", "gamma_b", "dHc_mm"}) {
+      const json& e = method["vehicle"][p];
+      if (!e["value"].is_number()) continue;
+      INFO(name << " vehicle " << p);
+      CHECK(html.find("<td>" + washboard::report::table_number(e["value"].get<double>()) +
+                      "</td>") != std::string::npos);
+    }
+  }
+  // And summary.json's vehicle table is fit.json's.
+  const json summary = json::parse(slurp(dir / "summary.json"));
+  CHECK(summary["vehicle"]["methods"]["paper"]["beta"]["value"] ==
+        paper["vehicle"]["beta"]["value"]);
+  CHECK(summary["config_sha256"].get<std::string>().size() == 64);
+  CHECK(summary["built_utc"] == "2023-11-14T22:13:20Z");
+}
+
+TEST_CASE("report: the same inputs give the same files but for measured times", "[report][e2e]") {
+  const fs::path& first = shared_report();
+  const fs::path root = fresh_dir("report-repro");
+  const auto r = run_washboard(
+      "report --no-cache --out " + (root / "report").string() + reduced(root / "cache"),
+      "SOURCE_DATE_EPOCH=1700000000");
+  REQUIRE(r.status == 0);
+  std::size_t compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(first)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), first);
+    INFO(rel.string());
+    REQUIRE(fs::exists(root / "report" / rel));
+    const std::string a = slurp(e.path()), b = slurp(root / "report" / rel);
+    if (rel.extension() == ".json") {
+      CHECK(without_timings(json::parse(a)) == without_timings(json::parse(b)));
+    } else if (rel.extension() == ".html") {
+      CHECK(without_volatile(a) == without_volatile(b));
+    } else {
+      CHECK(a == b);  // PNG, CSV, TOML: byte for byte
+    }
+    ++compared;
+  }
+  CHECK(compared >= 18);
+}
+
+TEST_CASE("report: --single-file embeds every figure", "[report][e2e]") {
+  const fs::path root = fresh_dir("report-single");
+  const auto r =
+      run_washboard("report --single-file --out " + (root / "report").string() +
+                    reduced(fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "report-e2e" / "cache"));
+  REQUIRE(r.status == 0);
+  const std::string html = slurp(root / "report" / "index.html");
+  const auto sources = image_sources(html);
+  REQUIRE(sources.size() >= 11);
+  for (const auto& src : sources) CHECK(src.rfind("data:image/png;base64,", 0) == 0);
+}
+
+TEST_CASE("report: failures leave the previous report untouched and say what happened",
+          "[report][e2e]") {
+  const fs::path root = fresh_dir("report-fail");
+  const fs::path out = root / "report";
+  const auto good =
+      run_washboard("report --out " + out.string() +
+                    reduced(fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "report-e2e" / "cache"));
+  REQUIRE(good.status == 0);
+  const std::string before = slurp(out / "index.html");
+  auto expect_failure = [&](const std::string& extra, int status, const std::string& fragment) {
+    const auto r = run_washboard("report --out " + out.string() + reduced(root / "cache") + extra);
+    INFO(extra << " -> " << r.err);
+    CHECK(r.status == status);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.rfind("washboard: error: ", 0) == 0);
+    CHECK(r.err.find(fragment) != std::string::npos);
+    CHECK(slurp(out / "index.html") == before);
+    for (const auto& e : fs::directory_iterator(root)) {
+      CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+    }
+  };
+  // A bad configuration: refused before any work.
+  expect_failure(" --set solver.cells=2", 2, "solver.cells must be >= 8");
+  // A solver blow-up inside the report.
+  expect_failure(" --set solver.method='\"heun-central\"'", 1, "heun-central scheme went unstable");
+  // A fit that cannot be made: too few loads left once the lightest are excluded.
+  expect_failure(" --set 'fit.exclude_masses_kg=[0.4, 0.8, 1.6]'", 2, "load");
+  // Data that are not there.
+  expect_failure(" --set fit.data='\"/nonexistent/data.csv\"'", 2, "/nonexistent/data.csv");
+}
+
+namespace {
+
+const char* const kChromium = "/usr/bin/chromium";
+
+// Flags for a headless Chromium on a machine without network or display.
+std::string chromium(const fs::path& profile) {
+  return std::string(kChromium) +
+         " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+         " --disable-background-networking --disable-component-update --disable-sync"
+         " --user-data-dir=" +
+         profile.string();
+}
+
+// Loads `page` in an iframe of a probe page and reports how many of its images decoded.
+std::string probe_images(const fs::path& page, const fs::path& work) {
+  const fs::path probe = page.parent_path() / "probe.html";
+  std::ofstream(probe)
+      << "<!DOCTYPE html><html><body><iframe id=\"r\" src=\"" << page.filename().string()
+      << "\" style=\"width:1200px;height:900px\"></iframe><script>"
+         "document.getElementById('r').addEventListener('load', function () {"
+         "  var imgs = Array.prototype.slice.call(this.contentDocument.images);"
+         "  var bad = imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); });"
+         "  document.body.setAttribute('data-result', 'images=' + imgs.length + ' broken=' + "
+         "bad.length);"
+         "});</script></body></html>";
+  const fs::path dom = work / "dom.html";
+  const std::string command =
+      chromium(work / "profile-probe") +
+      " --allow-file-access-from-files --virtual-time-budget=10000 --dump-dom file://" +
+      probe.string() + " >" + dom.string() + " 2>/dev/null";
+  std::system(command.c_str());
+  fs::remove(probe);
+  const std::string text = slurp(dom);
+  const auto at = text.find("data-result=\"");
+  if (at == std::string::npos) return "no result";
+  const auto begin = at + 13;
+  return text.substr(begin, text.find('"', begin) - begin);
+}
+
+}  // namespace
+
+TEST_CASE("report: headless Chromium decodes every image, logs no console message, and shoots it",
+          "[report][e2e][browser]") {
+  if (!fs::exists(kChromium)) {
+    WARN("skipped: no " << kChromium << " (scripts/setup.sh test installs Debian's chromium)");
+    return;
+  }
+  const fs::path& dir = shared_report();
+  const fs::path work = fresh_dir("report-browser");
+  const std::size_t expected = image_sources(slurp(dir / "index.html")).size();
+  CHECK(probe_images(dir / "index.html", work) ==
+        "images=" + std::to_string(expected) + " broken=0");
+
+  // The probe can fail: a page with a missing figure is caught.
+  const fs::path broken = dir / "broken-copy.html";
+  std::string html = slurp(dir / "index.html");
+  const auto png = html.find(".png\"");
+  REQUIRE(png != std::string::npos);
+  html.replace(png, 4, ".gone.png");
+  std::ofstream(broken) << html;
+  CHECK(probe_images(broken, work) == "images=" + std::to_string(expected) + " broken=1");
+  fs::remove(broken);
+
+  const fs::path log = work / "console.txt";
+  std::system((chromium(work / "profile-log") +
+               " --enable-logging=stderr --v=0 --virtual-time-budget=5000 --dump-dom file://" +
+               (dir / "index.html").string() + " >/dev/null 2>" + log.string())
+                  .c_str());
+  const std::string messages = slurp(log);
+  CHECK(messages.find(":CONSOLE") == std::string::npos);
+
+  // Kept as a test artifact: tests/output/report-browser/screenshot.png.
+  const fs::path shot = work / "screenshot.png";
+  std::system((chromium(work / "profile-shot") +
+               " --hide-scrollbars --window-size=1000,2400 --screenshot=" + shot.string() +
+               " file://" + (dir / "index.html").string() + " >/dev/null 2>&1")
+                  .c_str());
+  REQUIRE(fs::exists(shot));
+  const washboard::render::Image image = washboard::render::read_png(shot.string());
+  CHECK(image.width == 1000);
+  CHECK(image.height == 2400);
+}
