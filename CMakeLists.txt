@@ -26,6 +26,11 @@ if(WASHBOARD_NATIVE)
   add_compile_options(-march=native)
 endif()
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wrestrict positives inside <string> for chains of operator+ (GCC bug
+# 105329); they say nothing about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 
 find_package(Ceres 2.1 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -65,7 +65,6 @@ damping_kg_s = { from = 5.0e3, to = 2.0e5, count = 32, spacing = "log" }
 
 [fit]
 data = "samples/consolidation_synthetic.csv"
-synth_recipe = "samples/synthetic.toml"
 method = "paper"
 exclude_masses_kg = [0.4]
 right_points = 10

@@ -55,7 +55,9 @@ struct FitConfig {
   int left_points = 6;
   int monte_carlo_realisations = 200;
   long long monte_carlo_seed = 1;
-  std::string synth_recipe_file;  // recipe the data came from, for the Monte-Carlo re-fit
+  // The recipe synthetic data came from (Monte-Carlo re-fit, truth columns); empty: the
+  // built-in recipe, which samples/synthetic.toml spells out.
+  std::string synth_recipe_file;
 };
 
 struct Config {

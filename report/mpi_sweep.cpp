@@ -10,6 +10,7 @@
 #include <exception>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "sim/solver.h"
@@ -19,7 +20,7 @@ namespace washboard::report::mpi {
 namespace {
 
 bool g_active = false;
-int g_rank = 0, g_ranks = 1;
+int g_rank = 0, g_ranks = 1, g_default_jobs = 0;
 
 // MPI_Init outside a launcher would start a singleton MPI run (slow, and chatty as root);
 // a process nobody launched as part of a job is simply the one-process program. These are
@@ -67,6 +68,16 @@ Session::Session(int& argc, char**& argv) {
   g_active = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_ranks);
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  int node_ranks = 1;
+  MPI_Comm_size(node, &node_ranks);
+  MPI_Comm_free(&node);
+  const int cpus = sim::available_cpus();
+  const int machine = static_cast<int>(std::thread::hardware_concurrency());
+  // A mask narrower than the machine is the launcher's share for this rank; a full one is
+  // shared by every rank here, and taking it all in each would oversubscribe the cores.
+  g_default_jobs = cpus < machine ? cpus : std::max(1, cpus / node_ranks);
 }
 
 Session::~Session() {
@@ -79,6 +90,10 @@ int rank() {
 
 int ranks() {
   return g_ranks;
+}
+
+int default_jobs() {
+  return g_default_jobs;
 }
 
 sim::SweepResult run_sweep(const sim::SweepInputs& inputs, const sim::SweepOptions& options) {

@@ -25,6 +25,11 @@ class Session {
 int rank();
 int ranks();
 
+// Worker threads per rank when --jobs is not given: this process's CPUs, shared with the
+// other ranks on the same machine unless the launcher gave each rank CPUs of its own
+// (binding, Slurm's --cpus-per-task). 0 (all CPUs) when MPI is not in use.
+int default_jobs();
+
 // sim::run_sweep on every rank (options.rank/ranks say which cells), then the finished cells
 // of all ranks gathered on rank 0. A collective call: every rank must make it. On rank 0 the
 // result is the whole sweep (done, counters and `interrupted` over all ranks); on the others

@@ -82,7 +82,7 @@ fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
       config.vehicle.mass_kg * fit::kStandardGravity_m_s2 / config.vehicle.contact_area_m2;
   // The truth is known only for data this recipe made: same seed, said so in the header.
   std::optional<fit::SynthRecipe> recipe;
-  if (data.synthetic && !config.fit.synth_recipe_file.empty()) {
+  if (data.synthetic) {
     recipe = load_synth_recipe(config.fit.synth_recipe_file);
     const auto seed = data.metadata.find("seed");
     if (seed == data.metadata.end() || seed->second != std::to_string(recipe->seed)) recipe.reset();
