@@ -31,10 +31,11 @@ std::string reduced(const fs::path& cache) {
          "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'";
 }
 
-// A report built once and shared by the tests that only read it.
+// A report built once per process and shared by the checks that only read it. CTest runs
+// each test case in a process of its own, in parallel: hence the pid in the name.
 const fs::path& shared_report() {
   static const fs::path dir = [] {
-    const fs::path root = fresh_dir("report-e2e");
+    const fs::path root = fresh_dir("report-e2e-" + std::to_string(::getpid()));
     const auto r =
         run_washboard("report --out " + (root / "report").string() + reduced(root / "cache"),
                       "SOURCE_DATE_EPOCH=1700000000");
@@ -74,8 +75,24 @@ json without_timings(json j) {
 
 }  // namespace
 
-TEST_CASE("report: every file the contract names exists", "[report][e2e]") {
+static void check_files(const fs::path& dir);
+static void check_images(const fs::path& dir);
+static void check_tables(const fs::path& dir);
+
+TEST_CASE("report: files, figures and tables of a reduced report", "[report][e2e]") {
   const fs::path& dir = shared_report();
+  SECTION("every file the contract names exists") {
+    check_files(dir);
+  }
+  SECTION("every image resolves and summary.json's checksums are its pixels") {
+    check_images(dir);
+  }
+  SECTION("the tables show the numbers of fit.json") {
+    check_tables(dir);
+  }
+}
+
+static void check_files(const fs::path& dir) {
   for (const char* f :
        {"index.html", "summary.json", "data/fit.json", "data/phase.csv", "data/phase.json",
         "data/cases/fig9.json", "data/cases/fig10.json", "data/config.toml"}) {
@@ -89,9 +106,7 @@ TEST_CASE("report: every file the contract names exists", "[report][e2e]") {
   }
 }
 
-TEST_CASE("report: every image in the page resolves, and summary.json's checksums are its pixels",
-          "[report][e2e]") {
-  const fs::path& dir = shared_report();
+static void check_images(const fs::path& dir) {
   const std::string html = slurp(dir / "index.html");
   const json summary = json::parse(slurp(dir / "summary.json"));
   const auto sources = image_sources(html);
@@ -116,8 +131,7 @@ TEST_CASE("report: every image in the page resolves, and summary.json's checksum
   CHECK_FALSE(std::regex_search(html, std::regex("(src|href)=\"(https?:)?//")));
 }
 
-TEST_CASE("report: the tables show the numbers of fit.json", "[report][e2e]") {
-  const fs::path& dir = shared_report();
+static void check_tables(const fs::path& dir) {
   const std::string html = slurp(dir / "index.html");
   const json fit = json::parse(slurp(dir / "data/fit.json"));
   const json& paper = fit["methods"]["paper"];
@@ -179,9 +193,8 @@ TEST_CASE("report: the same inputs give the same files but for measured times", 
 
 TEST_CASE("report: --single-file embeds every figure", "[report][e2e]") {
   const fs::path root = fresh_dir("report-single");
-  const auto r =
-      run_washboard("report --single-file --out " + (root / "report").string() +
-                    reduced(fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "report-e2e" / "cache"));
+  const auto r = run_washboard("report --single-file --out " + (root / "report").string() +
+                               reduced(root / "cache"));
   REQUIRE(r.status == 0);
   const std::string html = slurp(root / "report" / "index.html");
   const auto sources = image_sources(html);
