@@ -102,7 +102,9 @@ struct SweepCommand {
         "sweep", "Sweep the [sweep] axes (phase diagram); writes DIR/phase.csv, DIR/phase.json");
     config.add_to(*cmd);
     cmd->add_option("--out", out_dir, "Output directory")->required();
-    cmd->add_option("--jobs", options.jobs, "Worker threads (default: all cores)")
+    cmd->add_option(
+           "--jobs", options.jobs,
+           "Worker threads (default: the cores this process may use; under MPI, its share)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_flag("--no-cache", no_cache, "Do not reuse or keep finished cells");
     cmd->add_option("--cache-dir", options.cache_dir,
@@ -118,6 +120,9 @@ struct SweepCommand {
     options.progress = (progress || ::isatty(2)) && g_rank == 0;
     options.rank = g_rank;
     options.ranks = g_ranks;
+#ifdef WASHBOARD_HAVE_MPI
+    if (options.jobs == 0) options.jobs = wr::mpi::default_jobs();
+#endif
     wr::install_interrupt_handlers();
     for (const auto& path : wr::run_sweep_command(c, options, out_dir))
       std::printf("%s\n", path.c_str());

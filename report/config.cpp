@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -168,13 +169,20 @@ class TableReader {
     return v;
   }
 
-  long long integer(const std::string& key, long long fallback, long long minimum) {
+  // `maximum` defaults to what an int holds: most integers are stored in one, and a larger
+  // value must be refused, not wrapped (cells = 2^32 + 8 would silently become 8).
+  long long integer(const std::string& key, long long fallback, long long minimum,
+                    long long maximum = std::numeric_limits<int>::max()) {
     const toml::node* node = get(key);
     if (!node) return fallback;
     auto v = node->value_exact<int64_t>();
     if (!v) fail(*node, name(key) + " must be an integer (got " + type_name(*node) + ")");
     if (*v < minimum) {
       fail(*node, name(key) + " must be >= " + std::to_string(minimum) + " (got " +
+                      std::to_string(*v) + ")");
+    }
+    if (*v > maximum) {
+      fail(*node, name(key) + " must be <= " + std::to_string(maximum) + " (got " +
                       std::to_string(*v) + ")");
     }
     return *v;
@@ -465,7 +473,8 @@ SweepAxis read_axis(const toml::node& node, const std::string& parameter, Bound 
   }
   r.finish();
   for (double v : axis.values) {
-    const bool ok = bound == Bound::kPositive ? v > 0 : v >= 0;
+    // from + f (to - from) overflows to inf between finite ends (from = -1e308, to = 1e308).
+    const bool ok = std::isfinite(v) && (bound == Bound::kPositive ? v > 0 : v >= 0);
     if (!ok) {
       fail(node, "sweep." + parameter + " values must be " +
                      (bound == Bound::kPositive ? "> 0" : ">= 0") + " (got " + format_number(v) +
@@ -511,7 +520,8 @@ void read_fit(const toml::table& root, Config& c) {
   c.fit.left_points = static_cast<int>(r.integer("left_points", c.fit.left_points, 2));
   c.fit.monte_carlo_realisations =
       static_cast<int>(r.integer("monte_carlo_realisations", c.fit.monte_carlo_realisations, 0));
-  c.fit.monte_carlo_seed = r.integer("monte_carlo_seed", c.fit.monte_carlo_seed, 0);
+  c.fit.monte_carlo_seed = r.integer("monte_carlo_seed", c.fit.monte_carlo_seed, 0,
+                                     std::numeric_limits<long long>::max());
   r.finish();
 }
 
@@ -583,8 +593,11 @@ void apply_override(toml::table& root, const std::string& assignment) {
       here = t->get(part);
     } else if (toml::array* a = here->as_array()) {
       toml::node* next = nullptr;
-      if (std::all_of(part.begin(), part.end(), ::isdigit)) {
-        const std::size_t index = std::stoul(part);
+      if (std::all_of(part.begin(), part.end(),
+                      [](unsigned char ch) { return std::isdigit(ch); })) {
+        // Longer than 9 digits is past any real array, and std::stoul would throw
+        // out_of_range (not a ConfigError) on 20 digits.
+        const std::size_t index = part.size() <= 9 ? std::stoul(part) : a->size();
         if (index < a->size()) next = a->get(index);
       } else {
         for (toml::node& item : *a) {
@@ -668,8 +681,8 @@ fit::SynthRecipe load_synth_recipe(const std::string& path) {
   recipe.gamma_b = quadratic(r, t, "gamma_b", recipe.gamma_b);
   recipe.noise_sigma_mm = r.non_negative("noise_sigma_mm", recipe.noise_sigma_mm);
   recipe.resolution_mm = r.positive("resolution_mm", recipe.resolution_mm);
-  recipe.seed =
-      static_cast<std::uint64_t>(r.integer("seed", static_cast<long long>(recipe.seed), 0));
+  recipe.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<long long>(recipe.seed), 0,
+                                                     std::numeric_limits<long long>::max()));
   recipe.ode_rtol = r.positive("ode_rtol", recipe.ode_rtol);
   recipe.soil = r.string("soil", recipe.soil);
   r.finish();

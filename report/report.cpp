@@ -98,7 +98,7 @@ std::string law_key(const sim::SoftnessLaw& law) {
 // A case run, from the cache when its every input is the same.
 void run_cached(CaseRun& run, const Config& config, const StageCache& cache) {
   std::ostringstream key;
-  key << "case 1|"
+  key << "case 2|"
       << sim::cell_key(config.vehicle, config.road, run.softness, run.solver, run.c,
                        std::string("washboard ") + program_version())
       << "|name=" << run.c.name << "|snapshots=";

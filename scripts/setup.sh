@@ -21,6 +21,7 @@ build_packages=(
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
   libfftw3-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libkainjow-mustache-dev
   libssl-dev libbenchmark-dev catch2
+  libopenmpi-dev openmpi-bin
 )
 # Tools the tests use beyond the build: a headless browser for the report's page test.
 test_packages=(chromium)
@@ -40,7 +41,9 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# The MPI build: started without an MPI launcher it is the ordinary program (it does not
+# start MPI), so `run` and `test` share one build, and the tests cover `mpirun` too.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DWASHBOARD_MPI=ON >/dev/null
 cmake --build build -j "$jobs"
 
 case $what in

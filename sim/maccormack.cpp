@@ -28,6 +28,9 @@ void run_maccormack(const Model& model, const SolverOptions& options, Recorder& 
   // Checking every step would cost more than the step; a blow-up of a stable scheme is
   // still caught long before it turns into NaN everywhere.
   constexpr long long kCheckEvery = 1024;
+  // Until G has halved (if it does), the recorder watches G this often: a few hundredths of
+  // a second of road time, at the cost of one pass over H per 64 steps.
+  constexpr long long kWatchEvery = 64;
   double t = 0;
   long long steps = 0;
   auto check = [&](double now) {
@@ -48,11 +51,13 @@ void run_maccormack(const Model& model, const SolverOptions& options, Recorder& 
     const MacCormackConstants k{dt, dt / model.dx, 2.0 * model.gamma,
                                 2.0 * model.gamma * dt / model.dx, model.softness};
     for (long long done = 0; done < count;) {
-      const long long chunk = std::min(kCheckEvery, count - done);
+      const long long chunk =
+          std::min(recorder.watching() ? kWatchEvery : kCheckEvery, count - done);
       kernel(arrays, k, chunk);
       done += chunk;
       steps += chunk;
       check(t + done * dt);
+      if (done < count) recorder.watch(t + done * dt, &H[1]);
     }
     t = events[e];
     recorder.record(e, &H[1], &Z[1]);

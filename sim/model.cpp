@@ -130,14 +130,36 @@ void Recorder::snapshot(int s, const double* H, const double* Z) {
   }
 }
 
+void Recorder::watch(double t, const double* H) {
+  if (!watching()) return;
+  double lo = H[0], hi = H[0];
+  for (int j = 0; j < model_.cells; ++j) {
+    lo = std::min(lo, H[j]);
+    hi = std::max(hi, H[j]);
+  }
+  const double G = (hi - lo) * model_.height_unit_m, t_s = t * model_.time_unit_s;
+  const double half = 0.5 * result_.amplitude_m[0];
+  if (G < half && t_s > watched_t_s_) {
+    // Linear between the bracketing watched states: the crossing, not the state after it.
+    const double f = (watched_G_m_ - half) / (watched_G_m_ - G);
+    result_.half_amplitude_time_s = watched_t_s_ + f * (t_s - watched_t_s_);
+  }
+  watched_t_s_ = t_s;
+  watched_G_m_ = G;
+}
+
 void Recorder::record_initial(const double* H, const double* Z) {
   sample(0, H);
+  result_.half_amplitude_time_s = -1;
+  watched_t_s_ = 0;
+  watched_G_m_ = result_.amplitude_m[0];
   for (int s : initial_snapshots_) snapshot(s, H, Z);
 }
 
 void Recorder::record(std::size_t event_index, const double* H, const double* Z) {
   if (event_output_[event_index] > 0) sample(event_output_[event_index], H);
   for (int s : event_snapshots_[event_index]) snapshot(s, H, Z);
+  watch(events_[event_index], H);
 }
 
 void throw_unstable(const char* scheme, double t_dimensionless, long long step, const Model& model,

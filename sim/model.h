@@ -98,6 +98,14 @@ class Recorder {
   void record(std::size_t event_index, const double* H, const double* Z);
   void record_initial(const double* H, const double* Z);
 
+  // H at a time between events (dimensionless, after the last one watched or recorded),
+  // so that the time G fell below half its start is found at the solver's resolution,
+  // not only the outputs' (T/K: a minute by default, while a flattening road can lose
+  // half its amplitude in seconds). Events are watched by record() already; nothing to
+  // watch once the crossing is found.
+  void watch(double t, const double* H);
+  bool watching() const { return result_.half_amplitude_time_s < 0; }
+
   CaseResult& result() { return result_; }
 
  private:
@@ -107,6 +115,7 @@ class Recorder {
   std::vector<std::vector<int>> event_snapshots_;  // snapshot indices at each event
   std::vector<int> initial_snapshots_;             // snapshots requested at t = 0
   CaseResult result_;
+  double watched_t_s_ = 0, watched_G_m_ = 0;  // the last state watched
 
   void sample(int k, const double* H);
   void snapshot(int s, const double* H, const double* Z);

@@ -125,7 +125,10 @@ void run_quasi_static(const Model& model, const SolverOptions& options, Recorder
     return m;
   };
   const double T = recorder.event_times().back();
-  double h = std::min(T, 0.01 * max_abs(H) / std::max(max_abs(k1), 1e-300));
+  // A flat road (h0 = 0) has no height scale: without a floor the first step would be 0 and
+  // every later one too (0 * growth), an endless loop. One vertical unit is the model's scale.
+  const double height_scale = max_abs(H) > 0 ? max_abs(H) : 1.0;
+  double h = std::min(T, 0.01 * height_scale / std::max(max_abs(k1), 1e-300));
   double t = 0;
   long long steps = 0;
   const std::vector<double>& events = recorder.event_times();
@@ -169,6 +172,8 @@ void run_quasi_static(const Model& model, const SolverOptions& options, Recorder
         }
         recorder.record(e, H.data(), response(H.data()));
         ++e;
+      } else if (recorder.watching()) {
+        recorder.watch(t, H.data());
       }
       const double grow = err > 0 ? 0.9 * std::pow(err, -0.2) : 5.0;
       // A clipped step says nothing about the step the error allows: keep the proposal.

@@ -66,16 +66,7 @@ CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw&
   result.phase = classify(G);
   result.final_amplitude_m = G.back();
   result.growth_ratio = G.front() > 0 ? G.back() / G.front() : 0.0;
-  result.half_amplitude_time_s = -1;
-  for (std::size_t k = 1; k < G.size(); ++k) {
-    const double half = 0.5 * G.front();
-    if (G[k] < half) {
-      // Linear between the bracketing samples: the crossing, not the sample after it.
-      const double f = (G[k - 1] - half) / (G[k - 1] - G[k]);
-      result.half_amplitude_time_s = result.t_s[k - 1] + f * (result.t_s[k] - result.t_s[k - 1]);
-      break;
-    }
-  }
+  // half_amplitude_time_s: the recorder's, from the states the solver showed it.
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.stats = stats;
   return result;

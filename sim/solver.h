@@ -39,7 +39,7 @@ struct CaseResult {
   Phase phase = Phase::kMarginal;
   double growth_ratio = 0;            // G(T) / G(0)
   double final_amplitude_m = 0;       // G(T)
-  double half_amplitude_time_s = -1;  // first time G < G(0)/2 (interpolated), -1 if never
+  double half_amplitude_time_s = -1;  // first time G < G(0)/2 (solver steps), -1 if never
   std::vector<Snapshot> snapshots;    // in the order of Case::snapshots_s
   RunStats stats;
 };

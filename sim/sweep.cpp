@@ -1,6 +1,7 @@
 #include "sim/sweep.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -68,13 +69,14 @@ Phase phase_of(const std::string& name, bool& ok) {
   return Phase::kMarginal;
 }
 
+// Format 2: half_amplitude_time_s at the solver's resolution (format 1 had the outputs').
 // A cache entry holds its whole key: a hash collision or a damaged file is a miss, never a
 // wrong result.
 bool load_cell(const std::string& path, const std::string& key, SweepCell& cell) {
   std::ifstream in(path);
   if (!in) return false;
   std::string line;
-  if (!std::getline(in, line) || line != "washboard-sweep-cell 1") return false;
+  if (!std::getline(in, line) || line != "washboard-sweep-cell 2") return false;
   if (!std::getline(in, line) || line != "key " + key) return false;
   std::string phase, ratio, final_amplitude, half_time, wall, end;
   long long steps = 0, updates = 0;
@@ -100,7 +102,7 @@ bool load_cell(const std::string& path, const std::string& key, SweepCell& cell)
 // Written to a temporary name and renamed: a sweep killed mid-write leaves no torn entry.
 void store_cell(const std::string& path, const std::string& key, const SweepCell& cell) {
   std::ostringstream text;
-  text << "washboard-sweep-cell 1\nkey " << key << "\n"
+  text << "washboard-sweep-cell 2\nkey " << key << "\n"
        << to_string(cell.phase) << ' ' << exact(cell.growth_ratio) << ' '
        << exact(cell.final_amplitude_m) << ' ' << exact(cell.half_amplitude_time_s) << ' '
        << cell.steps << ' ' << cell.cell_updates << ' ' << exact(cell.wall_s) << " end\n";
@@ -132,6 +134,15 @@ const std::vector<std::string>& sweep_parameters() {
     return out;
   }();
   return names;
+}
+
+int available_cpus() {
+#ifdef __linux__
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+#endif
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 std::size_t sweep_size(const SweepInputs& inputs) {
@@ -244,8 +255,7 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
     }
   };
 
-  int jobs =
-      options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  int jobs = options.jobs > 0 ? options.jobs : available_cpus();
   jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(mine.size(), 1))));
   std::vector<std::thread> threads;
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);

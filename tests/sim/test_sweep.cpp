@@ -130,3 +130,31 @@ TEST_CASE("sweep: an unknown parameter is refused", "[sweep]") {
   in.axes.push_back({"gravity", {9.8}});
   CHECK_THROWS_AS(run_sweep(in, {}), std::invalid_argument);
 }
+
+// A short wavelength flattens within seconds (MODEL.md: lambda < 0.628 m always decays),
+// far inside the first output interval of a minute: the half-amplitude time must come from
+// the solver's own steps, not from interpolating between outputs (that gave 34 s here,
+// against 3.13 s with 3600 outputs).
+TEST_CASE("sweep: the half-amplitude time does not depend on the output spacing", "[sweep]") {
+  for (const Method method : {Method::kQuasiStatic, Method::kMacCormack}) {
+    SweepInputs coarse;
+    coarse.solver.method = method;
+    coarse.solver.duration_s = method == Method::kMacCormack ? 60 : 3600;
+    coarse.solver.outputs = 4;
+    coarse.axes = {{"wavelength_m", {0.4}}, {"damping_kg_s", {5e3, 1e5}}};
+    SweepInputs fine = coarse;
+    fine.solver.outputs = method == Method::kMacCormack ? 600 : 3600;
+    const SweepResult a = run_sweep(coarse, {}), b = run_sweep(fine, {});
+    for (std::size_t i = 0; i < 2; ++i) {
+      INFO(to_string(method) << " cell " << i);
+      REQUIRE(b.cells[i].half_amplitude_time_s > 0);
+      CHECK(a.cells[i].half_amplitude_time_s < 10);
+      CHECK(a.cells[i].half_amplitude_time_s ==
+            Approx(b.cells[i].half_amplitude_time_s).epsilon(0.02));
+      // The other outputs of a cell are the last sample (the adaptive steps, which land on
+      // the outputs, differ: rtol) and its ratio to G(0) = 2 h0.
+      CHECK(a.cells[i].final_amplitude_m == Approx(b.cells[i].final_amplitude_m).epsilon(1e-4));
+      CHECK(a.cells[i].growth_ratio == Approx(a.cells[i].final_amplitude_m / 0.02).epsilon(1e-12));
+    }
+  }
+}

@@ -1,0 +1,102 @@
+// The MPI sweep (issue 5): `mpirun -np 2 washboard sweep` writes what one process writes.
+// Compiled into test_app always, active only in a -DWASHBOARD_MPI=ON build, which defines
+// WASHBOARD_MPIEXEC (tests/CMakeLists.txt).
+#ifdef WASHBOARD_MPIEXEC
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "run_washboard.h"
+
+using washboard::testing::count_lines;
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+
+namespace {
+
+// CI runs as root, which OpenMPI refuses unless told twice; 2 ranks on a machine that may
+// have fewer free slots needs --oversubscribe; -q keeps mpirun's own banner about a rank's
+// non-zero exit out of stderr, so that what is left is the program's one line.
+const std::string kMpirun =
+    "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " WASHBOARD_MPIEXEC
+    " -q -np 2 --oversubscribe";
+
+// 13 cells: an odd count, so the ranks get unequal shares.
+const std::string kSmall =
+    " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=1.5, count=13}, "
+    "damping_kg_s={values=[2e4]}}' --set solver.duration_s=900";
+
+std::string before_timings(const std::string& json) {
+  return json.substr(0, json.find("\"timings\""));
+}
+
+}  // namespace
+
+TEST_CASE("sweep mpi: 2 ranks write the same files as one process", "[sweep][mpi]") {
+  const fs::path dir = fresh_dir("sweep-mpi");
+  const auto one =
+      run_washboard("sweep --no-cache --jobs 1 --out " + (dir / "one").string() + kSmall);
+  REQUIRE(one.status == 0);
+  const auto two = run_washboard(
+      "sweep --no-cache --jobs 1 --progress --out " + (dir / "two").string() + kSmall, kMpirun);
+  INFO(two.err);
+  REQUIRE(two.status == 0);
+  // Only rank 0 speaks: each output path once.
+  CHECK(count_lines(two.out) == 2);
+  const std::string csv = slurp(dir / "one" / "phase.csv");
+  CHECK(count_lines(csv) == 14);
+  CHECK(csv == slurp(dir / "two" / "phase.csv"));
+  CHECK(before_timings(slurp(dir / "one" / "phase.json")) ==
+        before_timings(slurp(dir / "two" / "phase.json")));
+}
+
+TEST_CASE("sweep mpi: the cell cache is shared by the ranks and resumes a sweep", "[sweep][mpi]") {
+  const fs::path dir = fresh_dir("sweep-mpi-cache");
+  const std::string cache = " --cache-dir " + (dir / "cache").string();
+  // One process fills part of the cache (the first cell); the MPI run must reuse it.
+  const auto part = run_washboard("sweep --jobs 1 --out " + (dir / "part").string() + cache +
+                                  kSmall + " --set 'sweep.wavelength_m={values=[0.5]}'");
+  REQUIRE(part.status == 0);
+  const auto two =
+      run_washboard("sweep --jobs 1 --out " + (dir / "two").string() + cache + kSmall, kMpirun);
+  INFO(two.err);
+  REQUIRE(two.status == 0);
+  const auto fresh =
+      run_washboard("sweep --no-cache --jobs 1 --out " + (dir / "fresh").string() + kSmall);
+  REQUIRE(fresh.status == 0);
+  CHECK(slurp(dir / "two" / "phase.csv") == slurp(dir / "fresh" / "phase.csv"));
+  const std::string json = slurp(dir / "two" / "phase.json");
+  CHECK(json.find("\"cells_from_cache\": 1") != std::string::npos);
+  CHECK(json.find("\"cells_computed\": 12") != std::string::npos);
+}
+
+TEST_CASE("sweep mpi: a failure ends every rank with one line and the same status",
+          "[sweep][mpi]") {
+  const fs::path dir = fresh_dir("sweep-mpi-fail");
+  // Bad input: refused by every rank alike (exit 2).
+  const auto bad = run_washboard(
+      "sweep --out " + (dir / "bad").string() + " --set 'sweep.gravity={from=1, to=2, count=2}'",
+      kMpirun);
+  CHECK(bad.status == 2);
+  CHECK(count_lines(bad.err) == 1);
+  CHECK_FALSE(fs::exists(dir / "bad"));
+  // A solver blow-up inside the sweep (heun-central is unstable, MODEL.md section 2): found
+  // in a cell of some rank, reported once, exit 1, no files.
+  const auto blown = run_washboard(
+      "sweep --no-cache --jobs 1 --out " + (dir / "blown").string() +
+          " --set 'sweep={method=\"heun-central\", damping_kg_s={values=[2e4, 5e4, 1e5]}}'"
+          " --set solver.duration_s=30",
+      kMpirun);
+  INFO(blown.err);
+  CHECK(blown.status == 1);
+  CHECK(count_lines(blown.err) == 1);
+  CHECK(blown.err.rfind("washboard: error: ", 0) == 0);
+  CHECK(blown.err.find("MPI rank") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "blown" / "phase.csv"));
+}
+
+#endif  // WASHBOARD_MPIEXEC
