@@ -59,8 +59,10 @@ struct SimCommand {
   ConfigOptions config;
   std::vector<std::string> cases;
   std::string out_dir;
+  int jobs = 0;
   double wavelength_m = 0;
-  double damping_kg_s = -1;
+  double damping_kg_s = 0;
+  CLI::Option* wavelength = nullptr;
 
   void add_to(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
@@ -68,25 +70,31 @@ struct SimCommand {
     config.add_to(*cmd);
     cmd->add_option("--case", cases, "Run only this case (repeatable)");
     cmd->add_option("--out", out_dir, "Output directory")->required();
-    auto* w = cmd->add_option("--wavelength", wavelength_m, "Ad-hoc case 'adhoc': wavelength [m]");
+    cmd->add_option("--jobs", jobs, "Cases run at once (default: all cores)")
+        ->check(CLI::NonNegativeNumber);
+    wavelength =
+        cmd->add_option("--wavelength", wavelength_m, "Ad-hoc case 'adhoc': wavelength [m]");
     auto* d = cmd->add_option("--damping", damping_kg_s, "Ad-hoc case 'adhoc': damping [kg/s]");
-    w->needs(d);
-    d->needs(w);
+    wavelength->needs(d);
+    d->needs(wavelength);
     cmd->callback([this] { run(); });
   }
 
   void run() const {
     std::vector<std::string> overrides = config.overrides;
     std::vector<std::string> names = cases;
-    if (damping_kg_s >= 0 || wavelength_m != 0) {
-      // The ad-hoc case goes through the same validation as a configured one.
-      overrides.push_back(
-          "case=[{name=\"adhoc\", wavelength_m=" + CLI::detail::to_string(wavelength_m) +
-          ", damping_kg_s=" + CLI::detail::to_string(damping_kg_s) + "}]");
+    if (wavelength->count() > 0) {
+      // The ad-hoc case goes through the same validation as a configured one; %.17g keeps
+      // every digit the user gave.
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "case=[{name=\"adhoc\", wavelength_m=%.17g, damping_kg_s=%.17g}]", wavelength_m,
+                    damping_kg_s);
+      overrides.push_back(text);
       names = {"adhoc"};
     }
     const wr::Config c = wr::load_config(config.config_file, overrides);
-    for (const auto& path : wr::run_sim(c, names, out_dir)) std::printf("%s\n", path.c_str());
+    for (const auto& path : wr::run_sim(c, names, out_dir, jobs)) std::printf("%s\n", path.c_str());
   }
 };
 

@@ -100,8 +100,10 @@ RunEstimate estimate_run(const sim::Vehicle& vehicle, const sim::SolverOptions& 
   if (explicit_scheme(solver.method)) {
     e.steps_known = true;
     // w0 cancels: T / dt = (duration w0) / (courant lambda w0 / (v cells)).
+    // Steps are shortened to land on each output and snapshot time: at most one extra each.
     e.steps = std::ceil(solver.duration_s * vehicle.speed_m_s * solver.cells /
-                        (solver.courant * c.wavelength_m));
+                        (solver.courant * c.wavelength_m)) +
+              solver.outputs + static_cast<double>(c.snapshots_s.size());
     e.cell_updates = e.steps * solver.cells;
   }
   return e;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 
@@ -13,6 +14,7 @@
 
 #include "report/budget.h"
 #include "report/output_files.h"
+#include "report/parallel.h"
 #include "report/version.h"
 #ifdef WASHBOARD_HAVE_MPI
 #include "report/mpi_sweep.h"
@@ -108,7 +110,7 @@ void run_synth_command(const std::string& recipe_file, const std::string& out_cs
 }
 
 std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
-                                 const std::string& out_dir) {
+                                 const std::string& out_dir, int jobs) {
   std::vector<const sim::Case*> cases;
   if (case_names.empty()) {
     for (const auto& c : config.cases) cases.push_back(&c);
@@ -132,14 +134,20 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
   check_sim_budget(config, case_names);
   const sim::SoftnessLaw law = vehicle_softness(config);
 
-  std::vector<std::pair<std::string, std::string>> outputs;
-  for (const sim::Case* c : cases) {
-    const sim::CaseResult result =
-        sim::run_case(config.vehicle, config.road, law, config.solver, *c);
-    const nlohmann::json json =
-        sim::case_to_json(config.vehicle, config.road, law, config.solver, *c, result);
-    outputs.emplace_back((fs::path(out_dir) / (c->name + ".json")).string(), json.dump(1) + "\n");
+  // Cases are independent: one per thread; every file is written only once all succeeded.
+  std::vector<std::pair<std::string, std::string>> outputs(cases.size());
+  std::vector<std::function<void()>> tasks;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    tasks.push_back([&, i] {
+      const sim::Case& c = *cases[i];
+      const sim::CaseResult result =
+          sim::run_case(config.vehicle, config.road, law, config.solver, c);
+      const nlohmann::json json =
+          sim::case_to_json(config.vehicle, config.road, law, config.solver, c, result);
+      outputs[i] = {(fs::path(out_dir) / (c.name + ".json")).string(), json.dump(1) + "\n"};
+    });
   }
+  run_parallel(tasks, jobs);
   ensure_directory(out_dir);
   std::vector<std::string> written;
   for (const auto& [path, text] : outputs) {

@@ -22,10 +22,10 @@ namespace washboard::report {
 // method's vehicle law read from a fit.json.
 sim::SoftnessLaw vehicle_softness(const Config& config);
 
-// `washboard sim`: runs `case_names` (all cases when empty) and writes DIR/<case>.json.
-// Returns the files written.
+// `washboard sim`: runs `case_names` (all cases when empty) on up to `jobs` threads (0: all
+// cores) and writes DIR/<case>.json. Returns the files written.
 std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
-                                 const std::string& out_dir);
+                                 const std::string& out_dir, int jobs = 0);
 
 // The fit stage on `data_file` with the configuration's [fit] options, the vehicle
 // pressure M g / S of [vehicle], and, when the data say they are synthetic with the seed

@@ -14,7 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/budget.h"
 #include "report/output_files.h"
+#include "report/parallel.h"
 #include "report/report_page.h"
 #include "report/sha256.h"
 #include "report/stage_cache.h"
@@ -40,32 +42,6 @@ std::string read_bytes(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-// Runs the tasks on `jobs` threads; the first exception (in task order) is rethrown after
-// all have finished, so that no thread outlives the call.
-void run_parallel(std::vector<std::function<void()>>& tasks, int jobs) {
-  std::vector<std::exception_ptr> errors(tasks.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < tasks.size();) {
-      if (interrupt_flag().load()) return;
-      try {
-        tasks[i]();
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(tasks.size())));
-  std::vector<std::thread> threads;
-  for (int j = 1; j < n; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
-  for (auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
-  if (interrupt_flag().load()) throw Interrupted("interrupted; the previous report is untouched");
 }
 
 class Stages {
@@ -280,7 +256,10 @@ std::string build_report(const Config& config, const ReportOptions& options) {
       }
     }
   }
-  build_epoch_s();  // a bad SOURCE_DATE_EPOCH is bad input: refuse before any work
+  // Absurd sizes, a bad SOURCE_DATE_EPOCH: bad input, refused before any work.
+  check_sim_budget(config, {});
+  check_sweep_budget(config);
+  build_epoch_s();
   const std::string cache_dir = !options.use_cache          ? ""
                                 : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
                                                             : options.cache_dir;
