@@ -46,9 +46,27 @@ fi
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DWASHBOARD_MPI=ON >/dev/null
 cmake --build build -j "$jobs"
 
+# The fast tests again under AddressSanitizer + UndefinedBehaviorSanitizer (labels: every
+# stage but render, whose work happens inside Mesa, which is not instrumented; nothing
+# labelled slow), and the fuzz-regression replay. Only the executables those tests need are
+# built.
+sanitized_tests() {
+  cmake -S . -B build-asan -DWASHBOARD_SANITIZE=ON -DWASHBOARD_BENCH=OFF \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  cmake --build build-asan -j "$jobs" --target washboard test_fit test_sim test_report test_app \
+    fuzz_replay_consolidation_csv fuzz_replay_config_toml fuzz_replay_set_override
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+    LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0" \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan -L '^(fit|sim|report|app|fuzz)$' -LE '^slow$' -E 'toml\+\+' \
+    --output-on-failure -j "$jobs"
+}
+
 case $what in
   build) ;;
   run) ./build/washboard report ;;
-  test) ctest --test-dir build --output-on-failure -j "$jobs" ;;
+  test)
+    ctest --test-dir build --output-on-failure -j "$jobs"
+    sanitized_tests ;;
   *) echo "usage: scripts/setup.sh [build|run|test]" >&2; exit 2 ;;
 esac

@@ -1,0 +1,390 @@
+// Faults the program must survive without losing or corrupting output: SIGKILL at any
+// moment, an output directory that cannot be written (read-only, full, not a directory),
+// configurations too large to run, and solver inputs at the edges of the model.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "report/budget.h"
+#include "report/config.h"
+#include "run_washboard.h"
+
+using washboard::testing::count_lines;
+using washboard::testing::fresh_dir;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int status = -1;  // exit status, -1 if killed by a signal
+  std::string err;
+  double seconds = 0;
+};
+
+// Starts build/washboard with `args` (no shell: arguments may hold spaces and quotes);
+// stdout is discarded, stderr goes to `err_file`.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& err_file) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  const int null = ::open("/dev/null", O_RDWR);
+  const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ::dup2(null, 0);
+  ::dup2(null, 1);
+  ::dup2(err, 2);
+  std::vector<char*> argv{const_cast<char*>(WASHBOARD_BINARY)};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  ::execv(WASHBOARD_BINARY, argv.data());
+  _exit(127);
+}
+
+int wait_status(pid_t pid) {
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+Outcome run(const std::vector<std::string>& args) {
+  const fs::path err =
+      fs::path(WASHBOARD_TEST_OUTPUT_DIR) / ("faults-err-" + std::to_string(::getpid()));
+  fs::create_directories(err.parent_path());
+  const auto start = std::chrono::steady_clock::now();
+  Outcome o;
+  o.status = wait_status(spawn(args, err));
+  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  o.err = slurp(err);
+  fs::remove(err);
+  return o;
+}
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+// The one-line error contract: "washboard: error: ...\n", nothing else on stderr.
+void check_one_error_line(const Outcome& o) {
+  INFO(o.err);
+  CHECK(count_lines(o.err) == 1);
+  CHECK(o.err.rfind("washboard: error: ", 0) == 0);
+}
+
+// A small sweep that takes about a second, so that random kill times cover its compute
+// phase and its writes. 8 x 8 = 64 cells.
+const std::vector<std::string> kSweepArgs = {
+    "sweep",
+    "--no-cache",
+    "--jobs",
+    "2",
+    "--set",
+    "sweep={method=\"quasi-static\", wavelength_m={from=0.4, to=2.0, count=8}, "
+    "damping_kg_s={from=5e3, to=2e5, count=8, spacing=\"log\"}}"};
+constexpr std::size_t kSweepCells = 64;
+
+// Either file may be absent (no previous output); a present one must be whole.
+void check_sweep_outputs(const fs::path& out, bool must_exist) {
+  const fs::path csv = out / "phase.csv", json = out / "phase.json";
+  if (must_exist) {
+    REQUIRE(fs::exists(csv));
+    REQUIRE(fs::exists(json));
+  }
+  if (fs::exists(csv)) {
+    const std::string text = slurp(csv);
+    CHECK(text.rfind("wavelength_m,damping_kg_s,phase,", 0) == 0);
+    CHECK(count_lines(text) == kSweepCells + 1);
+    CHECK(text.back() == '\n');
+  }
+  if (fs::exists(json)) {
+    const nlohmann::json j = nlohmann::json::parse(slurp(json), nullptr, false);
+    REQUIRE_FALSE(j.is_discarded());
+    CHECK(j["cells"].size() == kSweepCells);
+  }
+}
+
+// Commands whose outputs must survive SIGKILL. Adding a subcommand is one line here:
+// its arguments (without --out) and a check of its complete outputs.
+struct KilledCommand {
+  std::string name;
+  std::vector<std::string> args;
+  std::function<void(const fs::path& out, bool must_exist)> check;
+};
+const std::vector<KilledCommand> kKilledCommands = {
+    {"sweep", kSweepArgs, check_sweep_outputs},
+};
+
+// Restores the mount table whatever the test's outcome.
+struct Unmount {
+  fs::path at;
+  bool mounted = false;
+  ~Unmount() {
+    if (mounted) ::umount2(at.c_str(), MNT_DETACH);
+  }
+};
+
+// The number in every JSON value must be finite; nlohmann writes NaN and inf as null.
+void check_all_finite(const nlohmann::json& j, const std::string& where) {
+  if (j.is_null()) FAIL(where << " is null (a NaN or inf written as null)");
+  if (j.is_number_float()) {
+    INFO(where);
+    CHECK(std::isfinite(j.get<double>()));
+  }
+  if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      check_all_finite(j[i], where + "[" + std::to_string(i) + "]");
+  }
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) check_all_finite(v, where + "." + k);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("faults: SIGKILL at random moments leaves the previous whole output or none",
+          "[faults]") {
+  std::mt19937 random(20240501);  // seeded: a failure is reproducible
+  for (const KilledCommand& command : kKilledCommands) {
+    INFO("washboard " << command.name);
+    const fs::path dir = fresh_dir("faults-kill-" + command.name);
+    const fs::path out = dir / "out", err = dir / "err";
+    const std::vector<std::string> args = with(command.args, {"--out", out.string()});
+
+    // The time of a whole run sets the range of kill times: up to 1.2x its duration, so
+    // that kills land in the computation, in the writes, and (some) after the end.
+    const Outcome whole = run(with(command.args, {"--out", (dir / "timing").string()}));
+    REQUIRE(whole.status == 0);
+    std::uniform_real_distribution<double> when(0.0, 1.2 * whole.seconds);
+
+    int killed = 0;
+    for (int round = 0; round < 10; ++round) {
+      const double at = when(random);
+      const pid_t pid = spawn(args, err);
+      std::this_thread::sleep_for(std::chrono::duration<double>(at));
+      killed += ::kill(pid, SIGKILL) == 0;
+      const int status = wait_status(pid);
+      INFO("round " << round << ": killed after " << at << " s, status " << status);
+      // Round 0 had no previous output: none or a whole one. Then one whole run, so that
+      // every later kill has a previous output to lose.
+      command.check(out, round > 0);
+      if (round == 0) {
+        REQUIRE(run(args).status == 0);
+        command.check(out, true);
+      }
+    }
+    CHECK(killed > 0);
+  }
+}
+
+TEST_CASE("faults: an output path under a regular file or in /proc gives one line and status 1",
+          "[faults]") {
+  const fs::path dir = fresh_dir("faults-notdir");
+  const fs::path file = dir / "a-file";
+  std::ofstream(file) << "not a directory\n";
+  for (const std::string& out :
+       {(file / "sub").string(), std::string("/proc/washboard-faults/out")}) {
+    for (const auto& args :
+         {std::vector<std::string>{"sim", "--case", "fig9", "--set", "solver.duration_s=10",
+                                   "--set", "case.fig9.snapshots_s=[0.0, 10.0]"},
+          kSweepArgs}) {
+      const Outcome o = run(with(args, {"--out", out}));
+      INFO(args[0] << " --out " << out);
+      CHECK((o.status == 1 || o.status == 2));
+      check_one_error_line(o);
+      CHECK(o.err.find(out.substr(0, out.find("/sub"))) != std::string::npos);
+    }
+  }
+  CHECK(slurp(file) == "not a directory\n");
+}
+
+TEST_CASE("faults: a read-only output directory gives one line, status 1, old output intact",
+          "[faults]") {
+  const fs::path dir = fresh_dir("faults-readonly");
+  const fs::path out = dir / "out";
+  REQUIRE(run(with(kSweepArgs, {"--out", out.string()})).status == 0);
+  const std::string csv = slurp(out / "phase.csv"), json = slurp(out / "phase.json");
+
+  Unmount guard{out};
+  if (::geteuid() == 0) {
+    // Root ignores permission bits: a read-only bind mount is what stops root's writes.
+    if (::mount(out.c_str(), out.c_str(), nullptr, MS_BIND, nullptr) != 0) {
+      WARN("cannot bind-mount (no mount privilege): read-only case skipped");
+      return;
+    }
+    guard.mounted = true;
+    if (::mount(nullptr, out.c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr) != 0) {
+      WARN("cannot remount read-only: read-only case skipped");
+      return;
+    }
+  } else {
+    fs::permissions(out, fs::perms::owner_read | fs::perms::owner_exec);
+  }
+  const Outcome o = run(with(kSweepArgs, {"--out", out.string()}));
+  if (!guard.mounted) fs::permissions(out, fs::perms::owner_all);
+  CHECK(o.status == 1);
+  check_one_error_line(o);
+  CHECK(o.err.find(out.string()) != std::string::npos);
+  CHECK(slurp(out / "phase.csv") == csv);
+  CHECK(slurp(out / "phase.json") == json);
+}
+
+TEST_CASE("faults: a full disk gives one line, status 1, old output intact", "[faults]") {
+  const fs::path dir = fresh_dir("faults-full");
+  const fs::path disk = dir / "disk";
+  fs::create_directories(disk);
+  Unmount guard{disk};
+  if (::mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=256k") != 0) {
+    WARN("cannot mount a small tmpfs (needs root and mount privilege): full-disk case skipped");
+    return;
+  }
+  guard.mounted = true;
+  const fs::path out = disk / "out";
+  REQUIRE(run(with(kSweepArgs, {"--out", out.string()})).status == 0);
+  const std::string csv = slurp(out / "phase.csv"), json = slurp(out / "phase.json");
+  {
+    // Fill what is left, to the last byte.
+    std::ofstream filler(disk / "filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    while (filler.write(block.data(), block.size())) {
+    }
+  }
+  {
+    std::ofstream filler(disk / "filler2", std::ios::binary);
+    while (filler.put('x')) filler.flush();
+  }
+  for (const auto& args : {kSweepArgs, std::vector<std::string>{
+                                           "sim", "--case", "fig9", "--set", "solver.duration_s=10",
+                                           "--set", "case.fig9.snapshots_s=[0.0, 10.0]"}}) {
+    INFO(args[0]);
+    const Outcome o = run(with(args, {"--out", out.string()}));
+    CHECK(o.status == 1);
+    check_one_error_line(o);
+    CHECK(o.err.find("No space left on device") != std::string::npos);
+  }
+  CHECK(slurp(out / "phase.csv") == csv);
+  CHECK(slurp(out / "phase.json") == json);
+  CHECK_FALSE(fs::exists(out / "fig9.json"));
+}
+
+TEST_CASE("faults: absurd sizes are refused up front with the estimate", "[faults][budget]") {
+  const fs::path dir = fresh_dir("faults-budget");
+  struct Absurd {
+    std::vector<std::string> args;
+    std::string estimate;  // what the message must state
+  };
+  const std::vector<Absurd> cases = {
+      {{"sim", "--set", "solver.cells=10000000"}, "1e+07 grid cells"},
+      {{"sim", "--set", "solver.duration_s=1e9"}, "steps"},
+      {{"sim", "--set", "solver.method=\"quasi-static\"", "--set", "solver.cells=10000000"},
+       "1e+07 grid cells"},
+      {{"sim", "--set", "solver.outputs=1000000000"}, "1e+09 output samples"},
+      {{"sweep", "--set", "sweep.wavelength_m={from=0.4, to=2.0, count=2000}", "--set",
+        "sweep.damping_kg_s={from=5e3, to=2e5, count=2000}"},
+       "4e+06 grid points"},
+      {{"sweep", "--set", "sweep.method=\"maccormack\"", "--set", "solver.duration_s=1e6"},
+       "cell updates"},
+  };
+  for (const Absurd& a : cases) {
+    const fs::path out = dir / "out";
+    const Outcome o = run(with(a.args, {"--out", out.string()}));
+    INFO(o.err);
+    CHECK(o.status == 2);
+    check_one_error_line(o);
+    CHECK(o.err.find("would take an estimated ") != std::string::npos);
+    CHECK(o.err.find(a.estimate) != std::string::npos);
+    CHECK(o.err.find("refused before starting") != std::string::npos);
+    CHECK(o.seconds < 10);  // refused, not started
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("faults: the paper's defaults pass the budget with a wide margin", "[faults][budget]") {
+  namespace wr = washboard::report;
+  for (const std::string& path :
+       {std::string(), std::string(WASHBOARD_SOURCE_DIR "/samples/paper.toml")}) {
+    const wr::Config c = wr::load_config(path, {});
+    CHECK_NOTHROW(wr::check_sim_budget(c, {}));
+    CHECK_NOTHROW(wr::check_sweep_budget(c));
+    const auto e = wr::estimate_run(c.vehicle, c.solver, c.cases.front());
+    // 3600 s x 10 m/s x 64 cells / (0.5 x 1 m), plus one per output and snapshot time.
+    CHECK(e.steps == 4608000 + 60 + 4);
+    CHECK(e.steps * 40 < wr::BudgetLimits{}.max_steps);
+    CHECK(e.cell_updates * 300 < wr::BudgetLimits{}.max_cell_updates);
+  }
+}
+
+TEST_CASE("faults: the step estimate is the solver's step count", "[faults][budget]") {
+  namespace wr = washboard::report;
+  const fs::path dir = fresh_dir("faults-estimate");
+  const std::vector<std::string> set = {"solver.duration_s=36", "case.fig9.snapshots_s=[0.0]",
+                                        "case.fig9.wavelength_m=0.7", "solver.cells=48"};
+  std::vector<std::string> args = {"sim", "--case", "fig9", "--out", dir.string()};
+  for (const auto& s : set) args.insert(args.end(), {"--set", s});
+  REQUIRE(run(args).status == 0);
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "fig9.json"));
+  const wr::Config c = wr::load_config("", set);
+  const auto e = wr::estimate_run(c.vehicle, c.solver, *c.find_case("fig9"));
+  // An upper bound, tight to the output and snapshot times the solver lands on.
+  const double steps = j["stats"]["steps"].get<double>();
+  CHECK(steps <= e.steps);
+  CHECK(steps >= e.steps - c.solver.outputs - 2);
+}
+
+TEST_CASE("faults: solver inputs at the edges give finite results or one clear error",
+          "[faults][edges]") {
+  const fs::path dir = fresh_dir("faults-edges");
+  // lambda = 2 pi v / w0: the wavelength whose passing frequency is the vehicle's own.
+  const std::string resonance = "6.283185307179586e-1";
+  struct Edge {
+    std::string name;
+    std::vector<std::string> args;
+  };
+  const std::vector<Edge> edges = {
+      {"b = 0", {"--wavelength", "1", "--damping", "0"}},
+      {"resonance", {"--wavelength", resonance, "--damping", "2e4"}},
+      {"h0 = 0", {"--wavelength", "1", "--damping", "2e4", "--set", "road.initial_amplitude_m=0"}},
+      {"h0 = 1 m",
+       {"--wavelength", "1", "--damping", "2e4", "--set", "road.initial_amplitude_m=1"}},
+  };
+  for (const std::string method : {"maccormack", "quasi-static"}) {
+    for (const Edge& edge : edges) {
+      const fs::path out = dir / (method + "-" + std::to_string(&edge - edges.data()));
+      std::vector<std::string> args = {"sim",
+                                       "--out",
+                                       out.string(),
+                                       "--set",
+                                       "solver.method=\"" + method + "\"",
+                                       "--set",
+                                       "solver.duration_s=600"};
+      args.insert(args.end(), edge.args.begin(), edge.args.end());
+      const Outcome o = run(args);
+      INFO(method << ", " << edge.name << ": status " << o.status << ", " << o.err);
+      REQUIRE((o.status == 0 || o.status == 1));
+      if (o.status == 0) {
+        const std::string text = slurp(out / "adhoc.json");
+        CHECK(text.find("null") == std::string::npos);
+        const nlohmann::json j = nlohmann::json::parse(text);
+        check_all_finite(j, "adhoc.json");
+      } else {
+        check_one_error_line(o);
+        CHECK(o.err.find(method) != std::string::npos);
+        CHECK_FALSE(fs::exists(out / "adhoc.json"));
+      }
+    }
+  }
+}

@@ -1,0 +1,57 @@
+# Fuzz targets (tests/fuzz/fuzz_<target>.cpp) and their regression replay.
+#
+# Ordinary build (any compiler): fuzz_replay_<target> feeds every file of
+# regression/<target>/ and seeds/<target>/ to the same LLVMFuzzerTestOneInput, as a CTest
+# test labelled "fuzz". With -DWASHBOARD_FUZZ=ON (clang): fuzz_<target> is the libFuzzer
+# binary; run it as scripts/fuzz.sh does.
+#
+# The targets compile the few sources they exercise directly instead of linking the stage
+# libraries: the fuzz build then needs neither Ceres nor OSMesa instrumented.
+set(fuzz_targets consolidation_csv config_toml set_override)
+set(fuzz_sources_consolidation_csv
+  ${WASHBOARD_SOURCE_DIR}/fit/consolidation_data.cpp ${WASHBOARD_SOURCE_DIR}/fit/input_error.cpp)
+set(fuzz_config_sources
+  ${WASHBOARD_SOURCE_DIR}/report/config.cpp ${WASHBOARD_SOURCE_DIR}/report/sha256.cpp
+  ${WASHBOARD_SOURCE_DIR}/report/budget.cpp)
+set(fuzz_sources_config_toml ${fuzz_config_sources})
+set(fuzz_sources_set_override ${fuzz_config_sources})
+
+function(washboard_fuzz_executable name target)
+  target_include_directories(${name} PRIVATE ${WASHBOARD_INCLUDE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE OpenSSL::Crypto)
+  if(NOT target STREQUAL "consolidation_csv")
+    # The system toml++ library, as the program links it. Compiled header-only with UBSan,
+    # toml++ 3.3.0 reaches __builtin_unreachable() on some non-ASCII code points
+    # (upstream issues #190, #295; regression/set_override/toml-unreachable-whitespace);
+    # toml_unicode_check below shows that the Debian library turns every one of them into
+    # a clean parse error.
+    target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus)
+  endif()
+endfunction()
+
+foreach(target ${fuzz_targets})
+  add_executable(fuzz_replay_${target} replay_main.cpp fuzz_${target}.cpp ${fuzz_sources_${target}})
+  washboard_fuzz_executable(fuzz_replay_${target} ${target})
+  add_test(NAME "fuzz: replay ${target}"
+    COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/regression/${target}
+            ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${target})
+  set_tests_properties("fuzz: replay ${target}" PROPERTIES LABELS fuzz)
+
+  if(WASHBOARD_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "WASHBOARD_FUZZ needs clang: configure with CC=clang CXX=clang++")
+    endif()
+    add_executable(fuzz_${target} fuzz_${target}.cpp ${fuzz_sources_${target}})
+    washboard_fuzz_executable(fuzz_${target} ${target})
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined
+      -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endif()
+endforeach()
+
+# Every code point after "key = 1 " and elsewhere, through the system toml++: a parse
+# error or a value, never a crash (see above).
+add_executable(toml_unicode_check toml_unicode_check.cpp)
+target_link_libraries(toml_unicode_check PRIVATE tomlplusplus::tomlplusplus)
+add_test(NAME "fuzz: toml++ non-ASCII code points" COMMAND toml_unicode_check)
+set_tests_properties("fuzz: toml++ non-ASCII code points" PROPERTIES LABELS fuzz)
