@@ -1,9 +1,11 @@
 #include "report/output_files.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <random>
@@ -37,11 +39,28 @@ std::string unique_suffix() {
   return std::to_string(::getpid()) + "-" + std::to_string(rd());
 }
 
-}  // namespace
+// Temporary files of writers that were killed (SIGKILL, power loss) are removed by the next
+// writer of the same file: their names hold the pid that made them.
+void remove_stale_temporaries(const fs::path& dir, const std::string& filename) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    for (const char* kind : {".tmp-", ".old-"}) {
+      const std::string prefix = "." + filename + kind;
+      if (name.rfind(prefix, 0) != 0) continue;
+      const pid_t pid = static_cast<pid_t>(std::atol(name.c_str() + prefix.size()));
+      if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) {
+        fs::remove_all(entry.path(), ec);
+      }
+    }
+  }
+}
 
-void write_file_atomic(const std::string& path, std::string_view content) {
+// Writes `content` to a new temporary file beside `path`, flushed to disk; returns its name.
+std::string write_temporary(const std::string& path, std::string_view content) {
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  remove_stale_temporaries(dir, target.filename().string());
   const std::string tmp =
       (dir / ("." + target.filename().string() + ".tmp-" + unique_suffix())).string();
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
@@ -58,10 +77,31 @@ void write_file_atomic(const std::string& path, std::string_view content) {
     ::unlink(tmp.c_str());
     throw OutputError(path + ": cannot write: " + errno_text());
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = errno_text();
-    ::unlink(tmp.c_str());
-    throw OutputError(path + ": cannot write: " + why);
+  return tmp;
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, std::string_view content) {
+  write_files_atomic({{path, std::string(content)}});
+}
+
+void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
+  // Every file is complete on disk before the first rename: a failure while writing leaves
+  // all the old files, and the renames follow one another within microseconds.
+  std::vector<std::string> temporaries;
+  try {
+    for (const auto& [path, content] : files) temporaries.push_back(write_temporary(path, content));
+  } catch (...) {
+    for (const auto& tmp : temporaries) ::unlink(tmp.c_str());
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (::rename(temporaries[i].c_str(), files[i].first.c_str()) != 0) {
+      const std::string why = errno_text();
+      for (std::size_t j = i; j < files.size(); ++j) ::unlink(temporaries[j].c_str());
+      throw OutputError(files[i].first + ": cannot write: " + why);
+    }
   }
 }
 
@@ -78,6 +118,7 @@ std::string make_staging_directory(const std::string& target) {
   fs::path t = fs::absolute(target).lexically_normal();
   if (t.filename().empty()) t = t.parent_path();
   ensure_directory(t.parent_path().string());
+  remove_stale_temporaries(t.parent_path(), t.filename().string());
   const fs::path staging =
       t.parent_path() / ("." + t.filename().string() + ".tmp-" + unique_suffix());
   std::error_code ec;

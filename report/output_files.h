@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace washboard::report {
 
@@ -16,6 +18,11 @@ class OutputError : public std::runtime_error {
 // Writes `content` to `path` through a temporary file in the same directory, flushed to
 // disk and renamed into place: the old file or the whole new one, never a part.
 void write_file_atomic(const std::string& path, std::string_view content);
+
+// Writes several files so that each is whole: all are written and flushed to temporary
+// names first, then renamed one after the other (a reader may see the new one of a pair
+// beside the old other only within that moment).
+void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files);
 
 // Creates `dir` (and parents) if needed; throws OutputError naming it if that fails or it
 // is not writable.

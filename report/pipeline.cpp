@@ -149,11 +149,9 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
   }
   run_parallel(tasks, jobs);
   ensure_directory(out_dir);
+  write_files_atomic(outputs);
   std::vector<std::string> written;
-  for (const auto& [path, text] : outputs) {
-    write_file_atomic(path, text);
-    written.push_back(path);
-  }
+  for (const auto& [path, text] : outputs) written.push_back(path);
   return written;
 }
 
@@ -345,8 +343,7 @@ std::vector<std::string> run_sweep_command(const Config& config, const SweepRunO
   ensure_directory(out_dir);
   const std::string csv_path = (fs::path(out_dir) / "phase.csv").string();
   const std::string json_path = (fs::path(out_dir) / "phase.json").string();
-  write_file_atomic(csv_path, csv);
-  write_file_atomic(json_path, json);
+  write_files_atomic({{json_path, json}, {csv_path, csv}});
   return {csv_path, json_path};
 }
 

@@ -125,8 +125,41 @@ struct KilledCommand {
   std::vector<std::string> args;
   std::function<void(const fs::path& out, bool must_exist)> check;
 };
+// A report small enough to be killed ten times in CI: 3 x 3 sweep, 5 minutes of road time.
+const std::vector<std::string> kReportArgs = {
+    "report",
+    "--quiet",
+    "--no-cache",
+    "--config",
+    WASHBOARD_SOURCE_DIR "/samples/paper.toml",
+    "--set",
+    "solver.duration_s=300",
+    "--set",
+    "case.fig9.snapshots_s=[0, 300]",
+    "--set",
+    "case.fig10.snapshots_s=[0, 300]",
+    "--set",
+    "fit.monte_carlo_realisations=5",
+    "--set",
+    "sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=1.5, count=3}, "
+    "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}"};
+
+// The report directory appears whole or not at all: the page, its summary and every
+// figure the summary lists.
+void check_report_outputs(const fs::path& out, bool must_exist) {
+  if (must_exist) REQUIRE(fs::exists(out));
+  if (!fs::exists(out)) return;
+  REQUIRE(fs::exists(out / "index.html"));
+  CHECK(slurp(out / "index.html").find("</html>") != std::string::npos);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"), nullptr, false);
+  REQUIRE_FALSE(summary.is_discarded());
+  CHECK(summary["figures"].size() >= 11);
+  for (const auto& f : summary["figures"]) CHECK(fs::exists(out / f["file"].get<std::string>()));
+}
+
 const std::vector<KilledCommand> kKilledCommands = {
     {"sweep", kSweepArgs, check_sweep_outputs},
+    {"report", kReportArgs, check_report_outputs},
 };
 
 // Restores the mount table whatever the test's outcome.
@@ -188,6 +221,17 @@ TEST_CASE("faults: SIGKILL at random moments leaves the previous whole output or
       }
     }
     CHECK(killed > 0);
+    // What the killed writers left behind (temporary files and directories named by their
+    // pid) is removed by the next run.
+    REQUIRE(run(args).status == 0);
+    for (const fs::path& d : {out, out.parent_path()}) {
+      for (const auto& e : fs::directory_iterator(d)) {
+        const std::string name = e.path().filename().string();
+        INFO(name);
+        CHECK(name.find(".tmp-") == std::string::npos);
+        CHECK(name.find(".old-") == std::string::npos);
+      }
+    }
   }
 }
 
