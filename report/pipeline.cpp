@@ -109,6 +109,16 @@ void run_synth_command(const std::string& recipe_file, const std::string& out_cs
   write_file_atomic(out_csv, text);
 }
 
+void check_snapshot_times(const Config& config, const sim::Case& c) {
+  for (double t : c.snapshots_s) {
+    if (t > config.solver.duration_s) {
+      throw ConfigError("case \"" + c.name + "\": snapshot time " + std::to_string(t) +
+                        " s is after the end of the run (solver.duration_s = " +
+                        std::to_string(config.solver.duration_s) + " s)");
+    }
+  }
+}
+
 std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
                                  const std::string& out_dir, int jobs) {
   std::vector<const sim::Case*> cases;
@@ -122,15 +132,7 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
     }
   }
   if (cases.empty()) throw ConfigError("the configuration has no [[case]] to run");
-  for (const sim::Case* c : cases) {
-    for (double t : c->snapshots_s) {
-      if (t > config.solver.duration_s) {
-        throw ConfigError("case \"" + c->name + "\": snapshot time " + std::to_string(t) +
-                          " s is after the end of the run (solver.duration_s = " +
-                          std::to_string(config.solver.duration_s) + " s)");
-      }
-    }
-  }
+  for (const sim::Case* c : cases) check_snapshot_times(config, *c);
   check_sim_budget(config, case_names);
   const sim::SoftnessLaw law = vehicle_softness(config);
 
@@ -196,13 +198,13 @@ class ProgressLine {
   double last_ = -1;
 };
 
+}  // namespace
+
 std::string default_cache_dir(const std::string& out_dir) {
   fs::path out = fs::absolute(out_dir).lexically_normal();
   if (out.filename().empty()) out = out.parent_path();
   return (out.parent_path() / ".washboard-cache").string();
 }
-
-}  // namespace
 
 const std::atomic<bool>& interrupt_flag() {
   return g_interrupted;

@@ -22,6 +22,14 @@ namespace washboard::report {
 // method's vehicle law read from a fit.json.
 sim::SoftnessLaw vehicle_softness(const Config& config);
 
+// Refuses (ConfigError) a snapshot time after the end of the run. Times are checked here,
+// not when the configuration is read, because a --set may shorten the run for a command
+// (a sweep) that takes no snapshots.
+void check_snapshot_times(const Config& config, const sim::Case& c);
+
+// The cell and stage cache beside an output directory: DIR/../.washboard-cache.
+std::string default_cache_dir(const std::string& out_dir);
+
 // `washboard sim`: runs `case_names` (all cases when empty) on up to `jobs` threads (0: all
 // cores) and writes DIR/<case>.json. Returns the files written.
 std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,

@@ -36,14 +36,6 @@ double seconds_since(clock_type::time_point start) {
   return std::chrono::duration<double>(clock_type::now() - start).count();
 }
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 class Stages {
  public:
   explicit Stages(bool quiet) : quiet_(quiet) {}
@@ -63,13 +55,6 @@ class Stages {
   std::string name_;
   clock_type::time_point start_;
 };
-
-std::string law_key(const sim::SoftnessLaw& law) {
-  char buffer[200];
-  std::snprintf(buffer, sizeof buffer, "%a,%a,%a,%a", law.alpha_per_mm, law.beta_per_mm,
-                law.gamma_a, law.gamma_b);
-  return buffer;
-}
 
 // A case run, from the cache when its every input is the same.
 void run_cached(CaseRun& run, const Config& config, const StageCache& cache) {
@@ -106,8 +91,8 @@ std::string law_name(const Config& config) {
   return "?";
 }
 
-// The fit stage, cached by the bytes of the data and recipe and every option.
-void stage_fit(ReportData& data, const StageCache& cache) {
+// The fit stage. Not cached: with 200 Monte-Carlo re-fits it takes under a second.
+void stage_fit(ReportData& data) {
   const Config& c = data.config;
   if (c.fit.data_file.empty()) throw ConfigError("fit.data: no consolidation data file given");
   if (!fs::exists(c.fit.data_file)) {
@@ -116,7 +101,6 @@ void stage_fit(ReportData& data, const StageCache& cache) {
   data.data_file = c.fit.data_file;
   data.fit = compute_fit(c, c.fit.data_file);
   data.fit_json = fit::to_json(data.fit).dump(1) + "\n";
-  (void)cache;
 }
 
 void stage_cases(ReportData& data, const StageCache& cache, int jobs) {
@@ -233,12 +217,6 @@ void stage_sweeps(ReportData& data, const ReportOptions& options, const std::str
   data.sweep_settlement = compute_sweep(settlement, sweep, options.out_dir);
 }
 
-std::string default_cache_dir(const std::string& out_dir) {
-  fs::path out = fs::absolute(out_dir).lexically_normal();
-  if (out.filename().empty()) out = out.parent_path();
-  return (out.parent_path() / ".washboard-cache").string();
-}
-
 }  // namespace
 
 std::string build_report(const Config& config, const ReportOptions& options) {
@@ -248,14 +226,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   if (config.cases.empty()) throw ConfigError("the report needs at least one [[case]]");
   if (config.sweep.axes.empty()) throw ConfigError("the report needs [sweep] axes");
-  for (const sim::Case& c : config.cases) {
-    for (double t : c.snapshots_s) {
-      if (t > config.solver.duration_s) {
-        throw ConfigError("case \"" + c.name + "\": snapshot time " + std::to_string(t) +
-                          " s is after the end of the run (solver.duration_s)");
-      }
-    }
-  }
+  for (const sim::Case& c : config.cases) check_snapshot_times(config, c);
   // Absurd sizes, a bad SOURCE_DATE_EPOCH: bad input, refused before any work.
   check_sim_budget(config, {});
   check_sweep_budget(config);
@@ -269,7 +240,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   data.config = config;
   Stages stages(options.quiet);
   stages.begin("fit");
-  stage_fit(data, cache);
+  stage_fit(data);
   stages.end(data);
   stages.begin("cases");
   stage_cases(data, cache, jobs);
