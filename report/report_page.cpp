@@ -880,8 +880,14 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
   };
   for (const fit::MethodResult& m : d.fit.methods) {
     add_stats(m.name, m.statistics);
-    for (const fit::PressureLaw& law : m.plaws)
-      add_stats(m.name + " P-law " + law.parameter, law.statistics);
+    // A P-law fitted on its own (paper) has its own statistics; one fitted with the others
+    // in a single fit (global-ode) shares the method's, already listed.
+    for (const fit::PressureLaw& law : m.plaws) {
+      if (law.statistics.points != m.statistics.points ||
+          law.statistics.chi2 != m.statistics.chi2) {
+        add_stats(m.name + " P-law " + law.parameter, law.statistics);
+      }
+    }
   }
   view.set("stat_rows", stat_rows);
   view.set("correlations", correlations);
