@@ -77,6 +77,15 @@ void BM_SweepMacCormack8x8(benchmark::State& state) {
 }
 BENCHMARK(BM_SweepMacCormack8x8)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kSecond);
 
+// 4 wavelengths x 8 dampings: every grid (wavelength) shared by 8 cells, as the MacCormack
+// sweep batches them.
+void BM_SweepMacCormack4x8(benchmark::State& state) {
+  ws::SweepInputs in = fig8(ws::Method::kMacCormack, 8, 20.0);
+  in.axes[0].values = linear(0.4, 2.0, 4);
+  run(state, in);
+}
+BENCHMARK(BM_SweepMacCormack4x8)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kSecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

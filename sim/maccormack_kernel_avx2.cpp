@@ -1,4 +1,5 @@
 // Compiled with -mavx2 (sim/CMakeLists.txt) and called only after a CPU check.
+#include "sim/maccormack_batch.h"
 #include "sim/maccormack_kernel.h"
 
 #include "sim/maccormack_kernel.inc"
@@ -8,6 +9,11 @@ namespace washboard::sim::detail {
 void maccormack_steps_avx2(const MacCormackArrays& a, const MacCormackConstants& k,
                            long long count) {
   steps(a, k, count);
+}
+
+void maccormack_batch_steps_avx2(const MacCormackBatchArrays& a, const MacCormackBatchConstants& k,
+                                 long long count) {
+  batch_steps_any(a, k, count);
 }
 
 }  // namespace washboard::sim::detail

@@ -1,3 +1,4 @@
+#include "sim/maccormack_batch.h"
 #include "sim/maccormack_kernel.h"
 
 #include "sim/maccormack_kernel.inc"
@@ -9,11 +10,23 @@ void maccormack_steps_baseline(const MacCormackArrays& a, const MacCormackConsta
   steps(a, k, count);
 }
 
+void maccormack_batch_steps_baseline(const MacCormackBatchArrays& a,
+                                     const MacCormackBatchConstants& k, long long count) {
+  batch_steps_any(a, k, count);
+}
+
 MacCormackKernel maccormack_kernel() {
 #if defined(__x86_64__) || defined(__i386__)
   if (__builtin_cpu_supports("avx2")) return &maccormack_steps_avx2;
 #endif
   return &maccormack_steps_baseline;
+}
+
+MacCormackBatchKernel maccormack_batch_kernel() {
+#if defined(__x86_64__) || defined(__i386__)
+  if (__builtin_cpu_supports("avx2")) return &maccormack_batch_steps_avx2;
+#endif
+  return &maccormack_batch_steps_baseline;
 }
 
 }  // namespace washboard::sim::detail

@@ -139,6 +139,9 @@ inline double max_abs_or_inf(const double* v, int n) {
 // Beyond this many vertical units (about 1 km) a state is a blow-up, not a road.
 inline constexpr double kAbsurd = 1e6;
 
+// A run's result from its recorder: phase, final amplitude and growth ratio added.
+CaseResult finish_case(Recorder& recorder, const RunStats& stats);
+
 // The solvers: advance from the initial state through every event of the recorder.
 void run_maccormack(const Model& model, const SolverOptions& options, Recorder& recorder,
                     RunStats& stats);

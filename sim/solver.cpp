@@ -61,13 +61,17 @@ CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw&
       detail::run_quasi_static(model, options, recorder, stats);
       break;
   }
+  stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return detail::finish_case(recorder, stats);
+}
+
+CaseResult detail::finish_case(Recorder& recorder, const RunStats& stats) {
   CaseResult result = std::move(recorder.result());
   const std::vector<double>& G = result.amplitude_m;
   result.phase = classify(G);
   result.final_amplitude_m = G.back();
   result.growth_ratio = G.front() > 0 ? G.back() / G.front() : 0.0;
   // half_amplitude_time_s: the recorder's, from the states the solver showed it.
-  stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.stats = stats;
   return result;
 }

@@ -10,10 +10,13 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+
+#include "sim/maccormack_batch.h"
 
 namespace washboard::sim {
 namespace fs = std::filesystem;
@@ -125,6 +128,36 @@ std::string describe(const std::vector<SweepAxis>& axes, const std::vector<doubl
   return out.str();
 }
 
+// MacCormack cells that differ only in damping share a grid (dx, dt, steps, event times):
+// batches of them run side by side in one vectorised kernel (sim/maccormack_batch.h).
+// Every other cell is a unit of its own. Units are in the order of their first cell.
+std::vector<std::vector<std::size_t>> schedule_units(const SweepInputs& inputs,
+                                                     const std::vector<std::size_t>& mine) {
+  std::vector<std::vector<std::size_t>> units;
+  if (inputs.solver.method != Method::kMacCormack) {
+    for (const std::size_t index : mine) units.push_back({index});
+    return units;
+  }
+  std::map<std::string, std::size_t> open;  // grid key -> the unit still taking cells
+  Vehicle vehicle;
+  Road road;
+  Case c;
+  std::vector<double> values;
+  for (const std::size_t index : mine) {
+    cell_inputs(inputs, index, vehicle, road, c, values);
+    c.damping_kg_s = 0;
+    const std::string grid = cell_key(vehicle, road, inputs.law, inputs.solver, c, "");
+    const auto it = open.find(grid);
+    if (it != open.end() && units[it->second].size() < detail::kMaxBatch) {
+      units[it->second].push_back(index);
+    } else {
+      open[grid] = units.size();
+      units.push_back({index});
+    }
+  }
+  return units;
+}
+
 }  // namespace
 
 const std::vector<std::string>& sweep_parameters() {
@@ -199,52 +232,27 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
     if (static_cast<int>(i % static_cast<std::size_t>(options.ranks)) == options.rank)
       mine.push_back(i);
   }
+  const std::vector<std::vector<std::size_t>> units = schedule_units(inputs, mine);
   // Dynamic scheduling: cells differ in cost (short wavelengths take more steps), so each
-  // worker takes the next cell when it is free.
+  // worker takes the next unit (a cell, or a batch sharing a grid) when it is free.
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::mutex mutex;  // guards progress calls, counters and the first error
   std::exception_ptr error;
   std::size_t finished = 0;
 
-  auto worker = [&] {
+  struct Pending {
+    std::size_t index;
+    SweepCell cell;
+    std::string key, path;
     Vehicle vehicle;
     Road road;
     Case c;
+  };
+  auto worker = [&] {
+    std::vector<Pending> todo;
     std::vector<double> values;
-    for (;;) {
-      if (failed.load() || (options.stop && options.stop->load())) return;
-      const std::size_t k = next.fetch_add(1);
-      if (k >= mine.size()) return;
-      const std::size_t index = mine[k];
-      cell_inputs(inputs, index, vehicle, road, c, values);
-      SweepCell cell;
-      cell.values = values;
-      const std::string key =
-          cell_key(vehicle, road, inputs.law, inputs.solver, c, options.cache_salt);
-      const std::string path = options.cache_dir.empty() ? "" : cache_path(options.cache_dir, key);
-      bool cached = !path.empty() && load_cell(path, key, cell);
-      if (!cached) {
-        try {
-          const CaseResult r = run_case(vehicle, road, inputs.law, inputs.solver, c);
-          cell.phase = r.phase;
-          cell.growth_ratio = r.growth_ratio;
-          cell.final_amplitude_m = r.final_amplitude_m;
-          cell.half_amplitude_time_s = r.half_amplitude_time_s;
-          cell.steps = r.stats.steps;
-          cell.cell_updates = r.stats.cell_updates;
-          cell.wall_s = r.stats.wall_s;
-        } catch (const SolverError& e) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!error) {
-            error = std::make_exception_ptr(SolverError(std::string(e.what()) + " (sweep cell " +
-                                                        describe(inputs.axes, values) + ")"));
-          }
-          failed = true;
-          return;
-        }
-        if (!path.empty()) store_cell(path, key, cell);
-      }
+    auto finish = [&](std::size_t index, SweepCell&& cell, bool cached) {
       cell.from_cache = cached;
       std::lock_guard<std::mutex> lock(mutex);
       result.cells[index] = std::move(cell);
@@ -252,11 +260,65 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
       ++(cached ? result.cached : result.computed);
       ++finished;
       if (options.progress) options.progress(finished, mine.size());
+    };
+    for (;;) {
+      if (failed.load() || (options.stop && options.stop->load())) return;
+      const std::size_t u = next.fetch_add(1);
+      if (u >= units.size()) return;
+      todo.clear();
+      for (const std::size_t index : units[u]) {
+        Pending p{index, {}, {}, {}, {}, {}, {}};
+        cell_inputs(inputs, index, p.vehicle, p.road, p.c, values);
+        p.cell.values = values;
+        p.key = cell_key(p.vehicle, p.road, inputs.law, inputs.solver, p.c, options.cache_salt);
+        p.path = options.cache_dir.empty() ? "" : cache_path(options.cache_dir, p.key);
+        if (!p.path.empty() && load_cell(p.path, p.key, p.cell)) {
+          finish(index, std::move(p.cell), true);
+        } else {
+          todo.push_back(std::move(p));
+        }
+      }
+      if (todo.empty()) continue;
+      std::vector<CaseResult> rs;
+      std::size_t bad = 0;
+      try {
+        if (todo.size() == 1) {
+          rs.push_back(
+              run_case(todo[0].vehicle, todo[0].road, inputs.law, inputs.solver, todo[0].c));
+        } else {
+          std::vector<Case> cases;
+          for (const Pending& p : todo) cases.push_back(p.c);
+          rs = detail::run_maccormack_batch(todo[0].vehicle, todo[0].road, inputs.law,
+                                            inputs.solver, cases, bad);
+        }
+      } catch (const SolverError& e) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) {
+          error = std::make_exception_ptr(SolverError(std::string(e.what()) + " (sweep cell " +
+                                                      describe(inputs.axes, todo[bad].cell.values) +
+                                                      ")"));
+        }
+        failed = true;
+        return;
+      }
+      for (std::size_t i = 0; i < todo.size(); ++i) {
+        Pending& p = todo[i];
+        const CaseResult& r = rs[i];
+        p.cell.phase = r.phase;
+        p.cell.growth_ratio = r.growth_ratio;
+        p.cell.final_amplitude_m = r.final_amplitude_m;
+        p.cell.half_amplitude_time_s = r.half_amplitude_time_s;
+        p.cell.steps = r.stats.steps;
+        p.cell.cell_updates = r.stats.cell_updates;
+        p.cell.wall_s = r.stats.wall_s;
+        if (!p.path.empty()) store_cell(p.path, p.key, p.cell);
+        finish(p.index, std::move(p.cell), false);
+      }
     }
   };
 
   int jobs = options.jobs > 0 ? options.jobs : available_cpus();
-  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(mine.size(), 1))));
+  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(units.size(), 1))));
   std::vector<std::thread> threads;
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();

@@ -2,7 +2,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 using namespace washboard::sim;
 namespace fs = std::filesystem;
@@ -157,4 +159,81 @@ TEST_CASE("sweep: the half-amplitude time does not depend on the output spacing"
       CHECK(a.cells[i].growth_ratio == Approx(a.cells[i].final_amplitude_m / 0.02).epsilon(1e-12));
     }
   }
+}
+
+// MacCormack cells that share a grid (one wavelength, several dampings) run as one batch,
+// interleaved; each must still be bit for bit its own run_case. 6 and 3 dampings: the
+// 8- and 4-wide batches, both with lanes left over.
+TEST_CASE("sweep: batched maccormack cells equal single runs bit for bit", "[sweep]") {
+  for (const std::size_t dampings : {6u, 3u}) {
+    SweepInputs in;
+    in.solver.method = Method::kMacCormack;
+    in.solver.duration_s = 6;
+    in.solver.outputs = 12;
+    std::vector<double> b;
+    for (std::size_t i = 0; i < dampings; ++i) b.push_back(5e3 * std::pow(3.0, i));
+    in.axes = {{"wavelength_m", {0.4, 1.3}}, {"damping_kg_s", b}};
+    SweepOptions options;
+    options.jobs = 2;
+    const SweepResult result = run_sweep(in, options);
+    REQUIRE(result.computed == 2 * dampings);
+    bool halved = false;
+    for (std::size_t i = 0; i < 2 * dampings; ++i) {
+      INFO("dampings " << dampings << " cell " << i);
+      Vehicle v;
+      Road r;
+      Case c;
+      std::vector<double> values;
+      cell_inputs(in, i, v, r, c, values);
+      const CaseResult single = run_case(v, r, in.law, in.solver, c);
+      const SweepCell& cell = result.cells[i];
+      CHECK(cell.phase == single.phase);
+      CHECK(cell.growth_ratio == single.growth_ratio);
+      CHECK(cell.final_amplitude_m == single.final_amplitude_m);
+      CHECK(cell.half_amplitude_time_s == single.half_amplitude_time_s);
+      CHECK(cell.steps == single.stats.steps);
+      CHECK(cell.cell_updates == single.stats.cell_updates);
+      halved = halved || single.half_amplitude_time_s > 0;
+    }
+    CHECK(halved);  // the watch for G/2 was exercised, not only the outputs
+  }
+}
+
+TEST_CASE("sweep: a blow-up in a maccormack batch names its cell, as run_case does", "[sweep]") {
+  SweepInputs in;
+  in.solver.method = Method::kMacCormack;
+  in.solver.courant = 1.6;  // beyond the stability limit: every cell blows up
+  in.solver.duration_s = 20;
+  in.solver.outputs = 4;
+  in.axes = {{"wavelength_m", {1.0}}, {"damping_kg_s", {5e3, 2e4, 1e5}}};
+  SweepOptions options;
+  options.jobs = 1;
+  std::string message;
+  try {
+    run_sweep(in, options);
+  } catch (const SolverError& e) {
+    message = e.what();
+  }
+  REQUIRE_FALSE(message.empty());
+  bool matched = false;
+  for (std::size_t i = 0; i < 3; ++i) {
+    Vehicle v;
+    Road r;
+    Case c;
+    std::vector<double> values;
+    cell_inputs(in, i, v, r, c, values);
+    std::string single;
+    try {
+      run_case(v, r, in.law, in.solver, c);
+    } catch (const SolverError& e) {
+      single = e.what();
+    }
+    std::ostringstream suffix;
+    suffix.precision(6);
+    suffix << " (sweep cell wavelength_m = " << values[0] << ", damping_kg_s = " << values[1]
+           << ")";
+    matched = matched || message == single + suffix.str();
+  }
+  CHECK(matched);
+  INFO(message);
 }
