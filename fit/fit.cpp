@@ -120,6 +120,18 @@ Solved solve_and_cover(ceres::Problem& problem, double* block, int k, int n, boo
   return out;
 }
 
+VehicleEstimate vehicle_estimate(const LawSet& laws, double pressure_Pa) {
+  VehicleEstimate v;
+  v.pressure_Pa = pressure_Pa;
+  Estimate e[4];
+  evaluate_laws(laws, pressure_Pa, e, v.dHc_mm, &v.covariance);
+  v.alpha = e[kAlpha];
+  v.beta = e[kBeta];
+  v.gamma_a = e[kGammaA];
+  v.gamma_b = e[kGammaB];
+  return v;
+}
+
 void evaluate_laws(const LawSet& laws, double P, Estimate out[4], Estimate& dHc,
                    std::optional<Matrix>* cov4) {
   const double p = P / laws.pressure_scale_Pa;
@@ -392,13 +404,7 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
     if (law_stats[q].status != "ok")
       m.status = std::string(kParamNames[q]) + " P-law: " + law_stats[q].status;
 
-  m.vehicle.pressure_Pa = options.vehicle_pressure_Pa;
-  Estimate v[4];
-  evaluate_laws(laws, options.vehicle_pressure_Pa, v, m.vehicle.dHc_mm, &m.vehicle.covariance);
-  m.vehicle.alpha = v[kAlpha];
-  m.vehicle.beta = v[kBeta];
-  m.vehicle.gamma_a = v[kGammaA];
-  m.vehicle.gamma_b = v[kGammaB];
+  m.vehicle = vehicle_estimate(laws, options.vehicle_pressure_Pa);
 
   // Method-level statistics: the per-load line fits of the included loads, summed.
   FitStatistics& st = m.statistics;

@@ -139,12 +139,7 @@ MethodResult fit_global_ode(const Dataset& data, const FitOptions& options,
     }
   }
 
-  Estimate v[4];
-  evaluate_laws(laws, options.vehicle_pressure_Pa, v, m.vehicle.dHc_mm, &m.vehicle.covariance);
-  m.vehicle.alpha = v[kAlpha];
-  m.vehicle.beta = v[kBeta];
-  m.vehicle.gamma_a = v[kGammaA];
-  m.vehicle.gamma_b = v[kGammaB];
+  m.vehicle = vehicle_estimate(laws, options.vehicle_pressure_Pa);
   return m;
 }
 

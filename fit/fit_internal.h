@@ -38,6 +38,8 @@ struct LawSet {
 };
 void evaluate_laws(const LawSet& laws, double pressure_Pa, Estimate out[4], Estimate& dHc,
                    std::optional<Matrix>* cov4);
+// The four laws and dHc at the vehicle pressure, with their covariance.
+VehicleEstimate vehicle_estimate(const LawSet& laws, double pressure_Pa);
 std::vector<PressureLaw> laws_to_plaws(const LawSet& laws, const std::vector<double>& masses,
                                        const std::vector<FitStatistics>& stats);
 
