@@ -42,22 +42,14 @@ void kernel_bench(benchmark::State& state, ws::detail::MacCormackKernel kernel) 
   namespace d = ws::detail;
   const d::Model m = d::make_model({}, {}, {}, {}, {"bench", 1.0, 2e4, {}});
   const int n = m.cells;
-  std::vector<double> v(7 * (n + 2), 0.0);
-  d::MacCormackArrays a{n,
-                        &v[0],
-                        &v[n + 2],
-                        &v[2 * (n + 2)],
-                        &v[3 * (n + 2)],
-                        &v[4 * (n + 2)],
-                        &v[5 * (n + 2)],
-                        &v[6 * (n + 2)]};
-  for (int j = 0; j < n; ++j) a.H[j + 1] = a.Z[j + 1] = m.H0[j];
+  d::MacCormackStorage storage(m.H0);
+  const d::MacCormackArrays a = storage.arrays();
   const double dt = 0.5 * m.dx;
   const d::MacCormackConstants k{dt, 0.5, 2 * m.gamma, m.gamma, m.softness};
   constexpr long long kSteps = 1024;
   for (auto _ : state) {
     kernel(a, k, kSteps);
-    benchmark::DoNotOptimize(v.data());
+    benchmark::DoNotOptimize(storage.v.data());
   }
   state.counters["cell_updates_per_s"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * kSteps * n, benchmark::Counter::kIsRate);

@@ -17,7 +17,8 @@ foreach(name index_html)
   add_custom_command(OUTPUT ${output}
     COMMAND ${CMAKE_COMMAND} -DINPUT=${input} -DOUTPUT=${output} -DNAME=${name}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
-    DEPENDS ${input} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake VERBATIM)
+    DEPENDS ${input} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+            ${CMAKE_CURRENT_SOURCE_DIR}/cmake/write_if_changed.cmake VERBATIM)
   list(APPEND template_sources ${output})
 endforeach()
 

@@ -3,6 +3,8 @@
 // no reductions), so they give bitwise identical results; only the vector width differs.
 #pragma once
 
+#include <vector>
+
 #include "sim/model.h"
 
 namespace washboard::sim::detail {
@@ -14,6 +16,21 @@ struct MacCormackArrays {
   double *H = nullptr, *Z = nullptr, *Y = nullptr;
   double *Hs = nullptr, *Zs = nullptr, *Ys = nullptr;  // predictor
   const double* shift = nullptr;                       // subtracted from H in mu's argument
+};
+
+// Owned arrays (with ghost cells) for one case at H = Z = H0, Y = 0, no softness shift:
+// the state that the kernels' tests and benchmarks step.
+struct MacCormackStorage {
+  explicit MacCormackStorage(const std::vector<double>& H0)
+      : n(static_cast<int>(H0.size())), v(7 * (H0.size() + 2), 0.0) {
+    for (int j = 0; j < n; ++j) v[j + 1] = v[(n + 2) + j + 1] = H0[j];
+  }
+  MacCormackArrays arrays() {
+    const std::size_t s = n + 2;
+    return {n, &v[0], &v[s], &v[2 * s], &v[3 * s], &v[4 * s], &v[5 * s], &v[6 * s]};
+  }
+  int n;
+  std::vector<double> v;
 };
 
 // Per-segment constants, hoisted so the loops see plain scalars.

@@ -239,20 +239,11 @@ TEST_CASE("the AVX2 and baseline kernels give the same bits", "[sim][kernel]") {
   s.c = {"bits", 1.0, 2e4, {}};
   const d::Model m = d::make_model(s.vehicle, s.road, s.law, s.options, s.c);
   auto advance = [&](d::MacCormackKernel kernel) {
-    const int n = m.cells;
-    std::vector<double> v(7 * (n + 2), 0.0);
-    d::MacCormackArrays a{n,
-                          &v[0],
-                          &v[n + 2],
-                          &v[2 * (n + 2)],
-                          &v[3 * (n + 2)],
-                          &v[4 * (n + 2)],
-                          &v[5 * (n + 2)],
-                          &v[6 * (n + 2)]};
-    for (int j = 0; j < n; ++j) a.H[j + 1] = a.Z[j + 1] = m.H0[j];
+    d::MacCormackStorage storage(m.H0);
+    const d::MacCormackArrays a = storage.arrays();
     const double dt = 0.5 * m.dx;
     kernel(a, {dt, dt / m.dx, 2 * m.gamma, 2 * m.gamma * dt / m.dx, m.softness}, 5000);
-    return v;
+    return storage.v;
   };
   CHECK(advance(&d::maccormack_steps_avx2) == advance(&d::maccormack_steps_baseline));
 }
