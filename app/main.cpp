@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -31,9 +33,44 @@ constexpr int kBadInput = 2;
 // Of an MPI run (WASHBOARD_HAVE_MPI); every rank runs the same command, only rank 0 speaks.
 int g_rank = 0, g_ranks = 1;
 
+// A message may quote what a user gave (a token of a file, an argument): it stays one line
+// (control characters and NUL escaped, which would otherwise break or cut it) and short (a
+// 10 MB token is not echoed whole).
+std::string printable(const std::string& message) {
+  constexpr std::size_t kMaxLength = 600;
+  std::string out;
+  for (const char ch : message) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u >= ' ' && u != 0x7f) {
+      out += ch;
+    } else if (ch == '\n') {
+      out += "\\n";
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", u);
+      out += hex;
+    }
+  }
+  if (out.size() > kMaxLength) {
+    const std::size_t omitted = out.size() - kMaxLength;
+    out = out.substr(0, kMaxLength - 100) + " [... " + std::to_string(omitted) +
+          " characters omitted ...] " + out.substr(out.size() - 100);
+  }
+  return out;
+}
+
 int error(int status, const std::string& message) {
-  if (g_rank == 0) std::fprintf(stderr, "washboard: error: %s\n", message.c_str());
+  if (g_rank == 0) std::fprintf(stderr, "washboard: error: %s\n", printable(message).c_str());
   return status;
+}
+
+// --jobs: a bound a user can read (CLI::NonNegativeNumber prints DBL_MAX in full).
+const CLI::Range kJobsRange(0, 4096);
+
+std::string shortest(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
 }
 
 // Options every subcommand that reads a configuration takes.
@@ -70,13 +107,14 @@ struct SimCommand {
     config.add_to(*cmd);
     cmd->add_option("--case", cases, "Run only this case (repeatable)");
     cmd->add_option("--out", out_dir, "Output directory")->required();
-    cmd->add_option("--jobs", jobs, "Cases run at once (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--jobs", jobs, "Cases run at once (default: all cores)")->check(kJobsRange);
     wavelength =
         cmd->add_option("--wavelength", wavelength_m, "Ad-hoc case 'adhoc': wavelength [m]");
     auto* d = cmd->add_option("--damping", damping_kg_s, "Ad-hoc case 'adhoc': damping [kg/s]");
     wavelength->needs(d);
     d->needs(wavelength);
+    // The ad-hoc case is the only one run: a --case beside it would be silently ignored.
+    wavelength->excludes(cmd->get_option("--case"));
     cmd->callback([this] { run(); });
   }
 
@@ -84,6 +122,16 @@ struct SimCommand {
     std::vector<std::string> overrides = config.overrides;
     std::vector<std::string> names = cases;
     if (wavelength->count() > 0) {
+      // Checked here so that the message names the option the user typed, not the
+      // configuration text it becomes.
+      if (!(std::isfinite(wavelength_m) && wavelength_m > 0)) {
+        throw wr::ConfigError("--wavelength must be a finite number > 0 [m] (got " +
+                              shortest(wavelength_m) + ")");
+      }
+      if (!(std::isfinite(damping_kg_s) && damping_kg_s >= 0)) {
+        throw wr::ConfigError("--damping must be a finite number >= 0 [kg/s] (got " +
+                              shortest(damping_kg_s) + ")");
+      }
       // The ad-hoc case goes through the same validation as a configured one; %.17g keeps
       // every digit the user gave.
       char text[160];
@@ -113,7 +161,7 @@ struct SweepCommand {
     cmd->add_option(
            "--jobs", options.jobs,
            "Worker threads (default: the cores this process may use; under MPI, its share)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(kJobsRange);
     cmd->add_flag("--no-cache", no_cache, "Do not reuse or keep finished cells");
     cmd->add_option("--cache-dir", options.cache_dir,
                     "Cell cache (default: .washboard-cache beside --out)");
@@ -186,7 +234,7 @@ struct ReportCommand {
     cmd->add_option("--out", options.out_dir, "Report directory (replaced whole, atomically)")
         ->capture_default_str();
     cmd->add_option("--jobs", options.jobs, "Worker threads (default: all cores)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(kJobsRange);
     cmd->add_flag("--quiet", options.quiet, "No stage lines on stderr");
     cmd->add_flag("--progress", options.progress,
                   "Sweep progress lines even when stderr is not a terminal");
@@ -199,8 +247,8 @@ struct ReportCommand {
   }
 
   void run() {
-    // Without --config, the paper's defaults; the data path then is relative to the
-    // current directory: samples/consolidation_synthetic.csv.
+    // Without --config, the paper's defaults and the built-in synthetic data: the default
+    // job needs no file and runs from any directory.
     const wr::Config c = config.load();
     options.use_cache = !no_cache;
     options.progress = options.progress || (!options.quiet && ::isatty(2));
@@ -235,6 +283,18 @@ int main(int argc, char** argv) {
   SynthCommand synth;
   synth.add_to(app);
 
+  // CLI11 would answer "A subcommand is required" to a mistyped one.
+  const auto subcommands = app.get_subcommands([](CLI::App*) { return true; });
+  const auto is_subcommand = [&](const char* word) {
+    return std::any_of(subcommands.begin(), subcommands.end(),
+                       [&](const CLI::App* sub) { return sub->get_name() == word; });
+  };
+  if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) {
+    std::string names;
+    for (const CLI::App* sub : subcommands) names += (names.empty() ? "" : ", ") + sub->get_name();
+    return error(kBadInput, std::string("unknown command '") + argv[1] + "' (commands: " + names +
+                                "; see washboard --help)");
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

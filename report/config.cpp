@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -65,7 +66,6 @@ wavelength_m = { from = 0.4, to = 2.0, count = 32, spacing = "linear" }
 damping_kg_s = { from = 5.0e3, to = 2.0e5, count = 32, spacing = "log" }
 
 [fit]
-data = "samples/consolidation_synthetic.csv"
 method = "paper"
 exclude_masses_kg = [0.4]
 right_points = 10
@@ -556,23 +556,52 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
+// A word that is no TOML value but plainly means itself (quasi-static, height, a path):
+// taken as a string, as git -c and Hydra do. Whitespace, quotes, brackets, braces, '#' and
+// '=' keep their TOML meaning, so that a mistyped array or table is still an error.
+bool bare_word(const std::string& value) {
+  if (value.empty()) return false;
+  return std::none_of(value.begin(), value.end(), [](unsigned char ch) {
+    return ch <= ' ' || ch == 0x7f || std::strchr("\"'[]{}#=,", ch) != nullptr;
+  });
+}
+
+// VALUE of a --set as a table with one key, `value`: a TOML value, or a bare word taken as
+// a string (parsed quoted, so that its node, like any other, knows the --set it came from).
+toml::table parse_override_value(const std::string& value, const std::string& origin) {
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + value, origin);
+  } catch (const toml::parse_error& e) {
+    if (!bare_word(value)) {
+      throw ConfigError(origin + ": VALUE is not a TOML value (" + std::string(e.description()) +
+                        "; a string with spaces or quotes needs TOML quotes, e.g. "
+                        "--set 'fit.data=\"my data.csv\"')");
+    }
+    parsed = toml::parse("value = \"" + value + "\"", origin);
+  }
+  // "64\nbogus = 1" would parse as two keys, and only `value` would be read.
+  if (parsed.size() != 1) throw ConfigError(origin + ": VALUE must be a single TOML value");
+  return parsed;
+}
+
 // Applies KEY=VALUE, VALUE a TOML value. A segment that is a number indexes an array
 // ("case.0.damping_kg_s"); a segment naming a [[case]] selects it ("case.fig9.damping_kg_s").
 void apply_override(toml::table& root, const std::string& assignment) {
   const std::string origin = "--set " + assignment;
+  if (std::any_of(assignment.begin(), assignment.end(),
+                  [](unsigned char ch) { return ch < ' ' || ch == 0x7f; })) {
+    // A newline would let one --set carry several keys, of which only the first is read.
+    throw ConfigError(origin + ": KEY=VALUE must not contain a newline or control character");
+  }
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw ConfigError(origin + ": expected KEY=VALUE");
   }
   const std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
-  toml::table parsed;
-  try {
-    parsed = toml::parse("value = " + value, origin);
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(origin + ": VALUE is not a TOML value (" + std::string(e.description()) +
-                      "; strings need quotes, e.g. method=\\\"quasi-static\\\")");
-  }
+  toml::table parsed = parse_override_value(value, origin);
+  toml::node* parsed_value = parsed.get("value");
   std::vector<std::string> parts;
   std::stringstream ks(key);
   for (std::string part; std::getline(ks, part, '.');) {
@@ -615,7 +644,16 @@ void apply_override(toml::table& root, const std::string& assignment) {
   }
   toml::table* target = here->as_table();
   if (!target) throw ConfigError(origin + ": '" + parts[parts.size() - 2] + "' is not a table");
-  target->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
+  // A table replaced by a number would only be noticed by the next --set into it, which
+  // would then be blamed: refuse here, at the override that does it.
+  const toml::node* existing = target->get(parts.back());
+  const bool top_table = parts.size() == 1 && parts.back() != "case";
+  if ((existing && existing->is_table() && !parsed_value->is_table()) ||
+      (top_table && !parsed_value->is_table())) {
+    throw ConfigError(origin + ": '" + key + "' is a table; set one of its keys (" + key +
+                      ".KEY=VALUE) or give a table ({KEY = VALUE, ...})");
+  }
+  target->insert_or_assign(parts.back(), std::move(*parsed_value));
 }
 
 const std::vector<std::string> kSynthKeys = {"masses_kg",

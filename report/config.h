@@ -47,8 +47,13 @@ struct SweepConfig {
   std::vector<double> marks_damping_kg_s;
 };
 
+// What the report fits when no fit.data is given: the data set the built-in recipe makes,
+// generated in memory (the same bytes as samples/consolidation_synthetic.csv), so that the
+// default job runs from any directory.
+inline constexpr const char* kBuiltinDataName = "built-in synthetic data";
+
 struct FitConfig {
-  std::string data_file;  // consolidation CSV; absolute
+  std::string data_file;  // consolidation CSV; absolute; empty: the built-in synthetic data
   std::string method = "paper";
   std::vector<double> exclude_masses_kg{0.4};
   int right_points = 10;

@@ -72,8 +72,15 @@ sim::SoftnessLaw vehicle_softness(const Config& config) {
   return law;
 }
 
+fit::Dataset load_consolidation_data(const std::string& data_file) {
+  if (data_file.empty()) {
+    return fit::parse_consolidation_csv(fit::synthesize_csv(fit::SynthRecipe{}), kBuiltinDataName);
+  }
+  return fit::read_consolidation_csv(data_file);
+}
+
 fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
-  const fit::Dataset data = fit::read_consolidation_csv(data_file);
+  const fit::Dataset data = load_consolidation_data(data_file);
   fit::FitOptions options;
   options.exclude_masses_kg = config.fit.exclude_masses_kg;
   options.right_points = config.fit.right_points;

@@ -35,7 +35,12 @@ std::string default_cache_dir(const std::string& out_dir);
 std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
                                  const std::string& out_dir, int jobs = 0);
 
-// The fit stage on `data_file` with the configuration's [fit] options, the vehicle
+// The consolidation data to fit: `data_file`, or the built-in synthetic data set when it is
+// empty (kBuiltinDataName). Throws fit::InputError.
+fit::Dataset load_consolidation_data(const std::string& data_file);
+
+// The fit stage on `data_file` (empty: the built-in data) with the configuration's [fit]
+// options, the vehicle
 // pressure M g / S of [vehicle], and, when the data say they are synthetic with the seed
 // of [fit].synth_recipe, that recipe as the truth (Monte-Carlo re-fit, truth columns).
 fit::FitReport compute_fit(const Config& config, const std::string& data_file);

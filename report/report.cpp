@@ -94,12 +94,17 @@ std::string law_name(const Config& config) {
 // The fit stage. Not cached: with 200 Monte-Carlo re-fits it takes under a second.
 void stage_fit(ReportData& data) {
   const Config& c = data.config;
-  if (c.fit.data_file.empty()) throw ConfigError("fit.data: no consolidation data file given");
-  if (!fs::exists(c.fit.data_file)) {
-    throw ConfigError(c.fit.data_file + ": cannot read the consolidation data (fit.data)");
-  }
   data.data_file = c.fit.data_file;
   data.fit = compute_fit(c, c.fit.data_file);
+  // Hashed after the fit read it, so that a missing or unreadable file has already been
+  // refused with the reader's message.
+  data.data_sha256 =
+      sha256_hex(c.fit.data_file.empty() ? fit::synthesize_csv(fit::SynthRecipe{}) : [&] {
+        std::ifstream in(c.fit.data_file, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+      }());
   data.fit_json = fit::to_json(data.fit).dump(1) + "\n";
 }
 

@@ -58,7 +58,8 @@ struct HeunCheck {
 struct ReportData {
   Config config;
   Provenance provenance;
-  std::string data_file;
+  std::string data_file;    // empty: the built-in synthetic data (kBuiltinDataName)
+  std::string data_sha256;  // of the bytes fitted
   fit::FitReport fit;
   std::string fit_json;
   std::vector<CaseRun> cases;         // [[case]] with the configured solver and law

@@ -62,7 +62,8 @@ TEST_CASE("cli: sim refuses bad configuration before any work", "[cli]") {
   expect_refused("sim --config " + (dir / "missing.toml").string(), "missing.toml");
   expect_refused("sim --set solver.courant=2",
                  "--set solver.courant=2: solver.courant must be in (0, 1]");
-  expect_refused("sim --wavelength -1 --damping 2e4", "case.wavelength_m must be > 0 (got -1)");
+  expect_refused("sim --wavelength -1 --damping 2e4",
+                 "--wavelength must be a finite number > 0 [m] (got -1)");
   expect_refused("sim --case nosuch", "--case nosuch: no such case");
   expect_refused("sim --set solver.duration_s=60", "case \"fig9\": snapshot time 600");
   expect_refused(

@@ -138,8 +138,12 @@ TEST_CASE("config: a bad --set names the argument", "[config]") {
         "--set solver.cells=4: solver.cells must be >= 8 (got 4)");
   CHECK(error_of("", {"solver.cels=80"})
             .find("unknown key 'solver.cels' (did you mean 'solver.cells'?)") != std::string::npos);
-  CHECK(error_of("", {"solver.method=quasi-static"})
-            .rfind("--set solver.method=quasi-static: VALUE is not a TOML value", 0) == 0);
+  // A bare word is a string; where the key wants a number, the key is named.
+  CHECK(error_of("", {"solver.method=quasi-static"}).empty());
+  CHECK(error_of("", {"solver.cells=many"}) ==
+        "--set solver.cells=many: solver.cells must be an integer (got a string)");
+  CHECK(error_of("", {"solver.cells=[1, 2"})
+            .rfind("--set solver.cells=[1, 2: VALUE is not a TOML value", 0) == 0);
   CHECK(error_of("", {"nonsense"}) == "--set nonsense: expected KEY=VALUE");
   CHECK(error_of("", {"case.nosuch.damping_kg_s=1"}) ==
         "--set case.nosuch.damping_kg_s=1: no entry 'nosuch' in 'case'");

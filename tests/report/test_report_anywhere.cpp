@@ -1,0 +1,49 @@
+// The default job needs no file: started from any directory without --config, the report
+// fits the built-in synthetic data (the bytes of samples/consolidation_synthetic.csv).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "fit/synthetic.h"
+#include "report/sha256.h"
+#include "run_washboard.h"
+
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+
+TEST_CASE("report anywhere: the default job runs from a directory without samples/", "[report]") {
+  const fs::path cwd = fresh_dir("report-anywhere");
+  // Small: the built-in configuration with a short run and a 2 x 2 sweep, every path relative.
+  const auto r = run_washboard(
+      "report --quiet --out report --cache-dir cache --set solver.duration_s=300 "
+      "--set 'case.fig9.snapshots_s=[0, 300]' --set 'case.fig10.snapshots_s=[0, 300]' "
+      "--set fit.monte_carlo_realisations=4 "
+      "--set 'sweep={wavelength_m={from=0.8, to=1.2, count=2}, damping_kg_s={values=[2e4, 1e5]}}'",
+      "cd " + cwd.string() + " &&");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  REQUIRE(fs::exists(cwd / "report" / "index.html"));
+  const auto fit = nlohmann::json::parse(slurp(cwd / "report" / "data" / "fit.json"));
+  CHECK(fit["source"] == "built-in synthetic data");
+  const std::string sample =
+      slurp(fs::path(WASHBOARD_SOURCE_DIR) / "samples" / "consolidation_synthetic.csv");
+  REQUIRE(washboard::fit::synthesize_csv(washboard::fit::SynthRecipe{}) == sample);
+  // The page names the data and the hash of exactly those bytes.
+  const std::string html = slurp(cwd / "report" / "index.html");
+  CHECK(html.find("built-in synthetic data (SHA-256 " + washboard::report::sha256_hex(sample)) !=
+        std::string::npos);
+}
+
+TEST_CASE("report anywhere: a missing data file gives the system's reason", "[report]") {
+  const fs::path cwd = fresh_dir("report-missing-data");
+  const auto r = run_washboard("report --quiet --out report --set fit.data=absent.csv",
+                               "cd " + cwd.string() + " &&");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("absent.csv") != std::string::npos);
+  CHECK(r.err.find("No such file or directory") != std::string::npos);
+  CHECK_FALSE(fs::exists(cwd / "report"));
+}
