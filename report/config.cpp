@@ -34,11 +34,6 @@ softness_argument = "height"
 
 [softness]
 source = "table1"
-alpha_per_mm = 0.09
-beta_per_mm = 3.92
-gamma_a = -8.64
-gamma_b = 26.7
-fit_method = "paper"
 
 [solver]
 method = "maccormack"
@@ -66,7 +61,7 @@ wavelength_m = { from = 0.4, to = 2.0, count = 32, spacing = "linear" }
 damping_kg_s = { from = 5.0e3, to = 2.0e5, count = 32, spacing = "log" }
 
 [fit]
-method = "paper"
+methods = ["paper", "global-ode"]
 exclude_masses_kg = [0.4]
 right_points = 10
 left_points = 6
@@ -303,7 +298,7 @@ const std::vector<std::string> kSolverKeys = {"method",     "cells",   "courant"
 const std::vector<std::string> kCaseKeys = {"name", "wavelength_m", "damping_kg_s", "snapshots_s"};
 const std::vector<std::string> kFitKeys = {"data",
                                            "synth_recipe",
-                                           "method",
+                                           "methods",
                                            "exclude_masses_kg",
                                            "right_points",
                                            "left_points",
@@ -363,6 +358,18 @@ void read_softness(const toml::table& root, Config& c) {
   if (c.softness.source == SoftnessSource::kFit && c.softness.fit_file.empty()) {
     fail(*t->get("source"), "softness.source = \"fit\" needs softness.fit_file (a fit.json)");
   }
+  // A law number beside source = "table1" would be silently ignored: refused instead.
+  const auto only_with = [&](const char* key, const char* wanted) {
+    if (const toml::node* node = t->get(key); node && source != wanted) {
+      fail(*node, r.name(key) + " is used only with softness.source = \"" + wanted +
+                      "\" (source is \"" + source + "\")");
+    }
+  };
+  for (const char* key : {"alpha_per_mm", "beta_per_mm", "gamma_a", "gamma_b"}) {
+    only_with(key, "custom");
+  }
+  only_with("fit_file", "fit");
+  only_with("fit_method", "fit");
   r.finish();
 }
 
@@ -505,19 +512,44 @@ void read_sweep(const toml::table& root, Config& c) {
   r.finish();
 }
 
+// Which fit methods run: "paper" always (global-ode starts from its estimates), each once.
+std::vector<std::string> read_fit_methods(TableReader& r, const toml::table& t,
+                                          const std::vector<std::string>& fallback) {
+  const toml::node* node = r.get("methods");
+  if (!node) return fallback;
+  const toml::array* array = node->as_array();
+  if (!array) fail(*node, "fit.methods must be an array of strings");
+  std::vector<std::string> methods;
+  for (const toml::node& item : *array) {
+    const auto name = item.value_exact<std::string>();
+    if (!name || (*name != fit::kMethodPaper && *name != fit::kMethodGlobalOde)) {
+      fail(item, "fit.methods must hold \"paper\" and optionally \"global-ode\"");
+    }
+    if (std::find(methods.begin(), methods.end(), *name) != methods.end()) {
+      fail(item, "fit.methods lists \"" + *name + "\" twice");
+    }
+    methods.push_back(*name);
+  }
+  if (std::find(methods.begin(), methods.end(), fit::kMethodPaper) == methods.end()) {
+    fail(t, "fit.methods must include \"paper\": global-ode starts from its estimates");
+  }
+  return methods;
+}
+
 void read_fit(const toml::table& root, Config& c) {
   const toml::table* t = section(root, "fit");
   if (!t) return;
   TableReader r(*t, "fit.", kFitKeys);
   c.fit.data_file = r.path("data", "");
   c.fit.synth_recipe_file = r.path("synth_recipe", "");
-  c.fit.method = r.string("method", c.fit.method);
+  c.fit.methods = read_fit_methods(r, *t, c.fit.methods);
   c.fit.exclude_masses_kg = r.numbers("exclude_masses_kg", c.fit.exclude_masses_kg);
   for (double m : c.fit.exclude_masses_kg) {
     if (!(m > 0)) fail(*t->get("exclude_masses_kg"), "fit.exclude_masses_kg must hold masses > 0");
   }
-  c.fit.right_points = static_cast<int>(r.integer("right_points", c.fit.right_points, 2));
-  c.fit.left_points = static_cast<int>(r.integer("left_points", c.fit.left_points, 2));
+  // 3: a line through 2 points has no residual, and so no uncertainty.
+  c.fit.right_points = static_cast<int>(r.integer("right_points", c.fit.right_points, 3));
+  c.fit.left_points = static_cast<int>(r.integer("left_points", c.fit.left_points, 3));
   c.fit.monte_carlo_realisations =
       static_cast<int>(r.integer("monte_carlo_realisations", c.fit.monte_carlo_realisations, 0));
   c.fit.monte_carlo_seed = r.integer("monte_carlo_seed", c.fit.monte_carlo_seed, 0,

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "fit/fit.h"
 #include "fit/synthetic.h"
 #include "sim/parameters.h"
 
@@ -43,8 +44,6 @@ struct SweepAxis {
 struct SweepConfig {
   std::vector<SweepAxis> axes;  // the grid is their product, first axis slowest
   sim::Method method = sim::Method::kQuasiStatic;
-  std::vector<double> marks_wavelength_m;  // points marked on the phase diagram
-  std::vector<double> marks_damping_kg_s;
 };
 
 // What the report fits when no fit.data is given: the data set the built-in recipe makes,
@@ -54,7 +53,7 @@ inline constexpr const char* kBuiltinDataName = "built-in synthetic data";
 
 struct FitConfig {
   std::string data_file;  // consolidation CSV; absolute; empty: the built-in synthetic data
-  std::string method = "paper";
+  std::vector<std::string> methods{"paper", "global-ode"};  // which fit methods run
   std::vector<double> exclude_masses_kg{0.4};
   int right_points = 10;
   int left_points = 6;

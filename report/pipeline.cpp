@@ -37,14 +37,6 @@ nlohmann::json read_json_file(const std::string& path, const std::string& what) 
   }
 }
 
-double law_number(const nlohmann::json& vehicle, const char* key, const std::string& where) {
-  const auto it = vehicle.find(key);
-  if (it == vehicle.end() || !it->is_object() || !(*it)["value"].is_number()) {
-    throw ConfigError(where + ": vehicle." + key + ".value is missing or not a number");
-  }
-  return (*it)["value"].get<double>();
-}
-
 }  // namespace
 
 sim::SoftnessLaw vehicle_softness(const Config& config) {
@@ -58,18 +50,8 @@ sim::SoftnessLaw vehicle_softness(const Config& config) {
   }
   const std::string& path = config.softness.fit_file;
   const nlohmann::json fit = read_json_file(path, "the fit results (softness.fit_file)");
-  const std::string& method = config.softness.fit_method;
-  if (!fit.contains("methods") || !fit["methods"].contains(method)) {
-    throw ConfigError(path + ": no fit method \"" + method + "\" (softness.fit_method)");
-  }
-  const nlohmann::json& vehicle = fit["methods"][method]["vehicle"];
-  const std::string where = path + ": methods." + method;
-  sim::SoftnessLaw law;
-  law.alpha_per_mm = law_number(vehicle, "alpha", where);
-  law.beta_per_mm = law_number(vehicle, "beta", where);
-  law.gamma_a = law_number(vehicle, "gamma_a", where);
-  law.gamma_b = law_number(vehicle, "gamma_b", where);
-  return law;
+  const fit::VehicleLaw law = fit::vehicle_law_from_json(fit, config.softness.fit_method, path);
+  return {law.alpha_per_mm, law.beta_per_mm, law.gamma_a, law.gamma_b};
 }
 
 fit::Dataset load_consolidation_data(const std::string& data_file) {
@@ -87,6 +69,7 @@ fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
   options.left_points = config.fit.left_points;
   options.monte_carlo_realisations = config.fit.monte_carlo_realisations;
   options.monte_carlo_seed = static_cast<std::uint64_t>(config.fit.monte_carlo_seed);
+  options.methods = config.fit.methods;
   options.vehicle_pressure_Pa =
       config.vehicle.mass_kg * fit::kStandardGravity_m_s2 / config.vehicle.contact_area_m2;
   // The truth is known only for data this recipe made: same seed, said so in the header.
@@ -249,7 +232,7 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
   sweep.jobs = options.jobs;
   sweep.rank = options.rank;
   sweep.ranks = options.ranks;
-  sweep.cache_salt = std::string("washboard ") + program_version();
+  sweep.cache_salt = cache_identity();
   if (options.use_cache) {
     sweep.cache_dir = options.cache_dir.empty() ? default_cache_dir(out_dir) : options.cache_dir;
   }

@@ -61,7 +61,7 @@ void run_cached(CaseRun& run, const Config& config, const StageCache& cache) {
   std::ostringstream key;
   key << "case 2|"
       << sim::cell_key(config.vehicle, config.road, run.softness, run.solver, run.c,
-                       std::string("washboard ") + program_version())
+                       cache_identity())
       << "|name=" << run.c.name << "|snapshots=";
   for (double s : run.c.snapshots_s) key << s << ',';
   if (auto hit = cache.get(key.str())) {

@@ -661,10 +661,12 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
                               .dump(1) +
                           "\n");
   }
-  Config settlement = d.config;
+  // Each map is labelled with the reading it was computed with, whatever the configuration's.
+  Config height = d.config, settlement = d.config;
+  height.road.softness_argument = sim::SoftnessArgument::kHeight;
   settlement.road.softness_argument = sim::SoftnessArgument::kSettlement;
-  write_file_atomic((data_dir / "phase.csv").string(), phase_csv(d.config, d.sweep_height));
-  write_file_atomic((data_dir / "phase.json").string(), phase_json(d.config, d.sweep_height));
+  write_file_atomic((data_dir / "phase.csv").string(), phase_csv(height, d.sweep_height));
+  write_file_atomic((data_dir / "phase.json").string(), phase_json(height, d.sweep_height));
   write_file_atomic((data_dir / "phase_settlement.csv").string(),
                     phase_csv(settlement, d.sweep_settlement));
   write_file_atomic((data_dir / "config.toml").string(), d.config.effective_toml + "\n");

@@ -69,7 +69,7 @@ TEST_CASE("fit cli: synth then fit writes a whole fit.json", "[fit][cli]") {
                     " --set softness.fit_file='\"" +
                     (dir / "out" / "fit.json").string() +
                     "\"'"
-                    " --set softness.fit_method='\"global-ode\"'");
+                    " --set softness.fit_method=global-ode");
   INFO(sim.err);
   REQUIRE(sim.status == 0);
   const auto run = nlohmann::json::parse(slurp(dir / "sim" / "fig9.json"));

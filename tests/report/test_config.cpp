@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+
+#include <toml++/toml.h>
 
 namespace wr = washboard::report;
 namespace fs = std::filesystem;
@@ -73,6 +76,50 @@ TEST_CASE("config: samples/paper.toml spells out the built-in defaults", "[confi
         fs::path(WASHBOARD_SOURCE_DIR "/samples/consolidation_synthetic.csv").lexically_normal());
 }
 
+TEST_CASE("config: samples/paper.toml and the built-in defaults agree key by key", "[config]") {
+  const wr::Config file = wr::load_config(WASHBOARD_SOURCE_DIR "/samples/paper.toml", {});
+  const wr::Config defaults = wr::load_config("", {});
+  toml::table a = toml::parse(file.effective_toml);
+  toml::table b = toml::parse(defaults.effective_toml);
+  // The file names its data and recipe; the defaults use the built-in ones (the same bytes).
+  a["fit"].as_table()->erase("data");
+  a["fit"].as_table()->erase("synth_recipe");
+  std::ostringstream ta, tb;
+  ta << a;
+  tb << b;
+  CHECK(ta.str() == tb.str());
+  // And the comparison can fail: one changed value shows.
+  toml::table c = toml::parse(defaults.effective_toml);
+  c["solver"].as_table()->insert_or_assign("cells", 65);
+  std::ostringstream tc;
+  tc << c;
+  CHECK(tc.str() != tb.str());
+}
+
+TEST_CASE("config: a key that would be ignored is refused", "[config]") {
+  CHECK(error_of("", {"softness.alpha_per_mm=0"}) ==
+        "--set softness.alpha_per_mm=0: softness.alpha_per_mm is used only with softness.source "
+        "= \"custom\" (source is \"table1\")");
+  CHECK(error_of("", {"softness.fit_method=paper"})
+            .find("used only with softness.source = "
+                  "\"fit\"") != std::string::npos);
+  CHECK(error_of("", {"softness.source=custom", "softness.beta_per_mm=3"}).empty());
+}
+
+TEST_CASE("config: fit.methods selects the fit methods and is validated", "[config]") {
+  CHECK(wr::load_config("", {}).fit.methods == std::vector<std::string>{"paper", "global-ode"});
+  CHECK(wr::load_config("", {"fit.methods=[\"paper\"]"}).fit.methods ==
+        std::vector<std::string>{"paper"});
+  CHECK(error_of("", {"fit.methods=[\"global-ode\"]"}).find("must include \"paper\"") !=
+        std::string::npos);
+  CHECK(error_of("", {"fit.methods=[\"paper\", \"bogus\"]"}).find("fit.methods must hold") !=
+        std::string::npos);
+  CHECK(error_of("", {"fit.methods=[\"paper\", \"paper\"]"}).find("twice") != std::string::npos);
+  // The old, inert key is gone, and the message says where it went.
+  CHECK(error_of("", {"fit.method=paper"}).find("did you mean 'fit.methods'?") !=
+        std::string::npos);
+}
+
 TEST_CASE("config: an unknown key is refused with its line and the nearest valid key", "[config]") {
   const std::string path = write_config("unknown.toml", "[solver]\ncells = 64\ncell = 32\n");
   const std::string e = error_of(path);
@@ -120,8 +167,8 @@ TEST_CASE("config: a missing file is refused", "[config]") {
 
 TEST_CASE("config: --set overrides any key with a TOML value", "[config]") {
   const wr::Config c = wr::load_config(
-      "", {"solver.method=\"quasi-static\"", "softness.alpha_per_mm=0", "solver.cells=128",
-           "case.fig10.damping_kg_s=5e4", "case.0.snapshots_s=[0, 60]",
+      "", {"solver.method=\"quasi-static\"", "softness.source=custom", "softness.alpha_per_mm=0",
+           "solver.cells=128", "case.fig10.damping_kg_s=5e4", "case.0.snapshots_s=[0, 60]",
            "sweep={damping_kg_s={values=[1e4, 2e4]}}"});
   CHECK(c.solver.method == washboard::sim::Method::kQuasiStatic);
   CHECK(c.softness.custom.alpha_per_mm == 0.0);

@@ -21,7 +21,8 @@ TEST_CASE("report anywhere: the default job runs from a directory without sample
   const auto r = run_washboard(
       "report --quiet --out report --cache-dir cache --set solver.duration_s=300 "
       "--set 'case.fig9.snapshots_s=[0, 300]' --set 'case.fig10.snapshots_s=[0, 300]' "
-      "--set fit.monte_carlo_realisations=4 "
+      "--set fit.monte_carlo_realisations=4 --set 'fit.methods=[\"paper\"]' "
+      "--set road.softness_argument=settlement "
       "--set 'sweep={wavelength_m={from=0.8, to=1.2, count=2}, damping_kg_s={values=[2e4, 1e5]}}'",
       "cd " + cwd.string() + " &&");
   INFO(r.err);
@@ -29,6 +30,12 @@ TEST_CASE("report anywhere: the default job runs from a directory without sample
   REQUIRE(fs::exists(cwd / "report" / "index.html"));
   const auto fit = nlohmann::json::parse(slurp(cwd / "report" / "data" / "fit.json"));
   CHECK(fit["source"] == "built-in synthetic data");
+  // fit.methods chose the methods; the page copes with the paper method alone.
+  CHECK(fit["methods"].size() == 1);
+  CHECK(fit["methods"].contains("paper"));
+  // data/phase.json holds the height reading's map, and says so whatever the configuration.
+  const auto phase = nlohmann::json::parse(slurp(cwd / "report" / "data" / "phase.json"));
+  CHECK(phase["softness_argument"] == "height");
   const std::string sample =
       slurp(fs::path(WASHBOARD_SOURCE_DIR) / "samples" / "consolidation_synthetic.csv");
   REQUIRE(washboard::fit::synthesize_csv(washboard::fit::SynthRecipe{}) == sample);
