@@ -26,26 +26,27 @@ foreach(stage fit sim render report app)
     WASHBOARD_SOURCE_DIR="${WASHBOARD_SOURCE_DIR}"
     WASHBOARD_BINARY="$<TARGET_FILE:washboard>"
     WASHBOARD_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
-  # Discovered twice, split by the [slow] tag: Catch2 2.13 does not turn tags into labels.
   # "~[.]" keeps hidden helper tests (run by other tests as child processes) out of CTest.
   catch_discover_tests(test_${stage}
-    TEST_SPEC "~[slow]~[.]"
+    TEST_SPEC "~[.]"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    TEST_PREFIX "${stage}: "
+    TEST_PREFIX "${stage}:"
     PROPERTIES LABELS ${stage})
-  catch_discover_tests(test_${stage}
-    TEST_SPEC "[slow]~[.]"
-    TEST_LIST test_${stage}_slow_tests
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    TEST_PREFIX "${stage}: ")
-  # Two labels cannot pass through catch_discover_tests' PROPERTIES (the list is split into
-  # property/value pairs), so they are set by a CTest include that runs after discovery.
-  set(slow_labels "${CMAKE_CURRENT_BINARY_DIR}/test_${stage}_slow_labels.cmake")
-  file(WRITE "${slow_labels}"
-    "if(test_${stage}_slow_tests)\n"
-    "  set_tests_properties(\${test_${stage}_slow_tests} PROPERTIES LABELS \"${stage};slow\")\n"
-    "endif()\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${slow_labels}")
+  # Catch2 2.13 does not turn tags into labels: tests tagged [slow] get the label "slow" from
+  # a CTest include that asks the executable for them (after discovery, so the tests exist).
+  # Not a second catch_discover_tests: that warns "contains no tests" while none is slow.
+  file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/test_${stage}_slow_labels.cmake"
+    CONTENT "execute_process(COMMAND \"$<TARGET_FILE:test_${stage}>\" \"[slow]~[.]\"
+  --list-test-names-only OUTPUT_VARIABLE names ERROR_QUIET)
+string(REPLACE \"\\n\" \";\" names \"\${names}\")
+foreach(name IN LISTS names)
+  if(name)
+    set_tests_properties(\"${stage}:\${name}\" PROPERTIES LABELS \"${stage};slow\")
+  endif()
+endforeach()
+")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+    "${CMAKE_CURRENT_BINARY_DIR}/test_${stage}_slow_labels.cmake")
 endforeach()
 
 # Regression replay of the fuzz targets' findings (label "fuzz"); the libFuzzer targets
