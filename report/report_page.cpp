@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/figures.h"
+#include "report/number_format.h"
 #include "report/output_files.h"
 #include "report/sha256.h"
 #include "sim/case_json.h"
@@ -41,10 +42,7 @@ std::string fmt(const char* format, double v) {
 }
 
 std::string with_sigma(const fit::Estimate& e) {
-  if (!std::isfinite(e.value)) return "n/a";
-  std::string s = table_number(e.value);
-  s += e.sigma ? " ± " + table_number(*e.sigma) : " (σ n/a)";
-  return s;
+  return with_uncertainty(e.value, e.sigma ? *e.sigma : std::nan(""));
 }
 
 std::string minutes_label(double t_s) {
@@ -613,10 +611,10 @@ std::vector<Finding> findings(const ReportData& d, const std::vector<FigureEntry
                        with_sigma(paper.vehicle.gamma_b) + " (delta method)." + other +
                        (paper.monte_carlo && paper.vehicle.dHc_mm.sigma
                             ? " For δH_c at P_v the delta method gives ±" +
-                                  table_number(*paper.vehicle.dHc_mm.sigma) +
+                                  uncertainty(*paper.vehicle.dHc_mm.sigma) +
                                   " mm, but the Monte-Carlo spread is " +
-                                  table_number(paper.monte_carlo->sigma[4]) + " mm (robust " +
-                                  table_number(paper.monte_carlo->sigma_robust[4]) +
+                                  uncertainty(paper.monte_carlo->sigma[4]) + " mm (robust " +
+                                  uncertainty(paper.monte_carlo->sigma_robust[4]) +
                                   " mm): δH_c = (γ_b − γ_a)/(α − β) is far from linear where β is "
                                   "this uncertain, so its "
                                   "delta-method σ is overconfident for the paper method."
@@ -806,8 +804,10 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
       row.set("method", m.name);
       row.set("parameter", law.parameter);
       for (int a = 0; a < 3; ++a) {
-        std::string cell = table_number(law.coefficients_P[a]);
-        if (law.covariance_P) cell += " ± " + table_number(std::sqrt((*law.covariance_P)[a][a]));
+        const std::string cell =
+            law.covariance_P
+                ? with_uncertainty(law.coefficients_P[a], std::sqrt((*law.covariance_P)[a][a]))
+                : table_number(law.coefficients_P[a]);
         row.set("c" + std::to_string(a), cell);
       }
       std::string loads;
@@ -837,9 +837,11 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
     for (const fit::MethodResult& m : d.fit.methods) {
       const fit::Estimate& e = param_of(m.vehicle, k);
       data cell;
-      cell.set("value", table_number(e.value));
-      cell.set("sigma", e.sigma ? table_number(*e.sigma) : "n/a");
-      cell.set("mc_sigma", m.monte_carlo ? table_number(m.monte_carlo->sigma[k]) : "—");
+      const RoundedPair rounded = round_to_uncertainty(e.value, e.sigma ? *e.sigma : std::nan(""));
+      const std::string power = rounded.exponent == 0 ? "" : "e" + std::to_string(rounded.exponent);
+      cell.set("value", rounded.value + power);
+      cell.set("sigma", rounded.sigma == "n/a" ? "n/a" : rounded.sigma + power);
+      cell.set("mc_sigma", m.monte_carlo ? uncertainty(m.monte_carlo->sigma[k]) : "—");
       cell.set("distance",
                truth && e.sigma && *e.sigma > 0
                    ? fmt("%.2f", std::fabs(e.value - truth_of(d.fit.truth->vehicle, k)) / *e.sigma)

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/image.h"
+#include "report/number_format.h"
 #include "report/report_page.h"
 #include "run_washboard.h"
 
@@ -140,8 +141,9 @@ static void check_tables(const fs::path& dir) {
     for (const char* p : {"alpha", "beta", "gamma_a", "gamma_b", "dHc_mm"}) {
       const json& e = load[p];
       if (!e["value"].is_number() || !e["sigma"].is_number()) continue;
-      const std::string cell = washboard::report::table_number(e["value"].get<double>()) + " ± " +
-                               washboard::report::table_number(e["sigma"].get<double>());
+      // Two significant digits of sigma, the value to the same place (the page's rule).
+      const std::string cell = washboard::report::with_uncertainty(e["value"].get<double>(),
+                                                                   e["sigma"].get<double>());
       INFO(load["mass_kg"] << " " << p << ": " << cell);
       CHECK(html.find("<td>" + cell + "</td>") != std::string::npos);
       ++checked;
@@ -153,8 +155,9 @@ static void check_tables(const fs::path& dir) {
       const json& e = method["vehicle"][p];
       if (!e["value"].is_number()) continue;
       INFO(name << " vehicle " << p);
-      CHECK(html.find("<td>" + washboard::report::table_number(e["value"].get<double>()) +
-                      "</td>") != std::string::npos);
+      const auto rounded = washboard::report::round_to_uncertainty(
+          e["value"].get<double>(), e["sigma"].is_number() ? e["sigma"].get<double>() : 0.0);
+      CHECK(html.find("<td>" + rounded.value + "</td>") != std::string::npos);
     }
   }
   // And summary.json's vehicle table is fit.json's.

@@ -1,0 +1,25 @@
+// Numbers as a scientist writes them in prose and tables: an uncertainty with two significant
+// digits, its value rounded to the same decimal place (0.1607 ± 0.0013, not 0.1607 ±
+// 0.001312). Files (JSON, CSV) keep full precision; only the page uses these.
+#pragma once
+
+#include <string>
+
+namespace washboard::report {
+
+// A value and its uncertainty as two strings with the same decimals, e.g. {"5.8", "2.6"};
+// very large or small magnitudes share one power of ten: {"1.23", "0.45", -6} for
+// (1.23 ± 0.45)·10⁻⁶. Non-finite or non-positive sigma: the value alone ("%.4g") and "n/a".
+struct RoundedPair {
+  std::string value, sigma;
+  int exponent = 0;  // both are to be read times 10^exponent
+};
+RoundedPair round_to_uncertainty(double value, double sigma);
+
+// "5.8 ± 2.6", "(1.23 ± 0.45)·10⁻⁶"; "n/a" for a non-finite value, "v (σ n/a)" without sigma.
+std::string with_uncertainty(double value, double sigma);
+
+// An uncertainty alone, to two significant digits ("0.0013", "19", "1.2·10⁻⁸").
+std::string uncertainty(double sigma);
+
+}  // namespace washboard::report
