@@ -542,18 +542,20 @@ void read_fit(const toml::table& root, Config& c) {
   TableReader r(*t, "fit.", kFitKeys);
   c.fit.data_file = r.path("data", "");
   c.fit.synth_recipe_file = r.path("synth_recipe", "");
-  c.fit.methods = read_fit_methods(r, *t, c.fit.methods);
-  c.fit.exclude_masses_kg = r.numbers("exclude_masses_kg", c.fit.exclude_masses_kg);
-  for (double m : c.fit.exclude_masses_kg) {
+  fit::FitOptions& o = c.fit.options;
+  o.methods = read_fit_methods(r, *t, o.methods);
+  o.exclude_masses_kg = r.numbers("exclude_masses_kg", o.exclude_masses_kg);
+  for (double m : o.exclude_masses_kg) {
     if (!(m > 0)) fail(*t->get("exclude_masses_kg"), "fit.exclude_masses_kg must hold masses > 0");
   }
   // 3: a line through 2 points has no residual, and so no uncertainty.
-  c.fit.right_points = static_cast<int>(r.integer("right_points", c.fit.right_points, 3));
-  c.fit.left_points = static_cast<int>(r.integer("left_points", c.fit.left_points, 3));
-  c.fit.monte_carlo_realisations =
-      static_cast<int>(r.integer("monte_carlo_realisations", c.fit.monte_carlo_realisations, 0));
-  c.fit.monte_carlo_seed = r.integer("monte_carlo_seed", c.fit.monte_carlo_seed, 0,
-                                     std::numeric_limits<long long>::max());
+  o.right_points = static_cast<int>(r.integer("right_points", o.right_points, 3));
+  o.left_points = static_cast<int>(r.integer("left_points", o.left_points, 3));
+  o.monte_carlo_realisations =
+      static_cast<int>(r.integer("monte_carlo_realisations", o.monte_carlo_realisations, 0));
+  o.monte_carlo_seed = static_cast<std::uint64_t>(
+      r.integer("monte_carlo_seed", static_cast<long long>(o.monte_carlo_seed), 0,
+                std::numeric_limits<long long>::max()));
   r.finish();
 }
 

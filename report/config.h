@@ -53,12 +53,10 @@ inline constexpr const char* kBuiltinDataName = "built-in synthetic data";
 
 struct FitConfig {
   std::string data_file;  // consolidation CSV; absolute; empty: the built-in synthetic data
-  std::vector<std::string> methods{"paper", "global-ode"};  // which fit methods run
-  std::vector<double> exclude_masses_kg{0.4};
-  int right_points = 10;
-  int left_points = 6;
-  int monte_carlo_realisations = 200;
-  long long monte_carlo_seed = 1;
+  // methods, exclude_masses_kg, right_points, left_points, monte_carlo_realisations and
+  // monte_carlo_seed as [fit] sets them; the vehicle pressure is set from [vehicle] when the
+  // fit runs. Their defaults are fit::FitOptions' (a test checks the built-in TOML agrees).
+  fit::FitOptions options;
   // The recipe synthetic data came from (Monte-Carlo re-fit, truth columns); empty: the
   // built-in recipe, which samples/synthetic.toml spells out.
   std::string synth_recipe_file;

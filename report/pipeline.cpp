@@ -63,13 +63,7 @@ fit::Dataset load_consolidation_data(const std::string& data_file) {
 
 fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
   const fit::Dataset data = load_consolidation_data(data_file);
-  fit::FitOptions options;
-  options.exclude_masses_kg = config.fit.exclude_masses_kg;
-  options.right_points = config.fit.right_points;
-  options.left_points = config.fit.left_points;
-  options.monte_carlo_realisations = config.fit.monte_carlo_realisations;
-  options.monte_carlo_seed = static_cast<std::uint64_t>(config.fit.monte_carlo_seed);
-  options.methods = config.fit.methods;
+  fit::FitOptions options = config.fit.options;
   options.vehicle_pressure_Pa =
       config.vehicle.mass_kg * fit::kStandardGravity_m_s2 / config.vehicle.contact_area_m2;
   // The truth is known only for data this recipe made: same seed, said so in the header.

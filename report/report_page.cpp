@@ -249,7 +249,7 @@ void consolidation_figures(const ReportData& d, FigureWriter& out) {
     laws.panels.push_back(std::move(panel));
   }
   std::string excluded;
-  for (double m : d.config.fit.exclude_masses_kg)
+  for (double m : d.config.fit.options.exclude_masses_kg)
     excluded += (excluded.empty() ? "" : ", ") + fmt("%g", m) + " kg";
   out.add(
       render::plaw_figure(laws, {1400, 1050}),
@@ -858,7 +858,7 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
            "the shipped data were generated from; each method's estimate comes from those data. σ "
            "(delta) is "
            "propagated from the fit covariances; σ (Monte Carlo) is the spread over re-fits of " +
-               std::to_string(d.config.fit.monte_carlo_realisations) +
+               std::to_string(d.config.fit.options.monte_carlo_realisations) +
                " noise realisations of the synthetic recipe.");
 
   data stat_rows{data::type::list};

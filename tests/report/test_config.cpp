@@ -96,6 +96,18 @@ TEST_CASE("config: samples/paper.toml and the built-in defaults agree key by key
   CHECK(tc.str() != tb.str());
 }
 
+TEST_CASE("config: the built-in [fit] values are fit::FitOptions' defaults", "[config]") {
+  const washboard::fit::FitOptions built_in = wr::load_config("", {}).fit.options, defaults;
+  CHECK(built_in.methods == defaults.methods);
+  CHECK(built_in.exclude_masses_kg == defaults.exclude_masses_kg);
+  CHECK(built_in.right_points == defaults.right_points);
+  CHECK(built_in.left_points == defaults.left_points);
+  CHECK(built_in.monte_carlo_realisations == defaults.monte_carlo_realisations);
+  CHECK(built_in.monte_carlo_seed == defaults.monte_carlo_seed);
+  // The vehicle pressure is computed from [vehicle] when the fit runs: M g / S.
+  CHECK(defaults.vehicle_pressure_Pa == Approx(1000 * 9.80665 / 0.16).epsilon(1e-6));
+}
+
 TEST_CASE("config: a key that would be ignored is refused", "[config]") {
   CHECK(error_of("", {"softness.alpha_per_mm=0"}) ==
         "--set softness.alpha_per_mm=0: softness.alpha_per_mm is used only with softness.source "
@@ -107,8 +119,8 @@ TEST_CASE("config: a key that would be ignored is refused", "[config]") {
 }
 
 TEST_CASE("config: fit.methods selects the fit methods and is validated", "[config]") {
-  CHECK(wr::load_config("", {}).fit.methods == std::vector<std::string>{"paper", "global-ode"});
-  CHECK(wr::load_config("", {"fit.methods=[\"paper\"]"}).fit.methods ==
+  CHECK(wr::load_config("", {}).fit.options.methods == std::vector<std::string>{"paper", "global-ode"});
+  CHECK(wr::load_config("", {"fit.methods=[\"paper\"]"}).fit.options.methods ==
         std::vector<std::string>{"paper"});
   CHECK(error_of("", {"fit.methods=[\"global-ode\"]"}).find("must include \"paper\"") !=
         std::string::npos);
