@@ -466,7 +466,14 @@ double truth_of(const fit::TruthParameters& t, int k) {
                   : t.dHc_mm;
 }
 
-const double kTable1[5] = {0.0900, 3.92, -8.64, 26.7, -9.23};
+// Table 1 of the paper, from the one place it is written (sim's default law); its δH_c is
+// where the two lines cross (the paper prints it rounded, -9.23 mm).
+double table1(int k) {
+  const sim::SoftnessLaw t;
+  const double values[5] = {t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b,
+                            (t.gamma_b - t.gamma_a) / (t.alpha_per_mm - t.beta_per_mm)};
+  return values[k];
+}
 const char* const kVehicleParams[5] = {"α [1/mm]", "β [1/mm]", "γ_a", "γ_b", "δH_c [mm]"};
 const char* const kVehicleKeys[5] = {"alpha", "beta", "gamma_a", "gamma_b", "dHc_mm"};
 
@@ -707,7 +714,7 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
   json vehicle;
   vehicle["pressure_Pa"] = paper_method(d).vehicle.pressure_Pa;
   json table1 = json::object();
-  for (int k = 0; k < 5; ++k) table1[kVehicleKeys[k]] = kTable1[k];
+  for (int k = 0; k < 5; ++k) table1[kVehicleKeys[k]] = report::table1(k);
   vehicle["table1"] = table1;
   if (d.fit.truth) {
     json truth = json::object();
@@ -830,7 +837,7 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
   for (int k = 0; k < 5; ++k) {
     data row;
     row.set("parameter", kVehicleParams[k]);
-    row.set("table1", table_number(kTable1[k]));
+    row.set("table1", table_number(report::table1(k)));
     const bool truth = d.fit.truth.has_value();
     row.set("truth", truth ? table_number(truth_of(d.fit.truth->vehicle, k)) : "—");
     data cells{data::type::list};
