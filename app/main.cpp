@@ -150,6 +150,7 @@ struct FitCommand {
         ->required();
     cmd->add_option("--out", out_dir, "Output directory")->required();
     cmd->callback([this] {
+      wr::install_interrupt_handlers();
       std::printf("%s\n", wr::run_fit_command(config.load(), data_file, out_dir).c_str());
     });
   }
@@ -252,6 +253,8 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     return error(kBadInput, e.what());
   } catch (const wr::Interrupted& e) {
+    return error(130, e.what());
+  } catch (const washboard::fit::Interrupted& e) {
     return error(130, e.what());
   } catch (const washboard::sim::SolverError& e) {
     return error(kFailedComputation, e.what());

@@ -142,8 +142,8 @@ Dataset parse_consolidation_csv(std::string_view text, const std::string& name) 
                                  std::string(kHeader) + "')");
         }
         throw InputError(name, line_no,
-                         "header row has " + std::to_string(cols.size()) +
-                             " columns, expected exactly '" + std::string(kHeader) + "'");
+                         "header row has " + count_noun(static_cast<long>(cols.size()), "column") +
+                             ", expected exactly '" + std::string(kHeader) + "'");
       }
       have_header = true;
       header_line = line_no;

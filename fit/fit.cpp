@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <mutex>
 #include <numeric>
+
+#include <glog/logging.h>
 
 #include "fit/fit_internal.h"
 
@@ -11,7 +15,59 @@ namespace washboard::fit {
 
 namespace detail {
 
+namespace {
+
+// glog's threshold, raised once: Ceres logs some failures (an evaluation that failed, a
+// rank-deficient covariance) through glog whatever logging_type says. Nothing below FATAL
+// is written, and glog is not initialised, so it opens no log files either.
+void silence_glog() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    FLAGS_stderrthreshold = google::GLOG_FATAL;
+    FLAGS_logtostderr = false;
+  });
+}
+
+// Stops the solver at the next iteration once the flag is set.
+class StopCallback : public ceres::IterationCallback {
+ public:
+  explicit StopCallback(const std::atomic<bool>* stop) : stop_(stop) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return stop_->load() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const std::atomic<bool>* stop_;
+};
+
+// The R factor of the QR factorisation of the Jacobian at the current parameters (k
+// columns, at most k rows), accumulated one residual block at a time: R is that of [R; J_b].
+Eigen::MatrixXd jacobian_r(ceres::Problem& problem, int k) {
+  std::vector<ceres::ResidualBlockId> ids;
+  problem.GetResidualBlocks(&ids);
+  Eigen::MatrixXd R(0, k);
+  ceres::Problem::EvaluateOptions eo;
+  for (ceres::ResidualBlockId id : ids) {
+    eo.residual_blocks = {id};
+    ceres::CRSMatrix crs;
+    problem.Evaluate(eo, nullptr, nullptr, nullptr, &crs);
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(R.rows() + crs.num_rows, k);
+    S.topRows(R.rows()) = R;
+    for (int r = 0; r < crs.num_rows; ++r)
+      for (int i = crs.rows[r]; i < crs.rows[r + 1]; ++i)
+        S(R.rows() + r, crs.cols[i]) = crs.values[i];
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(S);
+    const Eigen::Index m = std::min<Eigen::Index>(S.rows(), k);
+    R = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
+  }
+  return R;
+}
+
+}  // namespace
+
 ceres::Solver::Options quiet_solver_options(int max_iterations) {
+  silence_glog();
   ceres::Solver::Options o;
   o.linear_solver_type = ceres::DENSE_QR;
   o.logging_type = ceres::SILENT;
@@ -22,6 +78,10 @@ ceres::Solver::Options quiet_solver_options(int max_iterations) {
   o.gradient_tolerance = 1e-14;
   o.parameter_tolerance = 1e-12;
   return o;
+}
+
+void check_stop(const std::atomic<bool>* stop) {
+  if (stop && stop->load()) throw Interrupted("the fit was interrupted");
 }
 
 Matrix to_matrix(const Eigen::MatrixXd& m) {
@@ -39,7 +99,8 @@ Matrix correlation_of(const Eigen::MatrixXd& cov) {
 }
 
 Solved solve_and_cover(ceres::Problem& problem, double* block, int k, int n, bool stated_errors,
-                       std::vector<std::string> names, int max_iterations) {
+                       std::vector<std::string> names, int max_iterations,
+                       const std::atomic<bool>* stop) {
   Solved out;
   FitStatistics& st = out.statistics;
   st.points = n;
@@ -47,10 +108,20 @@ Solved solve_and_cover(ceres::Problem& problem, double* block, int k, int n, boo
   st.parameter_names = std::move(names);
   st.covariance_scaling = stated_errors ? "stated_errors" : "scaled_by_residual_variance";
 
+  ceres::Solver::Options options = quiet_solver_options(max_iterations);
+  StopCallback stop_callback(stop);
+  if (stop) options.callbacks.push_back(&stop_callback);
   ceres::Solver::Summary summary;
-  ceres::Solve(quiet_solver_options(max_iterations), &problem, &summary);
+  ceres::Solve(options, &problem, &summary);
+  check_stop(stop);
   out.params.assign(block, block + k);
   st.iterations = static_cast<int>(summary.iterations.size());
+  st.message = summary.message;
+  // A failed solve leaves a final_cost of -1: no statistics then, rather than chi2 = -2.
+  if (!summary.IsSolutionUsable() || !(summary.final_cost >= 0)) {
+    st.status = "not_converged";
+    return out;
+  }
   const double chi2 = 2.0 * summary.final_cost;  // Ceres' cost is half the sum of squares
   st.chi2 = chi2;
   const int dof = n - k;
@@ -63,13 +134,14 @@ Solved solve_and_cover(ceres::Problem& problem, double* block, int k, int n, boo
     st.aic = n * std::log(chi2 / n) + 2.0 * k;
     st.bic = n * std::log(chi2 / n) + k * std::log(static_cast<double>(n));
   }
-  if (summary.termination_type != ceres::CONVERGENCE || !summary.IsSolutionUsable()) {
+  if (summary.termination_type != ceres::CONVERGENCE) {
     st.status = "not_converged";
     return out;
   }
   for (double v : out.params)
     if (!std::isfinite(v)) {
       st.status = "not_converged";
+      st.message += " (a parameter is not finite)";
       return out;
     }
   if (!stated_errors && dof <= 0) {
@@ -77,37 +149,19 @@ Solved solve_and_cover(ceres::Problem& problem, double* block, int k, int n, boo
     return out;
   }
 
-  // Ceres' own rank test logs to stderr through glog; the same test done here first keeps a
-  // rank-deficient fit a quiet status. (Ceres compares the eigenvalues of J'J, i.e. squared
-  // singular values of J, with min_reciprocal_condition_number.)
-  {
-    ceres::CRSMatrix crs;
-    problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &crs);
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
-    for (int r = 0; r < crs.num_rows; ++r)
-      for (int i = crs.rows[r]; i < crs.rows[r + 1]; ++i) J(r, crs.cols[i]) = crs.values[i];
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
-    const double smax = sv.size() ? sv(0) : 0, smin = sv.size() ? sv(sv.size() - 1) : 0;
-    if (sv.size() < k || !(smax > 0) || (smin / smax) * (smin / smax) < 1e-14) {
-      st.status = "rank_deficient";
-      return out;
-    }
-  }
-  ceres::Covariance::Options co;
-  co.algorithm_type = ceres::DENSE_SVD;
-  co.num_threads = 1;
-  ceres::Covariance cov(co);
-  std::vector<std::pair<const double*, const double*>> blocks{{block, block}};
-  if (!cov.Compute(blocks, &problem)) {
+  // J = Q R and R = U S V', so the covariance (J'J)^-1 is V S^-2 V'. The rank test is Ceres'
+  // (DENSE_SVD): the eigenvalues of J'J, i.e. squared singular values, against
+  // min_reciprocal_condition_number = 1e-14.
+  const Eigen::MatrixXd R = jacobian_r(problem, k);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const double smax = sv.size() ? sv(0) : 0, smin = sv.size() ? sv(sv.size() - 1) : 0;
+  if (sv.size() < k || !(smax > 0) || (smin / smax) * (smin / smax) < 1e-14) {
     st.status = "rank_deficient";
     return out;
   }
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(k, k);
-  if (!cov.GetCovarianceBlock(block, block, c.data())) {
-    st.status = "rank_deficient";
-    return out;
-  }
-  Eigen::MatrixXd cm = c;
+  const Eigen::VectorXd inv_s2 = sv.array().square().inverse();
+  Eigen::MatrixXd cm = svd.matrixV() * inv_s2.asDiagonal() * svd.matrixV().transpose();
   if (!stated_errors) cm *= chi2 / dof;
   for (int i = 0; i < k; ++i)
     if (!(cm(i, i) > 0) || !std::isfinite(cm(i, i))) {
@@ -188,6 +242,12 @@ std::vector<PressureLaw> laws_to_plaws(const LawSet& laws, const std::vector<dou
   return out;
 }
 
+std::string kg(double mass_kg) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g kg", mass_kg);
+  return buffer;
+}
+
 bool is_excluded(double mass_kg, const FitOptions& options) {
   for (double m : options.exclude_masses_kg)
     if (std::abs(m - mass_kg) <= 1e-9 * std::max(1.0, std::abs(m))) return true;
@@ -205,7 +265,8 @@ struct LineResidual {
   }
 };
 
-LineFit fit_line(const std::vector<SoftnessPoint>& pts, const std::vector<int>& idx) {
+LineFit fit_line(const std::vector<SoftnessPoint>& pts, const std::vector<int>& idx,
+                 const std::atomic<bool>* stop) {
   LineFit lf;
   double block[2] = {0, 0};
   double ymean = 0;
@@ -223,7 +284,7 @@ LineFit fit_line(const std::vector<SoftnessPoint>& pts, const std::vector<int>& 
                                  new LineResidual{pts[i].dH_mid_mm, pts[i].log10_c}),
                              nullptr, block);
   Solved s = solve_and_cover(problem, block, 2, static_cast<int>(idx.size()), false,
-                             {"slope", "intercept"});
+                             {"slope", "intercept"}, 100, stop);
   lf.slope = s.params[0];
   lf.intercept = s.params[1];
   if (s.covariance) {
@@ -268,9 +329,9 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
     const int np = static_cast<int>(lr.points.size());
     if (np < options.right_points + options.left_points)
       throw InputError(data.source, load.first_line,
-                       "load " + std::to_string(load.mass_kg) + " kg gives " + std::to_string(np) +
-                           " softness points (" + std::to_string(lr.dropped) +
-                           " intervals did not settle); the paper method needs " +
+                       "load " + kg(load.mass_kg) + " gives " + count_noun(np, "softness point") +
+                           " (" + count_noun(lr.dropped, "interval") +
+                           " did not settle); the paper method needs " +
                            std::to_string(options.right_points + options.left_points));
     std::vector<int> order(np);
     std::iota(order.begin(), order.end(), 0);
@@ -280,8 +341,12 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
     std::vector<int> left(order.end() - options.left_points, order.end());
     for (int i : right) lr.points[i].right = true;
     for (int i : left) lr.points[i].left = true;
-    lr.right = fit_line(lr.points, right);
-    lr.left = fit_line(lr.points, left);
+    lr.right = fit_line(lr.points, right, options.stop);
+    lr.left = fit_line(lr.points, left, options.stop);
+    for (const auto& [side, line] : {std::pair{"right", &lr.right}, std::pair{"left", &lr.left}})
+      if (m.failure.empty() && !lr.excluded && line->statistics.status == "not_converged")
+        m.failure = "load " + kg(load.mass_kg) + ": the " + side +
+                    " line did not converge (Ceres: " + line->statistics.message + ")";
     lr.alpha.value = lr.right.slope;
     lr.gamma_a.value = lr.right.intercept;
     lr.beta.value = lr.left.slope;
@@ -339,8 +404,9 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
     }
   };
   if (nl < 3) {
-    m.status = "insufficient_loads: " + std::to_string(nl) +
-               " included loads have determinable line fits; a quadratic P-law needs 3";
+    m.status = "insufficient_loads: " + count_noun(nl, "included load") +
+               (nl == 1 ? " has" : " have") + " determinable line fits; a quadratic P-law needs 3";
+    if (m.failure.empty()) m.failure = m.status;
     for (auto& s : law_stats) s.status = "insufficient_loads";
     m.plaws = laws_to_plaws(laws, used_masses, law_stats);
     for (auto& pl : m.plaws)
@@ -360,7 +426,7 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
                                    new QuadResidual{lr.pressure_Pa / scale, e.value, *e.sigma}),
                                nullptr, c);
     }
-    Solved s = solve_and_cover(problem, c, 3, nl, true, {"c0", "c1", "c2"});
+    Solved s = solve_and_cover(problem, c, 3, nl, true, {"c0", "c1", "c2"}, 100, options.stop);
     for (int i = 0; i < 3; ++i) laws.theta[3 * q + i] = s.params[i];
     law_stats[q] = s.statistics;
     if (!s.covariance) {
@@ -400,9 +466,13 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
     laws.covariance = C;
   }
   m.plaws = laws_to_plaws(laws, used_masses, law_stats);
-  for (int q = 0; q < 4; ++q)
+  for (int q = 0; q < 4; ++q) {
     if (law_stats[q].status != "ok")
       m.status = std::string(kParamNames[q]) + " P-law: " + law_stats[q].status;
+    if (m.failure.empty() && law_stats[q].status == "not_converged")
+      m.failure = std::string("the ") + kParamNames[q] +
+                  " P-law did not converge (Ceres: " + law_stats[q].message + ")";
+  }
 
   m.vehicle = vehicle_estimate(laws, options.vehicle_pressure_Pa);
 
@@ -450,6 +520,38 @@ std::vector<SoftnessPoint> softness_points(const Load& load, int* dropped) {
   return out;
 }
 
+namespace detail {
+
+Dataset thinned_for_start(const Dataset& data) {
+  Dataset thin;
+  thin.source = data.source;
+  thin.specimen_diameter_m = data.specimen_diameter_m;
+  thin.specimen_height_m = data.specimen_height_m;
+  thin.synthetic = data.synthetic;
+  for (const Load& load : data.loads) {
+    Load kept{load.mass_kg, load.pressure_Pa, {}, load.first_line};
+    for (const Reading& r : load.readings)
+      if (kept.readings.empty() || r.time_s >= 1.25 * kept.readings.back().time_s)
+        kept.readings.push_back(r);
+    thin.loads.push_back(std::move(kept));
+  }
+  return thin;
+}
+
+std::size_t reading_count(const Dataset& data) {
+  std::size_t n = 0;
+  for (const Load& load : data.loads) n += load.readings.size();
+  return n;
+}
+
+}  // namespace detail
+
+void require_success(const FitReport& report) {
+  for (const MethodResult& m : report.methods)
+    if (!m.failure.empty())
+      throw FitError(report.source + ": fit method " + m.name + ": " + m.failure);
+}
+
 const MethodResult& FitReport::method(const std::string& name) const {
   for (const auto& m : methods)
     if (m.name == name) return m;
@@ -486,10 +588,16 @@ FitReport fit_consolidation(const Dataset& data, const FitOptions& options,
     if (!detail::is_excluded(l.mass_kg, options)) ++included;
   if (included < 3)
     throw InputError(data.source, 0,
-                     "the data have " + std::to_string(data.loads.size()) + " loads, " +
-                         std::to_string(included) +
-                         " of them not excluded by fit.exclude_masses_kg; the quadratic P-laws "
-                         "need at least 3");
+                     "the data have " + count_noun(static_cast<long>(data.loads.size()), "load") +
+                         ", " + std::to_string(included) +
+                         " of them not excluded by "
+                         "fit.exclude_masses_kg; the quadratic P-laws need at least 3");
+  if (!(options.global_smooth_min_width_log10c > 0))
+    throw InputError(data.source, 0, "the global-ode smooth-minimum width must be > 0 (log10 c)");
+  if (!(options.global_ode_rtol > 0 && options.global_ode_rtol <= 1e-3))
+    throw InputError(data.source, 0, "the global-ode integrator tolerance must be in (0, 1e-3]");
+  if (options.monte_carlo_realisations < 0)
+    throw InputError(data.source, 0, "fit.monte_carlo_realisations must be >= 0");
   bool has_paper = false;
   for (const auto& name : options.methods) {
     if (name == kMethodPaper)
@@ -511,13 +619,22 @@ FitReport fit_consolidation(const Dataset& data, const FitOptions& options,
   using clock = std::chrono::steady_clock;
   auto run_all = [&](const Dataset& d, std::vector<MethodResult>& out) {
     auto t0 = clock::now();
-    MethodResult paper = detail::fit_paper(d, rep.options);
-    paper.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
-    out.push_back(paper);
+    out.push_back(detail::fit_paper(d, rep.options));
+    out.back().wall_s = std::chrono::duration<double>(clock::now() - t0).count();
     for (const auto& name : rep.options.methods) {
       if (name != kMethodGlobalOde) continue;
       t0 = clock::now();
-      MethodResult g = detail::fit_global_ode(d, rep.options, paper);
+      const MethodResult& paper = out.front();
+      const Dataset thin = detail::thinned_for_start(d);
+      std::optional<MethodResult> start;
+      if (detail::reading_count(thin) < detail::reading_count(d)) {
+        try {
+          start = detail::fit_paper(thin, rep.options);
+        } catch (const InputError&) {
+          // Too few points once thinned: start from the fit of all readings.
+        }
+      }
+      MethodResult g = detail::fit_global_ode(d, rep.options, paper, start ? *start : paper);
       g.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
       out.push_back(std::move(g));
     }
@@ -541,12 +658,15 @@ FitReport fit_consolidation(const Dataset& data, const FitOptions& options,
       std::vector<int> failed(nm, 0);
       std::vector<double> wall(nm, 0);
       for (int r = 0; r < R; ++r) {
+        detail::check_stop(options.stop);
         Dataset noisy =
             synthesize_noisy(*truth_recipe, truth, realisation_seed(options.monte_carlo_seed, r));
         noisy.source = data.source + " (Monte Carlo realisation " + std::to_string(r) + ")";
         std::vector<MethodResult> res;
         try {
           run_all(noisy, res);
+        } catch (const Interrupted&) {
+          throw;
         } catch (const std::exception&) {
           // A realisation whose data a method cannot use counts as failed for every method.
           for (auto& f : failed) ++f;

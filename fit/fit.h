@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -21,17 +22,39 @@ inline constexpr const char* kMethodPaper = "paper";
 // d(dH)/dt = -c(dH, P) P is integrated with the four quadratic P-laws as the parameters.
 inline constexpr const char* kMethodGlobalOde = "global-ode";
 
+// What fit_consolidation() is asked to do. The configuration's [fit] table fills it
+// (report/pipeline.cpp); fit_consolidation() refuses (InputError) a value out of its range.
 struct FitOptions {
+  // Loads left out of the P-laws (kept in fit.json, marked excluded), matched to 1e-9
+  // relative. Default: the paper's, the lightest load. At least 3 loads must remain.
   std::vector<double> exclude_masses_kg{0.4};
+  // Paper method: the softness points per load through which the right line (alpha,
+  // gamma_a; the largest dH) and the left line (beta, gamma_b; the smallest dH) are drawn.
+  // Default: the paper's 10 and 6. At least 3 each (a line with a stated uncertainty needs a
+  // residual degree of freedom), and a load needs right_points + left_points points.
   int right_points = 10, left_points = 6;
+  // The pressure at which the P-laws are evaluated for the road model [Pa]: vehicle mass g /
+  // contact area. Default: the paper's vehicle, 1000 kg on 0.16 m2. Must be > 0.
   double vehicle_pressure_Pa = 61291.6;
+  // Monte-Carlo re-fits of noise realisations of the synthetic recipe (only when the truth
+  // is known). Default 200; 0 skips the Monte Carlo; must be >= 0.
   int monte_carlo_realisations = 200;
+  // Seed of the realisations (any value; realisation r gets a seed mixed from it and r).
   std::uint64_t monte_carlo_seed = 1;
+  // Methods to run, from kMethodPaper and kMethodGlobalOde. The paper method always runs
+  // (it is global-ode's starting point) and comes first.
   std::vector<std::string> methods{kMethodPaper, kMethodGlobalOde};
-  // The global fit's smooth-minimum width (log10 c). Fixed, not fitted: the readings barely
-  // constrain it, and a free width trades off against the slopes.
-  double global_smooth_min_s = 0.05;
+  // global-ode: width of the smooth minimum of the two lines, in log10 c (the same law the
+  // synthetic truth uses, SynthRecipe::smooth_min_s). Fixed, not fitted: the readings barely
+  // constrain it, and a free width trades off against the slopes. Default 0.05; must be > 0.
+  double global_smooth_min_width_log10c = 0.05;
+  // global-ode: relative tolerance of the settlement integrator (dimensionless). Default
+  // 1e-9; in (0, 1e-3], since a looser one puts integration error into the residuals.
   double global_ode_rtol = 1e-9;
+  // Polled between Monte-Carlo realisations and at every solver iteration; when it reads
+  // true the fit stops and throws Interrupted. Default nullptr: never stopped. The flag is
+  // the caller's (report::interrupt_flag(), set by SIGINT/SIGTERM) and must outlive the call.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // The four softness parameters, always in this order.
@@ -45,16 +68,32 @@ struct Estimate {
   std::optional<double> sigma;  // absent when it cannot be stated (rank deficient, no dof, ...)
 };
 
+// The statistics of one least-squares fit (a line, a P-law, a whole method). A statistic
+// that does not exist (no solution, no residual degree of freedom) is NaN here and null in
+// fit.json, never a stand-in number.
 struct FitStatistics {
-  std::string status = "not_run";  // "ok", "not_converged", "rank_deficient", "no_dof", ...
-  std::string covariance_scaling;  // "scaled_by_residual_variance" or "stated_errors"
+  // "ok"; "not_converged" (Ceres stopped without converging, or no usable solution: see
+  // message); "rank_deficient" (converged, but the covariance does not exist: sigmas null);
+  // "no_dof" (as many parameters as points); "not_run"; for a method, what failed first.
+  std::string status = "not_run";
+  // Ceres' termination message (Solver::Summary::message); empty when Ceres did not run.
+  std::string message;
+  // "scaled_by_residual_variance" (unit weights; covariance times chi2 / (points -
+  // parameters)) or "stated_errors" (residuals divided by their sigmas; covariance as is).
+  std::string covariance_scaling;
+  // Residuals, free parameters, and Ceres iterations (0 when it failed before the first).
   int points = 0, parameters = 0, iterations = 0;
-  double chi2 = std::numeric_limits<double>::quiet_NaN();  // sum of squared (weighted) residuals
+  // Sum of squared residuals, weighted where the errors are stated (unit: that of the
+  // residual squared, e.g. mm2 for global-ode; dimensionless with stated errors).
+  double chi2 = std::numeric_limits<double>::quiet_NaN();
+  // chi2 / (points - parameters); NaN without a residual degree of freedom.
   double reduced_chi2 = std::numeric_limits<double>::quiet_NaN();
+  // Akaike and Bayesian information criteria (dimensionless; with unit weights the
+  // Gaussian likelihood with sigma profiled out); NaN when chi2 is.
   double aic = std::numeric_limits<double>::quiet_NaN();
   double bic = std::numeric_limits<double>::quiet_NaN();
-  std::vector<std::string> parameter_names;
-  Matrix correlation;  // empty when the covariance is not available
+  std::vector<std::string> parameter_names;  // in parameter order
+  Matrix correlation;  // parameters x parameters; empty when the covariance is not available
 };
 
 struct SoftnessPoint {
@@ -113,6 +152,10 @@ struct MonteCarloSummary {
 struct MethodResult {
   std::string name, description;
   std::string status = "ok";  // "ok" or what failed
+  // Why the method gave no usable estimate, one sentence naming the step and Ceres'
+  // termination message; empty when it did. (A rank-deficient fit is usable: its sigmas are
+  // null.) `washboard fit` exits 1 when a method has a failure.
+  std::string failure;
   std::vector<LoadResult> loads;
   std::vector<PressureLaw> plaws;  // alpha, beta, gamma_a, gamma_b
   VehicleEstimate vehicle;
@@ -147,12 +190,22 @@ struct FitReport {
 // Softness points of one load (MODEL.md section 1); `dropped` counts intervals without settlement.
 std::vector<SoftnessPoint> softness_points(const Load& load, int* dropped);
 
-// Throws InputError for data the methods cannot use (too few loads or points), FitError for a
-// failed computation. truth_recipe (nullable) enables the truth columns and the Monte Carlo.
+// Throws InputError for data the methods cannot use (too few loads or points) or options out
+// of range, FitError for a failed computation, Interrupted when options.stop was set. A
+// method that does not converge is not an exception: its MethodResult says so (failure).
+// truth_recipe (nullable) enables the truth columns and the Monte Carlo.
 FitReport fit_consolidation(const Dataset& data, const FitOptions& options,
                             const SynthRecipe* truth_recipe);
 
+// Throws FitError naming the first method with a failure and why.
+void require_success(const FitReport& report);
+
 nlohmann::json to_json(const FitReport& report);
+// fit.json's text: to_json() indented, with each flat array of numbers on one line (a
+// per-point column on a line per element would take most of the file).
+std::string to_json_text(const FitReport& report);
+// That reformatting alone, for any JSON text nlohmann::json::dump(indent) wrote.
+std::string compact_number_arrays(const std::string& json_text);
 
 // A method's vehicle law from a fit.json, for the simulation's softness law.
 struct VehicleLaw {

@@ -29,6 +29,7 @@ struct LoadOdeResidual {
       return settlement_rate_mm_s<T>(y, q[kAlpha], q[kGammaA], q[kBeta], q[kGammaB], P, sw);
     };
     try {
+      // The budget is steps between readings; integrate_dp45 adds one per reading.
       const std::vector<T> y = integrate_dp45<T>(rate, times, T(0.0), rtol, 1e-12, nullptr, 20000);
       for (std::size_t i = 0; i < y.size(); ++i) res[i] = y[i] - readings[i];
     } catch (const std::exception&) {
@@ -41,13 +42,13 @@ struct LoadOdeResidual {
 }  // namespace
 
 MethodResult fit_global_ode(const Dataset& data, const FitOptions& options,
-                            const MethodResult& start) {
+                            const MethodResult& paper, const MethodResult& start) {
   MethodResult m;
   m.name = kMethodGlobalOde;
   m.description =
       "One fit of all readings of the included loads: d(dH)/dt = -c(dH,P) P integrated "
       "(adaptive Dormand-Prince), log10 c the smooth minimum (s = " +
-      std::to_string(options.global_smooth_min_s) +
+      std::to_string(options.global_smooth_min_width_log10c) +
       ") of the two lines, the four parameters quadratics in P (12 parameters); unit weights, "
       "covariance scaled by the residual variance.";
   m.vehicle.pressure_Pa = options.vehicle_pressure_Pa;
@@ -62,7 +63,7 @@ MethodResult fit_global_ode(const Dataset& data, const FitOptions& options,
       start_ok = start_ok && std::isfinite(laws.theta[3 * q + i]);
     }
   // Loads for the per-load report; only included ones enter the fit.
-  for (const LoadResult& sl : start.loads) {
+  for (const LoadResult& sl : paper.loads) {
     LoadResult lr;
     lr.mass_kg = sl.mass_kg;
     lr.pressure_Pa = sl.pressure_Pa;
@@ -77,6 +78,7 @@ MethodResult fit_global_ode(const Dataset& data, const FitOptions& options,
   if (!start_ok) {
     m.status = "no_starting_point: the paper method's P-laws are not available";
     m.statistics.status = m.status;
+    m.failure = "no starting point: the paper method's P-laws are not available";
     return m;
   }
 
@@ -89,7 +91,7 @@ MethodResult fit_global_ode(const Dataset& data, const FitOptions& options,
     if (is_excluded(load.mass_kg, options)) continue;
     auto* f = new LoadOdeResidual{load.pressure_Pa,
                                   load.pressure_Pa / scale,
-                                  options.global_smooth_min_s,
+                                  options.global_smooth_min_width_log10c,
                                   options.global_ode_rtol,
                                   {},
                                   {}};
@@ -108,11 +110,14 @@ MethodResult fit_global_ode(const Dataset& data, const FitOptions& options,
   for (int q = 0; q < 4; ++q)
     for (int i = 0; i < 3; ++i)
       names.push_back(std::string(kParamNames[q]) + "_c" + std::to_string(i));
-  Solved s = solve_and_cover(problem, theta, 12, n, false, names, 200);
+  Solved s = solve_and_cover(problem, theta, 12, n, false, names, 200, options.stop);
   for (int i = 0; i < 12; ++i) laws.theta[i] = s.params[i];
   if (s.covariance) laws.covariance = s.covariance->block<12, 12>(0, 0);
   m.statistics = s.statistics;
   if (s.statistics.status != "ok") m.status = s.statistics.status;
+  if (s.statistics.status == "not_converged")
+    m.failure = "did not converge in " + count_noun(s.statistics.iterations, "iteration") +
+                " (Ceres: " + s.statistics.message + ")";
 
   m.plaws = laws_to_plaws(laws, used_masses, std::vector<FitStatistics>(4, s.statistics));
   for (auto& pl : m.plaws) pl.statistics.correlation.clear();  // the joint one is at method level
@@ -127,7 +132,7 @@ MethodResult fit_global_ode(const Dataset& data, const FitOptions& options,
     // The fitted curve, for the consolidation figure.
     std::vector<double> times;
     for (const Reading& r : lr.readings) times.push_back(r.time_s);
-    const double P = lr.pressure_Pa, sw = options.global_smooth_min_s;
+    const double P = lr.pressure_Pa, sw = options.global_smooth_min_width_log10c;
     auto rate = [&](double, double y) {
       return settlement_rate_mm_s<double>(y, v[kAlpha].value, v[kGammaA].value, v[kBeta].value,
                                           v[kGammaB].value, P, sw);

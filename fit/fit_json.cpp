@@ -31,6 +31,7 @@ json matrix(const std::optional<Matrix>& m) {
 
 json stats(const FitStatistics& s) {
   json j{{"status", s.status},
+         {"message", s.message},
          {"covariance_scaling", s.covariance_scaling},
          {"points", s.points},
          {"parameters", s.parameters},
@@ -71,6 +72,7 @@ json method_json(const MethodResult& m, bool with_points) {
   json j;
   j["description"] = m.description;
   j["status"] = m.status;
+  j["failure"] = m.failure.empty() ? json(nullptr) : json(m.failure);
   j["wall_s"] = m.wall_s;
   json loads = json::array();
   for (const LoadResult& l : m.loads) {
@@ -79,19 +81,25 @@ json method_json(const MethodResult& m, bool with_points) {
             {"dropped", l.dropped},      {"alpha", est(l.alpha)},
             {"beta", est(l.beta)},       {"gamma_a", est(l.gamma_a)},
             {"gamma_b", est(l.gamma_b)}, {"dHc_mm", est(l.dHc_mm)}};
+    lj["reading_count"] = static_cast<long>(l.readings.size());
     if (with_points) {
-      json pts = json::array();
-      for (const SoftnessPoint& p : l.points)
-        pts.push_back({{"dH_mid_mm", p.dH_mid_mm},
-                       {"c_m_per_Pa_s", p.c_m_per_Pa_s},
-                       {"log10_c", p.log10_c},
-                       {"interval", p.interval},
-                       {"side", p.right ? "right" : (p.left ? "left" : "none")}});
-      lj["softness_points"] = pts;
-      json rd = json::array();
-      for (const Reading& r : l.readings)
-        rd.push_back({{"time_s", r.time_s}, {"settlement_mm", r.settlement_mm}});
-      lj["readings"] = rd;
+      // Columns, not one object per point: a 1 Hz logger gives 10^5 points a load. The
+      // readings themselves are the data file's (`source`), not repeated here.
+      json dH = json::array(), c = json::array(), interval = json::array();
+      json right = json::array(), left = json::array();
+      for (std::size_t i = 0; i < l.points.size(); ++i) {
+        const SoftnessPoint& p = l.points[i];
+        dH.push_back(p.dH_mid_mm);
+        c.push_back(p.c_m_per_Pa_s);
+        interval.push_back(p.interval);
+        if (p.right) right.push_back(i);
+        if (p.left) left.push_back(i);
+      }
+      lj["softness_points"] = {{"dH_mid_mm", std::move(dH)},
+                               {"c_m_per_Pa_s", std::move(c)},
+                               {"interval", std::move(interval)},
+                               {"right", std::move(right)},
+                               {"left", std::move(left)}};
       lj["right_fit"] = line(l.right);
       lj["left_fit"] = line(l.left);
     }
@@ -186,6 +194,50 @@ nlohmann::json to_json(const FitReport& r) {
     j["truth"] = nullptr;
   }
   return j;
+}
+
+std::string compact_number_arrays(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    out += ch;
+    if (in_string) {
+      if (ch == '\\' && i + 1 < text.size()) {
+        out += text[++i];
+      } else if (ch == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (ch == '"') {
+      in_string = true;
+      continue;
+    }
+    if (ch != '[') continue;
+    const std::size_t end = text.find_first_of("[]{}\"", i + 1);
+    if (end == std::string::npos || text[end] != ']') continue;
+    // A flat array of numbers (or nulls): one line, "[1, 2, 3]".
+    bool space = false;
+    for (std::size_t k = i + 1; k < end; ++k) {
+      const char d = text[k];
+      if (d == ' ' || d == '\n') {
+        space = true;
+        continue;
+      }
+      if (space && out.back() == ',') out += ' ';
+      space = false;
+      out += d;
+    }
+    out += ']';
+    i = end;
+  }
+  return out;
+}
+
+std::string to_json_text(const FitReport& report) {
+  return compact_number_arrays(to_json(report).dump(1)) + "\n";
 }
 
 VehicleLaw vehicle_law_from_json(const nlohmann::json& fj, const std::string& method,

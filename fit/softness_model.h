@@ -43,16 +43,19 @@ T settlement_rate_mm_s(const T& dH_mm, const T& alpha, const T& gamma_a, const T
 }
 
 struct OdeStats {
-  int steps = 0;
-  int rejected = 0;
+  long steps = 0;
+  long rejected = 0;
 };
 
 // Dormand–Prince 5(4) with the standard PI-free controller, landing exactly on every output
 // time. The step is chosen from the scalar part only, so for a Jet the derivatives are those
 // of the discrete solution, which differs from the exact one by less than the tolerance.
+// The step budget is max_steps plus one step per output time: landing on each output costs
+// a step, so a fixed cap would refuse dense data (a 1 Hz logger: 21 600 readings in 6 h)
+// however smooth the solution is.
 template <typename T, typename F>
 std::vector<T> integrate_dp45(F&& f, const std::vector<double>& times, T y0, double rtol,
-                              double atol, OdeStats* stats = nullptr, int max_steps = 200000) {
+                              double atol, OdeStats* stats = nullptr, long max_steps = 200000) {
   constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
   constexpr double a21 = 1.0 / 5;
   constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
@@ -81,11 +84,12 @@ std::vector<T> integrate_dp45(F&& f, const std::vector<double>& times, T y0, dou
     h = std::min({h, times.empty() ? 1.0 : times.front(), 1e-2});
     if (!(h > 0)) h = 1e-6;
   }
-  int steps = 0, rejected = 0;
+  long steps = 0, rejected = 0;
+  const long budget = max_steps + static_cast<long>(times.size());
   for (double t_out : times) {
     while (t < t_out) {
-      if (++steps > max_steps)
-        throw std::runtime_error("ODE integrator exceeded " + std::to_string(max_steps) +
+      if (++steps > budget)
+        throw std::runtime_error("ODE integrator exceeded " + std::to_string(budget) +
                                  " steps at t = " + std::to_string(t) + " s");
       bool last = false;
       double hs = h;

@@ -82,6 +82,7 @@ fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
   options.monte_carlo_seed = static_cast<std::uint64_t>(config.fit.monte_carlo_seed);
   options.vehicle_pressure_Pa =
       config.vehicle.mass_kg * fit::kStandardGravity_m_s2 / config.vehicle.contact_area_m2;
+  options.stop = &interrupt_flag();
   // The truth is known only for data this recipe made: same seed, said so in the header.
   std::optional<fit::SynthRecipe> recipe;
   if (data.synthetic) {
@@ -95,7 +96,8 @@ fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
 std::string run_fit_command(const Config& config, const std::string& data_file,
                             const std::string& out_dir) {
   const fit::FitReport report = compute_fit(config, data_file);
-  const std::string text = fit::to_json(report).dump(1) + "\n";
+  fit::require_success(report);  // a method that did not converge: exit 1, no fit.json
+  const std::string text = fit::to_json_text(report);
   ensure_directory(out_dir);
   const std::string path = (fs::path(out_dir) / "fit.json").string();
   write_file_atomic(path, text);

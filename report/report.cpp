@@ -100,7 +100,7 @@ void stage_fit(ReportData& data) {
   }
   data.data_file = c.fit.data_file;
   data.fit = compute_fit(c, c.fit.data_file);
-  data.fit_json = fit::to_json(data.fit).dump(1) + "\n";
+  data.fit_json = fit::to_json_text(data.fit);
 }
 
 void stage_cases(ReportData& data, const StageCache& cache, int jobs) {

@@ -161,7 +161,8 @@ TEST_CASE("fit: a rank-deficient fit is reported, not given a sigma", "[fit]") {
   for (double y : {1.0, 1.1, 0.9, 1.05})
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SameX, 1, 2>(new SameX{y}), nullptr,
                              ab);
-  const auto s = washboard::fit::detail::solve_and_cover(problem, ab, 2, 4, false, {"a", "b"});
+  const auto s =
+      washboard::fit::detail::solve_and_cover(problem, ab, 2, 4, false, {"a", "b"}, 100, nullptr);
   CHECK(s.statistics.status == "rank_deficient");
   CHECK_FALSE(s.covariance);
   CHECK(s.statistics.correlation.empty());
@@ -191,7 +192,11 @@ TEST_CASE("fit: fit.json has the contract's shape and feeds vehicle_law_from_jso
     CHECK(law.beta_per_mm == m.at("vehicle").at("beta").at("value").get<double>());
   }
   CHECK(j.at("truth").at("vehicle").at("dHc_mm").get<double>() == Approx(-9.23).margin(1e-5));
-  CHECK(j.at("methods").at("paper").at("loads")[4].at("softness_points").size() == 19);
+  const auto& points = j.at("methods").at("paper").at("loads")[4].at("softness_points");
+  CHECK(points.at("dH_mid_mm").size() == 19);
+  CHECK(points.at("c_m_per_Pa_s").size() == 19);
+  CHECK(points.at("right").size() == 10);
+  CHECK(points.at("left").size() == 6);
 
   CHECK_THROWS_AS(vehicle_law_from_json(j, "nope"), InputError);
   CHECK_THROWS_AS(vehicle_law_from_json(nlohmann::json::object(), "paper"), InputError);
