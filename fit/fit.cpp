@@ -115,7 +115,8 @@ Solved solve_and_cover(ceres::Problem& problem, double* block, int k, int n, boo
   ceres::Solve(options, &problem, &summary);
   check_stop(stop);
   out.params.assign(block, block + k);
-  st.iterations = static_cast<int>(summary.iterations.size());
+  // iterations[0] is the evaluation at the start, not an iteration.
+  st.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
   st.message = summary.message;
   // A failed solve leaves a final_cost of -1: no statistics then, rather than chi2 = -2.
   if (!summary.IsSolutionUsable() || !(summary.final_cost >= 0)) {
@@ -406,7 +407,10 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
   if (nl < 3) {
     m.status = "insufficient_loads: " + count_noun(nl, "included load") +
                (nl == 1 ? " has" : " have") + " determinable line fits; a quadratic P-law needs 3";
-    if (m.failure.empty()) m.failure = m.status;
+    if (m.failure.empty())
+      m.failure = "only " + count_noun(nl, "included load") + (nl == 1 ? " has" : " have") +
+                  " line fits with an uncertainty (the others are rank deficient or did not "
+                  "converge); the quadratic P-laws need 3";
     for (auto& s : law_stats) s.status = "insufficient_loads";
     m.plaws = laws_to_plaws(laws, used_masses, law_stats);
     for (auto& pl : m.plaws)

@@ -1,11 +1,20 @@
 // washboard synth and washboard fit as a user runs them: exit codes, messages, files.
 #include <catch2/catch.hpp>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "fit/synthetic.h"
 #include "run_washboard.h"
 
 using washboard::testing::count_lines;
@@ -115,4 +124,119 @@ TEST_CASE("fit cli: every kind of bad data is refused with its line, and nothing
   CHECK(few.status == 2);
   CHECK(few.err.find("load") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out-few" / "fit.json"));
+}
+
+namespace {
+
+// The shipped recipe read by a logger once a second for 6 h: 21 600 readings a load.
+std::string dense_csv() {
+  washboard::fit::SynthRecipe recipe;
+  recipe.times_s.clear();
+  for (int t = 1; t <= 21600; ++t) recipe.times_s.push_back(t);
+  return washboard::fit::synthesize_csv(recipe);
+}
+
+// Settlement that accelerates towards a blow-up just after the last reading, at a different
+// rate per load: no quadratic P-law fits it, and global-ode runs out of iterations.
+std::string runaway_csv() {
+  const double times[] = {6,   9,    15,   30,   60,   90,   120,  180,   300,  420,
+                          600, 1200, 1800, 2400, 3600, 5400, 7200, 10800, 21600};
+  const struct {
+    double mass_kg, blowup_s, k;
+  } loads[] = {{0.4, 21700, 1}, {0.8, 60000, 3}, {1.6, 21650, 0.5}, {3.2, 1e5, 2}, {6.4, 21610, 1}};
+  std::string csv = "mass_kg,time_s,settlement_mm\n";
+  char line[96];
+  for (const auto& l : loads)
+    for (double t : times) {
+      std::snprintf(line, sizeof line, "%g,%g,%.6f\n", l.mass_kg, t,
+                    std::log10(1 - t / l.blowup_s) / l.k);
+      csv += line;
+    }
+  return csv;
+}
+
+}  // namespace
+
+TEST_CASE("fit cli: dense data (a 1 Hz logger) are fitted with every reading", "[fit][cli]") {
+  const fs::path dir = fresh_dir("fit-dense");
+  std::ofstream(dir / "dense.csv") << dense_csv();
+  const auto r = run_washboard("fit --data " + (dir / "dense.csv").string() + " --out " +
+                               (dir / "out").string() + " --set fit.monte_carlo_realisations=0");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());  // no glog lines either
+  const auto fit = nlohmann::json::parse(slurp(dir / "out" / "fit.json"));
+  const auto& global = fit["methods"]["global-ode"];
+  CHECK(global["status"] == "ok");
+  CHECK(global["failure"].is_null());
+  CHECK(global["statistics"]["points"] == 4 * 21600);  // the 0.4 kg load is excluded
+  CHECK(global["statistics"]["chi2"].is_number());
+  CHECK(global["statistics"]["chi2"].get<double>() > 0);
+  CHECK(global["loads"][4]["reading_count"] == 21600);
+  CHECK(global["loads"][4]["model_settlement_mm"].size() == 21600);
+  // 86 400 readings pin the vehicle law down: beta within 4 sigma of the recipe's truth.
+  const washboard::fit::TruthParameters truth =
+      washboard::fit::truth_at(washboard::fit::SynthRecipe{}, 61291.6);
+  const double beta = global["vehicle"]["beta"]["value"].get<double>();
+  const double sigma = global["vehicle"]["beta"]["sigma"].get<double>();
+  CHECK(std::fabs(beta - truth.beta_per_mm) < 4 * sigma);
+  // fit.json grows with the data no faster than the data file does.
+  CHECK(fs::file_size(dir / "out" / "fit.json") < 3 * fs::file_size(dir / "dense.csv"));
+}
+
+TEST_CASE("fit cli: a method that does not converge is exit 1, says which and why", "[fit][cli]") {
+  const fs::path dir = fresh_dir("fit-not-converged");
+  std::ofstream(dir / "runaway.csv") << runaway_csv();
+  const auto r = run_washboard("fit --data " + (dir / "runaway.csv").string() + " --out " +
+                               (dir / "out").string());
+  INFO(r.err);
+  CHECK(r.status == 1);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.err.rfind("washboard: error: " + (dir / "runaway.csv").string() +
+                        ": fit method global-ode: did not converge in 200 iterations (Ceres: "
+                        "Maximum number of iterations reached",
+                    0) == 0);
+  CHECK_FALSE(fs::exists(dir / "out" / "fit.json"));
+}
+
+TEST_CASE("fit cli: an interrupted fit is exit 130 and writes nothing", "[fit][cli]") {
+  const fs::path dir = fresh_dir("fit-interrupt");
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    // 10^5 Monte-Carlo re-fits: minutes, so the interrupt lands in them.
+    const std::string command =
+        "exec " WASHBOARD_BINARY " fit --data " + kSample + " --out " + (dir / "out").string() +
+        " --set fit.monte_carlo_realisations=100000 >/dev/null 2>" + (dir / "err").string();
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  kill(pid, SIGINT);
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  const std::string err = slurp(dir / "err");
+  INFO(err);
+  CHECK(WIFEXITED(raw));
+  CHECK(WEXITSTATUS(raw) == 130);
+  CHECK(err == "washboard: error: the fit was interrupted\n");
+  CHECK_FALSE(fs::exists(dir / "out" / "fit.json"));
+}
+
+TEST_CASE("fit cli: counts in messages agree with their nouns", "[fit][cli]") {
+  const fs::path dir = fresh_dir("fit-plural");
+  std::ofstream(dir / "one.csv") << "mass_kg,time_s,settlement_mm\n3.2,6,-0.1\n3.2,9,-0.2\n";
+  const auto one = run_washboard("fit --data " + (dir / "one.csv").string() + " --out " +
+                                 (dir / "out").string());
+  CHECK(one.status == 2);
+  CHECK(one.err.find("the data have 1 load, 1 of them") != std::string::npos);
+  std::string three = "mass_kg,time_s,settlement_mm\n";
+  for (const char* m : {"0.8", "1.6", "3.2"})
+    three += std::string(m) + ",6,-0.1\n" + m + ",9,-0.1\n";
+  std::ofstream(dir / "three.csv") << three;
+  const auto point = run_washboard("fit --data " + (dir / "three.csv").string() + " --out " +
+                                   (dir / "out").string());
+  CHECK(point.status == 2);
+  CHECK(point.err.find(":2: load 0.8 kg gives 1 softness point (1 interval did not settle)") !=
+        std::string::npos);
 }
