@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -100,7 +101,26 @@ void stage_fit(ReportData& data) {
   }
   data.data_file = c.fit.data_file;
   data.fit = compute_fit(c, c.fit.data_file);
+  // A method the configuration takes its softness law from must succeed; any other is
+  // shown as failed.
+  for (const fit::MethodResult& m : data.fit.methods) {
+    if (!m.failure.empty() && c.softness.source == SoftnessSource::kFit &&
+        m.name == c.softness.fit_method) {
+      throw fit::FitError(data.fit.source + ": fit method " + m.name +
+                          " (softness.fit_method): " + m.failure);
+    }
+  }
   data.fit_json = fit::to_json_text(data.fit);
+}
+
+// A side run that fails is recorded; SolverError is how a run fails.
+void run_recorded(CaseRun& run, const Config& config, const StageCache& cache) {
+  try {
+    run_cached(run, config, cache);
+  } catch (const sim::SolverError& e) {
+    run.outcome = {true, e.what()};
+    run.result = {};
+  }
 }
 
 void stage_cases(ReportData& data, const StageCache& cache, int jobs) {
@@ -121,16 +141,20 @@ void stage_cases(ReportData& data, const StageCache& cache, int jobs) {
     }
   }
   std::vector<std::function<void()>> tasks;
-  for (auto* list : {&data.cases, &data.cases_quasi, &data.cases_fitted}) {
+  for (CaseRun& run : data.cases) {
+    tasks.push_back([&run, &config, &cache] {
+      try {
+        run_cached(run, config, cache);
+      } catch (const sim::SolverError& e) {
+        throw sim::SolverError("case \"" + run.name + "\" (" + sim::to_string(run.solver.method) +
+                               ", " + run.law + "): " + e.what());
+      }
+    });
+  }
+  // The agreement and fitted-law runs are the report's own: a failure is a finding.
+  for (auto* list : {&data.cases_quasi, &data.cases_fitted}) {
     for (CaseRun& run : *list) {
-      tasks.push_back([&run, &config, &cache] {
-        try {
-          run_cached(run, config, cache);
-        } catch (const sim::SolverError& e) {
-          throw sim::SolverError("case \"" + run.name + "\" (" + sim::to_string(run.solver.method) +
-                                 ", " + run.law + "): " + e.what());
-        }
-      });
+      tasks.push_back([&run, &config, &cache] { run_recorded(run, config, cache); });
     }
   }
   run_parallel(tasks, jobs);
@@ -172,8 +196,8 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
     p.mac = {"linear", "constant", constant, solver, k, {}, false};
     solver.method = sim::Method::kQuasiStatic;
     p.quasi = {"linear", "constant", constant, solver, k, {}, false};
-    tasks.push_back([&p, &linear_config, &cache] { run_cached(p.mac, linear_config, cache); });
-    tasks.push_back([&p, &linear_config, &cache] { run_cached(p.quasi, linear_config, cache); });
+    tasks.push_back([&p, &linear_config, &cache] { run_recorded(p.mac, linear_config, cache); });
+    tasks.push_back([&p, &linear_config, &cache] { run_recorded(p.quasi, linear_config, cache); });
   }
   // The appendix scheme on the first case: expected to blow up within seconds of road time.
   data.heun.duration_s = 60.0;
@@ -191,14 +215,28 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
       } catch (const sim::SolverError& e) {
         data.heun.blew_up = true;
         data.heun.message = e.what();
+      } catch (const Interrupted&) {
+        throw;
+      } catch (const std::exception& e) {
+        data.heun.outcome = {true, e.what()};
+        data.heun.message = e.what();
       }
     });
   }
   run_parallel(tasks, jobs);
   for (Pending& p : pending) {
     const double from = 0.25 * p.mac.solver.duration_s;  // after the start-up transient
-    p.row.maccormack_per_s = sim::measured_growth_rate_per_s(p.mac.result, from);
-    p.row.quasi_static_per_s = sim::measured_growth_rate_per_s(p.quasi.result, from);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    p.row.maccormack_per_s =
+        p.mac.outcome.failed ? nan : sim::measured_growth_rate_per_s(p.mac.result, from);
+    p.row.quasi_static_per_s =
+        p.quasi.outcome.failed ? nan : sim::measured_growth_rate_per_s(p.quasi.result, from);
+    for (const CaseRun* run : {&p.mac, &p.quasi}) {
+      if (run->outcome.failed && !p.row.outcome.failed) {
+        p.row.outcome = {
+            true, std::string(sim::to_string(run->solver.method)) + ": " + run->outcome.message};
+      }
+    }
     data.linear.push_back(p.row);
   }
 }

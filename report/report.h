@@ -30,6 +30,16 @@ struct ReportOptions {
   std::string cache_dir;  // default: .washboard-cache beside out_dir
 };
 
+// How one of the report's own runs or checks ended. Only what the configuration asks for
+// (its cases with its solver and law; the fit method its softness law comes from) sinks
+// the report; any other run or check that fails is recorded, with its message, on the
+// page and in summary.json ("status": "ok" or "failed", "message").
+struct Outcome {
+  bool failed = false;
+  std::string message;  // why it failed; empty when it did not
+  const char* status() const { return failed ? "failed" : "ok"; }
+};
+
 // One road-model run the report shows.
 struct CaseRun {
   std::string name;  // the case's name
@@ -39,12 +49,14 @@ struct CaseRun {
   sim::Case c;
   sim::CaseResult result;
   bool from_cache = false;
+  Outcome outcome;  // a failed run has no result
 };
 
 // Linear theory (MODEL.md): measured against analytic growth rates, per (lambda, b).
 struct LinearCheck {
   double wavelength_m = 0, damping_kg_s = 0, wavenumber = 0;
   double analytic_per_s = 0, maccormack_per_s = 0, quasi_static_per_s = 0;
+  Outcome outcome;  // failed: a run failed, its measured rate is NaN
 };
 
 // The appendix scheme run on the first case: it must blow up, and when it did.
@@ -52,6 +64,7 @@ struct HeunCheck {
   bool blew_up = false;
   std::string message;
   double duration_s = 0;  // how long it was asked to run
+  Outcome outcome;        // failed: it could not be run (blowing up is its expected end)
 };
 
 // Everything the report computed, before it is drawn.

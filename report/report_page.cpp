@@ -350,6 +350,7 @@ void check_figures(const ReportData& d, FigureWriter& out, int& next_number) {
   amplitude.y_label = "G(t) [mm]";
   for (const auto* list : {&d.cases, &d.cases_quasi}) {
     for (const CaseRun& run : *list) {
+      if (run.outcome.failed) continue;
       render::XYSeries s{
           run.name + " (" + sim::to_string(run.solver.method) + ")", run.result.t_s, {}};
       for (double g : run.result.amplitude_m) s.y.push_back(g * 1e3);
@@ -365,7 +366,7 @@ void check_figures(const ReportData& d, FigureWriter& out, int& next_number) {
                std::string(sim::to_string(d.config.solver.method)) + ") and with quasi-static.",
            "Amplitude against time for each case and solver", "checks"});
 
-  if (!d.cases.empty() && !d.cases_quasi.empty()) {
+  if (!d.cases.empty() && !d.cases_quasi.empty() && !d.cases_quasi.front().outcome.failed) {
     const CaseRun& a = d.cases.front();
     const CaseRun& b = d.cases_quasi.front();
     render::SolverComparisonData cmp;
@@ -390,6 +391,7 @@ void check_figures(const ReportData& d, FigureWriter& out, int& next_number) {
   lin.measured.label = "maccormack, 64 cells";
   lin.analytic.label = "linear theory σ(k)";
   for (const LinearCheck& row : d.linear) {
+    if (!std::isfinite(row.maccormack_per_s)) continue;
     lin.measured.x.push_back(row.wavenumber);
     lin.measured.y.push_back(row.maccormack_per_s);
   }
@@ -501,8 +503,43 @@ struct Finding {
   std::string measured;  // a measured time or speed-up: differs from run to run
 };
 
+// Every run or check of the report's own that failed, one "what: why" each.
+std::vector<std::string> failures(const ReportData& d) {
+  std::vector<std::string> out;
+  for (const fit::MethodResult& m : d.fit.methods) {
+    if (!m.failure.empty()) out.push_back("fit method " + m.name + ": " + m.failure);
+  }
+  for (const auto* list : {&d.cases_quasi, &d.cases_fitted}) {
+    for (const CaseRun& run : *list) {
+      if (run.outcome.failed) {
+        out.push_back("case \"" + run.name + "\" (" + sim::to_string(run.solver.method) + ", " +
+                      run.law + "): " + run.outcome.message);
+      }
+    }
+  }
+  for (const LinearCheck& r : d.linear) {
+    if (r.outcome.failed) {
+      out.push_back("linear-theory check at λ = " + table_number(r.wavelength_m) +
+                    " m: " + r.outcome.message);
+    }
+  }
+  if (d.heun.outcome.failed) out.push_back("heun-central check: " + d.heun.outcome.message);
+  return out;
+}
+
 std::vector<Finding> findings(const ReportData& d, const std::vector<FigureEntry>& figures) {
   std::vector<Finding> out;
+  const std::vector<std::string> failed = failures(d);
+  if (!failed.empty()) {
+    std::string text;
+    for (const std::string& f : failed) text += (text.empty() ? "" : "; ") + f;
+    out.push_back(
+        {"Runs and checks that failed",
+         fit::count_noun(static_cast<long>(failed.size()), "run or check", "runs or checks") +
+             " of the report's own failed; the rest of the report stands without "
+             "them: " +
+             text + "."});
+  }
   // The paper's cases.
   std::string cases;
   for (const CaseRun& run : d.cases) {
@@ -540,12 +577,18 @@ std::vector<Finding> findings(const ReportData& d, const std::vector<FigureEntry
              "advection: run on case \"" +
                  d.cases.front().name + "\", " + d.heun.message +
                  ". The report's runs use MacCormack, as the paper's text says."
+       : d.heun.outcome.failed
+           ? "The heun-central check could not be run: " + d.heun.outcome.message
            : "heun-central did not blow up within " + fmt("%g", d.heun.duration_s) +
                  " s: " + d.heun.message});
   // Solver agreement.
   std::string agree, speed;
   for (const CaseRun& run : d.cases) {
-    if (const CaseRun* q = find_run(d.cases_quasi, run.name)) {
+    const CaseRun* q = find_run(d.cases_quasi, run.name);
+    if (q && q->outcome.failed) {
+      agree += (agree.empty() ? "" : "; ") + std::string("\"") + run.name +
+               "\": the quasi-static run failed (" + q->outcome.message + ")";
+    } else if (q) {
       agree += (agree.empty() ? "" : "; ") + std::string("\"") + run.name +
                "\": largest relative difference in G " +
                fmt("%.2g", 100 * max_relative_difference(run.result, q->result)) + " %";
@@ -563,6 +606,7 @@ std::vector<Finding> findings(const ReportData& d, const std::vector<FigureEntry
   // Linear theory.
   double worst_mac = 0, worst_quasi = 0;
   for (const LinearCheck& r : d.linear) {
+    if (r.outcome.failed) continue;
     worst_mac = std::max(worst_mac, std::fabs(r.maccormack_per_s / r.analytic_per_s - 1));
     worst_quasi = std::max(worst_quasi, std::fabs(r.quasi_static_per_s / r.analytic_per_s - 1));
   }
@@ -581,8 +625,10 @@ std::vector<Finding> findings(const ReportData& d, const std::vector<FigureEntry
   std::string fitted;
   for (const CaseRun& run : d.cases_fitted) {
     fitted += (fitted.empty() ? "" : "; ") + std::string("\"") + run.name + "\" with " + run.law +
-              ": " + sim::to_string(run.result.phase) + " (" +
-              table_number(run.result.growth_ratio) + ")";
+              ": " +
+              (run.outcome.failed ? "the run failed (" + run.outcome.message + ")"
+                                  : sim::to_string(run.result.phase) + std::string(" (") +
+                                        table_number(run.result.growth_ratio) + ")");
   }
   if (!fitted.empty()) {
     out.push_back({"The fitted vehicle laws in the road model",
@@ -690,11 +736,19 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
   json cases = json::array();
   for (const auto* list : {&d.cases, &d.cases_quasi, &d.cases_fitted}) {
     for (const CaseRun& run : *list) {
-      cases.push_back({{"name", run.name},
-                       {"solver", sim::to_string(run.solver.method)},
-                       {"softness", run.law},
-                       {"phase", sim::to_string(run.result.phase)},
-                       {"growth_ratio", run.result.growth_ratio}});
+      json entry = {{"name", run.name},
+                    {"solver", sim::to_string(run.solver.method)},
+                    {"softness", run.law},
+                    {"status", run.outcome.status()}};
+      if (run.outcome.failed) {
+        entry["message"] = run.outcome.message;
+        entry["phase"] = nullptr;
+        entry["growth_ratio"] = nullptr;
+      } else {
+        entry["phase"] = sim::to_string(run.result.phase);
+        entry["growth_ratio"] = run.result.growth_ratio;
+      }
+      cases.push_back(entry);
     }
   }
   summary["cases"] = cases;
@@ -710,7 +764,8 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
   }
   json methods = json::object();
   for (const fit::MethodResult& m : d.fit.methods) {
-    json entry = {{"status", m.status}};
+    json entry = {{"status", m.failure.empty() ? "ok" : "failed"}, {"fit_status", m.status}};
+    if (!m.failure.empty()) entry["message"] = m.failure;
     for (int k = 0; k < 5; ++k) {
       json e = estimate_json(param_of(m.vehicle, k));
       if (m.monte_carlo) e["monte_carlo_sigma"] = m.monte_carlo->sigma[k];
@@ -724,14 +779,20 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
   phases["height"] = phase_counts(d.sweep_height);
   phases["settlement"] = phase_counts(d.sweep_settlement);
   summary["phase_diagrams"] = phases;
-  summary["heun_central"] = {{"blew_up", d.heun.blew_up}, {"message", d.heun.message}};
+  summary["heun_central"] = {{"status", d.heun.outcome.status()},
+                             {"blew_up", d.heun.blew_up},
+                             {"message", d.heun.message}};
   json linear = json::array();
   for (const LinearCheck& r : d.linear) {
-    linear.push_back({{"wavelength_m", r.wavelength_m},
-                      {"damping_kg_s", r.damping_kg_s},
-                      {"analytic_per_s", r.analytic_per_s},
-                      {"maccormack_per_s", r.maccormack_per_s},
-                      {"quasi_static_per_s", r.quasi_static_per_s}});
+    auto rate = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+    json entry = {{"wavelength_m", r.wavelength_m},
+                  {"damping_kg_s", r.damping_kg_s},
+                  {"status", r.outcome.status()},
+                  {"analytic_per_s", r.analytic_per_s},
+                  {"maccormack_per_s", rate(r.maccormack_per_s)},
+                  {"quasi_static_per_s", rate(r.quasi_static_per_s)}};
+    if (r.outcome.failed) entry["message"] = r.outcome.message;
+    linear.push_back(entry);
   }
   summary["linear_theory"] = linear;
 
@@ -879,7 +940,9 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
     }
   };
   for (const fit::MethodResult& m : d.fit.methods) {
-    add_stats(m.name, m.statistics);
+    fit::FitStatistics shown = m.statistics;
+    if (!m.failure.empty()) shown.status = "failed: " + m.failure;
+    add_stats(m.name, shown);
     // A P-law fitted on its own (paper) has its own statistics; one fitted with the others
     // in a single fit (global-ode) shares the method's, already listed.
     for (const fit::PressureLaw& law : m.plaws) {
@@ -902,10 +965,14 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
       row.set("damping", fmt("%g", run.c.damping_kg_s));
       row.set("law", run.law);
       row.set("solver", sim::to_string(run.solver.method));
-      row.set("phase", sim::to_string(run.result.phase));
-      row.set("ratio", table_number(run.result.growth_ratio));
-      row.set("steps", std::to_string(run.result.stats.steps));
-      row.set("wall", fmt("%.3f", run.result.stats.wall_s) + (run.from_cache ? " (cached)" : ""));
+      row.set("status", run.outcome.failed ? "failed: " + run.outcome.message : "ok");
+      const bool ran = !run.outcome.failed;
+      row.set("phase", ran ? sim::to_string(run.result.phase) : "—");
+      row.set("ratio", ran ? table_number(run.result.growth_ratio) : "—");
+      row.set("steps", ran ? std::to_string(run.result.stats.steps) : "—");
+      row.set(
+          "wall",
+          ran ? fmt("%.3f", run.result.stats.wall_s) + (run.from_cache ? " (cached)" : "") : "—");
       case_rows << row;
     }
   }
@@ -918,11 +985,14 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
     row.set("damping", fmt("%g", r.damping_kg_s));
     row.set("analytic", table_number(r.analytic_per_s));
     row.set("maccormack", table_number(r.maccormack_per_s));
-    row.set("maccormack_error",
-            fmt("%.2f", 100 * std::fabs(r.maccormack_per_s / r.analytic_per_s - 1)) + " %");
+    auto error = [&](const char* format, double rate) -> std::string {
+      if (!std::isfinite(rate)) return "—";
+      return fmt(format, 100 * std::fabs(rate / r.analytic_per_s - 1)) + " %";
+    };
+    row.set("maccormack_error", error("%.2f", r.maccormack_per_s));
     row.set("quasi_static", table_number(r.quasi_static_per_s));
-    row.set("quasi_static_error",
-            fmt("%.3f", 100 * std::fabs(r.quasi_static_per_s / r.analytic_per_s - 1)) + " %");
+    row.set("quasi_static_error", error("%.3f", r.quasi_static_per_s));
+    row.set("status", r.outcome.failed ? "failed: " + r.outcome.message : "ok");
     linear_rows << row;
   }
   view.set("linear_rows", linear_rows);

@@ -1,6 +1,8 @@
 // washboard report, end to end, on a reduced configuration (small sweep, short runs).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -231,6 +233,110 @@ TEST_CASE("report: failures leave the previous report untouched and say what hap
   expect_failure(" --set 'fit.exclude_masses_kg=[0.4, 0.8, 1.6]'", 2, "load");
   // Data that are not there.
   expect_failure(" --set fit.data='\"/nonexistent/data.csv\"'", 2, "/nonexistent/data.csv");
+}
+
+namespace {
+
+// Settlement that accelerates towards a blow-up just after the last reading, at a different
+// rate per load: global-ode runs out of iterations on it (the paper method does not).
+std::string runaway_csv() {
+  const double times[] = {6,   9,    15,   30,   60,   90,   120,  180,   300,  420,
+                          600, 1200, 1800, 2400, 3600, 5400, 7200, 10800, 21600};
+  const struct {
+    double mass_kg, blowup_s, k;
+  } loads[] = {{0.4, 21700, 1}, {0.8, 60000, 3}, {1.6, 21650, 0.5}, {3.2, 1e5, 2}, {6.4, 21610, 1}};
+  std::string csv = "mass_kg,time_s,settlement_mm\n";
+  char line[96];
+  for (const auto& l : loads) {
+    for (double t : times) {
+      std::snprintf(line, sizeof line, "%g,%g,%.6f\n", l.mass_kg, t,
+                    std::log10(1 - t / l.blowup_s) / l.k);
+      csv += line;
+    }
+  }
+  return csv;
+}
+
+// Every case and check entry of summary.json says "ok", or "failed" with a message.
+int failed_entries(const json& summary) {
+  int failed = 0;
+  auto check = [&](const json& entry) {
+    INFO(entry.dump());
+    REQUIRE(entry.contains("status"));
+    if (entry["status"] == "failed") {
+      ++failed;
+      CHECK(entry["message"].is_string());
+      CHECK_FALSE(entry["message"].get<std::string>().empty());
+    } else {
+      CHECK(entry["status"] == "ok");
+    }
+  };
+  for (const auto& c : summary["cases"]) check(c);
+  for (const auto& c : summary["linear_theory"]) check(c);
+  check(summary["heun_central"]);
+  for (const auto& [name, m] : summary["vehicle"]["methods"].items()) check(m);
+  return failed;
+}
+
+}  // namespace
+
+TEST_CASE("report: a side run that fails is recorded and the report still written",
+          "[report][e2e]") {
+  const fs::path root = fresh_dir("report-side-failure");
+  // A 2 t car: the fitted laws, extrapolated to twice the pressure, make the quasi-static
+  // re-run of a case unstable. The configured cases (Table 1, maccormack) run.
+  const auto r = run_washboard("report --out " + (root / "report").string() +
+                               reduced(root / "cache") + " --set vehicle.mass_kg=2000");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());
+  const json summary = json::parse(slurp(root / "report" / "summary.json"));
+  CHECK(failed_entries(summary) > 0);
+  for (const auto& c : summary["cases"]) {
+    if (c["softness"] == "Table 1") CHECK(c["status"] == "ok");
+    if (c["status"] == "failed") {
+      CHECK(c["phase"].is_null());
+      CHECK(c["growth_ratio"].is_null());
+      CHECK(c["message"].get<std::string>().find("unstable") != std::string::npos);
+    }
+  }
+  const std::string html = slurp(root / "report" / "index.html");
+  CHECK(html.find("Runs and checks that failed") != std::string::npos);
+  CHECK(html.find("<td>failed: quasi-static scheme went unstable") != std::string::npos);
+}
+
+TEST_CASE("report: a fit method that fails is recorded unless the softness law comes from it",
+          "[report][e2e]") {
+  const fs::path root = fresh_dir("report-fit-failure");
+  std::ofstream(root / "runaway.csv") << runaway_csv();
+  const std::string data = " --set fit.data='\"" + (root / "runaway.csv").string() + "\"'";
+  const auto r =
+      run_washboard("report --out " + (root / "report").string() + reduced(root / "cache") + data);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const json summary = json::parse(slurp(root / "report" / "summary.json"));
+  CHECK(failed_entries(summary) > 0);
+  const json& global = summary["vehicle"]["methods"]["global-ode"];
+  CHECK(global["status"] == "failed");
+  CHECK(global["message"].get<std::string>().find("did not converge") != std::string::npos);
+  const json fit = json::parse(slurp(root / "report" / "data" / "fit.json"));
+  CHECK(fit["methods"]["global-ode"]["failure"].is_string());
+  CHECK(slurp(root / "report" / "index.html").find("failed: did not converge") !=
+        std::string::npos);
+
+  // With softness.source = "fit" from that method, the report depends on it: exit 1.
+  const fs::path previous = root / "report" / "index.html";
+  const std::string before = slurp(previous);
+  const auto fitted =
+      run_washboard("report --out " + (root / "report").string() + reduced(root / "cache") + data +
+                    " --set softness.source='\"fit\"' --set softness.fit_method='\"global-ode\"'"
+                    " --set softness.fit_file='\"" +
+                    (root / "report" / "data" / "fit.json").string() + "\"'");
+  CHECK(fitted.status == 1);
+  CHECK(count_lines(fitted.err) == 1);
+  CHECK(fitted.err.find("fit method global-ode (softness.fit_method): did not converge") !=
+        std::string::npos);
+  CHECK(slurp(previous) == before);
 }
 
 namespace {
