@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 
@@ -218,4 +219,97 @@ TEST_CASE("fit: dropped intervals are counted", "[fit]") {
   CHECK(pts[0].c_m_per_Pa_s == Approx(0.1e-3 / 1000));
   CHECK(pts[1].interval == 3);
   CHECK(pts[1].c_m_per_Pa_s == Approx(0.15e-3 / 1000));
+}
+
+namespace {
+struct Unevaluable {
+  template <typename T>
+  bool operator()(const T*, T*) const {
+    return false;  // as the global fit's residual when its integration fails
+  }
+};
+}  // namespace
+
+TEST_CASE("fit: a failed solve has no statistics, and fit.json says null, not a number", "[fit]") {
+  double ab[2] = {0, 0};
+  ceres::Problem problem;
+  for (int i = 0; i < 4; ++i)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Unevaluable, 1, 2>(new Unevaluable),
+                             nullptr, ab);
+  const auto s =
+      washboard::fit::detail::solve_and_cover(problem, ab, 2, 4, false, {"a", "b"}, 100, nullptr);
+  CHECK(s.statistics.status == "not_converged");
+  CHECK(s.statistics.iterations == 0);
+  CHECK_FALSE(s.statistics.message.empty());
+  CHECK(std::isnan(s.statistics.chi2));
+  CHECK(std::isnan(s.statistics.reduced_chi2));
+  CHECK(std::isnan(s.statistics.aic));
+  CHECK(std::isnan(s.statistics.bic));
+
+  FitReport rep = shipped();
+  rep.methods.back().statistics = s.statistics;
+  const nlohmann::json j = to_json(rep);
+  const auto& st = j.at("methods").at(rep.methods.back().name).at("statistics");
+  for (const char* k : {"chi2", "reduced_chi2", "aic", "bic"}) CHECK(st.at(k).is_null());
+  CHECK(st.at("message") == s.statistics.message);
+}
+
+TEST_CASE("fit: a set stop flag interrupts the fit", "[fit]") {
+  const Dataset d = read_consolidation_csv(
+      (std::filesystem::path(WASHBOARD_SOURCE_DIR) / "samples" / "consolidation_synthetic.csv")
+          .string());
+  std::atomic<bool> stop{true};
+  FitOptions options;
+  options.stop = &stop;
+  CHECK_THROWS_AS(fit_consolidation(d, options, nullptr), Interrupted);
+  // The solver itself stops through its iteration callback.
+  double ab[2] = {0, 0};
+  ceres::Problem problem;
+  for (double y : {1.0, 1.1, 0.9, 1.05})
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SameX, 1, 2>(new SameX{y}), nullptr,
+                             ab);
+  CHECK_THROWS_AS(
+      washboard::fit::detail::solve_and_cover(problem, ab, 2, 4, false, {"a", "b"}, 100, &stop),
+      Interrupted);
+  stop = false;
+  options.monte_carlo_realisations = 0;
+  CHECK_NOTHROW(fit_consolidation(d, options, nullptr));
+}
+
+TEST_CASE("fit: the global fit's start thins dense readings and leaves standard ones alone",
+          "[fit]") {
+  const Dataset d = read_consolidation_csv(
+      (std::filesystem::path(WASHBOARD_SOURCE_DIR) / "samples" / "consolidation_synthetic.csv")
+          .string());
+  const Dataset same = washboard::fit::detail::thinned_for_start(d);
+  REQUIRE(same.loads.size() == d.loads.size());
+  for (std::size_t i = 0; i < d.loads.size(); ++i)
+    CHECK(same.loads[i].readings.size() == d.loads[i].readings.size());
+  Dataset dense = d;
+  for (Load& l : dense.loads) {
+    l.readings.clear();
+    for (int t = 1; t <= 21600; ++t) l.readings.push_back({double(t), -1e-3 * t, 0});
+  }
+  const Dataset thin = washboard::fit::detail::thinned_for_start(dense);
+  for (const Load& l : thin.loads) {
+    CHECK(l.readings.size() > 30);
+    CHECK(l.readings.size() < 60);
+    for (std::size_t i = 1; i < l.readings.size(); ++i)
+      CHECK(l.readings[i].time_s >= 1.25 * l.readings[i - 1].time_s);
+  }
+}
+
+TEST_CASE("fit: fit.json's text puts flat number arrays on one line and means the same", "[fit]") {
+  const nlohmann::json j = {{"a", {1, 2.5, nullptr}},
+                            {"m", {{1, 2}, {3, 4}}},
+                            {"s", "[1,\n 2]"},
+                            {"o", {{"x", {-1e-5}}}}};
+  const std::string text = compact_number_arrays(j.dump(1));
+  CHECK(nlohmann::json::parse(text) == j);
+  CHECK(text.find("[1, 2.5, null]") != std::string::npos);
+  CHECK(text.find("[1, 2]") != std::string::npos);
+  CHECK(text.find("[-1e-05]") != std::string::npos);
+  CHECK(text.find("\"[1,\\n 2]\"") != std::string::npos);  // strings are left alone
+  const std::string shipped_text = to_json_text(shipped());
+  CHECK(nlohmann::json::parse(shipped_text) == to_json(shipped()));
 }
