@@ -909,8 +909,8 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
            "the shipped data were generated from; each method's estimate comes from those data. σ "
            "(delta) is "
            "propagated from the fit covariances; σ (Monte Carlo) is the spread over re-fits of " +
-               std::to_string(d.config.fit.monte_carlo_realisations) +
-               " noise realisations of the synthetic recipe.");
+               fit::count_noun(d.config.fit.monte_carlo_realisations, "noise realisation") +
+               " of the synthetic recipe.");
 
   data stat_rows{data::type::list};
   data correlations{data::type::list};

@@ -285,8 +285,9 @@ TEST_CASE("report: a side run that fails is recorded and the report still writte
   const fs::path root = fresh_dir("report-side-failure");
   // A 2 t car: the fitted laws, extrapolated to twice the pressure, make the quasi-static
   // re-run of a case unstable. The configured cases (Table 1, maccormack) run.
-  const auto r = run_washboard("report --out " + (root / "report").string() +
-                               reduced(root / "cache") + " --set vehicle.mass_kg=2000");
+  const auto r =
+      run_washboard("report --out " + (root / "report").string() + reduced(root / "cache") +
+                    " --set vehicle.mass_kg=2000 --set fit.monte_carlo_realisations=1");
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());
@@ -303,6 +304,7 @@ TEST_CASE("report: a side run that fails is recorded and the report still writte
   const std::string html = slurp(root / "report" / "index.html");
   CHECK(html.find("Runs and checks that failed") != std::string::npos);
   CHECK(html.find("<td>failed: quasi-static scheme went unstable") != std::string::npos);
+  CHECK(html.find("re-fits of 1 noise realisation of") != std::string::npos);
 }
 
 TEST_CASE("report: a fit method that fails is recorded unless the softness law comes from it",
