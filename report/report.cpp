@@ -216,6 +216,8 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
         data.heun.blew_up = true;
         data.heun.message = e.what();
       } catch (const Interrupted&) {
+        throw;  // (and any other interrupt exception: an interrupt is never a finding)
+      } catch (const fit::Interrupted&) {
         throw;
       } catch (const std::exception& e) {
         data.heun.outcome = {true, e.what()};
