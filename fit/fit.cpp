@@ -413,8 +413,11 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
                   "converge); the quadratic P-laws need 3";
     for (auto& s : law_stats) s.status = "insufficient_loads";
     m.plaws = laws_to_plaws(laws, used_masses, law_stats);
-    for (auto& pl : m.plaws)
+    for (auto& pl : m.plaws) {
+      // Both forms: global-ode starts from coefficients_p, and zeros are not a start.
       for (auto& c : pl.coefficients_P) c = std::numeric_limits<double>::quiet_NaN();
+      for (auto& c : pl.coefficients_p) c = std::numeric_limits<double>::quiet_NaN();
+    }
     m.vehicle.pressure_Pa = options.vehicle_pressure_Pa;
     return m;
   }

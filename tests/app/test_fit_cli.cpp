@@ -197,6 +197,23 @@ TEST_CASE("fit cli: a method that does not converge is exit 1, says which and wh
                         "Maximum number of iterations reached",
                     0) == 0);
   CHECK_FALSE(fs::exists(dir / "out" / "fit.json"));
+
+  // Settlement at a constant rate: every line fits exactly, no line has an uncertainty, so
+  // the paper method has no P-laws and global-ode no starting point.
+  std::string constant = "mass_kg,time_s,settlement_mm\n";
+  for (const char* m : {"0.4", "0.8", "1.6", "3.2", "6.4"})
+    for (int t = 1; t <= 19; ++t)
+      constant +=
+          std::string(m) + "," + std::to_string(t * 60) + ",-" + std::to_string(t) + ".000\n";
+  std::ofstream(dir / "constant.csv") << constant;
+  const auto c = run_washboard("fit --data " + (dir / "constant.csv").string() + " --out " +
+                               (dir / "out").string());
+  INFO(c.err);
+  CHECK(c.status == 1);
+  CHECK(count_lines(c.err) == 1);
+  CHECK(c.err.find(": fit method paper: only 0 included loads have line fits with an "
+                   "uncertainty") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out" / "fit.json"));
 }
 
 TEST_CASE("fit cli: an interrupted fit is exit 130 and writes nothing", "[fit][cli]") {
