@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -166,10 +167,12 @@ struct SynthCommand {
            "--config", recipe_file,
            "Recipe (TOML [synth] table); default: the built-in one, as samples/synthetic.toml")
         ->check(CLI::ExistingFile);
-    cmd->add_option("--out", out_csv, "Output CSV file")->required();
+    cmd->add_option("--out", out_csv, "Output CSV file; - for standard output")->required();
     cmd->callback([this] {
+      // The file name follows on stdout only when the data did not go there.
+      const bool to_stdout = out_csv == "-" || wr::is_standard_output(out_csv);
       wr::run_synth_command(recipe_file, out_csv);
-      std::printf("%s\n", out_csv.c_str());
+      if (!to_stdout) std::printf("%s\n", out_csv.c_str());
     });
   }
 };
@@ -183,7 +186,9 @@ struct ReportCommand {
     CLI::App* cmd = app.add_subcommand(
         "report", "Fit, simulate, sweep and draw: the HTML report (default out/report)");
     config.add_to(*cmd);
-    cmd->add_option("--out", options.out_dir, "Report directory (replaced whole, atomically)")
+    cmd->add_option("--out", options.out_dir,
+                    "Report directory: replaced whole, atomically, if new, empty or a report "
+                    "(holds .washboard-report); anything else is refused")
         ->capture_default_str();
     cmd->add_option("--jobs", options.jobs, "Worker threads (default: all cores)")
         ->check(CLI::NonNegativeNumber);
@@ -261,6 +266,9 @@ int main(int argc, char** argv) {
     return error(kFailedComputation, e.what());
   } catch (const washboard::render::RenderError& e) {
     return error(kFailedComputation, std::string("drawing a figure failed: ") + e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A directory that cannot be made or listed: the path and the system's reason.
+    return error(kFailedComputation, e.path1().string() + ": " + e.code().message());
   } catch (const std::exception& e) {
     return error(kFailedComputation, std::string("internal error: ") + e.what());
   }

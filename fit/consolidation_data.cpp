@@ -2,11 +2,10 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include "fit/input_error.h"
+#include "fit/input_file.h"
 
 namespace washboard::fit {
 
@@ -213,12 +212,8 @@ Dataset parse_consolidation_csv(std::string_view text, const std::string& name) 
 }
 
 Dataset read_consolidation_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "read error");
-  return parse_consolidation_csv(ss.str(), path);
+  return parse_consolidation_csv(read_input_file(path, kCsvLimitBytes, "the consolidation data"),
+                                 path);
 }
 
 }  // namespace washboard::fit

@@ -3,8 +3,10 @@
 #include <openssl/evp.h>
 #include <png.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -47,6 +49,42 @@ struct FileCloser {
   }
 };
 
+// libpng's own handlers print to stderr and say only "Write Error": these keep quiet and
+// keep the system's reason (e.g. "No space left on device") for the one error line.
+struct PngSink {
+  FILE* file = nullptr;
+  int error = 0;  // errno of the first failed write
+  std::string message;
+};
+
+void png_fail(png_structp png, png_const_charp message) {
+  auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
+  if (sink->message.empty()) sink->message = message;
+  png_longjmp(png, 1);
+}
+
+void png_quiet(png_structp, png_const_charp) {}
+
+void png_sink_write(png_structp png, png_bytep data, png_size_t length) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  if (std::fwrite(data, 1, length, sink->file) != length) {
+    sink->error = errno;
+    png_error(png, "write error");
+  }
+}
+
+void png_sink_flush(png_structp png) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  if (std::fflush(sink->file) != 0) {
+    sink->error = errno;
+    png_error(png, "write error");
+  }
+}
+
+std::string write_failure(const std::string& path, int error) {
+  return "cannot write " + path + ": " + std::strerror(error);
+}
+
 }  // namespace
 
 void Image::write_png(const std::string& path, const std::string& description) const {
@@ -57,8 +95,10 @@ void Image::write_png(const std::string& path, const std::string& description) c
   const std::string tmp = path + ".tmp";
   {
     std::unique_ptr<FILE, FileCloser> file(std::fopen(tmp.c_str(), "wb"));
-    if (!file) throw RenderError("cannot open for writing: " + tmp);
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    if (!file) throw RenderError(write_failure(tmp, errno));
+    PngSink sink;
+    sink.file = file.get();
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, png_fail, png_quiet);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!info) {
       png_destroy_write_struct(&png, nullptr);
@@ -69,9 +109,10 @@ void Image::write_png(const std::string& path, const std::string& description) c
       png_destroy_write_struct(&png, &info);
       file.reset();
       std::remove(tmp.c_str());
-      throw RenderError("libpng failed writing " + path);
+      if (sink.error != 0) throw RenderError(write_failure(path, sink.error));
+      throw RenderError("libpng failed writing " + path + ": " + sink.message);
     }
-    png_init_io(png, file.get());
+    png_set_write_fn(png, &sink, png_sink_write, png_sink_flush);
     png_set_IHDR(png, info, width, height, 8, opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     // Speed over size: level 6 with the adaptive filter choice takes most of the time at
@@ -101,7 +142,13 @@ void Image::write_png(const std::string& path, const std::string& description) c
     }
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
-    if (std::fflush(file.get()) != 0) throw RenderError("cannot write " + tmp);
+    const bool flushed = std::fflush(file.get()) == 0;
+    const int error = errno;
+    if (std::fclose(file.release()) != 0 || !flushed) {
+      const int why = flushed ? errno : error;
+      std::remove(tmp.c_str());
+      throw RenderError(write_failure(path, why));
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

@@ -11,6 +11,8 @@
 
 #include <toml++/toml.h>
 
+#include "fit/input_error.h"
+#include "fit/input_file.h"
 #include "report/sha256.h"
 
 namespace washboard::report {
@@ -548,12 +550,14 @@ toml::table parse_toml(const std::string& text, const std::string& source) {
   }
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot read the configuration file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// Through the program's one input reader (size limit, errno text); its InputError is a
+// ConfigError here, as every other fault of a configuration file.
+std::string read_text(const std::string& path, const std::string& what) {
+  try {
+    return fit::read_input_file(path, fit::kTomlLimitBytes, what);
+  } catch (const fit::InputError& e) {
+    throw ConfigError(e.what());
+  }
 }
 
 // Applies KEY=VALUE, VALUE a TOML value. A segment that is a number indexes an array
@@ -660,7 +664,7 @@ std::vector<double> increasing_positive(TableReader& r, const toml::table& t,
 fit::SynthRecipe load_synth_recipe(const std::string& path) {
   fit::SynthRecipe recipe;
   if (path.empty()) return recipe;
-  const toml::table root = parse_toml(read_text(path), path);
+  const toml::table root = parse_toml(read_text(path, "the recipe file"), path);
   static const std::vector<std::string> top = {"synth"};
   TableReader outer(root, "", top);
   const toml::node* node = outer.get("synth");
@@ -731,7 +735,7 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   Config c;
   if (!path.empty()) {
     c.source_file = path;
-    c.source_text = read_text(path);
+    c.source_text = read_text(path, "the configuration file");
     toml::table file = parse_toml(c.source_text, path);
     for (const auto& [key, node] : file) {
       const std::string k(key.str());

@@ -2,13 +2,24 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <filesystem>
+#include <optional>
 #include <random>
+#include <set>
+#include <sstream>
+
+#include "fit/input_error.h"
+#include "fit/input_file.h"
+#include "report/config.h"
+#include "report/pipeline.h"
 
 namespace washboard::report {
 namespace fs = std::filesystem;
@@ -80,6 +91,46 @@ std::string write_temporary(const std::string& path, std::string_view content) {
   return tmp;
 }
 
+// Where an output's bytes go, and how: replaced through a temporary file beside it (a
+// regular file or none yet), or written through (a device, FIFO, terminal: replacing one
+// by a file would break what the user set up, e.g. /dev/null or a pipe to a reader).
+struct Destination {
+  std::string path;  // a symbolic link's target when the link points at a regular file
+  bool through = false;
+};
+
+Destination destination_of(const std::string& path) {
+  struct stat link {};
+  if (::lstat(path.c_str(), &link) != 0 || S_ISREG(link.st_mode)) return {path, false};
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    throw OutputError(path + ": a symbolic link to nothing (" + errno_text() +
+                      "); not replaced: remove the link or choose another output");
+  }
+  if (S_ISDIR(st.st_mode)) throw OutputError(path + ": cannot write: " + std::strerror(EISDIR));
+  if (S_ISREG(st.st_mode)) {
+    std::error_code ec;
+    const fs::path target = fs::canonical(path, ec);
+    // A /proc/self/fd link to a deleted file has no name to rename onto: written through.
+    if (!ec && ::lstat(target.c_str(), &link) == 0 && S_ISREG(link.st_mode)) {
+      return {target.string(), false};
+    }
+  }
+  return {path, true};
+}
+
+void write_through(const std::string& path, std::string_view content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw OutputError(path + ": cannot write: " + errno_text());
+  try {
+    write_all(fd, content, path);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  if (::close(fd) != 0) throw OutputError(path + ": cannot write: " + errno_text());
+}
+
 }  // namespace
 
 void write_file_atomic(const std::string& path, std::string_view content) {
@@ -87,22 +138,48 @@ void write_file_atomic(const std::string& path, std::string_view content) {
 }
 
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<Destination> destinations;
+  for (const auto& [path, content] : files) destinations.push_back(destination_of(path));
   // Every file is complete on disk before the first rename: a failure while writing leaves
   // all the old files, and the renames follow one another within microseconds.
-  std::vector<std::string> temporaries;
+  std::vector<std::string> temporaries(files.size());
+  auto remove_temporaries = [&](std::size_t from) {
+    for (std::size_t j = from; j < files.size(); ++j) {
+      if (!temporaries[j].empty()) ::unlink(temporaries[j].c_str());
+    }
+  };
   try {
-    for (const auto& [path, content] : files) temporaries.push_back(write_temporary(path, content));
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      if (!destinations[i].through) {
+        temporaries[i] = write_temporary(destinations[i].path, files[i].second);
+      }
+    }
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      if (destinations[i].through) write_through(destinations[i].path, files[i].second);
+    }
   } catch (...) {
-    for (const auto& tmp : temporaries) ::unlink(tmp.c_str());
+    remove_temporaries(0);
     throw;
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
-    if (::rename(temporaries[i].c_str(), files[i].first.c_str()) != 0) {
+    if (destinations[i].through) continue;
+    if (::rename(temporaries[i].c_str(), destinations[i].path.c_str()) != 0) {
       const std::string why = errno_text();
-      for (std::size_t j = i; j < files.size(); ++j) ::unlink(temporaries[j].c_str());
+      remove_temporaries(i);
       throw OutputError(files[i].first + ": cannot write: " + why);
     }
   }
+}
+
+void write_standard_output(std::string_view content) {
+  write_all(STDOUT_FILENO, content, "standard output");
+}
+
+bool is_standard_output(const std::string& path) {
+  struct stat out {
+  }, st{};
+  if (::fstat(STDOUT_FILENO, &out) != 0 || ::stat(path.c_str(), &st) != 0) return false;
+  return out.st_dev == st.st_dev && out.st_ino == st.st_ino;
 }
 
 void ensure_directory(const std::string& dir) {
@@ -111,6 +188,154 @@ void ensure_directory(const std::string& dir) {
   if (ec) throw OutputError(dir + ": cannot create the output directory: " + ec.message());
   if (::access(dir.c_str(), W_OK) != 0) {
     throw OutputError(dir + ": the output directory is not writable: " + errno_text());
+  }
+}
+
+namespace {
+
+// Whether `inner` is `outer` or lies inside it (both absolute and normal).
+bool within(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+    if (o->empty()) continue;  // a trailing separator
+    if (i == inner.end() || *i != *o) return false;
+  }
+  return true;
+}
+
+// An absolute, normal path with its existing symbolic links followed and no trailing "/".
+fs::path resolved(const std::string& path) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
+  if (ec) p = fs::absolute(path).lexically_normal();
+  if (p.filename().empty() && p.has_relative_path()) p = p.parent_path();
+  return p;
+}
+
+[[noreturn]] void refuse(const std::string& out_dir, const std::string& why) {
+  throw ConfigError(out_dir + ": " + why);
+}
+
+// The files listed in the report marker of `dir`, or nullopt when it has no valid marker.
+std::optional<std::set<std::string>> marker_listing(const fs::path& dir) {
+  const fs::path marker = dir / kReportMarkerName;
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(marker, ec))) return std::nullopt;
+  std::string text;
+  try {
+    text = fit::read_input_file(marker.string(), fit::kJsonLimitBytes, "the report marker");
+  } catch (const fit::InputError&) {
+    return std::nullopt;
+  }
+  std::istringstream lines(text);
+  std::string line;
+  if (!std::getline(lines, line) || line != kReportMarkerLine) return std::nullopt;
+  std::set<std::string> files;
+  while (std::getline(lines, line)) {
+    if (!line.empty() && line[0] != '#') files.insert(line);
+  }
+  return files;
+}
+
+// Every file below `dir` (not directories), relative, in generic form, sorted.
+std::vector<std::string> files_below(const fs::path& dir) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (fs::is_directory(it->symlink_status())) continue;
+    files.push_back(it->path().lexically_relative(dir).generic_string());
+  }
+  if (ec) throw OutputError(dir.string() + ": cannot list: " + ec.message());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Refuses a non-empty `target` unless it is a report: a marker, and no file it does not list.
+void check_ours(const fs::path& target, const std::string& out_dir) {
+  std::error_code ec;
+  if (fs::is_empty(target, ec) && !ec) return;
+  const auto listed = marker_listing(target);
+  if (!listed) {
+    refuse(out_dir, std::string("is not empty and holds no ") + kReportMarkerName +
+                        " (not a report washboard wrote); a report replaces --out whole, so "
+                        "choose a new or empty directory");
+  }
+  for (const std::string& file : files_below(target)) {
+    if (file != kReportMarkerName && !listed->count(file)) {
+      refuse(out_dir, "holds " + file +
+                          ", which washboard report did not write; a report replaces --out "
+                          "whole, so move that file out or choose another directory");
+    }
+  }
+}
+
+}  // namespace
+
+void write_report_marker(const std::string& dir) {
+  std::string text = std::string(kReportMarkerLine) + "\n" +
+                     "# Written by washboard report, which replaces this directory whole when "
+                     "it holds only the files below.\n";
+  for (const std::string& file : files_below(dir)) {
+    if (file != kReportMarkerName) text += file + "\n";
+  }
+  write_file_atomic((fs::path(dir) / kReportMarkerName).string(), text);
+}
+
+std::string check_report_target(const std::string& out_dir, const std::vector<std::string>& inputs,
+                                const std::string& cache_dir) {
+  const fs::path target = resolved(out_dir);
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(target, ec);
+  if (fs::is_symlink(status)) {
+    refuse(out_dir, "is a symbolic link to nothing; make it point at a directory or remove it");
+  }
+  if (fs::exists(status) && !fs::is_directory(status)) {
+    refuse(out_dir, "exists and is not a directory; --out names the report directory");
+  }
+  if (within(resolved("."), target)) {
+    refuse(out_dir,
+           "is the current directory or holds it; a report replaces --out whole, so choose "
+           "a directory of its own (e.g. out/report)");
+  }
+  for (const std::string& input : inputs) {
+    if (input.empty()) continue;
+    const fs::path p = resolved(input);
+    if (within(p, target) || within(target, p)) {
+      refuse(out_dir, "holds the input " + input +
+                          "; a report replaces --out whole, so choose another directory");
+    }
+  }
+  if (!cache_dir.empty() && within(resolved(cache_dir), target)) {
+    refuse(out_dir, "holds the cache directory " + cache_dir +
+                        "; a report replaces --out whole, so put --cache-dir elsewhere");
+  }
+  if (fs::exists(status)) check_ours(target, out_dir);
+  return target.string();
+}
+
+NewDirectoryGuard::NewDirectoryGuard(const std::string& path, bool cache)
+    : cache_(cache), exceptions_(std::uncaught_exceptions()) {
+  if (path.empty()) return;
+  std::error_code ec;
+  for (fs::path p = fs::absolute(path).lexically_normal(); p.has_relative_path();
+       p = p.parent_path()) {
+    if (p.filename().empty()) continue;
+    if (fs::exists(fs::symlink_status(p, ec))) break;
+    top_ = p.string();
+  }
+}
+
+NewDirectoryGuard::~NewDirectoryGuard() {
+  if (top_.empty()) return;
+  try {
+    std::error_code ec;
+    if (!fs::is_directory(fs::symlink_status(top_, ec))) return;
+    const bool failed = std::uncaught_exceptions() > exceptions_;
+    if ((cache_ && failed && !interrupt_flag().load()) || files_below(top_).empty()) {
+      fs::remove_all(top_, ec);
+    }
+  } catch (const std::exception&) {
+    // Cannot list it: leave it rather than guess.
   }
 }
 

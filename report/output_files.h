@@ -17,16 +17,62 @@ class OutputError : public std::runtime_error {
 
 // Writes `content` to `path` through a temporary file in the same directory, flushed to
 // disk and renamed into place: the old file or the whole new one, never a part.
+// What is not a regular file is never replaced by one: a symbolic link to a regular file
+// keeps the link and has its target replaced so; a device, FIFO or terminal (or a link to
+// one) is written through, directly (/dev/full: "No space left on device"); a directory or
+// a link to nothing is refused with OutputError.
 void write_file_atomic(const std::string& path, std::string_view content);
 
 // Writes several files so that each is whole: all are written and flushed to temporary
 // names first, then renamed one after the other (a reader may see the new one of a pair
-// beside the old other only within that moment).
+// beside the old other only within that moment). Non-regular paths as write_file_atomic.
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files);
+
+// Writes `content` to standard output ("-" as an output file name); OutputError on failure.
+void write_standard_output(std::string_view content);
+
+// Whether `path` is the file standard output goes to (e.g. /dev/stdout): then a command
+// prints no file name after the data.
+bool is_standard_output(const std::string& path);
 
 // Creates `dir` (and parents) if needed; throws OutputError naming it if that fails or it
 // is not writable.
 void ensure_directory(const std::string& dir);
+
+// A report directory holds this file, written last into every report: its first line is
+// kReportMarkerLine, then the list of the files the report wrote. A directory is replaced
+// by a new report only when it is absent, empty, or holds this marker and nothing else than
+// the files it lists: a directory of anyone else's files is never emptied.
+inline constexpr const char* kReportMarkerName = ".washboard-report";
+inline constexpr const char* kReportMarkerLine = "washboard report directory, format 1";
+
+// Writes the marker into a finished report tree `dir`, listing every file in it.
+void write_report_marker(const std::string& dir);
+
+// The directory a report to `out_dir` really replaces: `out_dir` with its symbolic links
+// followed (a link is kept and its target replaced). Throws ConfigError (exit status 2),
+// one line saying why and what to do, when that directory may hold anything not written by
+// washboard report (see kReportMarkerName), is or holds the current directory, holds or is
+// one of `inputs` (the configuration, data and recipe files), or holds `cache_dir`.
+std::string check_report_target(const std::string& out_dir, const std::vector<std::string>& inputs,
+                                const std::string& cache_dir);
+
+// A failed command leaves no new directory behind: when destroyed, removes the topmost
+// directory on the way to `path` that did not exist at construction, if no file was put
+// in it. A new cache (`cache`) is removed with its entries when the command fails, but
+// kept when it was interrupted (the same command resumes from it).
+class NewDirectoryGuard {
+ public:
+  explicit NewDirectoryGuard(const std::string& path, bool cache = false);
+  ~NewDirectoryGuard();
+  NewDirectoryGuard(const NewDirectoryGuard&) = delete;
+  NewDirectoryGuard& operator=(const NewDirectoryGuard&) = delete;
+
+ private:
+  std::string top_;  // empty: every directory existed
+  bool cache_;
+  int exceptions_;  // std::uncaught_exceptions() at construction
+};
 
 // A new empty directory beside `target` (same file system, so that a rename is atomic).
 std::string make_staging_directory(const std::string& target);

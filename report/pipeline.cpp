@@ -12,9 +12,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fit/input_error.h"
+#include "fit/input_file.h"
 #include "report/budget.h"
 #include "report/output_files.h"
 #include "report/parallel.h"
+#include "report/stage_cache.h"
 #include "report/version.h"
 #ifdef WASHBOARD_HAVE_MPI
 #include "report/mpi_sweep.h"
@@ -28,10 +31,14 @@ namespace fs = std::filesystem;
 namespace {
 
 nlohmann::json read_json_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot read " + what);
+  std::string text;
   try {
-    return nlohmann::json::parse(in);
+    text = fit::read_input_file(path, fit::kJsonLimitBytes, what);
+  } catch (const fit::InputError& e) {
+    throw ConfigError(e.what());
+  }
+  try {
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(path + ": " + what + " is not valid JSON (" + e.what() + ")");
   }
@@ -96,6 +103,7 @@ std::string run_fit_command(const Config& config, const std::string& data_file,
                             const std::string& out_dir) {
   const fit::FitReport report = compute_fit(config, data_file);
   const std::string text = fit::to_json(report).dump(1) + "\n";
+  const NewDirectoryGuard new_directory(out_dir);
   ensure_directory(out_dir);
   const std::string path = (fs::path(out_dir) / "fit.json").string();
   write_file_atomic(path, text);
@@ -104,7 +112,13 @@ std::string run_fit_command(const Config& config, const std::string& data_file,
 
 void run_synth_command(const std::string& recipe_file, const std::string& out_csv) {
   const std::string text = fit::synthesize_csv(load_synth_recipe(recipe_file));
+  if (out_csv == "-") return write_standard_output(text);
+  std::error_code ec;
+  if (!recipe_file.empty() && fs::equivalent(recipe_file, out_csv, ec)) {
+    throw ConfigError(out_csv + ": is the recipe file (--config); choose another --out");
+  }
   const fs::path out(out_csv);
+  const NewDirectoryGuard new_directory(out.parent_path().string());
   if (out.has_parent_path()) ensure_directory(out.parent_path().string());
   write_file_atomic(out_csv, text);
 }
@@ -150,6 +164,7 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
     });
   }
   run_parallel(tasks, jobs);
+  const NewDirectoryGuard new_directory(out_dir);
   ensure_directory(out_dir);
   write_files_atomic(outputs);
   std::vector<std::string> written;
@@ -244,7 +259,9 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
   sweep.ranks = options.ranks;
   sweep.cache_salt = std::string("washboard ") + program_version();
   if (options.use_cache) {
-    sweep.cache_dir = options.cache_dir.empty() ? default_cache_dir(out_dir) : options.cache_dir;
+    sweep.cache_dir = usable_cache_directory(
+        options.cache_dir.empty() ? default_cache_dir(out_dir) : options.cache_dir,
+        options.rank == 0);
   }
   sweep.stop = &g_interrupted;
   // Under MPI only rank 0 shows progress, and of its own share of the cells.

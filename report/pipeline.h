@@ -44,7 +44,8 @@ fit::FitReport compute_fit(const Config& config, const std::string& data_file);
 std::string run_fit_command(const Config& config, const std::string& data_file,
                             const std::string& out_dir);
 
-// `washboard synth`: the recipe's data set, written to `out_csv`.
+// `washboard synth`: the recipe's data set, written to `out_csv` ("-": standard output;
+// the recipe file itself is refused).
 void run_synth_command(const std::string& recipe_file, const std::string& out_csv);
 
 struct SweepRunOptions {

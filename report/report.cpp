@@ -95,9 +95,6 @@ std::string law_name(const Config& config) {
 void stage_fit(ReportData& data) {
   const Config& c = data.config;
   if (c.fit.data_file.empty()) throw ConfigError("fit.data: no consolidation data file given");
-  if (!fs::exists(c.fit.data_file)) {
-    throw ConfigError(c.fit.data_file + ": cannot read the consolidation data (fit.data)");
-  }
   data.data_file = c.fit.data_file;
   data.fit = compute_fit(c, c.fit.data_file);
   data.fit_json = fit::to_json(data.fit).dump(1) + "\n";
@@ -231,9 +228,15 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   check_sim_budget(config, {});
   check_sweep_budget(config);
   build_epoch_s();
-  const std::string cache_dir = !options.use_cache          ? ""
-                                : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
-                                                            : options.cache_dir;
+  const std::string cache_dir =
+      usable_cache_directory(!options.use_cache          ? ""
+                             : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
+                                                         : options.cache_dir);
+  // Before any work: a directory of anyone else's files is refused, never emptied.
+  const std::vector<std::string> inputs = {config.source_file, config.fit.data_file,
+                                           config.softness.fit_file, config.fit.synth_recipe_file};
+  const std::string target = check_report_target(options.out_dir, inputs, cache_dir);
+  const NewDirectoryGuard new_parent(target), new_cache(cache_dir, true);
   const StageCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
 
   ReportData data;
@@ -254,11 +257,13 @@ std::string build_report(const Config& config, const ReportOptions& options) {
 
   stages.begin("figures and page");
   data.provenance = collect_provenance();
-  const std::string staging = make_staging_directory(options.out_dir);
+  const std::string staging = make_staging_directory(target);
   try {
     write_report_files(data, options, staging, seconds_since(start));
+    write_report_marker(staging);
     stages.end(data);
-    replace_directory(staging, options.out_dir);
+    check_report_target(options.out_dir, inputs, cache_dir);  // files put there meanwhile
+    replace_directory(staging, target);
   } catch (...) {
     std::error_code ec;
     fs::remove_all(staging, ec);

@@ -1,5 +1,10 @@
 #include "report/stage_cache.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,12 +19,27 @@ namespace {
 const char* const kMagic = "washboard-stage-cache 1\n";
 }
 
-StageCache::StageCache(std::string dir) : dir_(std::move(dir)) {
-  if (dir_.empty()) return;
+std::string usable_cache_directory(const std::string& dir, bool warn) {
+  if (dir.empty()) return dir;
   std::error_code ec;
-  fs::create_directories(dir_, ec);
-  if (ec) dir_.clear();
+  fs::path p = fs::absolute(dir).lexically_normal();
+  while (!fs::exists(fs::symlink_status(p, ec)) && p.has_relative_path()) p = p.parent_path();
+  std::string why;
+  if (!fs::is_directory(p, ec)) {
+    why = std::strerror(ENOTDIR);
+  } else if (::access(p.c_str(), W_OK | X_OK) != 0) {
+    why = std::strerror(errno);
+  }
+  if (why.empty()) return dir;
+  if (warn) {
+    std::fprintf(stderr,
+                 "washboard: warning: %s: cannot keep the cache there (%s); going on without it\n",
+                 dir.c_str(), why.c_str());
+  }
+  return "";
 }
+
+StageCache::StageCache(std::string dir) : dir_(std::move(dir)) {}
 
 std::string StageCache::path_of(const std::string& key) const {
   return (fs::path(dir_) / (sha256_hex(key) + ".entry")).string();
@@ -48,9 +68,13 @@ std::optional<std::string> StageCache::get(const std::string& key) const {
 void StageCache::put(const std::string& key, const std::string& value) const {
   if (dir_.empty()) return;
   try {
+    ensure_directory(dir_);
     write_file_atomic(path_of(key), kMagic + std::to_string(key.size()) + " " +
                                         std::to_string(value.size()) + "\n" + key + value);
-  } catch (const OutputError&) {
+  } catch (const OutputError& e) {
+    if (!warned_.exchange(true)) {
+      std::fprintf(stderr, "washboard: warning: %s; going on without caching\n", e.what());
+    }
   }
 }
 

@@ -2,19 +2,27 @@
 // nothing: one file per entry, named by the SHA-256 of its key, holding the whole key.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 
 namespace washboard::report {
 
+// `dir` when a cache can be kept there (it, or the directory it would be made in, is
+// writable), else "" after one warning line on stderr (when `warn`): a cache that cannot
+// be written costs time, not the run. Creates nothing.
+std::string usable_cache_directory(const std::string& dir, bool warn = true);
+
 class StageCache {
  public:
-  // An empty directory disables the cache: get() misses, put() does nothing.
+  // An empty directory disables the cache: get() misses, put() does nothing. The
+  // directory is made at the first put(), so that a run failing before has made nothing.
   explicit StageCache(std::string dir);
 
   // The value stored under exactly `key`, if any (a damaged entry is a miss).
   std::optional<std::string> get(const std::string& key) const;
-  // Stores atomically; a cache that cannot be written only costs time later.
+  // Stores atomically; a cache that cannot be written only costs time later (one warning
+  // line, at the first failure).
   void put(const std::string& key, const std::string& value) const;
 
   bool enabled() const { return !dir_.empty(); }
@@ -22,6 +30,7 @@ class StageCache {
  private:
   std::string path_of(const std::string& key) const;
   std::string dir_;
+  mutable std::atomic<bool> warned_{false};
 };
 
 }  // namespace washboard::report
