@@ -203,7 +203,7 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
 void stage_sweeps(ReportData& data, const ReportOptions& options, const std::string& cache_dir) {
   SweepRunOptions sweep;
   sweep.jobs = options.jobs;
-  sweep.use_cache = options.use_cache;
+  sweep.use_cache = !cache_dir.empty();  // off too when it cannot be written
   sweep.cache_dir = cache_dir.empty() ? "" : (fs::path(cache_dir) / "cells").string();
   sweep.progress = options.progress;
   Config height = data.config;

@@ -71,10 +71,9 @@ void StageCache::put(const std::string& key, const std::string& value) const {
     ensure_directory(dir_);
     write_file_atomic(path_of(key), kMagic + std::to_string(key.size()) + " " +
                                         std::to_string(value.size()) + "\n" + key + value);
-  } catch (const OutputError& e) {
-    if (!warned_.exchange(true)) {
-      std::fprintf(stderr, "washboard: warning: %s; going on without caching\n", e.what());
-    }
+  } catch (const OutputError&) {
+    // Said once at the start when the cache cannot be written at all (usable_cache_directory);
+    // a disk that fills up meanwhile fails the run's own writes, which say so.
   }
 }
 

@@ -2,7 +2,6 @@
 // nothing: one file per entry, named by the SHA-256 of its key, holding the whole key.
 #pragma once
 
-#include <atomic>
 #include <optional>
 #include <string>
 
@@ -21,8 +20,7 @@ class StageCache {
 
   // The value stored under exactly `key`, if any (a damaged entry is a miss).
   std::optional<std::string> get(const std::string& key) const;
-  // Stores atomically; a cache that cannot be written only costs time later (one warning
-  // line, at the first failure).
+  // Stores atomically; a cache that cannot be written only costs time later.
   void put(const std::string& key, const std::string& value) const;
 
   bool enabled() const { return !dir_.empty(); }
@@ -30,7 +28,6 @@ class StageCache {
  private:
   std::string path_of(const std::string& key) const;
   std::string dir_;
-  mutable std::atomic<bool> warned_{false};
 };
 
 }  // namespace washboard::report

@@ -115,7 +115,8 @@ TEST_CASE("config: wrong types and out-of-range values are refused, not clamped"
 
 TEST_CASE("config: a missing file is refused", "[config]") {
   CHECK(error_of("/nonexistent/washboard.toml") ==
-        "/nonexistent/washboard.toml: cannot read the configuration file");
+        "/nonexistent/washboard.toml: cannot read the configuration file: No such file or "
+        "directory");
 }
 
 TEST_CASE("config: --set overrides any key with a TOML value", "[config]") {
