@@ -289,10 +289,15 @@ TEST_CASE("output safety: synth writes through devices, FIFOs and links, never r
   SECTION("a FIFO is written through to its reader") {
     const fs::path fifo = dir / "fifo";
     REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
-    std::string received;
-    std::thread reader([&] { received = slurp(fifo); });
+    // Opened before the run (non-blocking: no writer yet); the CSV fits in the pipe's
+    // buffer, so the writer need not wait for us, and a FIFO replaced by a file gives EOF.
+    const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+    REQUIRE(reader >= 0);
     const Outcome o = run({"synth", "--out", fifo.string()});
-    reader.join();
+    std::string received;
+    char buffer[4096];
+    for (ssize_t n; (n = ::read(reader, buffer, sizeof buffer)) > 0;) received.append(buffer, n);
+    ::close(reader);
     CHECK(o.status == 0);
     CHECK(received == csv);
     CHECK(fs::is_fifo(fs::symlink_status(fifo)));
