@@ -3,7 +3,9 @@
 //   fit → cases → sweeps → checks → figures → HTML + summary.json
 //
 // The report is built in a staging directory beside the target and renamed into place only
-// when complete: a failure at any stage leaves the previous report as it was. Stages whose
+// when complete: a failure at any stage leaves the previous report as it was. Only a new or
+// empty directory, or a report this program wrote (its .washboard-report marker lists every
+// file, see output_files.h), is ever replaced; anything else is refused first. Stages whose
 // inputs did not change come from a cache (.washboard-cache beside the target), so that an
 // unchanged nightly rebuild takes seconds.
 #pragma once
