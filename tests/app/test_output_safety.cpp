@@ -329,7 +329,7 @@ TEST_CASE("output safety: synth writes through devices, FIFOs and links, never r
   }
 }
 
-TEST_CASE("output safety: sim and sweep write into a symbolic link's directory, link kept",
+TEST_CASE("output safety: sim, sweep and fit write into a symbolic link's directory, link kept",
           "[safety]") {
   const fs::path dir = fresh_dir("safety-dirlink");
   fs::create_directories(dir / "real");
@@ -342,9 +342,14 @@ TEST_CASE("output safety: sim and sweep write into a symbolic link's directory, 
            "sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=1.5, count=2}, "
            "damping_kg_s={values=[1e4]}}"});
   CHECK(w.status == 0);
+  const Outcome f =
+      run({"fit", "--data", WASHBOARD_SOURCE_DIR "/samples/consolidation_synthetic.csv", "--set",
+           "fit.monte_carlo_realisations=5", "--out", (dir / "out").string()});
+  CHECK(f.status == 0);
   CHECK(fs::is_symlink(dir / "out"));
   CHECK(fs::exists(dir / "real" / "fig9.json"));
   CHECK(fs::exists(dir / "real" / "phase.csv"));
+  CHECK(fs::exists(dir / "real" / "fit.json"));
 }
 
 TEST_CASE("input limits: over-long inputs are refused at the limit, on any kind of file",
