@@ -228,14 +228,14 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   check_sim_budget(config, {});
   check_sweep_budget(config);
   build_epoch_s();
-  const std::string cache_dir =
-      usable_cache_directory(!options.use_cache          ? ""
-                             : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
-                                                         : options.cache_dir);
+  const std::string wanted_cache = !options.use_cache          ? ""
+                                   : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
+                                                               : options.cache_dir;
   // Before any work: a directory of anyone else's files is refused, never emptied.
   const std::vector<std::string> inputs = {config.source_file, config.fit.data_file,
                                            config.softness.fit_file, config.fit.synth_recipe_file};
-  const std::string target = check_report_target(options.out_dir, inputs, cache_dir);
+  const std::string target = check_report_target(options.out_dir, inputs, wanted_cache);
+  const std::string cache_dir = usable_cache_directory(wanted_cache);
   const NewDirectoryGuard new_parent(target), new_cache(cache_dir, true);
   const StageCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
 
