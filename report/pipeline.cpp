@@ -12,9 +12,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fit/input_error.h"
+#include "fit/input_file.h"
 #include "report/budget.h"
 #include "report/output_files.h"
 #include "report/parallel.h"
+#include "report/stage_cache.h"
 #include "report/version.h"
 #ifdef WASHBOARD_HAVE_MPI
 #include "report/mpi_sweep.h"
@@ -28,10 +31,14 @@ namespace fs = std::filesystem;
 namespace {
 
 nlohmann::json read_json_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot read " + what);
+  std::string text;
   try {
-    return nlohmann::json::parse(in);
+    text = fit::read_input_file(path, fit::kJsonLimitBytes, what);
+  } catch (const fit::InputError& e) {
+    throw ConfigError(e.what());
+  }
+  try {
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(path + ": " + what + " is not valid JSON (" + e.what() + ")");
   }
@@ -54,15 +61,20 @@ sim::SoftnessLaw vehicle_softness(const Config& config) {
   return {law.alpha_per_mm, law.beta_per_mm, law.gamma_a, law.gamma_b};
 }
 
-fit::Dataset load_consolidation_data(const std::string& data_file) {
-  if (data_file.empty()) {
-    return fit::parse_consolidation_csv(fit::synthesize_csv(fit::SynthRecipe{}), kBuiltinDataName);
-  }
-  return fit::read_consolidation_csv(data_file);
+std::string consolidation_text(const std::string& data_file) {
+  if (data_file.empty()) return fit::synthesize_csv(fit::SynthRecipe{});
+  return fit::read_input_file(data_file, fit::kCsvLimitBytes, "the consolidation data");
+}
+
+fit::Dataset parse_consolidation_data(const std::string& text, const std::string& data_file) {
+  return fit::parse_consolidation_csv(text, data_file.empty() ? kBuiltinDataName : data_file);
 }
 
 fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
-  const fit::Dataset data = load_consolidation_data(data_file);
+  return compute_fit(config, parse_consolidation_data(consolidation_text(data_file), data_file));
+}
+
+fit::FitReport compute_fit(const Config& config, const fit::Dataset& data) {
   fit::FitOptions options = config.fit.options;
   options.vehicle_pressure_Pa =
       config.vehicle.mass_kg * fit::kStandardGravity_m_s2 / config.vehicle.contact_area_m2;
@@ -82,6 +94,7 @@ std::string run_fit_command(const Config& config, const std::string& data_file,
   const fit::FitReport report = compute_fit(config, data_file);
   fit::require_success(report);  // a method that did not converge: exit 1, no fit.json
   const std::string text = fit::to_json_text(report);
+  const NewDirectoryGuard new_directory(out_dir);
   ensure_directory(out_dir);
   const std::string path = (fs::path(out_dir) / "fit.json").string();
   write_file_atomic(path, text);
@@ -90,7 +103,13 @@ std::string run_fit_command(const Config& config, const std::string& data_file,
 
 void run_synth_command(const std::string& recipe_file, const std::string& out_csv) {
   const std::string text = fit::synthesize_csv(load_synth_recipe(recipe_file));
+  if (out_csv == "-") return write_standard_output(text);
+  std::error_code ec;
+  if (!recipe_file.empty() && fs::equivalent(recipe_file, out_csv, ec)) {
+    throw ConfigError(out_csv + ": is the recipe file (--config); choose another --out");
+  }
   const fs::path out(out_csv);
+  const NewDirectoryGuard new_directory(out.parent_path().string());
   if (out.has_parent_path()) ensure_directory(out.parent_path().string());
   write_file_atomic(out_csv, text);
 }
@@ -136,6 +155,7 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
     });
   }
   run_parallel(tasks, jobs);
+  const NewDirectoryGuard new_directory(out_dir);
   ensure_directory(out_dir);
   write_files_atomic(outputs);
   std::vector<std::string> written;
@@ -230,7 +250,9 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
   sweep.ranks = options.ranks;
   sweep.cache_salt = cache_identity();
   if (options.use_cache) {
-    sweep.cache_dir = options.cache_dir.empty() ? default_cache_dir(out_dir) : options.cache_dir;
+    sweep.cache_dir = usable_cache_directory(
+        options.cache_dir.empty() ? default_cache_dir(out_dir) : options.cache_dir,
+        options.rank == 0);
   }
   sweep.stop = &g_interrupted;
   // Under MPI only rank 0 shows progress, and of its own share of the cells.

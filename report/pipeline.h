@@ -35,9 +35,14 @@ std::string default_cache_dir(const std::string& out_dir);
 std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
                                  const std::string& out_dir, int jobs = 0);
 
-// The consolidation data to fit: `data_file`, or the built-in synthetic data set when it is
-// empty (kBuiltinDataName). Throws fit::InputError.
-fit::Dataset load_consolidation_data(const std::string& data_file);
+// The consolidation data to fit, as bytes: `data_file` (read once, with the CSV size
+// limit), or the built-in synthetic data set when it is empty. Throws fit::InputError.
+std::string consolidation_text(const std::string& data_file);
+// Those bytes parsed, named `data_file` or kBuiltinDataName in messages.
+fit::Dataset parse_consolidation_data(const std::string& text, const std::string& data_file);
+
+// The fit stage on parsed data.
+fit::FitReport compute_fit(const Config& config, const fit::Dataset& data);
 
 // The fit stage on `data_file` (empty: the built-in data) with the configuration's [fit]
 // options, the vehicle
@@ -49,7 +54,8 @@ fit::FitReport compute_fit(const Config& config, const std::string& data_file);
 std::string run_fit_command(const Config& config, const std::string& data_file,
                             const std::string& out_dir);
 
-// `washboard synth`: the recipe's data set, written to `out_csv`.
+// `washboard synth`: the recipe's data set, written to `out_csv` ("-": standard output;
+// the recipe file itself is refused).
 void run_synth_command(const std::string& recipe_file, const std::string& out_csv);
 
 struct SweepRunOptions {

@@ -96,16 +96,10 @@ std::string law_name(const Config& config) {
 void stage_fit(ReportData& data) {
   const Config& c = data.config;
   data.data_file = c.fit.data_file;
-  data.fit = compute_fit(c, c.fit.data_file);
-  // Hashed after the fit read it, so that a missing or unreadable file has already been
-  // refused with the reader's message.
-  data.data_sha256 =
-      sha256_hex(c.fit.data_file.empty() ? fit::synthesize_csv(fit::SynthRecipe{}) : [&] {
-        std::ifstream in(c.fit.data_file, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-      }());
+  // Read once (the data may come through a FIFO): the same bytes are fitted and hashed.
+  const std::string text = consolidation_text(c.fit.data_file);
+  data.fit = compute_fit(c, parse_consolidation_data(text, c.fit.data_file));
+  data.data_sha256 = sha256_hex(text);
   // A method the configuration takes its softness law from must succeed; any other is
   // shown as failed.
   for (const fit::MethodResult& m : data.fit.methods) {
@@ -251,7 +245,7 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
 void stage_sweeps(ReportData& data, const ReportOptions& options, const std::string& cache_dir) {
   SweepRunOptions sweep;
   sweep.jobs = options.jobs;
-  sweep.use_cache = options.use_cache;
+  sweep.use_cache = !cache_dir.empty();  // off too when it cannot be written
   sweep.cache_dir = cache_dir.empty() ? "" : (fs::path(cache_dir) / "cells").string();
   sweep.progress = options.progress;
   Config height = data.config;
@@ -276,9 +270,15 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   check_sim_budget(config, {});
   check_sweep_budget(config);
   build_epoch_s();
-  const std::string cache_dir = !options.use_cache          ? ""
-                                : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
-                                                            : options.cache_dir;
+  const std::string wanted_cache = !options.use_cache          ? ""
+                                   : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
+                                                               : options.cache_dir;
+  // Before any work: a directory of anyone else's files is refused, never emptied.
+  const std::vector<std::string> inputs = {config.source_file, config.fit.data_file,
+                                           config.softness.fit_file, config.fit.synth_recipe_file};
+  const std::string target = check_report_target(options.out_dir, inputs, wanted_cache);
+  const std::string cache_dir = usable_cache_directory(wanted_cache);
+  const NewDirectoryGuard new_parent(target), new_cache(cache_dir, true);
   const StageCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
 
   ReportData data;
@@ -299,11 +299,13 @@ std::string build_report(const Config& config, const ReportOptions& options) {
 
   stages.begin("figures and page");
   data.provenance = collect_provenance();
-  const std::string staging = make_staging_directory(options.out_dir);
+  const std::string staging = make_staging_directory(target);
   try {
     write_report_files(data, options, staging, seconds_since(start));
+    write_report_marker(staging);
     stages.end(data);
-    replace_directory(staging, options.out_dir);
+    check_report_target(options.out_dir, inputs, cache_dir);  // files put there meanwhile
+    replace_directory(staging, target);
   } catch (...) {
     std::error_code ec;
     fs::remove_all(staging, ec);

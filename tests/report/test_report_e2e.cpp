@@ -332,11 +332,13 @@ TEST_CASE("report: a fit method that fails is recorded unless the softness law c
   // With softness.source = "fit" from that method, the report depends on it: exit 1.
   const fs::path previous = root / "report" / "index.html";
   const std::string before = slurp(previous);
+  // A copy beside the report: an input inside the output directory is refused (exit 2).
+  fs::copy_file(root / "report" / "data" / "fit.json", root / "fit.json");
   const auto fitted =
       run_washboard("report --out " + (root / "report").string() + reduced(root / "cache") + data +
                     " --set softness.source='\"fit\"' --set softness.fit_method='\"global-ode\"'"
                     " --set softness.fit_file='\"" +
-                    (root / "report" / "data" / "fit.json").string() + "\"'");
+                    (root / "fit.json").string() + "\"'");
   CHECK(fitted.status == 1);
   CHECK(count_lines(fitted.err) == 1);
   CHECK(fitted.err.find("fit method global-ode (softness.fit_method): did not converge") !=
