@@ -616,7 +616,13 @@ toml::table parse_override_value(const std::string& value, const std::string& or
                         "; a string with spaces or quotes needs TOML quotes, e.g. "
                         "--set 'fit.data=\"my data.csv\"')");
     }
-    parsed = toml::parse("value = \"" + value + "\"", origin);
+    try {
+      parsed = toml::parse("value = \"" + value + "\"", origin);
+    } catch (const toml::parse_error& quoted) {
+      // Not even a string: invalid UTF-8, say (found by fuzzing).
+      throw ConfigError(origin + ": VALUE is not a TOML value (" +
+                        std::string(quoted.description()) + ")");
+    }
   }
   // "64\nbogus = 1" would parse as two keys, and only `value` would be read.
   if (parsed.size() != 1) throw ConfigError(origin + ": VALUE must be a single TOML value");

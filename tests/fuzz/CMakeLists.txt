@@ -8,11 +8,13 @@
 # The targets compile the few sources they exercise directly instead of linking the stage
 # libraries: the fuzz build then needs neither Ceres nor OSMesa instrumented.
 set(fuzz_targets consolidation_csv config_toml set_override)
+set(fuzz_input_sources
+  ${WASHBOARD_SOURCE_DIR}/fit/input_error.cpp ${WASHBOARD_SOURCE_DIR}/fit/input_file.cpp)
 set(fuzz_sources_consolidation_csv
-  ${WASHBOARD_SOURCE_DIR}/fit/consolidation_data.cpp ${WASHBOARD_SOURCE_DIR}/fit/input_error.cpp)
+  ${WASHBOARD_SOURCE_DIR}/fit/consolidation_data.cpp ${fuzz_input_sources})
 set(fuzz_config_sources
   ${WASHBOARD_SOURCE_DIR}/report/config.cpp ${WASHBOARD_SOURCE_DIR}/report/sha256.cpp
-  ${WASHBOARD_SOURCE_DIR}/report/budget.cpp)
+  ${WASHBOARD_SOURCE_DIR}/report/budget.cpp ${fuzz_input_sources})
 set(fuzz_sources_config_toml ${fuzz_config_sources})
 set(fuzz_sources_set_override ${fuzz_config_sources})
 
