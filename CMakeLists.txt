@@ -17,6 +17,12 @@ option(WASHBOARD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 # that compiled them; the hot loops are written to vectorise with the baseline ISA plus
 # what this option allows.
 option(WASHBOARD_NATIVE "Compile with -march=native" OFF)
+# The GL backends compiled in (render/CMakeLists.txt): auto = every one found.
+set(WASHBOARD_GL "auto" CACHE STRING "GL backends: auto, osmesa or egl")
+set_property(CACHE WASHBOARD_GL PROPERTY STRINGS auto osmesa egl)
+if(NOT WASHBOARD_GL MATCHES "^(auto|osmesa|egl)$")
+  message(FATAL_ERROR "WASHBOARD_GL must be auto, osmesa or egl (got '${WASHBOARD_GL}')")
+endif()
 
 if(WASHBOARD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -42,7 +48,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -1,89 +1,127 @@
 #include "render/gl_context.h"
 
-#include <GL/osmesa.h>
-
 #include <mutex>
 
 #include "render/error.h"
 
 namespace washboard::render {
+
+std::optional<GlBackend> parse_gl_backend(const std::string& name) {
+  if (name == "auto") return GlBackend::kAuto;
+  if (name == "osmesa") return GlBackend::kOsMesa;
+  if (name == "egl") return GlBackend::kEgl;
+  return std::nullopt;
+}
+
+std::string gl_backend_name(GlBackend backend) {
+  switch (backend) {
+    case GlBackend::kOsMesa:
+      return "osmesa";
+    case GlBackend::kEgl:
+      return "egl";
+    case GlBackend::kAuto:
+      break;
+  }
+  return "auto";
+}
+
+std::vector<GlBackend> compiled_gl_backends() {
+  // EGL first: it is the backend that outlives OSMesa, and where both give the same
+  // pixels (llvmpipe, tests/render) the order changes nothing but the provenance line.
+  std::vector<GlBackend> out;
+#ifdef WASHBOARD_HAVE_EGL
+  out.push_back(GlBackend::kEgl);
+#endif
+#ifdef WASHBOARD_HAVE_OSMESA
+  out.push_back(GlBackend::kOsMesa);
+#endif
+  return out;
+}
+
 namespace {
 
-class OsMesaContext final : public GlContext {
- public:
-  OsMesaContext() {
-    // Core 3.3 first; compatibility 3.3 as a fallback (same GL calls work in both).
-    for (int profile : {OSMESA_CORE_PROFILE, OSMESA_COMPAT_PROFILE}) {
-      const int attribs[] = {OSMESA_FORMAT,
-                             OSMESA_RGBA,
-                             OSMESA_DEPTH_BITS,
-                             0,
-                             OSMESA_STENCIL_BITS,
-                             0,
-                             OSMESA_PROFILE,
-                             profile,
-                             OSMESA_CONTEXT_MAJOR_VERSION,
-                             3,
-                             OSMESA_CONTEXT_MINOR_VERSION,
-                             3,
-                             0};
-      ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
-      if (ctx_) break;
-    }
-    if (!ctx_) throw RenderError("OSMesa could not create a GL 3.3 context");
-    // The default framebuffer is never drawn to (we draw into an FBO); it only has to exist.
-    buffer_.assign(kBufferSize * kBufferSize, 0);
-    make_current();
-#define WASHBOARD_GL_LOAD(name)                                                 \
-  gl_.name = reinterpret_cast<decltype(gl_.name)>(OSMesaGetProcAddress(#name)); \
-  if (!gl_.name) throw RenderError("OSMesa has no GL entry point " #name);
-    WASHBOARD_GL_FUNCTIONS(WASHBOARD_GL_LOAD)
-#undef WASHBOARD_GL_LOAD
-    auto str = [&](GLenum e) {
-      const auto* s = reinterpret_cast<const char*>(gl_.glGetString(e));
-      return std::string(s ? s : "unknown");
-    };
-    renderer_ = str(GL_RENDERER);
-    version_ = str(GL_VERSION);
-  }
-  ~OsMesaContext() override {
-    OSMesaDestroyContext(ctx_);
-  }
+std::string compiled_list() {
+  std::string out;
+  for (GlBackend b : compiled_gl_backends()) out += (out.empty() ? "" : ", ") + gl_backend_name(b);
+  return out.empty() ? "none" : out;
+}
 
-  void make_current() override {
-    if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSize, kBufferSize))
-      throw RenderError("OSMesaMakeCurrent failed");
-  }
-  const GlFunctions& gl() const override {
-    return gl_;
-  }
-  std::string renderer() const override {
-    return renderer_;
-  }
-  std::string version() const override {
-    return version_;
-  }
-
- private:
-  static constexpr int kBufferSize = 16;
-  OSMesaContext ctx_ = nullptr;
-  std::vector<std::uint32_t> buffer_;
-  GlFunctions gl_;
-  std::string renderer_, version_;
-};
+std::unique_ptr<GlContext> create_one(GlBackend backend) {
+#ifdef WASHBOARD_HAVE_OSMESA
+  if (backend == GlBackend::kOsMesa) return detail::create_osmesa_context();
+#endif
+#ifdef WASHBOARD_HAVE_EGL
+  if (backend == GlBackend::kEgl) return detail::create_egl_context();
+#endif
+  throw RenderError("GL backend " + gl_backend_name(backend) +
+                    " is not in this build (compiled with: " + compiled_list() +
+                    "; choose it with -DWASHBOARD_GL when configuring)");
+}
 
 }  // namespace
 
-std::unique_ptr<GlContext> create_osmesa_context() {
-  return std::make_unique<OsMesaContext>();
+std::unique_ptr<GlContext> create_gl_context(GlBackend backend) {
+  if (backend != GlBackend::kAuto) return create_one(backend);
+  std::string why;
+  for (GlBackend b : compiled_gl_backends()) {
+    try {
+      return create_one(b);
+    } catch (const RenderError& e) {
+      why += (why.empty() ? "" : "; ") + std::string(e.what());
+    }
+  }
+  throw RenderError("no GL backend could make a context (tried: " + compiled_list() + "): " + why);
+}
+
+namespace {
+
+struct SharedContext {
+  std::mutex mutex;
+  GlBackend backend = GlBackend::kAuto;
+  std::unique_ptr<GlContext> ctx;
+};
+
+SharedContext& shared() {
+  static SharedContext s;
+  return s;
+}
+
+}  // namespace
+
+void select_gl_backend(GlBackend backend) {
+  SharedContext& s = shared();
+  std::lock_guard lock(s.mutex);
+  if (s.ctx && backend != GlBackend::kAuto && gl_backend_name(backend) != s.ctx->backend())
+    throw RenderError("GL backend " + gl_backend_name(backend) + " chosen after the " +
+                      s.ctx->backend() + " context was made");
+  s.backend = backend;
 }
 
 GlContext& shared_gl_context() {
-  static std::unique_ptr<GlContext> ctx;
-  static std::once_flag once;
-  std::call_once(once, [] { ctx = create_osmesa_context(); });
-  return *ctx;
+  SharedContext& s = shared();
+  std::lock_guard lock(s.mutex);
+  if (!s.ctx) s.ctx = create_gl_context(s.backend);
+  return *s.ctx;
 }
+
+namespace detail {
+
+void load_gl_functions(const std::string& backend, void* (*lookup)(const char*), GlFunctions& gl,
+                       std::string& renderer, std::string& version) {
+#define WASHBOARD_GL_LOAD(name)                                 \
+  gl.name = reinterpret_cast<decltype(gl.name)>(lookup(#name)); \
+  if (!gl.name) throw RenderError(backend + ": the GL library has no entry point " #name);
+  WASHBOARD_GL_FUNCTIONS(WASHBOARD_GL_LOAD)
+#undef WASHBOARD_GL_LOAD
+  auto str = [&](GLenum e) {
+    const auto* s = reinterpret_cast<const char*>(gl.glGetString(e));
+    return std::string(s ? s : "unknown");
+  };
+  renderer = str(GL_RENDERER);
+  version = str(GL_VERSION);
+}
+
+}  // namespace detail
 
 OffscreenTarget::~OffscreenTarget() {
   release();

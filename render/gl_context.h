@@ -1,7 +1,8 @@
 #pragma once
 
-// The GL context behind one small interface, so that an EGL surfaceless backend can
-// replace OSMesa (removed from Mesa 25.1): only create_osmesa_context() knows OSMesa.
+// The GL context behind one small interface with two backends: OSMesa (removed from
+// Mesa 25.1) and EGL with a surfaceless display. Only gl_osmesa.cpp knows OSMesa and only
+// gl_egl.cpp knows EGL; either may be left out of the build (-DWASHBOARD_GL).
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -9,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,6 +79,14 @@ struct GlFunctions {
 #undef WASHBOARD_GL_MEMBER
 };
 
+enum class GlBackend { kAuto, kOsMesa, kEgl };
+
+// "auto", "osmesa", "egl"; nullopt for anything else.
+std::optional<GlBackend> parse_gl_backend(const std::string& name);
+std::string gl_backend_name(GlBackend backend);
+// The backends this build was compiled with, in the order "auto" tries them.
+std::vector<GlBackend> compiled_gl_backends();
+
 class GlContext {
  public:
   virtual ~GlContext() = default;
@@ -85,14 +95,30 @@ class GlContext {
   // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)": part of the golden-checksum key.
   virtual std::string renderer() const = 0;
   virtual std::string version() const = 0;
+  // "osmesa" or "egl" (never "auto").
+  virtual std::string backend() const = 0;
 };
 
-// Throws RenderError when no context can be made (no OSMesa, no GL 3.3).
-std::unique_ptr<GlContext> create_osmesa_context();
+// Throws RenderError when no context can be made: one line naming the backend(s) tried,
+// why, and which package to install. kAuto tries compiled_gl_backends() in order.
+std::unique_ptr<GlContext> create_gl_context(GlBackend backend);
+
+// Chooses the backend of shared_gl_context(); call before its first use. Choosing another
+// backend once the context exists throws RenderError (its pixels are already drawn).
+void select_gl_backend(GlBackend backend);
 
 // The one context of the process, made on first use: llvmpipe reads LP_NUM_THREADS then,
 // and making a context costs far more than a figure.
 GlContext& shared_gl_context();
+
+namespace detail {
+// Fills every entry of WASHBOARD_GL_FUNCTIONS through the backend's proc-address lookup
+// and reads GL_RENDERER and GL_VERSION; throws RenderError naming a missing entry point.
+void load_gl_functions(const std::string& backend, void* (*lookup)(const char*), GlFunctions& gl,
+                       std::string& renderer, std::string& version);
+std::unique_ptr<GlContext> create_osmesa_context();  // only where WASHBOARD_HAVE_OSMESA
+std::unique_ptr<GlContext> create_egl_context();     // only where WASHBOARD_HAVE_EGL
+}  // namespace detail
 
 // A 4x multisampled colour target resolved into a single-sample one. Multisampling is
 // done by the rasteriser with fixed sample positions, so it is as deterministic as the

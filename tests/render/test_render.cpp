@@ -152,34 +152,101 @@ TEST_CASE("same figure twice gives the same pixels", "[render][determinism]") {
   }
 }
 
-// Child side of the LP_NUM_THREADS test: llvmpipe reads the variable when the context is
-// made, so each thread count needs its own process.
+// Child side of the LP_NUM_THREADS and backend tests: llvmpipe reads the variable when the
+// context is made, and a process has one context, so each run needs its own process. Writes
+// the backend and renderer, then one "name checksum" line per sample figure.
 TEST_CASE("checksums for a child process", "[.lp_child]") {
   const char* out = std::getenv("WASHBOARD_LP_CHILD_OUT");
   if (!out) return;
+  if (const char* b = std::getenv("WASHBOARD_LP_CHILD_BACKEND")) {
+    const auto backend = parse_gl_backend(b);
+    REQUIRE(backend);
+    select_gl_backend(*backend);
+  }
   std::ofstream f(out);
+  f << "backend " << shared_gl_context().backend() << '\n' << "key " << golden_key() << '\n';
   for (const std::string& name : sample_names())
-    f << name << ' ' << render_sample(name, {640, 480, 0}).pixel_sha256() << '\n';
+    f << name << ' ' << render_sample(name, kGoldenSize).pixel_sha256() << '\n';
 }
 
-TEST_CASE("LP_NUM_THREADS 1 and 4 give the same pixels", "[render][determinism]") {
+namespace {
+
+// Runs the child above; returns what it wrote ("" if it failed).
+std::string child_checksums(const std::string& env, const std::string& tag) {
   char exe[4096] = {};
   const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
   REQUIRE(n > 0);
-  std::string results[2];
-  const int threads[2] = {1, 4};
-  for (int i = 0; i < 2; ++i) {
-    const fs::path out = output_dir() / ("lp_threads_" + std::to_string(threads[i]) + ".txt");
-    fs::remove(out);
-    const std::string cmd = "env LP_NUM_THREADS=" + std::to_string(threads[i]) +
-                            " WASHBOARD_LP_CHILD_OUT='" + out.string() + "' '" + std::string(exe) +
-                            "' '[.lp_child]' > /dev/null 2>&1";
-    REQUIRE(std::system(cmd.c_str()) == 0);
-    std::ifstream in(out);
-    results[i].assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    REQUIRE_FALSE(results[i].empty());
+  const fs::path out = output_dir() / ("child_" + tag + ".txt");
+  fs::remove(out);
+  const std::string cmd = "env " + env + " WASHBOARD_LP_CHILD_OUT='" + out.string() + "' '" +
+                          std::string(exe) + "' '[.lp_child]' > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) return "";
+  std::ifstream in(out);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST_CASE("LP_NUM_THREADS 1 and 4 give the same pixels", "[render][determinism]") {
+  const std::string one = child_checksums("LP_NUM_THREADS=1", "lp1");
+  const std::string four = child_checksums("LP_NUM_THREADS=4", "lp4");
+  REQUIRE_FALSE(one.empty());
+  CHECK(one == four);
+}
+
+// EGL and OSMesa on llvmpipe give the same pixels (measured: every sample figure, bit for
+// bit), so the golden key does not name the backend; this test keeps that true.
+TEST_CASE("every compiled GL backend draws the golden pixels", "[render][golden][backend]") {
+  const auto backends = compiled_gl_backends();
+  REQUIRE_FALSE(backends.empty());
+  std::map<std::string, std::string> by_backend;
+  for (GlBackend b : backends) {
+    const std::string name = gl_backend_name(b);
+    const std::string text = child_checksums("WASHBOARD_LP_CHILD_BACKEND=" + name, name);
+    INFO("backend " << name);
+    REQUIRE_FALSE(text.empty());
+    CHECK(text.rfind("backend " + name + "\n", 0) == 0);
+    by_backend[name] = text.substr(text.find('\n') + 1);  // without the backend line
   }
-  CHECK(results[0] == results[1]);
+  for (const auto& [name, text] : by_backend) CHECK(text == by_backend.begin()->second);
+  // Against the goldens of this key, where there are some.
+  const std::string& text = by_backend.begin()->second;
+  const std::string key = text.substr(4, text.find('\n') - 4);
+  const auto goldens = read_goldens();
+  const auto it = goldens.find(key);
+  if (it == goldens.end()) {
+    WARN("no golden checksums for '" << key << "': compared backends with each other only");
+    return;
+  }
+  std::istringstream lines(text.substr(text.find('\n') + 1));
+  int compared = 0;
+  for (std::string name, sum; lines >> name >> sum; ++compared) {
+    INFO("figure " << name);
+    CHECK(it->second.count(name) == 1);
+    if (it->second.count(name)) CHECK(it->second.at(name) == sum);
+  }
+  CHECK(compared == int(sample_names().size()));
+}
+
+TEST_CASE("a GL context that cannot be made names the backend and what to install",
+          "[render][backend]") {
+  for (GlBackend b : compiled_gl_backends()) {
+    if (b != GlBackend::kEgl) continue;
+    // A device number EGL does not have: the context is refused, not crashed on.
+    setenv("WASHBOARD_EGL_DEVICE", "999", 1);
+    try {
+      create_gl_context(GlBackend::kEgl);
+      FAIL("made an EGL context on device 999");
+    } catch (const RenderError& e) {
+      const std::string what = e.what();
+      CHECK(what.find("GL backend egl") != std::string::npos);
+      CHECK(what.find("install") != std::string::npos);
+      CHECK(what.find('\n') == std::string::npos);
+    }
+    unsetenv("WASHBOARD_EGL_DEVICE");
+  }
+  CHECK_FALSE(parse_gl_backend("vulkan"));
+  CHECK(parse_gl_backend("egl") == GlBackend::kEgl);
 }
 
 TEST_CASE("a horizontal line lands on its pixel row", "[render][geometry]") {
