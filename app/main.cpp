@@ -11,6 +11,7 @@
 
 #include "fit/fit.h"
 #include "render/error.h"
+#include "render/gl_context.h"
 #include "report/config.h"
 #include "report/output_files.h"
 #include "report/pipeline.h"
@@ -178,6 +179,7 @@ struct ReportCommand {
   ConfigOptions config;
   wr::ReportOptions options;
   bool no_cache = false;
+  std::string gl_backend;
 
   void add_to(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
@@ -195,6 +197,9 @@ struct ReportCommand {
     cmd->add_flag("--no-cache", no_cache, "Recompute every stage");
     cmd->add_option("--cache-dir", options.cache_dir,
                     "Stage cache (default: .washboard-cache beside --out)");
+    cmd->add_option("--gl-backend", gl_backend,
+                    "GL backend for the figures: auto, osmesa or egl (default: render.backend)")
+        ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
     cmd->callback([this] { run(); });
   }
 
@@ -204,6 +209,8 @@ struct ReportCommand {
     const wr::Config c = config.load();
     options.use_cache = !no_cache;
     options.progress = options.progress || (!options.quiet && ::isatty(2));
+    washboard::render::select_gl_backend(
+        *washboard::render::parse_gl_backend(gl_backend.empty() ? c.render.backend : gl_backend));
     wr::install_interrupt_handlers();
     std::printf("%s\n", wr::build_report(c, options).c_str());
   }

@@ -292,7 +292,8 @@ const toml::table* section(const toml::table& root, const std::string& key) {
 }
 
 const std::vector<std::string> kTopKeys = {"vehicle", "road",  "softness", "solver",
-                                           "case",    "sweep", "fit"};
+                                           "case",    "sweep", "fit",      "render"};
+const std::vector<std::string> kRenderKeys = {"backend"};
 const std::vector<std::string> kVehicleKeys = {"mass_kg", "speed_m_s", "contact_area_m2",
                                                "omega0_rad_s"};
 const std::vector<std::string> kRoadKeys = {"initial_amplitude_m", "softness_argument"};
@@ -525,6 +526,14 @@ void read_fit(const toml::table& root, Config& c) {
   r.finish();
 }
 
+void read_render(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "render");
+  if (!t) return;
+  TableReader r(*t, "render.", kRenderKeys);
+  c.render.backend = r.choice("backend", c.render.backend, {"auto", "osmesa", "egl"});
+  r.finish();
+}
+
 // Later tables win key by key; [[case]] lists and [sweep] are replaced whole, since a
 // file that lists its cases or its axes means those and no others. Nodes are moved, not
 // copied: a copy in toml++ forgets its source position, and errors must name the line.
@@ -721,6 +730,7 @@ const std::vector<std::string>& valid_keys() {
     add("case", kCaseKeys);
     add("sweep", sweep_keys());
     add("fit", kFitKeys);
+    add("render", kRenderKeys);
     return out;
   }();
   return keys;
@@ -757,6 +767,7 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_cases(root, c);
   read_sweep(root, c);
   read_fit(root, c);
+  read_render(root, c);
 
   std::ostringstream effective;
   effective << root;

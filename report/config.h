@@ -60,6 +60,12 @@ struct FitConfig {
   std::string synth_recipe_file;
 };
 
+// How figures are drawn; not in the built-in defaults, so that a configuration without a
+// [render] table keeps its SHA-256.
+struct RenderConfig {
+  std::string backend = "auto";  // GL backend: "auto", "osmesa" or "egl"
+};
+
 struct Config {
   sim::Vehicle vehicle;
   sim::Road road;
@@ -68,6 +74,7 @@ struct Config {
   std::vector<sim::Case> cases;
   SweepConfig sweep;
   FitConfig fit;
+  RenderConfig render;
 
   // Provenance: the file it came from ("" for built-in defaults), its text, the --set
   // arguments applied, and a SHA-256 over the effective configuration.

@@ -73,6 +73,7 @@ Provenance collect_provenance() {
   render::GlContext& gl = render::shared_gl_context();
   p.mesa_renderer = gl.renderer();
   p.gl_version = gl.version();
+  p.gl_backend = gl.backend();
   p.freetype_version = render::freetype_version();
   p.machine = machine_description();
   p.built_epoch_s = build_epoch_s();

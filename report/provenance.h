@@ -12,6 +12,7 @@ struct Provenance {
   std::string ceres_version;
   std::string mesa_renderer;  // GL_RENDERER of the context the figures were drawn with
   std::string gl_version;
+  std::string gl_backend;  // "osmesa" or "egl"
   std::string freetype_version;
   std::string machine;    // CPU model, cores, OS
   std::string built_utc;  // ISO 8601; SOURCE_DATE_EPOCH when set (reproducible builds)

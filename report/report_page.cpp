@@ -671,7 +671,7 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
   summary["versions"] = {{"program", p.program_version},     {"git_commit", p.git_commit},
                          {"git_dirty", p.git_dirty},         {"ceres", p.ceres_version},
                          {"mesa_renderer", p.mesa_renderer}, {"gl_version", p.gl_version},
-                         {"freetype", p.freetype_version}};
+                         {"freetype", p.freetype_version},   {"gl_backend", p.gl_backend}};
   summary["built_utc"] = p.built_utc;
   summary["config_sha256"] = d.config.sha256;
   json timings = json::object();
@@ -932,7 +932,7 @@ void write_report_files(ReportData& d, const ReportOptions& options, const std::
                {{"program", "washboard " + p.program_version},
                 {"git commit", p.git_commit + (p.git_dirty ? " (tree dirty)" : " (clean)")},
                 {"Ceres Solver", p.ceres_version},
-                {"GL renderer", p.mesa_renderer + " (" + p.gl_version + ")"},
+                {"GL renderer", p.mesa_renderer + " (" + p.gl_version + ", " + p.gl_backend + ")"},
                 {"FreeType", p.freetype_version},
                 {"machine", p.machine},
                 {"configuration SHA-256", d.config.sha256},

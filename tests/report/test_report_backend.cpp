@@ -1,0 +1,97 @@
+// The GL backend of `washboard report`: chosen by render.backend or --gl-backend, named in
+// the provenance, and a context that cannot be made is one line and status 1.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "render/gl_context.h"
+#include "run_washboard.h"
+
+using washboard::testing::count_lines;
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+namespace wr = washboard::render;
+using nlohmann::json;
+
+namespace {
+
+// The reduced configuration of test_report_e2e.cpp, with its own cache.
+std::string reduced(const fs::path& cache) {
+  return " --config " WASHBOARD_SOURCE_DIR "/samples/paper.toml --quiet --cache-dir " +
+         cache.string() +
+         " --set solver.duration_s=600 --set 'case.fig9.snapshots_s=[0, 300, 600]'"
+         " --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20"
+         " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=2.0, count=4}, "
+         "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'";
+}
+
+fs::path cache_dir() {
+  return fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "report-backend-cache";
+}
+
+}  // namespace
+
+TEST_CASE("report: every compiled GL backend draws the same figures and is named",
+          "[report][backend]") {
+  const fs::path root = fresh_dir("report-backend");
+  std::map<std::string, std::map<std::string, std::string>> sums;  // backend -> file -> sha
+  for (wr::GlBackend b : wr::compiled_gl_backends()) {
+    const std::string name = wr::gl_backend_name(b);
+    const fs::path out = root / name;
+    // One through the configuration, the other through the flag.
+    const std::string choice =
+        b == wr::GlBackend::kEgl ? " --gl-backend egl" : " --set render.backend='\"" + name + "\"'";
+    const auto r = run_washboard("report --out " + out.string() + reduced(cache_dir()) + choice);
+    INFO(name << ": " << r.err);
+    REQUIRE(r.status == 0);
+    const json summary = json::parse(slurp(out / "summary.json"));
+    CHECK(summary["versions"]["gl_backend"] == name);
+    CHECK_FALSE(summary["versions"]["mesa_renderer"].get<std::string>().empty());
+    CHECK(slurp(out / "index.html").find(", " + name + ")") != std::string::npos);
+    for (const auto& f : summary["figures"]) sums[name][f["file"]] = f["pixel_sha256"];
+    CHECK(sums[name].size() >= 10);
+  }
+  for (const auto& [name, files] : sums) CHECK(files == sums.begin()->second);
+}
+
+TEST_CASE("report: a GL context that cannot be made is one line naming backend and package",
+          "[report][backend]") {
+  bool have_egl = false;
+  for (wr::GlBackend b : wr::compiled_gl_backends())
+    have_egl = have_egl || b == wr::GlBackend::kEgl;
+  if (!have_egl) {
+    WARN("no EGL backend in this build: skipped");
+    return;
+  }
+  const fs::path out = fresh_dir("report-backend-fail") / "report";
+  // No such device; and no EGL vendor library at all (glvnd finds no driver).
+  for (const std::string env :
+       {"WASHBOARD_EGL_DEVICE=999", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json"}) {
+    const auto r = run_washboard(
+        "report --out " + out.string() + reduced(cache_dir()) + " --gl-backend egl", env);
+    INFO(env << " -> " << r.err);
+    CHECK(r.status == 1);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.rfind("washboard: error: ", 0) == 0);
+    CHECK(r.err.find("GL backend egl") != std::string::npos);
+    CHECK(r.err.find("install libegl1") != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("report: an unknown GL backend is refused as bad input", "[report][backend]") {
+  const fs::path out = fresh_dir("report-backend-bad") / "report";
+  for (const std::string arg : {" --gl-backend vulkan", " --set render.backend='\"vulkan\"'"}) {
+    const auto r = run_washboard("report --out " + out.string() + reduced(cache_dir()) + arg);
+    INFO(arg << " -> " << r.err);
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find("vulkan") != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
