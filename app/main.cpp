@@ -12,6 +12,7 @@
 #include "fit/fit.h"
 #include "render/error.h"
 #include "render/gl_context.h"
+#include "report/compare.h"
 #include "report/config.h"
 #include "report/output_files.h"
 #include "report/pipeline.h"
@@ -216,6 +217,41 @@ struct ReportCommand {
   }
 };
 
+// Exits from inside the callback: its status (0 same, 1 changed, 2 bad input) is the verdict.
+struct CompareCommand {
+  wr::CompareOptions options;
+  int status = 0;
+
+  void add_to(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "compare",
+        "Compare two reports (directories or summary.json): figures by pixels, cases, phase "
+        "maps, fits; writes DIR/index.html and DIR/compare.json; exit 0 same, 1 changed, 2 bad "
+        "input");
+    cmd->add_option("BASELINE", options.baseline, "The accepted report")->required();
+    cmd->add_option("NEW", options.candidate, "The report to check")->required();
+    cmd->add_option("--out", options.out_dir, "Output directory (replaced whole)")->required();
+    cmd->add_option("--figure-rms", options.figure_rms,
+                    "A figure counts as changed above this RMS difference (0-255)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--sigma", options.sigma,
+                    "A fit estimate counts as changed above this many of its sigma")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--growth-rel", options.growth_rel,
+                    "A case's G(T)/G(0) counts as changed above this relative change")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->callback([this] {
+      const wr::CompareResult r = wr::run_compare(options);
+      std::printf("%s\n%s\n", r.summary.c_str(), r.index_html.c_str());
+      if (!r.bad_input.empty()) error(kBadInput, r.bad_input);
+      status = r.status;
+    });
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -241,6 +277,8 @@ int main(int argc, char** argv) {
   fit.add_to(app);
   SynthCommand synth;
   synth.add_to(app);
+  CompareCommand compare;
+  compare.add_to(app);
 
   try {
     app.parse(argc, argv);
@@ -271,5 +309,5 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return error(kFailedComputation, std::string("internal error: ") + e.what());
   }
-  return 0;
+  return compare.status;
 }

@@ -3,6 +3,7 @@
 #include <openssl/evp.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -120,16 +121,45 @@ Image read_png(const std::string& path) {
   return out;
 }
 
+namespace {
+
+bool opaque(const Image& im) {
+  for (size_t i = 3; i < im.rgba.size(); i += 4)
+    if (im.rgba[i] != 255) return false;
+  return true;
+}
+
+}  // namespace
+
+PixelDifference pixel_difference(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size())
+    throw RenderError("images differ in size: " + std::to_string(a.width) + "x" +
+                      std::to_string(a.height) + " and " + std::to_string(b.width) + "x" +
+                      std::to_string(b.height));
+  PixelDifference out;
+  if (a.rgba.empty()) return out;
+  const int channels = opaque(a) && opaque(b) ? 3 : 4;
+  // Integer sums: exact, and a 1600x1200 figure cannot overflow 64 bits (< 2^35).
+  std::uint64_t sum = 0;
+  const std::uint8_t *p = a.rgba.data(), *q = b.rgba.data();
+  for (size_t px = 0, n = a.rgba.size() / 4; px < n; ++px, p += 4, q += 4) {
+    int worst = 0;
+    for (int c = 0; c < 4; ++c) {
+      const int d = std::abs(int(p[c]) - int(q[c]));
+      worst = std::max(worst, d);
+      if (c < channels) sum += std::uint64_t(d * d);
+    }
+    out.max_channel_difference = std::max(out.max_channel_difference, worst);
+    out.differing_pixels += worst != 0;
+  }
+  out.rms = std::sqrt(double(sum) / (double(a.rgba.size() / 4) * channels));
+  return out;
+}
+
 double rms_difference(const Image& a, const Image& b) {
   if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size())
     return std::numeric_limits<double>::infinity();
-  if (a.rgba.empty()) return 0.0;
-  double sum = 0;
-  for (size_t i = 0; i < a.rgba.size(); ++i) {
-    const double d = double(a.rgba[i]) - double(b.rgba[i]);
-    sum += d * d;
-  }
-  return std::sqrt(sum / double(a.rgba.size()));
+  return pixel_difference(a, b).rms;
 }
 
 Image difference_image(const Image& a, const Image& b) {

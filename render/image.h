@@ -33,9 +33,20 @@ struct Image {
 // Reads an 8-bit PNG written by write_png (or any 8-bit RGB/RGBA PNG). Throws RenderError.
 Image read_png(const std::string& path);
 
-// Root-mean-square difference over all RGBA channels (0..255 scale); images of different
-// size give +infinity.
+// Root-mean-square difference on the 0..255 scale as matplotlib's calculate_rms (and so
+// pytest-mpl) computes it: over R, G and B when both images are opaque (matplotlib drops
+// an alpha channel that is 255 everywhere), over R, G, B and A otherwise. Images of
+// different size give +infinity.
 double rms_difference(const Image& a, const Image& b);
+
+// How two images of the same size differ; all zero when their pixels are equal.
+struct PixelDifference {
+  double rms = 0;                  // as rms_difference()
+  int max_channel_difference = 0;  // largest |a - b| of any channel, 0..255
+  long long differing_pixels = 0;  // pixels with any channel different
+};
+// Throws RenderError when the sizes differ.
+PixelDifference pixel_difference(const Image& a, const Image& b);
 
 // A picture of where a and b differ: grey copy of a, changed pixels in red by magnitude.
 Image difference_image(const Image& a, const Image& b);

@@ -18,7 +18,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 build_packages=(
   build-essential cmake pkg-config git
   libceres-dev libeigen3-dev
-  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri
+  libpng-dev libfreetype-dev fonts-dejavu-core
   libfftw3-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libkainjow-mustache-dev
   libssl-dev libbenchmark-dev catch2
   libopenmpi-dev openmpi-bin
@@ -62,11 +63,26 @@ sanitized_tests() {
     --output-on-failure -j "$jobs"
 }
 
+# The build without OSMesa (gone from Mesa 25.1): EGL only, the OSMesa package not even
+# looked up, in build-egl. Only what the render and report tests need is built; the report
+# tests run `washboard report` (the headless-browser test is left to the main build).
+egl_only_tests() {
+  cmake -S . -B build-egl -DWASHBOARD_GL=egl -DWASHBOARD_BENCH=OFF -DCMAKE_BUILD_TYPE=Release \
+    >/dev/null
+  cmake --build build-egl -j "$jobs" --target washboard test_render test_report
+  if grep -qi osmesa build-egl/compile_commands.json || ldd build-egl/washboard | grep -qi osmesa; then
+    echo "setup: the EGL-only build uses OSMesa" >&2
+    exit 1
+  fi
+  ctest --test-dir build-egl -L '^(render|report)$' -E 'Chromium' --output-on-failure -j "$jobs"
+}
+
 case $what in
   build) ;;
   run) ./build/washboard report ;;
   test)
     ctest --test-dir build --output-on-failure -j "$jobs"
+    egl_only_tests
     sanitized_tests ;;
   *) echo "usage: scripts/setup.sh [build|run|test]" >&2; exit 2 ;;
 esac

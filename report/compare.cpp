@@ -1,0 +1,688 @@
+#include "report/compare.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include <toml++/toml.h>
+#include <nlohmann/json.hpp>
+
+#include "render/error.h"
+#include "render/image.h"
+#include "report/output_files.h"
+#include "report/version.h"
+
+namespace washboard::report {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr const char* kTool = "washboard compare";
+
+struct Report {
+  std::string label;  // "baseline" or "new"
+  fs::path dir;       // where figures/ and data/ are
+  json summary;
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Report load_report(const std::string& path, const std::string& label) {
+  Report r;
+  r.label = label;
+  std::error_code ec;
+  fs::path summary = path;
+  if (fs::is_directory(summary, ec)) summary /= "summary.json";
+  r.dir = summary.parent_path();
+  if (!fs::is_regular_file(summary, ec))
+    throw CompareInputError(summary.string() + ": no summary.json (" + label +
+                            " must be a report directory or its summary.json)");
+  try {
+    r.summary = json::parse(read_file(summary));
+  } catch (const json::exception& e) {
+    throw CompareInputError(summary.string() + ": malformed JSON (" + e.what() + ")");
+  }
+  if (!r.summary.is_object() || !r.summary.contains("figures") || !r.summary["figures"].is_array())
+    throw CompareInputError(summary.string() +
+                            ": not a washboard summary.json (no \"figures\" list)");
+  for (const json& f : r.summary["figures"])
+    if (!f.is_object() || !f.contains("file") || !f["file"].is_string())
+      throw CompareInputError(summary.string() + ": a figure without a \"file\" name");
+  return r;
+}
+
+// ---- configuration and versions --------------------------------------------------------
+
+void flatten(const toml::node& node, const std::string& key,
+             std::map<std::string, std::string>& out) {
+  if (const toml::table* t = node.as_table()) {
+    for (const auto& [k, v] : *t)
+      flatten(v, key.empty() ? std::string(k.str()) : key + "." + std::string(k.str()), out);
+    return;
+  }
+  if (const toml::array* a = node.as_array(); a && a->is_array_of_tables()) {
+    // [[case]] entries by name, so that a reordered list is no difference.
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::table& t = *a->get(i)->as_table();
+      const auto name = t["name"].value<std::string>();
+      flatten(t, key + "." + (name ? *name : std::to_string(i)), out);
+    }
+    return;
+  }
+  std::ostringstream s;
+  node.visit([&](const auto& n) { s << n; });
+  out[key] = s.str();
+}
+
+std::map<std::string, std::string> config_keys(const Report& r, bool& found) {
+  const fs::path path = r.dir / "data" / "config.toml";
+  std::map<std::string, std::string> out;
+  std::error_code ec;
+  found = fs::is_regular_file(path, ec);
+  if (!found) return out;
+  try {
+    flatten(toml::parse(read_file(path), path.string()), "", out);
+  } catch (const toml::parse_error& e) {
+    throw CompareInputError(path.string() + ": malformed TOML (" + std::string(e.description()) +
+                            ")");
+  }
+  return out;
+}
+
+json value_or_null(const json& j, const std::string& key) {
+  return j.is_object() && j.contains(key) ? j[key] : json();
+}
+
+std::string text_of(const json& j) {
+  if (j.is_null()) return "(absent)";
+  if (j.is_string()) return j.get<std::string>();
+  return j.dump();
+}
+
+json compare_config(const Report& a, const Report& b) {
+  json out;
+  const json sa = value_or_null(a.summary, "config_sha256"),
+             sb = value_or_null(b.summary, "config_sha256");
+  out["baseline_sha256"] = sa;
+  out["new_sha256"] = sb;
+  json diffs = json::array();
+  bool found_a = false, found_b = false;
+  const auto ka = config_keys(a, found_a), kb = config_keys(b, found_b);
+  if (found_a && found_b) {
+    std::map<std::string, int> keys;
+    for (const auto& [k, v] : ka) keys[k];
+    for (const auto& [k, v] : kb) keys[k];
+    for (const auto& [k, unused] : keys) {
+      const auto ia = ka.find(k), ib = kb.find(k);
+      const json va = ia == ka.end() ? json() : json(ia->second);
+      const json vb = ib == kb.end() ? json() : json(ib->second);
+      if (va != vb) diffs.push_back({{"key", k}, {"baseline", va}, {"new", vb}});
+    }
+  } else if (sa != sb) {
+    diffs.push_back({{"key", "config_sha256"}, {"baseline", sa}, {"new", sb}});
+  }
+  out["differences"] = diffs;
+  out["same"] = diffs.empty() && sa == sb;
+  return out;
+}
+
+json compare_versions(const Report& a, const Report& b) {
+  json diffs = json::array();
+  json va = value_or_null(a.summary, "versions"), vb = value_or_null(b.summary, "versions");
+  va["built_utc"] = value_or_null(a.summary, "built_utc");
+  vb["built_utc"] = value_or_null(b.summary, "built_utc");
+  std::map<std::string, int> keys;
+  for (const auto& [k, v] : va.items()) keys[k];
+  for (const auto& [k, v] : vb.items()) keys[k];
+  for (const auto& [k, unused] : keys) {
+    const json x = value_or_null(va, k), y = value_or_null(vb, k);
+    if (x != y) diffs.push_back({{"key", k}, {"baseline", x}, {"new", y}});
+  }
+  return diffs;
+}
+
+// ---- figures ---------------------------------------------------------------------------
+
+struct FigureJob {
+  std::string file;  // as summary.json names it, e.g. figures/fig03_consolidation.png
+  bool in_a = false, in_b = false;
+  json result;
+};
+
+std::string stem_of(const std::string& file) {
+  return fs::path(file).stem().string();
+}
+
+void compare_figure(const Report& a, const Report& b, const CompareOptions& o,
+                    const fs::path& staging, FigureJob& job) {
+  json& r = job.result;
+  r["file"] = job.file;
+  if (!job.in_a || !job.in_b) {
+    r["status"] = job.in_a ? "removed" : "added";
+    r["exceeds"] = true;
+    return;
+  }
+  const fs::path pa = a.dir / job.file, pb = b.dir / job.file;
+  const std::string stem = stem_of(job.file);
+  const fs::path out = staging / "figures";
+  auto keep = [&](const fs::path& from, const std::string& suffix) {
+    std::error_code ec;
+    if (!fs::is_regular_file(from, ec)) return json();
+    fs::copy_file(from, out / (stem + suffix), ec);
+    return ec ? json() : json("figures/" + stem + suffix);
+  };
+  render::Image ia, ib;
+  std::string error;
+  try {
+    ia = render::read_png(pa.string());
+  } catch (const render::RenderError& e) {
+    error = "baseline: " + std::string(e.what());
+  }
+  try {
+    ib = render::read_png(pb.string());
+  } catch (const render::RenderError& e) {
+    error += (error.empty() ? "" : "; ") + std::string("new: ") + e.what();
+  }
+  if (error.empty() && (ia.width != ib.width || ia.height != ib.height))
+    error = "images of different sizes: baseline " + std::to_string(ia.width) + "x" +
+            std::to_string(ia.height) + ", new " + std::to_string(ib.width) + "x" +
+            std::to_string(ib.height);
+  if (!error.empty()) {
+    r["status"] = "error";
+    r["error"] = error;
+    r["exceeds"] = true;
+    r["baseline_image"] = keep(pa, ".baseline.png");
+    r["new_image"] = keep(pb, ".new.png");
+    return;
+  }
+  r["width"] = ia.width;
+  r["height"] = ia.height;
+  r["baseline_sha256"] = ia.pixel_sha256();
+  r["new_sha256"] = ib.pixel_sha256();
+  if (r["baseline_sha256"] == r["new_sha256"]) {
+    r["status"] = "same";
+    r["rms"] = 0.0;
+    r["max_channel_difference"] = 0;
+    r["differing_pixels"] = 0;
+    r["exceeds"] = false;
+    return;
+  }
+  const render::PixelDifference d = render::pixel_difference(ia, ib);
+  r["status"] = "changed";
+  r["rms"] = d.rms;
+  r["max_channel_difference"] = d.max_channel_difference;
+  r["differing_pixels"] = d.differing_pixels;
+  r["exceeds"] = d.rms > o.figure_rms;
+  r["baseline_image"] = keep(pa, ".baseline.png");
+  r["new_image"] = keep(pb, ".new.png");
+  render::difference_image(ia, ib).write_png((out / (stem + ".diff.png")).string(),
+                                             "washboard compare: difference " + stem);
+  r["diff_image"] = "figures/" + stem + ".diff.png";
+}
+
+json compare_figures(const Report& a, const Report& b, const CompareOptions& o,
+                     const fs::path& staging) {
+  std::vector<FigureJob> jobs;
+  std::map<std::string, std::size_t> index;
+  for (const Report* r : {&a, &b})
+    for (const json& f : r->summary["figures"]) {
+      const std::string file = f["file"];
+      auto [it, fresh] = index.emplace(file, jobs.size());
+      if (fresh) jobs.push_back({file});
+      (r == &a ? jobs[it->second].in_a : jobs[it->second].in_b) = true;
+    }
+  fs::create_directories(staging / "figures");
+  // Decoding, hashing and diffing are independent per figure: one thread per core.
+  std::atomic<std::size_t> next{0};
+  std::vector<std::string> failures(jobs.size());
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < jobs.size();) {
+      try {
+        compare_figure(a, b, o, staging, jobs[i]);
+      } catch (const std::exception& e) {
+        failures[i] = e.what();
+      }
+    }
+  };
+  const unsigned n =
+      std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), jobs.size()));
+  std::vector<std::thread> threads;
+  for (unsigned t = 1; t < n; ++t) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
+  for (const std::string& f : failures)
+    if (!f.empty()) throw OutputError("compare: " + f);
+  json out = json::array();
+  for (FigureJob& j : jobs) out.push_back(std::move(j.result));
+  return out;
+}
+
+// ---- numbers ---------------------------------------------------------------------------
+
+double number_or_nan(const json& j) {
+  return j.is_number() ? j.get<double>() : std::nan("");
+}
+
+json compare_cases(const Report& a, const Report& b, const CompareOptions& o) {
+  std::map<std::string, std::pair<json, json>> cases;
+  std::vector<std::string> order;
+  for (const Report* r : {&a, &b}) {
+    const json list = value_or_null(r->summary, "cases");
+    if (!list.is_array()) continue;
+    for (const json& c : list) {
+      const std::string key = text_of(value_or_null(c, "name")) + " | " +
+                              text_of(value_or_null(c, "solver")) + " | " +
+                              text_of(value_or_null(c, "softness"));
+      if (!cases.count(key)) order.push_back(key);
+      (r == &a ? cases[key].first : cases[key].second) = c;
+    }
+  }
+  json out = json::array();
+  for (const std::string& key : order) {
+    const auto& [ca, cb] = cases[key];
+    const double ga = number_or_nan(value_or_null(ca, "growth_ratio"));
+    const double gb = number_or_nan(value_or_null(cb, "growth_ratio"));
+    const double rel = ga == gb ? 0.0 : std::fabs(gb / ga - 1);
+    const bool phase_changed = value_or_null(ca, "phase") != value_or_null(cb, "phase");
+    const bool exceeds = ca.is_null() || cb.is_null() || phase_changed || !(rel <= o.growth_rel);
+    out.push_back({{"case", key},
+                   {"baseline_phase", value_or_null(ca, "phase")},
+                   {"new_phase", value_or_null(cb, "phase")},
+                   {"baseline_growth_ratio", value_or_null(ca, "growth_ratio")},
+                   {"new_growth_ratio", value_or_null(cb, "growth_ratio")},
+                   {"relative_change", std::isfinite(rel) ? json(rel) : json()},
+                   {"phase_changed", phase_changed},
+                   {"exceeds", exceeds}});
+  }
+  return out;
+}
+
+// phase.csv: the axis columns, then "phase". Cell key: the axis values as written.
+bool read_phase_csv(const fs::path& path, std::vector<std::string>& axes,
+                    std::map<std::string, std::string>& cells) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
+  const auto at = std::find(header.begin(), header.end(), "phase");
+  if (at == header.end()) return false;
+  const std::size_t n = at - header.begin();
+  axes.assign(header.begin(), at);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream ls(line);
+    std::string key, field;
+    for (std::size_t i = 0; i < n && std::getline(ls, field, ','); ++i)
+      key += (i ? "," : "") + field;
+    if (!std::getline(ls, field, ',')) return false;
+    cells[key] = field;
+  }
+  return true;
+}
+
+json compare_phase_map(const Report& a, const Report& b, const std::string& name,
+                       const std::string& file, std::string& bad) {
+  json out{{"map", name}, {"file", "data/" + file}};
+  std::vector<std::string> axes_a, axes_b;
+  std::map<std::string, std::string> ca, cb;
+  const bool ok_a = read_phase_csv(a.dir / "data" / file, axes_a, ca);
+  const bool ok_b = read_phase_csv(b.dir / "data" / file, axes_b, cb);
+  if (!ok_a && !ok_b) return json();  // neither report has this map
+  if (!ok_a || !ok_b) {
+    const std::string why =
+        std::string(ok_a ? "new" : "baseline") + " data/" + file + " is missing or malformed";
+    bad += (bad.empty() ? "" : "; ") + why;
+    out["error"] = why;
+    out["exceeds"] = true;
+    return out;
+  }
+  json changed = json::array();
+  long long only_a = 0, only_b = 0;
+  for (const auto& [key, phase] : ca) {
+    const auto it = cb.find(key);
+    if (it == cb.end()) {
+      ++only_a;
+      continue;
+    }
+    if (it->second == phase) continue;
+    json at = json::object();
+    std::stringstream ks(key);
+    std::string v;
+    for (std::size_t i = 0; i < axes_a.size() && std::getline(ks, v, ','); ++i) at[axes_a[i]] = v;
+    changed.push_back({{"at", at}, {"baseline", phase}, {"new", it->second}});
+  }
+  for (const auto& [key, phase] : cb) only_b += !ca.count(key);
+  out["cells"] = ca.size();
+  out["changed"] = changed.size();
+  out["cells_changed"] = changed;
+  out["cells_only_in_baseline"] = only_a;
+  out["cells_only_in_new"] = only_b;
+  out["exceeds"] = !changed.empty() || only_a || only_b || axes_a != axes_b;
+  return out;
+}
+
+json estimate_row(const std::string& method, const std::string& scope, const std::string& param,
+                  const json& ea, const json& eb, const CompareOptions& o) {
+  const double va = number_or_nan(value_or_null(ea, "value"));
+  const double vb = number_or_nan(value_or_null(eb, "value"));
+  const double s = number_or_nan(value_or_null(ea, "sigma"));
+  double change = va == vb ? 0.0 : std::fabs(vb - va) / s;
+  if (!(s > 0) && va != vb) change = INFINITY;  // no sigma: any change is beyond it
+  return {{"method", method},
+          {"scope", scope},
+          {"parameter", param},
+          {"baseline", value_or_null(ea, "value")},
+          {"new", value_or_null(eb, "value")},
+          {"sigma", value_or_null(ea, "sigma")},
+          {"change_sigma", std::isfinite(change) ? json(change) : json()},
+          {"exceeds", !(change <= o.sigma)}};
+}
+
+const std::vector<std::string> kEstimates = {"alpha", "beta", "dHc_mm", "gamma_a", "gamma_b"};
+
+json compare_fits(const Report& a, const Report& b, const CompareOptions& o) {
+  json out = json::array();
+  const json ma = value_or_null(value_or_null(a.summary, "vehicle"), "methods");
+  const json mb = value_or_null(value_or_null(b.summary, "vehicle"), "methods");
+  if (ma.is_object())
+    for (const auto& [method, ea] : ma.items())
+      for (const std::string& p : kEstimates)
+        if (ea.contains(p))
+          out.push_back(estimate_row(method, "vehicle", p, ea[p],
+                                     value_or_null(value_or_null(mb, method), p), o));
+  // Each load's estimates, from data/fit.json where both reports have it.
+  json fa, fb;
+  try {
+    fa = json::parse(read_file(a.dir / "data" / "fit.json"));
+    fb = json::parse(read_file(b.dir / "data" / "fit.json"));
+  } catch (const json::exception&) {
+    return out;
+  }
+  const json la = value_or_null(fa, "methods"), lb = value_or_null(fb, "methods");
+  if (!la.is_object()) return out;
+  for (const auto& [method, m] : la.items()) {
+    const json loads_a = value_or_null(m, "loads");
+    const json loads_b = value_or_null(value_or_null(lb, method), "loads");
+    if (!loads_a.is_array()) continue;
+    for (const json& load : loads_a) {
+      const json mass = value_or_null(load, "mass_kg");
+      json other;
+      if (loads_b.is_array())
+        for (const json& l : loads_b)
+          if (value_or_null(l, "mass_kg") == mass) other = l;
+      const std::string scope = "load " + text_of(mass) + " kg";
+      for (const std::string& p : kEstimates)
+        if (load.contains(p))
+          out.push_back(estimate_row(method, scope, p, load[p], value_or_null(other, p), o));
+    }
+  }
+  return out;
+}
+
+// ---- the page --------------------------------------------------------------------------
+
+std::string esc(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string num(const json& j) {
+  if (!j.is_number()) return j.is_null() ? "&mdash;" : esc(text_of(j));
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6g", j.get<double>());
+  return b;
+}
+
+std::string verdict_text(int status) {
+  return status == 0 ? "same" : status == 1 ? "changed" : "bad input";
+}
+
+std::string page(const json& c) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>washboard compare: "
+    << esc(c["verdict"])
+    << "</title><style>"
+       "body{font-family:sans-serif;margin:1.5em;max-width:110em}"
+       "table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #bbb;padding:.2em .5em;"
+       "text-align:left;vertical-align:top}.x{background:#fdd}.ok{background:#dfd}"
+       ".row{display:flex;gap:.5em}.row figure{margin:0;flex:1}.row img{width:100%;border:1px "
+       "solid #ccc}"
+       "code{font-size:90%}</style></head><body>\n";
+  h << "<h1>washboard compare: " << esc(c["verdict"]) << "</h1>\n<p>Baseline <code>"
+    << esc(c["baseline"]) << "</code>, new <code>" << esc(c["new"]) << "</code>. "
+    << esc(c["summary"]) << "</p>\n<p>Thresholds: figure RMS &gt; "
+    << num(c["thresholds"]["figure_rms"]) << ", fit estimates &gt; "
+    << num(c["thresholds"]["sigma"]) << " &sigma;, G(T)/G(0) relative change &gt; "
+    << num(c["thresholds"]["growth_rel"]) << ".</p>\n";
+
+  h << "<h2>Configuration and versions</h2>\n";
+  const json& cfg = c["config"];
+  if (cfg["same"]) {
+    h << "<p class=\"ok\">Same configuration (SHA-256 " << esc(text_of(cfg["new_sha256"]))
+      << ").</p>\n";
+  } else {
+    h << "<table><tr><th>configuration key</th><th>baseline</th><th>new</th></tr>\n";
+    for (const json& d : cfg["differences"])
+      h << "<tr class=\"x\"><td><code>" << esc(d["key"]) << "</code></td><td>"
+        << esc(text_of(d["baseline"])) << "</td><td>" << esc(text_of(d["new"])) << "</td></tr>\n";
+    h << "</table>\n";
+  }
+  if (c["versions"].empty()) {
+    h << "<p>Same versions.</p>\n";
+  } else {
+    h << "<table><tr><th>version</th><th>baseline</th><th>new</th></tr>\n";
+    for (const json& d : c["versions"])
+      h << "<tr><td>" << esc(d["key"]) << "</td><td>" << esc(text_of(d["baseline"])) << "</td><td>"
+        << esc(text_of(d["new"])) << "</td></tr>\n";
+    h << "</table>\n";
+  }
+
+  h << "<h2>Figures</h2>\n<table><tr><th>figure</th><th>status</th><th>RMS (0&ndash;255)</th>"
+       "<th>largest channel difference</th><th>differing pixels</th></tr>\n";
+  for (const json& f : c["figures"])
+    h << "<tr class=\"" << (f["exceeds"] ? "x" : "ok") << "\"><td>" << esc(f["file"]) << "</td><td>"
+      << esc(f["status"]) << (f.contains("error") ? ": " + esc(f["error"]) : "") << "</td><td>"
+      << num(value_or_null(f, "rms")) << "</td><td>"
+      << num(value_or_null(f, "max_channel_difference")) << "</td><td>"
+      << num(value_or_null(f, "differing_pixels")) << "</td></tr>\n";
+  h << "</table>\n";
+  for (const json& f : c["figures"]) {
+    if (f["status"] == "same" || !f.contains("baseline_image")) continue;
+    h << "<h3>" << esc(f["file"]) << "</h3><div class=\"row\">";
+    for (const char* k : {"baseline_image", "new_image", "diff_image"}) {
+      if (!f.contains(k) || f[k].is_null()) continue;
+      const std::string label = k == std::string("diff_image")
+                                    ? "difference (red: changed pixels)"
+                                    : std::string(k).substr(0, std::string(k).find('_'));
+      h << "<figure><img src=\"" << esc(f[k]) << "\" alt=\"" << label << "\"><figcaption>" << label
+        << "</figcaption></figure>";
+    }
+    h << "</div>\n";
+  }
+
+  h << "<h2>Cases</h2>\n<table><tr><th>case | solver | softness</th><th>phase</th>"
+       "<th>G(T)/G(0) baseline</th><th>new</th><th>relative change</th></tr>\n";
+  for (const json& k : c["cases"])
+    h << "<tr class=\"" << (k["exceeds"] ? "x" : "ok") << "\"><td>" << esc(k["case"]) << "</td><td>"
+      << esc(text_of(k["baseline_phase"]))
+      << (k["phase_changed"] ? " &rarr; " + esc(text_of(k["new_phase"])) : "") << "</td><td>"
+      << num(k["baseline_growth_ratio"]) << "</td><td>" << num(k["new_growth_ratio"]) << "</td><td>"
+      << num(k["relative_change"]) << "</td></tr>\n";
+  h << "</table>\n<h2>Phase maps</h2>\n";
+  for (const json& m : c["phase_maps"]) {
+    if (m.contains("error")) {
+      h << "<p class=\"x\">" << esc(m["map"]) << ": " << esc(m["error"]) << "</p>\n";
+      continue;
+    }
+    h << "<p class=\"" << (m["exceeds"] ? "x" : "ok") << "\">" << esc(m["map"]) << ": "
+      << m["changed"].get<long long>() << " of " << m["cells"].get<long long>()
+      << " cells changed phase";
+    if (m["cells_only_in_baseline"] != 0 || m["cells_only_in_new"] != 0)
+      h << "; the grids differ (" << m["cells_only_in_baseline"].get<long long>()
+        << " cells only in the baseline, " << m["cells_only_in_new"].get<long long>()
+        << " only in the new)";
+    h << ".</p>\n";
+    if (m["changed"] == 0) continue;
+    h << "<table><tr><th>cell</th><th>baseline</th><th>new</th></tr>\n";
+    for (const json& cell : m["cells_changed"]) {
+      std::string at;
+      for (const auto& [axis, v] : cell["at"].items())
+        at += (at.empty() ? "" : ", ") + axis + " = " + text_of(v);
+      h << "<tr><td>" << esc(at) << "</td><td>" << esc(cell["baseline"]) << "</td><td>"
+        << esc(cell["new"]) << "</td></tr>\n";
+    }
+    h << "</table>\n";
+  }
+  h << "<h2>Fits</h2>\n<p>Change in units of the baseline estimate's &sigma;; only estimates that "
+       "changed are "
+       "listed.</p>\n<table><tr><th>method</th><th>estimate</th><th>baseline</th><th>new</th>"
+       "<th>&sigma;</th><th>|change| / &sigma;</th></tr>\n";
+  for (const json& e : c["fits"]) {
+    if (e["baseline"] == e["new"]) continue;
+    h << "<tr class=\"" << (e["exceeds"] ? "x" : "ok") << "\"><td>" << esc(e["method"])
+      << "</td><td>" << esc(e["scope"]) << ": " << esc(e["parameter"]) << "</td><td>"
+      << num(e["baseline"]) << "</td><td>" << num(e["new"]) << "</td><td>" << num(e["sigma"])
+      << "</td><td>" << num(e["change_sigma"]) << "</td></tr>\n";
+  }
+  h << "</table>\n</body></html>\n";
+  return h.str();
+}
+
+// ---- the output directory --------------------------------------------------------------
+
+// DIR is replaced only when it is missing, empty or an earlier compare's output.
+void check_out_dir(const std::string& dir) {
+  std::error_code ec;
+  const fs::path p = dir;
+  const auto st = fs::symlink_status(p, ec);
+  if (ec || st.type() == fs::file_type::not_found) return;
+  if (st.type() != fs::file_type::directory)
+    throw CompareInputError(dir + ": --out exists and is not a directory; not replaced");
+  if (fs::is_empty(p, ec)) return;
+  try {
+    const json j = json::parse(read_file(p / "compare.json"));
+    if (j.value("tool", "") == kTool) return;
+  } catch (const json::exception&) {
+  }
+  throw CompareInputError(dir +
+                          ": --out is a directory that washboard compare did not write (no "
+                          "compare.json of ours); not replaced");
+}
+
+long long count_if_exceeds(const json& list) {
+  long long n = 0;
+  for (const json& j : list) n += j.value("exceeds", false);
+  return n;
+}
+
+}  // namespace
+
+CompareResult run_compare(const CompareOptions& o) {
+  for (double t : {o.figure_rms, o.sigma, o.growth_rel})
+    if (!(t >= 0) || !std::isfinite(t))
+      throw CompareInputError("compare: thresholds must be finite and >= 0");
+  const Report a = load_report(o.baseline, "baseline");
+  const Report b = load_report(o.candidate, "new");
+  check_out_dir(o.out_dir);
+
+  json c;
+  c["tool"] = kTool;
+  c["version"] = program_version();
+  c["baseline"] = o.baseline;
+  c["new"] = o.candidate;
+  c["thresholds"] = {
+      {"figure_rms", o.figure_rms}, {"sigma", o.sigma}, {"growth_rel", o.growth_rel}};
+  c["config"] = compare_config(a, b);
+  c["versions"] = compare_versions(a, b);
+
+  const std::string staging = make_staging_directory(o.out_dir);
+  try {
+    c["figures"] = compare_figures(a, b, o, staging);
+    c["cases"] = compare_cases(a, b, o);
+    std::string bad_maps;
+    json maps = json::array();
+    for (const auto& [name, file] : {std::pair<std::string, std::string>{"height", "phase.csv"},
+                                     {"settlement", "phase_settlement.csv"}}) {
+      json m = compare_phase_map(a, b, name, file, bad_maps);
+      if (!m.is_null()) maps.push_back(m);
+    }
+    c["phase_maps"] = maps;
+    c["fits"] = compare_fits(a, b, o);
+
+    std::string bad;
+    long long figures_changed = 0, cells_changed = 0;
+    for (const json& f : c["figures"]) {
+      if (f["status"] == "error")
+        bad += (bad.empty() ? "" : "; ") + f["file"].get<std::string>() + ": " +
+               f["error"].get<std::string>();
+      figures_changed += f["exceeds"] && f["status"] != "error";
+    }
+    if (!bad_maps.empty()) bad += (bad.empty() ? "" : "; ") + bad_maps;
+    for (const json& m : maps) cells_changed += m.value("changed", 0LL);
+    const long long cases_changed = count_if_exceeds(c["cases"]);
+    const long long fits_beyond = count_if_exceeds(c["fits"]);
+    const bool config_differs = !c["config"]["same"];
+    const bool exceeds =
+        config_differs || figures_changed || cases_changed || count_if_exceeds(maps) || fits_beyond;
+    CompareResult result;
+    result.status = !bad.empty() ? 2 : exceeds ? 1 : 0;
+    std::ostringstream s;
+    s << "compare: " << verdict_text(result.status) << ": " << figures_changed << " of "
+      << c["figures"].size() << " figures beyond RMS " << o.figure_rms << ", " << cases_changed
+      << " of " << c["cases"].size() << " cases, " << cells_changed << " phase-map cells, "
+      << fits_beyond << " fit estimates beyond " << o.sigma << " sigma; configuration "
+      << (config_differs
+              ? "differs (" + std::to_string(c["config"]["differences"].size()) + " keys)"
+              : std::string("same"));
+    result.summary = s.str();
+    if (!bad.empty()) result.bad_input = "compare: cannot compare " + bad;
+    c["verdict"] = verdict_text(result.status);
+    c["exit_status"] = result.status;
+    c["summary"] = result.summary;
+    write_files_atomic({{(fs::path(staging) / "compare.json").string(), c.dump(1) + "\n"},
+                        {(fs::path(staging) / "index.html").string(), page(c)}});
+    replace_directory(staging, o.out_dir);
+    result.index_html = (fs::path(o.out_dir) / "index.html").string();
+    return result;
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    throw;
+  }
+}
+
+}  // namespace washboard::report

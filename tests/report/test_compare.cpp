@@ -1,0 +1,224 @@
+// washboard compare, through the program: two reduced reports (test_report_e2e.cpp's
+// configuration), one of them altered as a nightly build might alter it.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+#include "render/image.h"
+#include "run_washboard.h"
+
+using washboard::testing::count_lines;
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+namespace wr = washboard::render;
+using nlohmann::json;
+
+namespace {
+
+std::string reduced(const fs::path& cache) {
+  return " --config " WASHBOARD_SOURCE_DIR "/samples/paper.toml --quiet --cache-dir " +
+         cache.string() +
+         " --set solver.duration_s=600 --set 'case.fig9.snapshots_s=[0, 300, 600]'"
+         " --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20"
+         " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=2.0, count=4}, "
+         "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'";
+}
+
+// One report per process (CTest runs each test case in its own), built with `extra`.
+fs::path make_report(const std::string& name, const std::string& extra = "") {
+  const fs::path root = fresh_dir("compare-" + name + "-" + std::to_string(::getpid()));
+  const auto r =
+      run_washboard("report --out " + (root / "report").string() +
+                    reduced(fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "compare-cache") + extra);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  return root / "report";
+}
+
+const fs::path& baseline() {
+  static const fs::path dir = make_report("baseline");
+  return dir;
+}
+
+// A copy of the baseline report to alter.
+fs::path copy_of_baseline(const std::string& name) {
+  const fs::path dir = fresh_dir("compare-copy-" + name + "-" + std::to_string(::getpid()));
+  fs::copy(baseline(), dir / "report", fs::copy_options::recursive);
+  return dir / "report";
+}
+
+struct Compared {
+  washboard::testing::CommandResult run;
+  json result;
+  fs::path out;
+};
+
+Compared compare(const fs::path& a, const fs::path& b, const std::string& extra = "") {
+  Compared c;
+  c.out = b.parent_path() / "compare";
+  c.run = run_washboard("compare " + a.string() + " " + b.string() + " --out " + c.out.string() +
+                        extra);
+  if (fs::exists(c.out / "compare.json")) c.result = json::parse(slurp(c.out / "compare.json"));
+  return c;
+}
+
+const json& figure(const json& result, const std::string& file) {
+  for (const json& f : result["figures"])
+    if (f["file"] == file) return f;
+  FAIL("no figure " << file);
+  static const json none;
+  return none;
+}
+
+}  // namespace
+
+TEST_CASE("compare: a report compared with itself is all same, exit 0", "[compare]") {
+  const Compared c = compare(baseline(), baseline(), "");
+  INFO(c.run.err);
+  REQUIRE(c.run.status == 0);
+  CHECK(c.run.err.empty());
+  CHECK(c.run.out.find("compare: same") == 0);
+  const json& r = c.result;
+  CHECK(r["verdict"] == "same");
+  CHECK(r["config"]["same"] == true);
+  REQUIRE(r["figures"].size() >= 11);
+  for (const json& f : r["figures"]) {
+    INFO(f.dump());
+    CHECK(f["status"] == "same");
+    CHECK(f["rms"] == 0.0);
+  }
+  for (const json& k : r["cases"]) CHECK(k["exceeds"] == false);
+  REQUIRE(r["phase_maps"].size() == 2);
+  for (const json& m : r["phase_maps"]) {
+    CHECK(m["changed"] == 0);
+    CHECK(m["cells"] == 12);
+  }
+  CHECK(r["fits"].size() >= 10);
+  const std::string html = slurp(c.out / "index.html");
+  CHECK(html.find("washboard compare: same") != std::string::npos);
+  CHECK_FALSE(std::regex_search(html, std::regex("(src|href)=\"(https?:)?//")));
+  // An earlier compare's output is ours to replace.
+  CHECK(compare(baseline(), baseline()).run.status == 0);
+}
+
+TEST_CASE("compare: one pixel changed is caught with its RMS and pixel count", "[compare]") {
+  const fs::path changed = copy_of_baseline("pixel");
+  const std::string file = "figures/fig05_softness.png";
+  wr::Image im = wr::read_png((changed / file).string());
+  const wr::Image before = im;
+  std::uint8_t* px = im.pixel(im.width / 2, im.height / 3);
+  const int old_red = px[0];
+  px[0] = static_cast<std::uint8_t>(255 - px[0]);
+  im.write_png((changed / file).string(), "one pixel changed");
+  const int delta = std::abs(255 - 2 * old_red);
+  REQUIRE(delta > 0);
+  // matplotlib's RMS of an opaque image: over R, G and B of every pixel.
+  const double rms = delta / std::sqrt(3.0 * im.width * im.height);
+
+  const Compared c = compare(baseline(), changed);
+  INFO(c.run.err);
+  CHECK(c.run.status == 1);
+  const json& f = figure(c.result, file);
+  CHECK(f["status"] == "changed");
+  CHECK(f["differing_pixels"] == 1);
+  CHECK(f["max_channel_difference"] == delta);
+  CHECK(f["rms"].get<double>() == Approx(rms).epsilon(1e-12));
+  CHECK(f["exceeds"] == true);
+  REQUIRE(f["diff_image"].is_string());
+  const wr::Image diff = wr::read_png((c.out / f["diff_image"].get<std::string>()).string());
+  CHECK(diff.width == im.width);
+  CHECK(fs::is_regular_file(c.out / f["baseline_image"].get<std::string>()));
+  CHECK(fs::is_regular_file(c.out / f["new_image"].get<std::string>()));
+  CHECK(figure(c.result, "figures/fig03_consolidation.png")["status"] == "same");
+  CHECK(slurp(c.out / "index.html").find(f["diff_image"].get<std::string>()) != std::string::npos);
+
+  // Under a threshold above its RMS the change is reported but is no failure.
+  const Compared tolerant = compare(baseline(), changed, " --figure-rms 0.5");
+  CHECK(tolerant.run.status == 0);
+  CHECK(figure(tolerant.result, file)["status"] == "changed");
+  CHECK(figure(tolerant.result, file)["exceeds"] == false);
+  // And the RMS is the same as the renderer's own (used by the golden tests).
+  CHECK(wr::rms_difference(before, im) == Approx(rms).epsilon(1e-12));
+}
+
+TEST_CASE("compare: a changed configuration is caught and named first", "[compare]") {
+  const fs::path changed = make_report("config", " --set fit.monte_carlo_realisations=21");
+  const Compared c = compare(baseline(), changed);
+  INFO(c.run.err);
+  CHECK(c.run.status == 1);
+  CHECK(c.run.out.find("configuration differs (1 keys)") != std::string::npos);
+  REQUIRE(c.result["config"]["differences"].size() == 1);
+  const json& d = c.result["config"]["differences"][0];
+  CHECK(d["key"] == "fit.monte_carlo_realisations");
+  CHECK(d["baseline"] == "20");
+  CHECK(d["new"] == "21");
+  const std::string html = slurp(c.out / "index.html");
+  const auto named = html.find("fit.monte_carlo_realisations");
+  CHECK(named != std::string::npos);
+  CHECK(named < html.find("<h2>Figures"));
+}
+
+TEST_CASE("compare: a missing or malformed summary.json is one line and exit 2", "[compare]") {
+  const fs::path dir = copy_of_baseline("summary");
+  const fs::path out = dir.parent_path() / "compare";
+  auto expect_bad = [&](const std::string& what) {
+    const auto r = run_washboard("compare " + baseline().string() + " " + dir.string() + " --out " +
+                                 out.string());
+    INFO(what << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.rfind("washboard: error: ", 0) == 0);
+    CHECK(r.err.find("summary.json") != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  };
+  std::ofstream(dir / "summary.json") << "{\"figures\": [";
+  expect_bad("truncated");
+  std::ofstream(dir / "summary.json") << "{\"cases\": []}";
+  expect_bad("no figures");
+  fs::remove(dir / "summary.json");
+  expect_bad("missing");
+}
+
+TEST_CASE("compare: a missing figure or one of another size is reported per figure, exit 2",
+          "[compare]") {
+  const fs::path dir = copy_of_baseline("figures");
+  wr::Image small(40, 30);
+  small.write_png((dir / "figures/fig06_plaws.png").string(), "wrong size");
+  fs::remove(dir / "figures/fig07_spring_mass.png");
+  const Compared c = compare(baseline(), dir);
+  INFO(c.run.err);
+  CHECK(c.run.status == 2);
+  CHECK(count_lines(c.run.err) == 1);
+  CHECK(c.run.err.find("fig06_plaws.png") != std::string::npos);
+  CHECK(c.run.err.find("fig07_spring_mass.png") != std::string::npos);
+  const json& resized = figure(c.result, "figures/fig06_plaws.png");
+  CHECK(resized["status"] == "error");
+  CHECK(resized["error"].get<std::string>().find("different sizes") != std::string::npos);
+  CHECK(figure(c.result, "figures/fig07_spring_mass.png")["status"] == "error");
+  // The others are still compared.
+  CHECK(figure(c.result, "figures/fig03_consolidation.png")["status"] == "same");
+  CHECK(c.result["verdict"] == "bad input");
+}
+
+TEST_CASE("compare: --out that compare did not write is not replaced", "[compare]") {
+  const fs::path dir = fresh_dir("compare-foreign-out-" + std::to_string(::getpid()));
+  std::ofstream(dir / "precious.txt") << "mine";
+  const auto r = run_washboard("compare " + baseline().string() + " " + baseline().string() +
+                               " --out " + dir.string());
+  CHECK(r.status == 2);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.err.find("not replaced") != std::string::npos);
+  CHECK(slurp(dir / "precious.txt") == "mine");
+  // Nor is a baseline report given as --out.
+  const auto s = run_washboard("compare " + baseline().string() + " " + baseline().string() +
+                               " --out " + baseline().string());
+  CHECK(s.status == 2);
+  CHECK(fs::is_regular_file(baseline() / "summary.json"));
+}
