@@ -222,3 +222,42 @@ TEST_CASE("compare: --out that compare did not write is not replaced", "[compare
   CHECK(s.status == 2);
   CHECK(fs::is_regular_file(baseline() / "summary.json"));
 }
+
+TEST_CASE("compare: headless Chromium decodes every image of the compare page",
+          "[compare][browser]") {
+  const char* chromium = "/usr/bin/chromium";
+  if (!fs::exists(chromium)) {
+    WARN("skipped: no " << chromium << " (scripts/setup.sh test installs Debian's chromium)");
+    return;
+  }
+  const fs::path changed = copy_of_baseline("browser");
+  const std::string file = "figures/fig09_profiles_fig9.png";
+  wr::Image im = wr::read_png((changed / file).string());
+  im.pixel(5, 5)[1] ^= 0xff;
+  im.write_png((changed / file).string(), "changed");
+  const Compared c = compare(baseline(), changed);
+  REQUIRE(c.run.status == 1);
+  // The page in an iframe of a probe page, which counts the images that decoded.
+  const fs::path probe = c.out / "probe.html";
+  std::ofstream(probe)
+      << "<!DOCTYPE html><html><body><iframe id=\"r\" src=\"index.html\" "
+         "style=\"width:1200px;height:900px\"></iframe><script>"
+         "document.getElementById('r').addEventListener('load', function () {"
+         "  var imgs = Array.prototype.slice.call(this.contentDocument.images);"
+         "  var bad = imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); });"
+         "  document.body.setAttribute('data-result', 'images=' + imgs.length + ' broken=' + "
+         "bad.length);"
+         "});</script></body></html>";
+  const fs::path work = fresh_dir("compare-browser-" + std::to_string(::getpid()));
+  const fs::path dom = work / "dom.html";
+  std::system((std::string(chromium) +
+               " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+               " --disable-background-networking --disable-component-update --disable-sync"
+               " --user-data-dir=" +
+               (work / "profile").string() +
+               " --allow-file-access-from-files --virtual-time-budget=10000 --dump-dom file://" +
+               probe.string() + " >" + dom.string() + " 2>/dev/null")
+                  .c_str());
+  // Baseline, new and difference of the one changed figure.
+  CHECK(slurp(dom).find("data-result=\"images=3 broken=0\"") != std::string::npos);
+}
