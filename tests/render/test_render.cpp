@@ -245,6 +245,11 @@ TEST_CASE("a GL context that cannot be made names the backend and what to instal
     }
     unsetenv("WASHBOARD_EGL_DEVICE");
   }
+  // Once the process's context exists, another backend cannot be chosen for it.
+  const std::string made = shared_gl_context().backend();
+  for (GlBackend b : {GlBackend::kOsMesa, GlBackend::kEgl})
+    if (gl_backend_name(b) != made) CHECK_THROWS_AS(select_gl_backend(b), RenderError);
+  CHECK_NOTHROW(select_gl_backend(*parse_gl_backend(made)));
   CHECK_FALSE(parse_gl_backend("vulkan"));
   CHECK(parse_gl_backend("egl") == GlBackend::kEgl);
 }

@@ -104,8 +104,8 @@ TEST_CASE("compare: a report compared with itself is all same, exit 0", "[compar
   const std::string html = slurp(c.out / "index.html");
   CHECK(html.find("washboard compare: same") != std::string::npos);
   CHECK_FALSE(std::regex_search(html, std::regex("(src|href)=\"(https?:)?//")));
-  // An earlier compare's output is ours to replace.
-  CHECK(compare(baseline(), baseline()).run.status == 0);
+  // An earlier compare's output is ours to replace; summary.json names a report too.
+  CHECK(compare(baseline() / "summary.json", baseline()).run.status == 0);
 }
 
 TEST_CASE("compare: one pixel changed is caught with its RMS and pixel count", "[compare]") {

@@ -2,6 +2,7 @@
 // the provenance, and a context that cannot be made is one line and status 1.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -93,5 +94,31 @@ TEST_CASE("report: an unknown GL backend is refused as bad input", "[report][bac
     CHECK(count_lines(r.err) == 1);
     CHECK(r.err.find("vulkan") != std::string::npos);
     CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("report: auto falls back to the next backend; one not built in is named",
+          "[report][backend]") {
+  const auto compiled = wr::compiled_gl_backends();
+  const fs::path root = fresh_dir("report-backend-auto");
+  if (compiled.size() == 2) {
+    // EGL cannot make a context: auto draws with OSMesa and says so.
+    const auto r = run_washboard(
+        "report --out " + (root / "report").string() + reduced(cache_dir()) + " --gl-backend auto",
+        "WASHBOARD_EGL_DEVICE=999");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(json::parse(slurp(root / "report/summary.json"))["versions"]["gl_backend"] == "osmesa");
+  }
+  for (const std::string name : {"osmesa", "egl"}) {
+    if (std::find(compiled.begin(), compiled.end(), *wr::parse_gl_backend(name)) != compiled.end())
+      continue;
+    const auto r = run_washboard("report --out " + (root / name).string() + reduced(cache_dir()) +
+                                 " --gl-backend " + name);
+    INFO(r.err);
+    CHECK(r.status == 1);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find("GL backend " + name + " is not in this build") != std::string::npos);
+    CHECK_FALSE(fs::exists(root / name));
   }
 }
