@@ -2,13 +2,17 @@
 
 #include <openssl/evp.h>
 #include <png.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <string_view>
+#include <thread>
 
 #include "render/error.h"
 
@@ -42,11 +46,100 @@ std::string Image::pixel_sha256() const {
 
 namespace {
 
-struct FileCloser {
-  void operator()(FILE* f) const {
-    if (f) std::fclose(f);
+// The encoder (measured on 1600x1200 figures, see bench/bench_render.cpp): the "up" filter
+// on every row (figures repeat rows: white, frames, flat fills), zlib level 3, and the rows
+// cut into a fixed number of strips deflated in parallel and joined as pigz joins them
+// (each strip but the last ends on a byte-aligned sync flush; the Adler-32 sums are
+// combined). The strip count is fixed, not the core count, so equal pixels still give
+// equal files on every machine.
+constexpr int kStrips = 4;
+constexpr int kZlibLevel = 3;
+
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 0xff);
+}
+
+void put_chunk(std::string& out, const char* type, std::string_view data) {
+  put_u32(out, static_cast<std::uint32_t>(data.size()));
+  const size_t start = out.size();
+  out.append(type, 4);
+  out.append(data);
+  const auto* bytes = reinterpret_cast<const Bytef*>(out.data() + start);
+  put_u32(out, static_cast<std::uint32_t>(crc32(0, bytes, static_cast<uInt>(out.size() - start))));
+}
+
+// One strip of filtered rows as raw deflate; `last` ends the stream.
+std::string deflate_strip(const std::uint8_t* data, size_t size, bool last) {
+  z_stream z{};
+  if (deflateInit2(&z, kZlibLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw RenderError("zlib: cannot initialise deflate");
+  std::string out(deflateBound(&z, size) + 16, '\0');
+  z.next_in = const_cast<Bytef*>(data);
+  z.avail_in = static_cast<uInt>(size);
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+  const bool ok = last ? rc == Z_STREAM_END : rc == Z_OK && z.avail_in == 0;
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  if (!ok) throw RenderError("zlib: deflate failed");
+  return out;
+}
+
+// The PNG's image data: filter byte 2 ("up") then the row minus the row above, rows from
+// the top, RGB or RGBA.
+std::vector<std::uint8_t> filtered_rows(const Image& im, int channels) {
+  const size_t row = static_cast<size_t>(im.width) * channels;
+  std::vector<std::uint8_t> out((row + 1) * im.height);
+  std::vector<std::uint8_t> prev(row, 0), cur(row);
+  for (int y = 0; y < im.height; ++y) {
+    const std::uint8_t* src = im.pixel(0, y);
+    if (channels == 4) {
+      std::copy(src, src + row, cur.begin());
+    } else {
+      for (int x = 0; x < im.width; ++x)
+        for (int c = 0; c < 3; ++c) cur[x * 3 + c] = src[x * 4 + c];
+    }
+    std::uint8_t* dst = &out[y * (row + 1)];
+    dst[0] = 2;
+    for (size_t i = 0; i < row; ++i) dst[1 + i] = static_cast<std::uint8_t>(cur[i] - prev[i]);
+    std::swap(prev, cur);
   }
-};
+  return out;
+}
+
+std::string zlib_stream(const std::vector<std::uint8_t>& data, int rows) {
+  const size_t row_bytes = data.size() / rows;
+  const int strips = std::min(kStrips, rows);
+  std::vector<std::string> parts(strips);
+  std::vector<uLong> sums(strips);
+  std::vector<size_t> begin(strips + 1);
+  for (int i = 0; i <= strips; ++i) begin[i] = row_bytes * (size_t(rows) * i / strips);
+  std::vector<std::exception_ptr> errors(strips);
+  auto work = [&](int i) {
+    try {
+      const size_t n = begin[i + 1] - begin[i];
+      parts[i] = deflate_strip(data.data() + begin[i], n, i == strips - 1);
+      sums[i] = adler32(adler32(0, nullptr, 0), data.data() + begin[i], static_cast<uInt>(n));
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int i = 1; i < strips; ++i) threads.emplace_back(work, i);
+  work(0);
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  std::string out = "\x78\x5e";  // deflate, 32 KiB window, "default" level class; % 31 == 0
+  uLong sum = sums[0];
+  for (int i = 0; i < strips; ++i) {
+    out += parts[i];
+    if (i > 0) sum = adler32_combine(sum, sums[i], static_cast<z_off_t>(begin[i + 1] - begin[i]));
+  }
+  put_u32(out, static_cast<std::uint32_t>(sum));
+  return out;
+}
 
 }  // namespace
 
@@ -55,54 +148,28 @@ void Image::write_png(const std::string& path, const std::string& description) c
     throw RenderError("write_png: image is empty or inconsistent: " + path);
   bool opaque = true;
   for (size_t i = 3; i < rgba.size(); i += 4) opaque = opaque && rgba[i] == 255;
+  const int channels = opaque ? 3 : 4;
+  std::string png = "\x89PNG\r\n\x1a\n";
+  std::string ihdr;
+  put_u32(ihdr, static_cast<std::uint32_t>(width));
+  put_u32(ihdr, static_cast<std::uint32_t>(height));
+  ihdr += std::string{8, static_cast<char>(opaque ? 2 : 6), 0, 0, 0};  // 8 bit, RGB(A)
+  put_chunk(png, "IHDR", ihdr);
+  // No tIME: equal pixels give equal files.
+  put_chunk(png, "tEXt", std::string("Software") + '\0' + "washboard render");
+  put_chunk(png, "tEXt", std::string("Description") + '\0' + description);
+  put_chunk(png, "IDAT", zlib_stream(filtered_rows(*this, channels), height));
+  put_chunk(png, "IEND", "");
+
   const std::string tmp = path + ".tmp";
   {
-    std::unique_ptr<FILE, FileCloser> file(std::fopen(tmp.c_str(), "wb"));
+    std::FILE* file = std::fopen(tmp.c_str(), "wb");
     if (!file) throw RenderError("cannot open for writing: " + tmp);
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) {
-      png_destroy_write_struct(&png, nullptr);
-      throw RenderError("libpng: out of memory");
-    }
-    std::vector<std::uint8_t> row(static_cast<size_t>(width) * 4);
-    if (setjmp(png_jmpbuf(png))) {
-      png_destroy_write_struct(&png, &info);
-      file.reset();
+    const bool written = std::fwrite(png.data(), 1, png.size(), file) == png.size();
+    if (std::fclose(file) != 0 || !written) {
       std::remove(tmp.c_str());
-      throw RenderError("libpng failed writing " + path);
+      throw RenderError("cannot write " + tmp);
     }
-    png_init_io(png, file.get());
-    png_set_IHDR(png, info, width, height, 8, opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    // Speed over size: level 6 with the adaptive filter choice takes most of the time at
-    // 1600x1200. The "up" filter alone suits figures (rows repeat: white, frames, flat fills)
-    // and measured 18 ms against 41 ms for the adaptive choice, with a smaller file.
-    png_set_compression_level(png, 3);
-    png_set_filter(png, 0, PNG_FILTER_UP);
-    std::string software = "washboard render", desc = description;
-    png_text text[2] = {};
-    text[0].compression = PNG_TEXT_COMPRESSION_NONE;
-    text[0].key = const_cast<char*>("Software");
-    text[0].text = software.data();
-    text[1].compression = PNG_TEXT_COMPRESSION_NONE;
-    text[1].key = const_cast<char*>("Description");
-    text[1].text = desc.data();
-    png_set_text(png, info, text, 2);
-    png_write_info(png, info);
-    for (int y = 0; y < height; ++y) {
-      const std::uint8_t* src = pixel(0, y);
-      if (opaque) {
-        for (int x = 0; x < width; ++x)
-          for (int c = 0; c < 3; ++c) row[x * 3 + c] = src[x * 4 + c];
-      } else {
-        std::copy(src, src + static_cast<size_t>(width) * 4, row.begin());
-      }
-      png_write_row(png, row.data());
-    }
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-    if (std::fflush(file.get()) != 0) throw RenderError("cannot write " + tmp);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
