@@ -105,6 +105,32 @@ TEST_CASE("PNG round trip, text chunks, no timestamp", "[render][image]") {
   CHECK_THROWS_AS(im.write_png("/nonexistent-dir/x.png", ""), RenderError);
 }
 
+TEST_CASE("PNG encoder: any size, RGBA, noise; the same pixels give the same bytes",
+          "[render][image]") {
+  // Fewer rows than strips, one column, translucent pixels, incompressible noise.
+  std::uint32_t seed = 12345;
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {3, 2}, {1, 7}, {257, 131}}) {
+    for (bool translucent : {false, true}) {
+      Image im(w, h);
+      for (auto& byte : im.rgba)
+        byte = static_cast<std::uint8_t>((seed = seed * 1664525u + 1013904223u) >> 24);
+      for (size_t i = 3; i < im.rgba.size(); i += 4)
+        if (!translucent) im.rgba[i] = 255;
+      INFO(w << "x" << h << (translucent ? " RGBA" : " RGB"));
+      const fs::path a = output_dir() / "enc_a.png", b = output_dir() / "enc_b.png";
+      im.write_png(a.string(), "encoder");
+      im.write_png(b.string(), "encoder");
+      const Image back = read_png(a.string());
+      CHECK(back.width == w);
+      CHECK(back.height == h);
+      CHECK(back.rgba == im.rgba);
+      std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+      CHECK(std::string(std::istreambuf_iterator<char>(fa), {}) ==
+            std::string(std::istreambuf_iterator<char>(fb), {}));
+    }
+  }
+}
+
 TEST_CASE("golden checksums of every figure type", "[render][golden]") {
   const std::string key = golden_key();
   const bool update = std::getenv("WASHBOARD_UPDATE_GOLDEN") != nullptr;
