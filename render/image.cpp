@@ -232,6 +232,7 @@ double rms_difference(const Image& a, const Image& b) {
 Image difference_image(const Image& a, const Image& b) {
   const int w = std::max(a.width, b.width), h = std::max(a.height, b.height);
   Image out(std::max(w, 1), std::max(h, 1));
+  std::vector<std::pair<int, int>> changed;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       std::uint8_t* o = out.pixel(x, y);
@@ -243,14 +244,23 @@ Image difference_image(const Image& a, const Image& b) {
       const std::uint8_t *p = a.pixel(x, y), *q = b.pixel(x, y);
       int diff = 0;
       for (int c = 0; c < 4; ++c) diff = std::max(diff, std::abs(int(p[c]) - int(q[c])));
-      const auto grey = static_cast<std::uint8_t>(191 + (p[0] + p[1] + p[2]) / 12);
-      if (diff == 0) {
-        o[0] = o[1] = o[2] = grey;
-      } else {
-        o[0] = 255;
-        o[1] = o[2] = static_cast<std::uint8_t>(std::max(0, 160 - diff));
-      }
+      o[0] = o[1] = o[2] = static_cast<std::uint8_t>(191 + (p[0] + p[1] + p[2]) / 12);
+      if (diff > 0) changed.emplace_back(x, y);
     }
+  // Amplified: a pale halo of kHalo pixels first, so that one changed pixel shows on a
+  // page that shows the figure at a third of its size; then the pixels themselves in red.
+  constexpr int kHalo = 4;
+  for (const auto& [x, y] : changed)
+    for (int v = std::max(0, y - kHalo); v <= std::min(h - 1, y + kHalo); ++v)
+      for (int u = std::max(0, x - kHalo); u <= std::min(w - 1, x + kHalo); ++u) {
+        std::uint8_t* o = out.pixel(u, v);
+        if (o[0] != o[1] || o[1] != o[2]) continue;  // red or magenta already
+        o[0] = 255, o[1] = o[2] = 190;
+      }
+  for (const auto& [x, y] : changed) {
+    std::uint8_t* o = out.pixel(x, y);
+    o[0] = 220, o[1] = o[2] = 0;
+  }
   return out;
 }
 

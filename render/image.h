@@ -48,7 +48,8 @@ struct PixelDifference {
 // Throws RenderError when the sizes differ.
 PixelDifference pixel_difference(const Image& a, const Image& b);
 
-// A picture of where a and b differ: grey copy of a, changed pixels in red by magnitude.
+// A picture of where a and b differ: a pale grey copy of a, changed pixels in red inside a
+// pink halo (visible when the picture is shown small), pixels outside one of them magenta.
 Image difference_image(const Image& a, const Image& b);
 
 }  // namespace washboard::render

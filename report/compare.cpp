@@ -567,10 +567,13 @@ std::string page(const json& c) {
     }
     h << "</table>\n";
   }
-  h << "<h2>Fits</h2>\n<p>Change in units of the baseline estimate's &sigma;; only estimates that "
-       "changed are "
-       "listed.</p>\n<table><tr><th>method</th><th>estimate</th><th>baseline</th><th>new</th>"
-       "<th>&sigma;</th><th>|change| / &sigma;</th></tr>\n";
+  long long fits_changed = 0;
+  for (const json& e : c["fits"]) fits_changed += e["baseline"] != e["new"];
+  h << "<h2>Fits</h2>\n<p>" << c["fits"].size() << " estimates, " << fits_changed
+    << " changed; the change in units of the baseline estimate's &sigma;.</p>\n";
+  if (fits_changed)
+    h << "<table><tr><th>method</th><th>estimate</th><th>baseline</th><th>new</th>"
+         "<th>&sigma;</th><th>|change| / &sigma;</th></tr>\n";
   for (const json& e : c["fits"]) {
     if (e["baseline"] == e["new"]) continue;
     h << "<tr class=\"" << (e["exceeds"] ? "x" : "ok") << "\"><td>" << esc(e["method"])
@@ -578,7 +581,8 @@ std::string page(const json& c) {
       << num(e["baseline"]) << "</td><td>" << num(e["new"]) << "</td><td>" << num(e["sigma"])
       << "</td><td>" << num(e["change_sigma"]) << "</td></tr>\n";
   }
-  h << "</table>\n</body></html>\n";
+  if (fits_changed) h << "</table>\n";
+  h << "</body></html>\n";
   return h.str();
 }
 
