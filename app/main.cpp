@@ -217,7 +217,7 @@ struct ReportCommand {
   }
 };
 
-// Exits from inside the callback: its status (0 same, 1 changed, 2 bad input) is the verdict.
+// The callback keeps the verdict (0 same, 1 changed, 2 bad input) for main to return.
 struct CompareCommand {
   wr::CompareOptions options;
   int status = 0;
