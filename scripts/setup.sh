@@ -64,17 +64,27 @@ sanitized_tests() {
 }
 
 # The build without OSMesa (gone from Mesa 25.1): EGL only, the OSMesa package not even
-# looked up, in build-egl. Only what the render and report tests need is built; the report
-# tests run `washboard report` (the headless-browser test is left to the main build).
+# looked up, in build-egl. It builds the program and the render tests only (the other
+# stages' tests do not depend on the GL backend), runs the render tests (golden pixels
+# included), and draws the report tests' reduced report, which `washboard compare` then
+# holds against the same report drawn by the main build with OSMesa: same figures, same
+# numbers, or the step fails.
 egl_only_tests() {
   cmake -S . -B build-egl -DWASHBOARD_GL=egl -DWASHBOARD_BENCH=OFF -DCMAKE_BUILD_TYPE=Release \
     >/dev/null
-  cmake --build build-egl -j "$jobs" --target washboard test_render test_report
+  cmake --build build-egl -j "$jobs" --target washboard test_render
   if grep -qi osmesa build-egl/compile_commands.json || ldd build-egl/washboard | grep -qi osmesa; then
     echo "setup: the EGL-only build uses OSMesa" >&2
     exit 1
   fi
-  ctest --test-dir build-egl -L '^(render|report)$' -E 'Chromium' --output-on-failure -j "$jobs"
+  ctest --test-dir build-egl -L '^render$' --output-on-failure -j "$jobs"
+  local reduced=(--config samples/paper.toml --quiet --no-cache
+    --set solver.duration_s=600 --set 'case.fig9.snapshots_s=[0, 300, 600]'
+    --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20
+    --set 'sweep={method="quasi-static", wavelength_m={from=0.5, to=2.0, count=4}, damping_kg_s={from=1e4, to=1e5, count=3, spacing="log"}}')
+  ./build/washboard report --gl-backend osmesa --out build-egl/report-osmesa "${reduced[@]}" >/dev/null
+  ./build-egl/washboard report --out build-egl/report-egl "${reduced[@]}" >/dev/null
+  ./build-egl/washboard compare build-egl/report-osmesa build-egl/report-egl --out build-egl/compare
 }
 
 case $what in
