@@ -14,6 +14,8 @@
 
 #include "fit/fit.h"
 #include "render/error.h"
+#include "render/gl_context.h"
+#include "report/compare.h"
 #include "report/config.h"
 #include "report/output_files.h"
 #include "report/pipeline.h"
@@ -230,6 +232,7 @@ struct ReportCommand {
   ConfigOptions config;
   wr::ReportOptions options;
   bool no_cache = false;
+  std::string gl_backend;
 
   void add_to(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
@@ -249,6 +252,9 @@ struct ReportCommand {
     cmd->add_flag("--no-cache", no_cache, "Recompute every stage");
     cmd->add_option("--cache-dir", options.cache_dir,
                     "Stage cache (default: .washboard-cache beside --out)");
+    cmd->add_option("--gl-backend", gl_backend,
+                    "GL backend for the figures: auto, osmesa or egl (default: render.backend)")
+        ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
     cmd->callback([this] { run(); });
   }
 
@@ -258,8 +264,45 @@ struct ReportCommand {
     const wr::Config c = config.load();
     options.use_cache = !no_cache;
     options.progress = options.progress || (!options.quiet && ::isatty(2));
+    washboard::render::select_gl_backend(
+        *washboard::render::parse_gl_backend(gl_backend.empty() ? c.render.backend : gl_backend));
     wr::install_interrupt_handlers();
     std::printf("%s\n", wr::build_report(c, options).c_str());
+  }
+};
+
+// The callback keeps the verdict (0 same, 1 changed, 2 bad input) for main to return.
+struct CompareCommand {
+  wr::CompareOptions options;
+  int status = 0;
+
+  void add_to(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "compare",
+        "Compare two reports (directories or summary.json): figures by pixels, cases, phase "
+        "maps, fits; writes DIR/index.html and DIR/compare.json; exit 0 same, 1 changed, 2 bad "
+        "input");
+    cmd->add_option("BASELINE", options.baseline, "The accepted report")->required();
+    cmd->add_option("NEW", options.candidate, "The report to check")->required();
+    cmd->add_option("--out", options.out_dir, "Output directory (replaced whole)")->required();
+    cmd->add_option("--figure-rms", options.figure_rms,
+                    "A figure counts as changed above this RMS difference (0-255)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--sigma", options.sigma,
+                    "A fit estimate counts as changed above this many of its sigma")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--growth-rel", options.growth_rel,
+                    "A case's G(T)/G(0) counts as changed above this relative change")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    cmd->callback([this] {
+      const wr::CompareResult r = wr::run_compare(options);
+      std::printf("%s\n%s\n", r.summary.c_str(), r.index_html.c_str());
+      if (!r.bad_input.empty()) error(kBadInput, r.bad_input);
+      status = r.status;
+    });
   }
 };
 
@@ -288,6 +331,8 @@ int main(int argc, char** argv) {
   fit.add_to(app);
   SynthCommand synth;
   synth.add_to(app);
+  CompareCommand compare;
+  compare.add_to(app);
 
   // CLI11 would answer "A subcommand is required" to a mistyped one.
   const auto subcommands = app.get_subcommands([](CLI::App*) { return true; });
@@ -335,5 +380,5 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return error(kFailedComputation, std::string("internal error: ") + e.what());
   }
-  return 0;
+  return compare.status;
 }

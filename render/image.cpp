@@ -2,14 +2,19 @@
 
 #include <openssl/evp.h>
 #include <png.h>
+#include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <string_view>
+#include <thread>
 
 #include "render/error.h"
 
@@ -43,46 +48,99 @@ std::string Image::pixel_sha256() const {
 
 namespace {
 
-struct FileCloser {
-  void operator()(FILE* f) const {
-    if (f) std::fclose(f);
-  }
-};
+// The encoder (measured on 1600x1200 figures, see bench/bench_render.cpp): the "up" filter
+// on every row (figures repeat rows: white, frames, flat fills), zlib level 3, and the rows
+// cut into a fixed number of strips deflated in parallel and joined as pigz joins them
+// (each strip but the last ends on a byte-aligned sync flush; the Adler-32 sums are
+// combined). The strip count is fixed, not the core count, so equal pixels still give
+// equal files on every machine.
+constexpr int kStrips = 4;
+constexpr int kZlibLevel = 3;
 
-// libpng's own handlers print to stderr and say only "Write Error": these keep quiet and
-// keep the system's reason (e.g. "No space left on device") for the one error line.
-struct PngSink {
-  FILE* file = nullptr;
-  int error = 0;  // errno of the first failed write
-  std::string message;
-};
-
-void png_fail(png_structp png, png_const_charp message) {
-  auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
-  if (sink->message.empty()) sink->message = message;
-  png_longjmp(png, 1);
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 0xff);
 }
 
-void png_quiet(png_structp, png_const_charp) {}
-
-void png_sink_write(png_structp png, png_bytep data, png_size_t length) {
-  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
-  if (std::fwrite(data, 1, length, sink->file) != length) {
-    sink->error = errno;
-    png_error(png, "write error");
-  }
+void put_chunk(std::string& out, const char* type, std::string_view data) {
+  put_u32(out, static_cast<std::uint32_t>(data.size()));
+  const size_t start = out.size();
+  out.append(type, 4);
+  out.append(data);
+  const auto* bytes = reinterpret_cast<const Bytef*>(out.data() + start);
+  put_u32(out, static_cast<std::uint32_t>(crc32(0, bytes, static_cast<uInt>(out.size() - start))));
 }
 
-void png_sink_flush(png_structp png) {
-  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
-  if (std::fflush(sink->file) != 0) {
-    sink->error = errno;
-    png_error(png, "write error");
-  }
+// One strip of filtered rows as raw deflate; `last` ends the stream.
+std::string deflate_strip(const std::uint8_t* data, size_t size, bool last) {
+  z_stream z{};
+  if (deflateInit2(&z, kZlibLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw RenderError("zlib: cannot initialise deflate");
+  std::string out(deflateBound(&z, size) + 16, '\0');
+  z.next_in = const_cast<Bytef*>(data);
+  z.avail_in = static_cast<uInt>(size);
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+  const bool ok = last ? rc == Z_STREAM_END : rc == Z_OK && z.avail_in == 0;
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  if (!ok) throw RenderError("zlib: deflate failed");
+  return out;
 }
 
-std::string write_failure(const std::string& path, int error) {
-  return "cannot write " + path + ": " + std::strerror(error);
+// The PNG's image data: filter byte 2 ("up") then the row minus the row above, rows from
+// the top, RGB or RGBA.
+std::vector<std::uint8_t> filtered_rows(const Image& im, int channels) {
+  const size_t row = static_cast<size_t>(im.width) * channels;
+  std::vector<std::uint8_t> out((row + 1) * im.height);
+  std::vector<std::uint8_t> prev(row, 0), cur(row);
+  for (int y = 0; y < im.height; ++y) {
+    const std::uint8_t* src = im.pixel(0, y);
+    if (channels == 4) {
+      std::copy(src, src + row, cur.begin());
+    } else {
+      for (int x = 0; x < im.width; ++x)
+        for (int c = 0; c < 3; ++c) cur[x * 3 + c] = src[x * 4 + c];
+    }
+    std::uint8_t* dst = &out[y * (row + 1)];
+    dst[0] = 2;
+    for (size_t i = 0; i < row; ++i) dst[1 + i] = static_cast<std::uint8_t>(cur[i] - prev[i]);
+    std::swap(prev, cur);
+  }
+  return out;
+}
+
+std::string zlib_stream(const std::vector<std::uint8_t>& data, int rows) {
+  const size_t row_bytes = data.size() / rows;
+  const int strips = std::min(kStrips, rows);
+  std::vector<std::string> parts(strips);
+  std::vector<uLong> sums(strips);
+  std::vector<size_t> begin(strips + 1);
+  for (int i = 0; i <= strips; ++i) begin[i] = row_bytes * (size_t(rows) * i / strips);
+  std::vector<std::exception_ptr> errors(strips);
+  auto work = [&](int i) {
+    try {
+      const size_t n = begin[i + 1] - begin[i];
+      parts[i] = deflate_strip(data.data() + begin[i], n, i == strips - 1);
+      sums[i] = adler32(adler32(0, nullptr, 0), data.data() + begin[i], static_cast<uInt>(n));
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int i = 1; i < strips; ++i) threads.emplace_back(work, i);
+  work(0);
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  std::string out = "\x78\x5e";  // deflate, 32 KiB window, "default" level class; % 31 == 0
+  uLong sum = sums[0];
+  for (int i = 0; i < strips; ++i) {
+    out += parts[i];
+    if (i > 0) sum = adler32_combine(sum, sums[i], static_cast<z_off_t>(begin[i + 1] - begin[i]));
+  }
+  put_u32(out, static_cast<std::uint32_t>(sum));
+  return out;
 }
 
 }  // namespace
@@ -92,62 +150,31 @@ void Image::write_png(const std::string& path, const std::string& description) c
     throw RenderError("write_png: image is empty or inconsistent: " + path);
   bool opaque = true;
   for (size_t i = 3; i < rgba.size(); i += 4) opaque = opaque && rgba[i] == 255;
+  const int channels = opaque ? 3 : 4;
+  std::string png = "\x89PNG\r\n\x1a\n";
+  std::string ihdr;
+  put_u32(ihdr, static_cast<std::uint32_t>(width));
+  put_u32(ihdr, static_cast<std::uint32_t>(height));
+  ihdr += std::string{8, static_cast<char>(opaque ? 2 : 6), 0, 0, 0};  // 8 bit, RGB(A)
+  put_chunk(png, "IHDR", ihdr);
+  // No tIME: equal pixels give equal files.
+  put_chunk(png, "tEXt", std::string("Software") + '\0' + "washboard render");
+  put_chunk(png, "tEXt", std::string("Description") + '\0' + description);
+  put_chunk(png, "IDAT", zlib_stream(filtered_rows(*this, channels), height));
+  put_chunk(png, "IEND", "");
+
   const std::string tmp = path + ".tmp";
   {
-    std::unique_ptr<FILE, FileCloser> file(std::fopen(tmp.c_str(), "wb"));
-    if (!file) throw RenderError(write_failure(tmp, errno));
-    PngSink sink;
-    sink.file = file.get();
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, png_fail, png_quiet);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) {
-      png_destroy_write_struct(&png, nullptr);
-      throw RenderError("libpng: out of memory");
-    }
-    std::vector<std::uint8_t> row(static_cast<size_t>(width) * 4);
-    if (setjmp(png_jmpbuf(png))) {
-      png_destroy_write_struct(&png, &info);
-      file.reset();
+    // The system's reason ("No space left on device") goes into the one error line.
+    std::FILE* file = std::fopen(tmp.c_str(), "wb");
+    if (!file) throw RenderError("cannot write " + tmp + ": " + std::strerror(errno));
+    const bool written = std::fwrite(png.data(), 1, png.size(), file) == png.size();
+    const int write_errno = errno;
+    const bool closed = std::fclose(file) == 0;
+    if (!closed || !written) {
+      const int why = written ? errno : write_errno;
       std::remove(tmp.c_str());
-      if (sink.error != 0) throw RenderError(write_failure(path, sink.error));
-      throw RenderError("libpng failed writing " + path + ": " + sink.message);
-    }
-    png_set_write_fn(png, &sink, png_sink_write, png_sink_flush);
-    png_set_IHDR(png, info, width, height, 8, opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    // Speed over size: level 6 with the adaptive filter choice takes most of the time at
-    // 1600x1200. The "up" filter alone suits figures (rows repeat: white, frames, flat fills)
-    // and measured 18 ms against 41 ms for the adaptive choice, with a smaller file.
-    png_set_compression_level(png, 3);
-    png_set_filter(png, 0, PNG_FILTER_UP);
-    std::string software = "washboard render", desc = description;
-    png_text text[2] = {};
-    text[0].compression = PNG_TEXT_COMPRESSION_NONE;
-    text[0].key = const_cast<char*>("Software");
-    text[0].text = software.data();
-    text[1].compression = PNG_TEXT_COMPRESSION_NONE;
-    text[1].key = const_cast<char*>("Description");
-    text[1].text = desc.data();
-    png_set_text(png, info, text, 2);
-    png_write_info(png, info);
-    for (int y = 0; y < height; ++y) {
-      const std::uint8_t* src = pixel(0, y);
-      if (opaque) {
-        for (int x = 0; x < width; ++x)
-          for (int c = 0; c < 3; ++c) row[x * 3 + c] = src[x * 4 + c];
-      } else {
-        std::copy(src, src + static_cast<size_t>(width) * 4, row.begin());
-      }
-      png_write_row(png, row.data());
-    }
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-    const bool flushed = std::fflush(file.get()) == 0;
-    const int error = errno;
-    if (std::fclose(file.release()) != 0 || !flushed) {
-      const int why = flushed ? errno : error;
-      std::remove(tmp.c_str());
-      throw RenderError(write_failure(path, why));
+      throw RenderError("cannot write " + path + ": " + std::strerror(why));
     }
   }
   std::error_code ec;
@@ -167,21 +194,51 @@ Image read_png(const std::string& path) {
   return out;
 }
 
+namespace {
+
+bool opaque(const Image& im) {
+  for (size_t i = 3; i < im.rgba.size(); i += 4)
+    if (im.rgba[i] != 255) return false;
+  return true;
+}
+
+}  // namespace
+
+PixelDifference pixel_difference(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size())
+    throw RenderError("images differ in size: " + std::to_string(a.width) + "x" +
+                      std::to_string(a.height) + " and " + std::to_string(b.width) + "x" +
+                      std::to_string(b.height));
+  PixelDifference out;
+  if (a.rgba.empty()) return out;
+  const int channels = opaque(a) && opaque(b) ? 3 : 4;
+  // Integer sums: exact, and a 1600x1200 figure cannot overflow 64 bits (< 2^35).
+  std::uint64_t sum = 0;
+  const std::uint8_t *p = a.rgba.data(), *q = b.rgba.data();
+  for (size_t px = 0, n = a.rgba.size() / 4; px < n; ++px, p += 4, q += 4) {
+    int worst = 0;
+    for (int c = 0; c < 4; ++c) {
+      const int d = std::abs(int(p[c]) - int(q[c]));
+      worst = std::max(worst, d);
+      if (c < channels) sum += std::uint64_t(d * d);
+    }
+    out.max_channel_difference = std::max(out.max_channel_difference, worst);
+    out.differing_pixels += worst != 0;
+  }
+  out.rms = std::sqrt(double(sum) / (double(a.rgba.size() / 4) * channels));
+  return out;
+}
+
 double rms_difference(const Image& a, const Image& b) {
   if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size())
     return std::numeric_limits<double>::infinity();
-  if (a.rgba.empty()) return 0.0;
-  double sum = 0;
-  for (size_t i = 0; i < a.rgba.size(); ++i) {
-    const double d = double(a.rgba[i]) - double(b.rgba[i]);
-    sum += d * d;
-  }
-  return std::sqrt(sum / double(a.rgba.size()));
+  return pixel_difference(a, b).rms;
 }
 
 Image difference_image(const Image& a, const Image& b) {
   const int w = std::max(a.width, b.width), h = std::max(a.height, b.height);
   Image out(std::max(w, 1), std::max(h, 1));
+  std::vector<std::pair<int, int>> changed;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       std::uint8_t* o = out.pixel(x, y);
@@ -193,14 +250,23 @@ Image difference_image(const Image& a, const Image& b) {
       const std::uint8_t *p = a.pixel(x, y), *q = b.pixel(x, y);
       int diff = 0;
       for (int c = 0; c < 4; ++c) diff = std::max(diff, std::abs(int(p[c]) - int(q[c])));
-      const auto grey = static_cast<std::uint8_t>(191 + (p[0] + p[1] + p[2]) / 12);
-      if (diff == 0) {
-        o[0] = o[1] = o[2] = grey;
-      } else {
-        o[0] = 255;
-        o[1] = o[2] = static_cast<std::uint8_t>(std::max(0, 160 - diff));
-      }
+      o[0] = o[1] = o[2] = static_cast<std::uint8_t>(191 + (p[0] + p[1] + p[2]) / 12);
+      if (diff > 0) changed.emplace_back(x, y);
     }
+  // Amplified: a pale halo of kHalo pixels first, so that one changed pixel shows on a
+  // page that shows the figure at a third of its size; then the pixels themselves in red.
+  constexpr int kHalo = 4;
+  for (const auto& [x, y] : changed)
+    for (int v = std::max(0, y - kHalo); v <= std::min(h - 1, y + kHalo); ++v)
+      for (int u = std::max(0, x - kHalo); u <= std::min(w - 1, x + kHalo); ++u) {
+        std::uint8_t* o = out.pixel(u, v);
+        if (o[0] != o[1] || o[1] != o[2]) continue;  // red or magenta already
+        o[0] = 255, o[1] = o[2] = 190;
+      }
+  for (const auto& [x, y] : changed) {
+    std::uint8_t* o = out.pixel(x, y);
+    o[0] = 220, o[1] = o[2] = 0;
+  }
   return out;
 }
 

@@ -18,7 +18,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 build_packages=(
   build-essential cmake pkg-config git
   libceres-dev libeigen3-dev
-  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri
+  libpng-dev libfreetype-dev fonts-dejavu-core
   libfftw3-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libkainjow-mustache-dev
   libssl-dev libbenchmark-dev catch2
   libopenmpi-dev openmpi-bin
@@ -62,11 +63,36 @@ sanitized_tests() {
     --output-on-failure -j "$jobs"
 }
 
+# The build without OSMesa (gone from Mesa 25.1): EGL only, the OSMesa package not even
+# looked up, in build-egl. It builds the program and the render tests only (the other
+# stages' tests do not depend on the GL backend), runs the render tests (golden pixels
+# included), and draws the report tests' reduced report, which `washboard compare` then
+# holds against the same report drawn by the main build with OSMesa: same figures, same
+# numbers, or the step fails.
+egl_only_tests() {
+  cmake -S . -B build-egl -DWASHBOARD_GL=egl -DWASHBOARD_BENCH=OFF -DCMAKE_BUILD_TYPE=Release \
+    >/dev/null
+  cmake --build build-egl -j "$jobs" --target washboard test_render
+  if grep -qi osmesa build-egl/compile_commands.json || ldd build-egl/washboard | grep -qi osmesa; then
+    echo "setup: the EGL-only build uses OSMesa" >&2
+    exit 1
+  fi
+  ctest --test-dir build-egl -L '^render$' --output-on-failure -j "$jobs"
+  local reduced=(--config samples/paper.toml --quiet --no-cache
+    --set solver.duration_s=600 --set 'case.fig9.snapshots_s=[0, 300, 600]'
+    --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20
+    --set 'sweep={method="quasi-static", wavelength_m={from=0.5, to=2.0, count=4}, damping_kg_s={from=1e4, to=1e5, count=3, spacing="log"}}')
+  ./build/washboard report --gl-backend osmesa --out build-egl/report-osmesa "${reduced[@]}" >/dev/null
+  ./build-egl/washboard report --out build-egl/report-egl "${reduced[@]}" >/dev/null
+  ./build-egl/washboard compare build-egl/report-osmesa build-egl/report-egl --out build-egl/compare
+}
+
 case $what in
   build) ;;
   run) ./build/washboard report ;;
   test)
     ctest --test-dir build --output-on-failure -j "$jobs"
+    egl_only_tests
     sanitized_tests ;;
   *) echo "usage: scripts/setup.sh [build|run|test]" >&2; exit 2 ;;
 esac
