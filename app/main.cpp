@@ -131,7 +131,6 @@ struct SweepCommand {
 #ifdef WASHBOARD_HAVE_MPI
     if (options.jobs == 0) options.jobs = wr::mpi::default_jobs();
 #endif
-    wr::install_interrupt_handlers();
     for (const auto& path : wr::run_sweep_command(c, options, out_dir))
       std::printf("%s\n", path.c_str());
   }
@@ -204,7 +203,6 @@ struct ReportCommand {
     const wr::Config c = config.load();
     options.use_cache = !no_cache;
     options.progress = options.progress || (!options.quiet && ::isatty(2));
-    wr::install_interrupt_handlers();
     std::printf("%s\n", wr::build_report(c, options).c_str());
   }
 };
@@ -235,6 +233,9 @@ int main(int argc, char** argv) {
   SynthCommand synth;
   synth.add_to(app);
 
+  // Every subcommand: a stop request is polled by the long loops and looked at before any
+  // output is written, so that SIGINT/SIGTERM end a command with 130 and the old output kept.
+  wr::install_interrupt_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -252,6 +253,8 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     return error(kBadInput, e.what());
   } catch (const wr::Interrupted& e) {
+    return error(130, e.what());
+  } catch (const washboard::sim::Interrupted& e) {
     return error(130, e.what());
   } catch (const washboard::sim::SolverError& e) {
     return error(kFailedComputation, e.what());

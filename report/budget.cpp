@@ -85,6 +85,10 @@ void check_run(const std::string& what, const sim::SolverOptions& solver, const 
            sci(limits.max_cell_updates) + " cell updates",
            "lower solver.duration_s or solver.cells");
   }
+  if (!(solver.duration_s <= limits.max_duration_s)) {
+    refuse(what, sci(solver.duration_s) + " s of road time", sci(limits.max_duration_s) + " s",
+           "lower solver.duration_s");
+  }
   if (!(e.memory_bytes <= limits.max_memory_bytes)) {
     refuse(what, bytes(e.memory_bytes) + " of memory", bytes(limits.max_memory_bytes),
            "lower solver.cells, solver.outputs or the number of snapshots");
@@ -92,6 +96,15 @@ void check_run(const std::string& what, const sim::SolverOptions& solver, const 
 }
 
 }  // namespace
+
+sim::RunControl run_control(const std::atomic<bool>* stop, const BudgetLimits& limits) {
+  sim::RunControl control;
+  control.stop = stop;
+  control.max_steps = limits.max_steps;
+  control.max_cell_updates = limits.max_cell_updates;
+  control.max_cell_evaluations = limits.max_cell_evaluations;
+  return control;
+}
 
 RunEstimate estimate_run(const sim::Vehicle& vehicle, const sim::SolverOptions& solver,
                          const sim::Case& c) {

@@ -7,12 +7,15 @@
 //   steps = T / dt = duration_s * speed_m_s * cells / (courant * wavelength_m).
 // The paper's default case (64 cells, 1 m, 10 m/s, courant 0.5, 3600 s) is 4.6e6 steps and
 // 2.9e8 cell updates. The quasi-static solver's steps are adaptive and cannot be known in
-// advance: for it only the grid, the outputs and the memory are bounded.
+// advance: for it the grid, the outputs, the road time and the memory are bounded up front,
+// and its work while it runs (run_control: attempted steps, cell evaluations of dH/dt).
 #pragma once
 
+#include <atomic>
 #include <string>
 
 #include "report/config.h"
+#include "sim/solver.h"
 
 namespace washboard::report {
 
@@ -26,7 +29,18 @@ struct BudgetLimits {
   double max_memory_bytes = 4.0 * (1 << 30);  // estimated peak per run, results included
   double max_sweep_cells = 1e6;               // grid points of a sweep [977x the 32x32 default]
   double max_sweep_cell_updates = 1e13;       // explicit, summed over a sweep
+  double max_duration_s = 1e7;                // road time per run, every method [2778x]
+  // Quasi-static, while it runs: cells x evaluations of dH/dt. One costs about 20 ns (64
+  // cells), so this is minutes of work, as max_cell_updates is for the explicit schemes; the
+  // paper's cases take 9e4 [2e5x], at the largest grid (2^20 cells) about 6e9. A stiff law
+  // is stopped long before, when its step size collapses (sim/quasi_static.cpp).
+  double max_cell_evaluations = 2e10;
 };
+
+// The limits a solver itself keeps to (sim::RunControl), with `stop` as its stop request:
+// for runs the configuration does not describe whole (the report's checks, fitted laws) and
+// for the quasi-static solver, whose work is known only as it goes.
+sim::RunControl run_control(const std::atomic<bool>* stop, const BudgetLimits& limits = {});
 
 struct RunEstimate {
   bool steps_known = false;  // false for quasi-static (adaptive)

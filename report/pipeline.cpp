@@ -95,6 +95,7 @@ fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
 std::string run_fit_command(const Config& config, const std::string& data_file,
                             const std::string& out_dir) {
   const fit::FitReport report = compute_fit(config, data_file);
+  throw_if_interrupted();
   const std::string text = fit::to_json(report).dump(1) + "\n";
   ensure_directory(out_dir);
   const std::string path = (fs::path(out_dir) / "fit.json").string();
@@ -104,6 +105,7 @@ std::string run_fit_command(const Config& config, const std::string& data_file,
 
 void run_synth_command(const std::string& recipe_file, const std::string& out_csv) {
   const std::string text = fit::synthesize_csv(load_synth_recipe(recipe_file));
+  throw_if_interrupted();
   const fs::path out(out_csv);
   if (out.has_parent_path()) ensure_directory(out.parent_path().string());
   write_file_atomic(out_csv, text);
@@ -142,14 +144,21 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
   for (std::size_t i = 0; i < cases.size(); ++i) {
     tasks.push_back([&, i] {
       const sim::Case& c = *cases[i];
-      const sim::CaseResult result =
-          sim::run_case(config.vehicle, config.road, law, config.solver, c);
+      sim::CaseResult result;
+      try {
+        result = sim::run_case(config.vehicle, config.road, law, config.solver, c,
+                               run_control(&interrupt_flag()));
+      } catch (const sim::SolverError& e) {
+        throw sim::SolverError("case \"" + c.name + "\" (" + sim::to_string(config.solver.method) +
+                               "): " + e.what());
+      }
       const nlohmann::json json =
           sim::case_to_json(config.vehicle, config.road, law, config.solver, c, result);
       outputs[i] = {(fs::path(out_dir) / (c.name + ".json")).string(), json.dump(1) + "\n"};
     });
   }
   run_parallel(tasks, jobs);
+  throw_if_interrupted();
   ensure_directory(out_dir);
   write_files_atomic(outputs);
   std::vector<std::string> written;
@@ -210,6 +219,10 @@ const std::atomic<bool>& interrupt_flag() {
   return g_interrupted;
 }
 
+void throw_if_interrupted() {
+  if (g_interrupted.load()) throw Interrupted("interrupted; no output written");
+}
+
 void install_interrupt_handlers() {
   struct sigaction action {};
   action.sa_handler = on_interrupt;
@@ -247,6 +260,7 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
     sweep.cache_dir = options.cache_dir.empty() ? default_cache_dir(out_dir) : options.cache_dir;
   }
   sweep.stop = &g_interrupted;
+  sweep.budget = run_control(nullptr);
   // Under MPI only rank 0 shows progress, and of its own share of the cells.
   ProgressLine line(options.ranks > 1 ? "sweep, rank 0 of " + std::to_string(options.ranks)
                                       : "sweep");

@@ -84,8 +84,10 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep);
 std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
                                            const std::string& out_dir);
 
-// Set by SIGINT/SIGTERM once install_interrupt_handlers() ran; long stages poll it.
+// Set by SIGINT/SIGTERM once install_interrupt_handlers() ran; long stages poll it, and
+// every command looks at it once more before it writes anything (throw_if_interrupted).
 const std::atomic<bool>& interrupt_flag();
 void install_interrupt_handlers();
+void throw_if_interrupted();  // throws Interrupted if the flag is set
 
 }  // namespace washboard::report

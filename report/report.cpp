@@ -73,7 +73,8 @@ void run_cached(CaseRun& run, const Config& config, const StageCache& cache) {
       // A damaged entry: compute again.
     }
   }
-  run.result = sim::run_case(config.vehicle, config.road, run.softness, run.solver, run.c);
+  run.result = sim::run_case(config.vehicle, config.road, run.softness, run.solver, run.c,
+                             run_control(&interrupt_flag()));
   const nlohmann::json json =
       sim::case_to_json(config.vehicle, config.road, run.softness, run.solver, run.c, run.result);
   cache.put(key.str(), json.dump());
@@ -100,6 +101,7 @@ void stage_fit(ReportData& data) {
   }
   data.data_file = c.fit.data_file;
   data.fit = compute_fit(c, c.fit.data_file);
+  throw_if_interrupted();
   data.fit_json = fit::to_json(data.fit).dump(1) + "\n";
 }
 
@@ -185,7 +187,8 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
       sim::Case k = config.cases.front();
       k.snapshots_s.clear();
       try {
-        sim::run_case(config.vehicle, config.road, vehicle_softness(config), heun, k);
+        sim::run_case(config.vehicle, config.road, vehicle_softness(config), heun, k,
+                      run_control(&interrupt_flag()));
         data.heun.message =
             "heun-central ran " + std::to_string(heun.duration_s) + " s without blowing up";
       } catch (const sim::SolverError& e) {
@@ -258,6 +261,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   try {
     write_report_files(data, options, staging, seconds_since(start));
     stages.end(data);
+    throw_if_interrupted();  // the last moment the previous report can still be kept
     replace_directory(staging, options.out_dir);
   } catch (...) {
     std::error_code ec;

@@ -14,6 +14,7 @@
 
 #include "render/figures.h"
 #include "report/output_files.h"
+#include "report/pipeline.h"
 #include "report/sha256.h"
 #include "sim/case_json.h"
 
@@ -64,6 +65,7 @@ class FigureWriter {
   void add(render::Figure fig, FigureEntry entry) { add_image(fig.render(), std::move(entry)); }
 
   void add_image(const render::Image& image, FigureEntry entry) {
+    throw_if_interrupted();  // a figure takes tens of milliseconds: a stop is seen at once
     const std::string path = (fs::path(dir_) / entry.file).string();
     image.write_png(path, "washboard figure " + entry.number + ": " + entry.alt);
     entry.width = image.width;

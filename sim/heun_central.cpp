@@ -39,13 +39,14 @@ void rhs(const Model& m, Fields& in, Fields& out) {
 
 }  // namespace
 
-void run_heun_central(const Model& model, const SolverOptions& options, Recorder& recorder,
-                      RunStats& stats) {
+void run_heun_central(const Model& model, const SolverOptions& options, const RunControl& control,
+                      Recorder& recorder, RunStats& stats) {
   const int n = model.cells;
   Fields R(n), star(n), f0(n), f1(n);
   for (int j = 0; j < n; ++j) R.H[j + 1] = R.Z[j + 1] = model.H0[j];
   recorder.record_initial(&R.H[1], &R.Z[1]);
   const double dt_max = options.courant * model.dx;
+  explicit_steps_within_budget("heun-central", recorder.event_times(), dt_max, model, control);
   double t = 0;
   long long steps = 0;
   const std::vector<double>& events = recorder.event_times();
@@ -54,6 +55,7 @@ void run_heun_central(const Model& model, const SolverOptions& options, Recorder
     const long long count = std::max(1LL, static_cast<long long>(std::ceil(span / dt_max)));
     const double dt = span / count;
     for (long long i = 0; i < count; ++i) {
+      check_stop(control, "heun-central", t + i * dt, model);
       rhs(model, R, f0);
       for (int j = 1; j <= n; ++j) {
         star.H[j] = R.H[j] + dt * f0.H[j];

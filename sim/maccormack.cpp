@@ -11,8 +11,8 @@
 
 namespace washboard::sim::detail {
 
-void run_maccormack(const Model& model, const SolverOptions& options, Recorder& recorder,
-                    RunStats& stats) {
+void run_maccormack(const Model& model, const SolverOptions& options, const RunControl& control,
+                    Recorder& recorder, RunStats& stats) {
   const int n = model.cells;
   std::vector<double> H(n + 2), Z(n + 2), Y(n + 2), Hs(n + 2), Zs(n + 2), Ys(n + 2), shift(n + 2);
   for (int j = 0; j < n; ++j) {
@@ -25,9 +25,11 @@ void run_maccormack(const Model& model, const SolverOptions& options, Recorder& 
   recorder.record_initial(&H[1], &Z[1]);
 
   const double dt_max = options.courant * model.dx;
+  explicit_steps_within_budget("maccormack", recorder.event_times(), dt_max, model, control);
   // Checking every step would cost more than the step; a blow-up of a stable scheme is
-  // still caught long before it turns into NaN everywhere.
-  constexpr long long kCheckEvery = 1024;
+  // still caught long before it turns into NaN everywhere. On a large grid, more often:
+  // the check is also where a stop request is seen (about every 10 ms).
+  const long long kCheckEvery = std::clamp<long long>(kCellUpdatesPerCheck / n, 1, 1024);
   // Until G has halved (if it does), the recorder watches G this often: a few hundredths of
   // a second of road time, at the cost of one pass over H per 64 steps.
   constexpr long long kWatchEvery = 64;
@@ -57,6 +59,7 @@ void run_maccormack(const Model& model, const SolverOptions& options, Recorder& 
       done += chunk;
       steps += chunk;
       check(t + done * dt);
+      check_stop(control, "maccormack", t + done * dt, model);
       if (done < count) recorder.watch(t + done * dt, &H[1]);
     }
     t = events[e];

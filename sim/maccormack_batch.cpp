@@ -21,7 +21,8 @@ bool same_grid(const Model& a, const Model& b) {
 
 std::vector<CaseResult> run_maccormack_batch(const Vehicle& vehicle, const Road& road,
                                              const SoftnessLaw& law, const SolverOptions& options,
-                                             const std::vector<Case>& cases, std::size_t& failed) {
+                                             const std::vector<Case>& cases, std::size_t& failed,
+                                             const RunControl& control) {
   const auto start = std::chrono::steady_clock::now();
   const int m = static_cast<int>(cases.size());
   if (m < 1 || m > kMaxBatch) throw std::logic_error("maccormack batch: 1 to 8 cases");
@@ -65,9 +66,11 @@ std::vector<CaseResult> run_maccormack_batch(const Vehicle& vehicle, const Road&
 
   // As in run_maccormack, and per cell on the same schedule, so that each recorder sees the
   // states a single run shows it, and a blow-up is reported at the same step.
-  constexpr long long kCheckEvery = 1024;
+  const long long kCheckEvery = std::clamp<long long>(kCellUpdatesPerCheck / n, 1, 1024);
   constexpr long long kWatchEvery = 64;
   const double dt_max = options.courant * model.dx;
+  explicit_steps_within_budget("maccormack", recorders.front().event_times(), dt_max, model,
+                               control);
   double t = 0;
   long long steps = 0;
   std::vector<long long> next(m);
@@ -95,6 +98,7 @@ std::vector<CaseResult> run_maccormack_batch(const Vehicle& vehicle, const Road&
       steps += to - done;
       done = to;
       const double now = t + done * dt;
+      check_stop(control, "maccormack", now, model);
       for (int c = 0; c < m; ++c) {
         if (next[c] != done) continue;
         gather(c, true);

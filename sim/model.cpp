@@ -172,3 +172,41 @@ void throw_unstable(const char* scheme, double t_dimensionless, long long step, 
 }
 
 }  // namespace washboard::sim::detail
+
+namespace washboard::sim::detail {
+
+void check_stop(const RunControl& control, const char* scheme, double t_dimensionless,
+                const Model& model) {
+  if (control.stop && control.stop->load(std::memory_order_relaxed)) {
+    std::ostringstream msg;
+    msg.precision(6);
+    msg << "interrupted: " << scheme
+        << " run stopped at t = " << t_dimensionless * model.time_unit_s << " s";
+    throw Interrupted(msg.str());
+  }
+}
+
+long long explicit_steps_within_budget(const char* scheme, const std::vector<double>& events,
+                                       double dt_max, const Model& model,
+                                       const RunControl& control) {
+  double steps = 0, t = 0;
+  for (double e : events) {
+    steps += std::max(1.0, std::ceil((e - t) / dt_max));
+    t = e;
+  }
+  const double updates = steps * model.cells;
+  const bool too_many_steps = control.max_steps > 0 && steps > control.max_steps;
+  if (too_many_steps || (control.max_cell_updates > 0 && updates > control.max_cell_updates)) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << scheme << " run of " << events.back() * model.time_unit_s << " s would take " << steps
+        << " steps (" << updates << " cell updates), beyond the run budget of "
+        << (too_many_steps ? control.max_steps : control.max_cell_updates)
+        << (too_many_steps ? " steps" : " cell updates")
+        << ": refused before starting; shorten the run or coarsen the grid";
+    throw SolverError(msg.str());
+  }
+  return static_cast<long long>(steps);
+}
+
+}  // namespace washboard::sim::detail

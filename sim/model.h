@@ -136,18 +136,33 @@ inline double max_abs_or_inf(const double* v, int n) {
   return m;
 }
 
+// The explicit schemes look at their state (blow-up, stop request) at least this often, in
+// cell updates: a few milliseconds of work, and never less than every 1024 steps.
+inline constexpr long long kCellUpdatesPerCheck = 1 << 21;
+
 // Beyond this many vertical units (about 1 km) a state is a blow-up, not a road.
 inline constexpr double kAbsurd = 1e6;
+
+// Throws Interrupted if control.stop is set; `t_dimensionless` says where the run was.
+void check_stop(const RunControl& control, const char* scheme, double t_dimensionless,
+                const Model& model);
+
+// The steps an explicit scheme of step dt_max takes through `events` (as run_maccormack
+// and run_heun_central divide them); throws SolverError, before any work, when they or
+// their cell updates exceed control's budget.
+long long explicit_steps_within_budget(const char* scheme, const std::vector<double>& events,
+                                       double dt_max, const Model& model,
+                                       const RunControl& control);
 
 // A run's result from its recorder: phase, final amplitude and growth ratio added.
 CaseResult finish_case(Recorder& recorder, const RunStats& stats);
 
 // The solvers: advance from the initial state through every event of the recorder.
-void run_maccormack(const Model& model, const SolverOptions& options, Recorder& recorder,
-                    RunStats& stats);
-void run_heun_central(const Model& model, const SolverOptions& options, Recorder& recorder,
-                      RunStats& stats);
-void run_quasi_static(const Model& model, const SolverOptions& options, Recorder& recorder,
-                      RunStats& stats);
+void run_maccormack(const Model& model, const SolverOptions& options, const RunControl& control,
+                    Recorder& recorder, RunStats& stats);
+void run_heun_central(const Model& model, const SolverOptions& options, const RunControl& control,
+                      Recorder& recorder, RunStats& stats);
+void run_quasi_static(const Model& model, const SolverOptions& options, const RunControl& control,
+                      Recorder& recorder, RunStats& stats);
 
 }  // namespace washboard::sim::detail

@@ -11,13 +11,87 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <mutex>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 #include "sim/model.h"
 
 namespace washboard::sim::detail {
 namespace {
+
+// The bound on one run's work (RunControl): attempted steps, and cells x evaluations of
+// dH/dt (six per attempt). Stiffness shows as a step size that shrinks until the run would
+// need far more than its budget: the run stops then, or at the latest when the budget is
+// used up, with the time reached, the step size and the largest softness rate.
+class WorkBudget {
+ public:
+  WorkBudget(const Model& m, const RunControl& control, double T)
+      : m_(m), T_(T), cost_(6.0 * m.cells) {
+    if (control.max_steps > 0) max_attempts_ = control.max_steps;
+    if (control.max_cell_evaluations > 0) {
+      max_attempts_ = std::min(max_attempts_, control.max_cell_evaluations / cost_);
+    }
+  }
+
+  void attempt(double t, double h, const double* H) {
+    ++attempts_;
+    if (attempts_ > max_attempts_) {
+      fail(t, h, H,
+           "the run budget of " + sci(max_attempts_) + " attempted steps (" +
+               sci(max_attempts_ * cost_) + " cell evaluations) is used up");
+    }
+    if (attempts_ % kWindow != 0) return;
+    // The step size of the last window, kept up, would need this many more attempts; far
+    // beyond what is left, the step size has collapsed: waiting out the budget is pointless.
+    const double progress = t - window_t_;
+    window_t_ = t;
+    const double needed = progress > 0 ? (T_ - t) / progress * kWindow : HUGE_VAL;
+    const double left = max_attempts_ - static_cast<double>(attempts_);
+    if (attempts_ >= kMinAttempts && needed > kCollapse * left) {
+      fail(t, h, H,
+           progress > 0 ? "the step size collapsed: at the rate of the last " +
+                              std::to_string(kWindow) + " steps the run would need " + sci(needed) +
+                              " more, beyond its budget of " + sci(max_attempts_)
+                        : "the step size collapsed: no progress in the last " +
+                              std::to_string(kWindow) + " steps");
+    }
+  }
+
+ private:
+  static constexpr long long kWindow = 1024;
+  static constexpr long long kMinAttempts = 16 * kWindow;  // past any start-up transient
+  static constexpr double kCollapse = 100;
+
+  static std::string sci(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", v);
+    return buffer;
+  }
+
+  [[noreturn]] void fail(double t, double h, const double* H, const std::string& why) const {
+    double mu_max = 0;
+    for (int j = 0; j < m_.cells; ++j) {
+      mu_max = std::max(mu_max, m_.softness.mu(H[j] - m_.softness_shift[j]));
+    }
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "quasi-static run stopped at t = " << t * m_.time_unit_s << " s of "
+        << T_ * m_.time_unit_s << " s (step size " << h * m_.time_unit_s << " s after " << attempts_
+        << " attempts): " << why << "; the H equation is too stiff (softness rate "
+        << "mu up to " << mu_max / m_.time_unit_s
+        << " /s at the road's present heights): check the softness law";
+    throw SolverError(msg.str());
+  }
+
+  const Model& m_;
+  double T_, cost_;
+  double max_attempts_ = HUGE_VAL;
+  long long attempts_ = 0;
+  double window_t_ = 0;
+};
 
 // FFTW's planner is not thread-safe, and sweeps run cases in parallel; execution is.
 std::mutex& fftw_planner_mutex() {
@@ -86,8 +160,8 @@ class SteadyResponse {
 
 }  // namespace
 
-void run_quasi_static(const Model& model, const SolverOptions& options, Recorder& recorder,
-                      RunStats& stats) {
+void run_quasi_static(const Model& model, const SolverOptions& options, const RunControl& control,
+                      Recorder& recorder, RunStats& stats) {
   const int n = model.cells;
   SteadyResponse response(model);
   const Softness soft = model.softness;
@@ -117,6 +191,11 @@ void run_quasi_static(const Model& model, const SolverOptions& options, Recorder
   std::vector<double> H(model.H0), Hn(n), tmp(n), k1(n), k2(n), k3(n), k4(n), k5(n), k6(n), k7(n);
   recorder.record_initial(H.data(), response(H.data()));
   rhs(H.data(), k1.data());
+  if (!std::isfinite(max_abs_or_inf(k1.data(), n))) {
+    throw_unstable("quasi-static", 0, 0, model,
+                   "dH/dt is not finite at the start (the softness law's c overflows at the "
+                   "road's heights): check the softness law");
+  }
 
   const double rtol = options.rtol;
   auto max_abs = [n](const std::vector<double>& v) {
@@ -132,8 +211,11 @@ void run_quasi_static(const Model& model, const SolverOptions& options, Recorder
   double t = 0;
   long long steps = 0;
   const std::vector<double>& events = recorder.event_times();
+  WorkBudget budget(model, control, T);
   std::size_t e = 0;
   while (e < events.size()) {
+    check_stop(control, "quasi-static", t, model);
+    budget.attempt(t, h, H.data());
     const bool clipped = t + h >= events[e] * (1 - 1e-14);
     const double step = clipped ? events[e] - t : h;
     for (int j = 0; j < n; ++j) tmp[j] = H[j] + step * a21 * k1[j];
@@ -158,10 +240,16 @@ void run_quasi_static(const Model& model, const SolverOptions& options, Recorder
     for (int j = 0; j < n; ++j) {
       const double d =
           step * (e1 * k1[j] + e3 * k3[j] + e4 * k4[j] + e5 * k5[j] + e6 * k6[j] + e7 * k7[j]);
-      err = std::max(err, std::fabs(d));
+      const double a = std::fabs(d);
+      err = a > err || a != a ? a : err;  // a NaN must reject the step, not vanish in max
     }
     err /= rtol * std::max({max_abs(H), max_abs(Hn), 1e-300});
     if (err <= 1.0) {
+      // A clipped step may be as short as the gap left before an event; any other this
+      // short would add nothing to t.
+      if (!clipped && !(step >= 1e-12 * std::max(1.0, t))) {
+        throw_unstable("quasi-static", t, steps, model, "step size underflow");
+      }
       t = clipped ? events[e] : t + step;
       H.swap(Hn);
       k1.swap(k7);

@@ -45,20 +45,20 @@ Phase classify(const std::vector<double>& G) {
 }
 
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
-                    const SolverOptions& options, const Case& c) {
+                    const SolverOptions& options, const Case& c, const RunControl& control) {
   const auto start = std::chrono::steady_clock::now();
   const detail::Model model = detail::make_model(vehicle, road, law, options, c);
   detail::Recorder recorder(model, options, c);
   RunStats stats;
   switch (options.method) {
     case Method::kMacCormack:
-      detail::run_maccormack(model, options, recorder, stats);
+      detail::run_maccormack(model, options, control, recorder, stats);
       break;
     case Method::kHeunCentral:
-      detail::run_heun_central(model, options, recorder, stats);
+      detail::run_heun_central(model, options, control, recorder, stats);
       break;
     case Method::kQuasiStatic:
-      detail::run_quasi_static(model, options, recorder, stats);
+      detail::run_quasi_static(model, options, control, recorder, stats);
       break;
   }
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,6 +7,7 @@
 // Internally every solver works in the dimensionless units of appendix A (sim/model.h).
 #pragma once
 
+#include <atomic>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -51,10 +52,29 @@ class SolverError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Runs one case. Throws SolverError on a blow-up, std::invalid_argument for a snapshot time
-// outside [0, duration]. Ranges of the other inputs are the configuration layer's job.
+// Thrown when RunControl::stop was set during a run (SIGINT, SIGTERM): the run was given
+// up, not failed.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// How much work one run may do, and a way to stop it: the caller's limits, not inputs of the
+// model, so a result that is returned never depends on them. 0 means no limit.
+struct RunControl {
+  const std::atomic<bool>* stop = nullptr;  // polled every few million cell updates at most
+  double max_steps = 0;                     // explicit: steps; quasi-static: attempted steps
+  double max_cell_updates = 0;              // explicit schemes: cells x steps
+  double max_cell_evaluations = 0;          // quasi-static: cells x evaluations of dH/dt
+};
+
+// Runs one case. Throws SolverError on a blow-up or when the run would exceed `control`'s
+// budget (an explicit scheme says so before its first step; the quasi-static solver when
+// it has used the budget up), Interrupted when control.stop is set, std::invalid_argument
+// for a snapshot time outside [0, duration]. Ranges of the other inputs are the
+// configuration layer's job.
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
-                    const SolverOptions& options, const Case& c);
+                    const SolverOptions& options, const Case& c, const RunControl& control = {});
 
 // MODEL.md's rule on samples 1..K of G (index 0, t = 0, is left out: the full solver's
 // start-up transient): corrugated if G never decreases from one sample to the next (relative

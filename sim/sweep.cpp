@@ -249,6 +249,8 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
     Road road;
     Case c;
   };
+  RunControl control = options.budget;
+  control.stop = options.stop;
   auto worker = [&] {
     std::vector<Pending> todo;
     std::vector<double> values;
@@ -283,14 +285,16 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
       std::size_t bad = 0;
       try {
         if (todo.size() == 1) {
-          rs.push_back(
-              run_case(todo[0].vehicle, todo[0].road, inputs.law, inputs.solver, todo[0].c));
+          rs.push_back(run_case(todo[0].vehicle, todo[0].road, inputs.law, inputs.solver, todo[0].c,
+                                control));
         } else {
           std::vector<Case> cases;
           for (const Pending& p : todo) cases.push_back(p.c);
           rs = detail::run_maccormack_batch(todo[0].vehicle, todo[0].road, inputs.law,
-                                            inputs.solver, cases, bad);
+                                            inputs.solver, cases, bad, control);
         }
+      } catch (const Interrupted&) {
+        return;  // the cells in hand stay undone: result.interrupted
       } catch (const SolverError& e) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!error) {

@@ -54,7 +54,8 @@ struct SweepOptions {
   std::string cache_salt;  // e.g. the program version: part of every cell's key
   // Called from worker threads, serialised, after each cell: (cells done, cells total).
   std::function<void(std::size_t, std::size_t)> progress;
-  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT): finish no new cell
+  const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT): stop, cells in hand too
+  RunControl budget;                        // each cell's; its stop is replaced by `stop`
   int rank = 0, ranks = 1;                  // compute only cells i with i % ranks == rank
 };
 
@@ -77,7 +78,8 @@ void cell_inputs(const SweepInputs& inputs, std::size_t index, Vehicle& vehicle,
                  Case& c, std::vector<double>& values);
 
 // Runs (or loads) every cell of this rank. A SolverError in any cell stops the sweep and is
-// rethrown with the cell's parameters in its message.
+// rethrown with the cell's parameters in its message. A stop request ends the sweep with
+// `interrupted` set, the finished cells kept.
 SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options);
 
 // The canonical text that determines a cell's result: every input, exactly.

@@ -14,6 +14,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <thread>
@@ -336,6 +338,8 @@ TEST_CASE("faults: absurd sizes are refused up front with the estimate", "[fault
       {{"sim", "--set", "solver.duration_s=1e9"}, "steps"},
       {{"sim", "--set", "solver.method=\"quasi-static\"", "--set", "solver.cells=10000000"},
        "1e+07 grid cells"},
+      {{"sim", "--set", "solver.method=\"quasi-static\"", "--set", "solver.duration_s=1e9"},
+       "1e+09 s of road time"},
       {{"sim", "--set", "solver.outputs=1000000000"}, "1e+09 output samples"},
       {{"sweep", "--set", "sweep.wavelength_m={from=0.4, to=2.0, count=2000}", "--set",
         "sweep.damping_kg_s={from=5e3, to=2e5, count=2000}"},
@@ -431,4 +435,158 @@ TEST_CASE("faults: solver inputs at the edges give finite results or one clear e
       }
     }
   }
+}
+
+namespace {
+
+// Waits for `pid` at most `bound_s`; past that it is killed and the wait counts as a hang
+// (nullopt). A bound on hanging, not a measure of speed.
+std::optional<int> wait_bounded(pid_t pid, double bound_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(bound_s);
+  while (std::chrono::steady_clock::now() < until) {
+    int raw = 0;
+    if (::waitpid(pid, &raw, WNOHANG) == pid) return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  return std::nullopt;
+}
+
+// Waits until the child's stderr holds `text`; false if it exited first or never said it.
+bool wait_for_text(pid_t pid, const fs::path& err_file, const std::string& text, double limit_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  while (std::chrono::steady_clock::now() < until) {
+    if (slurp(err_file).find(text) != std::string::npos) return true;
+    if (::kill(pid, 0) != 0) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+// Every file under `dir`, by relative path, with its bytes.
+std::map<std::string, std::string> tree(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = slurp(e.path());
+  }
+  return files;
+}
+
+// How long a stopped command may take to exit: generous for a loaded 2-core machine; the
+// commands poll their stop flag every few milliseconds of work.
+constexpr double kStopBound_s = 5;
+
+}  // namespace
+
+TEST_CASE("faults: SIGTERM or SIGINT stops sim and sweep with 130, the old output intact",
+          "[faults][interrupt]") {
+  const fs::path dir = fresh_dir("faults-interrupt");
+  const fs::path out = dir / "out", err = dir / "err";
+  struct Long {
+    std::string what;
+    std::vector<std::string> args;
+  };
+  // Each would run for minutes.
+  const std::vector<Long> runs = {
+      {"maccormack", {"sim", "--case", "fig9", "--set", "solver.duration_s=36000"}},
+      {"heun-central",
+       {"sim", "--case", "fig9", "--set", "solver.method=\"heun-central\"", "--set",
+        "solver.cells=262144", "--set", "solver.duration_s=0.05", "--set",
+        "case.fig9.snapshots_s=[0.0]"}},
+      {"quasi-static",
+       {"sim", "--case", "fig9", "--set", "solver.method=\"quasi-static\"", "--set",
+        "solver.cells=1048576"}},
+      {"sweep", with(kSweepArgs, {"--set", "solver.cells=8192"})},
+  };
+  REQUIRE(run({"sim", "--case", "fig9", "--set", "solver.duration_s=10", "--set",
+               "case.fig9.snapshots_s=[0.0, 10.0]", "--out", out.string()})
+              .status == 0);
+  REQUIRE(run(with(kSweepArgs, {"--out", out.string()})).status == 0);
+  const auto before = tree(out);
+  int signal_number = SIGTERM;
+  for (const Long& r : runs) {
+    INFO(r.what << ", signal " << signal_number);
+    const pid_t pid = spawn(with(r.args, {"--out", out.string()}), err);
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));  // well into the run
+    ::kill(pid, signal_number);
+    const std::optional<int> status = wait_bounded(pid, kStopBound_s);
+    REQUIRE(status.has_value());  // no hang
+    CHECK(*status == 130);
+    check_one_error_line({*status, slurp(err), 0});
+    CHECK(slurp(err).find("interrupted") != std::string::npos);
+    CHECK(tree(out) == before);
+    signal_number = signal_number == SIGTERM ? SIGINT : SIGTERM;
+  }
+}
+
+TEST_CASE("faults: SIGTERM or SIGINT in any stage of the report gives 130, the old report intact",
+          "[faults][interrupt][slow]") {
+  const fs::path dir = fresh_dir("faults-interrupt-report");
+  const fs::path out = dir / "out", err = dir / "err";
+  // The paper's cases and sweeps, so that every stage lasts long enough to be hit.
+  const std::vector<std::string> args = {"report",   "--no-cache",
+                                         "--jobs",   "2",
+                                         "--config", WASHBOARD_SOURCE_DIR "/samples/paper.toml",
+                                         "--set",    "fit.monte_carlo_realisations=5",
+                                         "--out",    out.string()};
+  REQUIRE(run(args).status == 0);
+  const auto before = tree(out);
+  int signal_number = SIGINT;
+  for (const std::string stage : {"cases", "sweeps", "figures and page"}) {
+    INFO("stage " << stage << ", signal " << signal_number);
+    const pid_t pid = spawn(args, err);
+    const bool reached = wait_for_text(pid, err, "washboard: " + stage + " ...", 120);
+    REQUIRE(reached);
+    ::kill(pid, signal_number);
+    const std::optional<int> status = wait_bounded(pid, kStopBound_s);
+    REQUIRE(status.has_value());  // no hang
+    INFO(slurp(err));
+    CHECK(*status == 130);
+    CHECK(slurp(err).find("washboard: error: interrupted") != std::string::npos);
+    CHECK(tree(out) == before);
+    signal_number = signal_number == SIGTERM ? SIGINT : SIGTERM;
+  }
+}
+
+TEST_CASE("faults: a stiff softness law ends in bounded time with one line naming the case",
+          "[faults][budget]") {
+  const std::string method = GENERATE("quasi-static", "maccormack");
+  INFO(method);
+  const fs::path dir = fresh_dir("faults-stiff");
+  const fs::path err = dir / "err";
+  // The law of the issue: c grows by 10^1.084 per mm of height, 10^4.8 at the crest.
+  const std::vector<std::string> args = {"sim",
+                                         "--case",
+                                         "fig10",
+                                         "--out",
+                                         (dir / "out").string(),
+                                         "--set",
+                                         "solver.method=\"" + method + "\"",
+                                         "--set",
+                                         "softness.source=\"custom\"",
+                                         "--set",
+                                         "softness.alpha_per_mm=1.084",
+                                         "--set",
+                                         "softness.beta_per_mm=1.277",
+                                         "--set",
+                                         "softness.gamma_a=-6.078",
+                                         "--set",
+                                         "softness.gamma_b=-5.223"};
+  const pid_t pid = spawn(args, err);
+  const std::optional<int> status = wait_bounded(pid, 120);
+  REQUIRE(status.has_value());  // before the budget, this ran without end
+  const Outcome o{*status, slurp(err), 0};
+  INFO(o.err);
+  CHECK(o.status == 1);
+  check_one_error_line(o);
+  // The case, the scheme, the time reached, the step and the cause.
+  const std::vector<std::string> parts =
+      method == "quasi-static"
+          ? std::vector<std::string>{"case \"fig10\" (quasi-static)",
+                                     "stopped at t = ", "step size", "stiff"}
+          : std::vector<std::string>{"case \"fig10\" (maccormack)", "unstable at t = ", "(step ",
+                                     "values beyond"};
+  for (const std::string& part : parts) CHECK(o.err.find(part) != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out"));
 }
