@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
+#include <numbers>
 
 namespace washboard::report {
 
@@ -54,6 +56,51 @@ double memory_estimate(const sim::SolverOptions& solver, std::size_t snapshots) 
   return 8 * kWorkingArrays * n + (series + profiles) * kBytesPerOutputValue;
 }
 
+// |eigenvalue| of one MacCormack step, largest of the two, for the grid mode of phase
+// `theta` per cell of the (Z, Y) system with H held: Z_t = -Z_x + Y,
+// Y_t = -Y_x - 2 Gamma Y - Z. Predictor (I + P), corrector (I + Q), then the average.
+double maccormack_amplification(double courant, double dx, double gamma, double theta) {
+  using complex = std::complex<double>;
+  const double dt = courant * dx;
+  const complex e = std::polar(1.0, theta);
+  const complex p = -courant * (e - 1.0), q = -courant * (1.0 - 1.0 / e);
+  // Source M = [[0, 1], [-1, -2 Gamma]] times dt, on the diagonal the advection symbols.
+  const complex m01 = dt, m10 = -dt, m11 = -2.0 * gamma * dt;
+  const complex p00 = 1.0 + p, p01 = m01, p10 = m10, p11 = 1.0 + p + m11;
+  const complex q00 = 1.0 + q, q01 = m01, q10 = m10, q11 = 1.0 + q + m11;
+  const complex a00 = 0.5 * (1.0 + q00 * p00 + q01 * p10), a01 = 0.5 * (q00 * p01 + q01 * p11);
+  const complex a10 = 0.5 * (q10 * p00 + q11 * p10), a11 = 0.5 * (1.0 + q10 * p01 + q11 * p11);
+  const complex tr = a00 + a11, det = a00 * a11 - a01 * a10;
+  const complex root = std::sqrt(tr * tr - 4.0 * det);
+  return std::max(std::abs(0.5 * (tr + root)), std::abs(0.5 * (tr - root)));
+}
+
+bool maccormack_stable(double courant, double dx, double gamma, int cells) {
+  // The grid's modes are theta = 2 pi m / cells, m = 0 .. cells / 2; at most 2048 of them
+  // are looked at (the amplification is smooth in theta).
+  const int half = cells / 2, samples = std::min(half, 2048);
+  for (int i = 0; i <= samples; ++i) {
+    const double m = std::round(static_cast<double>(half) * i / samples);
+    if (maccormack_amplification(courant, dx, gamma, 2 * std::numbers::pi * m / cells) >
+        1.0 + 1e-12) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string courant_text(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", std::floor(v * 1000) / 1000);
+  return buffer;
+}
+
+// What the step-count hint may say about the Courant number: only a raise that still runs.
+std::string courant_advice(const sim::SolverOptions& solver, double limit) {
+  if (solver.method != sim::Method::kMacCormack || !(limit > 1.05 * solver.courant)) return "";
+  return ", raise solver.courant (up to " + courant_text(limit) + ", its stability limit here)";
+}
+
 // One line: what would be run, the estimate, the limit it breaks, and what to change.
 [[noreturn]] void refuse(const std::string& what, const std::string& estimate,
                          const std::string& limit, const std::string& advice) {
@@ -61,8 +108,27 @@ double memory_estimate(const sim::SolverOptions& solver, std::size_t snapshots) 
                     "): refused before starting; " + advice);
 }
 
+// The Courant number above which MacCormack amplifies some mode of the grid every step
+// (and so blows up), and the refusal of a run above it. An undamped case (b = 0) has no
+// stable Courant number at all: the scheme's error on the free oscillation of Z grows.
+void check_courant(const std::string& what, const sim::SolverOptions& solver, double limit,
+                   double damping_kg_s) {
+  if (solver.method != sim::Method::kMacCormack || solver.courant <= limit) return;
+  if (damping_kg_s == 0) {
+    throw ConfigError(what +
+                      ": maccormack is unstable at every solver.courant without damping "
+                      "(damping_kg_s = 0: the scheme amplifies the undamped oscillation of Z "
+                      "each step); give the case a damping > 0 or use solver.method = "
+                      "\"quasi-static\"");
+  }
+  throw ConfigError(what + ": solver.courant = " + sci(solver.courant) +
+                    " is above the scheme's stability limit " + courant_text(limit) +
+                    " here (von Neumann analysis of the grid; above it the run blows up); lower "
+                    "solver.courant");
+}
+
 void check_run(const std::string& what, const sim::SolverOptions& solver, const RunEstimate& e,
-               const BudgetLimits& limits) {
+               const BudgetLimits& limits, double courant_limit = 1) {
   if (solver.cells > limits.max_cells) {
     refuse(what,
            sci(solver.cells) + " grid cells" +
@@ -77,8 +143,8 @@ void check_run(const std::string& what, const sim::SolverOptions& solver, const 
   if (e.steps_known && !(e.steps <= limits.max_steps)) {
     refuse(what, sci(e.steps) + " steps (" + sci(e.cell_updates) + " cell updates)",
            sci(limits.max_steps) + " steps",
-           "lower solver.duration_s or solver.cells, raise solver.courant, or use "
-           "solver.method = \"quasi-static\"");
+           "lower solver.duration_s or solver.cells" + courant_advice(solver, courant_limit) +
+               ", or use solver.method = \"quasi-static\"");
   }
   if (e.steps_known && !(e.cell_updates <= limits.max_cell_updates)) {
     refuse(what, sci(e.cell_updates) + " cell updates (" + sci(e.steps) + " steps)",
@@ -96,6 +162,20 @@ void check_run(const std::string& what, const sim::SolverOptions& solver, const 
 }
 
 }  // namespace
+
+double maccormack_courant_limit(const sim::Vehicle& vehicle, int cells, double wavelength_m,
+                                double damping_kg_s) {
+  // Dimensionless as in sim/model.h: dx = lambda w0 / (v cells), Gamma = b / (2 M w0).
+  const double dx = wavelength_m * vehicle.omega0_rad_s / (vehicle.speed_m_s * cells);
+  const double gamma = damping_kg_s / (2 * vehicle.mass_kg * vehicle.omega0_rad_s);
+  if (maccormack_stable(1.0, dx, gamma, cells)) return 1.0;
+  double lo = 0, hi = 1;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (maccormack_stable(mid, dx, gamma, cells) ? lo : hi) = mid;
+  }
+  return lo;
+}
 
 sim::RunControl run_control(const std::atomic<bool>* stop, const BudgetLimits& limits) {
   sim::RunControl control;
@@ -130,8 +210,13 @@ void check_sim_budget(const Config& config, const std::vector<std::string>& case
       continue;
     }
     const RunEstimate e = estimate_run(config.vehicle, config.solver, c);
-    check_run("case \"" + c.name + "\" (" + method_name(config.solver.method) + ")", config.solver,
-              e, limits);
+    const std::string what = "case \"" + c.name + "\" (" + method_name(config.solver.method) + ")";
+    const double limit = config.solver.method == sim::Method::kMacCormack
+                             ? maccormack_courant_limit(config.vehicle, config.solver.cells,
+                                                        c.wavelength_m, c.damping_kg_s)
+                             : 1.0;
+    check_courant(what, config.solver, limit, c.damping_kg_s);
+    check_run(what, config.solver, e, limits, limit);
   }
 }
 
@@ -169,7 +254,26 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
   }
   // The slowest grid point alone must be within a single run's limits.
   const RunEstimate worst = estimate_run(vehicle, solver, c);
-  check_run(what + " at its slowest point", solver, worst, limits);
+  // The least stable point: the coarsest grid (dx = lambda w0 / (v cells)) and the least
+  // damping (Gamma = b / (2 M w0)), taken over each axis on its own.
+  double courant_limit = 1;
+  if (solver.method == sim::Method::kMacCormack) {
+    sim::Vehicle corner = config.vehicle;
+    double wavelength_m = config.cases.empty() ? 1.0 : config.cases.front().wavelength_m;
+    double damping_kg_s = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
+    for (const SweepAxis& axis : config.sweep.axes) {
+      const auto [lo, hi] = std::minmax_element(axis.values.begin(), axis.values.end());
+      if (axis.parameter == "wavelength_m") wavelength_m = *hi;
+      if (axis.parameter == "damping_kg_s") damping_kg_s = *lo;
+      if (axis.parameter == "speed_m_s") corner.speed_m_s = *lo;
+      if (axis.parameter == "omega0_rad_s") corner.omega0_rad_s = *hi;
+      if (axis.parameter == "mass_kg") corner.mass_kg = *hi;
+    }
+    courant_limit = maccormack_courant_limit(corner, solver.cells, wavelength_m, damping_kg_s);
+    check_courant(what + " at its least damped, coarsest point", solver, courant_limit,
+                  damping_kg_s);
+  }
+  check_run(what + " at its slowest point", solver, worst, limits, courant_limit);
 
   if (worst.steps_known) {
     const double steps = others * std::ceil(solver.duration_s * sum_speed * sum_inverse_wavelength *

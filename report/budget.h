@@ -52,9 +52,17 @@ struct RunEstimate {
 RunEstimate estimate_run(const sim::Vehicle& vehicle, const sim::SolverOptions& solver,
                          const sim::Case& c);
 
+// The largest Courant number at which MacCormack is stable on this case's grid: von Neumann
+// analysis of the (Z, Y) system (the H equation changes slowly), over the grid's modes, to
+// 1e-12. Measured: fig9 (b = 2e4) runs 1 h at 0.84 and blows up at 0.845, limit 0.8426;
+// fig10 (b = 1e5) 0.93 and 0.94, limit 0.9350. 1 when every Courant number up to 1 is.
+double maccormack_courant_limit(const sim::Vehicle& vehicle, int cells, double wavelength_m,
+                                double damping_kg_s);
+
 // Throws ConfigError ("... would take an estimated ...; refused before starting") when a
 // case of `config` (all when `case_names` is empty; unknown names are left to the caller)
-// exceeds a limit.
+// exceeds a limit, or (also ConfigError) when maccormack's solver.courant is above the
+// case's stability limit.
 void check_sim_budget(const Config& config, const std::vector<std::string>& case_names,
                       const BudgetLimits& limits = {});
 

@@ -37,6 +37,12 @@ nlohmann::json read_json_file(const std::string& path, const std::string& what) 
   }
 }
 
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
 double law_number(const nlohmann::json& vehicle, const char* key, const std::string& where) {
   const auto it = vehicle.find(key);
   if (it == vehicle.end() || !it->is_object() || !(*it)["value"].is_number()) {
@@ -112,6 +118,15 @@ void run_synth_command(const std::string& recipe_file, const std::string& out_cs
 }
 
 void check_snapshot_times(const Config& config, const sim::Case& c) {
+  // In order and each once: the profiles are written and drawn in the order given, and a
+  // repeated time would be a second copy of one profile under two entries.
+  for (std::size_t i = 1; i < c.snapshots_s.size(); ++i) {
+    if (!(c.snapshots_s[i] > c.snapshots_s[i - 1])) {
+      throw ConfigError("case \"" + c.name + "\": snapshots_s must increase strictly, but " +
+                        number_text(c.snapshots_s[i]) + " s follows " +
+                        number_text(c.snapshots_s[i - 1]) + " s");
+    }
+  }
   for (double t : c.snapshots_s) {
     if (t > config.solver.duration_s) {
       throw ConfigError("case \"" + c.name + "\": snapshot time " + std::to_string(t) +

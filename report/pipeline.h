@@ -22,9 +22,9 @@ namespace washboard::report {
 // method's vehicle law read from a fit.json.
 sim::SoftnessLaw vehicle_softness(const Config& config);
 
-// Refuses (ConfigError) a snapshot time after the end of the run. Times are checked here,
-// not when the configuration is read, because a --set may shorten the run for a command
-// (a sweep) that takes no snapshots.
+// Refuses (ConfigError) snapshot times out of order or repeated, and a snapshot time after
+// the end of the run. Checked here, not when the configuration is read, because a --set may
+// shorten the run for a command (a sweep) that takes no snapshots.
 void check_snapshot_times(const Config& config, const sim::Case& c);
 
 // The cell and stage cache beside an output directory: DIR/../.washboard-cache.

@@ -422,6 +422,14 @@ TEST_CASE("faults: solver inputs at the edges give finite results or one clear e
       args.insert(args.end(), edge.args.begin(), edge.args.end());
       const Outcome o = run(args);
       INFO(method << ", " << edge.name << ": status " << o.status << ", " << o.err);
+      if (method == "maccormack" && edge.name == "b = 0") {
+        // Unstable at every Courant number (it blew up after 192 s): refused, saying why.
+        CHECK(o.status == 2);
+        check_one_error_line(o);
+        CHECK(o.err.find("unstable at every solver.courant without damping") != std::string::npos);
+        CHECK_FALSE(fs::exists(out));
+        continue;
+      }
       REQUIRE((o.status == 0 || o.status == 1));
       if (o.status == 0) {
         const std::string text = slurp(out / "adhoc.json");
@@ -589,4 +597,64 @@ TEST_CASE("faults: a stiff softness law ends in bounded time with one line namin
                                      "values beyond"};
   for (const std::string& part : parts) CHECK(o.err.find(part) != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("faults: a Courant number above maccormack's stability limit is refused, saying why",
+          "[faults][courant]") {
+  const fs::path dir = fresh_dir("faults-courant");
+  namespace wr = washboard::report;
+  const wr::Config c = wr::load_config("", {});
+  // Measured (1 h runs): fig9 stable at 0.84, blows up at 0.845; fig10 at 0.93 and 0.94.
+  CHECK(wr::maccormack_courant_limit(c.vehicle, 64, 1.0, 2e4) == Approx(0.8426).margin(5e-4));
+  CHECK(wr::maccormack_courant_limit(c.vehicle, 64, 1.0, 1e5) == Approx(0.9350).margin(5e-4));
+  struct Refused {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  const std::vector<Refused> cases = {
+      {{"sim", "--case", "fig9", "--set", "solver.courant=0.845"},
+       "case \"fig9\" (maccormack): solver.courant = 0.845 is above the scheme's stability "
+       "limit 0.842"},
+      {{"sim", "--set", "solver.courant=1"}, "stability limit 0.842"},
+      {{"sweep", "--set", "sweep.method=\"maccormack\"", "--set", "solver.courant=0.7"},
+       "the sweep (maccormack) at its least damped, coarsest point: solver.courant = 0.7"},
+  };
+  for (const Refused& r : cases) {
+    const Outcome o = run(with(r.args, {"--out", (dir / "out").string()}));
+    INFO(o.err);
+    CHECK(o.status == 2);
+    check_one_error_line(o);
+    CHECK(o.err.find(r.says) != std::string::npos);
+    CHECK(o.seconds < 10);  // refused, not started
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  // Below the limit the same case runs; the step-count hint offers only a stable raise.
+  CHECK(
+      run({"sim", "--case", "fig9", "--set", "solver.courant=0.84", "--set", "solver.duration_s=60",
+           "--set", "case.fig9.snapshots_s=[0.0]", "--out", (dir / "ok").string()})
+          .status == 0);
+  const Outcome hint =
+      run({"sim", "--set", "solver.duration_s=1e6", "--out", (dir / "out").string()});
+  CHECK(hint.err.find("raise solver.courant (up to 0.842, its stability limit here)") !=
+        std::string::npos);
+  const Outcome at_limit = run({"sim", "--case", "fig9", "--set", "solver.courant=0.84", "--set",
+                                "solver.duration_s=1e6", "--out", (dir / "out").string()});
+  CHECK(at_limit.status == 2);
+  CHECK(at_limit.err.find("raise solver.courant") == std::string::npos);
+}
+
+TEST_CASE("faults: snapshot times out of order or repeated are refused", "[faults][snapshots]") {
+  const fs::path dir = fresh_dir("faults-snapshots");
+  for (const std::string times : {"[0.0, 1800.0, 600.0]", "[0.0, 600.0, 600.0]"}) {
+    for (const std::string command : {"sim", "report"}) {
+      const Outcome o = run(
+          {command, "--set", "case.fig9.snapshots_s=" + times, "--out", (dir / "out").string()});
+      INFO(command << " " << times << ": " << o.err);
+      CHECK(o.status == 2);
+      check_one_error_line(o);
+      CHECK(o.err.find("case \"fig9\": snapshots_s must increase strictly, but 600 s follows ") !=
+            std::string::npos);
+      CHECK_FALSE(fs::exists(dir / "out"));
+    }
+  }
 }
