@@ -162,7 +162,9 @@ void run_maccormack(const Model& model, const SolverOptions& options, const RunC
                     Recorder& recorder, RunStats& stats);
 void run_heun_central(const Model& model, const SolverOptions& options, const RunControl& control,
                       Recorder& recorder, RunStats& stats);
+// The quasi-static solver hands a stiff run over to its implicit integrator by itself;
+// implicit_from_start uses that one throughout (for the tests that compare the two).
 void run_quasi_static(const Model& model, const SolverOptions& options, const RunControl& control,
-                      Recorder& recorder, RunStats& stats);
+                      Recorder& recorder, RunStats& stats, bool implicit_from_start = false);
 
 }  // namespace washboard::sim::detail

@@ -5,8 +5,12 @@
 // convention (inverse transform sums X_m e^{+2 pi i m j / N}) mode m has k = 2 pi m / L.
 // Only H_t = -mu(H) max(0, 1 + H - Z[H]) is stepped, by Dormand-Prince 5(4) with error
 // control (SolverOptions::rtol, relative to max |H|: H crosses zero, so a per-cell
-// relative error would be meaningless).
+// relative error would be meaningless). When a stiff softness law collapses that step size
+// (WorkBudget), the rest of the run is stepped by backward Euler (integrate_implicit); the
+// paper's cases never get there, so their results are the explicit integrator's.
 #include <fftw3.h>
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
@@ -23,47 +27,84 @@ namespace washboard::sim::detail {
 namespace {
 
 // The bound on one run's work (RunControl): attempted steps, and cells x evaluations of
-// dH/dt (six per attempt). Stiffness shows as a step size that shrinks until the run would
-// need far more than its budget: the run stops then, or at the latest when the budget is
-// used up, with the time reached, the step size and the largest softness rate.
+// dH/dt (six per explicit attempt; an implicit one is costed by its LU factorisation too).
+// Stiffness shows as a step size that shrinks until the run would need far more than its
+// budget: the explicit integrator then hands over to the implicit one, and when that one
+// collapses too, or at the latest when the budget is used up, the run stops with the time
+// reached, the step size and the largest softness rate.
 class WorkBudget {
  public:
-  WorkBudget(const Model& m, const RunControl& control, double T)
-      : m_(m), T_(T), cost_(6.0 * m.cells) {
+  WorkBudget(const Model& m, const RunControl& control, double T) : m_(m), T_(T) {
     if (control.max_steps > 0) max_attempts_ = control.max_steps;
-    if (control.max_cell_evaluations > 0) {
-      max_attempts_ = std::min(max_attempts_, control.max_cell_evaluations / cost_);
-    }
+    if (control.max_cell_evaluations > 0) max_evaluations_ = control.max_cell_evaluations;
+    cost_ = 6.0 * m.cells;
   }
 
-  void attempt(double t, double h, const double* H) {
-    ++attempts_;
-    if (attempts_ > max_attempts_) {
-      fail(t, h, H,
-           "the run budget of " + sci(max_attempts_) + " attempted steps (" +
-               sci(max_attempts_ * cost_) + " cell evaluations) is used up");
-    }
-    if (attempts_ % kWindow != 0) return;
-    // The step size of the last window, kept up, would need this many more attempts; far
-    // beyond what is left, the step size has collapsed: waiting out the budget is pointless.
-    const double progress = t - window_t_;
+  // From now on an attempt costs this many cell evaluations; the collapse test restarts.
+  void restart(double per_attempt, double t) {
+    cost_ = per_attempt;
+    since_restart_ = 0;
     window_t_ = t;
-    const double needed = progress > 0 ? (T_ - t) / progress * kWindow : HUGE_VAL;
-    const double left = max_attempts_ - static_cast<double>(attempts_);
-    if (attempts_ >= kMinAttempts && needed > kCollapse * left) {
+    progress_ = 0;
+  }
+
+  // Work beyond an attempt's fixed cost, in cell evaluations (checked at the next attempt).
+  void charge(double evaluations) { evaluations_ += evaluations; }
+
+  // Counts one attempted step (throws when the budget is used up); true when the step size
+  // has collapsed.
+  bool attempt(double t, double h, const double* H) {
+    ++attempts_;
+    ++since_restart_;
+    evaluations_ += cost_;
+    if (attempts_ > max_attempts_ || evaluations_ > max_evaluations_) {
       fail(t, h, H,
-           progress > 0 ? "the step size collapsed: at the rate of the last " +
-                              std::to_string(kWindow) + " steps the run would need " + sci(needed) +
-                              " more, beyond its budget of " + sci(max_attempts_)
-                        : "the step size collapsed: no progress in the last " +
-                              std::to_string(kWindow) + " steps");
+           "the run budget of " + sci(std::min(max_attempts_, max_evaluations_ / cost_)) +
+               " attempted steps (" + sci(std::min(max_evaluations_, max_attempts_ * cost_)) +
+               " cell evaluations) is used up");
     }
+    if (since_restart_ % kWindow != 0) return false;
+    // The progress of the last window, growing from window to window as it did from the one
+    // before, would need this many more attempts; far beyond what is left, the step size has
+    // collapsed: waiting out the budget is pointless. (Steps that grow geometrically, as
+    // they do through the logarithmic settling a stiff law starts with, do not count.)
+    const double previous = progress_;
+    progress_ = t - window_t_;
+    window_t_ = t;
+    const double ratio = previous > 0 ? progress_ / previous : 1.0;
+    if (!(progress_ > 0)) {
+      needed_ = HUGE_VAL;
+    } else if (ratio > 1.001) {
+      const double windows =
+          std::log1p((T_ - t) * (ratio - 1) / (progress_ * ratio)) / std::log(ratio);
+      needed_ = windows * kWindow;
+    } else {
+      needed_ = (T_ - t) / progress_ * kWindow;
+    }
+    left_ = std::min({max_attempts_ - static_cast<double>(attempts_),
+                      (max_evaluations_ - evaluations_) / cost_, kUnbudgeted});
+    return needed_ > kCollapse * left_;
+  }
+
+  // Past any start-up transient of the present integrator.
+  bool settled() const { return since_restart_ >= kMinAttempts; }
+
+  [[noreturn]] void collapsed(double t, double h, const double* H) const {
+    fail(t, h, H,
+         progress_ > 0 ? "the step size collapsed: at the rate of the last " +
+                             std::to_string(kWindow) + " steps the run would need " + sci(needed_) +
+                             " more, beyond its budget of " + sci(left_)
+                       : "the step size collapsed: no progress in the last " +
+                             std::to_string(kWindow) + " steps");
   }
 
  private:
   static constexpr long long kWindow = 1024;
-  static constexpr long long kMinAttempts = 16 * kWindow;  // past any start-up transient
+  static constexpr long long kMinAttempts = 16 * kWindow;
   static constexpr double kCollapse = 100;
+  // Without a budget (RunControl's limits 0), as if this many attempts were left: a run that
+  // would need 100x more has collapsed all the same.
+  static constexpr double kUnbudgeted = 1e7;
 
   static std::string sci(double v) {
     char buffer[32];
@@ -88,9 +129,10 @@ class WorkBudget {
 
   const Model& m_;
   double T_, cost_;
-  double max_attempts_ = HUGE_VAL;
-  long long attempts_ = 0;
-  double window_t_ = 0;
+  double max_attempts_ = HUGE_VAL, max_evaluations_ = HUGE_VAL;
+  long long attempts_ = 0, since_restart_ = 0;
+  double evaluations_ = 0, window_t_ = 0;
+  double progress_ = 0, needed_ = 0, left_ = 0;
 };
 
 // FFTW's planner is not thread-safe, and sweeps run cases in parallel; execution is.
@@ -158,10 +200,159 @@ class SteadyResponse {
   std::vector<double> tr_, ti_;  // T(k) / N
 };
 
+// Above this many cells (the default grid) the implicit integrator is not used: on 128 cells
+// its Newton iteration, crossing the kink of max(0, F) at many crest cells, was measured
+// 50x slower per unit of road time, and its dense LU grows as n^3. A run whose explicit
+// step collapses on a finer grid stops (WorkBudget) instead.
+constexpr int kMaxImplicitCells = 64;
+
+// The rest of a stiff run, from time t with the heights H, next event e and proposed step h,
+// by backward Euler: X = H + step f(X), f(H) = -mu(a) max(0, 1 + H - Z[H]), solved by Newton's
+// method with the exact Jacobian (Z[H] the circulant steady response, so
+// J = -diag(mu' F+ + mu [F > 0]) + diag(mu [F > 0]) C) and a backtracking line search. A stiff
+// law makes mu huge where the tyre presses: there H settles until the contact force F is
+// nearly 0 and stays on the kink of max(0, F), which an explicit or Rosenbrock step must
+// resolve at the rate mu for ever after; the implicit equation lands on it instead. Local
+// error step / 2 |f(X) - f(H)| (first order), relative to max |H| as the explicit one.
+void integrate_implicit(const Model& model, const SolverOptions& options, const RunControl& control,
+                        Recorder& recorder, SteadyResponse& response, WorkBudget& budget,
+                        std::vector<double>& H, double t, double h, std::size_t e,
+                        long long& steps) {
+  const int n = model.cells;
+  std::vector<double> unit(n, 0.0);
+  unit[0] = 1.0;
+  const double* z0 = response(unit.data());
+  const std::vector<double> kernel(z0, z0 + n);  // Z_j = sum_i kernel[(j - i) mod n] H_i
+  const Softness soft = model.softness;
+  const double* shift = model.softness_shift.data();
+  std::vector<double> f(n), f0(n), diag(n), coupling(n), scale(n), X(n), trial(n), r(n);
+  auto evaluate = [&](const double* Hp, std::vector<double>& out, bool jacobian) {
+    const double* Z = response(Hp);
+    for (int j = 0; j < n; ++j) {
+      const double a = Hp[j] - shift[j];
+      const double mu = soft.mu(a), F = 1.0 + Hp[j] - Z[j];
+      const bool touching = F > 0.0;
+      out[j] = touching ? -mu * F : 0.0;
+      if (jacobian) {
+        const double slope = a > soft.a_cross ? soft.slope_a : soft.slope_b;
+        coupling[j] = touching ? mu : 0.0;
+        diag[j] = touching ? mu * (slope * F + 1.0) : 0.0;
+      }
+    }
+  };
+  auto max_abs = [n](const std::vector<double>& v) {
+    double m = 0;
+    for (int j = 0; j < n; ++j) m = std::max(m, std::fabs(v[j]));
+    return m;
+  };
+  // The residual of X = H + step f(X), each row divided by 1 + step |d f_j / d X_j| at H.
+  auto residual = [&](const std::vector<double>& Xp, double step, std::vector<double>& out) {
+    evaluate(Xp.data(), f, false);
+    double worst = 0;
+    for (int j = 0; j < n; ++j) {
+      out[j] = (Xp[j] - H[j] - step * f[j]) * scale[j];
+      const double a = std::fabs(out[j]);
+      worst = a > worst || a != a ? a : worst;
+    }
+    return worst;
+  };
+
+  Eigen::MatrixXd W(n, n);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
+  Eigen::VectorXd rhs(n), delta(n);
+  const std::vector<double>& events = recorder.event_times();
+  constexpr int kNewtonIterations = 10;
+  // Costs in cell evaluations of dH/dt (about 20 ns each): a residual is one per cell, an LU
+  // factorisation about n^3 / 100.
+  const double lu_cost = std::pow(static_cast<double>(n), 3) / 100.0;
+  budget.restart(2.0 * n, t);
+  while (e < events.size()) {
+    check_stop(control, "quasi-static", t, model);
+    if (budget.attempt(t, h, H.data()) && budget.settled()) budget.collapsed(t, h, H.data());
+    const bool clipped = t + h >= events[e] * (1 - 1e-14);
+    const double step = clipped ? events[e] - t : h;
+    const double tol = options.rtol * std::max(max_abs(H), 1e-300);
+    evaluate(H.data(), f0, true);
+    for (int j = 0; j < n; ++j) scale[j] = 1.0 / (1.0 + step * diag[j]);
+    X = H;
+    double res = residual(X, step, r);
+    bool converged = false;
+    // The Jacobian is factorised again only when an iteration fell short of a fourfold
+    // reduction of the residual: the factorisation is the cost of a step.
+    bool refresh = true;
+    for (int it = 0; it < kNewtonIterations && std::isfinite(res); ++it) {
+      if (refresh) {
+        evaluate(X.data(), f, true);
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < n; ++j) {
+            W(j, i) = -step * coupling[j] * kernel[(j - i + n) % n] * scale[j];
+          }
+        }
+        for (int j = 0; j < n; ++j) W(j, j) += (1.0 + step * diag[j]) * scale[j];
+        lu.compute(W);
+        budget.charge(lu_cost + n);
+      }
+      residual(X, step, r);
+      for (int j = 0; j < n; ++j) rhs[j] = -r[j];
+      delta = lu.solve(rhs);
+      double lambda = 1.0, next = HUGE_VAL;
+      for (int halving = 0; halving < 8; ++halving, lambda *= 0.5) {
+        for (int j = 0; j < n; ++j) trial[j] = X[j] + lambda * delta[j];
+        next = residual(trial, step, r);
+        budget.charge(n);
+        if (next <= (1.0 - 1e-4 * lambda) * res) break;
+      }
+      X.swap(trial);
+      refresh = !(next <= 0.25 * res);
+      res = next;
+      if (lambda * delta.cwiseAbs().maxCoeff() <= 1e-3 * tol && res <= 1e-2 * tol) {
+        converged = true;
+        break;
+      }
+    }
+    double err = HUGE_VAL;
+    if (converged) {
+      evaluate(X.data(), f, false);
+      err = 0;
+      for (int j = 0; j < n; ++j) {
+        const double a = 0.5 * step * std::fabs(f[j] - f0[j]);
+        err = a > err || a != a ? a : err;
+      }
+      err /= options.rtol * std::max({max_abs(H), max_abs(X), 1e-300});
+    }
+    if (err <= 1.0) {
+      if (!clipped && !(step >= 1e-12 * std::max(1.0, t))) {
+        throw_unstable("quasi-static", t, steps, model, "step size underflow (implicit)");
+      }
+      t = clipped ? events[e] : t + step;
+      H.swap(X);
+      ++steps;
+      if (clipped) {
+        if (!(max_abs(H) <= kAbsurd)) {
+          throw_unstable("quasi-static", t, steps, model, "non-finite or absurd heights");
+        }
+        recorder.record(e, H.data(), response(H.data()));
+        ++e;
+      } else if (recorder.watching()) {
+        recorder.watch(t, H.data());
+      }
+      const double grow = err > 0 ? 0.9 / std::sqrt(err) : 5.0;
+      h = clipped ? std::max(h, step * std::min(5.0, grow)) : step * std::min(5.0, grow);
+    } else {
+      h = step * (std::isfinite(err) ? std::max(0.2, 0.9 / std::sqrt(err)) : 0.25);
+      if (h < 1e-12 * std::max(1.0, t)) {
+        throw_unstable("quasi-static", t, steps, model,
+                       converged ? "step size underflow (implicit)"
+                                 : "the implicit step's Newton iteration did not converge");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void run_quasi_static(const Model& model, const SolverOptions& options, const RunControl& control,
-                      Recorder& recorder, RunStats& stats) {
+                      Recorder& recorder, RunStats& stats, bool implicit_from_start) {
   const int n = model.cells;
   SteadyResponse response(model);
   const Softness soft = model.softness;
@@ -213,9 +404,19 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
   const std::vector<double>& events = recorder.event_times();
   WorkBudget budget(model, control, T);
   std::size_t e = 0;
+  if (implicit_from_start) {
+    integrate_implicit(model, options, control, recorder, response, budget, H, t, h, e, steps);
+    e = events.size();
+  }
   while (e < events.size()) {
     check_stop(control, "quasi-static", t, model);
-    budget.attempt(t, h, H.data());
+    if (budget.attempt(t, h, H.data())) {
+      if (n <= kMaxImplicitCells) {
+        integrate_implicit(model, options, control, recorder, response, budget, H, t, h, e, steps);
+        break;
+      }
+      if (budget.settled()) budget.collapsed(t, h, H.data());
+    }
     const bool clipped = t + h >= events[e] * (1 - 1e-14);
     const double step = clipped ? events[e] - t : h;
     for (int j = 0; j < n; ++j) tmp[j] = H[j] + step * a21 * k1[j];

@@ -557,46 +557,66 @@ TEST_CASE("faults: SIGTERM or SIGINT in any stage of the report gives 130, the o
   }
 }
 
-TEST_CASE("faults: a stiff softness law ends in bounded time with one line naming the case",
-          "[faults][budget]") {
-  const std::string method = GENERATE("quasi-static", "maccormack");
-  INFO(method);
-  const fs::path dir = fresh_dir("faults-stiff");
-  const fs::path err = dir / "err";
-  // The law of the issue: c grows by 10^1.084 per mm of height, 10^4.8 at the crest.
-  const std::vector<std::string> args = {"sim",
-                                         "--case",
-                                         "fig10",
-                                         "--out",
-                                         (dir / "out").string(),
-                                         "--set",
-                                         "solver.method=\"" + method + "\"",
-                                         "--set",
-                                         "softness.source=\"custom\"",
-                                         "--set",
-                                         "softness.alpha_per_mm=1.084",
-                                         "--set",
-                                         "softness.beta_per_mm=1.277",
-                                         "--set",
-                                         "softness.gamma_a=-6.078",
-                                         "--set",
-                                         "softness.gamma_b=-5.223"};
-  const pid_t pid = spawn(args, err);
-  const std::optional<int> status = wait_bounded(pid, 120);
-  REQUIRE(status.has_value());  // before the budget, this ran without end
-  const Outcome o{*status, slurp(err), 0};
-  INFO(o.err);
-  CHECK(o.status == 1);
-  check_one_error_line(o);
-  // The case, the scheme, the time reached, the step and the cause.
-  const std::vector<std::string> parts =
-      method == "quasi-static"
-          ? std::vector<std::string>{"case \"fig10\" (quasi-static)",
-                                     "stopped at t = ", "step size", "stiff"}
-          : std::vector<std::string>{"case \"fig10\" (maccormack)", "unstable at t = ", "(step ",
-                                     "values beyond"};
-  for (const std::string& part : parts) CHECK(o.err.find(part) != std::string::npos);
-  CHECK_FALSE(fs::exists(dir / "out"));
+TEST_CASE("faults: a stiff softness law runs or ends in bounded time with one line naming the case",
+          "[faults][budget][stiff]") {
+  struct Variant {
+    std::string method, cells;
+    int status;
+    std::vector<std::string> says;  // the case, the scheme, the time reached, the step, why
+  };
+  const std::vector<Variant> variants = {
+      // Handed over to the implicit integrator: runs the hour (about 7000 steps).
+      {"quasi-static", "64", 0, {}},
+      // No implicit integrator on finer grids: the collapse of the explicit step is the end.
+      {"quasi-static",
+       "128",
+       1,
+       {"case \"fig10\" (quasi-static)", "stopped at t = ", "step size", "collapsed", "stiff"}},
+      {"maccormack",
+       "64",
+       1,
+       {"case \"fig10\" (maccormack)", "unstable at t = ", "(step ", "values beyond"}},
+  };
+  for (const Variant& v : variants) {
+    INFO(v.method << " on " << v.cells << " cells");
+    const fs::path dir = fresh_dir("faults-stiff");
+    const fs::path err = dir / "err";
+    // The law of the issue: c grows by 10^1.084 per mm of height, 10^4.8 at the crest.
+    const std::vector<std::string> args = {"sim",
+                                           "--case",
+                                           "fig10",
+                                           "--out",
+                                           (dir / "out").string(),
+                                           "--set",
+                                           "solver.method=\"" + v.method + "\"",
+                                           "--set",
+                                           "solver.cells=" + v.cells,
+                                           "--set",
+                                           "softness.source=\"custom\"",
+                                           "--set",
+                                           "softness.alpha_per_mm=1.084",
+                                           "--set",
+                                           "softness.beta_per_mm=1.277",
+                                           "--set",
+                                           "softness.gamma_a=-6.078",
+                                           "--set",
+                                           "softness.gamma_b=-5.223"};
+    const pid_t pid = spawn(args, err);
+    const std::optional<int> status = wait_bounded(pid, 120);
+    REQUIRE(status.has_value());  // before the budget, this ran without end
+    const Outcome o{*status, slurp(err), 0};
+    INFO(o.err);
+    CHECK(o.status == v.status);
+    if (v.status == 0) {
+      const nlohmann::json j = nlohmann::json::parse(slurp(dir / "out" / "fig10.json"));
+      check_all_finite(j, "fig10.json");
+      CHECK(j["phase"] == "flattened");
+      continue;
+    }
+    check_one_error_line(o);
+    for (const std::string& part : v.says) CHECK(o.err.find(part) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
 }
 
 TEST_CASE("faults: a Courant number above maccormack's stability limit is refused, saying why",

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <string>
 
+#include "sim/model.h"
 #include "sim/solver.h"
 
 namespace ws = washboard::sim;
@@ -85,4 +86,57 @@ TEST_CASE("run control: a quasi-static run stops when its budget is used up", "[
   }
   control.max_cell_evaluations = 2 * free.stats.steps * 6 * 64;
   CHECK(run(options, control).amplitude_m == free.amplitude_m);  // a budget changes no result
+}
+
+namespace {
+
+ws::CaseResult run_quasi_static(const ws::SoftnessLaw& law, const ws::SolverOptions& options,
+                                const ws::Case& c, bool implicit) {
+  namespace d = ws::detail;
+  const d::Model model = d::make_model({}, {}, law, options, c);
+  d::Recorder recorder(model, options, c);
+  ws::RunStats stats;
+  d::run_quasi_static(model, options, {}, recorder, stats, implicit);
+  return d::finish_case(recorder, stats);
+}
+
+// The custom law of the issue that ran without end: c = 10^(1.084 H[mm] - 6.078), 10^4.8
+// m/(Pa s) at the crest of the 10 mm road, 10^12 times Table 1's.
+const ws::SoftnessLaw kStiffLaw{1.084, 1.277, -6.078, -5.223};
+
+}  // namespace
+
+TEST_CASE("quasi-static: the implicit integrator agrees with the explicit one on the paper's law",
+          "[sim][control][stiff]") {
+  ws::SolverOptions options;
+  options.method = ws::Method::kQuasiStatic;
+  options.duration_s = 600;
+  options.outputs = 10;
+  options.rtol = 1e-8;  // first order: tight enough to compare
+  for (const ws::Case& c : {ws::Case{"fig9", 1.0, 2e4, {}}, ws::Case{"fig10", 1.0, 1e5, {}}}) {
+    INFO(c.name);
+    const ws::CaseResult dp = run_quasi_static({}, options, c, false);
+    const ws::CaseResult be = run_quasi_static({}, options, c, true);
+    CHECK(be.phase == dp.phase);
+    // Both keep their error relative to max |H| = G(0) / 2; measured: within 1.2e-7 m of
+    // each other (6e-6 G(0)) while fig10's G falls to 0.33 mm.
+    for (std::size_t k = 0; k < dp.amplitude_m.size(); ++k) {
+      CHECK(be.amplitude_m[k] == Approx(dp.amplitude_m[k]).margin(2.5e-5 * dp.amplitude_m[0]));
+    }
+  }
+}
+
+TEST_CASE("quasi-static: a stiff law is handed to the implicit integrator and converges",
+          "[sim][control][stiff]") {
+  ws::SolverOptions options;
+  options.method = ws::Method::kQuasiStatic;
+  const ws::Case c{"fig10", 1.0, 1e5, {}};
+  const ws::CaseResult loose = ws::run_case({}, {}, kStiffLaw, options, c, {});
+  options.rtol = 1e-8;
+  const ws::CaseResult tight = ws::run_case({}, {}, kStiffLaw, options, c, {});
+  // Measured: 7.0e3 and 6.0e4 steps; G(1 h) 5.9611 and 5.9599 mm.
+  CHECK(loose.phase == ws::Phase::kFlattened);
+  CHECK(tight.phase == ws::Phase::kFlattened);
+  CHECK(loose.final_amplitude_m == Approx(tight.final_amplitude_m).epsilon(1e-3));
+  CHECK(loose.stats.steps < 20000);
 }
