@@ -189,8 +189,13 @@ namespace {
 
 std::atomic<bool> g_interrupted{false};
 
-extern "C" void on_interrupt(int) {
-  g_interrupted.store(true);
+// The first signal asks the long loops to stop; a second one, for a loop that does not
+// poll (or a user who will not wait), ends the process as if no handler were installed.
+extern "C" void on_interrupt(int signal_number) {
+  if (g_interrupted.exchange(true)) {
+    ::signal(signal_number, SIG_DFL);
+    ::raise(signal_number);
+  }
 }
 
 std::string number(double v) {

@@ -447,17 +447,19 @@ TEST_CASE("faults: solver inputs at the edges give finite results or one clear e
 
 namespace {
 
-// Waits for `pid` at most `bound_s`; past that it is killed and the wait counts as a hang
-// (nullopt). A bound on hanging, not a measure of speed.
-std::optional<int> wait_bounded(pid_t pid, double bound_s) {
+// Waits for `pid` at most `bound_s`; past that it is killed (unless `kill` is false) and the
+// wait counts as a hang (nullopt). A bound on hanging, not a measure of speed.
+std::optional<int> wait_bounded(pid_t pid, double bound_s, bool kill = true) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(bound_s);
   while (std::chrono::steady_clock::now() < until) {
     int raw = 0;
     if (::waitpid(pid, &raw, WNOHANG) == pid) return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
+  if (kill) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+  }
   return std::nullopt;
 }
 
@@ -677,4 +679,30 @@ TEST_CASE("faults: snapshot times out of order or repeated are refused", "[fault
       CHECK_FALSE(fs::exists(dir / "out"));
     }
   }
+}
+
+TEST_CASE("faults: a second SIGTERM ends a command that has not stopped yet, output intact",
+          "[faults][interrupt]") {
+  const fs::path dir = fresh_dir("faults-interrupt-twice");
+  const fs::path out = dir / "out", err = dir / "err";
+  const std::string data = WASHBOARD_SOURCE_DIR "/samples/consolidation_synthetic.csv";
+  REQUIRE(run({"fit", "--data", data, "--out", out.string()}).status == 0);
+  const auto before = tree(out);
+  // 10^5 Monte-Carlo re-fits: minutes of work in one loop.
+  const pid_t pid = spawn({"fit", "--data", data, "--set", "fit.monte_carlo_realisations=100000",
+                           "--out", out.string()},
+                          err);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ::kill(pid, SIGTERM);
+  // Where the loop polls the flag the first signal is enough (130); where it does not, the
+  // second ends the process as SIGTERM would without a handler.
+  std::optional<int> status = wait_bounded(pid, 1.0, false);
+  if (!status) {
+    ::kill(pid, SIGTERM);
+    status = wait_bounded(pid, kStopBound_s);
+  }
+  REQUIRE(status.has_value());  // no hang
+  INFO(slurp(err));
+  CHECK((*status == 130 || *status == -1));
+  CHECK(tree(out) == before);
 }
