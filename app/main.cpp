@@ -182,7 +182,6 @@ struct SweepCommand {
 #ifdef WASHBOARD_HAVE_MPI
     if (options.jobs == 0) options.jobs = wr::mpi::default_jobs();
 #endif
-    wr::install_interrupt_handlers();
     for (const auto& path : wr::run_sweep_command(c, options, out_dir))
       std::printf("%s\n", path.c_str());
   }
@@ -266,7 +265,6 @@ struct ReportCommand {
     options.progress = options.progress || (!options.quiet && ::isatty(2));
     washboard::render::select_gl_backend(
         *washboard::render::parse_gl_backend(gl_backend.empty() ? c.render.backend : gl_backend));
-    wr::install_interrupt_handlers();
     std::printf("%s\n", wr::build_report(c, options).c_str());
   }
 };
@@ -346,6 +344,9 @@ int main(int argc, char** argv) {
     return error(kBadInput, std::string("unknown command '") + argv[1] + "' (commands: " + names +
                                 "; see washboard --help)");
   }
+  // Every subcommand: a stop request is polled by the long loops and looked at before any
+  // output is written, so that SIGINT/SIGTERM end a command with 130 and the old output kept.
+  wr::install_interrupt_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -365,6 +366,8 @@ int main(int argc, char** argv) {
   } catch (const wr::Interrupted& e) {
     return error(130, e.what());
   } catch (const washboard::fit::Interrupted& e) {
+    return error(130, e.what());
+  } catch (const washboard::sim::Interrupted& e) {
     return error(130, e.what());
   } catch (const washboard::sim::SolverError& e) {
     return error(kFailedComputation, e.what());

@@ -44,6 +44,12 @@ nlohmann::json read_json_file(const std::string& path, const std::string& what) 
   }
 }
 
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
 }  // namespace
 
 sim::SoftnessLaw vehicle_softness(const Config& config) {
@@ -93,6 +99,7 @@ std::string run_fit_command(const Config& config, const std::string& data_file,
                             const std::string& out_dir) {
   const fit::FitReport report = compute_fit(config, data_file);
   fit::require_success(report);  // a method that did not converge: exit 1, no fit.json
+  throw_if_interrupted();
   const std::string text = fit::to_json_text(report);
   const NewDirectoryGuard new_directory(out_dir);
   ensure_directory(out_dir);
@@ -103,6 +110,7 @@ std::string run_fit_command(const Config& config, const std::string& data_file,
 
 void run_synth_command(const std::string& recipe_file, const std::string& out_csv) {
   const std::string text = fit::synthesize_csv(load_synth_recipe(recipe_file));
+  throw_if_interrupted();
   if (out_csv == "-") return write_standard_output(text);
   std::error_code ec;
   if (!recipe_file.empty() && fs::equivalent(recipe_file, out_csv, ec)) {
@@ -115,11 +123,20 @@ void run_synth_command(const std::string& recipe_file, const std::string& out_cs
 }
 
 void check_snapshot_times(const Config& config, const sim::Case& c) {
+  // In order and each once: the profiles are written and drawn in the order given, and a
+  // repeated time would be a second copy of one profile under two entries.
+  for (std::size_t i = 1; i < c.snapshots_s.size(); ++i) {
+    if (!(c.snapshots_s[i] > c.snapshots_s[i - 1])) {
+      throw ConfigError("case \"" + c.name + "\": snapshots_s must increase strictly, but " +
+                        number_text(c.snapshots_s[i]) + " s follows " +
+                        number_text(c.snapshots_s[i - 1]) + " s");
+    }
+  }
   for (double t : c.snapshots_s) {
     if (t > config.solver.duration_s) {
-      throw ConfigError("case \"" + c.name + "\": snapshot time " + std::to_string(t) +
+      throw ConfigError("case \"" + c.name + "\": snapshot time " + number_text(t) +
                         " s is after the end of the run (solver.duration_s = " +
-                        std::to_string(config.solver.duration_s) + " s)");
+                        number_text(config.solver.duration_s) + " s)");
     }
   }
 }
@@ -147,14 +164,21 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
   for (std::size_t i = 0; i < cases.size(); ++i) {
     tasks.push_back([&, i] {
       const sim::Case& c = *cases[i];
-      const sim::CaseResult result =
-          sim::run_case(config.vehicle, config.road, law, config.solver, c);
+      sim::CaseResult result;
+      try {
+        result = sim::run_case(config.vehicle, config.road, law, config.solver, c,
+                               run_control(&interrupt_flag()));
+      } catch (const sim::SolverError& e) {
+        throw sim::SolverError("case \"" + c.name + "\" (" + sim::to_string(config.solver.method) +
+                               "): " + e.what());
+      }
       const nlohmann::json json =
           sim::case_to_json(config.vehicle, config.road, law, config.solver, c, result);
       outputs[i] = {(fs::path(out_dir) / (c.name + ".json")).string(), json.dump(1) + "\n"};
     });
   }
   run_parallel(tasks, jobs);
+  throw_if_interrupted();
   const NewDirectoryGuard new_directory(out_dir);
   ensure_directory(out_dir);
   write_files_atomic(outputs);
@@ -171,8 +195,13 @@ namespace {
 
 std::atomic<bool> g_interrupted{false};
 
-extern "C" void on_interrupt(int) {
-  g_interrupted.store(true);
+// The first signal asks the long loops to stop; a second one, for a loop that does not
+// poll (or a user who will not wait), ends the process as if no handler were installed.
+extern "C" void on_interrupt(int signal_number) {
+  if (g_interrupted.exchange(true)) {
+    ::signal(signal_number, SIG_DFL);
+    ::raise(signal_number);
+  }
 }
 
 std::string number(double v) {
@@ -216,6 +245,10 @@ const std::atomic<bool>& interrupt_flag() {
   return g_interrupted;
 }
 
+void throw_if_interrupted() {
+  if (g_interrupted.load()) throw Interrupted("interrupted; no output written");
+}
+
 void install_interrupt_handlers() {
   struct sigaction action {};
   action.sa_handler = on_interrupt;
@@ -255,6 +288,7 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
         options.rank == 0);
   }
   sweep.stop = &g_interrupted;
+  sweep.budget = run_control(nullptr);
   // Under MPI only rank 0 shows progress, and of its own share of the cells.
   ProgressLine line(options.ranks > 1 ? "sweep, rank 0 of " + std::to_string(options.ranks)
                                       : "sweep");

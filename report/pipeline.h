@@ -22,9 +22,9 @@ namespace washboard::report {
 // method's vehicle law read from a fit.json.
 sim::SoftnessLaw vehicle_softness(const Config& config);
 
-// Refuses (ConfigError) a snapshot time after the end of the run. Times are checked here,
-// not when the configuration is read, because a --set may shorten the run for a command
-// (a sweep) that takes no snapshots.
+// Refuses (ConfigError) snapshot times out of order or repeated, and a snapshot time after
+// the end of the run. Checked here, not when the configuration is read, because a --set may
+// shorten the run for a command (a sweep) that takes no snapshots.
 void check_snapshot_times(const Config& config, const sim::Case& c);
 
 // The cell and stage cache beside an output directory: DIR/../.washboard-cache.
@@ -95,8 +95,10 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep);
 std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
                                            const std::string& out_dir);
 
-// Set by SIGINT/SIGTERM once install_interrupt_handlers() ran; long stages poll it.
+// Set by SIGINT/SIGTERM once install_interrupt_handlers() ran; long stages poll it, and
+// every command looks at it once more before it writes anything (throw_if_interrupted).
 const std::atomic<bool>& interrupt_flag();
 void install_interrupt_handlers();
+void throw_if_interrupted();  // throws Interrupted if the flag is set
 
 }  // namespace washboard::report

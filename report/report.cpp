@@ -74,7 +74,8 @@ void run_cached(CaseRun& run, const Config& config, const StageCache& cache) {
       // A damaged entry: compute again.
     }
   }
-  run.result = sim::run_case(config.vehicle, config.road, run.softness, run.solver, run.c);
+  run.result = sim::run_case(config.vehicle, config.road, run.softness, run.solver, run.c,
+                             run_control(&interrupt_flag()));
   const nlohmann::json json =
       sim::case_to_json(config.vehicle, config.road, run.softness, run.solver, run.c, run.result);
   cache.put(key.str(), json.dump());
@@ -100,6 +101,7 @@ void stage_fit(ReportData& data) {
   const std::string text = consolidation_text(c.fit.data_file);
   data.fit = compute_fit(c, parse_consolidation_data(text, c.fit.data_file));
   data.data_sha256 = sha256_hex(text);
+  throw_if_interrupted();
   // A method the configuration takes its softness law from must succeed; any other is
   // shown as failed.
   for (const fit::MethodResult& m : data.fit.methods) {
@@ -208,7 +210,8 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
       sim::Case k = config.cases.front();
       k.snapshots_s.clear();
       try {
-        sim::run_case(config.vehicle, config.road, vehicle_softness(config), heun, k);
+        sim::run_case(config.vehicle, config.road, vehicle_softness(config), heun, k,
+                      run_control(&interrupt_flag()));
         data.heun.message =
             "heun-central ran " + std::to_string(heun.duration_s) + " s without blowing up";
       } catch (const sim::SolverError& e) {
@@ -217,6 +220,8 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
       } catch (const Interrupted&) {
         throw;  // (and any other interrupt exception: an interrupt is never a finding)
       } catch (const fit::Interrupted&) {
+        throw;
+      } catch (const sim::Interrupted&) {
         throw;
       } catch (const std::exception& e) {
         data.heun.outcome = {true, e.what()};
@@ -304,6 +309,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
     write_report_files(data, options, staging, seconds_since(start));
     write_report_marker(staging);
     stages.end(data);
+    throw_if_interrupted();  // the last moment the previous report can still be kept
     check_report_target(options.out_dir, inputs, cache_dir);  // files put there meanwhile
     replace_directory(staging, target);
   } catch (...) {
