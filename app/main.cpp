@@ -212,7 +212,7 @@ struct SynthCommand {
 
   void add_to(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
-        "synth", "Generate the synthetic consolidation data set (MODEL.md section 3)");
+        "synth", "Generate the synthetic consolidation data set (docs/model.md §4)");
     cmd->add_option(
            "--config", recipe_file,
            "Recipe (TOML [synth] table); default: the built-in one, as samples/synthetic.toml")

@@ -1,4 +1,4 @@
-// Road-model throughput (issue 2 targets): maccormack >= 1e8 cell updates/s on one core at
+// Road-model throughput (the README's speed targets): maccormack >= 1e8 cell updates/s on one core at
 // 64 cells; quasi-static, lambda = 1 m, 1 h of road time, 128 cells, under 10 ms.
 // Memory per case is the state (7 (N + 2) doubles for maccormack, 12 N for quasi-static)
 // plus K + 1 samples and the requested snapshots: nothing grows with the number of steps.

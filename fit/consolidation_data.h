@@ -34,7 +34,7 @@ struct Dataset {
 double pressure_Pa(double mass_kg, double specimen_diameter_m,
                    double gravity_m_s2 = kStandardGravity_m_s2);
 
-// Strict reader of the consolidation CSV (ARCHITECTURE.md, "Files"). Every defect throws
+// Strict reader of the consolidation CSV (docs/architecture.md §6.1). Every defect throws
 // InputError naming the file and line.
 Dataset read_consolidation_csv(const std::string& path);
 Dataset parse_consolidation_csv(std::string_view text, const std::string& name);

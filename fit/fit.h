@@ -187,7 +187,7 @@ struct FitReport {
   const MethodResult& method(const std::string& name) const;  // throws std::out_of_range
 };
 
-// Softness points of one load (MODEL.md section 1); `dropped` counts intervals without settlement.
+// Softness points of one load (docs/model.md §1.2); `dropped` counts intervals without settlement.
 std::vector<SoftnessPoint> softness_points(const Load& load, int* dropped);
 
 // Throws InputError for data the methods cannot use (too few loads or points) or options out

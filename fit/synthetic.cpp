@@ -135,7 +135,7 @@ std::string synthesize_csv(const SynthRecipe& r) {
   std::string out;
   out += "# synthetic: true\n";
   out +=
-      "# recipe: MODEL.md section 3 (truth: d(dH)/dt = -c(dH,P) P by adaptive Dormand-Prince, "
+      "# recipe: docs/model.md section 4 (truth: d(dH)/dt = -c(dH,P) P by adaptive Dormand-Prince, "
       "rtol " +
       shortest(r.ode_rtol) + "; log10 c = smooth minimum (s = " + shortest(r.smooth_min_s) +
       ") of two lines with quadratic P-laws through the anchors; Gaussian noise " +

@@ -9,12 +9,12 @@
 
 namespace washboard::fit {
 
-// A quadratic in p = P / pressure_scale_Pa, highest power first as MODEL.md lists it:
+// A quadratic in p = P / pressure_scale_Pa, highest power first as docs/model.md §4 lists it:
 // q(p) = q[0] p^2 + q[1] p + q[2].
 using QuadraticHighFirst = std::array<double, 3>;
 double eval_quadratic(const QuadraticHighFirst& q, double p);
 
-// MODEL.md section 3, every number with its value there as the default.
+// docs/model.md §4 (samples/synthetic.toml), every number with its value there as the default.
 struct SynthRecipe {
   std::vector<double> masses_kg{0.4, 0.8, 1.6, 3.2, 6.4};
   // JIS A 1217 reading times: 6 s ... 6 h (t = 0, dH = 0 is implied and not written).
@@ -33,7 +33,7 @@ struct SynthRecipe {
   double resolution_mm = 0.001;
   std::uint64_t seed = 20240501;
   double ode_rtol = 1e-10;
-  std::string soil = "synthetic (MODEL.md section 3 truth; not a measurement)";
+  std::string soil = "synthetic (docs/model.md section 4 truth; not a measurement)";
 };
 
 // The four truth parameters (and dHc) at a pressure.

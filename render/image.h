@@ -20,7 +20,7 @@ struct Image {
     return &rgba[(static_cast<size_t>(y) * width + x) * 4];
   }
 
-  // The checksum of ARCHITECTURE.md: SHA-256 over width and height (little-endian uint32)
+  // The checksum of docs/architecture.md §7: SHA-256 over width and height (little-endian uint32)
   // then the RGBA bytes row by row from the top. Lower-case hex.
   std::string pixel_sha256() const;
 

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The paper's values and cases (MODEL.md, paper sections III.C-D). samples/paper.toml
+// The paper's values and cases (docs/model.md §2.1, paper sections III.C-D). samples/paper.toml
 // spells out the same; a test checks that the two agree.
 const char* const kDefaultToml = R"(
 [vehicle]

@@ -94,7 +94,7 @@ struct Config {
 // built-in and --set paths to the current directory.
 Config load_config(const std::string& path, const std::vector<std::string>& overrides);
 
-// The synthetic data set's recipe (MODEL.md section 3) from a TOML file with one [synth]
+// The synthetic data set's recipe (docs/model.md §4) from a TOML file with one [synth]
 // table (samples/synthetic.toml); empty path: the built-in recipe. Throws ConfigError.
 fit::SynthRecipe load_synth_recipe(const std::string& path);
 

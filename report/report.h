@@ -54,7 +54,7 @@ struct CaseRun {
   Outcome outcome;  // a failed run has no result
 };
 
-// Linear theory (MODEL.md): measured against analytic growth rates, per (lambda, b).
+// Linear theory (docs/model.md §2.6): measured against analytic growth rates, per (lambda, b).
 struct LinearCheck {
   double wavelength_m = 0, damping_kg_s = 0, wavenumber = 0;
   double analytic_per_s = 0, maccormack_per_s = 0, quasi_static_per_s = 0;

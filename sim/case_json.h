@@ -1,4 +1,4 @@
-// A case result as the case JSON of ARCHITECTURE.md ("Files": case result JSON).
+// A case result as the case JSON of docs/architecture.md §6.2.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// Linear theory of the road model (MODEL.md section 2, "Checks"): constant softness, an
+// Linear theory of the road model (docs/model.md §2.6): constant softness, an
 // amplitude small enough that the tyre never leaves the road. The fundamental mode of H
 // then grows or decays as exp(sigma t).
 #pragma once

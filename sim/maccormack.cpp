@@ -1,4 +1,4 @@
-// MacCormack for the full system (MODEL.md section 2):
+// MacCormack for the full system (docs/model.md §2.2 and §2.4 c):
 //   H_t = -mu F,  Z_t = -Z_x + Y,  Y_t = -Y_x - 2 Gamma Y + 2 Gamma H_t + 2 Gamma H_x - (Z - H)
 // predictor with forward differences, corrector with backward differences, then the average.
 // Second order, stable for Courant number <= 1 (advection speed 1 in these units). The step

@@ -16,7 +16,7 @@
 
 namespace washboard::sim::detail {
 
-inline constexpr double kStandardGravity = 9.80665;  // m/s^2, as in MODEL.md section 1
+inline constexpr double kStandardGravity = 9.80665;  // m/s^2, as in docs/model.md §1.1
 
 // exp(x) from arithmetic and bit operations only, so that loops calling it vectorise with
 // the baseline ISA (glibc's exp is a scalar call without -ffast-math). Relative error

@@ -17,7 +17,7 @@ struct Vehicle {
   double omega0_rad_s = 100.0;
 };
 
-// What c's first argument means in the road model (MODEL.md section 2): the height H
+// What c's first argument means in the road model (docs/model.md §2.4 a): the height H
 // itself (the appendix's mu(H_j, P); reproduces the paper) or the settlement H - H0.
 enum class SoftnessArgument { kHeight, kSettlement };
 

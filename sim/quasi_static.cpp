@@ -1,4 +1,4 @@
-// Quasi-static solver (ours, MODEL.md section 2): Z relaxes on 1/Gamma (10-100 units), H on
+// Quasi-static solver (ours, docs/model.md §2.4 c): Z relaxes on 1/Gamma (10-100 units), H on
 // 1/mu (hundreds or more), so Z is replaced by its exact periodic steady response to the
 // current H. A steady profile moving under the vehicle has D/Dt = d/dx, so eq. (A2) gives,
 // for H = H_k e^{ikx}, (1 - k^2 + 2i Gamma k) Z_k = (1 + 2i Gamma k) H_k. With FFTW's

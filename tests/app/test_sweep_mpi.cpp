@@ -84,7 +84,7 @@ TEST_CASE("sweep mpi: a failure ends every rank with one line and the same statu
   CHECK(bad.status == 2);
   CHECK(count_lines(bad.err) == 1);
   CHECK_FALSE(fs::exists(dir / "bad"));
-  // A solver blow-up inside the sweep (heun-central is unstable, MODEL.md section 2): found
+  // A solver blow-up inside the sweep (heun-central is unstable, docs/model.md §2.4 c): found
   // in a cell of some rank, reported once, exit 1, no files.
   const auto blown = run_washboard(
       "sweep --no-cache --jobs 1 --out " + (dir / "blown").string() +

@@ -11,7 +11,7 @@
 
 using namespace washboard::fit;
 
-TEST_CASE("synthetic: the quadratics pass through the MODEL.md anchors", "[fit][synth]") {
+TEST_CASE("synthetic: the quadratics pass through the docs/model.md anchors", "[fit][synth]") {
   const SynthRecipe r;
   struct Anchor {
     double P, alpha, gamma_a, beta, dHc;
@@ -21,7 +21,7 @@ TEST_CASE("synthetic: the quadratics pass through the MODEL.md anchors", "[fit][
                             {61291.6, 0.09, -8.64, 3.92, -9.23}};
   for (const Anchor& a : anchors) {
     const TruthParameters t = truth_at(r, a.P);
-    // MODEL.md prints the coefficients to 8 digits: the anchors hold to about 1e-7.
+    // docs/model.md §4 and samples/synthetic.toml print the coefficients to 8 digits: the anchors hold to about 1e-7.
     CHECK(t.alpha_per_mm == Approx(a.alpha).margin(1e-6));
     CHECK(t.gamma_a == Approx(a.gamma_a).margin(1e-6));
     CHECK(t.beta_per_mm == Approx(a.beta).margin(1e-6));
@@ -96,7 +96,7 @@ TEST_CASE("synthetic: header, validity and byte-determinism", "[fit][synth]") {
   const SynthRecipe r;
   const std::string csv = synthesize_csv(r);
   CHECK(csv == synthesize_csv(r));
-  CHECK(csv.rfind("# synthetic: true\n# recipe: MODEL.md section 3", 0) == 0);
+  CHECK(csv.rfind("# synthetic: true\n# recipe: docs/model.md section 4", 0) == 0);
   CHECK(csv.find("\n# seed: 20240501\n") != std::string::npos);
   CHECK(csv.find("-0.000") == std::string::npos);
   const Dataset d = parse_consolidation_csv(csv, "synth.csv");

@@ -71,7 +71,7 @@ std::map<std::string, std::map<std::string, std::string>> read_goldens() {
 
 void write_goldens(const std::map<std::string, std::map<std::string, std::string>>& g) {
   std::ofstream out(golden_file());
-  out << "# Golden pixel checksums (ARCHITECTURE.md, Images): renderer | FreeType <TAB> figure "
+  out << "# Golden pixel checksums (docs/architecture.md §7): renderer | FreeType <TAB> figure "
          "<TAB> sha256.\n# Update: WASHBOARD_UPDATE_GOLDEN=1 build/tests/test_render "
          "\"[golden]\"\n";
   for (const auto& [key, names] : g)

@@ -1,5 +1,5 @@
 // The road model against linear theory, itself (grid convergence), the other solvers, and
-// the paper's stated outcomes (MODEL.md section 2, "Checks that follow from the model").
+// the paper's stated outcomes (docs/model.md §2.4 and §2.6).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -41,7 +41,7 @@ double log_slope(const ws::CaseResult& r, double t_from) {
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-// sigma of MODEL.md per dimensionless time unit.
+// sigma of docs/model.md §2.6 per dimensionless time unit.
 double linear_sigma(double mu, double k, double gamma) {
   const double k2 = k * k;
   return mu * k2 * (1 - k2) / ((1 - k2) * (1 - k2) + 4 * gamma * gamma * k2);
@@ -85,7 +85,7 @@ TEST_CASE("linear theory: growth and decay rates of G match sigma", "[sim][linea
 }
 
 TEST_CASE("maccormack converges at second order", "[sim][convergence]") {
-  Setup s;  // Table 1 softness, lambda = 1 m; b = 5e4 converges slowest (MODEL.md)
+  Setup s;  // Table 1 softness, lambda = 1 m; b = 5e4
   s.c = {"convergence", 1.0, 5e4, {10.0}};
   s.options.duration_s = 10.0;
   s.options.outputs = 10;
@@ -157,7 +157,7 @@ TEST_CASE("the paper's outcomes at lambda = 1 m over 1 h", "[sim][paper]") {
   CHECK(flattens.half_amplitude_time_s > 0);
   CHECK(flattens.half_amplitude_time_s < 3600);
 
-  // MODEL.md: read as the settlement H - H0, the law does not flatten b = 1e5.
+  // docs/model.md §2.4 a: read as the settlement H - H0, the law does not flatten b = 1e5.
   s.road.softness_argument = ws::SoftnessArgument::kSettlement;
   const ws::CaseResult settlement = s.run();
   CHECK(settlement.phase != ws::Phase::kFlattened);

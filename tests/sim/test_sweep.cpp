@@ -133,7 +133,7 @@ TEST_CASE("sweep: an unknown parameter is refused", "[sweep]") {
   CHECK_THROWS_AS(run_sweep(in, {}), std::invalid_argument);
 }
 
-// A short wavelength flattens within seconds (MODEL.md: lambda < 0.628 m always decays),
+// A short wavelength flattens within seconds (docs/model.md §2.6: lambda < 0.628 m always decays),
 // far inside the first output interval of a minute: the half-amplitude time must come from
 // the solver's own steps, not from interpolating between outputs (that gave 34 s here,
 // against 3.13 s with 3600 outputs).
