@@ -1,0 +1,92 @@
+// The README's "What it finds" is held against a fresh default report: every number it
+// quotes is what `washboard report` (no arguments) computes today.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+#include "report/number_format.h"
+#include "run_washboard.h"
+
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string findings_section() {
+  const std::string readme = slurp(fs::path(WASHBOARD_SOURCE_DIR) / "README.md");
+  const auto begin = readme.find("What it finds");
+  const auto end = readme.find("Options:", begin);
+  REQUIRE(begin != std::string::npos);
+  REQUIRE(end != std::string::npos);
+  return readme.substr(begin, end - begin);
+}
+
+std::string fixed(const char* format, double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+const json& find_case(const json& summary, const std::string& name, const std::string& solver) {
+  for (const json& c : summary["cases"]) {
+    if (c["name"] == name && c["solver"] == solver && c["softness"] == "Table 1") return c;
+  }
+  FAIL("no case " << name << " with " << solver);
+  static const json none;
+  return none;
+}
+
+}  // namespace
+
+TEST_CASE("readme: the findings quote the default report's numbers", "[report][slow]") {
+  const fs::path dir = fresh_dir("readme-findings");
+  const auto r = run_washboard("report --quiet --out report", "cd " + dir.string() + " &&");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const json summary = json::parse(slurp(dir / "report" / "summary.json"));
+  // Collapse the README's line breaks so a number split over two lines still matches.
+  const std::string text = std::regex_replace(findings_section(), std::regex("\\s+"), " ");
+  INFO(text);
+
+  const json& paper = summary["vehicle"]["methods"]["paper"]["beta"];
+  const json& global = summary["vehicle"]["methods"]["global-ode"]["beta"];
+  using washboard::report::with_uncertainty;
+  CHECK(text.find("β = " + with_uncertainty(paper["value"], paper["sigma"]) + " /mm") !=
+        std::string::npos);
+  CHECK(text.find("truth of " + fixed("%.3g", summary["vehicle"]["truth"]["beta"])) !=
+        std::string::npos);
+  CHECK(text.find("gives " + with_uncertainty(global["value"], global["sigma"])) !=
+        std::string::npos);
+
+  // "blows up after 4.5 s": the time in the check's message, to one decimal.
+  std::smatch m;
+  const std::string heun = summary["heun_central"]["message"];
+  REQUIRE(std::regex_search(heun, m, std::regex("at t = ([0-9.]+) s")));
+  CHECK(text.find("blows up after " + fixed("%.1f", std::stod(m[1])) + " s") != std::string::npos);
+
+  // The paper's cases: the phases, and the two solvers' G(T)/G(0) as quoted.
+  const json& mac9 = find_case(summary, "fig9", "maccormack");
+  const json& mac10 = find_case(summary, "fig10", "maccormack");
+  const json& qs9 = find_case(summary, "fig9", "quasi-static");
+  const json& qs10 = find_case(summary, "fig10", "quasi-static");
+  CHECK(mac9["phase"] == "corrugated");
+  CHECK(mac10["phase"] == "flattened");
+  const std::string quoted = "(" + fixed("%.4f", qs9["growth_ratio"]) + " against " +
+                             fixed("%.4f", mac9["growth_ratio"]) + ", " +
+                             fixed("%.3g", qs10["growth_ratio"]) + " against " +
+                             fixed("%.3g", mac10["growth_ratio"]) + ")";
+  CHECK(text.find(quoted) != std::string::npos);
+  const double worst = std::max(
+      std::fabs(qs9["growth_ratio"].get<double>() / mac9["growth_ratio"].get<double>() - 1),
+      std::fabs(qs10["growth_ratio"].get<double>() / mac10["growth_ratio"].get<double>() - 1));
+  CHECK(text.find("within 0.3 %") != std::string::npos);
+  CHECK(worst < 0.003);
+}
