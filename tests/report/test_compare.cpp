@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reduced_report.h"
 #include "render/image.h"
 #include "run_washboard.h"
 
@@ -22,13 +23,9 @@ using nlohmann::json;
 
 namespace {
 
+// The reduced configuration (tests/reduced_report.h).
 std::string reduced(const fs::path& cache) {
-  return " --config " WASHBOARD_SOURCE_DIR "/samples/paper.toml --quiet --cache-dir " +
-         cache.string() +
-         " --set solver.duration_s=600 --set 'case.fig9.snapshots_s=[0, 300, 600]'"
-         " --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20"
-         " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=2.0, count=4}, "
-         "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'";
+  return washboard::testing::reduced_report_args(cache);
 }
 
 // One report per process (CTest runs each test case in its own), built with `extra`.

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reduced_report.h"
 #include "render/image.h"
 #include "report/number_format.h"
 #include "report/report_page.h"
@@ -24,14 +25,9 @@ using nlohmann::json;
 
 namespace {
 
-// Small enough for CI: a 4 x 3 sweep, 10 minutes of road time, 20 Monte-Carlo re-fits.
+// The reduced configuration (tests/reduced_report.h).
 std::string reduced(const fs::path& cache) {
-  return " --config " WASHBOARD_SOURCE_DIR "/samples/paper.toml --quiet --cache-dir " +
-         cache.string() +
-         " --set solver.duration_s=600 --set 'case.fig9.snapshots_s=[0, 300, 600]'"
-         " --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20"
-         " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=2.0, count=4}, "
-         "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'";
+  return washboard::testing::reduced_report_args(cache);
 }
 
 // A report built once per process and shared by the checks that only read it. CTest runs
@@ -144,8 +140,8 @@ static void check_tables(const fs::path& dir) {
       const json& e = load[p];
       if (!e["value"].is_number() || !e["sigma"].is_number()) continue;
       // Two significant digits of sigma, the value to the same place (the page's rule).
-      const std::string cell = washboard::report::with_uncertainty(e["value"].get<double>(),
-                                                                   e["sigma"].get<double>());
+      const std::string cell =
+          washboard::report::with_uncertainty(e["value"].get<double>(), e["sigma"].get<double>());
       INFO(load["mass_kg"] << " " << p << ": " << cell);
       CHECK(html.find("<td>" + cell + "</td>") != std::string::npos);
       ++checked;
