@@ -113,3 +113,19 @@ TEST_CASE("cli messages: a NUL byte or a huge token cannot break or flood the li
   CHECK(huge.err.find("characters omitted") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out"));
 }
+
+TEST_CASE("cli messages: a fit.json without a usable vehicle law is bad input", "[cli]") {
+  const fs::path dir = fresh_dir("cli-bad-fit-json");
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const std::string law = " --set softness.source=fit --set softness.fit_file=";
+  expect_bad_input("sim --case fig9" + law + write("none.json", R"({"methods": {"paper": {}}})"),
+                   "methods.paper.vehicle is missing");
+  expect_bad_input(
+      "sim --case fig9" + law +
+          write("type.json", R"({"methods": {"paper": {"vehicle": {"alpha": {"value": "x"}}}}})"),
+      "methods.paper.vehicle.alpha.value is missing or not a number");
+  expect_bad_input("sim --case fig9" + law + write("broken.json", "{"), "broken.json");
+}
