@@ -1,13 +1,19 @@
 // Runs build/washboard as a child process, as a user would, and captures what it says.
 #pragma once
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <catch2/catch.hpp>
+
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace washboard::testing {
 
@@ -56,6 +62,74 @@ inline std::size_t count_lines(const std::string& text) {
   std::size_t n = 0;
   for (char c : text) n += c == '\n';
   return n;
+}
+
+// Without a shell, for arguments that hold spaces and quotes, and for tests that signal the
+// process: build/washboard started with `args` in `cwd` (empty: this one), standard input
+// /dev/null, standard output to `out_file`, standard error to `err_file`.
+inline pid_t spawn_washboard(const std::vector<std::string>& args,
+                             const std::filesystem::path& err_file,
+                             const std::filesystem::path& out_file = "/dev/null",
+                             const std::filesystem::path& cwd = {}) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  const int null = ::open("/dev/null", O_RDONLY);
+  const int out = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ::dup2(null, 0);
+  ::dup2(out, 1);
+  ::dup2(err, 2);
+  if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) _exit(126);
+  std::vector<char*> argv{const_cast<char*>(WASHBOARD_BINARY)};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  ::execv(WASHBOARD_BINARY, argv.data());
+  _exit(127);
+}
+
+// The exit status, or -1 if the process was ended by a signal.
+inline int wait_exit_status(pid_t pid) {
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+struct ArgvResult {
+  int status = -1;  // exit status, -1 if killed by a signal
+  std::string out, err;
+  double seconds = 0;  // wall time, for "refused before starting" bounds
+};
+
+inline ArgvResult run_washboard_argv(const std::vector<std::string>& args,
+                                     const std::filesystem::path& cwd = {}) {
+  namespace fs = std::filesystem;
+  static int counter = 0;
+  const fs::path dir = fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "argv-io";
+  fs::create_directories(dir);
+  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  const fs::path out = dir / ("out-" + tag), err = dir / ("err-" + tag);
+  const auto start = std::chrono::steady_clock::now();
+  ArgvResult r;
+  r.status = wait_exit_status(spawn_washboard(args, err, out, cwd));
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+inline std::vector<std::string> with(std::vector<std::string> args,
+                                     const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+// The one-line error contract: "washboard: error: ...\n", nothing else on stderr.
+inline void check_one_error_line(const ArgvResult& o) {
+  INFO(o.err);
+  CHECK(count_lines(o.err) == 1);
+  CHECK(o.err.rfind("washboard: error: ", 0) == 0);
 }
 
 }  // namespace washboard::testing

@@ -34,58 +34,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int status = -1;  // exit status, -1 if killed by a signal
-  std::string err;
-  double seconds = 0;
-};
+using Outcome = washboard::testing::ArgvResult;
+using washboard::testing::check_one_error_line;
+using washboard::testing::with;
 
-// Starts build/washboard with `args` (no shell: arguments may hold spaces and quotes);
-// stdout is discarded, stderr goes to `err_file`.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& err_file) {
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  const int null = ::open("/dev/null", O_RDWR);
-  const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  ::dup2(null, 0);
-  ::dup2(null, 1);
-  ::dup2(err, 2);
-  std::vector<char*> argv{const_cast<char*>(WASHBOARD_BINARY)};
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  ::execv(WASHBOARD_BINARY, argv.data());
-  _exit(127);
+  return washboard::testing::spawn_washboard(args, err_file);
 }
 
 int wait_status(pid_t pid) {
-  int raw = 0;
-  ::waitpid(pid, &raw, 0);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return washboard::testing::wait_exit_status(pid);
 }
 
 Outcome run(const std::vector<std::string>& args) {
-  const fs::path err =
-      fs::path(WASHBOARD_TEST_OUTPUT_DIR) / ("faults-err-" + std::to_string(::getpid()));
-  fs::create_directories(err.parent_path());
-  const auto start = std::chrono::steady_clock::now();
-  Outcome o;
-  o.status = wait_status(spawn(args, err));
-  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  o.err = slurp(err);
-  fs::remove(err);
-  return o;
-}
-
-std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
-  args.insert(args.end(), more.begin(), more.end());
-  return args;
-}
-
-// The one-line error contract: "washboard: error: ...\n", nothing else on stderr.
-void check_one_error_line(const Outcome& o) {
-  INFO(o.err);
-  CHECK(count_lines(o.err) == 1);
-  CHECK(o.err.rfind("washboard: error: ", 0) == 0);
+  return washboard::testing::run_washboard_argv(args);
 }
 
 // A small sweep that takes about a second, so that random kill times cover its compute
@@ -523,7 +485,7 @@ TEST_CASE("faults: SIGTERM or SIGINT stops sim and sweep with 130, the old outpu
     const std::optional<int> status = wait_bounded(pid, kStopBound_s);
     REQUIRE(status.has_value());  // no hang
     CHECK(*status == 130);
-    check_one_error_line({*status, slurp(err), 0});
+    check_one_error_line({*status, "", slurp(err), 0});
     CHECK(slurp(err).find("interrupted") != std::string::npos);
     CHECK(tree(out) == before);
     signal_number = signal_number == SIGTERM ? SIGINT : SIGTERM;
@@ -606,7 +568,7 @@ TEST_CASE("faults: a stiff softness law runs or ends in bounded time with one li
     const pid_t pid = spawn(args, err);
     const std::optional<int> status = wait_bounded(pid, 120);
     REQUIRE(status.has_value());  // before the budget, this ran without end
-    const Outcome o{*status, slurp(err), 0};
+    const Outcome o{*status, "", slurp(err), 0};
     INFO(o.err);
     CHECK(o.status == v.status);
     if (v.status == 0) {

@@ -28,53 +28,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int status = -1;  // exit status, -1 if killed by a signal
-  std::string out, err;
-};
+using Outcome = washboard::testing::ArgvResult;
+using washboard::testing::check_one_error_line;
+using washboard::testing::with;
 
-// Runs build/washboard with `args` (no shell) in `cwd`; stdout and stderr captured.
-Outcome run(const std::vector<std::string>& args, const fs::path& cwd = fs::current_path()) {
-  static int counter = 0;
-  const fs::path dir = fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "safety-io";
-  fs::create_directories(dir);
-  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const fs::path out = dir / ("out-" + tag), err = dir / ("err-" + tag);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_RDONLY);
-    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(null, 0);
-    ::dup2(o, 1);
-    ::dup2(e, 2);
-    if (::chdir(cwd.c_str()) != 0) _exit(126);
-    std::vector<char*> argv{const_cast<char*>(WASHBOARD_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(WASHBOARD_BINARY, argv.data());
-    _exit(127);
-  }
-  int raw = 0;
-  ::waitpid(pid, &raw, 0);
-  Outcome r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
-  args.insert(args.end(), more.begin(), more.end());
-  return args;
-}
-
-void check_one_error_line(const Outcome& o) {
-  INFO(o.err);
-  CHECK(count_lines(o.err) == 1);
-  CHECK(o.err.rfind("washboard: error: ", 0) == 0);
+Outcome run(const std::vector<std::string>& args, const fs::path& cwd = {}) {
+  return washboard::testing::run_washboard_argv(args, cwd);
 }
 
 // Every entry below `dir` (symbolic links not followed) with its type and bytes: what must
