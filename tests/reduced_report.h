@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace washboard::testing {
 
@@ -16,6 +17,26 @@ inline std::string reduced_report_args(const std::filesystem::path& cache) {
          " --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20"
          " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=2.0, count=4}, "
          "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'";
+}
+
+// Smaller still, for tests that run the report many times (kills, refusals): a 3 x 3
+// sweep, 5 minutes of road time, 5 Monte-Carlo re-fits; as argv words, with `config`.
+inline std::vector<std::string> small_report_argv(const std::string& config) {
+  return {"report",
+          "--quiet",
+          "--config",
+          config,
+          "--set",
+          "solver.duration_s=300",
+          "--set",
+          "case.fig9.snapshots_s=[0, 300]",
+          "--set",
+          "case.fig10.snapshots_s=[0, 300]",
+          "--set",
+          "fit.monte_carlo_realisations=5",
+          "--set",
+          "sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=1.5, count=3}, "
+          "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}"};
 }
 
 }  // namespace washboard::testing

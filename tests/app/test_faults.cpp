@@ -23,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reduced_report.h"
 #include "report/budget.h"
 #include "report/config.h"
 #include "run_washboard.h"
@@ -89,24 +90,10 @@ struct KilledCommand {
   std::vector<std::string> args;
   std::function<void(const fs::path& out, bool must_exist)> check;
 };
-// A report small enough to be killed ten times in CI: 3 x 3 sweep, 5 minutes of road time.
-const std::vector<std::string> kReportArgs = {
-    "report",
-    "--quiet",
-    "--no-cache",
-    "--config",
-    WASHBOARD_SOURCE_DIR "/samples/paper.toml",
-    "--set",
-    "solver.duration_s=300",
-    "--set",
-    "case.fig9.snapshots_s=[0, 300]",
-    "--set",
-    "case.fig10.snapshots_s=[0, 300]",
-    "--set",
-    "fit.monte_carlo_realisations=5",
-    "--set",
-    "sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=1.5, count=3}, "
-    "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}"};
+// A report small enough to be killed ten times in CI (tests/reduced_report.h), uncached.
+const std::vector<std::string> kReportArgs =
+    with(washboard::testing::small_report_argv(WASHBOARD_SOURCE_DIR "/samples/paper.toml"),
+         {"--no-cache"});
 
 // The report directory appears whole or not at all: the page, its summary and every
 // figure the summary lists.

@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "reduced_report.h"
 #include "run_washboard.h"
 
 using washboard::testing::count_lines;
@@ -54,23 +55,9 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
   return entries;
 }
 
-// A report small enough to build in a few seconds: 3 x 3 sweep, 5 minutes of road time.
+// A report small enough to build in a few seconds (tests/reduced_report.h).
 std::vector<std::string> small_report(const std::string& config) {
-  return {"report",
-          "--quiet",
-          "--config",
-          config,
-          "--set",
-          "solver.duration_s=300",
-          "--set",
-          "case.fig9.snapshots_s=[0, 300]",
-          "--set",
-          "case.fig10.snapshots_s=[0, 300]",
-          "--set",
-          "fit.monte_carlo_realisations=5",
-          "--set",
-          "sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=1.5, count=3}, "
-          "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}"};
+  return washboard::testing::small_report_argv(config);
 }
 const std::string kPaper = WASHBOARD_SOURCE_DIR "/samples/paper.toml";
 
