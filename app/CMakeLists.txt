@@ -1,4 +1,13 @@
+# The application layer: the configuration, one driver per subcommand, the report's
+# orchestration (washboard_app), and main() (the washboard program).
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
+add_library(washboard_app STATIC ${app_sources})
+target_include_directories(washboard_app PUBLIC ${WASHBOARD_INCLUDE_ROOT})
+target_link_libraries(washboard_app PUBLIC washboard_report washboard_fit washboard_sim
+  washboard_render washboard_core tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+
 add_executable(washboard main.cpp)
-target_link_libraries(washboard PRIVATE washboard_report CLI11::CLI11)
+target_link_libraries(washboard PRIVATE washboard_app CLI11::CLI11)
 # The program is build/washboard, as the README and the contract say.
 set_target_properties(washboard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,4 +1,4 @@
-#include "report/budget.h"
+#include "app/budget.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
-namespace washboard::report {
+namespace washboard::app {
 
 namespace {
 
@@ -288,4 +288,4 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
   }
 }
 
-}  // namespace washboard::report
+}  // namespace washboard::app

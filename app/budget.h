@@ -14,10 +14,10 @@
 #include <atomic>
 #include <string>
 
-#include "report/config.h"
+#include "app/config.h"
 #include "sim/solver.h"
 
-namespace washboard::report {
+namespace washboard::app {
 
 // The limits, chosen so that the paper's defaults pass by a wide margin (factor in brackets)
 // while 10^7 cells or 10^9 steps are refused.
@@ -69,4 +69,4 @@ void check_sim_budget(const Config& config, const std::vector<std::string>& case
 // The same for the configured sweep: grid size, each grid point, and the sum over the grid.
 void check_sweep_budget(const Config& config, const BudgetLimits& limits = {});
 
-}  // namespace washboard::report
+}  // namespace washboard::app

@@ -1,6 +1,4 @@
-#include "report/pipeline.h"
-
-#include <signal.h>
+#include "app/commands.h"
 
 #include <chrono>
 #include <cstdio>
@@ -12,20 +10,21 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/budget.h"
+#include "core/atomic_file.h"
+#include "core/file_cache.h"
+#include "core/interrupt.h"
+#include "core/task_pool.h"
+#include "core/version.h"
 #include "fit/input_error.h"
 #include "fit/input_file.h"
-#include "report/budget.h"
-#include "report/output_files.h"
-#include "report/parallel.h"
-#include "report/stage_cache.h"
-#include "report/version.h"
 #ifdef WASHBOARD_HAVE_MPI
-#include "report/mpi_sweep.h"
+#include "sim/mpi_sweep.h"
 #endif
 #include "sim/case_json.h"
 #include "sim/solver.h"
 
-namespace washboard::report {
+namespace washboard::app {
 namespace fs = std::filesystem;
 
 namespace {
@@ -84,7 +83,7 @@ fit::FitReport compute_fit(const Config& config, const fit::Dataset& data) {
   fit::FitOptions options = config.fit.options;
   options.vehicle_pressure_Pa =
       config.vehicle.mass_kg * fit::kStandardGravity_m_s2 / config.vehicle.contact_area_m2;
-  options.stop = &interrupt_flag();
+  options.stop = &core::interrupt_flag();
   // The truth is known only for data this recipe made: same seed, said so in the header.
   std::optional<fit::SynthRecipe> recipe;
   if (data.synthetic) {
@@ -99,27 +98,27 @@ std::string run_fit_command(const Config& config, const std::string& data_file,
                             const std::string& out_dir) {
   const fit::FitReport report = compute_fit(config, data_file);
   fit::require_success(report);  // a method that did not converge: exit 1, no fit.json
-  throw_if_interrupted();
+  core::throw_if_interrupted();
   const std::string text = fit::to_json_text(report);
-  const NewDirectoryGuard new_directory(out_dir);
-  ensure_directory(out_dir);
+  const core::NewDirectoryGuard new_directory(out_dir);
+  core::ensure_directory(out_dir);
   const std::string path = (fs::path(out_dir) / "fit.json").string();
-  write_file_atomic(path, text);
+  core::write_file_atomic(path, text);
   return path;
 }
 
 void run_synth_command(const std::string& recipe_file, const std::string& out_csv) {
   const std::string text = fit::synthesize_csv(load_synth_recipe(recipe_file));
-  throw_if_interrupted();
-  if (out_csv == "-") return write_standard_output(text);
+  core::throw_if_interrupted();
+  if (out_csv == "-") return core::write_standard_output(text);
   std::error_code ec;
   if (!recipe_file.empty() && fs::equivalent(recipe_file, out_csv, ec)) {
     throw ConfigError(out_csv + ": is the recipe file (--config); choose another --out");
   }
   const fs::path out(out_csv);
-  const NewDirectoryGuard new_directory(out.parent_path().string());
-  if (out.has_parent_path()) ensure_directory(out.parent_path().string());
-  write_file_atomic(out_csv, text);
+  const core::NewDirectoryGuard new_directory(out.parent_path().string());
+  if (out.has_parent_path()) core::ensure_directory(out.parent_path().string());
+  core::write_file_atomic(out_csv, text);
 }
 
 void check_snapshot_times(const Config& config, const sim::Case& c) {
@@ -167,7 +166,7 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
       sim::CaseResult result;
       try {
         result = sim::run_case(config.vehicle, config.road, law, config.solver, c,
-                               run_control(&interrupt_flag()));
+                               run_control(&core::interrupt_flag()));
       } catch (const sim::SolverError& e) {
         throw sim::SolverError("case \"" + c.name + "\" (" + sim::to_string(config.solver.method) +
                                "): " + e.what());
@@ -177,32 +176,21 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
       outputs[i] = {(fs::path(out_dir) / (c.name + ".json")).string(), json.dump(1) + "\n"};
     });
   }
-  run_parallel(tasks, jobs);
-  throw_if_interrupted();
-  const NewDirectoryGuard new_directory(out_dir);
-  ensure_directory(out_dir);
-  write_files_atomic(outputs);
+  core::run_parallel(tasks, jobs);
+  core::throw_if_interrupted();
+  const core::NewDirectoryGuard new_directory(out_dir);
+  core::ensure_directory(out_dir);
+  core::write_files_atomic(outputs);
   std::vector<std::string> written;
   for (const auto& [path, text] : outputs) written.push_back(path);
   return written;
 }
 
-}  // namespace washboard::report
+}  // namespace washboard::app
 
-namespace washboard::report {
+namespace washboard::app {
 
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-
-// The first signal asks the long loops to stop; a second one, for a loop that does not
-// poll (or a user who will not wait), ends the process as if no handler were installed.
-extern "C" void on_interrupt(int signal_number) {
-  if (g_interrupted.exchange(true)) {
-    ::signal(signal_number, SIG_DFL);
-    ::raise(signal_number);
-  }
-}
 
 std::string number(double v) {
   char buffer[40];
@@ -241,22 +229,6 @@ std::string default_cache_dir(const std::string& out_dir) {
   return (out.parent_path() / ".washboard-cache").string();
 }
 
-const std::atomic<bool>& interrupt_flag() {
-  return g_interrupted;
-}
-
-void throw_if_interrupted() {
-  if (g_interrupted.load()) throw Interrupted("interrupted; no output written");
-}
-
-void install_interrupt_handlers() {
-  struct sigaction action {};
-  action.sa_handler = on_interrupt;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
-
 SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
                            const std::string& out_dir) {
   if (config.sweep.axes.empty()) throw ConfigError("the configuration has no [sweep] axes");
@@ -281,13 +253,13 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
   sweep.jobs = options.jobs;
   sweep.rank = options.rank;
   sweep.ranks = options.ranks;
-  sweep.cache_salt = cache_identity();
+  sweep.cache_salt = core::cache_identity();
   if (options.use_cache) {
-    sweep.cache_dir = usable_cache_directory(
+    sweep.cache_dir = core::usable_cache_directory(
         options.cache_dir.empty() ? default_cache_dir(out_dir) : options.cache_dir,
         options.rank == 0);
   }
-  sweep.stop = &g_interrupted;
+  sweep.stop = &core::interrupt_flag();
   sweep.budget = run_control(nullptr);
   // Under MPI only rank 0 shows progress, and of its own share of the cells.
   ProgressLine line(options.ranks > 1 ? "sweep, rank 0 of " + std::to_string(options.ranks)
@@ -297,14 +269,14 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
   }
 #ifdef WASHBOARD_HAVE_MPI
   outcome.result =
-      options.ranks > 1 ? mpi::run_sweep(inputs, sweep) : sim::run_sweep(inputs, sweep);
+      options.ranks > 1 ? sim::mpi::run_sweep(inputs, sweep) : sim::run_sweep(inputs, sweep);
 #else
   outcome.result = sim::run_sweep(inputs, sweep);
 #endif
   if (outcome.result.interrupted) {
     std::size_t done = 0;
     for (bool d : outcome.result.done) done += d;
-    throw Interrupted(
+    throw core::Interrupted(
         "interrupted after " + std::to_string(done) + " of " +
         std::to_string(outcome.result.done.size()) +
         " cells; the finished cells are cached: run the same command again to resume");
@@ -384,11 +356,11 @@ std::vector<std::string> run_sweep_command(const Config& config, const SweepRunO
   if (options.rank != 0) return {};  // MPI: rank 0 has every cell and writes the files
   const std::string csv = phase_csv(config, sweep);
   const std::string json = phase_json(config, sweep);
-  ensure_directory(out_dir);
+  core::ensure_directory(out_dir);
   const std::string csv_path = (fs::path(out_dir) / "phase.csv").string();
   const std::string json_path = (fs::path(out_dir) / "phase.json").string();
-  write_files_atomic({{json_path, json}, {csv_path, csv}});
+  core::write_files_atomic({{json_path, json}, {csv_path, csv}});
   return {csv_path, json_path};
 }
 
-}  // namespace washboard::report
+}  // namespace washboard::app

@@ -3,7 +3,7 @@
 // Each function computes everything first and writes its outputs only when all of it
 // succeeded, so that a failure leaves no partial output. Failures are exceptions:
 // ConfigError and fit::InputError (bad input, exit 2); sim::SolverError, fit::FitError
-// and OutputError (failed computation or output, exit 1).
+// and core::OutputError (failed computation or output, exit 1).
 #pragma once
 
 #include <atomic>
@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "app/config.h"
 #include "fit/fit.h"
-#include "report/config.h"
 #include "sim/parameters.h"
 #include "sim/sweep.h"
 
-namespace washboard::report {
+namespace washboard::app {
 
 // The vehicle softness law the configuration asks for: Table 1, custom lines, or a
 // method's vehicle law read from a fit.json.
@@ -73,13 +73,7 @@ struct SweepOutcome {
   sim::SweepResult result;
 };
 
-// Thrown when a sweep was interrupted (SIGINT, SIGTERM): finished cells are cached.
-class Interrupted : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Runs the configured sweep (throws Interrupted if stopped early).
+// Runs the configured sweep (throws core::Interrupted if stopped early).
 SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
                            const std::string& out_dir);
 
@@ -95,10 +89,4 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep);
 std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
                                            const std::string& out_dir);
 
-// Set by SIGINT/SIGTERM once install_interrupt_handlers() ran; long stages poll it, and
-// every command looks at it once more before it writes anything (throw_if_interrupted).
-const std::atomic<bool>& interrupt_flag();
-void install_interrupt_handlers();
-void throw_if_interrupted();  // throws Interrupted if the flag is set
-
-}  // namespace washboard::report
+}  // namespace washboard::app

@@ -1,4 +1,4 @@
-#include "report/config.h"
+#include "app/config.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +12,11 @@
 
 #include <toml++/toml.h>
 
+#include "core/sha256.h"
 #include "fit/input_error.h"
 #include "fit/input_file.h"
-#include "report/sha256.h"
 
-namespace washboard::report {
+namespace washboard::app {
 namespace fs = std::filesystem;
 
 namespace {
@@ -854,8 +854,8 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   std::ostringstream effective;
   effective << root;
   c.effective_toml = effective.str();
-  c.sha256 = sha256_hex(c.effective_toml);
+  c.sha256 = core::sha256_hex(c.effective_toml);
   return c;
 }
 
-}  // namespace washboard::report
+}  // namespace washboard::app

@@ -16,7 +16,7 @@
 #include "fit/synthetic.h"
 #include "sim/parameters.h"
 
-namespace washboard::report {
+namespace washboard::app {
 
 // Bad configuration: the program prints "washboard: error: <what()>" and exits with 2.
 class ConfigError : public std::runtime_error {
@@ -106,4 +106,4 @@ const std::vector<std::string>& valid_keys();
 
 std::optional<sim::Method> parse_method(const std::string& name);
 
-}  // namespace washboard::report
+}  // namespace washboard::app

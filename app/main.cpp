@@ -12,22 +12,25 @@
 #include <string>
 #include <vector>
 
+#include "app/commands.h"
+#include "app/config.h"
+#include "app/report_command.h"
+#include "core/atomic_file.h"
+#include "core/interrupt.h"
+#include "core/version.h"
 #include "fit/fit.h"
 #include "render/error.h"
 #include "render/gl_context.h"
 #include "report/compare.h"
-#include "report/config.h"
-#include "report/output_files.h"
-#include "report/pipeline.h"
-#include "report/report.h"
-#include "report/version.h"
 #include "sim/solver.h"
 #ifdef WASHBOARD_HAVE_MPI
-#include "report/mpi_sweep.h"
+#include "sim/mpi_sweep.h"
 #endif
 
 namespace {
 
+namespace wa = washboard::app;
+namespace wc = washboard::core;
 namespace wr = washboard::report;
 
 constexpr int kFailedComputation = 1;
@@ -92,7 +95,7 @@ struct ConfigOptions {
         ->take_all();
   }
 
-  wr::Config load() const { return wr::load_config(config_file, overrides); }
+  wa::Config load() const { return wa::load_config(config_file, overrides); }
 };
 
 struct SimCommand {
@@ -128,11 +131,11 @@ struct SimCommand {
       // Checked here so that the message names the option the user typed, not the
       // configuration text it becomes.
       if (!(std::isfinite(wavelength_m) && wavelength_m > 0)) {
-        throw wr::ConfigError("--wavelength must be a finite number > 0 [m] (got " +
+        throw wa::ConfigError("--wavelength must be a finite number > 0 [m] (got " +
                               shortest(wavelength_m) + ")");
       }
       if (!(std::isfinite(damping_kg_s) && damping_kg_s >= 0)) {
-        throw wr::ConfigError("--damping must be a finite number >= 0 [kg/s] (got " +
+        throw wa::ConfigError("--damping must be a finite number >= 0 [kg/s] (got " +
                               shortest(damping_kg_s) + ")");
       }
       // The ad-hoc case goes through the same validation as a configured one; %.17g keeps
@@ -144,15 +147,15 @@ struct SimCommand {
       overrides.push_back(text);
       names = {"adhoc"};
     }
-    const wr::Config c = wr::load_config(config.config_file, overrides);
-    for (const auto& path : wr::run_sim(c, names, out_dir, jobs)) std::printf("%s\n", path.c_str());
+    const wa::Config c = wa::load_config(config.config_file, overrides);
+    for (const auto& path : wa::run_sim(c, names, out_dir, jobs)) std::printf("%s\n", path.c_str());
   }
 };
 
 struct SweepCommand {
   ConfigOptions config;
   std::string out_dir;
-  wr::SweepRunOptions options;
+  wa::SweepRunOptions options;
   bool no_cache = false;
   bool progress = false;
 
@@ -174,15 +177,15 @@ struct SweepCommand {
   }
 
   void run() {
-    const wr::Config c = config.load();
+    const wa::Config c = config.load();
     options.use_cache = !no_cache;
     options.progress = (progress || ::isatty(2)) && g_rank == 0;
     options.rank = g_rank;
     options.ranks = g_ranks;
 #ifdef WASHBOARD_HAVE_MPI
-    if (options.jobs == 0) options.jobs = wr::mpi::default_jobs();
+    if (options.jobs == 0) options.jobs = washboard::sim::mpi::default_jobs();
 #endif
-    for (const auto& path : wr::run_sweep_command(c, options, out_dir))
+    for (const auto& path : wa::run_sweep_command(c, options, out_dir))
       std::printf("%s\n", path.c_str());
   }
 };
@@ -200,8 +203,8 @@ struct FitCommand {
         ->required();
     cmd->add_option("--out", out_dir, "Output directory")->required();
     cmd->callback([this] {
-      wr::install_interrupt_handlers();
-      std::printf("%s\n", wr::run_fit_command(config.load(), data_file, out_dir).c_str());
+      wc::install_interrupt_handlers();
+      std::printf("%s\n", wa::run_fit_command(config.load(), data_file, out_dir).c_str());
     });
   }
 };
@@ -220,8 +223,8 @@ struct SynthCommand {
     cmd->add_option("--out", out_csv, "Output CSV file; - for standard output")->required();
     cmd->callback([this] {
       // The file name follows on stdout only when the data did not go there.
-      const bool to_stdout = out_csv == "-" || wr::is_standard_output(out_csv);
-      wr::run_synth_command(recipe_file, out_csv);
+      const bool to_stdout = out_csv == "-" || wc::is_standard_output(out_csv);
+      wa::run_synth_command(recipe_file, out_csv);
       if (!to_stdout) std::printf("%s\n", out_csv.c_str());
     });
   }
@@ -229,7 +232,7 @@ struct SynthCommand {
 
 struct ReportCommand {
   ConfigOptions config;
-  wr::ReportOptions options;
+  wa::ReportOptions options;
   bool no_cache = false;
   std::string gl_backend;
 
@@ -260,12 +263,12 @@ struct ReportCommand {
   void run() {
     // Without --config, the paper's defaults and the built-in synthetic data: the default
     // job needs no file and runs from any directory.
-    const wr::Config c = config.load();
+    const wa::Config c = config.load();
     options.use_cache = !no_cache;
     options.progress = options.progress || (!options.quiet && ::isatty(2));
     washboard::render::select_gl_backend(
         *washboard::render::parse_gl_backend(gl_backend.empty() ? c.render.backend : gl_backend));
-    std::printf("%s\n", wr::build_report(c, options).c_str());
+    std::printf("%s\n", wa::build_report(c, options).c_str());
   }
 };
 
@@ -310,13 +313,13 @@ int main(int argc, char** argv) {
 #ifdef WASHBOARD_HAVE_MPI
   // Before anything else reads argv (MPI_Init may take its own arguments out of it), and
   // alive until main returns, so every exit path below finalises MPI.
-  const wr::mpi::Session mpi(argc, argv);
-  g_rank = wr::mpi::rank();
-  g_ranks = wr::mpi::ranks();
+  const washboard::sim::mpi::Session mpi(argc, argv);
+  g_rank = washboard::sim::mpi::rank();
+  g_ranks = washboard::sim::mpi::ranks();
 #endif
   CLI::App app{
       "washboard: corrugation of an unpaved road under vehicle weight, from soil data to figures"};
-  app.set_version_flag("--version", std::string("washboard ") + wr::program_version());
+  app.set_version_flag("--version", std::string("washboard ") + wc::program_version());
   app.require_subcommand(1);
 
   ReportCommand report;
@@ -346,7 +349,7 @@ int main(int argc, char** argv) {
   }
   // Every subcommand: a stop request is polled by the long loops and looked at before any
   // output is written, so that SIGINT/SIGTERM end a command with 130 and the old output kept.
-  wr::install_interrupt_handlers();
+  wc::install_interrupt_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -357,13 +360,13 @@ int main(int argc, char** argv) {
     return g_rank == 0 ? app.exit(e) : 0;
   } catch (const CLI::ParseError& e) {
     return error(kBadInput, std::string(e.what()) + " (see washboard --help)");
-  } catch (const wr::ConfigError& e) {
+  } catch (const wa::ConfigError& e) {
     return error(kBadInput, e.what());
   } catch (const washboard::fit::InputError& e) {
     return error(kBadInput, e.what());
   } catch (const std::invalid_argument& e) {
     return error(kBadInput, e.what());
-  } catch (const wr::Interrupted& e) {
+  } catch (const wc::Interrupted& e) {
     return error(130, e.what());
   } catch (const washboard::fit::Interrupted& e) {
     return error(130, e.what());
@@ -373,7 +376,7 @@ int main(int argc, char** argv) {
     return error(kFailedComputation, e.what());
   } catch (const washboard::fit::FitError& e) {
     return error(kFailedComputation, e.what());
-  } catch (const wr::OutputError& e) {
+  } catch (const wc::OutputError& e) {
     return error(kFailedComputation, e.what());
   } catch (const washboard::render::RenderError& e) {
     return error(kFailedComputation, std::string("drawing a figure failed: ") + e.what());

@@ -1,4 +1,4 @@
-#include "report/report.h"
+#include "app/report_command.h"
 
 #include <atomic>
 #include <chrono>
@@ -15,18 +15,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/budget.h"
-#include "report/output_files.h"
-#include "report/parallel.h"
+#include "app/budget.h"
+#include "app/report_target.h"
+#include "core/atomic_file.h"
+#include "core/file_cache.h"
+#include "core/interrupt.h"
+#include "core/sha256.h"
+#include "core/task_pool.h"
+#include "core/version.h"
 #include "report/report_page.h"
-#include "report/sha256.h"
-#include "report/stage_cache.h"
-#include "report/version.h"
 #include "sim/case_json.h"
 #include "sim/linear_theory.h"
 #include "sim/sweep.h"
 
-namespace washboard::report {
+namespace washboard::app {
 namespace fs = std::filesystem;
 
 namespace {
@@ -58,11 +60,11 @@ class Stages {
 };
 
 // A case run, from the cache when its every input is the same.
-void run_cached(CaseRun& run, const Config& config, const StageCache& cache) {
+void run_cached(CaseRun& run, const Config& config, const core::FileCache& cache) {
   std::ostringstream key;
   key << "case 2|"
       << sim::cell_key(config.vehicle, config.road, run.softness, run.solver, run.c,
-                       cache_identity())
+                       core::cache_identity())
       << "|name=" << run.c.name << "|snapshots=";
   for (double s : run.c.snapshots_s) key << s << ',';
   if (auto hit = cache.get(key.str())) {
@@ -75,7 +77,7 @@ void run_cached(CaseRun& run, const Config& config, const StageCache& cache) {
     }
   }
   run.result = sim::run_case(config.vehicle, config.road, run.softness, run.solver, run.c,
-                             run_control(&interrupt_flag()));
+                             run_control(&core::interrupt_flag()));
   const nlohmann::json json =
       sim::case_to_json(config.vehicle, config.road, run.softness, run.solver, run.c, run.result);
   cache.put(key.str(), json.dump());
@@ -100,8 +102,8 @@ void stage_fit(ReportData& data) {
   // Read once (the data may come through a FIFO): the same bytes are fitted and hashed.
   const std::string text = consolidation_text(c.fit.data_file);
   data.fit = compute_fit(c, parse_consolidation_data(text, c.fit.data_file));
-  data.data_sha256 = sha256_hex(text);
-  throw_if_interrupted();
+  data.data_sha256 = core::sha256_hex(text);
+  core::throw_if_interrupted();
   // A method the configuration takes its softness law from must succeed; any other is
   // shown as failed.
   for (const fit::MethodResult& m : data.fit.methods) {
@@ -115,7 +117,7 @@ void stage_fit(ReportData& data) {
 }
 
 // A side run that fails is recorded; SolverError is how a run fails.
-void run_recorded(CaseRun& run, const Config& config, const StageCache& cache) {
+void run_recorded(CaseRun& run, const Config& config, const core::FileCache& cache) {
   try {
     run_cached(run, config, cache);
   } catch (const sim::SolverError& e) {
@@ -124,7 +126,7 @@ void run_recorded(CaseRun& run, const Config& config, const StageCache& cache) {
   }
 }
 
-void stage_cases(ReportData& data, const StageCache& cache, int jobs) {
+void stage_cases(ReportData& data, const core::FileCache& cache, int jobs) {
   const Config& config = data.config;
   const sim::SoftnessLaw law = vehicle_softness(config);
   for (const sim::Case& c : config.cases) {
@@ -158,11 +160,11 @@ void stage_cases(ReportData& data, const StageCache& cache, int jobs) {
       tasks.push_back([&run, &config, &cache] { run_recorded(run, config, cache); });
     }
   }
-  run_parallel(tasks, jobs);
+  core::run_parallel(tasks, jobs);
 }
 
 // The linear-theory check: constant softness, tiny amplitude; both solvers against sigma.
-void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
+void stage_checks(ReportData& data, const core::FileCache& cache, int jobs) {
   const Config& config = data.config;
   Config linear_config = config;
   linear_config.road.initial_amplitude_m = 1e-5;  // the tyre never leaves the road
@@ -211,13 +213,13 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
       k.snapshots_s.clear();
       try {
         sim::run_case(config.vehicle, config.road, vehicle_softness(config), heun, k,
-                      run_control(&interrupt_flag()));
+                      run_control(&core::interrupt_flag()));
         data.heun.message =
             "heun-central ran " + std::to_string(heun.duration_s) + " s without blowing up";
       } catch (const sim::SolverError& e) {
         data.heun.blew_up = true;
         data.heun.message = e.what();
-      } catch (const Interrupted&) {
+      } catch (const core::Interrupted&) {
         throw;  // (and any other interrupt exception: an interrupt is never a finding)
       } catch (const fit::Interrupted&) {
         throw;
@@ -229,7 +231,7 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
       }
     });
   }
-  run_parallel(tasks, jobs);
+  core::run_parallel(tasks, jobs);
   for (Pending& p : pending) {
     const double from = 0.25 * p.mac.solver.duration_s;  // after the start-up transient
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -274,7 +276,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   // Absurd sizes, a bad SOURCE_DATE_EPOCH: bad input, refused before any work.
   check_sim_budget(config, {});
   check_sweep_budget(config);
-  build_epoch_s();
+  report::build_epoch_s();
   const std::string wanted_cache = !options.use_cache          ? ""
                                    : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
                                                                : options.cache_dir;
@@ -282,9 +284,9 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   const std::vector<std::string> inputs = {config.source_file, config.fit.data_file,
                                            config.softness.fit_file, config.fit.synth_recipe_file};
   const std::string target = check_report_target(options.out_dir, inputs, wanted_cache);
-  const std::string cache_dir = usable_cache_directory(wanted_cache);
-  const NewDirectoryGuard new_parent(target), new_cache(cache_dir, true);
-  const StageCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
+  const std::string cache_dir = core::usable_cache_directory(wanted_cache);
+  const core::NewDirectoryGuard new_parent(target), new_cache(cache_dir, true);
+  const core::FileCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
 
   ReportData data;
   data.config = config;
@@ -303,15 +305,15 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   stages.end(data);
 
   stages.begin("figures and page");
-  data.provenance = collect_provenance();
-  const std::string staging = make_staging_directory(target);
+  data.provenance = report::collect_provenance();
+  const std::string staging = core::make_staging_directory(target);
   try {
-    write_report_files(data, options, staging, seconds_since(start));
+    report::write_report_files(data, options, staging, seconds_since(start));
     write_report_marker(staging);
     stages.end(data);
-    throw_if_interrupted();  // the last moment the previous report can still be kept
+    core::throw_if_interrupted();  // the last moment the previous report can still be kept
     check_report_target(options.out_dir, inputs, cache_dir);  // files put there meanwhile
-    replace_directory(staging, target);
+    core::replace_directory(staging, target);
   } catch (...) {
     std::error_code ec;
     fs::remove_all(staging, ec);
@@ -320,4 +322,4 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   return options.out_dir;
 }
 
-}  // namespace washboard::report
+}  // namespace washboard::app

@@ -14,13 +14,13 @@
 #include <utility>
 #include <vector>
 
+#include "app/commands.h"
+#include "app/config.h"
 #include "fit/fit.h"
-#include "report/config.h"
-#include "report/pipeline.h"
 #include "report/provenance.h"
 #include "sim/solver.h"
 
-namespace washboard::report {
+namespace washboard::app {
 
 struct ReportOptions {
   std::string out_dir = "out/report";
@@ -72,7 +72,7 @@ struct HeunCheck {
 // Everything the report computed, before it is drawn.
 struct ReportData {
   Config config;
-  Provenance provenance;
+  report::Provenance provenance;
   std::string data_file;    // empty: the built-in synthetic data (kBuiltinDataName)
   std::string data_sha256;  // of the bytes fitted
   fit::FitReport fit;
@@ -89,4 +89,4 @@ struct ReportData {
 // Builds the report; returns the directory written. Throws like the pipeline functions.
 std::string build_report(const Config& config, const ReportOptions& options);
 
-}  // namespace washboard::report
+}  // namespace washboard::app

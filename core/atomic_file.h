@@ -1,13 +1,14 @@
 // Writing outputs so that a reader never sees half a file or half a directory.
 #pragma once
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
-namespace washboard::report {
+namespace washboard::core {
 
 // An output could not be written (unwritable directory, full disk): exit status 1.
 class OutputError : public std::runtime_error {
@@ -39,23 +40,9 @@ bool is_standard_output(const std::string& path);
 // is not writable.
 void ensure_directory(const std::string& dir);
 
-// A report directory holds this file, written last into every report: its first line is
-// kReportMarkerLine, then the list of the files the report wrote. A directory is replaced
-// by a new report only when it is absent, empty, or holds this marker and nothing else than
-// the files it lists: a directory of anyone else's files is never emptied.
-inline constexpr const char* kReportMarkerName = ".washboard-report";
-inline constexpr const char* kReportMarkerLine = "washboard report directory, format 1";
-
-// Writes the marker into a finished report tree `dir`, listing every file in it.
-void write_report_marker(const std::string& dir);
-
-// The directory a report to `out_dir` really replaces: `out_dir` with its symbolic links
-// followed (a link is kept and its target replaced). Throws ConfigError (exit status 2),
-// one line saying why and what to do, when that directory may hold anything not written by
-// washboard report (see kReportMarkerName), is or holds the current directory, holds or is
-// one of `inputs` (the configuration, data and recipe files), or holds `cache_dir`.
-std::string check_report_target(const std::string& out_dir, const std::vector<std::string>& inputs,
-                                const std::string& cache_dir);
+// Every file below `dir` (not directories), relative, in generic form, sorted; OutputError
+// when it cannot be listed.
+std::vector<std::string> files_below(const std::filesystem::path& dir);
 
 // A failed command leaves no new directory behind: when destroyed, removes the topmost
 // directory on the way to `path` that did not exist at construction, if no file was put
@@ -81,4 +68,4 @@ std::string make_staging_directory(const std::string& target);
 // aside, the new one renamed in, then the old one deleted.
 void replace_directory(const std::string& staging, const std::string& target);
 
-}  // namespace washboard::report
+}  // namespace washboard::core

@@ -1,4 +1,4 @@
-#include "report/stage_cache.h"
+#include "core/file_cache.h"
 
 #include <unistd.h>
 
@@ -9,10 +9,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "report/output_files.h"
-#include "report/sha256.h"
+#include "core/atomic_file.h"
+#include "core/sha256.h"
 
-namespace washboard::report {
+namespace washboard::core {
 namespace fs = std::filesystem;
 
 namespace {
@@ -39,13 +39,13 @@ std::string usable_cache_directory(const std::string& dir, bool warn) {
   return "";
 }
 
-StageCache::StageCache(std::string dir) : dir_(std::move(dir)) {}
+FileCache::FileCache(std::string dir) : dir_(std::move(dir)) {}
 
-std::string StageCache::path_of(const std::string& key) const {
+std::string FileCache::path_of(const std::string& key) const {
   return (fs::path(dir_) / (sha256_hex(key) + ".entry")).string();
 }
 
-std::optional<std::string> StageCache::get(const std::string& key) const {
+std::optional<std::string> FileCache::get(const std::string& key) const {
   if (dir_.empty()) return std::nullopt;
   std::ifstream in(path_of(key), std::ios::binary);
   if (!in) return std::nullopt;
@@ -65,7 +65,7 @@ std::optional<std::string> StageCache::get(const std::string& key) const {
   return all.substr(eol + 1 + key_length);
 }
 
-void StageCache::put(const std::string& key, const std::string& value) const {
+void FileCache::put(const std::string& key, const std::string& value) const {
   if (dir_.empty()) return;
   try {
     ensure_directory(dir_);
@@ -77,4 +77,4 @@ void StageCache::put(const std::string& key, const std::string& value) const {
   }
 }
 
-}  // namespace washboard::report
+}  // namespace washboard::core

@@ -5,18 +5,18 @@
 #include <optional>
 #include <string>
 
-namespace washboard::report {
+namespace washboard::core {
 
 // `dir` when a cache can be kept there (it, or the directory it would be made in, is
 // writable), else "" after one warning line on stderr (when `warn`): a cache that cannot
 // be written costs time, not the run. Creates nothing.
 std::string usable_cache_directory(const std::string& dir, bool warn = true);
 
-class StageCache {
+class FileCache {
  public:
   // An empty directory disables the cache: get() misses, put() does nothing. The
   // directory is made at the first put(), so that a run failing before has made nothing.
-  explicit StageCache(std::string dir);
+  explicit FileCache(std::string dir);
 
   // The value stored under exactly `key`, if any (a damaged entry is a miss).
   std::optional<std::string> get(const std::string& key) const;
@@ -30,4 +30,4 @@ class StageCache {
   std::string dir_;
 };
 
-}  // namespace washboard::report
+}  // namespace washboard::core

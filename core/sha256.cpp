@@ -1,10 +1,10 @@
-#include "report/sha256.h"
+#include "core/sha256.h"
 
 #include <openssl/evp.h>
 
 #include <stdexcept>
 
-namespace washboard::report {
+namespace washboard::core {
 
 std::string sha256_hex(std::string_view data) {
   unsigned char digest[EVP_MAX_MD_SIZE];
@@ -22,4 +22,4 @@ std::string sha256_hex(std::string_view data) {
   return out;
 }
 
-}  // namespace washboard::report
+}  // namespace washboard::core

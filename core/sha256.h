@@ -3,9 +3,9 @@
 #include <string>
 #include <string_view>
 
-namespace washboard::report {
+namespace washboard::core {
 
 // SHA-256 of `data` as 64 lowercase hex digits.
 std::string sha256_hex(std::string_view data);
 
-}  // namespace washboard::report
+}  // namespace washboard::core

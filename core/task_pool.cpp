@@ -1,13 +1,13 @@
-#include "report/parallel.h"
+#include "core/task_pool.h"
 
 #include <algorithm>
 #include <atomic>
 #include <exception>
 #include <thread>
 
-#include "report/pipeline.h"
+#include "core/interrupt.h"
 
-namespace washboard::report {
+namespace washboard::core {
 
 void run_parallel(std::vector<std::function<void()>>& tasks, int jobs) {
   if (jobs <= 0) jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -34,4 +34,4 @@ void run_parallel(std::vector<std::function<void()>>& tasks, int jobs) {
   if (interrupt_flag().load()) throw Interrupted("interrupted before the work was done");
 }
 
-}  // namespace washboard::report
+}  // namespace washboard::core

@@ -4,7 +4,7 @@
 #include <functional>
 #include <vector>
 
-namespace washboard::report {
+namespace washboard::core {
 
 // Runs the tasks on up to `jobs` threads (0: all cores), each task once. After all have
 // finished, rethrows the first exception in task order, so that no thread outlives the
@@ -12,4 +12,4 @@ namespace washboard::report {
 // SIGINT/SIGTERM arrives are skipped, and Interrupted is thrown.
 void run_parallel(std::vector<std::function<void()>>& tasks, int jobs);
 
-}  // namespace washboard::report
+}  // namespace washboard::core

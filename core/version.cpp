@@ -1,11 +1,11 @@
-#include "report/version.h"
+#include "core/version.h"
 
 #include <fstream>
 #include <sstream>
 
-#include "report/sha256.h"
+#include "core/sha256.h"
 
-namespace washboard::report {
+namespace washboard::core {
 
 const char* program_version() {
   return WASHBOARD_VERSION;
@@ -25,4 +25,4 @@ const std::string& cache_identity() {
   return identity;
 }
 
-}  // namespace washboard::report
+}  // namespace washboard::core

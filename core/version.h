@@ -2,7 +2,7 @@
 
 #include <string>
 
-namespace washboard::report {
+namespace washboard::core {
 
 // The program's version, "MAJOR.MINOR.PATCH", from the CMake project.
 const char* program_version();
@@ -12,4 +12,4 @@ const char* program_version();
 // older one's cells (the version alone is not bumped for every change of the code).
 const std::string& cache_identity();
 
-}  // namespace washboard::report
+}  // namespace washboard::core

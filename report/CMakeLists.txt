@@ -1,5 +1,4 @@
 file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER report_sources EXCLUDE REGEX "/mpi_sweep\\.cpp$")  # only with WASHBOARD_MPI, below
 
 # The git commit and dirty flag, refreshed at every build (provenance in the report).
 set(git_header ${CMAKE_CURRENT_BINARY_DIR}/generated/report/git_version.h)
@@ -27,12 +26,4 @@ add_dependencies(washboard_report washboard_git_version)
 target_include_directories(washboard_report PUBLIC ${WASHBOARD_INCLUDE_ROOT}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(washboard_report PUBLIC washboard_fit washboard_sim washboard_render
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
-target_compile_definitions(washboard_report PUBLIC WASHBOARD_VERSION="${PROJECT_VERSION}")
-
-if(WASHBOARD_MPI)
-  # The MPI sweep driver; without the option the program has no MPI dependency at all.
-  target_sources(washboard_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.cpp)
-  target_link_libraries(washboard_report PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(washboard_report PUBLIC WASHBOARD_HAVE_MPI)
-endif()
+  washboard_core nlohmann_json::nlohmann_json)

@@ -13,12 +13,18 @@
 #include <toml++/toml.h>
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
+#include "core/version.h"
 #include "render/error.h"
 #include "render/image.h"
-#include "report/output_files.h"
-#include "report/version.h"
 
 namespace washboard::report {
+
+using core::make_staging_directory;
+using core::OutputError;
+using core::program_version;
+using core::replace_directory;
+using core::write_files_atomic;
 namespace {
 
 namespace fs = std::filesystem;

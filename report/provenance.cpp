@@ -11,11 +11,11 @@
 #include <string>
 #include <thread>
 
+#include "core/version.h"
+#include "fit/input_error.h"
 #include "render/gl_context.h"
 #include "render/text.h"
-#include "report/config.h"
 #include "report/git_version.h"
-#include "report/version.h"
 
 namespace washboard::report {
 
@@ -47,7 +47,8 @@ long long build_epoch_s() {
     const std::string text(env);
     for (char c : text) {
       if (!std::isdigit(static_cast<unsigned char>(c))) {
-        throw ConfigError("SOURCE_DATE_EPOCH must be a number of seconds (got \"" + text + "\")");
+        throw fit::InputError("SOURCE_DATE_EPOCH", 0,
+                              "must be a number of seconds (got \"" + text + "\")");
       }
     }
     return std::stoll(text);
@@ -66,7 +67,7 @@ std::string iso8601_utc(long long epoch_s) {
 
 Provenance collect_provenance() {
   Provenance p;
-  p.program_version = program_version();
+  p.program_version = core::program_version();
   p.git_commit = WASHBOARD_GIT_COMMIT;
   p.git_dirty = WASHBOARD_GIT_DIRTY;
   p.ceres_version = CERES_VERSION_STRING;

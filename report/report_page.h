@@ -5,11 +5,15 @@
 
 #include <string>
 
-#include "report/report.h"
+#include "app/report_command.h"
+#include "core/atomic_file.h"
+#include "core/interrupt.h"
 
 namespace washboard::report {
 
-struct ReportOptions;
+// Until the report reads plain facts: its data are still the orchestration's.
+using namespace washboard::app;
+using namespace washboard::core;
 
 // Writes every file of the report into `dir` (the staging directory).
 void write_report_files(ReportData& data, const ReportOptions& options, const std::string& dir,

@@ -1,4 +1,5 @@
 file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER sim_sources EXCLUDE REGEX "/mpi_sweep\\.cpp$")  # only with WASHBOARD_MPI, below
 add_library(washboard_sim STATIC ${sim_sources})
 target_include_directories(washboard_sim PUBLIC ${WASHBOARD_INCLUDE_ROOT})
 target_link_libraries(washboard_sim PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE PkgConfig::FFTW OpenMP::OpenMP_CXX)
@@ -11,4 +12,11 @@ target_compile_options(washboard_sim PRIVATE -fno-trapping-math)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i[3-6]86")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/maccormack_kernel_avx2.cpp
                               PROPERTIES COMPILE_OPTIONS "-mavx2")
+endif()
+
+if(WASHBOARD_MPI)
+  # The MPI sweep driver; without the option the program has no MPI dependency at all.
+  target_sources(washboard_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.cpp)
+  target_link_libraries(washboard_sim PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(washboard_sim PUBLIC WASHBOARD_HAVE_MPI)
 endif()

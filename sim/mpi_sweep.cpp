@@ -1,4 +1,4 @@
-#include "report/mpi_sweep.h"
+#include "sim/mpi_sweep.h"
 
 #include <mpi.h>
 
@@ -15,7 +15,7 @@
 
 #include "sim/solver.h"
 
-namespace washboard::report::mpi {
+namespace washboard::sim::mpi {
 
 namespace {
 
@@ -190,4 +190,4 @@ sim::SweepResult run_sweep(const sim::SweepInputs& inputs, const sim::SweepOptio
   return result;
 }
 
-}  // namespace washboard::report::mpi
+}  // namespace washboard::sim::mpi

@@ -9,7 +9,7 @@
 
 #include "sim/sweep.h"
 
-namespace washboard::report::mpi {
+namespace washboard::sim::mpi {
 
 // MPI for the life of main(). Initialises MPI only when an MPI launcher (mpirun, mpiexec,
 // srun) started this process, and finalises it on destruction.
@@ -37,4 +37,4 @@ int default_jobs();
 // same type and message (the first failing rank's), so that all ranks exit alike.
 sim::SweepResult run_sweep(const sim::SweepInputs& inputs, const sim::SweepOptions& options);
 
-}  // namespace washboard::report::mpi
+}  // namespace washboard::sim::mpi

@@ -16,7 +16,7 @@ foreach(stage fit sim render report app)
   # Stage tests link their stage only, so that fit, sim and render build and test alone;
   # report and app tests drive the whole program.
   if(stage STREQUAL "report" OR stage STREQUAL "app")
-    target_link_libraries(test_${stage} PRIVATE washboard_report)
+    target_link_libraries(test_${stage} PRIVATE washboard_app)
     add_dependencies(test_${stage} washboard)
   else()
     target_link_libraries(test_${stage} PRIVATE washboard_${stage})

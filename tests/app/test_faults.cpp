@@ -23,9 +23,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/budget.h"
+#include "app/config.h"
 #include "reduced_report.h"
-#include "report/budget.h"
-#include "report/config.h"
 #include "run_washboard.h"
 
 using washboard::testing::count_lines;
@@ -311,7 +311,7 @@ TEST_CASE("faults: absurd sizes are refused up front with the estimate", "[fault
 }
 
 TEST_CASE("faults: the paper's defaults pass the budget with a wide margin", "[faults][budget]") {
-  namespace wr = washboard::report;
+  namespace wr = washboard::app;
   for (const std::string& path :
        {std::string(), std::string(WASHBOARD_SOURCE_DIR "/samples/paper.toml")}) {
     const wr::Config c = wr::load_config(path, {});
@@ -326,7 +326,7 @@ TEST_CASE("faults: the paper's defaults pass the budget with a wide margin", "[f
 }
 
 TEST_CASE("faults: the step estimate is the solver's step count", "[faults][budget]") {
-  namespace wr = washboard::report;
+  namespace wr = washboard::app;
   const fs::path dir = fresh_dir("faults-estimate");
   const std::vector<std::string> set = {"solver.duration_s=36", "case.fig9.snapshots_s=[0.0]",
                                         "case.fig9.wavelength_m=0.7", "solver.cells=48"};
@@ -573,7 +573,7 @@ TEST_CASE("faults: a stiff softness law runs or ends in bounded time with one li
 TEST_CASE("faults: a Courant number above maccormack's stability limit is refused, saying why",
           "[faults][courant]") {
   const fs::path dir = fresh_dir("faults-courant");
-  namespace wr = washboard::report;
+  namespace wr = washboard::app;
   const wr::Config c = wr::load_config("", {});
   // Measured (1 h runs): fig9 stable at 0.84, blows up at 0.845; fig10 at 0.93 and 0.94.
   CHECK(wr::maccormack_courant_limit(c.vehicle, 64, 1.0, 2e4) == Approx(0.8426).margin(5e-4));

@@ -13,8 +13,8 @@ set(fuzz_input_sources
 set(fuzz_sources_consolidation_csv
   ${WASHBOARD_SOURCE_DIR}/fit/consolidation_data.cpp ${fuzz_input_sources})
 set(fuzz_config_sources
-  ${WASHBOARD_SOURCE_DIR}/report/config.cpp ${WASHBOARD_SOURCE_DIR}/report/sha256.cpp
-  ${WASHBOARD_SOURCE_DIR}/report/budget.cpp ${fuzz_input_sources})
+  ${WASHBOARD_SOURCE_DIR}/app/config.cpp ${WASHBOARD_SOURCE_DIR}/core/sha256.cpp
+  ${WASHBOARD_SOURCE_DIR}/app/budget.cpp ${fuzz_input_sources})
 set(fuzz_sources_config_toml ${fuzz_config_sources})
 set(fuzz_sources_set_override ${fuzz_config_sources})
 

@@ -1,12 +1,12 @@
 // Shared by the configuration fuzz targets: a configuration that loaded must satisfy what
-// the solvers rely on (report/config.h: "nothing is clamped", ranges are checked), and the
+// the solvers rely on (app/config.h: "nothing is clamped", ranges are checked), and the
 // budget check must turn it into a clean refusal or nothing.
 #pragma once
 
 #include <cmath>
 
-#include "report/budget.h"
-#include "report/config.h"
+#include "app/budget.h"
+#include "app/config.h"
 
 namespace washboard::fuzz {
 
@@ -14,7 +14,7 @@ inline void require(bool ok) {
   if (!ok) __builtin_trap();
 }
 
-inline void check_loaded(const report::Config& c) {
+inline void check_loaded(const app::Config& c) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
   require(positive(c.vehicle.mass_kg) && positive(c.vehicle.speed_m_s));
@@ -32,9 +32,9 @@ inline void check_loaded(const report::Config& c) {
     for (double v : axis.values) require(non_negative(v));
   }
   try {
-    report::check_sim_budget(c, {});
-    report::check_sweep_budget(c);
-  } catch (const report::ConfigError&) {
+    app::check_sim_budget(c, {});
+    app::check_sweep_budget(c);
+  } catch (const app::ConfigError&) {
   }
 }
 

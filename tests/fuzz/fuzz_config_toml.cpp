@@ -17,8 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   washboard::fuzz::require(::pwrite(fd, data, size, 0) == static_cast<ssize_t>(size));
   const std::string path = "/proc/self/fd/" + std::to_string(fd);
   try {
-    washboard::fuzz::check_loaded(washboard::report::load_config(path, {}));
-  } catch (const washboard::report::ConfigError& e) {
+    washboard::fuzz::check_loaded(washboard::app::load_config(path, {}));
+  } catch (const washboard::app::ConfigError& e) {
     washboard::fuzz::require(e.what()[0] != '\0');
   }
   return 0;

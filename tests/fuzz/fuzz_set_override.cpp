@@ -19,8 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     start = nl + 1;
   }
   try {
-    washboard::fuzz::check_loaded(washboard::report::load_config("", overrides));
-  } catch (const washboard::report::ConfigError& e) {
+    washboard::fuzz::check_loaded(washboard::app::load_config("", overrides));
+  } catch (const washboard::app::ConfigError& e) {
     washboard::fuzz::require(e.what()[0] != '\0');
   }
   return 0;

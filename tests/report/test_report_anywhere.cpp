@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/sha256.h"
 #include "fit/synthetic.h"
-#include "report/sha256.h"
 #include "run_washboard.h"
 
 using washboard::testing::fresh_dir;
@@ -41,7 +41,7 @@ TEST_CASE("report anywhere: the default job runs from a directory without sample
   REQUIRE(washboard::fit::synthesize_csv(washboard::fit::SynthRecipe{}) == sample);
   // The page names the data and the hash of exactly those bytes.
   const std::string html = slurp(cwd / "report" / "index.html");
-  CHECK(html.find("built-in synthetic data (SHA-256 " + washboard::report::sha256_hex(sample)) !=
+  CHECK(html.find("built-in synthetic data (SHA-256 " + washboard::core::sha256_hex(sample)) !=
         std::string::npos);
 }
 

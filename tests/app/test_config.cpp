@@ -1,4 +1,4 @@
-#include "report/config.h"
+#include "app/config.h"
 
 #include <catch2/catch.hpp>
 
@@ -8,7 +8,7 @@
 
 #include <toml++/toml.h>
 
-namespace wr = washboard::report;
+namespace wr = washboard::app;
 namespace fs = std::filesystem;
 
 namespace {
@@ -119,7 +119,8 @@ TEST_CASE("config: a key that would be ignored is refused", "[config]") {
 }
 
 TEST_CASE("config: fit.methods selects the fit methods and is validated", "[config]") {
-  CHECK(wr::load_config("", {}).fit.options.methods == std::vector<std::string>{"paper", "global-ode"});
+  CHECK(wr::load_config("", {}).fit.options.methods ==
+        std::vector<std::string>{"paper", "global-ode"});
   CHECK(wr::load_config("", {"fit.methods=[\"paper\"]"}).fit.options.methods ==
         std::vector<std::string>{"paper"});
   CHECK(error_of("", {"fit.methods=[\"global-ode\"]"}).find("must include \"paper\"") !=
