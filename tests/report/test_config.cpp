@@ -2,8 +2,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -119,7 +123,8 @@ TEST_CASE("config: a key that would be ignored is refused", "[config]") {
 }
 
 TEST_CASE("config: fit.methods selects the fit methods and is validated", "[config]") {
-  CHECK(wr::load_config("", {}).fit.options.methods == std::vector<std::string>{"paper", "global-ode"});
+  CHECK(wr::load_config("", {}).fit.options.methods ==
+        std::vector<std::string>{"paper", "global-ode"});
   CHECK(wr::load_config("", {"fit.methods=[\"paper\"]"}).fit.options.methods ==
         std::vector<std::string>{"paper"});
   CHECK(error_of("", {"fit.methods=[\"global-ode\"]"}).find("must include \"paper\"") !=
@@ -225,9 +230,142 @@ TEST_CASE("config: sweep axes are checked", "[config]") {
   CHECK(c.sweep.axes[0].values == std::vector<double>{5, 10, 15});
 }
 
+namespace {
+
+// Each listed key with a valid value that is not its default, and what must then be read
+// back: a key the list names but the loader cannot set (or silently drops) fails here, and
+// so does a key added to the list without an entry below.
+struct KeyProbe {
+  std::vector<std::string> overrides;
+  std::function<bool(const wr::Config&)> took_effect;
+};
+
+std::map<std::string, KeyProbe> key_probes() {
+  namespace sim = washboard::sim;
+  using C = const wr::Config&;
+  const std::string abs = fs::absolute("probe").lexically_normal().string();
+  const auto axis = [](C c, const std::string& name, const std::vector<double>& values) {
+    return std::any_of(c.sweep.axes.begin(), c.sweep.axes.end(), [&](const wr::SweepAxis& a) {
+      return a.parameter == name && a.values == values;
+    });
+  };
+  const auto sweep_probe = [&](const std::string& name) {
+    return KeyProbe{{"sweep." + name + "={values=[0.5, 0.75]}"}, [=](C c) {
+                      return axis(c, name, {0.5, 0.75});
+                    }};
+  };
+  return {
+      {"vehicle.mass_kg",
+       {{"vehicle.mass_kg=1500"}, [](C c) { return c.vehicle.mass_kg == 1500; }}},
+      {"vehicle.speed_m_s",
+       {{"vehicle.speed_m_s=12.5"}, [](C c) { return c.vehicle.speed_m_s == 12.5; }}},
+      {"vehicle.contact_area_m2",
+       {{"vehicle.contact_area_m2=0.2"}, [](C c) { return c.vehicle.contact_area_m2 == 0.2; }}},
+      {"vehicle.omega0_rad_s",
+       {{"vehicle.omega0_rad_s=80"}, [](C c) { return c.vehicle.omega0_rad_s == 80; }}},
+      {"road.initial_amplitude_m",
+       {{"road.initial_amplitude_m=0.002"},
+        [](C c) { return c.road.initial_amplitude_m == 0.002; }}},
+      {"road.softness_argument",
+       {{"road.softness_argument=settlement"},
+        [](C c) { return c.road.softness_argument == sim::SoftnessArgument::kSettlement; }}},
+      {"softness.source",
+       {{"softness.source=custom"},
+        [](C c) { return c.softness.source == wr::SoftnessSource::kCustom; }}},
+      {"softness.alpha_per_mm",
+       {{"softness.source=custom", "softness.alpha_per_mm=0.25"},
+        [](C c) { return c.softness.custom.alpha_per_mm == 0.25; }}},
+      {"softness.beta_per_mm",
+       {{"softness.source=custom", "softness.beta_per_mm=4.5"},
+        [](C c) { return c.softness.custom.beta_per_mm == 4.5; }}},
+      {"softness.gamma_a",
+       {{"softness.source=custom", "softness.gamma_a=0.125"},
+        [](C c) { return c.softness.custom.gamma_a == 0.125; }}},
+      {"softness.gamma_b",
+       {{"softness.source=custom", "softness.gamma_b=0.375"},
+        [](C c) { return c.softness.custom.gamma_b == 0.375; }}},
+      {"softness.fit_file",
+       {{"softness.source=fit", "softness.fit_file=probe"},
+        [=](C c) {
+          return c.softness.source == wr::SoftnessSource::kFit && c.softness.fit_file == abs;
+        }}},
+      {"softness.fit_method",
+       {{"softness.source=fit", "softness.fit_file=probe", "softness.fit_method=global-ode"},
+        [](C c) { return c.softness.fit_method == "global-ode"; }}},
+      {"solver.method",
+       {{"solver.method=heun-central"},
+        [](C c) { return c.solver.method == sim::Method::kHeunCentral; }}},
+      {"solver.cells", {{"solver.cells=96"}, [](C c) { return c.solver.cells == 96; }}},
+      {"solver.courant", {{"solver.courant=0.25"}, [](C c) { return c.solver.courant == 0.25; }}},
+      {"solver.duration_s",
+       {{"solver.duration_s=120"}, [](C c) { return c.solver.duration_s == 120; }}},
+      {"solver.outputs", {{"solver.outputs=7"}, [](C c) { return c.solver.outputs == 7; }}},
+      {"solver.rtol", {{"solver.rtol=1e-8"}, [](C c) { return c.solver.rtol == 1e-8; }}},
+      {"case.name", {{"case.0.name=probe"}, [](C c) { return c.cases.at(0).name == "probe"; }}},
+      {"case.wavelength_m",
+       {{"case.0.wavelength_m=0.8"}, [](C c) { return c.cases.at(0).wavelength_m == 0.8; }}},
+      {"case.damping_kg_s",
+       {{"case.0.damping_kg_s=3e4"}, [](C c) { return c.cases.at(0).damping_kg_s == 3e4; }}},
+      {"case.snapshots_s",
+       {{"case.0.snapshots_s=[0, 5]"},
+        [](C c) {
+          return c.cases.at(0).snapshots_s == std::vector<double>{0, 5};
+        }}},
+      {"sweep.method",
+       {{"sweep.method=maccormack"},
+        [](C c) { return c.sweep.method == sim::Method::kMacCormack; }}},
+      {"sweep.wavelength_m", sweep_probe("wavelength_m")},
+      {"sweep.damping_kg_s", sweep_probe("damping_kg_s")},
+      {"sweep.speed_m_s", sweep_probe("speed_m_s")},
+      {"sweep.omega0_rad_s", sweep_probe("omega0_rad_s")},
+      {"sweep.mass_kg", sweep_probe("mass_kg")},
+      {"sweep.contact_area_m2", sweep_probe("contact_area_m2")},
+      {"sweep.initial_amplitude_m", sweep_probe("initial_amplitude_m")},
+      {"fit.data", {{"fit.data=probe"}, [=](C c) { return c.fit.data_file == abs; }}},
+      {"fit.synth_recipe",
+       {{"fit.synth_recipe=probe"}, [=](C c) { return c.fit.synth_recipe_file == abs; }}},
+      {"fit.methods",
+       {{"fit.methods=[\"paper\"]"},
+        [](C c) { return c.fit.options.methods == std::vector<std::string>{"paper"}; }}},
+      {"fit.exclude_masses_kg",
+       {{"fit.exclude_masses_kg=[0.8, 1.6]"},
+        [](C c) {
+          return c.fit.options.exclude_masses_kg == std::vector<double>{0.8, 1.6};
+        }}},
+      {"fit.right_points",
+       {{"fit.right_points=7"}, [](C c) { return c.fit.options.right_points == 7; }}},
+      {"fit.left_points",
+       {{"fit.left_points=4"}, [](C c) { return c.fit.options.left_points == 4; }}},
+      {"fit.monte_carlo_realisations",
+       {{"fit.monte_carlo_realisations=9"},
+        [](C c) { return c.fit.options.monte_carlo_realisations == 9; }}},
+      {"fit.monte_carlo_seed",
+       {{"fit.monte_carlo_seed=42"}, [](C c) { return c.fit.options.monte_carlo_seed == 42; }}},
+      {"render.backend", {{"render.backend=egl"}, [](C c) { return c.render.backend == "egl"; }}},
+  };
+}
+
+}  // namespace
+
 TEST_CASE("config: every listed valid key is accepted", "[config]") {
-  CHECK(std::find(wr::valid_keys().begin(), wr::valid_keys().end(), "solver.cells") !=
-        wr::valid_keys().end());
-  CHECK(std::find(wr::valid_keys().begin(), wr::valid_keys().end(), "sweep.damping_kg_s") !=
-        wr::valid_keys().end());
+  const std::map<std::string, KeyProbe> probes = key_probes();
+  const wr::Config defaults = wr::load_config("", {});
+  std::set<std::string> listed;
+  for (const std::string& key : wr::valid_keys()) {
+    INFO("key " << key);
+    listed.insert(key);
+    const auto probe = probes.find(key);
+    REQUIRE(probe != probes.end());
+    // The value probed must not be the default, or a key that does nothing would pass.
+    CHECK_FALSE(probe->second.took_effect(defaults));
+    wr::Config c;
+    REQUIRE_NOTHROW(c = wr::load_config("", probe->second.overrides));
+    CHECK(probe->second.took_effect(c));
+    CHECK(c.sha256 != defaults.sha256);
+  }
+  // A probe for a key no longer listed is stale: the list is what the documentation shows.
+  for (const auto& [key, probe] : probes) {
+    INFO("probe " << key);
+    CHECK(listed.count(key) == 1);
+  }
 }
