@@ -47,6 +47,16 @@ double linear_sigma(double mu, double k, double gamma) {
   return mu * k2 * (1 - k2) / ((1 - k2) * (1 - k2) + 4 * gamma * gamma * k2);
 }
 
+// The relative error docs/model.md §2.6 states for a solver at wavenumber k. Quasi-static
+// solves the equation sigma is derived from. MacCormack solves the full system, whose Z is
+// not only its steady response: that part, which sigma leaves out, is of order mu and grows
+// towards the resonance k = 1 (halving mu halves it; 64 to 256 cells hardly moves it).
+double linear_tolerance(ws::Method method, double k) {
+  if (method == ws::Method::kQuasiStatic) return 1e-3;
+  const double from_resonance = std::fabs(k - 1);
+  return from_resonance >= 0.35 ? 0.01 : from_resonance >= 0.15 ? 0.03 : 0.06;
+}
+
 }  // namespace
 
 TEST_CASE("linear theory: growth and decay rates of G match sigma", "[sim][linear]") {
@@ -54,9 +64,14 @@ TEST_CASE("linear theory: growth and decay rates of G match sigma", "[sim][linea
   struct Pair {
     double wavelength_m, damping_kg_s;
   };
-  // Three growing, one decaying (lambda < 2 pi v / w0 = 0.628 m).
-  const auto pair =
-      GENERATE(Pair{1.0, 2e4}, Pair{1.0, 1e5}, Pair{2.0, 5e4}, Pair{0.8, 1e4}, Pair{0.5, 2e4});
+  // The wavelength of k = 1, 2 pi v / w0 = 0.628 m; shorter ones decay.
+  const ws::Vehicle vehicle;
+  const double resonant_m = 2 * std::numbers::pi * vehicle.speed_m_s / vehicle.omega0_rad_s;
+  // k = 0.63, 0.63, 0.31 (the 1 % band); 0.79 and 1.26 (decaying, 3 %); and the shipped
+  // report's worst three, b = 2e4 at k = 0.8 (3 %), 0.9 and 1.1 (6 %).
+  const auto pair = GENERATE_COPY(Pair{1.0, 2e4}, Pair{1.0, 1e5}, Pair{2.0, 5e4}, Pair{0.8, 1e4},
+                                  Pair{0.5, 2e4}, Pair{resonant_m / 0.8, 2e4},
+                                  Pair{resonant_m / 0.9, 2e4}, Pair{resonant_m / 1.1, 2e4});
   Setup s;
   s.options.method = method;
   s.options.cells = 64;
@@ -77,11 +92,12 @@ TEST_CASE("linear theory: growth and decay rates of G match sigma", "[sim][linea
 
   const ws::CaseResult r = s.run();
   const double measured = log_slope(r, 0.25 * s.options.duration_s);  // after the transient
-  INFO(ws::to_string(method) << " lambda = " << pair.wavelength_m << " m, b = " << pair.damping_kg_s
-                             << " kg/s: sigma = " << sigma_per_s << " /s, measured " << measured
-                             << " /s");
-  CHECK((pair.wavelength_m < 0.628) == (sigma_per_s < 0));
-  CHECK(std::fabs(measured - sigma_per_s) < 0.03 * std::fabs(sigma_per_s));
+  INFO(ws::to_string(method) << " lambda = " << pair.wavelength_m << " m (k = " << k
+                             << "), b = " << pair.damping_kg_s << " kg/s: sigma = " << sigma_per_s
+                             << " /s, measured " << measured << " /s, relative error "
+                             << measured / sigma_per_s - 1);
+  CHECK((pair.wavelength_m < resonant_m) == (sigma_per_s < 0));
+  CHECK(std::fabs(measured - sigma_per_s) < linear_tolerance(method, k) * std::fabs(sigma_per_s));
 }
 
 TEST_CASE("maccormack converges at second order", "[sim][convergence]") {
