@@ -364,6 +364,26 @@ std::string probe_images(const fs::path& page, const fs::path& work) {
   return text.substr(begin, text.find('"', begin) - begin);
 }
 
+struct Browsed {
+  std::string log, dom;  // Chromium's stderr (console messages among them) and the page's DOM
+};
+
+// Loads `page` with its console messages logged to stderr.
+Browsed browse_logged(const fs::path& page, const fs::path& work, const std::string& name) {
+  const fs::path log = work / (name + "-console.txt"), dom = work / (name + "-dom.html");
+  std::system((chromium(work / ("profile-" + name)) +
+               " --enable-logging=stderr --v=0 --virtual-time-budget=5000 --dump-dom file://" +
+               page.string() + " >" + dom.string() + " 2>" + log.string())
+                  .c_str());
+  return {slurp(log), slurp(dom)};
+}
+
+std::string title_of(const std::string& html) {
+  const auto begin = html.find("<title>"), end = html.find("</title>");
+  return begin == std::string::npos || end == std::string::npos ? ""
+                                                                : html.substr(begin, end - begin);
+}
+
 }  // namespace
 
 TEST_CASE("report: headless Chromium decodes every image, logs no console message, and shoots it",
@@ -388,13 +408,26 @@ TEST_CASE("report: headless Chromium decodes every image, logs no console messag
   CHECK(probe_images(broken, work) == "images=" + std::to_string(expected) + " broken=1");
   fs::remove(broken);
 
-  const fs::path log = work / "console.txt";
-  std::system((chromium(work / "profile-log") +
-               " --enable-logging=stderr --v=0 --virtual-time-budget=5000 --dump-dom file://" +
-               (dir / "index.html").string() + " >/dev/null 2>" + log.string())
-                  .c_str());
-  const std::string messages = slurp(log);
-  CHECK(messages.find(":CONSOLE") == std::string::npos);
+  // "No console message" means something only if Chromium logs them: a page that logs one
+  // line must show it, so that a Chromium that writes no log (a flag it ignores, a crash)
+  // fails here instead of passing for want of messages.
+  {
+    const fs::path control = work / "console-probe.html";
+    std::ofstream(control) << "<!DOCTYPE html><html><body><script>"
+                              "console.log('washboard-console-probe');</script></body></html>";
+    const Browsed probe = browse_logged(control, work, "log-probe");
+    INFO("Chromium's log of a page that logs one line:\n" << probe.log);
+    CHECK(probe.log.find(":CONSOLE") != std::string::npos);
+    CHECK(probe.log.find("washboard-console-probe") != std::string::npos);
+  }
+  {
+    const Browsed page = browse_logged(dir / "index.html", work, "log");
+    INFO("Chromium's log of the report:\n" << page.log);
+    const std::string title = title_of(slurp(dir / "index.html"));
+    REQUIRE_FALSE(title.empty());
+    CHECK(page.dom.find(title) != std::string::npos);  // it loaded the report
+    CHECK(page.log.find(":CONSOLE") == std::string::npos);
+  }
 
   // Kept as a test artifact: tests/output/report-browser/screenshot.png.
   const fs::path shot = work / "screenshot.png";
