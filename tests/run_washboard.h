@@ -97,7 +97,7 @@ inline int wait_exit_status(pid_t pid) {
 struct ArgvResult {
   int status = -1;  // exit status, -1 if killed by a signal
   std::string out, err;
-  double seconds = 0;  // wall time, for "refused before starting" bounds
+  double seconds = 0;  // wall time, to spread kill times over a run (no test asserts it)
 };
 
 inline ArgvResult run_washboard_argv(const std::vector<std::string>& args,

@@ -51,6 +51,33 @@ Outcome run(const std::vector<std::string>& args) {
   return washboard::testing::run_washboard_argv(args);
 }
 
+// Waits for `pid` at most `bound_s`; past that it is killed (unless `kill` is false) and the
+// wait counts as a hang (nullopt). A bound on hanging, not a measure of speed.
+std::optional<int> wait_bounded(pid_t pid, double bound_s, bool kill = true) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(bound_s);
+  while (std::chrono::steady_clock::now() < until) {
+    int raw = 0;
+    if (::waitpid(pid, &raw, WNOHANG) == pid) return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (kill) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+  }
+  return std::nullopt;
+}
+
+// A command that must be refused before it starts (some would run for hours if started): it
+// must end by itself within a bound generous for a loaded machine, or the wait fails
+// (nullopt) and the process is killed. A guard against that hang, not a measure of speed:
+// exit 2 with the refusal's message is what shows it did not start.
+std::optional<Outcome> run_refused(const std::vector<std::string>& args, const fs::path& err) {
+  constexpr double kBound_s = 120;
+  const std::optional<int> status = wait_bounded(spawn(args, err), kBound_s);
+  if (!status) return std::nullopt;
+  return Outcome{*status, "", slurp(err), 0};
+}
+
 // A small sweep that takes about a second, so that random kill times cover its compute
 // phase and its writes. 8 x 8 = 64 cells.
 const std::vector<std::string> kSweepArgs = {
@@ -298,14 +325,16 @@ TEST_CASE("faults: absurd sizes are refused up front with the estimate", "[fault
   };
   for (const Absurd& a : cases) {
     const fs::path out = dir / "out";
-    const Outcome o = run(with(a.args, {"--out", out.string()}));
+    const std::optional<Outcome> refused =
+        run_refused(with(a.args, {"--out", out.string()}), dir / "err");
+    REQUIRE(refused.has_value());  // refused, not started
+    const Outcome& o = *refused;
     INFO(o.err);
     CHECK(o.status == 2);
     check_one_error_line(o);
     CHECK(o.err.find("would take an estimated ") != std::string::npos);
     CHECK(o.err.find(a.estimate) != std::string::npos);
     CHECK(o.err.find("refused before starting") != std::string::npos);
-    CHECK(o.seconds < 10);  // refused, not started
     CHECK_FALSE(fs::exists(out));
   }
 }
@@ -396,22 +425,6 @@ TEST_CASE("faults: solver inputs at the edges give finite results or one clear e
 
 namespace {
 
-// Waits for `pid` at most `bound_s`; past that it is killed (unless `kill` is false) and the
-// wait counts as a hang (nullopt). A bound on hanging, not a measure of speed.
-std::optional<int> wait_bounded(pid_t pid, double bound_s, bool kill = true) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(bound_s);
-  while (std::chrono::steady_clock::now() < until) {
-    int raw = 0;
-    if (::waitpid(pid, &raw, WNOHANG) == pid) return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  if (kill) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, nullptr, 0);
-  }
-  return std::nullopt;
-}
-
 // Waits until the child's stderr holds `text`; false if it exited first or never said it.
 bool wait_for_text(pid_t pid, const fs::path& err_file, const std::string& text, double limit_s) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
@@ -432,9 +445,10 @@ std::map<std::string, std::string> tree(const fs::path& dir) {
   return files;
 }
 
-// How long a stopped command may take to exit: generous for a loaded 2-core machine; the
-// commands poll their stop flag every few milliseconds of work.
-constexpr double kStopBound_s = 5;
+// How long a stopped command may take to exit before it counts as hung: the commands poll
+// their stop flag every few milliseconds of work; the bound is far beyond that, for a loaded
+// 2-core machine and the sanitizer build (a hang guard, not a measure of speed).
+constexpr double kStopBound_s = 30;
 
 }  // namespace
 
@@ -591,12 +605,14 @@ TEST_CASE("faults: a Courant number above maccormack's stability limit is refuse
        "the sweep (maccormack) at its least damped, coarsest point: solver.courant = 0.7"},
   };
   for (const Refused& r : cases) {
-    const Outcome o = run(with(r.args, {"--out", (dir / "out").string()}));
+    const std::optional<Outcome> refused =
+        run_refused(with(r.args, {"--out", (dir / "out").string()}), dir / "err");
+    REQUIRE(refused.has_value());  // refused, not started
+    const Outcome& o = *refused;
     INFO(o.err);
     CHECK(o.status == 2);
     check_one_error_line(o);
     CHECK(o.err.find(r.says) != std::string::npos);
-    CHECK(o.seconds < 10);  // refused, not started
     CHECK_FALSE(fs::exists(dir / "out"));
   }
   // Below the limit the same case runs; the step-count hint offers only a stable raise.

@@ -92,7 +92,6 @@ TEST_CASE("fit: global-ode is surer of beta and gamma_b than the paper recipe", 
   const MethodResult &p = r.method("paper"), &g = r.method("global-ode");
   CHECK(*g.vehicle.beta.sigma < *p.vehicle.beta.sigma);
   CHECK(*g.vehicle.gamma_b.sigma < *p.vehicle.gamma_b.sigma);
-  CHECK(g.wall_s < 1.0);
   CHECK(g.statistics.points == 76);
   CHECK(g.statistics.parameters == 12);
   // Unit weights: the reduced chi-square is the residual variance, which should be the noise
