@@ -45,8 +45,8 @@ struct FitOptions {
   // (it is global-ode's starting point) and comes first.
   std::vector<std::string> methods{kMethodPaper, kMethodGlobalOde};
   // global-ode: width of the smooth minimum of the two lines, in log10 c (the same law the
-  // synthetic truth uses, SynthRecipe::smooth_min_s). Fixed, not fitted: the readings barely
-  // constrain it, and a free width trades off against the slopes. Default 0.05; must be > 0.
+  // synthetic truth uses, SynthRecipe::smooth_min_width_log10c). Fixed, not fitted: the readings
+  // barely constrain it, and a free width trades off against the slopes. Default 0.05; must be > 0.
   double global_smooth_min_width_log10c = 0.05;
   // global-ode: relative tolerance of the settlement integrator (dimensionless). Default
   // 1e-9; in (0, 1e-3], since a looser one puts integration error into the residuals.

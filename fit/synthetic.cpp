@@ -70,7 +70,7 @@ TruthParameters truth_at(const SynthRecipe& r, double P) {
 std::vector<double> truth_settlement_mm(const SynthRecipe& r, double mass_kg) {
   const double P = pressure_Pa(mass_kg, r.specimen_diameter_m, r.gravity_m_s2);
   const TruthParameters q = truth_at(r, P);
-  const double s = r.smooth_min_s;
+  const double s = r.smooth_min_width_log10c;
   auto rate = [&](double, double y) {
     return detail::settlement_rate_mm_s(y, q.alpha_per_mm, q.gamma_a, q.beta_per_mm, q.gamma_b, P,
                                         s);
@@ -137,7 +137,8 @@ std::string synthesize_csv(const SynthRecipe& r) {
   out +=
       "# recipe: docs/model.md section 4 (truth: d(dH)/dt = -c(dH,P) P by adaptive Dormand-Prince, "
       "rtol " +
-      shortest(r.ode_rtol) + "; log10 c = smooth minimum (s = " + shortest(r.smooth_min_s) +
+      shortest(r.ode_rtol) +
+      "; log10 c = smooth minimum (s = " + shortest(r.smooth_min_width_log10c) +
       ") of two lines with quadratic P-laws through the anchors; Gaussian noise " +
       shortest(r.noise_sigma_mm) + " mm from xoshiro256** + Box-Muller; rounded to " +
       shortest(r.resolution_mm) + " mm)\n";

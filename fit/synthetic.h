@@ -23,7 +23,7 @@ struct SynthRecipe {
   double specimen_diameter_m = 0.06;
   double specimen_height_m = 0.02;
   double gravity_m_s2 = kStandardGravity_m_s2;
-  double smooth_min_s = 0.05;  // width of the smooth minimum, in log10 c
+  double smooth_min_width_log10c = 0.05;  // width of the smooth minimum, in log10 c
   double pressure_scale_Pa = 1e4;
   QuadraticHighFirst alpha_per_mm{0.00192764, -0.02376754, 0.1632603};
   QuadraticHighFirst beta_per_mm{-0.10717888, 0.92552408, 2.27365969};

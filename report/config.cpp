@@ -713,7 +713,7 @@ const std::vector<std::string> kSynthKeys = {"masses_kg",
                                              "times_s",
                                              "specimen_diameter_m",
                                              "specimen_height_m",
-                                             "smooth_min_s",
+                                             "smooth_min_width_log10c",
                                              "pressure_scale_Pa",
                                              "alpha_per_mm",
                                              "beta_per_mm",
@@ -760,11 +760,18 @@ fit::SynthRecipe load_synth_recipe(const std::string& path) {
   if (!node->is_table()) fail(*node, "'synth' must be a table");
   const toml::table& t = *node->as_table();
   TableReader r(t, "synth.", kSynthKeys);
+  // The old name, for which the nearest valid key would be times_s.
+  if (const toml::node* old = t.get("smooth_min_s")) {
+    fail(*old,
+         "synth.smooth_min_s is now synth.smooth_min_width_log10c (a width in log10 c, "
+         "not a time)");
+  }
   recipe.masses_kg = increasing_positive(r, t, "masses_kg", recipe.masses_kg);
   recipe.times_s = increasing_positive(r, t, "times_s", recipe.times_s);
   recipe.specimen_diameter_m = r.positive("specimen_diameter_m", recipe.specimen_diameter_m);
   recipe.specimen_height_m = r.positive("specimen_height_m", recipe.specimen_height_m);
-  recipe.smooth_min_s = r.positive("smooth_min_s", recipe.smooth_min_s);
+  recipe.smooth_min_width_log10c =
+      r.positive("smooth_min_width_log10c", recipe.smooth_min_width_log10c);
   recipe.pressure_scale_Pa = r.positive("pressure_scale_Pa", recipe.pressure_scale_Pa);
   recipe.alpha_per_mm = quadratic(r, t, "alpha_per_mm", recipe.alpha_per_mm);
   recipe.beta_per_mm = quadratic(r, t, "beta_per_mm", recipe.beta_per_mm);

@@ -21,7 +21,8 @@ TEST_CASE("synthetic: the quadratics pass through the docs/model.md anchors", "[
                             {61291.6, 0.09, -8.64, 3.92, -9.23}};
   for (const Anchor& a : anchors) {
     const TruthParameters t = truth_at(r, a.P);
-    // docs/model.md §4 and samples/synthetic.toml print the coefficients to 8 digits: the anchors hold to about 1e-7.
+    // docs/model.md §4 and samples/synthetic.toml print the coefficients to 8 digits: the anchors
+    // hold to about 1e-7.
     CHECK(t.alpha_per_mm == Approx(a.alpha).margin(1e-6));
     CHECK(t.gamma_a == Approx(a.gamma_a).margin(1e-6));
     CHECK(t.beta_per_mm == Approx(a.beta).margin(1e-6));
@@ -37,7 +38,7 @@ TEST_CASE("synthetic: the ODE truth matches the closed form of a single line", "
   r.alpha_per_mm = r.beta_per_mm = {0, 0, 2.0};
   r.gamma_a = r.gamma_b = {0, 0, -8.0};
   const double m = 3.2, P = pressure_Pa(m, r.specimen_diameter_m);
-  const double A = 1000 * P * std::pow(10.0, -8.0 - r.smooth_min_s * std::log10(2.0));
+  const double A = 1000 * P * std::pow(10.0, -8.0 - r.smooth_min_width_log10c * std::log10(2.0));
   const double b = 2.0 * std::log(10.0);
   const auto y = truth_settlement_mm(r, m);
   for (std::size_t i = 0; i < y.size(); ++i) {

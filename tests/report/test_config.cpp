@@ -369,3 +369,21 @@ TEST_CASE("config: every listed valid key is accepted", "[config]") {
     CHECK(listed.count(key) == 1);
   }
 }
+
+TEST_CASE("config: the synthetic recipe's smooth-minimum width is in log10 c, and says so",
+          "[config]") {
+  // The width is of log10 c, not a time: the key was smooth_min_s, and is refused now.
+  const std::string renamed =
+      write_config("recipe_width.toml", "[synth]\nsmooth_min_width_log10c = 0.08\n");
+  CHECK(wr::load_synth_recipe(renamed).smooth_min_width_log10c == 0.08);
+  const std::string old = write_config("recipe_old_width.toml", "[synth]\nsmooth_min_s = 0.08\n");
+  std::string error;
+  try {
+    wr::load_synth_recipe(old);
+  } catch (const wr::ConfigError& e) {
+    error = e.what();
+  }
+  CHECK(error == old +
+                     ":2: synth.smooth_min_s is now synth.smooth_min_width_log10c (a width in "
+                     "log10 c, not a time)");
+}
