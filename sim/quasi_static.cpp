@@ -200,6 +200,49 @@ class SteadyResponse {
   std::vector<double> tr_, ti_;  // T(k) / N
 };
 
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+// A step both integrators accepted: its length, how much longer the next may be (before
+// the cap of 5x), whether it was clipped to meet the next event, and what to say if it is
+// too short to advance t.
+struct Accepted {
+  double step, grow;
+  bool clipped;
+  const char* underflow;
+};
+
+// The bookkeeping of an accepted step, the same for both integrators: t advances (onto the
+// event exactly when clipped to it), `next` becomes H, the event's output is recorded (or a
+// watched change noted), and h becomes the next proposal; a clipped step, shortened only to
+// meet the event, says nothing about the step the error allows, so it keeps a longer h.
+void accept_step(const Model& model, Recorder& recorder, SteadyResponse& response,
+                 const Accepted& a, std::vector<double>& H, std::vector<double>& next, double& t,
+                 double& h, std::size_t& e, long long& steps) {
+  // A clipped step may be as short as the gap left before an event; any other this short
+  // would add nothing to t.
+  if (!a.clipped && !(a.step >= 1e-12 * std::max(1.0, t))) {
+    throw_unstable("quasi-static", t, steps, model, a.underflow);
+  }
+  t = a.clipped ? recorder.event_times()[e] : t + a.step;
+  H.swap(next);
+  ++steps;
+  if (a.clipped) {
+    if (!(max_abs(H) <= kAbsurd)) {
+      throw_unstable("quasi-static", t, steps, model, "non-finite or absurd heights");
+    }
+    recorder.record(e, H.data(), response(H.data()));
+    ++e;
+  } else if (recorder.watching()) {
+    recorder.watch(t, H.data());
+  }
+  const double longer = a.step * std::min(5.0, a.grow);
+  h = a.clipped ? std::max(h, longer) : longer;
+}
+
 // Above this many cells (the default grid) the implicit integrator is not used: on 128 cells
 // its Newton iteration, crossing the kink of max(0, F) at many crest cells, was measured
 // 50x slower per unit of road time, and its dense LU grows as n^3. A run whose explicit
@@ -239,11 +282,6 @@ void integrate_implicit(const Model& model, const SolverOptions& options, const 
         diag[j] = touching ? mu * (slope * F + 1.0) : 0.0;
       }
     }
-  };
-  auto max_abs = [n](const std::vector<double>& v) {
-    double m = 0;
-    for (int j = 0; j < n; ++j) m = std::max(m, std::fabs(v[j]));
-    return m;
   };
   // The residual of X = H + step f(X), each row divided by 1 + step |d f_j / d X_j| at H.
   auto residual = [&](const std::vector<double>& Xp, double step, std::vector<double>& out) {
@@ -321,23 +359,9 @@ void integrate_implicit(const Model& model, const SolverOptions& options, const 
       err /= options.rtol * std::max({max_abs(H), max_abs(X), 1e-300});
     }
     if (err <= 1.0) {
-      if (!clipped && !(step >= 1e-12 * std::max(1.0, t))) {
-        throw_unstable("quasi-static", t, steps, model, "step size underflow (implicit)");
-      }
-      t = clipped ? events[e] : t + step;
-      H.swap(X);
-      ++steps;
-      if (clipped) {
-        if (!(max_abs(H) <= kAbsurd)) {
-          throw_unstable("quasi-static", t, steps, model, "non-finite or absurd heights");
-        }
-        recorder.record(e, H.data(), response(H.data()));
-        ++e;
-      } else if (recorder.watching()) {
-        recorder.watch(t, H.data());
-      }
       const double grow = err > 0 ? 0.9 / std::sqrt(err) : 5.0;
-      h = clipped ? std::max(h, step * std::min(5.0, grow)) : step * std::min(5.0, grow);
+      accept_step(model, recorder, response,
+                  {step, grow, clipped, "step size underflow (implicit)"}, H, X, t, h, e, steps);
     } else {
       h = step * (std::isfinite(err) ? std::max(0.2, 0.9 / std::sqrt(err)) : 0.25);
       if (h < 1e-12 * std::max(1.0, t)) {
@@ -389,11 +413,6 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
   }
 
   const double rtol = options.rtol;
-  auto max_abs = [n](const std::vector<double>& v) {
-    double m = 0;
-    for (int j = 0; j < n; ++j) m = std::max(m, std::fabs(v[j]));
-    return m;
-  };
   const double T = recorder.event_times().back();
   // A flat road (h0 = 0) has no height scale: without a floor the first step would be 0 and
   // every later one too (0 * growth), an endless loop. One vertical unit is the model's scale.
@@ -446,27 +465,10 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
     }
     err /= rtol * std::max({max_abs(H), max_abs(Hn), 1e-300});
     if (err <= 1.0) {
-      // A clipped step may be as short as the gap left before an event; any other this
-      // short would add nothing to t.
-      if (!clipped && !(step >= 1e-12 * std::max(1.0, t))) {
-        throw_unstable("quasi-static", t, steps, model, "step size underflow");
-      }
-      t = clipped ? events[e] : t + step;
-      H.swap(Hn);
-      k1.swap(k7);
-      ++steps;
-      if (clipped) {
-        if (!(max_abs(H) <= kAbsurd)) {
-          throw_unstable("quasi-static", t, steps, model, "non-finite or absurd heights");
-        }
-        recorder.record(e, H.data(), response(H.data()));
-        ++e;
-      } else if (recorder.watching()) {
-        recorder.watch(t, H.data());
-      }
       const double grow = err > 0 ? 0.9 * std::pow(err, -0.2) : 5.0;
-      // A clipped step says nothing about the step the error allows: keep the proposal.
-      h = clipped ? std::max(h, step * std::min(5.0, grow)) : step * std::min(5.0, grow);
+      accept_step(model, recorder, response, {step, grow, clipped, "step size underflow"}, H, Hn, t,
+                  h, e, steps);
+      k1.swap(k7);  // first same as last
     } else {
       const double shrink = std::isfinite(err) ? std::max(0.2, 0.9 * std::pow(err, -0.2)) : 0.2;
       h = step * shrink;
