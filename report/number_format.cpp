@@ -83,4 +83,23 @@ std::string uncertainty(double sigma) {
   return r.exponent == 0 ? r.sigma : r.sigma + times_ten_to(r.exponent);
 }
 
+std::string table_number(double value) {
+  if (!std::isfinite(value)) return "n/a";
+  return formatted("%.4g", value);
+}
+
+std::string formatted(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+std::string prose_number(double value, const char* mantissa_format) {
+  if (!std::isfinite(value) || value == 0) return formatted(mantissa_format, value);
+  const double magnitude = std::fabs(value);
+  if (magnitude >= 0.1 && magnitude < 1000) return formatted(mantissa_format, value);
+  const int exponent = static_cast<int>(std::floor(std::log10(magnitude)));
+  return formatted(mantissa_format, value / std::pow(10.0, exponent)) + times_ten_to(exponent);
+}
+
 }  // namespace washboard::report

@@ -22,4 +22,15 @@ std::string with_uncertainty(double value, double sigma);
 // An uncertainty alone, to two significant digits ("0.0013", "19", "1.2·10⁻⁸").
 std::string uncertainty(double sigma);
 
+// Numbers as the tables print them (4 significant digits; "n/a" when not finite), so tests
+// can compare a table cell with the value in a JSON file.
+std::string table_number(double value);
+
+// One number through a printf format ("%g", "%.2f").
+std::string formatted(const char* format, double value);
+
+// A number in prose with its power of ten written out: 2·10⁻³, 1.5·10⁴, 0.7 (the mantissa
+// through `mantissa_format`; no power of ten between 0.1 and 1000).
+std::string prose_number(double value, const char* mantissa_format = "%g");
+
 }  // namespace washboard::report

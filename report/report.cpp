@@ -17,8 +17,9 @@
 
 #include "report/budget.h"
 #include "report/output_files.h"
+#include "report/page.h"
 #include "report/parallel.h"
-#include "report/report_page.h"
+#include "report/pipeline.h"
 #include "report/sha256.h"
 #include "report/stage_cache.h"
 #include "report/version.h"
@@ -94,9 +95,10 @@ std::string law_name(const Config& config) {
 }
 
 // The fit stage. Not cached: with 200 Monte-Carlo re-fits it takes under a second.
-void stage_fit(ReportData& data) {
-  const Config& c = data.config;
+void stage_fit(ReportData& data, const Config& c) {
   data.data_file = c.fit.data_file;
+  data.data_name = c.fit.data_file.empty() ? std::string(kBuiltinDataName)
+                                           : fs::path(c.fit.data_file).filename().string();
   // Read once (the data may come through a FIFO): the same bytes are fitted and hashed.
   const std::string text = consolidation_text(c.fit.data_file);
   data.fit = compute_fit(c, parse_consolidation_data(text, c.fit.data_file));
@@ -124,8 +126,7 @@ void run_recorded(CaseRun& run, const Config& config, const StageCache& cache) {
   }
 }
 
-void stage_cases(ReportData& data, const StageCache& cache, int jobs) {
-  const Config& config = data.config;
+void stage_cases(ReportData& data, const Config& config, const StageCache& cache, int jobs) {
   const sim::SoftnessLaw law = vehicle_softness(config);
   for (const sim::Case& c : config.cases) {
     data.cases.push_back({c.name, law_name(config), law, config.solver, c, {}, false});
@@ -162,8 +163,7 @@ void stage_cases(ReportData& data, const StageCache& cache, int jobs) {
 }
 
 // The linear-theory check: constant softness, tiny amplitude; both solvers against sigma.
-void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
-  const Config& config = data.config;
+void stage_checks(ReportData& data, const Config& config, const StageCache& cache, int jobs) {
   Config linear_config = config;
   linear_config.road.initial_amplitude_m = 1e-5;  // the tyre never leaves the road
   // mu = 2e-3: a few times the paper's, so that a short run shows the rate.
@@ -173,6 +173,8 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
   const sim::SoftnessLaw constant{0.0, 0.0, std::log10(c), std::log10(c)};
   const double damping = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
   const std::vector<double> wavenumbers = {0.35, 0.5, 0.65, 0.8, 0.9, 1.1, 1.3, 1.6};
+  const int cells = 64;
+  data.linear_design = {mu, c, linear_config.road.initial_amplitude_m, damping, cells};
   struct Pending {
     LinearCheck row;
     CaseRun mac, quasi;
@@ -188,7 +190,7 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
     p.row.wavenumber = wavenumbers[i];
     p.row.analytic_per_s = sim::linear_growth_rate_per_s(config.vehicle, c, lambda, damping);
     sim::SolverOptions solver = config.solver;
-    solver.cells = 64;
+    solver.cells = cells;
     solver.outputs = 40;
     solver.rtol = 1e-9;
     solver.duration_s = 2.0 / std::fabs(p.row.analytic_per_s);  // ln G changes by 2
@@ -247,18 +249,28 @@ void stage_checks(ReportData& data, const StageCache& cache, int jobs) {
   }
 }
 
-void stage_sweeps(ReportData& data, const ReportOptions& options, const std::string& cache_dir) {
+// A sweep's cells and data files as the report keeps them.
+PhaseMap phase_map(const Config& config, const SweepOutcome& s) {
+  PhaseMap map{s.parameters, s.axis_values,        {},
+               s.result,     phase_csv(config, s), phase_json(config, s)};
+  for (const SweepAxis& axis : config.sweep.axes) map.spacing.push_back(axis.spacing);
+  return map;
+}
+
+void stage_sweeps(ReportData& data, const Config& config, const ReportOptions& options,
+                  const std::string& cache_dir) {
   SweepRunOptions sweep;
   sweep.jobs = options.jobs;
   sweep.use_cache = !cache_dir.empty();  // off too when it cannot be written
   sweep.cache_dir = cache_dir.empty() ? "" : (fs::path(cache_dir) / "cells").string();
   sweep.progress = options.progress;
-  Config height = data.config;
+  // Each map is labelled with the reading it was computed with, whatever the configuration's.
+  Config height = config;
   height.road.softness_argument = sim::SoftnessArgument::kHeight;
-  Config settlement = data.config;
+  Config settlement = config;
   settlement.road.softness_argument = sim::SoftnessArgument::kSettlement;
-  data.sweep_height = compute_sweep(height, sweep, options.out_dir);
-  data.sweep_settlement = compute_sweep(settlement, sweep, options.out_dir);
+  data.sweep_height = phase_map(height, compute_sweep(height, sweep, options.out_dir));
+  data.sweep_settlement = phase_map(settlement, compute_sweep(settlement, sweep, options.out_dir));
 }
 
 }  // namespace
@@ -287,26 +299,29 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   const StageCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
 
   ReportData data;
-  data.config = config;
+  data.settings = {config.vehicle,        config.road,        config.solver,
+                   config.sweep.method,   config.fit.options, config.source_file,
+                   config.effective_toml, config.sha256};
   Stages stages(options.quiet);
   stages.begin("fit");
-  stage_fit(data);
+  stage_fit(data, config);
   stages.end(data);
   stages.begin("cases");
-  stage_cases(data, cache, jobs);
+  stage_cases(data, config, cache, jobs);
   stages.end(data);
   stages.begin("sweeps");
-  stage_sweeps(data, options, cache_dir);
+  stage_sweeps(data, config, options, cache_dir);
   stages.end(data);
   stages.begin("checks");
-  stage_checks(data, cache, jobs);
+  stage_checks(data, config, cache, jobs);
   stages.end(data);
 
   stages.begin("figures and page");
   data.provenance = collect_provenance();
   const std::string staging = make_staging_directory(target);
   try {
-    write_report_files(data, options, staging, seconds_since(start));
+    write_report_files(data, {options.single_file, throw_if_interrupted}, staging,
+                       seconds_since(start));
     write_report_marker(staging);
     stages.end(data);
     throw_if_interrupted();  // the last moment the previous report can still be kept

@@ -11,14 +11,9 @@
 #pragma once
 
 #include <string>
-#include <utility>
-#include <vector>
 
-#include "fit/fit.h"
 #include "report/config.h"
-#include "report/pipeline.h"
-#include "report/provenance.h"
-#include "sim/solver.h"
+#include "report/facts.h"
 
 namespace washboard::report {
 
@@ -30,60 +25,6 @@ struct ReportOptions {
   bool single_file = false;  // index.html with the figures embedded as data URIs
   bool use_cache = true;
   std::string cache_dir;  // default: .washboard-cache beside out_dir
-};
-
-// How one of the report's own runs or checks ended. Only what the configuration asks for
-// (its cases with its solver and law; the fit method its softness law comes from) sinks
-// the report; any other run or check that fails is recorded, with its message, on the
-// page and in summary.json ("status": "ok" or "failed", "message").
-struct Outcome {
-  bool failed = false;
-  std::string message;  // why it failed; empty when it did not
-  const char* status() const { return failed ? "failed" : "ok"; }
-};
-
-// One road-model run the report shows.
-struct CaseRun {
-  std::string name;  // the case's name
-  std::string law;   // which softness law: "Table 1", "custom", "fit: paper", ...
-  sim::SoftnessLaw softness;
-  sim::SolverOptions solver;
-  sim::Case c;
-  sim::CaseResult result;
-  bool from_cache = false;
-  Outcome outcome;  // a failed run has no result
-};
-
-// Linear theory (docs/model.md §2.6): measured against analytic growth rates, per (lambda, b).
-struct LinearCheck {
-  double wavelength_m = 0, damping_kg_s = 0, wavenumber = 0;
-  double analytic_per_s = 0, maccormack_per_s = 0, quasi_static_per_s = 0;
-  Outcome outcome;  // failed: a run failed, its measured rate is NaN
-};
-
-// The appendix scheme run on the first case: it must blow up, and when it did.
-struct HeunCheck {
-  bool blew_up = false;
-  std::string message;
-  double duration_s = 0;  // how long it was asked to run
-  Outcome outcome;        // failed: it could not be run (blowing up is its expected end)
-};
-
-// Everything the report computed, before it is drawn.
-struct ReportData {
-  Config config;
-  Provenance provenance;
-  std::string data_file;    // empty: the built-in synthetic data (kBuiltinDataName)
-  std::string data_sha256;  // of the bytes fitted
-  fit::FitReport fit;
-  std::string fit_json;
-  std::vector<CaseRun> cases;         // [[case]] with the configured solver and law
-  std::vector<CaseRun> cases_quasi;   // the same with quasi-static (agreement)
-  std::vector<CaseRun> cases_fitted;  // the same with each fit method's vehicle law
-  SweepOutcome sweep_height, sweep_settlement;
-  std::vector<LinearCheck> linear;
-  HeunCheck heun;
-  std::vector<std::pair<std::string, double>> timings;  // stage → seconds
 };
 
 // Builds the report; returns the directory written. Throws like the pipeline functions.

@@ -14,7 +14,6 @@
 #include "reduced_report.h"
 #include "render/image.h"
 #include "report/number_format.h"
-#include "report/report_page.h"
 #include "run_washboard.h"
 
 using washboard::testing::count_lines;

@@ -1,0 +1,113 @@
+// The report's facts: what was run and measured, as plain structs, before anything is drawn
+// or said about it. The figures (figure_data.h), the findings (findings.h), summary.json
+// (summary_json.h) and the page (page.h) are each a function of these and nothing else.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fit/fit.h"
+#include "report/provenance.h"
+#include "sim/parameters.h"
+#include "sim/solver.h"
+#include "sim/sweep.h"
+
+namespace washboard::report {
+
+// How one of the report's own runs or checks ended. Only what the configuration asks for
+// (its cases with its solver and law; the fit method its softness law comes from) sinks
+// the report; any other run or check that fails is recorded, with its message, on the
+// page and in summary.json ("status": "ok" or "failed", "message").
+struct Outcome {
+  bool failed = false;
+  std::string message;  // why it failed; empty when it did not
+  const char* status() const { return failed ? "failed" : "ok"; }
+};
+
+// One road-model run the report shows.
+struct CaseRun {
+  std::string name;  // the case's name
+  std::string law;   // which softness law: "Table 1", "custom", "fit: paper", ...
+  sim::SoftnessLaw softness;
+  sim::SolverOptions solver;
+  sim::Case c;
+  sim::CaseResult result;
+  bool from_cache = false;
+  Outcome outcome;  // a failed run has no result
+};
+
+// How the linear-theory check (docs/model.md §2.6) was set up: constant softness c (the
+// dimensionless mu = c M w0 / S), a small initial amplitude, the MacCormack grid, the damping.
+struct LinearDesign {
+  double mu = 0, c_m_per_Pa_s = 0, initial_amplitude_m = 0, damping_kg_s = 0;
+  int cells = 0;
+};
+
+// Linear theory: measured against analytic growth rates, per (lambda, b).
+struct LinearCheck {
+  double wavelength_m = 0, damping_kg_s = 0, wavenumber = 0;
+  double analytic_per_s = 0, maccormack_per_s = 0, quasi_static_per_s = 0;
+  Outcome outcome;  // failed: a run failed, its measured rate is NaN
+};
+
+// The appendix scheme run on the first case: it must blow up, and when it did.
+struct HeunCheck {
+  bool blew_up = false;
+  std::string message;
+  double duration_s = 0;  // how long it was asked to run
+  Outcome outcome;        // failed: it could not be run (blowing up is its expected end)
+};
+
+// One sweep of the phase diagram, with the text of its data files.
+struct PhaseMap {
+  std::vector<std::string> parameters;  // axis names, in axis order
+  std::vector<std::vector<double>> axis_values;
+  std::vector<std::string> spacing;  // per axis: "linear", "log" or "values"
+  sim::SweepResult result;
+  std::string csv, json;  // data/phase*.csv and phase.json, as the sweep command writes them
+};
+
+// The settings the page states, from the configuration.
+struct Settings {
+  sim::Vehicle vehicle;
+  sim::Road road;
+  sim::SolverOptions solver;
+  sim::Method sweep_method = sim::Method::kQuasiStatic;
+  fit::FitOptions fit;
+  std::string source_file;  // the configuration file; empty: the built-in defaults
+  std::string effective_toml, sha256;
+};
+
+// Everything the report computed, before it is drawn.
+struct ReportData {
+  Settings settings;
+  Provenance provenance;
+  std::string data_file;    // empty: the built-in synthetic data
+  std::string data_name;    // as the page names the data set
+  std::string data_sha256;  // of the bytes fitted
+  fit::FitReport fit;
+  std::string fit_json;
+  std::vector<CaseRun> cases;         // [[case]] with the configured solver and law
+  std::vector<CaseRun> cases_quasi;   // the same with quasi-static (agreement)
+  std::vector<CaseRun> cases_fitted;  // the same with each fit method's vehicle law
+  PhaseMap sweep_height, sweep_settlement;
+  LinearDesign linear_design;
+  std::vector<LinearCheck> linear;
+  HeunCheck heun;
+  std::vector<std::pair<std::string, double>> timings;  // stage → seconds
+};
+
+// Read off the facts, for the figures, findings and tables alike.
+const fit::MethodResult& paper_method(const ReportData& d);
+const char* reading_name(sim::SoftnessArgument a);  // "height", "settlement"
+// Index k = 0..4 of the vehicle parameters alpha, beta, gamma_a, gamma_b, dHc_mm.
+const fit::Estimate& param_of(const fit::VehicleEstimate& v, int k);
+double truth_of(const fit::TruthParameters& t, int k);
+double table1(int k);  // Table 1 of the paper; its dHc where the two lines cross
+extern const char* const kVehicleParams[5];  // "α [1/mm]", ...
+extern const char* const kVehicleKeys[5];    // "alpha", ...
+// "N corrugated, N flattened, N marginal"
+std::string phase_counts(const PhaseMap& s);
+
+}  // namespace washboard::report

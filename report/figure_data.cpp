@@ -1,0 +1,357 @@
+#include "report/figure_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "render/figures.h"
+#include "report/number_format.h"
+#include "sim/linear_theory.h"
+
+namespace washboard::report {
+namespace {
+
+std::string fmt(const char* format, double v) {
+  return formatted(format, v);
+}
+
+std::string minutes_label(double t_s) {
+  if (t_s == 0) return "t = 0";
+  if (t_s < 60) return "t = " + fmt("%g", t_s) + " s";
+  if (t_s < 3600 || std::fmod(t_s, 3600) != 0) return "t = " + fmt("%g", t_s / 60) + " min";
+  return "t = " + fmt("%g", t_s / 3600) + " h";
+}
+
+std::string mass_label(double m) {
+  return "M = " + fmt("%g", m) + " kg";
+}
+
+// A figure drawn from `data` by `builder` at `size` when the page asks for it.
+template <class Data, class Builder>
+std::function<render::Image()> drawn_by(Builder builder, Data data, render::FigureSize size) {
+  return [builder, data = std::move(data), size] { return builder(data, size).render(); };
+}
+
+void consolidation_figures(const ReportData& d, std::vector<FigureSpec>& out) {
+  const fit::MethodResult& paper = paper_method(d);
+  render::ConsolidationData curves;
+  for (const fit::LoadResult& load : paper.loads) {
+    render::XYSeries s{mass_label(load.mass_kg), {}, {}};
+    for (const fit::Reading& r : load.readings) {
+      s.x.push_back(r.time_s);
+      s.y.push_back(r.settlement_mm);
+    }
+    curves.loads.push_back(std::move(s));
+  }
+  out.push_back(
+      {"3", "fig3", "figures/fig03_consolidation.png",
+       "Consolidation curves: settlement δH [mm] of the " +
+           fmt("%g", 1e3 * d.fit.specimen_height_m) +
+           " mm specimen against elapsed time t [s] (log scale), one curve per load on the " +
+           fmt("%g", 1e3 * d.fit.specimen_diameter_m) + " mm specimen (" + d.data_name +
+           "). As paper Fig. 3.",
+       "Settlement against log time for each load", "consolidation",
+       drawn_by(render::consolidation_figure, std::move(curves), {1200, 900})});
+
+  render::SoftnessData soft;
+  for (const fit::LoadResult& load : paper.loads) {
+    render::XYSeries s{mass_label(load.mass_kg), {}, {}};
+    for (const fit::SoftnessPoint& p : load.points) {
+      s.x.push_back(p.dH_mid_mm);
+      s.y.push_back(p.c_m_per_Pa_s);
+    }
+    soft.loads.push_back(std::move(s));
+  }
+  // The heaviest load's two asymptotes (dotted), as the paper draws them.
+  const fit::LoadResult* heaviest = nullptr;
+  for (const fit::LoadResult& load : paper.loads) {
+    if (!heaviest || load.mass_kg > heaviest->mass_kg) heaviest = &load;
+  }
+  std::string heaviest_note;
+  if (heaviest && std::isfinite(heaviest->right.slope) && std::isfinite(heaviest->left.slope)) {
+    const double dHc = heaviest->dHc_mm.value;
+    soft.fitted.push_back({"asymptotes, " + mass_label(heaviest->mass_kg), heaviest->right.slope,
+                           heaviest->right.intercept,
+                           std::isfinite(dHc) ? dHc : heaviest->right.dH_min_mm, 0.0});
+    soft.fitted.push_back({"", heaviest->left.slope, heaviest->left.intercept,
+                           heaviest->left.dH_min_mm - 0.3,
+                           std::isfinite(dHc) ? dHc : heaviest->left.dH_max_mm});
+    heaviest_note = " Dotted: the two asymptotes of the " + fmt("%g", heaviest->mass_kg) +
+                    " kg data, crossing at δH_c = " + table_number(dHc) + " mm.";
+  }
+  const fit::VehicleEstimate& v = paper.vehicle;
+  if (std::isfinite(v.dHc_mm.value)) {
+    soft.vehicle.push_back(
+        {"vehicle (paper method)", v.alpha.value, v.gamma_a.value, v.dHc_mm.value, 0.0});
+    soft.vehicle.push_back(
+        {"", v.beta.value, v.gamma_b.value, v.dHc_mm.value - 1.0, v.dHc_mm.value});
+  }
+  out.push_back(
+      {"5", "fig5", "figures/fig05_softness.png",
+       "Softness coefficient c = −(1/P) dH/dt [m Pa⁻¹ s⁻¹] against settlement δH [mm], log "
+       "scale, one point per reading interval." +
+           heaviest_note +
+           " Dashed: the vehicle asymptotes at P_v = " + fmt("%.0f", v.pressure_Pa) +
+           " Pa from the paper method's quadratic P-laws. As paper "
+           "Fig. 5.",
+       "Softness coefficient against settlement, with asymptotes", "consolidation",
+       drawn_by(render::softness_figure, std::move(soft), {1200, 900})});
+
+  render::PLawData laws;
+  laws.x_label = "P [kPa]";
+  const char* labels[4] = {"\\alpha [mm^{-1}]", "\\beta [mm^{-1}]", "\\gamma_a", "\\gamma_b"};
+  const double p_max = 1.1 * v.pressure_Pa;
+  for (int k = 0; k < 4; ++k) {
+    render::PLawPanel panel;
+    panel.y_label = labels[k];
+    for (const fit::LoadResult& load : paper.loads) {
+      const fit::Estimate& e = k == 0   ? load.alpha
+                               : k == 1 ? load.beta
+                               : k == 2 ? load.gamma_a
+                                        : load.gamma_b;
+      panel.p.push_back(load.pressure_Pa / 1e3);
+      panel.value.push_back(e.value);
+      panel.sigma.push_back(e.sigma.value_or(0.0));
+      panel.excluded.push_back(load.excluded);
+    }
+    if (k < static_cast<int>(paper.plaws.size())) {
+      // The law and its ±1σ band from the law's own coefficients and covariance (fit has no
+      // public function that evaluates one law at a pressure).
+      const fit::PressureLaw& law = paper.plaws[k];
+      for (int i = 0; i <= 100; ++i) {
+        const double P = p_max * i / 100.0;
+        const double g[3] = {1.0, P, P * P};
+        double value = 0, var = 0;
+        for (int a = 0; a < 3; ++a) {
+          value += law.coefficients_P[a] * g[a];
+          if (law.covariance_P) {
+            for (int b = 0; b < 3; ++b) var += g[a] * (*law.covariance_P)[a][b] * g[b];
+          }
+        }
+        panel.fit_p.push_back(P / 1e3);
+        panel.fit_value.push_back(value);
+        if (law.covariance_P) {
+          panel.fit_lo.push_back(value - std::sqrt(std::max(0.0, var)));
+          panel.fit_hi.push_back(value + std::sqrt(std::max(0.0, var)));
+        }
+      }
+    }
+    const fit::Estimate& e = param_of(v, k);
+    panel.vehicle_p = v.pressure_Pa / 1e3;
+    panel.vehicle_value = e.value;
+    panel.vehicle_sigma = e.sigma.value_or(0.0);
+    laws.panels.push_back(std::move(panel));
+  }
+  std::string excluded;
+  for (double m : d.settings.fit.exclude_masses_kg)
+    excluded += (excluded.empty() ? "" : ", ") + fmt("%g", m) + " kg";
+  out.push_back(
+      {"6", "fig6", "figures/fig06_plaws.png",
+       "Pressure dependence of the asymptote parameters (a) α [1/mm], (b) β [1/mm], (c) γ_a, "
+       "(d) γ_b against P [kPa], paper method: per-load estimates ± 1σ, the quadratic fit "
+       "weighted by those σ with its ±1σ band" +
+           (excluded.empty() ? "" : ", the excluded load (" + excluded + ") open") +
+           ", and the value at the vehicle pressure P_v = " + fmt("%.1f", v.pressure_Pa / 1e3) +
+           " kPa with its delta-method σ. As paper Fig. 6.",
+       "Four panels of fitted parameters against pressure with quadratic fits", "consolidation",
+       drawn_by(render::plaw_figure, std::move(laws), {1400, 1050})});
+}
+
+bool sweep_is_lambda_b(const PhaseMap& s) {
+  return s.parameters.size() == 2 && s.parameters[0] == "wavelength_m" &&
+         s.parameters[1] == "damping_kg_s";
+}
+
+int phase_index(sim::Phase p) {
+  return p == sim::Phase::kCorrugated ? 0 : p == sim::Phase::kFlattened ? 1 : 2;
+}
+
+// "λ = 0.4–2 m" with " (log)" when the axis is log-spaced.
+std::string axis_range(const PhaseMap& s, int axis, const char* symbol, const char* unit) {
+  const std::vector<double>& v = s.axis_values[axis];
+  const bool log = axis < static_cast<int>(s.spacing.size()) && s.spacing[axis] == "log";
+  return std::string(symbol) + " = " + fmt("%g", v.front()) + "–" + fmt("%g", v.back()) + " " +
+         unit + (log ? " (log)" : "");
+}
+
+void phase_figures(const ReportData& d, std::vector<FigureSpec>& out) {
+  const struct {
+    const PhaseMap* sweep;
+    const char* number;
+    const char* id;
+    const char* file;
+    const char* reading;
+  } diagrams[] = {{&d.sweep_height, "8a", "fig8a", "figures/fig08a_phase_height.png",
+                   "height H (the appendix's μ(H_j, P))"},
+                  {&d.sweep_settlement, "8b", "fig8b", "figures/fig08b_phase_settlement.png",
+                   "settlement H − H0 (the main text's c(δH, P))"}};
+  for (const auto& diagram : diagrams) {
+    const PhaseMap& s = *diagram.sweep;
+    if (!sweep_is_lambda_b(s)) continue;
+    render::PhaseData phase;
+    phase.y_centres = s.axis_values[0];
+    phase.x_centres = s.axis_values[1];
+    for (const sim::SweepCell& cell : s.result.cells) {
+      phase.category.push_back(phase_index(cell.phase));
+    }
+    for (const CaseRun& run : d.cases) {
+      phase.marks.push_back({run.c.damping_kg_s, run.c.wavelength_m, run.name});
+    }
+    out.push_back(
+        {diagram.number, diagram.id, diagram.file,
+         std::string("Phase diagram in the λ–b plane with c's argument read as the ") +
+             diagram.reading + ": " + std::to_string(s.axis_values[0].size()) + " × " +
+             std::to_string(s.axis_values[1].size()) + " runs of " +
+             fmt("%g", d.settings.solver.duration_s) + " s (" +
+             sim::to_string(d.settings.sweep_method) + "), " + axis_range(s, 0, "λ", "m") + ", " +
+             axis_range(s, 1, "b", "kg/s") +
+             ". Each cell is corrugated (G(t) never decreases), flattened (never increases) or "
+             "marginal, by the rule of docs/model.md §2.4 d; phase.csv has each cell's growth "
+             "ratio G(T)/G(0). Marked: the report's cases. As paper Fig. 8.",
+         std::string("Phase diagram, wavelength against damping, ") + diagram.reading, "phase",
+         drawn_by(render::phase_figure, std::move(phase), {1000, 900})});
+  }
+}
+
+void profile_figures(const ReportData& d, std::vector<FigureSpec>& out, int& next_number) {
+  for (const CaseRun& run : d.cases) {
+    if (run.result.snapshots.empty()) continue;
+    render::ProfileData profile;
+    for (const sim::Snapshot& s : run.result.snapshots) {
+      render::ProfileSnapshot p;
+      p.title = minutes_label(s.t_s);
+      p.x = s.x_m;
+      for (double h : s.H_m) p.h.push_back(h * 1e3);
+      for (double z : s.Z_m) p.z.push_back(z * 1e3);
+      profile.snapshots.push_back(std::move(p));
+    }
+    // The paper's two cases keep the paper's numbers; others follow ours.
+    const int number = run.name == "fig9" ? 9 : run.name == "fig10" ? 10 : next_number++;
+    const std::string n = std::to_string(number);
+    out.push_back(
+        {n, "fig" + n,
+         "figures/fig" + std::string(number < 10 ? "0" : "") + n + "_profiles_" + run.name + ".png",
+         "Case \"" + run.name +
+             "\": road surface H(x) (solid) and the vehicle's trajectory Z(x) (dashed) [mm] "
+             "over one wavelength λ = " +
+             fmt("%g", run.c.wavelength_m) + " m at the times shown; b = " +
+             fmt("%g", run.c.damping_kg_s) + " kg/s, " + run.law + " softness, " +
+             sim::to_string(run.solver.method) + ", " + std::to_string(run.solver.cells) +
+             " cells. Phase: " + sim::to_string(run.result.phase) +
+             " (G(T)/G(0) = " + table_number(run.result.growth_ratio) + ")." +
+             (run.name == "fig9"    ? " As paper Fig. 9."
+              : run.name == "fig10" ? " As paper Fig. 10."
+                                    : ""),
+         "Road and vehicle profiles at several times for case " + run.name, "profiles",
+         drawn_by(render::profile_figure, std::move(profile), {1400, 1050})});
+  }
+}
+
+void amplitude_figure(const ReportData& d, std::vector<FigureSpec>& out, int& next_number) {
+  render::AmplitudeData amplitude;
+  amplitude.y_label = "G(t) [mm]";
+  for (const auto* list : {&d.cases, &d.cases_quasi}) {
+    for (const CaseRun& run : *list) {
+      if (run.outcome.failed) continue;
+      render::XYSeries s{
+          run.name + " (" + sim::to_string(run.solver.method) + ")", run.result.t_s, {}};
+      for (double g : run.result.amplitude_m) s.y.push_back(g * 1e3);
+      amplitude.series.push_back(std::move(s));
+    }
+  }
+  const std::string n = std::to_string(next_number++);
+  out.push_back({n, "fig" + n, "figures/fig" + n + "_amplitude.png",
+                 "Corrugation amplitude G(t) = max H − min H [mm] (log scale) against road time "
+                 "t [s] for each case, with the configured solver (" +
+                     std::string(sim::to_string(d.settings.solver.method)) +
+                     ") and with quasi-static.",
+                 "Amplitude against time for each case and solver", "checks",
+                 drawn_by(render::amplitude_figure, std::move(amplitude), {1200, 900})});
+}
+
+void solver_comparison_figure(const ReportData& d, std::vector<FigureSpec>& out, int& next_number) {
+  if (d.cases.empty() || d.cases_quasi.empty() || d.cases_quasi.front().outcome.failed) return;
+  const CaseRun& a = d.cases.front();
+  const CaseRun& b = d.cases_quasi.front();
+  render::SolverComparisonData cmp;
+  cmp.x = a.result.t_s;
+  for (double g : a.result.amplitude_m) cmp.a.push_back(g * 1e3);
+  for (double g : b.result.amplitude_m) cmp.b.push_back(g * 1e3);
+  cmp.a_label = sim::to_string(a.solver.method);
+  cmp.b_label = sim::to_string(b.solver.method);
+  cmp.x_label = "t [s]";
+  cmp.y_label = "G(t) [mm]";
+  const std::string n = std::to_string(next_number++);
+  const std::string caption =
+      "Solver comparison on case \"" + a.name + "\" (λ = " + fmt("%g", a.c.wavelength_m) +
+      " m, b = " + fmt("%g", a.c.damping_kg_s) + " kg/s): G(t) [mm] from " + cmp.a_label + " and " +
+      cmp.b_label + ", and their difference relative to the largest G.";
+  out.push_back({n, "fig" + n, "figures/fig" + n + "_solver_comparison.png", caption,
+                 "Amplitude from two solvers and their relative difference", "checks",
+                 drawn_by(render::solver_comparison_figure, std::move(cmp), {1200, 1000})});
+}
+
+void linear_theory_figure(const ReportData& d, std::vector<FigureSpec>& out, int& next_number) {
+  const LinearDesign& design = d.linear_design;
+  render::ComparisonData lin;
+  lin.measured.label = "maccormack, " + std::to_string(design.cells) + " cells";
+  lin.analytic.label = "linear theory σ(k)";
+  for (const LinearCheck& row : d.linear) {
+    if (!std::isfinite(row.maccormack_per_s)) continue;
+    lin.measured.x.push_back(row.wavenumber);
+    lin.measured.y.push_back(row.maccormack_per_s);
+  }
+  const sim::Vehicle& vehicle = d.settings.vehicle;
+  const double lambda_k1_m = 2 * std::numbers::pi * vehicle.speed_m_s / vehicle.omega0_rad_s;
+  if (!d.linear.empty()) {
+    for (int i = 0; i <= 200; ++i) {
+      const double k = 0.3 + 1.4 * i / 200.0;
+      lin.analytic.x.push_back(k);
+      lin.analytic.y.push_back(sim::linear_growth_rate_per_s(vehicle, design.c_m_per_Pa_s,
+                                                             lambda_k1_m / k, design.damping_kg_s));
+    }
+  }
+  lin.x_label = "wavenumber k = 2\\pi v / (\\lambda \\omega_0)";
+  lin.y_label = "growth rate \\sigma [s^{-1}]";
+  const std::string n = std::to_string(next_number++);
+  out.push_back(
+      {n, "fig" + n, "figures/fig" + n + "_linear_theory.png",
+       "Linear theory check: growth rate of G [1/s] with constant softness (α = β = 0, μ = " +
+           prose_number(design.mu) + ") and h0 = " + fmt("%g", 1e6 * design.initial_amplitude_m) +
+           " μm, measured from runs of the full MacCormack scheme (points), against the "
+           "analytic σ(k) of docs/model.md §2.6 (line), at b = " +
+           fmt("%g", design.damping_kg_s) +
+           " kg/s. k < 1 (λ > 2πv/ω0 = " + fmt("%.3f", lambda_k1_m) + " m) grows, k > 1 decays.",
+       "Measured growth rates against linear theory", "checks",
+       drawn_by(render::comparison_figure, std::move(lin), {1200, 900})});
+}
+
+}  // namespace
+
+std::vector<FigureSpec> report_figures(const ReportData& d) {
+  std::vector<FigureSpec> out;
+  consolidation_figures(d, out);
+  phase_figures(d, out);
+  int next_number = 11;
+  profile_figures(d, out, next_number);
+  amplitude_figure(d, out, next_number);
+  solver_comparison_figure(d, out, next_number);
+  linear_theory_figure(d, out, next_number);
+  out.push_back({"7", "fig7", "figures/fig07_spring_mass.png",
+                 "The effective spring model: a vehicle of mass M on a spring of eigenfrequency "
+                 "ω0 with damping b, travelling at v over the road surface H(x, t); Z is the "
+                 "height of the mass. As paper Fig. 7(b).",
+                 "Sketch of the spring-mass model of the vehicle", "road", [] {
+                   return render::spring_mass_sketch({1000, 750});
+                 }});
+  return out;
+}
+
+std::string figure_number(const std::vector<FigureSpec>& figures, const std::string& file_part) {
+  for (const FigureSpec& e : figures) {
+    if (e.file.find(file_part) != std::string::npos) return e.number;
+  }
+  return "?";
+}
+
+}  // namespace washboard::report

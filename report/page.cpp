@@ -1,0 +1,411 @@
+#include "report/page.h"
+
+#include <kainjow/mustache.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "report/figure_data.h"
+#include "report/findings.h"
+#include "report/number_format.h"
+#include "report/output_files.h"
+#include "report/summary_json.h"
+#include "sim/case_json.h"
+
+namespace washboard::report {
+
+namespace templates {
+extern const char* const index_html;
+}
+
+namespace fs = std::filesystem;
+using kainjow::mustache::data;
+
+namespace {
+
+std::string fmt(const char* format, double v) {
+  return formatted(format, v);
+}
+
+std::string with_sigma(const fit::Estimate& e) {
+  return with_uncertainty(e.value, e.sigma ? *e.sigma : std::nan(""));
+}
+
+// The figures as the page shows them: drawn, written, and listed per group.
+class FigureWriter {
+ public:
+  FigureWriter(std::string dir, bool embed) : dir_(std::move(dir)), embed_(embed) {
+    fs::create_directories(fs::path(dir_) / "figures");
+  }
+
+  // Draws `spec` and writes its PNG; `before` (may be empty) runs first.
+  void add(const FigureSpec& spec, const std::function<void()>& before) {
+    if (before) before();  // a figure takes tens of milliseconds: a stop is seen at once
+    const render::Image image = spec.draw();
+    const std::string path = (fs::path(dir_) / spec.file).string();
+    image.write_png(path, "washboard figure " + spec.number + ": " + spec.alt);
+    specs_.push_back(&spec);
+    drawn_.push_back(
+        {spec.number, spec.file, spec.caption, image.width, image.height, image.pixel_sha256()});
+  }
+
+  const std::vector<DrawnFigure>& drawn() const { return drawn_; }
+
+  // The figures of one group as the template lists them.
+  kainjow::mustache::data group(const std::string& name) const {
+    kainjow::mustache::data list{kainjow::mustache::data::type::list};
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+      const FigureSpec& e = *specs_[i];
+      if (e.group != name) continue;
+      kainjow::mustache::data item;
+      item.set("number", e.number);
+      item.set("id", e.id);
+      item.set("src", embed_ ? data_uri(e.file) : e.file);
+      item.set("alt", e.alt);
+      item.set("caption", e.caption);
+      item.set("width", std::to_string(drawn_[i].width));
+      item.set("height", std::to_string(drawn_[i].height));
+      list << item;
+    }
+    return list;
+  }
+
+ private:
+  std::string data_uri(const std::string& file) const {
+    std::ifstream in(fs::path(dir_) / file, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return "data:image/png;base64," + base64(bytes.str());
+  }
+
+  static std::string base64(const std::string& in) {
+    static const char* const table =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((in.size() + 2) / 3 * 4);
+    std::size_t i = 0;
+    for (; i + 2 < in.size(); i += 3) {
+      const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
+                         (static_cast<unsigned char>(in[i + 1]) << 8) |
+                         static_cast<unsigned char>(in[i + 2]);
+      out += table[v >> 18];
+      out += table[(v >> 12) & 63];
+      out += table[(v >> 6) & 63];
+      out += table[v & 63];
+    }
+    if (i < in.size()) {
+      unsigned v = static_cast<unsigned char>(in[i]) << 16;
+      if (i + 1 < in.size()) v |= static_cast<unsigned char>(in[i + 1]) << 8;
+      out += table[v >> 18];
+      out += table[(v >> 12) & 63];
+      out += i + 1 < in.size() ? table[(v >> 6) & 63] : '=';
+      out += '=';
+    }
+    return out;
+  }
+
+  std::string dir_;
+  bool embed_;
+  std::vector<const FigureSpec*> specs_;
+  std::vector<DrawnFigure> drawn_;
+};
+
+kainjow::mustache::data text_list(const std::vector<std::pair<std::string, std::string>>& rows,
+                                  const char* k1, const char* k2) {
+  kainjow::mustache::data list{kainjow::mustache::data::type::list};
+  for (const auto& [a, b] : rows) {
+    kainjow::mustache::data item;
+    item.set(k1, a);
+    item.set(k2, b);
+    item.set("volatile", a == "built (UTC)");
+    list << item;
+  }
+  return list;
+}
+
+void set_header(const ReportData& d, const FigureWriter& figures, data& view) {
+  const Provenance& p = d.provenance;
+  view.set("title",
+           "Corrugation of an unpaved road surface under vehicle weight — regenerated and checked");
+  view.set("subtitle",
+           "The figures of Matsuyama, Tanaka, Sato and Shima, computed anew by washboard, with the "
+           "checks the paper could not make.");
+  view.set("version", p.program_version);
+  view.set("built", p.built_utc);
+  view.set("config_name", d.settings.source_file.empty()
+                              ? "built-in defaults"
+                              : fs::path(d.settings.source_file).filename().string());
+  view.set("config_sha256_short", d.settings.sha256.substr(0, 16));
+  view.set("data_description",
+           d.fit.synthetic
+               ? "synthetic (" + d.data_name +
+                     ", generated by washboard synth from the recipe of docs/model.md §4: the "
+                     "paper's measurements are not published)"
+               : "measurements from " + d.data_name);
+  data finding_list{data::type::list};
+  for (const Finding& f : report_findings(d)) {
+    data item;
+    item.set("heading", f.heading);
+    item.set("text", f.text);
+    item.set("measured", f.measured);
+    finding_list << item;
+  }
+  view.set("findings", finding_list);
+  view.set("figures_consolidation", figures.group("consolidation"));
+  view.set("figures_road", figures.group("road"));
+  view.set("figures_phase", figures.group("phase"));
+  view.set("figures_profiles", figures.group("profiles"));
+  view.set("figures_checks", figures.group("checks"));
+}
+
+void set_fit_tables(const ReportData& d, data& view) {
+  const fit::MethodResult& paper = paper_method(d);
+  data load_rows{data::type::list};
+  for (const fit::LoadResult& l : paper.loads) {
+    data row;
+    row.set("mass", fmt("%g", l.mass_kg));
+    row.set("pressure_kPa", table_number(l.pressure_Pa / 1e3));
+    row.set("points", std::to_string(l.points.size()));
+    row.set("dropped", std::to_string(l.dropped));
+    row.set("alpha", with_sigma(l.alpha));
+    row.set("beta", with_sigma(l.beta));
+    row.set("gamma_a", with_sigma(l.gamma_a));
+    row.set("gamma_b", with_sigma(l.gamma_b));
+    row.set("dHc", with_sigma(l.dHc_mm));
+    row.set("included", l.excluded ? "no (excluded)" : "yes");
+    load_rows << row;
+  }
+  view.set("load_rows", load_rows);
+  view.set("covariance_note",
+           paper.statistics.covariance_scaling.empty()
+               ? "covariance from ceres::Covariance"
+               : "covariance from ceres::Covariance, " + paper.statistics.covariance_scaling);
+
+  data plaw_rows{data::type::list};
+  for (const fit::MethodResult& m : d.fit.methods) {
+    for (const fit::PressureLaw& law : m.plaws) {
+      data row;
+      row.set("method", m.name);
+      row.set("parameter", law.parameter);
+      for (int a = 0; a < 3; ++a) {
+        const std::string cell =
+            law.covariance_P
+                ? with_uncertainty(law.coefficients_P[a], std::sqrt((*law.covariance_P)[a][a]))
+                : table_number(law.coefficients_P[a]);
+        row.set("c" + std::to_string(a), cell);
+      }
+      std::string loads;
+      for (double mkg : law.masses_kg) loads += (loads.empty() ? "" : ", ") + fmt("%g", mkg);
+      row.set("loads", loads + " kg");
+      plaw_rows << row;
+    }
+  }
+  view.set("plaw_rows", plaw_rows);
+}
+
+void set_vehicle_table(const ReportData& d, data& view) {
+  const fit::MethodResult& paper = paper_method(d);
+  view.set("vehicle_pressure_Pa", fmt("%.1f", paper.vehicle.pressure_Pa));
+  data vehicle_methods{data::type::list};
+  for (const fit::MethodResult& m : d.fit.methods) {
+    data item;
+    item.set("name", m.name);
+    vehicle_methods << item;
+  }
+  view.set("vehicle_methods", vehicle_methods);
+  data vehicle_rows{data::type::list};
+  for (int k = 0; k < 5; ++k) {
+    data row;
+    row.set("parameter", kVehicleParams[k]);
+    row.set("table1", table_number(report::table1(k)));
+    const bool truth = d.fit.truth.has_value();
+    row.set("truth", truth ? table_number(truth_of(d.fit.truth->vehicle, k)) : "—");
+    data cells{data::type::list};
+    for (const fit::MethodResult& m : d.fit.methods) {
+      const fit::Estimate& e = param_of(m.vehicle, k);
+      data cell;
+      const RoundedPair rounded = round_to_uncertainty(e.value, e.sigma ? *e.sigma : std::nan(""));
+      const std::string power = rounded.exponent == 0 ? "" : "e" + std::to_string(rounded.exponent);
+      cell.set("value", rounded.value + power);
+      cell.set("sigma", rounded.sigma == "n/a" ? "n/a" : rounded.sigma + power);
+      cell.set("mc_sigma", m.monte_carlo ? uncertainty(m.monte_carlo->sigma[k]) : "—");
+      cell.set("distance",
+               truth && e.sigma && *e.sigma > 0
+                   ? fmt("%.2f", std::fabs(e.value - truth_of(d.fit.truth->vehicle, k)) / *e.sigma)
+                   : "—");
+      cells << cell;
+    }
+    row.set("cells", cells);
+    vehicle_rows << row;
+  }
+  view.set("vehicle_rows", vehicle_rows);
+  view.set("vehicle_note", vehicle_table_note(d));
+}
+
+void set_statistics(const ReportData& d, data& view) {
+  data stat_rows{data::type::list};
+  data correlations{data::type::list};
+  bool any_correlation = false;
+  auto add_stats = [&](const std::string& name, const fit::FitStatistics& s) {
+    data row;
+    row.set("name", name);
+    row.set("status", s.status);
+    row.set("points", std::to_string(s.points));
+    row.set("parameters", std::to_string(s.parameters));
+    row.set("chi2", table_number(s.chi2));
+    row.set("reduced_chi2", table_number(s.reduced_chi2));
+    row.set("aic", table_number(s.aic));
+    row.set("bic", table_number(s.bic));
+    stat_rows << row;
+    for (std::size_t i = 0; i < s.correlation.size(); ++i) {
+      for (std::size_t j = i + 1; j < s.correlation[i].size(); ++j) {
+        if (std::fabs(s.correlation[i][j]) >= 0.9 && i < s.parameter_names.size() &&
+            j < s.parameter_names.size()) {
+          data c;
+          c.set("text", name + ": " + s.parameter_names[i] + " and " + s.parameter_names[j] +
+                            ", r = " + fmt("%.3f", s.correlation[i][j]));
+          correlations << c;
+          any_correlation = true;
+        }
+      }
+    }
+  };
+  for (const fit::MethodResult& m : d.fit.methods) {
+    fit::FitStatistics shown = m.statistics;
+    if (!m.failure.empty()) shown.status = "failed: " + m.failure;
+    add_stats(m.name, shown);
+    // A P-law fitted on its own (paper) has its own statistics; one fitted with the others
+    // in a single fit (global-ode) shares the method's, already listed.
+    for (const fit::PressureLaw& law : m.plaws) {
+      if (law.statistics.points != m.statistics.points ||
+          law.statistics.chi2 != m.statistics.chi2) {
+        add_stats(m.name + " P-law " + law.parameter, law.statistics);
+      }
+    }
+  }
+  view.set("stat_rows", stat_rows);
+  view.set("correlations", correlations);
+  view.set("correlations_any", any_correlation);
+}
+
+void set_run_tables(const ReportData& d, data& view) {
+  data case_rows{data::type::list};
+  for (const auto* list : {&d.cases, &d.cases_quasi, &d.cases_fitted}) {
+    for (const CaseRun& run : *list) {
+      data row;
+      row.set("name", run.name);
+      row.set("wavelength", fmt("%g", run.c.wavelength_m));
+      row.set("damping", fmt("%g", run.c.damping_kg_s));
+      row.set("law", run.law);
+      row.set("solver", sim::to_string(run.solver.method));
+      row.set("status", run.outcome.failed ? "failed: " + run.outcome.message : "ok");
+      const bool ran = !run.outcome.failed;
+      row.set("phase", ran ? sim::to_string(run.result.phase) : "—");
+      row.set("ratio", ran ? table_number(run.result.growth_ratio) : "—");
+      row.set("steps", ran ? std::to_string(run.result.stats.steps) : "—");
+      row.set(
+          "wall",
+          ran ? fmt("%.3f", run.result.stats.wall_s) + (run.from_cache ? " (cached)" : "") : "—");
+      case_rows << row;
+    }
+  }
+  view.set("case_rows", case_rows);
+
+  data linear_rows{data::type::list};
+  for (const LinearCheck& r : d.linear) {
+    data row;
+    row.set("wavelength", table_number(r.wavelength_m));
+    row.set("damping", fmt("%g", r.damping_kg_s));
+    row.set("analytic", table_number(r.analytic_per_s));
+    row.set("maccormack", table_number(r.maccormack_per_s));
+    auto error = [&](const char* format, double rate) -> std::string {
+      if (!std::isfinite(rate)) return "—";
+      return fmt(format, 100 * std::fabs(rate / r.analytic_per_s - 1)) + " %";
+    };
+    row.set("maccormack_error", error("%.2f", r.maccormack_per_s));
+    row.set("quasi_static", table_number(r.quasi_static_per_s));
+    row.set("quasi_static_error", error("%.3f", r.quasi_static_per_s));
+    row.set("status", r.outcome.failed ? "failed: " + r.outcome.message : "ok");
+    linear_rows << row;
+  }
+  view.set("linear_rows", linear_rows);
+}
+
+void set_provenance(const ReportData& d, data& view) {
+  const Provenance& p = d.provenance;
+  view.set(
+      "provenance",
+      text_list({{"program", "washboard " + p.program_version},
+                 {"git commit", p.git_commit + (p.git_dirty ? " (tree dirty)" : " (clean)")},
+                 {"Ceres Solver", p.ceres_version},
+                 {"GL renderer", p.mesa_renderer + " (" + p.gl_version + ", " + p.gl_backend + ")"},
+                 {"FreeType", p.freetype_version},
+                 {"machine", p.machine},
+                 {"configuration SHA-256", d.settings.sha256},
+                 {"data", d.data_name + " (SHA-256 " + d.data_sha256 + ")"},
+                 {"built (UTC)", p.built_utc}},
+                "key", "value"));
+  std::vector<std::pair<std::string, std::string>> timing_rows;
+  for (const auto& [stage, s] : d.timings) timing_rows.emplace_back(stage, fmt("%.3f", s));
+  view.set("timings", text_list(timing_rows, "stage", "seconds"));
+  view.set("config_text", d.settings.effective_toml);
+}
+
+std::string index_html(const ReportData& d, const FigureWriter& figures) {
+  data view;
+  set_header(d, figures, view);
+  set_fit_tables(d, view);
+  set_vehicle_table(d, view);
+  set_statistics(d, view);
+  set_run_tables(d, view);
+  set_provenance(d, view);
+  kainjow::mustache::mustache page{std::string(templates::index_html)};
+  if (!page.is_valid()) throw std::logic_error("report template: " + page.error_message());
+  const std::string html = page.render(view);
+  if (!page.is_valid()) throw std::logic_error("report template: " + page.error_message());
+  return html;
+}
+
+// data/: fit.json, each configured case, the two phase maps, the effective configuration.
+void write_data_files(const ReportData& d, const fs::path& data_dir) {
+  fs::create_directories(data_dir / "cases");
+  write_file_atomic((data_dir / "fit.json").string(), d.fit_json);
+  for (const CaseRun& run : d.cases) {
+    write_file_atomic((data_dir / "cases" / (run.name + ".json")).string(),
+                      sim::case_to_json(d.settings.vehicle, d.settings.road, run.softness,
+                                        run.solver, run.c, run.result)
+                              .dump(1) +
+                          "\n");
+  }
+  write_file_atomic((data_dir / "phase.csv").string(), d.sweep_height.csv);
+  write_file_atomic((data_dir / "phase.json").string(), d.sweep_height.json);
+  write_file_atomic((data_dir / "phase_settlement.csv").string(), d.sweep_settlement.csv);
+  write_file_atomic((data_dir / "config.toml").string(), d.settings.effective_toml + "\n");
+}
+
+}  // namespace
+
+std::string vehicle_table_note(const ReportData& d) {
+  return "Table 1 is the paper's estimate from its (unpublished) measurements; the synthetic "
+         "truth is the law the shipped data were generated from; each method's estimate comes "
+         "from those data. σ (delta) is propagated from the fit covariances; σ (Monte Carlo) is "
+         "the spread over re-fits of " +
+         fit::count_noun(d.settings.fit.monte_carlo_realisations, "noise realisation") +
+         " of the synthetic recipe.";
+}
+
+void write_report_files(ReportData& d, const PageOptions& options, const std::string& dir,
+                        double elapsed_s) {
+  const std::vector<FigureSpec> specs = report_figures(d);
+  FigureWriter figures(dir, options.single_file);
+  for (const FigureSpec& spec : specs) figures.add(spec, options.before_a_figure);
+  write_data_files(d, fs::path(dir) / "data");
+  d.timings.emplace_back("total", elapsed_s);
+  write_file_atomic((fs::path(dir) / "summary.json").string(), summary_json(d, figures.drawn()));
+  write_file_atomic((fs::path(dir) / "index.html").string(), index_html(d, figures));
+}
+
+}  // namespace washboard::report

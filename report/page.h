@@ -1,0 +1,26 @@
+// The report's files from its facts: figures (PNG), index.html (Mustache), summary.json and
+// data/*. Everything written is a function of the facts, so that the same facts give the
+// same files (but for the build date and the stage times).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "report/facts.h"
+
+namespace washboard::report {
+
+struct PageOptions {
+  bool single_file = false;               // index.html with the figures as data URIs
+  std::function<void()> before_a_figure;  // e.g. throws when interrupted; may be empty
+};
+
+// Writes every file of the report into `dir` (the staging directory); adds the "total"
+// stage time, `elapsed_s`, to d.timings.
+void write_report_files(ReportData& d, const PageOptions& options, const std::string& dir,
+                        double elapsed_s);
+
+// The note under the vehicle table: what its columns are.
+std::string vehicle_table_note(const ReportData& d);
+
+}  // namespace washboard::report
