@@ -37,6 +37,14 @@ struct CaseRun {
   Outcome outcome;  // a failed run has no result
 };
 
+// One of the paper's cases run with one reading of c's argument (docs/model.md §2.4 a),
+// beside the phase the paper states for it.
+struct ReadingRun {
+  sim::SoftnessArgument reading = sim::SoftnessArgument::kHeight;
+  sim::Phase stated = sim::Phase::kCorrugated;
+  CaseRun run;
+};
+
 // How the linear-theory check (docs/model.md §2.6) was set up: constant softness c (the
 // dimensionless mu = c M w0 / S), a small initial amplitude, the MacCormack grid, the damping.
 struct LinearDesign {
@@ -91,6 +99,7 @@ struct ReportData {
   std::vector<CaseRun> cases;         // [[case]] with the configured solver and law
   std::vector<CaseRun> cases_quasi;   // the same with quasi-static (agreement)
   std::vector<CaseRun> cases_fitted;  // the same with each fit method's vehicle law
+  std::vector<ReadingRun> readings;   // the paper's cases in both readings, quasi-static
   PhaseMap sweep_height, sweep_settlement;
   LinearDesign linear_design;
   std::vector<LinearCheck> linear;

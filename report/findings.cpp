@@ -17,6 +17,13 @@ std::string with_sigma(const fit::Estimate& e) {
   return with_uncertainty(e.value, e.sigma ? *e.sigma : std::nan(""));
 }
 
+// "a; b; c"
+std::string joined(const std::vector<std::string>& parts, const char* separator = "; ") {
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : separator) + p;
+  return out;
+}
+
 const CaseRun* find_run(const std::vector<CaseRun>& runs, const std::string& name) {
   for (const CaseRun& r : runs) {
     if (r.name == name) return &r;
@@ -46,6 +53,13 @@ std::vector<std::string> failures(const ReportData& d) {
       }
     }
   }
+  for (const ReadingRun& r : d.readings) {
+    if (r.run.outcome.failed) {
+      out.push_back("the paper's case \"" + r.run.name + "\" with the " + reading_name(r.reading) +
+                    " reading (" + sim::to_string(r.run.solver.method) +
+                    "): " + r.run.outcome.message);
+    }
+  }
   for (const LinearCheck& r : d.linear) {
     if (r.outcome.failed) {
       out.push_back("linear-theory check at λ = " + table_number(r.wavelength_m) +
@@ -56,153 +70,318 @@ std::vector<std::string> failures(const ReportData& d) {
   return out;
 }
 
-std::vector<Finding> old_findings(const ReportData& d, const std::vector<FigureSpec>& figures) {
-  std::vector<Finding> out;
+void failures_finding(const ReportData& d, std::vector<Finding>& out) {
   const std::vector<std::string> failed = failures(d);
-  if (!failed.empty()) {
-    std::string text;
-    for (const std::string& f : failed) text += (text.empty() ? "" : "; ") + f;
-    out.push_back(
-        {"Runs and checks that failed",
-         fit::count_noun(static_cast<long>(failed.size()), "run or check", "runs or checks") +
-             " of the report's own failed; the rest of the report stands without "
-             "them: " +
-             text + "."});
+  if (failed.empty()) return;
+  out.push_back(
+      {"Runs and checks that failed",
+       fit::count_noun(static_cast<long>(failed.size()), "run or check", "runs or checks") +
+           " of the report's own failed; the rest of the report stands without them: " +
+           joined(failed) + "."});
+}
+
+// "b = 2.0·10⁴ kg/s corrugated and b = 1.0·10⁵ kg/s flattened at λ = 1.0 m"
+std::string paper_statement() {
+  std::vector<std::string> parts;
+  for (const PaperCase& c : paper_cases()) {
+    parts.push_back("b = " + prose_number(c.damping_kg_s, "%.1f") + " kg/s " +
+                    sim::to_string(c.stated));
   }
-  // The paper's cases.
-  std::string cases;
+  return joined(parts, " and ") + " at λ = " + fmt("%.1f", paper_cases().front().wavelength_m) +
+         " m";
+}
+
+void cases_finding(const ReportData& d, std::vector<Finding>& out) {
+  if (d.cases.empty()) return;
+  std::vector<std::string> cases;
   for (const CaseRun& run : d.cases) {
-    cases += (cases.empty() ? "" : "; ") + std::string("\"") + run.name +
-             "\" (λ = " + fmt("%g", run.c.wavelength_m) +
-             " m, b = " + fmt("%g", run.c.damping_kg_s) + " kg/s) is " +
-             sim::to_string(run.result.phase) +
-             ", G(T)/G(0) = " + table_number(run.result.growth_ratio);
+    cases.push_back("\"" + run.name + "\" (λ = " + fmt("%g", run.c.wavelength_m) +
+                    " m, b = " + fmt("%g", run.c.damping_kg_s) + " kg/s) is " +
+                    sim::to_string(run.result.phase) +
+                    ", G(T)/G(0) = " + table_number(run.result.growth_ratio));
   }
   out.push_back({"The paper's cases", "With " + d.cases.front().law + " softness, " +
                                           sim::to_string(d.settings.solver.method) + ", " +
                                           fmt("%g", d.settings.solver.duration_s) +
-                                          " s of road time: " + cases +
-                                          ". The paper reports b = 2.0·10⁴ kg/s corrugated and b = "
-                                          "1.0·10⁵ kg/s flattened at λ = 1.0 m."});
-  out.push_back({"Two readings of c's argument",
-                 "The paper's main text writes c(δH, P) with δH = H − H0, its appendix μ(H_j, P). "
-                 "With the height "
-                 "reading the phase diagram (Fig. 8a) has " +
-                     phase_counts(d.sweep_height) +
-                     " cells; with the settlement reading (Fig. 8b) " +
-                     phase_counts(d.sweep_settlement) +
-                     ". Only the height reading reproduces the paper's stated outcome at λ = 1 m, "
-                     "b = 1.0·10⁵ kg/s "
-                     "(see docs/model.md §2.4 a); the report's configuration uses \"" +
-                     std::string(d.settings.road.softness_argument == sim::SoftnessArgument::kHeight
-                                     ? "height"
-                                     : "settlement") +
-                     "\"."});
-  // Appendix scheme.
+                                          " s of road time: " + joined(cases) +
+                                          ". The paper reports " + paper_statement() + "."});
+}
+
+// Whether every run of the paper's cases with `reading` gave the phase the paper states.
+bool reproduces(const ReportData& d, sim::SoftnessArgument reading) {
+  bool any = false;
+  for (const ReadingRun& r : d.readings) {
+    if (r.reading != reading) continue;
+    any = true;
+    if (r.run.outcome.failed || r.run.result.phase != r.stated) return false;
+  }
+  return any;
+}
+
+// "b = 2·10⁴ kg/s corrugated, b = 10⁵ kg/s marginal"
+std::string reading_outcomes(const ReportData& d, sim::SoftnessArgument reading) {
+  std::vector<std::string> parts;
+  for (const ReadingRun& r : d.readings) {
+    if (r.reading != reading) continue;
+    parts.push_back("b = " + prose_number(r.run.c.damping_kg_s) + " kg/s " +
+                    (r.run.outcome.failed
+                         ? std::string("failed")
+                         : std::string(sim::to_string(r.run.result.phase)) +
+                               " (G(T)/G(0) = " + table_number(r.run.result.growth_ratio) + ")"));
+  }
+  return joined(parts, ", ");
+}
+
+std::string readings_verdict(const ReportData& d) {
+  const bool height = reproduces(d, sim::SoftnessArgument::kHeight);
+  const bool settlement = reproduces(d, sim::SoftnessArgument::kSettlement);
+  if (height && settlement) return "Both readings reproduce";
+  if (height) return "Only the height reading reproduces";
+  if (settlement) return "Only the settlement reading reproduces";
+  return "Neither reading reproduces";
+}
+
+void readings_finding(const ReportData& d, const std::vector<FigureSpec>& figures,
+                      std::vector<Finding>& out) {
+  auto figure = [&](const char* file_part) {
+    const std::string n = figure_number(figures, file_part);
+    return n == "?" ? std::string() : " (Fig. " + n + ")";
+  };
+  std::string text =
+      "The paper's main text writes c(δH, P) with δH = H − H0, its appendix μ(H_j, P). With the "
+      "height reading the phase diagram" +
+      figure("phase_height") + " has " + phase_counts(d.sweep_height) +
+      " cells; with the settlement reading" + figure("phase_settlement") + " " +
+      phase_counts(d.sweep_settlement) + ".";
+  if (!d.readings.empty()) {
+    const CaseRun& first = d.readings.front().run;
+    text += " The paper's cases at λ = " + fmt("%g", first.c.wavelength_m) + " m, run with " +
+            sim::to_string(first.solver.method) + " for " + fmt("%g", first.solver.duration_s) +
+            " s: with the height reading " + reading_outcomes(d, sim::SoftnessArgument::kHeight) +
+            "; with the settlement reading " +
+            reading_outcomes(d, sim::SoftnessArgument::kSettlement) + ". " + readings_verdict(d) +
+            " the paper's stated outcome (" + paper_statement() + "; docs/model.md §2.4 a).";
+  }
+  text += " The report's configuration uses \"" +
+          std::string(reading_name(d.settings.road.softness_argument)) + "\".";
+  out.push_back({"Two readings of c's argument", text});
+}
+
+void heun_finding(const ReportData& d, std::vector<Finding>& out) {
+  const sim::Method configured = d.settings.solver.method;
+  const std::string ours = configured == sim::Method::kMacCormack
+                               ? "The report's runs use MacCormack, as the paper's text says."
+                               : "The report's runs use " +
+                                     std::string(sim::to_string(configured)) +
+                                     " (the paper's text uses MacCormack).";
+  const std::string on_case = d.cases.empty() ? "" : " on case \"" + d.cases.front().name + "\"";
   out.push_back(
       {"The appendix's scheme",
        d.heun.blew_up
            ? "Heun's method with central differences (appendix B, as printed) is unstable for "
-             "advection: run on case \"" +
-                 d.cases.front().name + "\", " + d.heun.message +
-                 ". The report's runs use MacCormack, as the paper's text says."
+             "advection: run" +
+                 on_case + ", " + d.heun.message + ". " + ours
        : d.heun.outcome.failed
            ? "The heun-central check could not be run: " + d.heun.outcome.message
            : "heun-central did not blow up within " + fmt("%g", d.heun.duration_s) +
                  " s: " + d.heun.message});
-  // Solver agreement.
-  std::string agree, speed;
+}
+
+void fast_solver_finding(const ReportData& d, std::vector<Finding>& out) {
+  const std::string configured = sim::to_string(d.settings.solver.method);
+  if (d.settings.solver.method == sim::Method::kQuasiStatic) {
+    out.push_back({"The fast solver",
+                   "The report's cases were run with quasi-static (Z as the exact periodic "
+                   "response to H, H by adaptive Dormand–Prince) only: the configured solver is "
+                   "quasi-static itself, so there is no second solver to hold it against."});
+    return;
+  }
+  std::vector<std::string> agree, speed;
   for (const CaseRun& run : d.cases) {
     const CaseRun* q = find_run(d.cases_quasi, run.name);
     if (q && q->outcome.failed) {
-      agree += (agree.empty() ? "" : "; ") + std::string("\"") + run.name +
-               "\": the quasi-static run failed (" + q->outcome.message + ")";
+      agree.push_back("\"" + run.name + "\": the quasi-static run failed (" + q->outcome.message +
+                      ")");
     } else if (q) {
-      agree += (agree.empty() ? "" : "; ") + std::string("\"") + run.name +
-               "\": largest relative difference in G " +
-               fmt("%.2g", 100 * max_relative_difference(run.result, q->result)) + " %";
+      agree.push_back("\"" + run.name + "\": largest relative difference in G " +
+                      fmt("%.2g", 100 * max_relative_difference(run.result, q->result)) + " %");
       const double ratio =
           q->result.stats.wall_s > 0 ? run.result.stats.wall_s / q->result.stats.wall_s : 0;
-      speed += (speed.empty() ? "" : ", ") + fmt("%.0f", ratio) + "×";
+      speed.push_back(fmt("%.0f", ratio) + "×");
     }
   }
   out.push_back({"The fast solver",
                  "quasi-static (Z as the exact periodic response to H, H by adaptive "
                  "Dormand–Prince) against " +
-                     std::string(sim::to_string(d.settings.solver.method)) +
-                     " over the whole run: " + agree + ". Measured speed-up in wall time: ",
-                 speed + "."});
-  // Linear theory.
-  double worst_mac = 0, worst_quasi = 0;
+                     configured + " over the whole run: " + joined(agree) +
+                     ". Measured speed-up in wall time: ",
+                 joined(speed, ", ") + "."});
+}
+
+void linear_finding(const ReportData& d, const std::vector<FigureSpec>& figures,
+                    std::vector<Finding>& out) {
+  if (d.linear.empty()) return;
+  double worst_mac = 0, worst_quasi = 0, worst_k = 0, worst_away = 0;
+  bool grows = false, decays = false, any_away = false;
   for (const LinearCheck& r : d.linear) {
     if (r.outcome.failed) continue;
-    worst_mac = std::max(worst_mac, std::fabs(r.maccormack_per_s / r.analytic_per_s - 1));
-    worst_quasi = std::max(worst_quasi, std::fabs(r.quasi_static_per_s / r.analytic_per_s - 1));
-  }
-  out.push_back({"Linear theory",
-                 "With constant softness and a 10 μm amplitude, the measured growth rate of G "
-                 "matches the analytic σ "
-                 "to within " +
-                     fmt("%.2g", 100 * worst_mac) + " % (MacCormack, 64 cells) and " +
-                     fmt("%.2g", 100 * worst_quasi) + " % (quasi-static) over " +
-                     std::to_string(d.linear.size()) + " wavelengths, growing and decaying (Fig. " +
-                     figure_number(figures, "linear_theory") +
-                     "). MacCormack's largest errors lie next to the resonance k = 1, where σ "
-                     "changes fastest with k and the scheme's dispersion at 64 cells matters most; "
-                     "away from it they are about 1 %."});
-  // Fitted laws.
-  std::string fitted;
-  for (const CaseRun& run : d.cases_fitted) {
-    fitted += (fitted.empty() ? "" : "; ") + std::string("\"") + run.name + "\" with " + run.law +
-              ": " +
-              (run.outcome.failed ? "the run failed (" + run.outcome.message + ")"
-                                  : sim::to_string(run.result.phase) + std::string(" (") +
-                                        table_number(run.result.growth_ratio) + ")");
-  }
-  if (!fitted.empty()) {
-    out.push_back({"The fitted vehicle laws in the road model",
-                   "The cases run again (quasi-static) with each fit method's vehicle law instead "
-                   "of Table 1: " +
-                       fitted + "."});
-  }
-  // Extrapolation.
-  const fit::MethodResult& paper = paper_method(d);
-  if (paper.vehicle.beta.sigma) {
-    std::string other;
-    for (const fit::MethodResult& m : d.fit.methods) {
-      if (m.name != fit::kMethodPaper && m.vehicle.beta.sigma) {
-        other = " The " + m.name + " fit gives β = " + with_sigma(m.vehicle.beta) +
-                " /mm and γ_b = " + with_sigma(m.vehicle.gamma_b) + ".";
-      }
+    const double mac = std::fabs(r.maccormack_per_s / r.analytic_per_s - 1);
+    if (mac > worst_mac) {
+      worst_mac = mac;
+      worst_k = r.wavenumber;
     }
-    out.push_back({"How sure the vehicle law is",
-                   "The paper's recipe extrapolates a quadratic in P to P_v, about three times the "
-                   "largest load: β = " +
-                       with_sigma(paper.vehicle.beta) + " /mm and γ_b = " +
-                       with_sigma(paper.vehicle.gamma_b) + " (delta method)." + other +
-                       (paper.monte_carlo && paper.vehicle.dHc_mm.sigma
-                            ? " For δH_c at P_v the delta method gives ±" +
-                                  uncertainty(*paper.vehicle.dHc_mm.sigma) +
-                                  " mm, but the Monte-Carlo spread is " +
-                                  uncertainty(paper.monte_carlo->sigma[4]) + " mm (robust " +
-                                  uncertainty(paper.monte_carlo->sigma_robust[4]) +
-                                  " mm): δH_c = (γ_b − γ_a)/(α − β) is far from linear where β is "
-                                  "this uncertain, so its "
-                                  "delta-method σ is overconfident for the paper method."
-                            : std::string()) +
-                       " The delta-method σ and the Monte-Carlo spread differ for a reason: the "
-                       "residual scatter also "
-                       "holds the misfit of straight lines to curved data, which noise alone does "
-                       "not, and adjacent "
-                       "softness points share a reading."});
+    worst_quasi = std::max(worst_quasi, std::fabs(r.quasi_static_per_s / r.analytic_per_s - 1));
+    if (std::fabs(r.wavenumber - 1) > kResonanceBand) {
+      any_away = true;
+      worst_away = std::max(worst_away, mac);
+    }
+    (r.analytic_per_s > 0 ? grows : decays) = true;
   }
-  return out;
+  const LinearDesign& design = d.linear_design;
+  const std::string cells = std::to_string(design.cells) + " cells";
+  const std::string band = "|k − 1| ≤ " + fmt("%g", kResonanceBand);
+  std::string where;
+  if (std::fabs(worst_k - 1) <= kResonanceBand) {
+    where =
+        " MacCormack's largest error (at k = " + fmt("%g", worst_k) +
+        ") lies next to the resonance k = 1 (" + band +
+        "), where σ changes fastest with k and the scheme's dispersion at " + cells +
+        " matters most" +
+        (any_away ? "; away from it the errors are at most " + fmt("%.2g", 100 * worst_away) + " %."
+                  : ".");
+  } else {
+    where = " MacCormack's largest error is at k = " + fmt("%g", worst_k) +
+            ", away from the resonance k = 1.";
+  }
+  const std::string kinds = grows && decays ? "growing and decaying"
+                            : grows         ? "all growing"
+                                            : "all decaying";
+  out.push_back(
+      {"Linear theory",
+       "With constant softness (μ = " + prose_number(design.mu) + ") and a " +
+           fmt("%g", 1e6 * design.initial_amplitude_m) +
+           " μm amplitude, the measured growth rate of G matches the analytic σ to within " +
+           fmt("%.2g", 100 * worst_mac) + " % (MacCormack, " + cells + ") and " +
+           fmt("%.2g", 100 * worst_quasi) + " % (quasi-static) over " +
+           std::to_string(d.linear.size()) + " wavelengths, " + kinds + " (Fig. " +
+           figure_number(figures, "linear_theory") + ")." + where});
+}
+
+void fitted_laws_finding(const ReportData& d, std::vector<Finding>& out) {
+  std::vector<std::string> fitted;
+  for (const CaseRun& run : d.cases_fitted) {
+    fitted.push_back("\"" + run.name + "\" with " + run.law + ": " +
+                     (run.outcome.failed ? "the run failed (" + run.outcome.message + ")"
+                                         : sim::to_string(run.result.phase) + std::string(" (") +
+                                               table_number(run.result.growth_ratio) + ")"));
+  }
+  if (fitted.empty()) return;
+  out.push_back({"The fitted vehicle laws in the road model",
+                 "The cases run again (quasi-static) with each fit method's vehicle law instead "
+                 "of Table 1: " +
+                     joined(fitted) + "."});
+}
+
+// P_v against the largest pressure the paper method's laws were fitted to.
+std::string extrapolation_reach(const fit::MethodResult& paper) {
+  double largest_Pa = 0;
+  for (const fit::LoadResult& load : paper.loads) {
+    if (!load.excluded) largest_Pa = std::max(largest_Pa, load.pressure_Pa);
+  }
+  const double P_v = paper.vehicle.pressure_Pa;
+  if (!(largest_Pa > 0)) return "to P_v = " + fmt("%.1f", P_v / 1e3) + " kPa";
+  const double ratio = P_v / largest_Pa;
+  return "to P_v = " + fmt("%.1f", P_v / 1e3) + " kPa, " +
+         (ratio > 1
+              ? fmt("%.1f", ratio) + " times the largest load's " + fmt("%.1f", largest_Pa / 1e3) +
+                    " kPa"
+              : "within the loads' pressures (largest " + fmt("%.1f", largest_Pa / 1e3) + " kPa)");
+}
+
+// The δH_c sentence: the delta method called overconfident only where the Monte-Carlo
+// spread exceeds it by kOverconfidentFactor.
+std::string dHc_spread(const fit::MethodResult& paper) {
+  if (!paper.monte_carlo || !paper.vehicle.dHc_mm.sigma || !(*paper.vehicle.dHc_mm.sigma > 0))
+    return "";
+  const double delta = *paper.vehicle.dHc_mm.sigma, mc = paper.monte_carlo->sigma[4];
+  const std::string numbers =
+      "the delta method gives ±" + uncertainty(delta) + " mm, the Monte-Carlo spread over " +
+      fit::count_noun(paper.monte_carlo->realisations, "re-fit") + " " + uncertainty(mc) +
+      " mm (robust " + uncertainty(paper.monte_carlo->sigma_robust[4]) + " mm)";
+  if (mc > kOverconfidentFactor * delta) {
+    return " For δH_c at P_v " + numbers + ", " + fmt("%.0f", mc / delta) +
+           " times as much: δH_c = (γ_b − γ_a)/(α − β) is far from linear where β is this "
+           "uncertain, so its delta-method σ is overconfident for the paper method.";
+  }
+  return " For δH_c at P_v " + numbers + ": within a factor " + fmt("%g", kOverconfidentFactor) +
+         " of each other.";
+}
+
+// Why the delta σ exceeds the Monte-Carlo spread, said only for the parameters where it does
+// by more than kDeltaAboveSpreadFactor.
+std::string delta_above_spread(const fit::MethodResult& paper) {
+  if (!paper.monte_carlo) return "";
+  static const char* const names[4] = {"α", "β", "γ_a", "γ_b"};
+  std::vector<std::string> which;
+  double lo = INFINITY, hi = 0;
+  for (int k = 0; k < 4; ++k) {
+    const fit::Estimate& e = param_of(paper.vehicle, k);
+    const double mc = paper.monte_carlo->sigma[k];
+    if (!e.sigma || !(mc > 0)) continue;
+    const double ratio = *e.sigma / mc;
+    if (ratio > kDeltaAboveSpreadFactor) {
+      which.push_back(names[k]);
+      lo = std::min(lo, ratio);
+      hi = std::max(hi, ratio);
+    }
+  }
+  if (which.empty()) return "";
+  const std::string factor = fmt("%.1f", lo) == fmt("%.1f", hi)
+                                 ? fmt("%.1f", lo)
+                                 : fmt("%.1f", lo) + "–" + fmt("%.1f", hi);
+  return " For " + joined(which, ", ") + " the delta-method σ is " + factor +
+         " times the Monte-Carlo spread, for a reason: the residual scatter also holds the "
+         "misfit of straight lines to curved data, which noise alone does not, and adjacent "
+         "softness points share a reading.";
+}
+
+void vehicle_law_finding(const ReportData& d, std::vector<Finding>& out) {
+  const fit::MethodResult& paper = paper_method(d);
+  if (!paper.vehicle.beta.sigma) return;
+  std::string other;
+  for (const fit::MethodResult& m : d.fit.methods) {
+    if (m.name != fit::kMethodPaper && m.vehicle.beta.sigma) {
+      other = " The " + m.name + " fit gives β = " + with_sigma(m.vehicle.beta) +
+              " /mm and γ_b = " + with_sigma(m.vehicle.gamma_b) + ".";
+    }
+  }
+  out.push_back({"How sure the vehicle law is",
+                 "The paper's recipe extrapolates a quadratic in P " + extrapolation_reach(paper) +
+                     ": β = " + with_sigma(paper.vehicle.beta) +
+                     " /mm and γ_b = " + with_sigma(paper.vehicle.gamma_b) + " (delta method)." +
+                     other + dHc_spread(paper) + delta_above_spread(paper)});
 }
 
 }  // namespace
 
+const std::vector<PaperCase>& paper_cases() {
+  static const std::vector<PaperCase> cases = {{"fig9", 1.0, 2.0e4, sim::Phase::kCorrugated},
+                                               {"fig10", 1.0, 1.0e5, sim::Phase::kFlattened}};
+  return cases;
+}
+
 std::vector<Finding> report_findings(const ReportData& d) {
-  return old_findings(d, report_figures(d));
+  const std::vector<FigureSpec> figures = report_figures(d);
+  std::vector<Finding> out;
+  failures_finding(d, out);
+  cases_finding(d, out);
+  readings_finding(d, figures, out);
+  heun_finding(d, out);
+  fast_solver_finding(d, out);
+  linear_finding(d, figures, out);
+  fitted_laws_finding(d, out);
+  vehicle_law_finding(d, out);
+  return out;
 }
 
 }  // namespace washboard::report

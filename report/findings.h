@@ -15,6 +15,25 @@ struct Finding {
   std::string measured;  // a measured time or speed-up: differs from run to run
 };
 
+// What the paper states for its two cases (section III.D; docs/model.md §2.7): at
+// λ = 1.0 m, b = 2.0·10⁴ kg/s is corrugated and b = 1.0·10⁵ kg/s flattened. The report runs
+// these in both readings of c's argument (ReportData::readings).
+struct PaperCase {
+  std::string name;
+  double wavelength_m, damping_kg_s;
+  sim::Phase stated;
+};
+const std::vector<PaperCase>& paper_cases();
+
+// The Monte-Carlo spread of a vehicle parameter above this many times its delta-method σ:
+// the delta method is called overconfident.
+inline constexpr double kOverconfidentFactor = 2.0;
+// The delta-method σ above this many times the Monte-Carlo spread: the two are said to
+// differ, and why.
+inline constexpr double kDeltaAboveSpreadFactor = 1.25;
+// Linear-theory rows with |k − 1| up to this are "next to the resonance".
+inline constexpr double kResonanceBand = 0.2;
+
 // The findings, in the page's order. Needs the paper fit method in d.fit.
 std::vector<Finding> report_findings(const ReportData& d);
 

@@ -389,12 +389,21 @@ void write_data_files(const ReportData& d, const fs::path& data_dir) {
 }  // namespace
 
 std::string vehicle_table_note(const ReportData& d) {
-  return "Table 1 is the paper's estimate from its (unpublished) measurements; the synthetic "
-         "truth is the law the shipped data were generated from; each method's estimate comes "
-         "from those data. σ (delta) is propagated from the fit covariances; σ (Monte Carlo) is "
-         "the spread over re-fits of " +
-         fit::count_noun(d.settings.fit.monte_carlo_realisations, "noise realisation") +
-         " of the synthetic recipe.";
+  std::string note =
+      "Table 1 is the paper's estimate from its (unpublished) measurements; " +
+      std::string(d.fit.truth ? "the synthetic truth is the law the shipped data were generated "
+                                "from; "
+                              : "") +
+      "each method's estimate comes from " + (d.fit.truth ? "those data" : d.data_name) +
+      ". σ (delta) is propagated from the fit covariances";
+  bool monte_carlo = false;
+  for (const fit::MethodResult& m : d.fit.methods) monte_carlo = monte_carlo || m.monte_carlo;
+  if (monte_carlo) {
+    note += "; σ (Monte Carlo) is the spread over re-fits of " +
+            fit::count_noun(d.settings.fit.monte_carlo_realisations, "noise realisation") +
+            " of the synthetic recipe";
+  }
+  return note + ".";
 }
 
 void write_report_files(ReportData& d, const PageOptions& options, const std::string& dir,

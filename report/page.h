@@ -20,7 +20,8 @@ struct PageOptions {
 void write_report_files(ReportData& d, const PageOptions& options, const std::string& dir,
                         double elapsed_s);
 
-// The note under the vehicle table: what its columns are.
+// The note under the vehicle table: what its columns are, naming the synthetic truth and the
+// Monte-Carlo spread only where the facts have them.
 std::string vehicle_table_note(const ReportData& d);
 
 }  // namespace washboard::report

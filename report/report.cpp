@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "report/budget.h"
+#include "report/findings.h"
 #include "report/output_files.h"
 #include "report/page.h"
 #include "report/parallel.h"
@@ -158,6 +159,26 @@ void stage_cases(ReportData& data, const Config& config, const StageCache& cache
     for (CaseRun& run : *list) {
       tasks.push_back([&run, &config, &cache] { run_recorded(run, config, cache); });
     }
+  }
+  // The paper's cases in both readings of c's argument, quasi-static: which reading gives
+  // the paper's stated outcome is a finding (docs/model.md §2.4 a).
+  Config readings[2] = {config, config};
+  readings[0].road.softness_argument = sim::SoftnessArgument::kHeight;
+  readings[1].road.softness_argument = sim::SoftnessArgument::kSettlement;
+  sim::SolverOptions quasi = config.solver;
+  quasi.method = sim::Method::kQuasiStatic;
+  for (const Config& reading : readings) {
+    for (const PaperCase& p : paper_cases()) {
+      const sim::Case c{p.name, p.wavelength_m, p.damping_kg_s, {}};
+      data.readings.push_back({reading.road.softness_argument,
+                               p.stated,
+                               {p.name, law_name(config), law, quasi, c, {}, false}});
+    }
+  }
+  for (std::size_t i = 0; i < data.readings.size(); ++i) {
+    const Config& reading = readings[i / paper_cases().size()];
+    tasks.push_back(
+        [&data, i, &reading, &cache] { run_recorded(data.readings[i].run, reading, cache); });
   }
   run_parallel(tasks, jobs);
 }

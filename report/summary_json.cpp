@@ -59,6 +59,22 @@ json cases_json(const ReportData& d) {
   return out;
 }
 
+json readings_json(const ReportData& d) {
+  json out = json::array();
+  for (const ReadingRun& r : d.readings) {
+    json entry = {{"name", r.run.name},
+                  {"softness_argument", reading_name(r.reading)},
+                  {"wavelength_m", r.run.c.wavelength_m},
+                  {"damping_kg_s", r.run.c.damping_kg_s},
+                  {"solver", sim::to_string(r.run.solver.method)},
+                  {"softness", r.run.law},
+                  {"stated_phase", sim::to_string(r.stated)}};
+    add_result(entry, r.run);
+    out.push_back(entry);
+  }
+  return out;
+}
+
 json vehicle_json(const ReportData& d) {
   json vehicle;
   vehicle["pressure_Pa"] = paper_method(d).vehicle.pressure_Pa;
@@ -118,6 +134,7 @@ std::string summary_json(const ReportData& d, const std::vector<DrawnFigure>& fi
   phases["height"] = phase_counts(d.sweep_height);
   phases["settlement"] = phase_counts(d.sweep_settlement);
   summary["phase_diagrams"] = phases;
+  summary["softness_readings"] = readings_json(d);
   summary["heun_central"] = {{"status", d.heun.outcome.status()},
                              {"blew_up", d.heun.blew_up},
                              {"message", d.heun.message}};
