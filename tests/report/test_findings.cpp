@@ -1,0 +1,363 @@
+// Every sentence of the report's findings is computed from what the run did: each test
+// builds facts (report/facts.h), changes one of them, and checks that the sentence changes
+// with it. The findings and figure captions are pure functions of the facts, so no run is
+// needed.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "reduced_report.h"
+#include "run_washboard.h"
+
+#include "report/facts.h"
+#include "report/figure_data.h"
+#include "report/findings.h"
+#include "report/page.h"
+
+namespace fs = std::filesystem;
+namespace wr = washboard::report;
+namespace sim = washboard::sim;
+namespace fit = washboard::fit;
+
+namespace {
+
+fit::Estimate estimate(double value, double sigma) {
+  return {value, sigma};
+}
+
+sim::CaseResult result(sim::Phase phase, double ratio, double wall_s, double scale = 1.0) {
+  sim::CaseResult r;
+  r.phase = phase;
+  r.growth_ratio = ratio;
+  r.t_s = {0, 1800, 3600};
+  r.amplitude_m = {1e-3 * scale, 1.5e-3 * scale, 2e-3 * scale};
+  r.stats.wall_s = wall_s;
+  return r;
+}
+
+wr::CaseRun run(const std::string& name, sim::Method method, double damping_kg_s,
+                sim::CaseResult r) {
+  wr::CaseRun out;
+  out.name = name;
+  out.law = "Table 1";
+  out.solver.method = method;
+  out.solver.duration_s = 3600;
+  out.solver.cells = 128;
+  out.c = {name, 1.0, damping_kg_s, {}};
+  out.result = std::move(r);
+  return out;
+}
+
+wr::ReadingRun reading(sim::SoftnessArgument a, const std::string& name, double damping_kg_s,
+                       sim::Phase stated, sim::Phase phase) {
+  return {a, stated, run(name, sim::Method::kQuasiStatic, damping_kg_s, result(phase, 1, 0.01))};
+}
+
+wr::PhaseMap phase_map(std::vector<double> wavelengths_m, std::vector<std::string> spacing,
+                       sim::Phase phase) {
+  wr::PhaseMap map;
+  map.parameters = {"wavelength_m", "damping_kg_s"};
+  map.axis_values = {std::move(wavelengths_m), {1e4, 1e5}};
+  map.spacing = std::move(spacing);
+  for (std::size_t i = 0; i < map.axis_values[0].size() * 2; ++i) {
+    sim::SweepCell cell;
+    cell.phase = phase;
+    map.result.cells.push_back(cell);
+  }
+  return map;
+}
+
+// A run like the default report's, in numbers small enough to follow.
+wr::ReportData facts() {
+  using sim::Phase;
+  using sim::SoftnessArgument;
+  wr::ReportData d;
+  d.settings.solver.method = sim::Method::kMacCormack;
+  d.settings.solver.duration_s = 3600;
+  d.settings.vehicle = {};
+  d.data_name = "built-in synthetic data";
+  d.fit.specimen_diameter_m = 0.06;
+  d.fit.specimen_height_m = 0.02;
+
+  fit::MethodResult paper;
+  paper.name = fit::kMethodPaper;
+  fit::LoadResult light, heavy;
+  light.mass_kg = 0.4;
+  light.pressure_Pa = 1.4e3;
+  light.excluded = true;
+  heavy.mass_kg = 6.4;
+  heavy.pressure_Pa = 22.2e3;
+  paper.loads = {light, heavy};
+  paper.vehicle.pressure_Pa = 61.3e3;
+  paper.vehicle.alpha = estimate(0.104, 0.035);
+  paper.vehicle.beta = estimate(5.8, 2.6);
+  paper.vehicle.gamma_a = estimate(-8.62, 0.077);
+  paper.vehicle.gamma_b = estimate(41, 19);
+  paper.vehicle.dHc_mm = estimate(-8.74, 0.72);
+  fit::MonteCarloSummary mc;
+  mc.realisations = 200;
+  mc.sigma = {0.021, 1.57, 0.0587, 11.4, 21.2};
+  mc.sigma_robust = {0.02, 1.5, 0.058, 11, 1.2};
+  paper.monte_carlo = mc;
+  d.fit.methods = {paper};
+  d.fit.truth = fit::TruthSummary{};
+
+  d.cases = {run("fig9", sim::Method::kMacCormack, 2e4, result(Phase::kCorrugated, 1.009, 3.0)),
+             run("fig10", sim::Method::kMacCormack, 1e5, result(Phase::kFlattened, 0.0055, 3.0))};
+  d.cases_quasi = {
+      run("fig9", sim::Method::kQuasiStatic, 2e4, result(Phase::kCorrugated, 1.012, 0.01, 1.002)),
+      run("fig10", sim::Method::kQuasiStatic, 1e5, result(Phase::kFlattened, 0.0055, 0.01))};
+  d.readings = {
+      reading(SoftnessArgument::kHeight, "fig9", 2e4, Phase::kCorrugated, Phase::kCorrugated),
+      reading(SoftnessArgument::kHeight, "fig10", 1e5, Phase::kFlattened, Phase::kFlattened),
+      reading(SoftnessArgument::kSettlement, "fig9", 2e4, Phase::kCorrugated, Phase::kCorrugated),
+      reading(SoftnessArgument::kSettlement, "fig10", 1e5, Phase::kFlattened, Phase::kMarginal)};
+  d.sweep_height = phase_map({0.5, 1.0, 1.5}, {"linear", "log"}, Phase::kFlattened);
+  d.sweep_settlement = phase_map({0.5, 1.0, 1.5}, {"linear", "log"}, Phase::kMarginal);
+
+  d.linear_design = {2e-3, 1e-9, 1e-5, 2e4, 64};
+  // k, analytic, MacCormack: 5 % off next to k = 1, 1 % at k = 0.5 and 1.6.
+  const double rows[4][3] = {
+      {0.5, 0.1, 0.101}, {0.9, 0.4, 0.42}, {1.1, -0.5, -0.52}, {1.6, -0.3, -0.303}};
+  for (const auto& r : rows) {
+    wr::LinearCheck check;
+    check.wavenumber = r[0];
+    check.analytic_per_s = r[1];
+    check.maccormack_per_s = r[2];
+    check.quasi_static_per_s = r[1];
+    d.linear.push_back(check);
+  }
+  d.heun = {true, "heun-central blew up at t = 4.5 s (step 900)", 60, {}};
+  return d;
+}
+
+std::string finding(const wr::ReportData& d, const std::string& heading) {
+  for (const wr::Finding& f : wr::report_findings(d)) {
+    if (f.heading == heading) return f.text + f.measured;
+  }
+  FAIL("no finding \"" << heading << "\"");
+  return "";
+}
+
+std::string caption(const wr::ReportData& d, const std::string& number) {
+  for (const wr::FigureSpec& f : wr::report_figures(d)) {
+    if (f.number == number) return f.caption;
+  }
+  FAIL("no figure " << number);
+  return "";
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+TEST_CASE("findings: which reading reproduces the paper is chosen from the runs", "[report]") {
+  wr::ReportData d = facts();
+  const std::string heading = "Two readings of c's argument";
+  CHECK(has(finding(d, heading), "Only the height reading reproduces the paper's stated outcome"));
+  CHECK(has(finding(d, heading), "with the settlement reading b = 2·10⁴ kg/s corrugated"));
+
+  d.readings[3].run.result.phase = sim::Phase::kFlattened;  // settlement now agrees too
+  CHECK(has(finding(d, heading), "Both readings reproduce"));
+
+  d.readings[1].run.result.phase = sim::Phase::kMarginal;  // height no longer does
+  CHECK(has(finding(d, heading), "Only the settlement reading reproduces"));
+  CHECK_FALSE(has(finding(d, heading), "Only the height reading"));
+
+  d.readings[3].run.outcome = {true, "blew up"};
+  CHECK(has(finding(d, heading), "Neither reading reproduces"));
+  CHECK(has(finding(d, heading), "b = 1·10⁵ kg/s failed"));
+}
+
+TEST_CASE("findings: the readings verdict does not depend on the phase diagram's grid",
+          "[report]") {
+  wr::ReportData d = facts();
+  // A grid without lambda = 1 m: the verdict comes from the runs of the paper's cases.
+  d.sweep_height = phase_map({0.4, 0.6}, {"linear", "log"}, sim::Phase::kCorrugated);
+  const std::string text = finding(d, "Two readings of c's argument");
+  CHECK(has(text, "Only the height reading reproduces"));
+  CHECK(has(text, "the phase diagram (Fig. 8a) has 4 corrugated, 0 flattened, 0 marginal"));
+  CHECK(has(text, "The paper's cases at λ = 1 m, run with quasi-static for 3600 s"));
+}
+
+TEST_CASE("findings: the configured solver is named, never assumed", "[report]") {
+  wr::ReportData d = facts();
+  CHECK(has(finding(d, "The appendix's scheme"),
+            "The report's runs use MacCormack, as the paper's text says."));
+  CHECK(has(finding(d, "The fast solver"), "against maccormack over the whole run"));
+
+  d.settings.solver.method = sim::Method::kQuasiStatic;
+  const std::string heun = finding(d, "The appendix's scheme");
+  CHECK_FALSE(has(heun, "use MacCormack"));
+  CHECK(has(heun, "The report's runs use quasi-static (the paper's text uses MacCormack)."));
+  const std::string fast = finding(d, "The fast solver");
+  CHECK(has(fast, "no second solver"));
+  CHECK_FALSE(has(fast, "speed-up"));
+}
+
+TEST_CASE("findings: the linear check's design is read from the facts", "[report]") {
+  wr::ReportData d = facts();
+  std::string text = finding(d, "Linear theory");
+  CHECK(has(text, "μ = 2·10⁻³"));
+  CHECK(has(text, "a 10 μm amplitude"));
+  CHECK(has(text, "(MacCormack, 64 cells)"));
+  CHECK(has(caption(d, "13"), "μ = 2·10⁻³) and h0 = 10 μm"));
+
+  d.linear_design = {5e-3, 1e-9, 2e-5, 2e4, 128};
+  text = finding(d, "Linear theory");
+  CHECK(has(text, "μ = 5·10⁻³"));
+  CHECK(has(text, "a 20 μm amplitude"));
+  CHECK(has(text, "(MacCormack, 128 cells)"));
+  CHECK(has(text, "dispersion at 128 cells"));
+  CHECK(has(caption(d, "13"), "μ = 5·10⁻³) and h0 = 20 μm"));
+}
+
+TEST_CASE("findings: MacCormack's error away from the resonance is measured", "[report]") {
+  wr::ReportData d = facts();
+  std::string text = finding(d, "Linear theory");
+  CHECK(has(text, "to within 5 % (MacCormack"));
+  CHECK(has(text, "largest error (at k = 0.9) lies next to the resonance"));
+  CHECK(has(text, "away from it the errors are at most 1 %"));
+  CHECK_FALSE(has(text, "about 1 %"));
+
+  d.linear[3].maccormack_per_s = -0.33;  // 10 % off at k = 1.6
+  text = finding(d, "Linear theory");
+  CHECK(has(text, "largest error is at k = 1.6, away from the resonance"));
+
+  d.linear[3].maccormack_per_s = -0.309;  // 3 % off: the largest is next to k = 1 again
+  CHECK(has(finding(d, "Linear theory"), "away from it the errors are at most 3 %"));
+
+  for (wr::LinearCheck& r : d.linear) r.analytic_per_s = std::fabs(r.analytic_per_s);
+  CHECK(has(finding(d, "Linear theory"), "all growing"));
+}
+
+TEST_CASE("findings: the extrapolation's reach is the ratio of pressures", "[report]") {
+  wr::ReportData d = facts();
+  std::string text = finding(d, "How sure the vehicle law is");
+  CHECK(has(text, "to P_v = 61.3 kPa, 2.8 times the largest load's 22.2 kPa"));
+  CHECK_FALSE(has(text, "about three times"));
+
+  d.fit.methods[0].loads[1].pressure_Pa = 12.0e3;
+  CHECK(has(finding(d, "How sure the vehicle law is"), "5.1 times the largest load's 12.0 kPa"));
+  // The excluded load does not count as fitted.
+  d.fit.methods[0].loads[0].pressure_Pa = 30e3;
+  CHECK(has(finding(d, "How sure the vehicle law is"), "5.1 times the largest load's 12.0 kPa"));
+}
+
+TEST_CASE("findings: the delta method is overconfident only beyond the stated factor", "[report]") {
+  wr::ReportData d = facts();
+  std::string text = finding(d, "How sure the vehicle law is");
+  CHECK(has(text, "29 times as much"));
+  CHECK(has(text, "overconfident"));
+  CHECK(has(text, "For α, β, γ_a, γ_b the delta-method σ is 1.3–1.7 times the Monte-Carlo spread"));
+
+  // A Monte-Carlo spread 1.5 times the delta sigma: within the factor, not overconfident.
+  d.fit.methods[0].monte_carlo->sigma[4] = 1.5 * 0.72;
+  text = finding(d, "How sure the vehicle law is");
+  CHECK_FALSE(has(text, "overconfident"));
+  CHECK(has(text, "within a factor 2 of each other"));
+
+  // Spreads equal to the delta sigmas: no reason to give for a difference there is not.
+  for (int k = 0; k < 4; ++k) {
+    d.fit.methods[0].monte_carlo->sigma[k] = *wr::param_of(d.fit.methods[0].vehicle, k).sigma;
+  }
+  CHECK_FALSE(has(finding(d, "How sure the vehicle law is"), "for a reason"));
+
+  // No Monte Carlo (real data): neither is mentioned.
+  d.fit.methods[0].monte_carlo.reset();
+  text = finding(d, "How sure the vehicle law is");
+  CHECK_FALSE(has(text, "Monte-Carlo"));
+  CHECK_FALSE(has(text, "overconfident"));
+}
+
+TEST_CASE("findings: real data have no synthetic truth or Monte Carlo in the vehicle note",
+          "[report]") {
+  wr::ReportData d = facts();
+  std::string note = wr::vehicle_table_note(d);
+  CHECK(has(note, "the synthetic truth is the law"));
+  CHECK(has(note, "σ (Monte Carlo) is the spread over re-fits of 200 noise realisations"));
+
+  d.fit.truth.reset();
+  d.fit.methods[0].monte_carlo.reset();
+  d.data_name = "site7.csv";
+  note = wr::vehicle_table_note(d);
+  CHECK_FALSE(has(note, "truth"));
+  CHECK_FALSE(has(note, "Monte Carlo"));
+  CHECK(has(note, "each method's estimate comes from site7.csv"));
+}
+
+TEST_CASE("figures: captions take the sweep's spacing and the specimen from the facts",
+          "[report]") {
+  wr::ReportData d = facts();
+  CHECK(has(caption(d, "8a"), "λ = 0.5–1.5 m, b = 10000–100000 kg/s (log)."));
+  CHECK(has(caption(d, "3"), "of the 20 mm specimen"));
+  CHECK(has(caption(d, "3"), "on the 60 mm specimen"));
+
+  d.sweep_height.spacing = {"log", "linear"};
+  CHECK(has(caption(d, "8a"), "λ = 0.5–1.5 m (log), b = 10000–100000 kg/s."));
+  d.fit.specimen_height_m = 0.03;
+  d.fit.specimen_diameter_m = 0.05;
+  CHECK(has(caption(d, "3"), "of the 30 mm specimen"));
+  CHECK(has(caption(d, "3"), "on the 50 mm specimen"));
+}
+
+// Through the binary, as a user meets it: the reduced report (tests/reduced_report.h).
+namespace {
+
+std::string reduced_report(const fs::path& root, const std::string& extra) {
+  const auto r = washboard::testing::run_washboard(
+      "report --out " + (root / "report").string() +
+      washboard::testing::reduced_report_args(root / "cache") + extra);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  return washboard::testing::slurp(root / "report" / "index.html");
+}
+
+}  // namespace
+
+TEST_CASE("findings: a quasi-static report says it ran quasi-static", "[report]") {
+  const fs::path root = washboard::testing::fresh_dir("findings-quasi-static");
+  const std::string html = reduced_report(root, " --set solver.method=quasi-static");
+  CHECK(has(html,
+            "The report&apos;s runs use quasi-static (the paper&apos;s text uses "
+            "MacCormack)."));
+  CHECK_FALSE(has(html, "The report&apos;s runs use MacCormack"));
+  CHECK(has(html, "no second solver to hold it against"));
+  // The paper's cases ran in both readings, and summary.json lists them.
+  const auto summary =
+      nlohmann::json::parse(washboard::testing::slurp(root / "report" / "summary.json"));
+  REQUIRE(summary["softness_readings"].size() == 4);
+  for (const auto& r : summary["softness_readings"]) {
+    CHECK(r["solver"] == "quasi-static");
+    CHECK(r["status"] == "ok");
+  }
+}
+
+TEST_CASE("findings: data without a known truth name no truth and no Monte Carlo", "[report]") {
+  const fs::path root = washboard::testing::fresh_dir("findings-real-data");
+  // The shipped data set without the lines that say it is synthetic: measurements, as far
+  // as the program can tell.
+  std::ifstream in(fs::path(WASHBOARD_SOURCE_DIR) / "samples/consolidation_synthetic.csv");
+  std::ofstream out(root / "site.csv");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("# synthetic:", 0) == 0 || line.rfind("# seed:", 0) == 0 ||
+        line.rfind("# recipe:", 0) == 0 || line.rfind("# soil:", 0) == 0)
+      continue;
+    out << line << '\n';
+  }
+  out.close();
+  const std::string html =
+      reduced_report(root, " --set fit.data='\"" + (root / "site.csv").string() + "\"'");
+  CHECK(has(html, "each method&apos;s estimate comes from site.csv."));
+  CHECK_FALSE(has(html, "the synthetic truth is the law"));
+  CHECK_FALSE(has(html, "noise realisation"));
+  CHECK_FALSE(has(html, "overconfident"));
+}
