@@ -30,6 +30,13 @@ std::string fmt(const char* format, double v) {
   return formatted(format, v);
 }
 
+bool any_monte_carlo(const ReportData& d) {
+  for (const fit::MethodResult& m : d.fit.methods) {
+    if (m.monte_carlo) return true;
+  }
+  return false;
+}
+
 std::string with_sigma(const fit::Estimate& e) {
   return with_uncertainty(e.value, e.sigma ? *e.sigma : std::nan(""));
 }
@@ -243,6 +250,9 @@ void set_vehicle_table(const ReportData& d, data& view) {
   }
   view.set("vehicle_rows", vehicle_rows);
   view.set("vehicle_note", vehicle_table_note(d));
+  // Columns for the truth and the Monte-Carlo spread only where there are any.
+  view.set("has_truth", d.fit.truth.has_value());
+  view.set("has_monte_carlo", any_monte_carlo(d));
 }
 
 void set_statistics(const ReportData& d, data& view) {
@@ -396,9 +406,7 @@ std::string vehicle_table_note(const ReportData& d) {
                               : "") +
       "each method's estimate comes from " + (d.fit.truth ? "those data" : d.data_name) +
       ". σ (delta) is propagated from the fit covariances";
-  bool monte_carlo = false;
-  for (const fit::MethodResult& m : d.fit.methods) monte_carlo = monte_carlo || m.monte_carlo;
-  if (monte_carlo) {
+  if (any_monte_carlo(d)) {
     note += "; σ (Monte Carlo) is the spread over re-fits of " +
             fit::count_noun(d.settings.fit.monte_carlo_realisations, "noise realisation") +
             " of the synthetic recipe";

@@ -360,4 +360,8 @@ TEST_CASE("findings: data without a known truth name no truth and no Monte Carlo
   CHECK_FALSE(has(html, "the synthetic truth is the law"));
   CHECK_FALSE(has(html, "noise realisation"));
   CHECK_FALSE(has(html, "overconfident"));
+  // The vehicle table has no truth and no Monte-Carlo columns either.
+  CHECK(has(html, "<th>&sigma; (delta)</th>"));
+  CHECK_FALSE(has(html, "synthetic truth"));
+  CHECK_FALSE(has(html, "Monte Carlo"));
 }
