@@ -365,3 +365,20 @@ TEST_CASE("findings: data without a known truth name no truth and no Monte Carlo
   CHECK_FALSE(has(html, "synthetic truth"));
   CHECK_FALSE(has(html, "Monte Carlo"));
 }
+
+TEST_CASE("findings: a softness law under which no reading reproduces the paper says so",
+          "[report]") {
+  // Constant softness (alpha = beta = 0): c does not depend on its argument, so both
+  // readings give the same runs, and at 10^-10.5 m/(Pa s) b = 1e5 kg/s grows too.
+  const fs::path root = washboard::testing::fresh_dir("findings-no-reading");
+  const std::string html = reduced_report(
+      root,
+      " --set softness.source=custom --set softness.alpha_per_mm=0 --set softness.beta_per_mm=0"
+      " --set softness.gamma_a=-10.5 --set softness.gamma_b=-10.5");
+  CHECK(has(html, "Neither reading reproduces the paper&apos;s stated outcome"));
+  CHECK_FALSE(has(html, "Only the height reading"));
+  const auto summary =
+      nlohmann::json::parse(washboard::testing::slurp(root / "report" / "summary.json"));
+  REQUIRE(summary["softness_readings"].size() == 4);
+  for (const auto& r : summary["softness_readings"]) CHECK(r["softness"] == "custom");
+}
