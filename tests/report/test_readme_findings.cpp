@@ -66,6 +66,16 @@ TEST_CASE("readme: the findings quote the default report's numbers", "[report][s
   CHECK(text.find("gives " + with_uncertainty(global["value"], global["sigma"])) !=
         std::string::npos);
 
+  // "only when c's argument is read as the height H": the paper's cases run both ways.
+  CHECK(text.find("only when c's argument is read as the height H") != std::string::npos);
+  for (const json& r : summary["softness_readings"]) {
+    INFO(r.dump());
+    const bool reproduced = r["status"] == "ok" && r["phase"] == r["stated_phase"];
+    if (r["softness_argument"] == "height") CHECK(reproduced);
+    if (r["softness_argument"] == "settlement" && r["name"] == "fig10") CHECK_FALSE(reproduced);
+  }
+  CHECK(summary["softness_readings"].size() == 4);
+
   // "blows up after 4.5 s": the time in the check's message, to one decimal.
   std::smatch m;
   const std::string heun = summary["heun_central"]["message"];
