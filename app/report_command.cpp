@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
+#include "app/commands.h"
 #include "app/report_target.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
@@ -23,13 +24,23 @@
 #include "core/sha256.h"
 #include "core/task_pool.h"
 #include "core/version.h"
-#include "report/report_page.h"
+#include "report/findings.h"
+#include "report/page.h"
 #include "sim/case_json.h"
 #include "sim/linear_theory.h"
 #include "sim/sweep.h"
 
 namespace washboard::app {
 namespace fs = std::filesystem;
+
+using report::CaseRun;
+using report::Facts;
+using report::HeunCheck;
+using report::LinearCheck;
+using report::Outcome;
+using report::PaperCase;
+using report::PhaseMap;
+using report::paper_cases;
 
 namespace {
 
@@ -47,7 +58,7 @@ class Stages {
     start_ = clock_type::now();
     if (!quiet_) std::fprintf(stderr, "washboard: %s ...\n", name.c_str());
   }
-  void end(ReportData& data) {
+  void end(Facts& data) {
     const double s = seconds_since(start_);
     data.timings.emplace_back(name_, s);
     if (!quiet_) std::fprintf(stderr, "washboard: %s done in %.2f s\n", name_.c_str(), s);
@@ -96,9 +107,10 @@ std::string law_name(const Config& config) {
 }
 
 // The fit stage. Not cached: with 200 Monte-Carlo re-fits it takes under a second.
-void stage_fit(ReportData& data) {
-  const Config& c = data.config;
+void stage_fit(Facts& data, const Config& c) {
   data.data_file = c.fit.data_file;
+  data.data_name = c.fit.data_file.empty() ? std::string(kBuiltinDataName)
+                                           : fs::path(c.fit.data_file).filename().string();
   // Read once (the data may come through a FIFO): the same bytes are fitted and hashed.
   const std::string text = consolidation_text(c.fit.data_file);
   data.fit = compute_fit(c, parse_consolidation_data(text, c.fit.data_file));
@@ -126,8 +138,7 @@ void run_recorded(CaseRun& run, const Config& config, const core::FileCache& cac
   }
 }
 
-void stage_cases(ReportData& data, const core::FileCache& cache, int jobs) {
-  const Config& config = data.config;
+void stage_cases(Facts& data, const Config& config, const core::FileCache& cache, int jobs) {
   const sim::SoftnessLaw law = vehicle_softness(config);
   for (const sim::Case& c : config.cases) {
     data.cases.push_back({c.name, law_name(config), law, config.solver, c, {}, false});
@@ -160,12 +171,31 @@ void stage_cases(ReportData& data, const core::FileCache& cache, int jobs) {
       tasks.push_back([&run, &config, &cache] { run_recorded(run, config, cache); });
     }
   }
+  // The paper's cases in both readings of c's argument, quasi-static: which reading gives
+  // the paper's stated outcome is a finding (docs/model.md §2.4 a).
+  Config readings[2] = {config, config};
+  readings[0].road.softness_argument = sim::SoftnessArgument::kHeight;
+  readings[1].road.softness_argument = sim::SoftnessArgument::kSettlement;
+  sim::SolverOptions quasi = config.solver;
+  quasi.method = sim::Method::kQuasiStatic;
+  for (const Config& reading : readings) {
+    for (const PaperCase& p : paper_cases()) {
+      const sim::Case c{p.name, p.wavelength_m, p.damping_kg_s, {}};
+      data.readings.push_back({reading.road.softness_argument,
+                               p.stated,
+                               {p.name, law_name(config), law, quasi, c, {}, false}});
+    }
+  }
+  for (std::size_t i = 0; i < data.readings.size(); ++i) {
+    const Config& reading = readings[i / paper_cases().size()];
+    tasks.push_back(
+        [&data, i, &reading, &cache] { run_recorded(data.readings[i].run, reading, cache); });
+  }
   core::run_parallel(tasks, jobs);
 }
 
 // The linear-theory check: constant softness, tiny amplitude; both solvers against sigma.
-void stage_checks(ReportData& data, const core::FileCache& cache, int jobs) {
-  const Config& config = data.config;
+void stage_checks(Facts& data, const Config& config, const core::FileCache& cache, int jobs) {
   Config linear_config = config;
   linear_config.road.initial_amplitude_m = 1e-5;  // the tyre never leaves the road
   // mu = 2e-3: a few times the paper's, so that a short run shows the rate.
@@ -175,6 +205,8 @@ void stage_checks(ReportData& data, const core::FileCache& cache, int jobs) {
   const sim::SoftnessLaw constant{0.0, 0.0, std::log10(c), std::log10(c)};
   const double damping = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
   const std::vector<double> wavenumbers = {0.35, 0.5, 0.65, 0.8, 0.9, 1.1, 1.3, 1.6};
+  const int cells = 64;
+  data.linear_design = {mu, c, linear_config.road.initial_amplitude_m, damping, cells};
   struct Pending {
     LinearCheck row;
     CaseRun mac, quasi;
@@ -190,7 +222,7 @@ void stage_checks(ReportData& data, const core::FileCache& cache, int jobs) {
     p.row.wavenumber = wavenumbers[i];
     p.row.analytic_per_s = sim::linear_growth_rate_per_s(config.vehicle, c, lambda, damping);
     sim::SolverOptions solver = config.solver;
-    solver.cells = 64;
+    solver.cells = cells;
     solver.outputs = 40;
     solver.rtol = 1e-9;
     solver.duration_s = 2.0 / std::fabs(p.row.analytic_per_s);  // ln G changes by 2
@@ -249,18 +281,28 @@ void stage_checks(ReportData& data, const core::FileCache& cache, int jobs) {
   }
 }
 
-void stage_sweeps(ReportData& data, const ReportOptions& options, const std::string& cache_dir) {
+// A sweep's cells and data files as the report keeps them.
+PhaseMap phase_map(const Config& config, const SweepOutcome& s) {
+  PhaseMap map{s.parameters, s.axis_values,        {},
+               s.result,     phase_csv(config, s), phase_json(config, s)};
+  for (const SweepAxis& axis : config.sweep.axes) map.spacing.push_back(axis.spacing);
+  return map;
+}
+
+void stage_sweeps(Facts& data, const Config& config, const ReportOptions& options,
+                  const std::string& cache_dir) {
   SweepRunOptions sweep;
   sweep.jobs = options.jobs;
   sweep.use_cache = !cache_dir.empty();  // off too when it cannot be written
   sweep.cache_dir = cache_dir.empty() ? "" : (fs::path(cache_dir) / "cells").string();
   sweep.progress = options.progress;
-  Config height = data.config;
+  // Each map is labelled with the reading it was computed with, whatever the configuration's.
+  Config height = config;
   height.road.softness_argument = sim::SoftnessArgument::kHeight;
-  Config settlement = data.config;
+  Config settlement = config;
   settlement.road.softness_argument = sim::SoftnessArgument::kSettlement;
-  data.sweep_height = compute_sweep(height, sweep, options.out_dir);
-  data.sweep_settlement = compute_sweep(settlement, sweep, options.out_dir);
+  data.sweep_height = phase_map(height, compute_sweep(height, sweep, options.out_dir));
+  data.sweep_settlement = phase_map(settlement, compute_sweep(settlement, sweep, options.out_dir));
 }
 
 }  // namespace
@@ -288,27 +330,30 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   const core::NewDirectoryGuard new_parent(target), new_cache(cache_dir, true);
   const core::FileCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
 
-  ReportData data;
-  data.config = config;
+  Facts data;
+  data.settings = {config.vehicle,        config.road,        config.solver,
+                   config.sweep.method,   config.fit.options, config.source_file,
+                   config.effective_toml, config.sha256};
   Stages stages(options.quiet);
   stages.begin("fit");
-  stage_fit(data);
+  stage_fit(data, config);
   stages.end(data);
   stages.begin("cases");
-  stage_cases(data, cache, jobs);
+  stage_cases(data, config, cache, jobs);
   stages.end(data);
   stages.begin("sweeps");
-  stage_sweeps(data, options, cache_dir);
+  stage_sweeps(data, config, options, cache_dir);
   stages.end(data);
   stages.begin("checks");
-  stage_checks(data, cache, jobs);
+  stage_checks(data, config, cache, jobs);
   stages.end(data);
 
   stages.begin("figures and page");
   data.provenance = report::collect_provenance();
   const std::string staging = core::make_staging_directory(target);
   try {
-    report::write_report_files(data, options, staging, seconds_since(start));
+    report::write_report_files(data, {options.single_file, core::throw_if_interrupted}, staging,
+                       seconds_since(start));
     write_report_marker(staging);
     stages.end(data);
     core::throw_if_interrupted();  // the last moment the previous report can still be kept
