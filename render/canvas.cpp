@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <unordered_map>
 
@@ -389,12 +390,21 @@ GLuint compile(const GlFunctions& gl, GLenum type, const char* src) {
   return s;
 }
 
-GlState& gl_state() {
-  static GlState state;
+// The state of the leased context, made in it at its first figure. One per context: GL
+// objects belong to the context that made them.
+GlState& gl_state(const GlLease& lease) {
+  static std::mutex mutex;
+  static std::vector<std::unique_ptr<GlState>> states;
+  GlState* found;
+  {
+    std::lock_guard lock(mutex);
+    if (states.size() <= lease.slot()) states.resize(lease.slot() + 1);
+    if (!states[lease.slot()]) states[lease.slot()] = std::make_unique<GlState>();
+    found = states[lease.slot()].get();
+  }
+  GlState& state = *found;
   if (state.gl) return state;
-  GlContext& ctx = shared_gl_context();
-  ctx.make_current();
-  const GlFunctions& gl = ctx.gl();
+  const GlFunctions& gl = lease.context().gl();
   // Pixel coordinates map to window y directly (top row = window row 0), so glReadPixels
   // returns rows top first: the flip of OSMesa's bottom-up buffer is done by the projection.
   const char* vs = R"(#version 330 core
@@ -455,8 +465,8 @@ void main() {
 }  // namespace
 
 Image Canvas::rasterize() const {
-  GlState& st = gl_state();
-  shared_gl_context().make_current();
+  const GlLease lease;
+  GlState& st = gl_state(lease);
   const GlFunctions& gl = *st.gl;
 
   // Place every glyph; if the atlas fills up, start it afresh with this canvas's glyphs.

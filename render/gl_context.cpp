@@ -75,33 +75,81 @@ std::unique_ptr<GlContext> create_gl_context(GlBackend backend) {
 
 namespace {
 
-struct SharedContext {
+// Every context of the process; `leased[i]` while a thread draws in contexts[i].
+struct Pool {
   std::mutex mutex;
   GlBackend backend = GlBackend::kAuto;
-  std::unique_ptr<GlContext> ctx;
+  std::vector<std::unique_ptr<GlContext>> contexts;
+  std::vector<bool> leased;
 };
 
-SharedContext& shared() {
-  static SharedContext s;
-  return s;
+Pool& pool() {
+  static Pool p;
+  return p;
+}
+
+// Makes one more context; the caller holds the pool's mutex. A new context is current in
+// the thread that made it: released, so that any thread may take it.
+std::size_t add_context(Pool& p) {
+  GlBackend backend = p.backend;
+  if (backend == GlBackend::kAuto && !p.contexts.empty())
+    backend = *parse_gl_backend(p.contexts.front()->backend());
+  p.contexts.push_back(create_gl_context(backend));
+  p.contexts.back()->release_current();
+  p.leased.push_back(false);
+  return p.contexts.size() - 1;
 }
 
 }  // namespace
 
 void select_gl_backend(GlBackend backend) {
-  SharedContext& s = shared();
-  std::lock_guard lock(s.mutex);
-  if (s.ctx && backend != GlBackend::kAuto && gl_backend_name(backend) != s.ctx->backend())
+  Pool& p = pool();
+  std::lock_guard lock(p.mutex);
+  if (!p.contexts.empty() && backend != GlBackend::kAuto &&
+      gl_backend_name(backend) != p.contexts.front()->backend())
     throw RenderError("GL backend " + gl_backend_name(backend) + " chosen after the " +
-                      s.ctx->backend() + " context was made");
-  s.backend = backend;
+                      p.contexts.front()->backend() + " context was made");
+  p.backend = backend;
 }
 
-GlContext& shared_gl_context() {
-  SharedContext& s = shared();
-  std::lock_guard lock(s.mutex);
-  if (!s.ctx) s.ctx = create_gl_context(s.backend);
-  return *s.ctx;
+GlLease::GlLease() {
+  Pool& p = pool();
+  {
+    std::lock_guard lock(p.mutex);
+    std::size_t i = 0;
+    while (i < p.leased.size() && p.leased[i]) ++i;
+    if (i == p.leased.size()) i = add_context(p);
+    p.leased[i] = true;
+    slot_ = i;
+    context_ = p.contexts[i].get();
+  }
+  try {
+    context_->make_current();
+  } catch (...) {
+    std::lock_guard lock(p.mutex);
+    p.leased[slot_] = false;
+    throw;
+  }
+}
+
+GlLease::~GlLease() {
+  context_->release_current();
+  Pool& p = pool();
+  std::lock_guard lock(p.mutex);
+  p.leased[slot_] = false;
+}
+
+const GlContext& shared_gl_context() {
+  Pool& p = pool();
+  std::lock_guard lock(p.mutex);
+  if (p.contexts.empty()) add_context(p);
+  return *p.contexts.front();
+}
+
+std::size_t gl_context_count() {
+  Pool& p = pool();
+  std::lock_guard lock(p.mutex);
+  return p.contexts.size();
 }
 
 namespace detail {

@@ -91,6 +91,8 @@ class GlContext {
  public:
   virtual ~GlContext() = default;
   virtual void make_current() = 0;
+  // Leaves this thread with no current context, so that another thread may take this one.
+  virtual void release_current() = 0;
   virtual const GlFunctions& gl() const = 0;
   // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)": part of the golden-checksum key.
   virtual std::string renderer() const = 0;
@@ -103,13 +105,39 @@ class GlContext {
 // why, and which package to install. kAuto tries compiled_gl_backends() in order.
 std::unique_ptr<GlContext> create_gl_context(GlBackend backend);
 
-// Chooses the backend of shared_gl_context(); call before its first use. Choosing another
-// backend once the context exists throws RenderError (its pixels are already drawn).
+// Chooses the backend of the process's contexts; call before the first is made. Choosing
+// another backend once one exists throws RenderError (its pixels are already drawn).
 void select_gl_backend(GlBackend backend);
 
-// The one context of the process, made on first use: llvmpipe reads LP_NUM_THREADS then,
-// and making a context costs far more than a figure.
-GlContext& shared_gl_context();
+// The process keeps its GL contexts for its whole life: making one costs far more than a
+// figure (and llvmpipe reads LP_NUM_THREADS then). A thread that draws leases one for the
+// time it draws: so several threads draw at once, each in a context of its own, and a
+// context never serves two threads at a time. All contexts are made alike, with the same
+// backend, so a figure's pixels do not depend on which one drew it (tests/render).
+class GlLease {
+ public:
+  // Takes a free context, making one when all are leased, and makes it current here.
+  GlLease();
+  // Releases it: no context is current in this thread afterwards.
+  ~GlLease();
+  GlLease(const GlLease&) = delete;
+  GlLease& operator=(const GlLease&) = delete;
+
+  GlContext& context() const { return *context_; }
+  std::size_t slot() const { return slot_; }  // which of the process's contexts: 0, 1, ...
+
+ private:
+  GlContext* context_;
+  std::size_t slot_;
+};
+
+// The process's first context (made on first use, and not left current anywhere): what
+// describes every context, for the provenance and the golden-checksum key. To draw, take a
+// GlLease.
+const GlContext& shared_gl_context();
+
+// How many contexts the process has made so far.
+std::size_t gl_context_count();
 
 namespace detail {
 // Fills every entry of WASHBOARD_GL_FUNCTIONS through the backend's proc-address lookup

@@ -132,6 +132,9 @@ class EglContext final : public GlContext {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_))
       throw RenderError("eglMakeCurrent failed (" + egl_error_name(eglGetError()) + ")");
   }
+  void release_current() override {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
   const GlFunctions& gl() const override { return gl_; }
   std::string renderer() const override { return renderer_; }
   std::string version() const override { return version_; }

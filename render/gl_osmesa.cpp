@@ -48,6 +48,7 @@ class OsMesaContext final : public GlContext {
     if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSize, kBufferSize))
       throw RenderError("OSMesaMakeCurrent failed");
   }
+  void release_current() override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
   const GlFunctions& gl() const override { return gl_; }
   std::string renderer() const override { return renderer_; }
   std::string version() const override { return version_; }

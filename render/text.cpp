@@ -28,12 +28,12 @@ struct GlyphInfo {
   GlyphImage image;
 };
 
-// FreeType state for the process. The renderer draws from one thread (GL context is
-// process-wide too), so no locking.
+// FreeType state, one per thread: an FT_Face may not be used from two threads at once, and
+// figures are laid out in parallel. Loading the two faces costs about a millisecond.
 class Fonts {
  public:
   static Fonts& get() {
-    static Fonts fonts;
+    thread_local Fonts fonts;
     return fonts;
   }
 

@@ -71,7 +71,7 @@ Provenance collect_provenance() {
   p.git_commit = WASHBOARD_GIT_COMMIT;
   p.git_dirty = WASHBOARD_GIT_DIRTY;
   p.ceres_version = CERES_VERSION_STRING;
-  render::GlContext& gl = render::shared_gl_context();
+  const render::GlContext& gl = render::shared_gl_context();
   p.mesa_renderer = gl.renderer();
   p.gl_version = gl.version();
   p.gl_backend = gl.backend();

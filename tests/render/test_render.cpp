@@ -20,6 +20,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <thread>
 
 #include "render/canvas.h"
 #include "render/error.h"
@@ -176,6 +177,44 @@ TEST_CASE("same figure twice gives the same pixels", "[render][determinism]") {
     const std::string b = render_sample(name, kGoldenSize).pixel_sha256();
     CHECK(a == b);
   }
+}
+
+TEST_CASE("figures drawn on several threads at once give the serial pixels",
+          "[render][determinism][threads]") {
+  const std::vector<std::string> names = sample_names();
+  std::map<std::string, std::string> serial;
+  for (const std::string& name : names)
+    serial[name] = render_sample(name, kGoldenSize).pixel_sha256();
+  // Three threads draw every figure each, in different orders, at the same time.
+  std::vector<std::map<std::string, std::string>> parallel(3);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 3; ++t) {
+    threads.emplace_back([&, t] {
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        const std::string& name = names[(i + std::size_t(t) * 3) % names.size()];
+        parallel[std::size_t(t)][name] = render_sample(name, kGoldenSize).pixel_sha256();
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < 3; ++t) CHECK(parallel[std::size_t(t)] == serial);
+}
+
+TEST_CASE("a context serves one lease at a time and is kept for the next", "[render][threads]") {
+  {
+    const GlLease a;
+    const GlLease b;  // a is taken: b gets another context
+    CHECK(a.slot() != b.slot());
+    CHECK(&a.context() != &b.context());
+    CHECK(a.context().backend() == b.context().backend());
+    CHECK(a.context().renderer() == b.context().renderer());
+  }
+  const std::size_t made = gl_context_count();
+  {
+    const GlLease again;  // both are free again: the first is taken, none is made
+    CHECK(again.slot() == 0);
+  }
+  CHECK(gl_context_count() == made);
 }
 
 // Child side of the LP_NUM_THREADS and backend tests: llvmpipe reads the variable when the
