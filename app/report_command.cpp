@@ -38,9 +38,9 @@ using report::Facts;
 using report::HeunCheck;
 using report::LinearCheck;
 using report::Outcome;
+using report::paper_cases;
 using report::PaperCase;
 using report::PhaseMap;
-using report::paper_cases;
 
 namespace {
 
@@ -352,8 +352,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   data.provenance = report::collect_provenance();
   const std::string staging = core::make_staging_directory(target);
   try {
-    report::write_report_files(data, {options.single_file, core::throw_if_interrupted}, staging,
-                       seconds_since(start));
+    report::write_report_files(data, {options.single_file, jobs}, staging, seconds_since(start));
     write_report_marker(staging);
     stages.end(data);
     core::throw_if_interrupted();  // the last moment the previous report can still be kept

@@ -8,10 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
+#include "core/task_pool.h"
 #include "report/figure_data.h"
 #include "report/findings.h"
 #include "report/number_format.h"
-#include "core/atomic_file.h"
 #include "report/summary_json.h"
 #include "sim/case_json.h"
 
@@ -48,15 +49,24 @@ class FigureWriter {
     fs::create_directories(fs::path(dir_) / "figures");
   }
 
-  // Draws `spec` and writes its PNG; `before` (may be empty) runs first.
-  void add(const FigureSpec& spec, const std::function<void()>& before) {
-    if (before) before();  // a figure takes tens of milliseconds: a stop is seen at once
-    const render::Image image = spec.draw();
-    const std::string path = (fs::path(dir_) / spec.file).string();
-    image.write_png(path, "washboard figure " + spec.number + ": " + spec.alt);
-    specs_.push_back(&spec);
-    drawn_.push_back(
-        {spec.number, spec.file, spec.caption, image.width, image.height, image.pixel_sha256()});
+  // Draws every figure and writes its PNG, on up to `jobs` threads (each draws in a GL
+  // context of its own, render::GlLease; the pixels do not depend on the thread). A stop
+  // request (SIGINT, SIGTERM) is seen between figures: core::Interrupted.
+  void add_all(const std::vector<FigureSpec>& specs, int jobs) {
+    drawn_.assign(specs.size(), {});
+    std::vector<std::function<void()>> tasks;
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      tasks.push_back([this, &specs, i] {
+        const FigureSpec& spec = specs[i];
+        const render::Image image = spec.draw();
+        const std::string path = (fs::path(dir_) / spec.file).string();
+        image.write_png(path, "washboard figure " + spec.number + ": " + spec.alt);
+        drawn_[i] = {spec.number, spec.file,    spec.caption,
+                     image.width, image.height, image.pixel_sha256()};
+      });
+    }
+    core::run_parallel(tasks, jobs);
+    for (const FigureSpec& spec : specs) specs_.push_back(&spec);
   }
 
   const std::vector<DrawnFigure>& drawn() const { return drawn_; }
@@ -385,10 +395,10 @@ void write_data_files(const Facts& d, const fs::path& data_dir) {
   core::write_file_atomic((data_dir / "fit.json").string(), d.fit_json);
   for (const CaseRun& run : d.cases) {
     core::write_file_atomic((data_dir / "cases" / (run.name + ".json")).string(),
-                      sim::case_to_json(d.settings.vehicle, d.settings.road, run.softness,
-                                        run.solver, run.c, run.result)
-                              .dump(1) +
-                          "\n");
+                            sim::case_to_json(d.settings.vehicle, d.settings.road, run.softness,
+                                              run.solver, run.c, run.result)
+                                    .dump(1) +
+                                "\n");
   }
   core::write_file_atomic((data_dir / "phase.csv").string(), d.sweep_height.csv);
   core::write_file_atomic((data_dir / "phase.json").string(), d.sweep_height.json);
@@ -418,10 +428,11 @@ void write_report_files(Facts& d, const PageOptions& options, const std::string&
                         double elapsed_s) {
   const std::vector<FigureSpec> specs = report_figures(d);
   FigureWriter figures(dir, options.single_file);
-  for (const FigureSpec& spec : specs) figures.add(spec, options.before_a_figure);
+  figures.add_all(specs, options.jobs);
   write_data_files(d, fs::path(dir) / "data");
   d.timings.emplace_back("total", elapsed_s);
-  core::write_file_atomic((fs::path(dir) / "summary.json").string(), summary_json(d, figures.drawn()));
+  core::write_file_atomic((fs::path(dir) / "summary.json").string(),
+                          summary_json(d, figures.drawn()));
   core::write_file_atomic((fs::path(dir) / "index.html").string(), index_html(d, figures));
 }
 

@@ -11,8 +11,8 @@
 namespace washboard::report {
 
 struct PageOptions {
-  bool single_file = false;               // index.html with the figures as data URIs
-  std::function<void()> before_a_figure;  // e.g. throws when interrupted; may be empty
+  bool single_file = false;  // index.html with the figures as data URIs
+  int jobs = 0;              // threads drawing figures; 0: all cores
 };
 
 // Writes every file of the report into `dir` (the staging directory); adds the "total"
