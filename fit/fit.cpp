@@ -725,4 +725,18 @@ FitReport fit_consolidation(const Dataset& data, const FitOptions& options,
   return rep;
 }
 
+Estimate evaluate(const PressureLaw& law, double pressure_Pa) {
+  const double g[3] = {1.0, pressure_Pa, pressure_Pa * pressure_Pa};
+  Estimate e{0.0, std::nullopt};
+  double var = 0;
+  for (int a = 0; a < 3; ++a) {
+    e.value += law.coefficients_P[a] * g[a];
+    if (law.covariance_P) {
+      for (int b = 0; b < 3; ++b) var += g[a] * (*law.covariance_P)[a][b] * g[b];
+    }
+  }
+  if (law.covariance_P) e.sigma = std::sqrt(std::max(0.0, var));
+  return e;
+}
+
 }  // namespace washboard::fit

@@ -115,24 +115,15 @@ void consolidation_figures(const Facts& d, std::vector<FigureSpec>& out) {
       panel.excluded.push_back(load.excluded);
     }
     if (k < static_cast<int>(paper.plaws.size())) {
-      // The law and its ±1σ band from the law's own coefficients and covariance (fit has no
-      // public function that evaluates one law at a pressure).
       const fit::PressureLaw& law = paper.plaws[k];
       for (int i = 0; i <= 100; ++i) {
         const double P = p_max * i / 100.0;
-        const double g[3] = {1.0, P, P * P};
-        double value = 0, var = 0;
-        for (int a = 0; a < 3; ++a) {
-          value += law.coefficients_P[a] * g[a];
-          if (law.covariance_P) {
-            for (int b = 0; b < 3; ++b) var += g[a] * (*law.covariance_P)[a][b] * g[b];
-          }
-        }
+        const fit::Estimate at = fit::evaluate(law, P);
         panel.fit_p.push_back(P / 1e3);
-        panel.fit_value.push_back(value);
-        if (law.covariance_P) {
-          panel.fit_lo.push_back(value - std::sqrt(std::max(0.0, var)));
-          panel.fit_hi.push_back(value + std::sqrt(std::max(0.0, var)));
+        panel.fit_value.push_back(at.value);
+        if (at.sigma) {
+          panel.fit_lo.push_back(at.value - *at.sigma);
+          panel.fit_hi.push_back(at.value + *at.sigma);
         }
       }
     }

@@ -1,3 +1,8 @@
+// fit's internals include Ceres, and with it glog, whose CHECK aborts the process: included
+// before Catch and undefined, so that every CHECK below is Catch's (reported, not fatal).
+#include "fit/fit_internal.h"
+#undef CHECK
+
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -6,7 +11,6 @@
 
 #include "fit/consolidation_data.h"
 #include "fit/fit.h"
-#include "fit/fit_internal.h"
 #include "fit/synthetic.h"
 
 using namespace washboard::fit;
@@ -311,4 +315,22 @@ TEST_CASE("fit: fit.json's text puts flat number arrays on one line and means th
   CHECK(text.find("\"[1,\\n 2]\"") != std::string::npos);  // strings are left alone
   const std::string shipped_text = to_json_text(shipped());
   CHECK(nlohmann::json::parse(shipped_text) == to_json(shipped()));
+}
+
+TEST_CASE("fit: a pressure law evaluated with its delta-method sigma", "[fit][plaw]") {
+  washboard::fit::PressureLaw law;
+  law.coefficients_P = {2.0, 1e-4, 1e-9};  // 2 + 1e-4 P + 1e-9 P^2
+  const double P = 2e4;
+  auto e = washboard::fit::evaluate(law, P);
+  CHECK(e.value == Approx(2.0 + 2.0 + 0.4).epsilon(1e-14));
+  CHECK_FALSE(e.sigma.has_value());  // no covariance: no sigma, not zero
+  // var = g^T C g with g = (1, P, P^2) and a covariance with one correlation.
+  law.covariance_P = washboard::fit::Matrix{{0.01, 1e-7, 0}, {1e-7, 1e-10, 0}, {0, 0, 1e-20}};
+  e = washboard::fit::evaluate(law, P);
+  const double var = 0.01 + 2 * 1e-7 * P + 1e-10 * P * P + 1e-20 * P * P * P * P;
+  REQUIRE(e.sigma.has_value());
+  CHECK(*e.sigma == Approx(std::sqrt(var)).epsilon(1e-12));
+  // Both sides: the positive correlation adds to the uncorrelated sum (sqrt 0.0516 = 0.227).
+  CHECK(*e.sigma > 0.227);
+  CHECK(*e.sigma < 0.25);
 }
