@@ -1,0 +1,66 @@
+// The measured longitudinal profile, read strictly (docs/architecture.md §6, "profile data").
+//
+// Two numeric columns per line: distance along the road and height, separated by spaces,
+// tabs or commas. '#' starts a comment (to the end of the line); blank lines are skipped;
+// the first line that is not a comment may be a header of any text (it is recognised by
+// its first field not being a number). Distance must increase strictly and be evenly
+// spaced to within 1 % (or be resampled onto an even grid on request).
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace washboard::profile {
+
+// Bad profile data: the program prints "washboard: error: <what()>" and exits with status
+// 2 (it is a std::invalid_argument, as every bad-input error main() maps to 2). what() is
+// "FILE:LINE: msg", or "FILE: msg" when no single line is to blame (line 0).
+class InputError : public std::invalid_argument {
+ public:
+  InputError(const std::string& file, int line, const std::string& msg);
+  int line() const { return line_; }
+
+ private:
+  int line_;
+};
+
+// Units of the two columns as the file gives them.
+enum class LengthUnit { kMetre, kMillimetre };
+double metres_per(LengthUnit unit);
+// "m" or "mm"; throws std::invalid_argument for anything else.
+LengthUnit parse_length_unit(std::string_view text);
+
+struct ProfileReadOptions {
+  LengthUnit x_unit = LengthUnit::kMetre;       // distance column
+  LengthUnit z_unit = LengthUnit::kMillimetre;  // height column, as profilometers write it
+  bool resample = false;  // uneven spacing: interpolate linearly instead of refusing
+};
+
+// Limits of what the reader takes: a line longer than kMaxLineBytes is refused at that line
+// without reading the rest (a 1 GB line, /dev/zero), a file larger than kMaxFileBytes at its
+// size; fewer than kMinPoints points cannot give a spectrum.
+inline constexpr std::size_t kMaxLineBytes = 4096;
+inline constexpr std::size_t kMaxFileBytes = std::size_t{512} << 20;
+inline constexpr std::size_t kMinPoints = 64;
+// The largest step deviation from the mean spacing that counts as evenly spaced.
+inline constexpr double kSpacingTolerance = 0.01;
+
+// Heights on an even grid, in metres.
+struct ProfileData {
+  std::string source;            // file name, for messages
+  double spacing_m = 0;          // distance between successive points
+  double start_m = 0;            // distance of the first point
+  std::vector<double> height_m;  // at start_m + i * spacing_m
+  bool resampled = false;        // the file was unevenly spaced and was interpolated
+};
+
+// Reads `path` in chunks (files, pipes, FIFOs). Throws InputError naming the file and line.
+ProfileData read_profile(const std::string& path, const ProfileReadOptions& options = {});
+// The same for text already in memory, named `name` in messages.
+ProfileData parse_profile(std::string_view text, const std::string& name,
+                          const ProfileReadOptions& options = {});
+
+}  // namespace washboard::profile
