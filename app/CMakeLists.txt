@@ -4,7 +4,7 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
 add_library(washboard_app STATIC ${app_sources})
 target_include_directories(washboard_app PUBLIC ${WASHBOARD_INCLUDE_ROOT})
-target_link_libraries(washboard_app PUBLIC washboard_report washboard_fit washboard_sim
+target_link_libraries(washboard_app PUBLIC washboard_report washboard_fit washboard_sim washboard_profile
   washboard_render washboard_core tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 add_executable(washboard main.cpp)

@@ -14,6 +14,7 @@
 
 #include "app/commands.h"
 #include "app/config.h"
+#include "app/profile_command.h"
 #include "app/report_command.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
@@ -272,6 +273,47 @@ struct ReportCommand {
   }
 };
 
+struct ProfileCommand {
+  wa::ProfileCommandOptions options;
+  std::string x_unit = "m", z_unit = "mm", band;
+
+  void add_to(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand(
+        "profile",
+        "Analyse a measured longitudinal road profile: RMS, PSD (ISO 8608 units), dominant "
+        "wavelength, ISO 8608 class, IRI; writes DIR/profile.json, DIR/profile.png, DIR/psd.png");
+    cmd->add_option("--data", options.data_file,
+                    "Profile: two columns, distance and height (whitespace, tabs or commas; "
+                    "optional header; # comments)")
+        ->required();
+    cmd->add_option("--x-unit", x_unit, "Unit of the distance column")
+        ->check(CLI::IsMember({"m", "mm"}))
+        ->capture_default_str();
+    cmd->add_option("--z-unit", z_unit, "Unit of the height column")
+        ->check(CLI::IsMember({"m", "mm"}))
+        ->capture_default_str();
+    cmd->add_flag("--periodic", options.analysis.periodic,
+                  "The profile is one lap of a loop track: analysed whole, no window");
+    cmd->add_flag("--resample", options.read.resample,
+                  "Interpolate an unevenly spaced profile onto an even grid (default: refuse "
+                  "steps more than 1 % off the mean spacing)");
+    cmd->add_option("--band", band,
+                    "Wavelengths searched for the dominant one, MIN_M,MAX_M [m] (default 0.2,2)")
+        ->type_name("MIN_M,MAX_M");
+    cmd->add_option("--segment-points", options.analysis.segment_points,
+                    "Welch segment of an open stretch [points] (default: the longest power of "
+                    "two giving at least 8 half-overlapping segments)")
+        ->check(CLI::Range(8, 1 << 30));
+    cmd->add_option("--out", options.out_dir, "Output directory")->required();
+    cmd->callback([this] {
+      options.read.x_unit = washboard::profile::parse_length_unit(x_unit);
+      options.read.z_unit = washboard::profile::parse_length_unit(z_unit);
+      if (!band.empty()) wa::parse_band(band, options.analysis);
+      for (const auto& path : wa::run_profile_command(options)) std::printf("%s\n", path.c_str());
+    });
+  }
+};
+
 // The callback keeps the verdict (0 same, 1 changed, 2 bad input) for main to return.
 struct CompareCommand {
   wr::CompareOptions options;
@@ -334,6 +376,8 @@ int main(int argc, char** argv) {
   synth.add_to(app);
   CompareCommand compare;
   compare.add_to(app);
+  ProfileCommand profile;
+  profile.add_to(app);
 
   // CLI11 would answer "A subcommand is required" to a mistyped one.
   const auto subcommands = app.get_subcommands([](CLI::App*) { return true; });

@@ -189,6 +189,15 @@ DominantResult dominant_wavelength(const Spectrum& s, double min_m, double max_m
     const bool local_max = (k == 0 || g[k] >= g[k - 1]) && (k + 1 == n.size() || g[k] >= g[k + 1]);
     if (local_max && (best == n.size() || g[k] > g[best])) best = k;
   }
+  const double segment_m = 1 / s.bin_cycles_per_m;
+  if (segment_m < 2 * max_m) {
+    r.reason = "the " + std::string(s.hann ? "Welch segment" : "loop") + " is " +
+               length_text(segment_m) +
+               " m long, shorter than twice the longest wavelength searched (" +
+               length_text(max_m) + " m): the band's bins are too coarse to place a peak" +
+               (s.hann ? " (a longer profile, more --segment-points, or a narrower --band)" : "");
+    return r;
+  }
   if (band.size() < 3) {
     r.reason = "the spectrum has " + std::to_string(band.size()) +
                " bins in the band (need 3): it covers wavelengths " +

@@ -60,7 +60,8 @@ struct DominantResult {
 // The largest local maximum of Gd with 1/max_m <= n <= 1/min_m, located between bins by
 // the three-point interpolation exact for the window's own line shape (Hann for Welch,
 // rectangular for a loop): an off-bin sinusoid is found to a small fraction of a bin.
-// Needs at least 3 bins inside the band.
+// Needs at least 3 bins inside the band, and a segment (or loop) at least twice the
+// longest wavelength searched, else the result is empty with the reason.
 DominantResult dominant_wavelength(const Spectrum& s, double min_m, double max_m);
 
 }  // namespace washboard::profile

@@ -250,6 +250,55 @@ Figure solver_comparison_figure(const SolverComparisonData& d, const FigureSize&
   return fig;
 }
 
+Figure line_plot_figure(const LinePlotData& d, const FigureSize& size) {
+  Figure fig(size.width, size.height, 1, 1, size.scale);
+  Panel& p = fig.panel();
+  p.x_axis({d.x_label}).y_axis({d.y_label});
+  p.line(d.line.x, d.line.y, {colors::black, LineStyle::kSolid, 0.8}, d.line.label);
+  if (d.line.label.empty()) p.legend(LegendPlace::kNone);
+  return fig;
+}
+
+Figure loglog_bands_figure(const LogLogBandsData& d, const FigureSize& size) {
+  Figure fig(size.width, size.height, 1, 1, size.scale);
+  Panel& p = fig.panel();
+  // The curve's extent, so that bands reaching far above or below do not squash it.
+  double x_lo = INFINITY, x_hi = 0, y_lo = INFINITY, y_hi = 0;
+  for (size_t i = 0; i < std::min(d.line.x.size(), d.line.y.size()); ++i) {
+    const double x = d.line.x[i], y = d.line.y[i];
+    if (!(std::isfinite(x) && std::isfinite(y) && x > 0 && y > 0)) continue;
+    x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+    y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+  }
+  Axis xa{d.x_label, AxisScale::kLog10}, ya{d.y_label, AxisScale::kLog10};
+  if (x_hi > x_lo) xa.min = x_lo, xa.max = x_hi;
+  if (y_hi > y_lo) ya.min = y_lo / 2, ya.max = y_hi * 2;
+  p.x_axis(xa).y_axis(ya);
+  const Color shades[2] = {Color::rgb(0xDDE6F0), Color::rgb(0xF2F5F9)};
+  for (size_t i = 0; i < d.bands.size(); ++i) {
+    const ShadedBand& b = d.bands[i];
+    p.band(b.x, b.lo, b.hi, shades[i % 2]);
+    if (b.x.empty() || b.lo.empty() || b.hi.empty()) continue;
+    // The label where the band's middle crosses the middle height of the axes (log), so
+    // that the labels of parallel bands stand side by side; none for a band not in view.
+    if (!(std::isfinite(ya.min) && b.x.size() >= 2 && b.x.back() > b.x.front())) continue;
+    const double u0 = std::log(b.x.front()), u1 = std::log(b.x.back());
+    const double v0 = 0.5 * std::log(b.lo.front() * b.hi.front());
+    const double v1 = 0.5 * std::log(b.lo.back() * b.hi.back());
+    const double v = 0.5 * std::log(ya.min * ya.max);
+    if (v1 == v0) continue;
+    const double x = std::exp(u0 + (v - v0) / (v1 - v0) * (u1 - u0));
+    if (x < xa.min * 1.05 || x > xa.max / 1.5) continue;
+    p.text(x, std::exp(v), b.label, HAlign::kCenter, VAlign::kCenter, colors::grey);
+  }
+  if (!d.bands_label.empty() && !d.bands.empty()) p.legend_patch(d.bands_label, shades[0]);
+  // Marks under the curve, so that a peak they mark stays visible.
+  for (size_t i = 0; i < d.marks.size(); ++i)
+    p.vline(d.marks[i].x, {categorical(int(i) + 1), LineStyle::kDashed, 1.5}, d.marks[i].label);
+  p.line(d.line.x, d.line.y, {colors::black, LineStyle::kSolid, 1.2}, d.line.label);
+  return fig;
+}
+
 Image spring_mass_sketch(const FigureSize& size) {
   Canvas c(size.width, size.height);
   const double s =

@@ -128,6 +128,34 @@ struct SolverComparisonData {
 };
 Figure solver_comparison_figure(const SolverComparisonData& d, const FigureSize& size = {});
 
+// A sampled curve against x on linear axes (e.g. a measured road profile).
+struct LinePlotData {
+  XYSeries line;
+  std::string x_label, y_label;
+};
+Figure line_plot_figure(const LinePlotData& d, const FigureSize& size = {});
+
+// A curve on log-log axes over shaded reference bands (each labelled inside the plot at
+// its left end, where a band is taken as straight in log-log between its first and last
+// points) and vertical marks (in the legend). The axes span the curve; the bands are cut
+// to them.
+struct ShadedBand {
+  std::string label;
+  std::vector<double> x, lo, hi;  // lo > 0
+};
+struct VerticalMark {
+  double x = 0;
+  std::string label;
+};
+struct LogLogBandsData {
+  XYSeries line;
+  std::vector<ShadedBand> bands;
+  std::string bands_label;  // one legend entry for all bands; empty: none
+  std::vector<VerticalMark> marks;
+  std::string x_label, y_label;
+};
+Figure loglog_bands_figure(const LogLogBandsData& d, const FigureSize& size = {});
+
 // Fig. 7(b): the spring-mass model, drawn from primitives (no data).
 Image spring_mass_sketch(const FigureSize& size = {});
 

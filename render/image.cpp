@@ -145,9 +145,9 @@ std::string zlib_stream(const std::vector<std::uint8_t>& data, int rows) {
 
 }  // namespace
 
-void Image::write_png(const std::string& path, const std::string& description) const {
+std::string Image::png_bytes(const std::string& description) const {
   if (width <= 0 || height <= 0 || rgba.size() != static_cast<size_t>(width) * height * 4)
-    throw RenderError("write_png: image is empty or inconsistent: " + path);
+    throw RenderError("png_bytes: image is empty or inconsistent: " + description);
   bool opaque = true;
   for (size_t i = 3; i < rgba.size(); i += 4) opaque = opaque && rgba[i] == 255;
   const int channels = opaque ? 3 : 4;
@@ -162,7 +162,13 @@ void Image::write_png(const std::string& path, const std::string& description) c
   put_chunk(png, "tEXt", std::string("Description") + '\0' + description);
   put_chunk(png, "IDAT", zlib_stream(filtered_rows(*this, channels), height));
   put_chunk(png, "IEND", "");
+  return png;
+}
 
+void Image::write_png(const std::string& path, const std::string& description) const {
+  if (width <= 0 || height <= 0 || rgba.size() != static_cast<size_t>(width) * height * 4)
+    throw RenderError("write_png: image is empty or inconsistent: " + path);
+  const std::string png = png_bytes(description);
   const std::string tmp = path + ".tmp";
   {
     // The system's reason ("No space left on device") goes into the one error line.

@@ -28,6 +28,8 @@ struct Image {
   // and "Description" and no tIME, so equal pixels give equal files. Writes path.tmp and
   // renames it, so that a reader never sees half a file. Throws RenderError.
   void write_png(const std::string& path, const std::string& description) const;
+  // The bytes write_png writes, for a caller that writes them with other files at once.
+  std::string png_bytes(const std::string& description) const;
 };
 
 // Reads an 8-bit PNG written by write_png (or any 8-bit RGB/RGBA PNG). Throws RenderError.

@@ -1,0 +1,128 @@
+#include "app/profile_command.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/atomic_file.h"
+#include "core/interrupt.h"
+#include "render/figures.h"
+
+namespace washboard::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string text(double v, const char* format = "%.3g") {
+  char out[40];
+  std::snprintf(out, sizeof out, format, v);
+  return out;
+}
+
+bool parse_number(std::string_view s, double& out) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
+}
+
+// The profile drawn at most this many points across: every column of the figure shows the
+// lowest and the highest height among the samples it covers, so no bump is lost.
+constexpr std::size_t kDrawnColumns = 2000;
+
+render::XYSeries drawn_profile(const profile::ProfileData& data) {
+  render::XYSeries s;
+  const std::size_t n = data.height_m.size();
+  const std::size_t per = std::max<std::size_t>(1, n / kDrawnColumns);
+  for (std::size_t b = 0; b < n; b += per) {
+    const std::size_t e = std::min(n, b + per);
+    std::size_t lo = b, hi = b;
+    for (std::size_t i = b; i < e; ++i) {
+      if (data.height_m[i] < data.height_m[lo]) lo = i;
+      if (data.height_m[i] > data.height_m[hi]) hi = i;
+    }
+    for (const std::size_t i : {std::min(lo, hi), std::max(lo, hi)}) {
+      s.x.push_back(data.start_m + static_cast<double>(i) * data.spacing_m);
+      s.y.push_back(1e3 * data.height_m[i]);
+      if (lo == hi) break;
+    }
+  }
+  return s;
+}
+
+render::Figure psd_figure(const profile::ProfileAnalysis& a) {
+  render::LogLogBandsData d;
+  d.line = {a.periodic ? "periodogram (loop)" : "Welch (Hann, 50 % overlap)", a.psd.n_cycles_per_m,
+            a.psd.gd_m3};
+  d.x_label = "Spatial frequency n [cycles m^{-1}]";
+  d.y_label = "G_{d}(n) [m^{3}]";
+  d.bands_label = "ISO 8608 classes A\xE2\x80\x93H";
+  const double n_lo = a.psd.n_cycles_per_m.front() / 2, n_hi = a.psd.n_cycles_per_m.back() * 2;
+  for (int i = 0; i < 8; ++i) {
+    // Class i between its bounds, Gd(n0) (n / n0)^-2 (A drawn from half its centre).
+    const double lo = i == 0 ? profile::iso_class_centre_m3(0) / 2 : profile::iso_class_lower_m3(i);
+    const double hi = i == 7 ? profile::iso_class_centre_m3(7) * 2 : profile::iso_class_upper_m3(i);
+    auto at = [&](double gd_n0, double n) {
+      return gd_n0 * std::pow(n / profile::kIsoN0_cycles_per_m, -profile::kIsoWaviness);
+    };
+    d.bands.push_back({profile::iso_class_letter(i),
+                       {n_lo, n_hi},
+                       {at(lo, n_lo), at(lo, n_hi)},
+                       {at(hi, n_lo), at(hi, n_hi)}});
+  }
+  if (a.dominant.peak)
+    d.marks.push_back({a.dominant.peak->n_cycles_per_m,
+                       "dominant \\lambda = " + text(a.dominant.peak->wavelength_m) + " m"});
+  return render::loglog_bands_figure(d);
+}
+
+// An output file that is the data file would lose the data.
+void refuse_overwriting_data(const std::string& data_file, const std::string& output) {
+  std::error_code ec;
+  if (fs::equivalent(data_file, output, ec))
+    throw std::invalid_argument(output + ": is the data file (--data); choose another --out");
+}
+
+}  // namespace
+
+void parse_band(const std::string& band, profile::AnalysisOptions& options) {
+  const auto comma = band.find(',');
+  double lo = 0, hi = 0;
+  if (comma == std::string::npos || !parse_number(std::string_view(band).substr(0, comma), lo) ||
+      !parse_number(std::string_view(band).substr(comma + 1), hi) || !std::isfinite(lo) ||
+      !std::isfinite(hi) || !(lo > 0) || !(hi > lo))
+    throw std::invalid_argument("--band must be MIN_M,MAX_M with 0 < MIN_M < MAX_M (got '" + band +
+                                "')");
+  options.band_min_m = lo;
+  options.band_max_m = hi;
+}
+
+std::vector<std::string> run_profile_command(const ProfileCommandOptions& o) {
+  const profile::ProfileData data = profile::read_profile(o.data_file, o.read);
+  const profile::ProfileAnalysis a = profile::analyse_profile(data, o.analysis);
+  const std::string json = profile::to_json_text(a);
+  render::LinePlotData p;
+  p.line = drawn_profile(data);
+  p.x_label = "Distance x [m]";
+  p.y_label = a.periodic ? "Height [mm] (loop)" : "Height [mm]";
+  const std::string profile_png =
+      render::line_plot_figure(p).render().png_bytes("washboard profile: " + o.data_file);
+  const std::string psd_png =
+      psd_figure(a).render().png_bytes("washboard profile PSD: " + o.data_file);
+  core::throw_if_interrupted();
+  const fs::path dir(o.out_dir);
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {(dir / "profile.json").string(), json},
+      {(dir / "profile.png").string(), profile_png},
+      {(dir / "psd.png").string(), psd_png}};
+  for (const auto& [path, bytes] : files) refuse_overwriting_data(o.data_file, path);
+  const core::NewDirectoryGuard new_directory(o.out_dir);
+  core::ensure_directory(o.out_dir);
+  core::write_files_atomic(files);
+  std::vector<std::string> written;
+  for (const auto& [path, bytes] : files) written.push_back(path);
+  return written;
+}
+
+}  // namespace washboard::app
