@@ -102,7 +102,8 @@ class Reader {
     d.start_m = x_.front();
     const std::size_t n = x_.size();
     d.spacing_m = (x_.back() - x_.front()) / static_cast<double>(n - 1);
-    const std::size_t uneven = first_uneven_step(d.spacing_m);
+    const double typical_m = median_step();
+    const std::size_t uneven = first_uneven_step(typical_m);
     if (uneven == 0) {
       d.height_m = std::move(z_);
       return d;
@@ -110,9 +111,8 @@ class Reader {
     if (!options_.resample) {
       const double step = x_[uneven] - x_[uneven - 1];
       fail(lines_[uneven], "uneven spacing: step " + number_text(step) +
-                               " m differs from the mean " + number_text(d.spacing_m) +
-                               " m by more than 1 % (--resample " +
-                               "interpolates onto an even grid)");
+                               " m differs from the median step " + number_text(typical_m) +
+                               " m by more than 1 % (--resample interpolates onto an even grid)");
     }
     d.height_m = resampled(d.spacing_m);
     d.resampled = true;
@@ -125,7 +125,16 @@ class Reader {
   int line_no() const { return line_no_; }
 
  private:
-  // Index of the first step off the mean spacing by more than the tolerance; 0 if none.
+  // The median, not the mean: one gap would move the mean off every other step.
+  double median_step() const {
+    std::vector<double> steps(x_.size() - 1);
+    for (std::size_t i = 1; i < x_.size(); ++i) steps[i - 1] = x_[i] - x_[i - 1];
+    const auto mid = steps.begin() + static_cast<long>(steps.size() / 2);
+    std::nth_element(steps.begin(), mid, steps.end());
+    return *mid;
+  }
+
+  // Index of the first step off `spacing_m` by more than the tolerance; 0 if none.
   std::size_t first_uneven_step(double spacing_m) const {
     for (std::size_t i = 1; i < x_.size(); ++i) {
       if (std::abs((x_[i] - x_[i - 1]) - spacing_m) > kSpacingTolerance * spacing_m) return i;

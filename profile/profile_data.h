@@ -45,7 +45,8 @@ struct ProfileReadOptions {
 inline constexpr std::size_t kMaxLineBytes = 4096;
 inline constexpr std::size_t kMaxFileBytes = std::size_t{512} << 20;
 inline constexpr std::size_t kMinPoints = 64;
-// The largest step deviation from the mean spacing that counts as evenly spaced.
+// The largest deviation of a step from the median step that counts as evenly spaced (the
+// grid is then the mean spacing, from the first point to the last).
 inline constexpr double kSpacingTolerance = 0.01;
 
 // Heights on an even grid, in metres.

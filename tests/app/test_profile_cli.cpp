@@ -1,0 +1,193 @@
+// washboard profile as a user runs it: files written, null-with-reason, bad files refused.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "run_washboard.h"
+
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A washboard of pitch 0.62 m and 6 mm amplitude on a gently undulating road, heights in
+// mm, distance in m (or mm) from 0, a header and a comment.
+std::string washboard_road(std::size_t n, double spacing_m, double x_scale = 1,
+                           bool header = true) {
+  std::string text = header ? "# test road\ndistance height\n" : "";
+  char line[96];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = spacing_m * static_cast<double>(i);
+    const double z_mm = 6 * std::sin(2 * std::numbers::pi * x / 0.62) +
+                        40 * std::sin(2 * std::numbers::pi * x / 37.0) + 0.3 * std::cos(17.0 * i);
+    std::snprintf(line, sizeof line, "%.6f,%.6f\n", x * x_scale, z_mm);
+    text += line;
+  }
+  return text;
+}
+
+nlohmann::json profile_json(const fs::path& dir) {
+  return nlohmann::json::parse(slurp(dir / "profile.json"));
+}
+
+std::string run_args(const fs::path& data, const fs::path& out, const std::string& extra = "") {
+  return "profile --data " + data.string() + " --out " + out.string() + " " + extra;
+}
+
+}  // namespace
+
+TEST_CASE("profile cli: a washboard road gives its pitch, class, IRI and the three files",
+          "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-good");
+  std::ofstream(dir / "road.csv") << washboard_road(4000, 0.05);  // 200 m
+  const auto r = run_washboard(run_args(dir / "road.csv", dir / "out"));
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("profile.json") != std::string::npos);
+  for (const char* file : {"profile.json", "profile.png", "psd.png"})
+    CHECK(fs::file_size(dir / "out" / file) > 100);
+  const auto j = profile_json(dir / "out");
+  CHECK(j["dominant_wavelength_m"].get<double>() == Approx(0.62).epsilon(0.01));
+  CHECK(j["peak_prominence"].get<double>() > 100);
+  CHECK(j["spacing_m"].get<double>() == Approx(0.05));
+  CHECK(j["length_m"].get<double>() == Approx(199.95));
+  CHECK(j["periodic"] == false);
+  CHECK(j["iso8608_class"].is_string());
+  CHECK(j["iri_m_per_km"].get<double>() > 0);
+  CHECK(j["rms_m"].get<double>() == Approx(std::sqrt((36.0 + 1600.0) / 2) * 1e-3).epsilon(0.05));
+  CHECK(j["psd"]["n_cycles_per_m"].size() == j["psd"]["gd_m3"].size());
+  CHECK_FALSE(j.contains("iri_m_per_km_reason"));
+
+  // The same road with distances in mm and --x-unit mm: the same result, to the digit.
+  std::ofstream(dir / "road_mm.csv") << washboard_road(4000, 0.05, 1000);
+  REQUIRE(run_washboard(run_args(dir / "road_mm.csv", dir / "out_mm", "--x-unit mm")).status == 0);
+  const auto mm = profile_json(dir / "out_mm");
+  CHECK(mm["dominant_wavelength_m"].get<double>() ==
+        Approx(j["dominant_wavelength_m"].get<double>()).epsilon(1e-9));
+  CHECK(mm["iri_m_per_km"].get<double>() == Approx(j["iri_m_per_km"].get<double>()).epsilon(1e-9));
+  // Without it, the millimetres read as metres: a 620 m "washboard", out of the band.
+  REQUIRE(run_washboard(run_args(dir / "road_mm.csv", dir / "out_m")).status == 0);
+  CHECK(profile_json(dir / "out_m")["dominant_wavelength_m"].is_null());
+}
+
+TEST_CASE("profile cli: a 1 Hz logger's coarse profile gives nulls with reasons",
+          "[profile][cli]") {
+  // 20 m between points (72 km/h at 1 Hz), 4 km: nothing shorter than 40 m is resolved.
+  const fs::path dir = fresh_dir("profile-cli-coarse");
+  std::string text;
+  for (int i = 0; i < 200; ++i)
+    text += std::to_string(20 * i) + "\t" + std::to_string(30 * std::sin(0.1 * i)) + "\n";
+  std::ofstream(dir / "logger.txt") << text;
+  const auto r = run_washboard(run_args(dir / "logger.txt", dir / "out"));
+  REQUIRE(r.status == 0);
+  const auto j = profile_json(dir / "out");
+  CHECK(j["dominant_wavelength_m"].is_null());
+  CHECK_THAT(j["dominant_wavelength_m_reason"].get<std::string>(),
+             Catch::Contains("0 bins in the band"));
+  CHECK(j["peak_prominence"].is_null());
+  CHECK(j["iri_m_per_km"].is_null());
+  CHECK_THAT(j["iri_m_per_km_reason"].get<std::string>(),
+             Catch::Contains("coarser than the 0.25 m"));
+  CHECK(j["iso8608_class"].is_null());
+  CHECK_THAT(j["iso8608_class_reason"].get<std::string>(), Catch::Contains("spacing of at most"));
+}
+
+TEST_CASE("profile cli: a loop (--periodic) is analysed whole", "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-loop");
+  // 31 m loop, 50 waves of 0.62 m, every 0.01 m.
+  std::string text;
+  for (int i = 0; i < 3100; ++i)
+    text += std::to_string(0.01 * i) + " " +
+            std::to_string(5 * std::sin(2 * std::numbers::pi * i / 62.0)) + "\n";
+  std::ofstream(dir / "loop.txt") << text;
+  REQUIRE(run_washboard(run_args(dir / "loop.txt", dir / "out", "--periodic")).status == 0);
+  const auto j = profile_json(dir / "out");
+  CHECK(j["periodic"] == true);
+  CHECK(j["length_m"].get<double>() == Approx(31.0));
+  CHECK(j["psd"]["method"] == "periodogram");
+  CHECK(j["dominant_wavelength_m"].get<double>() == Approx(0.62).epsilon(1e-6));
+  CHECK(j["rms_m"].get<double>() == Approx(5e-3 / std::sqrt(2.0)).epsilon(1e-6));
+}
+
+TEST_CASE("profile cli: bad files exit 2 with the line, nothing written", "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-bad");
+  const std::string good = washboard_road(100, 0.05);
+  const std::string rows = washboard_road(100, 0.05, 1, false);
+  // Row 10 (distance 0.45 m) left out: one step of 0.1 m on line 10.
+  std::string gap = rows;
+  const auto row10 = gap.find("0.450000,");
+  gap.erase(row10, gap.find('\n', row10) + 1 - row10);
+  struct Case {
+    const char* name;
+    std::string text;
+    std::string message;
+  };
+  std::string decreasing = good;
+  decreasing.insert(decreasing.find("0.250000,"), "0.100000,1\n");
+  const Case cases[] = {
+      {"one_column.txt", "x z\n0 1\n0.05\n" + rows, "one_column.txt:3: expected 2 columns"},
+      {"nan.txt", "0 1\n0.05 NaN\n" + rows, "nan.txt:2: height must be finite"},
+      {"decreasing.txt", decreasing, "decreasing.txt:8: distance must increase"},
+      {"few.txt", washboard_road(20, 0.05), "few.txt: only 20 points; a profile needs at least 64"},
+      {"uneven.txt", gap, "uneven.txt:10: uneven spacing"},
+      {"text.txt", "x z\n0 1\nfoo bar\n" + rows, "text.txt:3: distance is not a number: 'foo'"},
+      {"empty.txt", "", "empty.txt: only 0 points"},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(dir / c.name) << c.text;
+    const auto r = run_washboard(run_args(dir / c.name, dir / "out"));
+    INFO(c.name << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("washboard: error: " + dir.string()) == 0);
+    CHECK(r.err.find(c.message) != std::string::npos);
+    CHECK(washboard::testing::count_lines(r.err) == 1);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  // A 1 GiB line (sparse: no disk used) is refused at its line after 4 kB, not read whole.
+  {
+    std::ofstream(dir / "huge.txt") << "0 1\n";
+    fs::resize_file(dir / "huge.txt", std::uintmax_t{1} << 30);
+    const auto r = run_washboard(run_args(dir / "huge.txt", dir / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("huge.txt:2: line longer than 4096 bytes") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+    fs::remove(dir / "huge.txt");
+  }
+  // Bad options: exit 2, nothing written.
+  std::ofstream(dir / "good.txt") << good;
+  for (const char* extra : {"--band 2,0.2", "--band x", "--z-unit cm", "--segment-points 4000"}) {
+    const auto r = run_washboard(run_args(dir / "good.txt", dir / "out", extra));
+    INFO(extra << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+}
+
+TEST_CASE("profile cli: --resample interpolates an uneven profile", "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-resample");
+  std::string text;
+  for (int i = 0; i < 200; ++i)
+    text += std::to_string(0.05 * i + (i % 2 ? 0.01 : 0)) + " " + std::to_string(i % 5) + "\n";
+  std::ofstream(dir / "jitter.txt") << text;
+  CHECK(run_washboard(run_args(dir / "jitter.txt", dir / "out")).status == 2);
+  REQUIRE(run_washboard(run_args(dir / "jitter.txt", dir / "out", "--resample")).status == 0);
+  CHECK(profile_json(dir / "out")["resampled"] == true);
+}
+
+TEST_CASE("profile cli: the data file is never replaced by an output", "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-own");
+  const std::string good = washboard_road(100, 0.05);
+  std::ofstream(dir / "profile.json") << good;
+  const auto r = run_washboard(run_args(dir / "profile.json", dir));
+  CHECK(r.status == 2);
+  CHECK(r.err.find("is the data file") != std::string::npos);
+  CHECK(slurp(dir / "profile.json") == good);
+  CHECK_FALSE(fs::exists(dir / "psd.png"));
+}
