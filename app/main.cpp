@@ -296,7 +296,7 @@ struct ProfileCommand {
                   "The profile is one lap of a loop track: analysed whole, no window");
     cmd->add_flag("--resample", options.read.resample,
                   "Interpolate an unevenly spaced profile onto an even grid (default: refuse "
-                  "steps more than 1 % off the mean spacing)");
+                  "steps more than 1 % off the median step)");
     cmd->add_option("--band", band,
                     "Wavelengths searched for the dominant one, MIN_M,MAX_M [m] (default 0.2,2)")
         ->type_name("MIN_M,MAX_M");

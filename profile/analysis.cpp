@@ -89,7 +89,7 @@ std::string to_json_text(const ProfileAnalysis& a) {
               {"segments", a.psd.segments},
               {"n_cycles_per_m", a.psd.n_cycles_per_m},
               {"gd_m3", a.psd.gd_m3}};
-  return j.dump(2) + "\n";
+  return j.dump(1) + "\n";
 }
 
 }  // namespace washboard::profile
