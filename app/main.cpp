@@ -292,8 +292,9 @@ struct ProfileCommand {
     cmd->add_option("--z-unit", z_unit, "Unit of the height column")
         ->check(CLI::IsMember({"m", "mm"}))
         ->capture_default_str();
-    cmd->add_flag("--periodic", options.analysis.periodic,
-                  "The profile is one lap of a loop track: analysed whole, no window");
+    CLI::Option* periodic =
+        cmd->add_flag("--periodic", options.analysis.periodic,
+                      "The profile is one lap of a loop track: analysed whole, no window");
     cmd->add_flag("--resample", options.read.resample,
                   "Interpolate an unevenly spaced profile onto an even grid (default: refuse "
                   "steps more than 1 % off the median step)");
@@ -303,7 +304,8 @@ struct ProfileCommand {
     cmd->add_option("--segment-points", options.analysis.segment_points,
                     "Welch segment of an open stretch [points] (default: the longest power of "
                     "two giving at least 8 half-overlapping segments)")
-        ->check(CLI::Range(8, 1 << 30));
+        ->check(CLI::Range(8, 1 << 30))
+        ->excludes(periodic);
     cmd->add_option("--out", options.out_dir, "Output directory")->required();
     cmd->callback([this] {
       options.read.x_unit = washboard::profile::parse_length_unit(x_unit);

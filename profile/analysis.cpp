@@ -23,6 +23,10 @@ void check_options(const ProfileData& data, const AnalysisOptions& o) {
     throw std::invalid_argument("--segment-points " + std::to_string(o.segment_points) +
                                 " is more than the profile's " +
                                 std::to_string(data.height_m.size()) + " points");
+  if (o.periodic && o.segment_points != 0)
+    throw std::invalid_argument(
+        "--segment-points is for an open stretch; a loop (--periodic) is "
+        "analysed whole");
   if (!o.periodic && o.segment_points != 0 && o.segment_points < 8)
     throw std::invalid_argument("--segment-points must be at least 8");
 }
@@ -40,6 +44,9 @@ ProfileAnalysis analyse_profile(const ProfileData& data, const AnalysisOptions& 
   a.band_min_m = options.band_min_m;
   a.band_max_m = options.band_max_m;
   a.rms_m = rms_of(detrended(data.height_m, options.periodic));
+  // Finite heights can still square past the largest double; JSON would say null.
+  if (!std::isfinite(a.rms_m))
+    throw InputError(data.source, 0, "heights too large to analyse (their variance overflows)");
   a.psd = options.periodic ? loop_spectrum(data.height_m, data.spacing_m)
                            : welch_spectrum(data.height_m, data.spacing_m, options.segment_points);
   a.dominant = dominant_wavelength(a.psd, options.band_min_m, options.band_max_m);

@@ -162,7 +162,8 @@ TEST_CASE("profile cli: bad files exit 2 with the line, nothing written", "[prof
   }
   // Bad options: exit 2, nothing written.
   std::ofstream(dir / "good.txt") << good;
-  for (const char* extra : {"--band 2,0.2", "--band x", "--z-unit cm", "--segment-points 4000"}) {
+  for (const char* extra : {"--band 2,0.2", "--band x", "--z-unit cm", "--segment-points 4000",
+                            "--periodic --segment-points 64"}) {
     const auto r = run_washboard(run_args(dir / "good.txt", dir / "out", extra));
     INFO(extra << ": " << r.err);
     CHECK(r.status == 2);

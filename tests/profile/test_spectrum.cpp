@@ -52,7 +52,7 @@ TEST_CASE("a loop's periodogram integrates to its variance (Parseval), even and 
   }
 }
 
-TEST_CASE("Welch's estimate integrates to the variance of a long random stretch within 2 %",
+TEST_CASE("Welch's estimate integrates to the variance of a long random stretch within 1 %",
           "[profile][spectrum]") {
   // 2^18 points, segments of 2^13 (63 of them): the average windowed power scatters by
   // about 0.3 % here, and bin 0 (left out) holds 1/8192 of white noise.
@@ -61,7 +61,7 @@ TEST_CASE("Welch's estimate integrates to the variance of a long random stretch 
   CHECK(s.segment_points == 8192);
   CHECK(s.segments == 63);
   CHECK(s.hann);
-  CHECK(std::abs(wp::spectrum_variance_m2(s) / variance_of(wp::detrended(z, false)) - 1) < 0.02);
+  CHECK(std::abs(wp::spectrum_variance_m2(s) / variance_of(wp::detrended(z, false)) - 1) < 0.01);
   // White noise is flat: Gd = 2 sigma^2 spacing, here to within the estimate's scatter.
   const double expected_m3 = 2 * 2e-3 * 2e-3 * 0.1;
   CHECK(s.gd_m3[1000] == Approx(expected_m3).epsilon(0.3));
@@ -78,7 +78,7 @@ TEST_CASE("the default Welch segment gives at least 8 half-overlapping segments"
   }
 }
 
-TEST_CASE("an off-bin sinusoid's wavelength is found to within 1 % of a bin (Welch, Hann)",
+TEST_CASE("an off-bin sinusoid's wavelength is found to within 0.1 % of a bin (Welch, Hann)",
           "[profile][spectrum]") {
   const double spacing_m = 0.01;
   const std::size_t segment = 4096;  // 40.96 m: bins of 0.0244 cycles/m
@@ -91,7 +91,9 @@ TEST_CASE("an off-bin sinusoid's wavelength is found to within 1 % of a bin (Wel
     const wp::DominantResult r = wp::dominant_wavelength(s, 0.3, 0.9);
     REQUIRE(r.peak);
     INFO("offset " << offset << " bin, error " << (r.peak->n_cycles_per_m - n_true) / bin);
-    CHECK(std::abs(r.peak->n_cycles_per_m - n_true) < 0.01 * bin);
+    // The three-point formula is exact for the Hann line shape; what is left (the negative
+    // frequency's tail, measured below 1e-8 bin here) is far inside the bound.
+    CHECK(std::abs(r.peak->n_cycles_per_m - n_true) < 1e-3 * bin);
     CHECK(r.peak->prominence > 1e3);
   }
 }
