@@ -35,14 +35,26 @@ bool is_separator(char c) {
   return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\v' || c == '\f';
 }
 
-std::vector<std::string_view> fields_of(std::string_view line) {
-  std::vector<std::string_view> out;
+// The first two fields of a line and how many there are: no allocation per line.
+struct Fields {
+  std::string_view first[2];
+  std::size_t count = 0;
+  std::size_t size() const { return count; }
+  bool empty() const { return count == 0; }
+  std::string_view operator[](std::size_t i) const { return first[i]; }
+};
+
+Fields fields_of(std::string_view line) {
+  Fields out;
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && is_separator(line[i])) ++i;
     const std::size_t b = i;
     while (i < line.size() && !is_separator(line[i])) ++i;
-    if (i > b) out.push_back(line.substr(b, i - b));
+    if (i > b) {
+      if (out.count < 2) out.first[out.count] = line.substr(b, i - b);
+      ++out.count;
+    }
   }
   return out;
 }
