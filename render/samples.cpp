@@ -160,6 +160,39 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
     }
     out.push_back({"solver_comparison", solver_comparison_figure(d, size)});
   }
+  {
+    LinePlotData d;
+    d.x_label = "x [m]";
+    d.y_label = "Height [mm]";
+    for (int i = 0; i <= 400; ++i) {
+      const double x = 0.25 * i;
+      d.line.x.push_back(x);
+      d.line.y.push_back(8 * std::sin(6.2831853 * x / 0.7) + 30 * std::sin(x / 9));
+    }
+    out.push_back({"line_plot", line_plot_figure(d, size)});
+  }
+  {
+    LogLogBandsData d;
+    d.x_label = "n [cycles m^{-1}]";
+    d.y_label = "G_{d} [m^{3}]";
+    d.bands_label = "bands";
+    d.line.label = "spectrum";
+    for (int i = 0; i <= 300; ++i) {
+      const double n = 0.01 * std::pow(10.0, i / 100.0);
+      d.line.x.push_back(n);
+      d.line.y.push_back(3e-6 / (n * n) * (1 + 0.3 * std::sin(i)) +
+                         (std::abs(n - 1.4) < 0.02 ? 1e-4 : 0));
+    }
+    for (int b = 0; b < 4; ++b) {
+      const double lo = 1e-7 * std::pow(4.0, 2 * b), hi = lo * 4;
+      d.bands.push_back({std::string(1, char('A' + b)),
+                         {0.005, 20},
+                         {lo * 400, lo / 40000},
+                         {hi * 400, hi / 40000}});
+    }
+    d.marks.push_back({1.4, "peak"});
+    out.push_back({"loglog_bands", loglog_bands_figure(d, size)});
+  }
   return out;
 }
 
