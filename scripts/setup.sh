@@ -54,12 +54,12 @@ cmake --build build -j "$jobs"
 sanitized_tests() {
   cmake -S . -B build-asan -DWASHBOARD_SANITIZE=ON -DWASHBOARD_BENCH=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-  cmake --build build-asan -j "$jobs" --target washboard test_fit test_sim test_report test_app \
+  cmake --build build-asan -j "$jobs" --target washboard test_fit test_sim test_profile test_report test_app \
     fuzz_replay_consolidation_csv fuzz_replay_config_toml fuzz_replay_set_override
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan -L '^(fit|sim|report|app|fuzz)$' -LE '^slow$' -E 'toml\+\+' \
+    ctest --test-dir build-asan -L '^(fit|sim|profile|report|app|fuzz)$' -LE '^slow$' -E 'toml\+\+' \
     --output-on-failure -j "$jobs"
 }
 

@@ -7,7 +7,7 @@
 #
 # The targets compile the few sources they exercise directly instead of linking the stage
 # libraries: the fuzz build then needs neither Ceres nor OSMesa instrumented.
-set(fuzz_targets consolidation_csv config_toml set_override)
+set(fuzz_targets consolidation_csv config_toml set_override profile_data)
 set(fuzz_input_sources
   ${WASHBOARD_SOURCE_DIR}/fit/input_error.cpp ${WASHBOARD_SOURCE_DIR}/fit/input_file.cpp)
 set(fuzz_sources_consolidation_csv
@@ -17,11 +17,12 @@ set(fuzz_config_sources
   ${WASHBOARD_SOURCE_DIR}/app/budget.cpp ${fuzz_input_sources})
 set(fuzz_sources_config_toml ${fuzz_config_sources})
 set(fuzz_sources_set_override ${fuzz_config_sources})
+set(fuzz_sources_profile_data ${WASHBOARD_SOURCE_DIR}/profile/profile_data.cpp)
 
 function(washboard_fuzz_executable name target)
   target_include_directories(${name} PRIVATE ${WASHBOARD_INCLUDE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE OpenSSL::Crypto)
-  if(NOT target STREQUAL "consolidation_csv")
+  if(NOT target STREQUAL "consolidation_csv" AND NOT target STREQUAL "profile_data")
     # The system toml++ library, as the program links it. Compiled header-only with UBSan,
     # toml++ 3.3.0 reaches __builtin_unreachable() on some non-ASCII code points
     # (upstream issues #190, #295; regression/set_override/toml-unreachable-whitespace);
