@@ -1,5 +1,5 @@
 // `washboard profile`: a measured longitudinal road profile analysed without any model
-// (docs/architecture.md §4, `washboard profile`; the result in §6, profile.json).
+// (docs/architecture.md §4.7; the result, profile.json, in §6.9).
 #pragma once
 
 #include <string>

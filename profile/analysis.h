@@ -1,5 +1,5 @@
-// The analysis `washboard profile` writes as profile.json (docs/architecture.md §6,
-// profile.json): heights in, every figure of merit out, each either a number or null with
+// The analysis `washboard profile` writes as profile.json (docs/architecture.md §6.9):
+// heights in, every figure of merit out, each either a number or null with
 // the reason it cannot be given.
 #pragma once
 

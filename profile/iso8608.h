@@ -1,4 +1,4 @@
-// Road roughness classes of ISO 8608 from a displacement PSD (docs/model.md, "road spectra").
+// Road roughness classes of ISO 8608 from a displacement PSD (docs/architecture.md §4.7).
 //
 // ISO 8608 models a road as Gd(n) = Gd(n0) (n / n0)^-w with n0 = 0.1 cycles/m and w = 2;
 // class i (A = 0 .. H = 7) is centred on Gd(n0) = 16 * 4^i * 1e-6 m^3 and reaches half-way

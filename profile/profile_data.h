@@ -1,4 +1,4 @@
-// The measured longitudinal profile, read strictly (docs/architecture.md §6, "profile data").
+// The measured longitudinal profile, read strictly (docs/architecture.md §6.8).
 //
 // Two numeric columns per line: distance along the road and height, separated by spaces,
 // tabs or commas. '#' starts a comment (to the end of the line); blank lines are skipped;

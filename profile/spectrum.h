@@ -1,6 +1,6 @@
 // The one-sided displacement power spectral density of a road profile, in the units of
 // ISO 8608: spatial frequency n in cycles/m, Gd(n) in m^3, normalised so that the sum of
-// Gd dn over the bins is the variance of the heights (docs/model.md, "road spectra").
+// Gd dn over the bins is the variance of the heights (docs/architecture.md §4.7).
 //
 // A loop track (periodic) is one period of the road: its periodogram over the whole length
 // is exact, with no window, and its bins are the loop's harmonics. An open stretch is
