@@ -368,10 +368,6 @@ int main(int argc, char** argv) {
     return error(kBadInput, e.what());
   } catch (const wc::Interrupted& e) {
     return error(130, e.what());
-  } catch (const washboard::fit::Interrupted& e) {
-    return error(130, e.what());
-  } catch (const washboard::sim::Interrupted& e) {
-    return error(130, e.what());
   } catch (const washboard::sim::SolverError& e) {
     return error(kFailedComputation, e.what());
   } catch (const washboard::fit::FitError& e) {

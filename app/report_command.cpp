@@ -220,11 +220,7 @@ void stage_checks(ReportData& data, const core::FileCache& cache, int jobs) {
         data.heun.blew_up = true;
         data.heun.message = e.what();
       } catch (const core::Interrupted&) {
-        throw;  // (and any other interrupt exception: an interrupt is never a finding)
-      } catch (const fit::Interrupted&) {
-        throw;
-      } catch (const sim::Interrupted&) {
-        throw;
+        throw;  // an interrupt is never a finding
       } catch (const std::exception& e) {
         data.heun.outcome = {true, e.what()};
         data.heun.message = e.what();

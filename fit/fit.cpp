@@ -9,6 +9,7 @@
 
 #include <glog/logging.h>
 
+#include "core/interrupt.h"
 #include "fit/fit_internal.h"
 
 namespace washboard::fit {
@@ -81,7 +82,7 @@ ceres::Solver::Options quiet_solver_options(int max_iterations) {
 }
 
 void check_stop(const std::atomic<bool>* stop) {
-  if (stop && stop->load()) throw Interrupted("the fit was interrupted");
+  if (stop && stop->load()) throw core::Interrupted("the fit was interrupted");
 }
 
 Matrix to_matrix(const Eigen::MatrixXd& m) {
@@ -672,7 +673,7 @@ FitReport fit_consolidation(const Dataset& data, const FitOptions& options,
         std::vector<MethodResult> res;
         try {
           run_all(noisy, res);
-        } catch (const Interrupted&) {
+        } catch (const core::Interrupted&) {
           throw;
         } catch (const std::exception&) {
           // A realisation whose data a method cannot use counts as failed for every method.

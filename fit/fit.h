@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/interrupt.h"
 #include "fit/consolidation_data.h"
 #include "fit/input_error.h"
 #include "fit/synthetic.h"
@@ -52,8 +53,8 @@ struct FitOptions {
   // 1e-9; in (0, 1e-3], since a looser one puts integration error into the residuals.
   double global_ode_rtol = 1e-9;
   // Polled between Monte-Carlo realisations and at every solver iteration; when it reads
-  // true the fit stops and throws Interrupted. Default nullptr: never stopped. The flag is
-  // the caller's (report::interrupt_flag(), set by SIGINT/SIGTERM) and must outlive the call.
+  // true the fit stops and throws core::Interrupted. Default nullptr: never stopped. The flag is
+  // the caller's (core::interrupt_flag(), set by SIGINT/SIGTERM) and must outlive the call.
   const std::atomic<bool>* stop = nullptr;
 };
 
@@ -191,7 +192,7 @@ struct FitReport {
 std::vector<SoftnessPoint> softness_points(const Load& load, int* dropped);
 
 // Throws InputError for data the methods cannot use (too few loads or points) or options out
-// of range, FitError for a failed computation, Interrupted when options.stop was set. A
+// of range, FitError for a failed computation, core::Interrupted when options.stop was set. A
 // method that does not converge is not an exception: its MethodResult says so (failure).
 // truth_recipe (nullable) enables the truth columns and the Monte Carlo.
 FitReport fit_consolidation(const Dataset& data, const FitOptions& options,

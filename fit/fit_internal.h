@@ -24,7 +24,7 @@ struct Solved {
 // does, but from its R factor built one residual block at a time (memory: the largest
 // block, not all the readings). With stated_errors the residuals are already divided by
 // their sigmas; otherwise the covariance is scaled by the residual variance. Throws
-// Interrupted when *stop (nullable) is set during the solve.
+// core::Interrupted when *stop (nullable) is set during the solve.
 Solved solve_and_cover(ceres::Problem& problem, double* block, int k, int n, bool stated_errors,
                        std::vector<std::string> names, int max_iterations,
                        const std::atomic<bool>* stop);
@@ -33,7 +33,7 @@ Solved solve_and_cover(ceres::Problem& problem, double* block, int k, int n, boo
 // statistics (status, message), never as glog lines on stderr.
 ceres::Solver::Options quiet_solver_options(int max_iterations);
 
-// Throws Interrupted when *stop (nullable) is set.
+// Throws core::Interrupted when *stop (nullable) is set.
 void check_stop(const std::atomic<bool>* stop);
 
 Matrix to_matrix(const Eigen::MatrixXd& m);

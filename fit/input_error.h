@@ -32,10 +32,4 @@ class FitError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The fit was stopped through FitOptions::stop (SIGINT, SIGTERM): exit status 130.
-class Interrupted : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 }  // namespace washboard::fit

@@ -2,7 +2,7 @@ file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER sim_sources EXCLUDE REGEX "/mpi_sweep\\.cpp$")  # only with WASHBOARD_MPI, below
 add_library(washboard_sim STATIC ${sim_sources})
 target_include_directories(washboard_sim PUBLIC ${WASHBOARD_INCLUDE_ROOT})
-target_link_libraries(washboard_sim PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE PkgConfig::FFTW OpenMP::OpenMP_CXX)
+target_link_libraries(washboard_sim PUBLIC washboard_core Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE PkgConfig::FFTW OpenMP::OpenMP_CXX)
 # The hot loops select between computed values (softness line, clamps, max(0, F)); under
 # the default -ftrapping-math GCC will not if-convert them and the loops stay scalar. No
 # code here reads floating-point exception flags, so results are unchanged.

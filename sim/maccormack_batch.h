@@ -41,7 +41,7 @@ MacCormackBatchKernel maccormack_batch_kernel();
 
 // run_case for 1..kMaxBatch cases sharing a grid (std::logic_error if they do not). On a
 // blow-up, sets `failed` to the index of the case and throws its SolverError, the message
-// run_case would give. Interrupted and the budget as in run_case.
+// run_case would give. core::Interrupted and the budget as in run_case.
 std::vector<CaseResult> run_maccormack_batch(const Vehicle& vehicle, const Road& road,
                                              const SoftnessLaw& law, const SolverOptions& options,
                                              const std::vector<Case>& cases, std::size_t& failed,

@@ -182,7 +182,7 @@ void check_stop(const RunControl& control, const char* scheme, double t_dimensio
     msg.precision(6);
     msg << "interrupted: " << scheme
         << " run stopped at t = " << t_dimensionless * model.time_unit_s << " s";
-    throw Interrupted(msg.str());
+    throw core::Interrupted(msg.str());
   }
 }
 

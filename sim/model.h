@@ -143,7 +143,7 @@ inline constexpr long long kCellUpdatesPerCheck = 1 << 21;
 // Beyond this many vertical units (about 1 km) a state is a blow-up, not a road.
 inline constexpr double kAbsurd = 1e6;
 
-// Throws Interrupted if control.stop is set; `t_dimensionless` says where the run was.
+// Throws core::Interrupted if control.stop is set; `t_dimensionless` says where the run was.
 void check_stop(const RunControl& control, const char* scheme, double t_dimensionless,
                 const Model& model);
 

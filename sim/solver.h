@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/interrupt.h"
 #include "sim/parameters.h"
 
 namespace washboard::sim {
@@ -52,13 +53,6 @@ class SolverError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Thrown when RunControl::stop was set during a run (SIGINT, SIGTERM): the run was given
-// up, not failed.
-class Interrupted : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // How much work one run may do, and a way to stop it: the caller's limits, not inputs of the
 // model, so a result that is returned never depends on them. 0 means no limit.
 struct RunControl {
@@ -70,7 +64,7 @@ struct RunControl {
 
 // Runs one case. Throws SolverError on a blow-up or when the run would exceed `control`'s
 // budget (an explicit scheme says so before its first step; the quasi-static solver when
-// it has used the budget up), Interrupted when control.stop is set, std::invalid_argument
+// it has used the budget up), core::Interrupted when control.stop is set, std::invalid_argument
 // for a snapshot time outside [0, duration]. Ranges of the other inputs are the
 // configuration layer's job.
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,

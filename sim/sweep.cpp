@@ -293,7 +293,7 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
           rs = detail::run_maccormack_batch(todo[0].vehicle, todo[0].road, inputs.law,
                                             inputs.solver, cases, bad, control);
         }
-      } catch (const Interrupted&) {
+      } catch (const core::Interrupted&) {
         return;  // the cells in hand stay undone: result.interrupted
       } catch (const SolverError& e) {
         std::lock_guard<std::mutex> lock(mutex);

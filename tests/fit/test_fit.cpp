@@ -261,7 +261,7 @@ TEST_CASE("fit: a set stop flag interrupts the fit", "[fit]") {
   std::atomic<bool> stop{true};
   FitOptions options;
   options.stop = &stop;
-  CHECK_THROWS_AS(fit_consolidation(d, options, nullptr), Interrupted);
+  CHECK_THROWS_AS(fit_consolidation(d, options, nullptr), washboard::core::Interrupted);
   // The solver itself stops through its iteration callback.
   double ab[2] = {0, 0};
   ceres::Problem problem;
@@ -270,7 +270,7 @@ TEST_CASE("fit: a set stop flag interrupts the fit", "[fit]") {
                              ab);
   CHECK_THROWS_AS(
       washboard::fit::detail::solve_and_cover(problem, ab, 2, 4, false, {"a", "b"}, 100, &stop),
-      Interrupted);
+      washboard::core::Interrupted);
   stop = false;
   options.monte_carlo_realisations = 0;
   CHECK_NOTHROW(fit_consolidation(d, options, nullptr));

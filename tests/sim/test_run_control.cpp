@@ -32,7 +32,7 @@ TEST_CASE("run control: a set stop flag ends every solver with Interrupted", "[s
   try {
     run(options, control);
     FAIL("the run ignored its stop flag");
-  } catch (const ws::Interrupted& e) {
+  } catch (const washboard::core::Interrupted& e) {
     CHECK(std::string(e.what()).find(ws::to_string(method)) != std::string::npos);
   }
   // Unset, the same run finishes (heun-central by blowing up, as it always does).
