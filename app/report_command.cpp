@@ -11,7 +11,6 @@
 #include <limits>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -263,9 +262,7 @@ void stage_sweeps(ReportData& data, const ReportOptions& options, const std::str
 
 std::string build_report(const Config& config, const ReportOptions& options) {
   const auto start = clock_type::now();
-  const int jobs = options.jobs > 0
-                       ? options.jobs
-                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0 ? options.jobs : core::available_cpus();
   if (config.cases.empty()) throw ConfigError("the report needs at least one [[case]]");
   if (config.sweep.axes.empty()) throw ConfigError("the report needs [sweep] axes");
   for (const sim::Case& c : config.cases) check_snapshot_times(config, c);

@@ -1,19 +1,18 @@
 #include "report/compare.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <thread>
 #include <vector>
 
 #include <toml++/toml.h>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/task_pool.h"
 #include "core/version.h"
 #include "render/error.h"
 #include "render/image.h"
@@ -251,24 +250,17 @@ json compare_figures(const Report& a, const Report& b, const CompareOptions& o,
       (r == &a ? jobs[it->second].in_a : jobs[it->second].in_b) = true;
     }
   fs::create_directories(staging / "figures");
-  // Decoding, hashing and diffing are independent per figure: one thread per core.
-  std::atomic<std::size_t> next{0};
+  // Decoding, hashing and diffing are independent per figure: one task each.
   std::vector<std::string> failures(jobs.size());
-  auto work = [&] {
-    for (std::size_t i; (i = next++) < jobs.size();) {
-      try {
-        compare_figure(a, b, o, staging, jobs[i]);
-      } catch (const std::exception& e) {
-        failures[i] = e.what();
-      }
-    }
-  };
-  const unsigned n =
-      std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), jobs.size()));
-  std::vector<std::thread> threads;
-  for (unsigned t = 1; t < n; ++t) threads.emplace_back(work);
-  work();
-  for (auto& t : threads) t.join();
+  core::run_tasks(jobs.size(),
+                  [&](std::size_t i) {
+                    try {
+                      compare_figure(a, b, o, staging, jobs[i]);
+                    } catch (const std::exception& e) {
+                      failures[i] = e.what();
+                    }
+                  },
+                  {});
   for (const std::string& f : failures)
     if (!f.empty()) throw OutputError("compare: " + f);
   json out = json::array();

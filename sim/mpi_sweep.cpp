@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/task_pool.h"
 #include "sim/solver.h"
 
 namespace washboard::sim::mpi {
@@ -73,7 +74,7 @@ Session::Session(int& argc, char**& argv) {
   int node_ranks = 1;
   MPI_Comm_size(node, &node_ranks);
   MPI_Comm_free(&node);
-  const int cpus = sim::available_cpus();
+  const int cpus = core::available_cpus();
   const int machine = static_cast<int>(std::thread::hardware_concurrency());
   // A mask narrower than the machine is the launcher's share for this rank; a full one is
   // shared by every rank here, and taking it all in each would oversubscribe the cores.

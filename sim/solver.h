@@ -70,9 +70,9 @@ struct RunControl {
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                     const SolverOptions& options, const Case& c, const RunControl& control = {});
 
-// The phase rule of docs/model.md §2.4 d on samples 1..K of G (index 0, t = 0, is left out: the full solver's
-// start-up transient): corrugated if G never decreases from one sample to the next (relative
-// tolerance 1e-6) and ends above G(t_1); flattened if it never increases and ends below;
+// The phase rule of docs/model.md §2.4 d on samples 1..K of G (index 0, t = 0, is left out: the
+// full solver's start-up transient): corrugated if G never decreases from one sample to the next
+// (relative tolerance 1e-6) and ends above G(t_1); flattened if it never increases and ends below;
 // marginal otherwise (also for fewer than two samples after t = 0).
 Phase classify(const std::vector<double>& amplitude_m);
 

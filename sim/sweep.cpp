@@ -1,25 +1,18 @@
 #include "sim/sweep.h"
 
-#include <fcntl.h>
-#include <sched.h>
-#include <unistd.h>
-
 #include <chrono>
-#include <cinttypes>
 #include <cstdio>
 #include <exception>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
+#include "core/file_cache.h"
+#include "core/task_pool.h"
 #include "sim/maccormack_batch.h"
 
 namespace washboard::sim {
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -52,18 +45,6 @@ std::string exact(double v) {
   return buffer;
 }
 
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
-  return h;
-}
-
-std::string cache_path(const std::string& dir, const std::string& key) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%016" PRIx64 ".cell", fnv1a(key));
-  return (fs::path(dir) / name).string();
-}
-
 Phase phase_of(const std::string& name, bool& ok) {
   for (Phase p : {Phase::kCorrugated, Phase::kFlattened, Phase::kMarginal}) {
     if (name == to_string(p)) return p;
@@ -72,21 +53,20 @@ Phase phase_of(const std::string& name, bool& ok) {
   return Phase::kMarginal;
 }
 
-// Format 2: half_amplitude_time_s at the solver's resolution (format 1 had the outputs').
-// A cache entry holds its whole key: a hash collision or a damaged file is a miss, never a
-// wrong result.
-bool load_cell(const std::string& path, const std::string& key, SweepCell& cell) {
-  std::ifstream in(path);
-  if (!in) return false;
-  std::string line;
-  if (!std::getline(in, line) || line != "washboard-sweep-cell 2") return false;
-  if (!std::getline(in, line) || line != "key " + key) return false;
-  std::string phase, ratio, final_amplitude, half_time, wall, end;
+// A cell in the cache (core::FileCache, which keeps the whole key: a collision or a damaged
+// entry is a miss, never a wrong result). The key is the cell's with this prefix, so that
+// cells and the report's stage entries never meet; the value is phase, growth ratio, final
+// amplitude, half-amplitude time, steps, cell updates, wall time (hex floats: exact), "end".
+const char* const kCellKeyPrefix = "sweep-cell 3|";
+
+bool parse_cell(const std::string& value, SweepCell& cell) {
+  std::istringstream in(value);
+  std::string phase, ratio, final_amplitude, half_time, wall, end, rest;
   long long steps = 0, updates = 0;
   if (!(in >> phase >> ratio >> final_amplitude >> half_time >> steps >> updates >> wall >> end)) {
     return false;
   }
-  if (end != "end") return false;
+  if (end != "end" || (in >> rest)) return false;
   bool ok = true;
   cell.phase = phase_of(phase, ok);
   try {
@@ -102,21 +82,12 @@ bool load_cell(const std::string& path, const std::string& key, SweepCell& cell)
   return ok;
 }
 
-// Written to a temporary name and renamed: a sweep killed mid-write leaves no torn entry.
-void store_cell(const std::string& path, const std::string& key, const SweepCell& cell) {
+std::string cell_text(const SweepCell& cell) {
   std::ostringstream text;
-  text << "washboard-sweep-cell 2\nkey " << key << "\n"
-       << to_string(cell.phase) << ' ' << exact(cell.growth_ratio) << ' '
+  text << to_string(cell.phase) << ' ' << exact(cell.growth_ratio) << ' '
        << exact(cell.final_amplitude_m) << ' ' << exact(cell.half_amplitude_time_s) << ' '
        << cell.steps << ' ' << cell.cell_updates << ' ' << exact(cell.wall_s) << " end\n";
-  const std::string body = text.str();
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" +
-                          std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return;  // a cache that cannot be written only costs time
-  const bool written = ::write(fd, body.data(), body.size()) == static_cast<ssize_t>(body.size());
-  ::close(fd);
-  if (!written || ::rename(tmp.c_str(), path.c_str()) != 0) ::unlink(tmp.c_str());
+  return text.str();
 }
 
 std::string describe(const std::vector<SweepAxis>& axes, const std::vector<double>& values) {
@@ -169,15 +140,6 @@ const std::vector<std::string>& sweep_parameters() {
   return names;
 }
 
-int available_cpus() {
-#ifdef __linux__
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-#endif
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
-
 std::size_t sweep_size(const SweepInputs& inputs) {
   std::size_t n = 1;
   for (const auto& axis : inputs.axes) n *= axis.values.size();
@@ -225,7 +187,7 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
   SweepResult result;
   result.cells.resize(total);
   result.done.assign(total, false);
-  if (!options.cache_dir.empty()) fs::create_directories(options.cache_dir);
+  const core::FileCache cache(options.cache_dir);
 
   std::vector<std::size_t> mine;
   for (std::size_t i = 0; i < total; ++i) {
@@ -233,101 +195,79 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
       mine.push_back(i);
   }
   const std::vector<std::vector<std::size_t>> units = schedule_units(inputs, mine);
-  // Dynamic scheduling: cells differ in cost (short wavelengths take more steps), so each
-  // worker takes the next unit (a cell, or a batch sharing a grid) when it is free.
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::mutex mutex;  // guards progress calls, counters and the first error
-  std::exception_ptr error;
+  std::mutex mutex;  // guards the progress calls and the counters
   std::size_t finished = 0;
-
-  struct Pending {
-    std::size_t index;
-    SweepCell cell;
-    std::string key, path;
-    Vehicle vehicle;
-    Road road;
-    Case c;
+  auto finish = [&](std::size_t index, SweepCell&& cell, bool cached) {
+    cell.from_cache = cached;
+    std::lock_guard<std::mutex> lock(mutex);
+    result.cells[index] = std::move(cell);
+    result.done[index] = true;
+    ++(cached ? result.cached : result.computed);
+    ++finished;
+    if (options.progress) options.progress(finished, mine.size());
   };
   RunControl control = options.budget;
   control.stop = options.stop;
-  auto worker = [&] {
+  // One task per unit (a cell, or a batch sharing a grid); the pool hands the next one to
+  // the next free thread, since cells differ in cost (short wavelengths take more steps).
+  auto run_unit = [&](std::size_t u) {
+    struct Pending {
+      std::size_t index;
+      SweepCell cell;
+      std::string key;
+      Vehicle vehicle;
+      Road road;
+      Case c;
+    };
     std::vector<Pending> todo;
     std::vector<double> values;
-    auto finish = [&](std::size_t index, SweepCell&& cell, bool cached) {
-      cell.from_cache = cached;
-      std::lock_guard<std::mutex> lock(mutex);
-      result.cells[index] = std::move(cell);
-      result.done[index] = true;
-      ++(cached ? result.cached : result.computed);
-      ++finished;
-      if (options.progress) options.progress(finished, mine.size());
-    };
-    for (;;) {
-      if (failed.load() || (options.stop && options.stop->load())) return;
-      const std::size_t u = next.fetch_add(1);
-      if (u >= units.size()) return;
-      todo.clear();
-      for (const std::size_t index : units[u]) {
-        Pending p{index, {}, {}, {}, {}, {}, {}};
-        cell_inputs(inputs, index, p.vehicle, p.road, p.c, values);
-        p.cell.values = values;
-        p.key = cell_key(p.vehicle, p.road, inputs.law, inputs.solver, p.c, options.cache_salt);
-        p.path = options.cache_dir.empty() ? "" : cache_path(options.cache_dir, p.key);
-        if (!p.path.empty() && load_cell(p.path, p.key, p.cell)) {
-          finish(index, std::move(p.cell), true);
-        } else {
-          todo.push_back(std::move(p));
-        }
-      }
-      if (todo.empty()) continue;
-      std::vector<CaseResult> rs;
-      std::size_t bad = 0;
-      try {
-        if (todo.size() == 1) {
-          rs.push_back(run_case(todo[0].vehicle, todo[0].road, inputs.law, inputs.solver, todo[0].c,
-                                control));
-        } else {
-          std::vector<Case> cases;
-          for (const Pending& p : todo) cases.push_back(p.c);
-          rs = detail::run_maccormack_batch(todo[0].vehicle, todo[0].road, inputs.law,
-                                            inputs.solver, cases, bad, control);
-        }
-      } catch (const core::Interrupted&) {
-        return;  // the cells in hand stay undone: result.interrupted
-      } catch (const SolverError& e) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) {
-          error = std::make_exception_ptr(SolverError(std::string(e.what()) + " (sweep cell " +
-                                                      describe(inputs.axes, todo[bad].cell.values) +
-                                                      ")"));
-        }
-        failed = true;
-        return;
-      }
-      for (std::size_t i = 0; i < todo.size(); ++i) {
-        Pending& p = todo[i];
-        const CaseResult& r = rs[i];
-        p.cell.phase = r.phase;
-        p.cell.growth_ratio = r.growth_ratio;
-        p.cell.final_amplitude_m = r.final_amplitude_m;
-        p.cell.half_amplitude_time_s = r.half_amplitude_time_s;
-        p.cell.steps = r.stats.steps;
-        p.cell.cell_updates = r.stats.cell_updates;
-        p.cell.wall_s = r.stats.wall_s;
-        if (!p.path.empty()) store_cell(p.path, p.key, p.cell);
-        finish(p.index, std::move(p.cell), false);
+    for (const std::size_t index : units[u]) {
+      Pending p{index, {}, {}, {}, {}, {}};
+      cell_inputs(inputs, index, p.vehicle, p.road, p.c, values);
+      p.cell.values = values;
+      p.key = kCellKeyPrefix +
+              cell_key(p.vehicle, p.road, inputs.law, inputs.solver, p.c, options.cache_salt);
+      const auto hit = cache.get(p.key);
+      if (hit && parse_cell(*hit, p.cell)) {
+        finish(index, std::move(p.cell), true);
+      } else {
+        todo.push_back(std::move(p));
       }
     }
+    if (todo.empty()) return;
+    std::vector<CaseResult> rs;
+    std::size_t bad = 0;
+    try {
+      if (todo.size() == 1) {
+        rs.push_back(
+            run_case(todo[0].vehicle, todo[0].road, inputs.law, inputs.solver, todo[0].c, control));
+      } else {
+        std::vector<Case> cases;
+        for (const Pending& p : todo) cases.push_back(p.c);
+        rs = detail::run_maccormack_batch(todo[0].vehicle, todo[0].road, inputs.law, inputs.solver,
+                                          cases, bad, control);
+      }
+    } catch (const core::Interrupted&) {
+      return;  // the cells in hand stay undone: result.interrupted
+    } catch (const SolverError& e) {
+      throw SolverError(std::string(e.what()) + " (sweep cell " +
+                        describe(inputs.axes, todo[bad].cell.values) + ")");
+    }
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      Pending& p = todo[i];
+      const CaseResult& r = rs[i];
+      p.cell.phase = r.phase;
+      p.cell.growth_ratio = r.growth_ratio;
+      p.cell.final_amplitude_m = r.final_amplitude_m;
+      p.cell.half_amplitude_time_s = r.half_amplitude_time_s;
+      p.cell.steps = r.stats.steps;
+      p.cell.cell_updates = r.stats.cell_updates;
+      p.cell.wall_s = r.stats.wall_s;
+      cache.put(p.key, cell_text(p.cell));
+      finish(p.index, std::move(p.cell), false);
+    }
   };
-
-  int jobs = options.jobs > 0 ? options.jobs : available_cpus();
-  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(units.size(), 1))));
-  std::vector<std::thread> threads;
-  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+  core::run_tasks(units.size(), run_unit, {options.jobs, options.stop, true});
   result.interrupted = finished < mine.size();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -49,8 +49,8 @@ struct SweepCell {
 };
 
 struct SweepOptions {
-  int jobs = 0;            // worker threads; 0: available_cpus()
-  std::string cache_dir;   // one file per finished cell; empty: no cache
+  int jobs = 0;            // worker threads; 0: core::available_cpus()
+  std::string cache_dir;   // a core::FileCache of finished cells; empty: no cache
   std::string cache_salt;  // e.g. the program version: part of every cell's key
   // Called from worker threads, serialised, after each cell: (cells done, cells total).
   std::function<void(std::size_t, std::size_t)> progress;
@@ -68,10 +68,6 @@ struct SweepResult {
 };
 
 std::size_t sweep_size(const SweepInputs& inputs);
-
-// The CPUs this process may run on (its affinity mask: what Slurm, cgroups or mpirun's
-// binding allow), not all the machine's: the default number of jobs.
-int available_cpus();
 
 // The vehicle, road and case of cell `index` (grid order).
 void cell_inputs(const SweepInputs& inputs, std::size_t index, Vehicle& vehicle, Road& road,

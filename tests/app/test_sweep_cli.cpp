@@ -85,7 +85,7 @@ TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to th
   while (std::chrono::steady_clock::now() < deadline) {
     std::size_t cells = 0;
     if (fs::exists(cache)) {
-      for (const auto& e : fs::directory_iterator(cache)) cells += e.path().extension() == ".cell";
+      for (const auto& e : fs::directory_iterator(cache)) cells += e.path().extension() == ".entry";
     }
     if (cells >= 3) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
