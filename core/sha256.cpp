@@ -6,11 +6,29 @@
 
 namespace washboard::core {
 
-std::string sha256_hex(std::string_view data) {
+struct Sha256::Context {
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> evp{EVP_MD_CTX_new(), EVP_MD_CTX_free};
+};
+
+Sha256::Sha256() : context_(std::make_unique<Context>()) {
+  if (!context_->evp || EVP_DigestInit_ex(context_->evp.get(), EVP_sha256(), nullptr) != 1) {
+    throw std::runtime_error("SHA-256 unavailable (OpenSSL EVP_DigestInit_ex)");
+  }
+}
+
+Sha256::~Sha256() = default;
+
+void Sha256::update(std::string_view data) {
+  if (EVP_DigestUpdate(context_->evp.get(), data.data(), data.size()) != 1) {
+    throw std::runtime_error("SHA-256 failed (OpenSSL EVP_DigestUpdate)");
+  }
+}
+
+std::string Sha256::hex_digest() {
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int length = 0;
-  if (EVP_Digest(data.data(), data.size(), digest, &length, EVP_sha256(), nullptr) != 1) {
-    throw std::runtime_error("SHA-256 failed (OpenSSL EVP_Digest)");
+  if (EVP_DigestFinal_ex(context_->evp.get(), digest, &length) != 1) {
+    throw std::runtime_error("SHA-256 failed (OpenSSL EVP_DigestFinal_ex)");
   }
   static const char* const hex = "0123456789abcdef";
   std::string out;
@@ -20,6 +38,12 @@ std::string sha256_hex(std::string_view data) {
     out += hex[digest[i] & 15];
   }
   return out;
+}
+
+std::string sha256_hex(std::string_view data) {
+  Sha256 sha;
+  sha.update(data);
+  return sha.hex_digest();
 }
 
 }  // namespace washboard::core

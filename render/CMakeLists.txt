@@ -37,7 +37,7 @@ message(STATUS "washboard GL backends: ${render_gl_definitions}")
 
 add_library(washboard_render STATIC ${render_sources})
 target_include_directories(washboard_render PUBLIC ${WASHBOARD_INCLUDE_ROOT})
-target_link_libraries(washboard_render PUBLIC PNG::PNG ZLIB::ZLIB Freetype::Freetype OpenSSL::Crypto
+target_link_libraries(washboard_render PUBLIC washboard_core PNG::PNG ZLIB::ZLIB Freetype::Freetype
   ${render_gl_targets})
 target_compile_definitions(washboard_render PRIVATE WASHBOARD_FONT_DIR="/usr/share/fonts/truetype/dejavu"
   ${render_gl_definitions})

@@ -1,21 +1,19 @@
 #include "render/image.h"
 
-#include <openssl/evp.h>
 #include <png.h>
 #include <zlib.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <exception>
-#include <filesystem>
 #include <limits>
 #include <memory>
 #include <string_view>
-#include <thread>
 
+#include "core/atomic_file.h"
+#include "core/sha256.h"
+#include "core/task_pool.h"
 #include "render/error.h"
 
 namespace washboard::render {
@@ -23,27 +21,16 @@ namespace washboard::render {
 Image::Image(int w, int h) : width(w), height(h), rgba(static_cast<size_t>(w) * h * 4, 255) {}
 
 std::string Image::pixel_sha256() const {
-  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(), EVP_MD_CTX_free);
-  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
-    throw RenderError("SHA-256 unavailable");
-  unsigned char header[8];
+  char header[8];
   const auto w = static_cast<std::uint32_t>(width), h = static_cast<std::uint32_t>(height);
   for (int i = 0; i < 4; ++i) {
-    header[i] = static_cast<unsigned char>(w >> (8 * i));
-    header[4 + i] = static_cast<unsigned char>(h >> (8 * i));
+    header[i] = static_cast<char>(w >> (8 * i));
+    header[4 + i] = static_cast<char>(h >> (8 * i));
   }
-  EVP_DigestUpdate(ctx.get(), header, sizeof header);
-  EVP_DigestUpdate(ctx.get(), rgba.data(), rgba.size());
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_DigestFinal_ex(ctx.get(), digest, &len);
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned int i = 0; i < len; ++i) {
-    out += hex[digest[i] >> 4];
-    out += hex[digest[i] & 15];
-  }
-  return out;
+  core::Sha256 sha;
+  sha.update({header, sizeof header});
+  sha.update({reinterpret_cast<const char*>(rgba.data()), rgba.size()});
+  return sha.hex_digest();
 }
 
 namespace {
@@ -117,22 +104,15 @@ std::string zlib_stream(const std::vector<std::uint8_t>& data, int rows) {
   std::vector<uLong> sums(strips);
   std::vector<size_t> begin(strips + 1);
   for (int i = 0; i <= strips; ++i) begin[i] = row_bytes * (size_t(rows) * i / strips);
-  std::vector<std::exception_ptr> errors(strips);
-  auto work = [&](int i) {
-    try {
-      const size_t n = begin[i + 1] - begin[i];
-      parts[i] = deflate_strip(data.data() + begin[i], n, i == strips - 1);
-      sums[i] = adler32(adler32(0, nullptr, 0), data.data() + begin[i], static_cast<uInt>(n));
-    } catch (...) {
-      errors[i] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int i = 1; i < strips; ++i) threads.emplace_back(work, i);
-  work(0);
-  for (auto& t : threads) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  // One thread a strip; the pool rethrows the first strip's error after all have finished.
+  core::run_tasks(static_cast<size_t>(strips),
+                  [&](size_t i) {
+                    const size_t n = begin[i + 1] - begin[i];
+                    parts[i] = deflate_strip(data.data() + begin[i], n, i == size_t(strips) - 1);
+                    sums[i] = adler32(adler32(0, nullptr, 0), data.data() + begin[i],
+                                      static_cast<uInt>(n));
+                  },
+                  {strips, nullptr, false});
   std::string out = "\x78\x5e";  // deflate, 32 KiB window, "default" level class; % 31 == 0
   uLong sum = sums[0];
   for (int i = 0; i < strips; ++i) {
@@ -145,9 +125,9 @@ std::string zlib_stream(const std::vector<std::uint8_t>& data, int rows) {
 
 }  // namespace
 
-void Image::write_png(const std::string& path, const std::string& description) const {
+std::string Image::png_bytes(const std::string& description) const {
   if (width <= 0 || height <= 0 || rgba.size() != static_cast<size_t>(width) * height * 4)
-    throw RenderError("write_png: image is empty or inconsistent: " + path);
+    throw RenderError("PNG: the image is empty or inconsistent");
   bool opaque = true;
   for (size_t i = 3; i < rgba.size(); i += 4) opaque = opaque && rgba[i] == 255;
   const int channels = opaque ? 3 : 4;
@@ -162,24 +142,11 @@ void Image::write_png(const std::string& path, const std::string& description) c
   put_chunk(png, "tEXt", std::string("Description") + '\0' + description);
   put_chunk(png, "IDAT", zlib_stream(filtered_rows(*this, channels), height));
   put_chunk(png, "IEND", "");
+  return png;
+}
 
-  const std::string tmp = path + ".tmp";
-  {
-    // The system's reason ("No space left on device") goes into the one error line.
-    std::FILE* file = std::fopen(tmp.c_str(), "wb");
-    if (!file) throw RenderError("cannot write " + tmp + ": " + std::strerror(errno));
-    const bool written = std::fwrite(png.data(), 1, png.size(), file) == png.size();
-    const int write_errno = errno;
-    const bool closed = std::fclose(file) == 0;
-    if (!closed || !written) {
-      const int why = written ? errno : write_errno;
-      std::remove(tmp.c_str());
-      throw RenderError("cannot write " + path + ": " + std::strerror(why));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw RenderError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+void Image::write_png(const std::string& path, const std::string& description) const {
+  core::write_file_atomic(path, png_bytes(description));
 }
 
 Image read_png(const std::string& path) {

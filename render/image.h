@@ -24,9 +24,11 @@ struct Image {
   // then the RGBA bytes row by row from the top. Lower-case hex.
   std::string pixel_sha256() const;
 
-  // Writes an 8-bit PNG (RGB when every pixel is opaque, else RGBA) with tEXt "Software"
-  // and "Description" and no tIME, so equal pixels give equal files. Writes path.tmp and
-  // renames it, so that a reader never sees half a file. Throws RenderError.
+  // An 8-bit PNG (RGB when every pixel is opaque, else RGBA) with tEXt "Software" and
+  // "Description" and no tIME, so equal pixels give equal files. Throws RenderError.
+  std::string png_bytes(const std::string& description) const;
+  // png_bytes written with core::write_file_atomic (so a reader never sees half a file;
+  // core::OutputError when it cannot be written).
   void write_png(const std::string& path, const std::string& description) const;
 };
 

@@ -21,6 +21,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "render/canvas.h"
 #include "render/error.h"
 #include "render/figure.h"
@@ -102,7 +103,7 @@ TEST_CASE("PNG round trip, text chunks, no timestamp", "[render][image]") {
   CHECK(bytes.find("tIME") == std::string::npos);
   CHECK(bytes.find("Software") != std::string::npos);
   CHECK(bytes.find("round trip") != std::string::npos);
-  CHECK_THROWS_AS(im.write_png("/nonexistent-dir/x.png", ""), RenderError);
+  CHECK_THROWS_AS(im.write_png("/nonexistent-dir/x.png", ""), washboard::core::OutputError);
 }
 
 TEST_CASE("PNG encoder: any size, RGBA, noise; the same pixels give the same bytes",
