@@ -14,6 +14,7 @@
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"
+#include "core/physical_constants.h"
 #include "core/task_pool.h"
 #include "core/version.h"
 #include "fit/input_error.h"
@@ -82,7 +83,7 @@ fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
 fit::FitReport compute_fit(const Config& config, const fit::Dataset& data) {
   fit::FitOptions options = config.fit.options;
   options.vehicle_pressure_Pa =
-      config.vehicle.mass_kg * fit::kStandardGravity_m_s2 / config.vehicle.contact_area_m2;
+      config.vehicle.mass_kg * core::kStandardGravity_m_s2 / config.vehicle.contact_area_m2;
   options.stop = &core::interrupt_flag();
   // The truth is known only for data this recipe made: same seed, said so in the header.
   std::optional<fit::SynthRecipe> recipe;

@@ -5,9 +5,11 @@
 #include <string_view>
 #include <vector>
 
+#include "core/physical_constants.h"
+
 namespace washboard::fit {
 
-inline constexpr double kStandardGravity_m_s2 = 9.80665;
+using core::kStandardGravity_m_s2;  // the default gravity of the loads' pressures
 
 struct Reading {
   double time_s;

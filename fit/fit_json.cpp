@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "core/physical_constants.h"
 #include "fit/fit.h"
 
 namespace washboard::fit {
@@ -161,7 +162,7 @@ nlohmann::json to_json(const FitReport& r) {
   j["metadata"] = r.metadata;
   j["specimen"] = {{"diameter_m", r.specimen_diameter_m},
                    {"height_m", r.specimen_height_m},
-                   {"gravity_m_s2", kStandardGravity_m_s2}};
+                   {"gravity_m_s2", core::kStandardGravity_m_s2}};
   j["units"] = {{"dH", "mm"},
                 {"c", "m/(Pa s)"},
                 {"log", "log10 c"},

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/physical_constants.h"
+
 namespace washboard::sim::detail {
 
 Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
@@ -15,7 +17,7 @@ Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& la
   const double w0 = vehicle.omega0_rad_s;
   m.time_unit_s = 1.0 / w0;
   m.length_unit_m = vehicle.speed_m_s / w0;
-  m.height_unit_m = kStandardGravity / (w0 * w0);
+  m.height_unit_m = core::kStandardGravity_m_s2 / (w0 * w0);
   m.cells = options.cells;
   m.wavelength_m = c.wavelength_m;
   m.length = c.wavelength_m / m.length_unit_m;

@@ -16,8 +16,6 @@
 
 namespace washboard::sim::detail {
 
-inline constexpr double kStandardGravity = 9.80665;  // m/s^2, as in docs/model.md §1.1
-
 // exp(x) from arithmetic and bit operations only, so that loops calling it vectorise with
 // the baseline ISA (glibc's exp is a scalar call without -ffast-math). Relative error
 // below 2e-16 on [-708, 709]; outside, clamped (mu underflows to ~1e-308, harmless).
