@@ -227,7 +227,8 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
   const std::string what = std::string("the sweep (") + method_name(solver.method) + ")";
 
   double grid = 1;
-  for (const SweepAxis& axis : config.sweep.axes) grid *= static_cast<double>(axis.values.size());
+  for (const sim::SweepAxis& axis : config.sweep.axes)
+    grid *= static_cast<double>(axis.values.size());
   if (!(grid <= limits.max_sweep_cells)) {
     refuse(what, sci(grid) + " grid points", sci(limits.max_sweep_cells) + " grid points",
            "lower the sweep counts");
@@ -239,7 +240,7 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
   sim::Case c;
   c.wavelength_m = config.cases.empty() ? 1.0 : config.cases.front().wavelength_m;
   double others = 1, sum_speed = vehicle.speed_m_s, sum_inverse_wavelength = 1 / c.wavelength_m;
-  for (const SweepAxis& axis : config.sweep.axes) {
+  for (const sim::SweepAxis& axis : config.sweep.axes) {
     if (axis.parameter == "speed_m_s") {
       sum_speed = 0;
       for (double v : axis.values) sum_speed += v;
@@ -261,7 +262,7 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
     sim::Vehicle corner = config.vehicle;
     double wavelength_m = config.cases.empty() ? 1.0 : config.cases.front().wavelength_m;
     double damping_kg_s = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
-    for (const SweepAxis& axis : config.sweep.axes) {
+    for (const sim::SweepAxis& axis : config.sweep.axes) {
       const auto [lo, hi] = std::minmax_element(axis.values.begin(), axis.values.end());
       if (axis.parameter == "wavelength_m") wavelength_m = *hi;
       if (axis.parameter == "damping_kg_s") damping_kg_s = *lo;

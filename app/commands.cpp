@@ -244,9 +244,9 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
     inputs.base.wavelength_m = config.cases.front().wavelength_m;
     inputs.base.damping_kg_s = config.cases.front().damping_kg_s;
   }
+  inputs.axes = config.sweep.axes;
   SweepOutcome outcome;
   for (const auto& axis : config.sweep.axes) {
-    inputs.axes.push_back({axis.parameter, axis.values});
     outcome.parameters.push_back(axis.parameter);
     outcome.axis_values.push_back(axis.values);
   }

@@ -73,22 +73,6 @@ monte_carlo_seed = 1
 
 const char* const kDefaultsName = "<built-in defaults>";
 
-// Numeric parameters a sweep may vary, and the range each must respect.
-enum class Bound { kPositive, kNonNegative };
-struct SweepParameter {
-  const char* name;
-  Bound bound;
-};
-const SweepParameter kSweepParameters[] = {
-    {"wavelength_m", Bound::kPositive},
-    {"damping_kg_s", Bound::kNonNegative},
-    {"speed_m_s", Bound::kPositive},
-    {"omega0_rad_s", Bound::kPositive},
-    {"mass_kg", Bound::kPositive},
-    {"contact_area_m2", Bound::kPositive},
-    {"initial_amplitude_m", Bound::kNonNegative},
-};
-
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -311,7 +295,7 @@ const std::vector<std::string> kAxisKeys = {"from", "to", "count", "spacing", "v
 
 std::vector<std::string> sweep_keys() {
   std::vector<std::string> keys{"method"};
-  for (const auto& p : kSweepParameters) keys.push_back(p.name);
+  for (const auto& p : sim::sweep_parameters()) keys.push_back(p.name);
   return keys;
 }
 
@@ -437,17 +421,17 @@ void read_cases(const toml::table& root, Config& c) {
   }
 }
 
-SweepAxis read_axis(const toml::node& node, const std::string& parameter, Bound bound) {
+sim::SweepAxis read_axis(const toml::node& node, const sim::SweepParameter& parameter_info) {
+  const std::string parameter = parameter_info.name;
   const toml::table* t = node.as_table();
   if (!t) {
     fail(node, "sweep." + parameter + " must be a table {from, to, count, spacing} or {values}");
   }
   TableReader r(*t, "sweep." + parameter + ".", kAxisKeys);
-  SweepAxis axis;
+  sim::SweepAxis axis;
   axis.parameter = parameter;
   if (t->get("values")) {
     axis.values = r.numbers("values", {});
-    axis.spacing = "values";
     if (axis.values.empty()) fail(node, "sweep." + parameter + ".values must not be empty");
     for (const char* k : {"from", "to", "count", "spacing"}) {
       if (t->get(k))
@@ -463,8 +447,8 @@ SweepAxis read_axis(const toml::node& node, const std::string& parameter, Bound 
     if (count > 100000)
       fail(*t->get("count"),
            "sweep." + parameter + ".count is absurd (" + std::to_string(count) + ")");
-    axis.spacing = r.choice("spacing", "linear", {"linear", "log"});
-    if (axis.spacing == "log" && !(from > 0 && to > 0)) {
+    const bool log_spacing = r.choice("spacing", "linear", {"linear", "log"}) == "log";
+    if (log_spacing && !(from > 0 && to > 0)) {
       fail(node, "sweep." + parameter + ": log spacing needs from > 0 and to > 0 (got " +
                      format_number(from) + " to " + format_number(to) + ")");
     }
@@ -473,7 +457,7 @@ SweepAxis read_axis(const toml::node& node, const std::string& parameter, Bound 
     }
     for (long long i = 0; i < count; ++i) {
       const double f = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
-      axis.values.push_back(axis.spacing == "log"
+      axis.values.push_back(log_spacing
                                 ? std::exp(std::log(from) + f * (std::log(to) - std::log(from)))
                                 : from + f * (to - from));
     }
@@ -484,10 +468,10 @@ SweepAxis read_axis(const toml::node& node, const std::string& parameter, Bound 
   r.finish();
   for (double v : axis.values) {
     // from + f (to - from) overflows to inf between finite ends (from = -1e308, to = 1e308).
-    const bool ok = std::isfinite(v) && (bound == Bound::kPositive ? v > 0 : v >= 0);
+    const bool ok = std::isfinite(v) && (parameter_info.positive ? v > 0 : v >= 0);
     if (!ok) {
       fail(node, "sweep." + parameter + " values must be " +
-                     (bound == Bound::kPositive ? "> 0" : ">= 0") + " (got " + format_number(v) +
+                     (parameter_info.positive ? "> 0" : ">= 0") + " (got " + format_number(v) +
                      ")");
     }
   }
@@ -502,11 +486,11 @@ void read_sweep(const toml::table& root, Config& c) {
   c.sweep.method = method_of(r.choice("method", "quasi-static", kMethodNames));
   c.sweep.axes.clear();
   // Axes in the order the file lists them: the first varies slowest.
-  std::vector<std::pair<std::size_t, SweepAxis>> ordered;
-  for (const auto& p : kSweepParameters) {
+  std::vector<std::pair<std::size_t, sim::SweepAxis>> ordered;
+  for (const auto& p : sim::sweep_parameters()) {
     if (const toml::node* node = r.get(p.name)) {
       ordered.emplace_back(node->source().begin.line * 1000 + node->source().begin.column,
-                           read_axis(*node, p.name, p.bound));
+                           read_axis(*node, p));
     }
   }
   std::stable_sort(ordered.begin(), ordered.end(),
@@ -792,11 +776,6 @@ std::optional<sim::Method> parse_method(const std::string& name) {
   if (name == "heun-central") return sim::Method::kHeunCentral;
   if (name == "quasi-static") return sim::Method::kQuasiStatic;
   return std::nullopt;
-}
-
-const std::string& default_config_toml() {
-  static const std::string text = kDefaultToml;
-  return text;
 }
 
 const std::vector<std::string>& valid_keys() {

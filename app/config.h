@@ -15,6 +15,7 @@
 #include "fit/fit.h"
 #include "fit/synthetic.h"
 #include "sim/parameters.h"
+#include "sim/sweep_parameters.h"
 
 namespace washboard::app {
 
@@ -34,15 +35,8 @@ struct SoftnessConfig {
   std::string fit_method = "paper";  // which method's vehicle law to take from a fit
 };
 
-// One swept parameter: its name (a [vehicle], [road] or [[case]] numeric key) and values.
-struct SweepAxis {
-  std::string parameter;
-  std::vector<double> values;
-  std::string spacing;  // "linear", "log" or "values"
-};
-
 struct SweepConfig {
-  std::vector<SweepAxis> axes;  // the grid is their product, first axis slowest
+  std::vector<sim::SweepAxis> axes;  // the grid is their product, first axis slowest
   sim::Method method = sim::Method::kQuasiStatic;
 };
 
@@ -97,9 +91,6 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
 // The synthetic data set's recipe (docs/model.md §4) from a TOML file with one [synth]
 // table (samples/synthetic.toml); empty path: the built-in recipe. Throws ConfigError.
 fit::SynthRecipe load_synth_recipe(const std::string& path);
-
-// The built-in defaults as TOML text: what `load_config("", {})` parses.
-const std::string& default_config_toml();
 
 // Every valid dotted key, for suggestions and documentation.
 const std::vector<std::string>& valid_keys();

@@ -16,28 +16,6 @@ namespace washboard::sim {
 
 namespace {
 
-struct Parameter {
-  const char* name;
-  double* (*field)(Vehicle&, Road&, Case&);
-};
-
-const Parameter kParameters[] = {
-    {"wavelength_m", [](Vehicle&, Road&, Case& c) { return &c.wavelength_m; }},
-    {"damping_kg_s", [](Vehicle&, Road&, Case& c) { return &c.damping_kg_s; }},
-    {"speed_m_s", [](Vehicle& v, Road&, Case&) { return &v.speed_m_s; }},
-    {"omega0_rad_s", [](Vehicle& v, Road&, Case&) { return &v.omega0_rad_s; }},
-    {"mass_kg", [](Vehicle& v, Road&, Case&) { return &v.mass_kg; }},
-    {"contact_area_m2", [](Vehicle& v, Road&, Case&) { return &v.contact_area_m2; }},
-    {"initial_amplitude_m", [](Vehicle&, Road& r, Case&) { return &r.initial_amplitude_m; }},
-};
-
-const Parameter& parameter(const std::string& name) {
-  for (const auto& p : kParameters) {
-    if (name == p.name) return p;
-  }
-  throw std::invalid_argument("sweep: unknown parameter '" + name + "'");
-}
-
 // Hex floats: exact, so a cached cell is bit for bit the computed one.
 std::string exact(double v) {
   char buffer[64];
@@ -131,15 +109,6 @@ std::vector<std::vector<std::size_t>> schedule_units(const SweepInputs& inputs,
 
 }  // namespace
 
-const std::vector<std::string>& sweep_parameters() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& p : kParameters) out.push_back(p.name);
-    return out;
-  }();
-  return names;
-}
-
 std::size_t sweep_size(const SweepInputs& inputs) {
   std::size_t n = 1;
   for (const auto& axis : inputs.axes) n *= axis.values.size();
@@ -159,7 +128,7 @@ void cell_inputs(const SweepInputs& inputs, std::size_t index, Vehicle& vehicle,
     const std::size_t n = axis.values.size();
     values[a] = axis.values[index % n];
     index /= n;
-    *parameter(axis.parameter).field(vehicle, road, c) = values[a];
+    *sweep_parameter(axis.parameter).field(vehicle, road, c) = values[a];
   }
   c.name = "cell";
 }
@@ -181,7 +150,7 @@ std::string cell_key(const Vehicle& vehicle, const Road& road, const SoftnessLaw
 }
 
 SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
-  for (const auto& axis : inputs.axes) parameter(axis.parameter);  // refuse unknown names early
+  for (const auto& axis : inputs.axes) sweep_parameter(axis.parameter);  // unknown: refused early
   const auto start = std::chrono::steady_clock::now();
   const std::size_t total = sweep_size(inputs);
   SweepResult result;

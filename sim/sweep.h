@@ -14,18 +14,9 @@
 
 #include "sim/parameters.h"
 #include "sim/solver.h"
+#include "sim/sweep_parameters.h"
 
 namespace washboard::sim {
-
-// One swept parameter: a numeric key of [vehicle], [road] or [[case]] (see
-// kSweepParameters) and its values.
-struct SweepAxis {
-  std::string parameter;
-  std::vector<double> values;
-};
-
-// The names a SweepAxis may take.
-const std::vector<std::string>& sweep_parameters();
 
 struct SweepInputs {
   Vehicle vehicle;

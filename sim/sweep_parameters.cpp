@@ -1,0 +1,28 @@
+#include "sim/sweep_parameters.h"
+
+#include <stdexcept>
+
+namespace washboard::sim {
+
+const std::vector<SweepParameter>& sweep_parameters() {
+  static const std::vector<SweepParameter> parameters = {
+      {"wavelength_m", true, [](Vehicle&, Road&, Case& c) { return &c.wavelength_m; }},
+      {"damping_kg_s", false, [](Vehicle&, Road&, Case& c) { return &c.damping_kg_s; }},
+      {"speed_m_s", true, [](Vehicle& v, Road&, Case&) { return &v.speed_m_s; }},
+      {"omega0_rad_s", true, [](Vehicle& v, Road&, Case&) { return &v.omega0_rad_s; }},
+      {"mass_kg", true, [](Vehicle& v, Road&, Case&) { return &v.mass_kg; }},
+      {"contact_area_m2", true, [](Vehicle& v, Road&, Case&) { return &v.contact_area_m2; }},
+      {"initial_amplitude_m", false,
+       [](Vehicle&, Road& r, Case&) { return &r.initial_amplitude_m; }},
+  };
+  return parameters;
+}
+
+const SweepParameter& sweep_parameter(const std::string& name) {
+  for (const auto& p : sweep_parameters()) {
+    if (name == p.name) return p;
+  }
+  throw std::invalid_argument("sweep: unknown parameter '" + name + "'");
+}
+
+}  // namespace washboard::sim
