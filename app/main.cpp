@@ -12,9 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "app/commands.h"
 #include "app/config.h"
+#include "app/fit_command.h"
 #include "app/report_command.h"
+#include "app/sim_command.h"
+#include "app/sweep_command.h"
+#include "app/synth_command.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
 #include "core/version.h"

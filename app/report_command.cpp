@@ -15,7 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
+#include "app/fit_command.h"
 #include "app/report_target.h"
+#include "app/sim_command.h"
+#include "app/softness.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"
@@ -270,9 +273,10 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   check_sim_budget(config, {});
   check_sweep_budget(config);
   report::build_epoch_s();
-  const std::string wanted_cache = !options.use_cache          ? ""
-                                   : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
-                                                               : options.cache_dir;
+  const std::string wanted_cache = !options.use_cache ? ""
+                                   : options.cache_dir.empty()
+                                       ? core::default_cache_dir(options.out_dir)
+                                       : options.cache_dir;
   // Before any work: a directory of anyone else's files is refused, never emptied.
   const std::vector<std::string> inputs = {config.source_file, config.fit.data_file,
                                            config.softness.fit_file, config.fit.synth_recipe_file};

@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "app/commands.h"
 #include "app/config.h"
+#include "app/sweep_command.h"
 #include "fit/fit.h"
 #include "report/provenance.h"
 #include "sim/solver.h"

@@ -39,6 +39,12 @@ std::string usable_cache_directory(const std::string& dir, bool warn) {
   return "";
 }
 
+std::string default_cache_dir(const std::string& out_dir) {
+  fs::path out = fs::absolute(out_dir).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();
+  return (out.parent_path() / ".washboard-cache").string();
+}
+
 FileCache::FileCache(std::string dir) : dir_(std::move(dir)) {}
 
 std::string FileCache::path_of(const std::string& key) const {

@@ -12,6 +12,10 @@ namespace washboard::core {
 // be written costs time, not the run. Creates nothing.
 std::string usable_cache_directory(const std::string& dir, bool warn = true);
 
+// Where the cache of a command writing to `out_dir` is kept by default: beside it,
+// DIR/../.washboard-cache, so that the same command finds it again.
+std::string default_cache_dir(const std::string& out_dir);
+
 class FileCache {
  public:
   // An empty directory disables the cache: get() misses, put() does nothing. The

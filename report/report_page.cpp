@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/commands.h"
+#include "app/sweep_command.h"
 #include "core/atomic_file.h"
 #include "core/sha256.h"
 #include "render/figures.h"

@@ -1,0 +1,96 @@
+#include "app/sim_command.h"
+
+#include <filesystem>
+#include <functional>
+#include <sstream>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "app/budget.h"
+#include "app/softness.h"
+#include "core/atomic_file.h"
+#include "core/interrupt.h"
+#include "core/task_pool.h"
+#include "sim/case_json.h"
+#include "sim/solver.h"
+
+namespace washboard::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+void check_snapshot_times(const Config& config, const sim::Case& c) {
+  // In order and each once: the profiles are written and drawn in the order given, and a
+  // repeated time would be a second copy of one profile under two entries.
+  for (std::size_t i = 1; i < c.snapshots_s.size(); ++i) {
+    if (!(c.snapshots_s[i] > c.snapshots_s[i - 1])) {
+      throw ConfigError("case \"" + c.name + "\": snapshots_s must increase strictly, but " +
+                        number_text(c.snapshots_s[i]) + " s follows " +
+                        number_text(c.snapshots_s[i - 1]) + " s");
+    }
+  }
+  for (double t : c.snapshots_s) {
+    if (t > config.solver.duration_s) {
+      throw ConfigError("case \"" + c.name + "\": snapshot time " + number_text(t) +
+                        " s is after the end of the run (solver.duration_s = " +
+                        number_text(config.solver.duration_s) + " s)");
+    }
+  }
+}
+
+std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
+                                 const std::string& out_dir, int jobs) {
+  std::vector<const sim::Case*> cases;
+  if (case_names.empty()) {
+    for (const auto& c : config.cases) cases.push_back(&c);
+  } else {
+    for (const auto& name : case_names) {
+      const sim::Case* c = config.find_case(name);
+      if (!c) throw ConfigError("--case " + name + ": no such case in the configuration");
+      cases.push_back(c);
+    }
+  }
+  if (cases.empty()) throw ConfigError("the configuration has no [[case]] to run");
+  for (const sim::Case* c : cases) check_snapshot_times(config, *c);
+  check_sim_budget(config, case_names);
+  const sim::SoftnessLaw law = vehicle_softness(config);
+
+  // Cases are independent: one per thread; every file is written only once all succeeded.
+  std::vector<std::pair<std::string, std::string>> outputs(cases.size());
+  std::vector<std::function<void()>> tasks;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    tasks.push_back([&, i] {
+      const sim::Case& c = *cases[i];
+      sim::CaseResult result;
+      try {
+        result = sim::run_case(config.vehicle, config.road, law, config.solver, c,
+                               run_control(&core::interrupt_flag()));
+      } catch (const sim::SolverError& e) {
+        throw sim::SolverError("case \"" + c.name + "\" (" + sim::to_string(config.solver.method) +
+                               "): " + e.what());
+      }
+      const nlohmann::json json =
+          sim::case_to_json(config.vehicle, config.road, law, config.solver, c, result);
+      outputs[i] = {(fs::path(out_dir) / (c.name + ".json")).string(), json.dump(1) + "\n"};
+    });
+  }
+  core::run_parallel(tasks, jobs);
+  core::throw_if_interrupted();
+  const core::NewDirectoryGuard new_directory(out_dir);
+  core::ensure_directory(out_dir);
+  core::write_files_atomic(outputs);
+  std::vector<std::string> written;
+  for (const auto& [path, text] : outputs) written.push_back(path);
+  return written;
+}
+
+}  // namespace washboard::app

@@ -1,0 +1,22 @@
+// `washboard sim`: the configured cases, one JSON file each.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/config.h"
+#include "sim/parameters.h"
+
+namespace washboard::app {
+
+// Refuses (ConfigError) snapshot times out of order or repeated, and a snapshot time after
+// the end of the run. Checked here, not when the configuration is read, because a --set may
+// shorten the run for a command (a sweep) that takes no snapshots.
+void check_snapshot_times(const Config& config, const sim::Case& c);
+
+// `washboard sim`: runs `case_names` (all cases when empty) on up to `jobs` threads (0: all
+// cores) and writes DIR/<case>.json. Returns the files written.
+std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
+                                 const std::string& out_dir, int jobs = 0);
+
+}  // namespace washboard::app

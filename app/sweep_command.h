@@ -1,0 +1,44 @@
+// `washboard sweep`: the configured [sweep] grid, as phase.csv and phase.json; and the
+// sweeps the report runs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/config.h"
+#include "sim/sweep.h"
+
+namespace washboard::app {
+
+struct SweepRunOptions {
+  int jobs = 0;  // 0: all cores
+  bool use_cache = true;
+  std::string cache_dir;    // empty: .washboard-cache beside the output directory
+  bool progress = false;    // a progress line on stderr
+  int rank = 0, ranks = 1;  // MPI: this process computes cells i % ranks == rank
+};
+
+// The sweep's cells with their inputs, as sim::run_sweep returns them.
+struct SweepOutcome {
+  std::vector<std::string> parameters;  // axis names, in axis order
+  std::vector<std::vector<double>> axis_values;
+  sim::SweepResult result;
+};
+
+// Runs the configured sweep (throws core::Interrupted if stopped early).
+SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
+                           const std::string& out_dir);
+
+// phase.csv: wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m,
+// half_amplitude_time_s, then one column per other swept parameter.
+std::string phase_csv(const Config& config, const SweepOutcome& sweep);
+// phase.json: axes, cells, timings.
+std::string phase_json(const Config& config, const SweepOutcome& sweep);
+
+// `washboard sweep`: computes, then writes DIR/phase.csv and DIR/phase.json. With
+// options.ranks > 1 (MPI build) a collective call: every rank computes its share, rank 0
+// writes the files and returns them, the other ranks write and return nothing.
+std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
+                                           const std::string& out_dir);
+
+}  // namespace washboard::app
