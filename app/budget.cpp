@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <cstdio>
-#include <numbers>
+
+#include "sim/cost.h"
+#include "sim/stability.h"
 
 namespace washboard::app {
 
@@ -37,56 +38,6 @@ const char* method_name(sim::Method method) {
       return "quasi-static";
   }
   return "?";
-}
-
-bool explicit_scheme(sim::Method method) {
-  return method != sim::Method::kQuasiStatic;
-}
-
-// Working arrays of `cells` doubles each solver keeps (maccormack: 7; heun-central about as
-// many; quasi-static: 11 Runge-Kutta stages and buffers plus the FFT's): an upper bound.
-constexpr double kWorkingArrays = 16;
-// A value kept in the result, in the JSON document built from it and in the written text.
-constexpr double kBytesPerOutputValue = 8 + 16 + 24;
-
-double memory_estimate(const sim::SolverOptions& solver, std::size_t snapshots) {
-  const double n = solver.cells;
-  const double series = 3.0 * (static_cast<double>(solver.outputs) + 1);
-  const double profiles = 3.0 * n * static_cast<double>(snapshots);
-  return 8 * kWorkingArrays * n + (series + profiles) * kBytesPerOutputValue;
-}
-
-// |eigenvalue| of one MacCormack step, largest of the two, for the grid mode of phase
-// `theta` per cell of the (Z, Y) system with H held: Z_t = -Z_x + Y,
-// Y_t = -Y_x - 2 Gamma Y - Z. Predictor (I + P), corrector (I + Q), then the average.
-double maccormack_amplification(double courant, double dx, double gamma, double theta) {
-  using complex = std::complex<double>;
-  const double dt = courant * dx;
-  const complex e = std::polar(1.0, theta);
-  const complex p = -courant * (e - 1.0), q = -courant * (1.0 - 1.0 / e);
-  // Source M = [[0, 1], [-1, -2 Gamma]] times dt, on the diagonal the advection symbols.
-  const complex m01 = dt, m10 = -dt, m11 = -2.0 * gamma * dt;
-  const complex p00 = 1.0 + p, p01 = m01, p10 = m10, p11 = 1.0 + p + m11;
-  const complex q00 = 1.0 + q, q01 = m01, q10 = m10, q11 = 1.0 + q + m11;
-  const complex a00 = 0.5 * (1.0 + q00 * p00 + q01 * p10), a01 = 0.5 * (q00 * p01 + q01 * p11);
-  const complex a10 = 0.5 * (q10 * p00 + q11 * p10), a11 = 0.5 * (1.0 + q10 * p01 + q11 * p11);
-  const complex tr = a00 + a11, det = a00 * a11 - a01 * a10;
-  const complex root = std::sqrt(tr * tr - 4.0 * det);
-  return std::max(std::abs(0.5 * (tr + root)), std::abs(0.5 * (tr - root)));
-}
-
-bool maccormack_stable(double courant, double dx, double gamma, int cells) {
-  // The grid's modes are theta = 2 pi m / cells, m = 0 .. cells / 2; at most 2048 of them
-  // are looked at (the amplification is smooth in theta).
-  const int half = cells / 2, samples = std::min(half, 2048);
-  for (int i = 0; i <= samples; ++i) {
-    const double m = std::round(static_cast<double>(half) * i / samples);
-    if (maccormack_amplification(courant, dx, gamma, 2 * std::numbers::pi * m / cells) >
-        1.0 + 1e-12) {
-      return false;
-    }
-  }
-  return true;
 }
 
 std::string courant_text(double v) {
@@ -127,7 +78,7 @@ void check_courant(const std::string& what, const sim::SolverOptions& solver, do
                     "solver.courant");
 }
 
-void check_run(const std::string& what, const sim::SolverOptions& solver, const RunEstimate& e,
+void check_run(const std::string& what, const sim::SolverOptions& solver, const sim::RunEstimate& e,
                const BudgetLimits& limits, double courant_limit = 1) {
   if (solver.cells > limits.max_cells) {
     refuse(what,
@@ -163,20 +114,6 @@ void check_run(const std::string& what, const sim::SolverOptions& solver, const 
 
 }  // namespace
 
-double maccormack_courant_limit(const sim::Vehicle& vehicle, int cells, double wavelength_m,
-                                double damping_kg_s) {
-  // Dimensionless as in sim/model.h: dx = lambda w0 / (v cells), Gamma = b / (2 M w0).
-  const double dx = wavelength_m * vehicle.omega0_rad_s / (vehicle.speed_m_s * cells);
-  const double gamma = damping_kg_s / (2 * vehicle.mass_kg * vehicle.omega0_rad_s);
-  if (maccormack_stable(1.0, dx, gamma, cells)) return 1.0;
-  double lo = 0, hi = 1;
-  for (int i = 0; i < 40; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (maccormack_stable(mid, dx, gamma, cells) ? lo : hi) = mid;
-  }
-  return lo;
-}
-
 sim::RunControl run_control(const std::atomic<bool>* stop, const BudgetLimits& limits) {
   sim::RunControl control;
   control.stop = stop;
@@ -186,22 +123,6 @@ sim::RunControl run_control(const std::atomic<bool>* stop, const BudgetLimits& l
   return control;
 }
 
-RunEstimate estimate_run(const sim::Vehicle& vehicle, const sim::SolverOptions& solver,
-                         const sim::Case& c) {
-  RunEstimate e;
-  e.memory_bytes = memory_estimate(solver, c.snapshots_s.size());
-  if (explicit_scheme(solver.method)) {
-    e.steps_known = true;
-    // w0 cancels: T / dt = (duration w0) / (courant lambda w0 / (v cells)).
-    // Steps are shortened to land on each output and snapshot time: at most one extra each.
-    e.steps = std::ceil(solver.duration_s * vehicle.speed_m_s * solver.cells /
-                        (solver.courant * c.wavelength_m)) +
-              solver.outputs + static_cast<double>(c.snapshots_s.size());
-    e.cell_updates = e.steps * solver.cells;
-  }
-  return e;
-}
-
 void check_sim_budget(const Config& config, const std::vector<std::string>& case_names,
                       const BudgetLimits& limits) {
   for (const sim::Case& c : config.cases) {
@@ -209,11 +130,11 @@ void check_sim_budget(const Config& config, const std::vector<std::string>& case
         std::find(case_names.begin(), case_names.end(), c.name) == case_names.end()) {
       continue;
     }
-    const RunEstimate e = estimate_run(config.vehicle, config.solver, c);
+    const sim::RunEstimate e = sim::estimate_run(config.vehicle, config.solver, c);
     const std::string what = "case \"" + c.name + "\" (" + method_name(config.solver.method) + ")";
     const double limit = config.solver.method == sim::Method::kMacCormack
-                             ? maccormack_courant_limit(config.vehicle, config.solver.cells,
-                                                        c.wavelength_m, c.damping_kg_s)
+                             ? sim::maccormack_courant_limit(config.vehicle, config.solver.cells,
+                                                             c.wavelength_m, c.damping_kg_s)
                              : 1.0;
     check_courant(what, config.solver, limit, c.damping_kg_s);
     check_run(what, config.solver, e, limits, limit);
@@ -254,7 +175,7 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
     }
   }
   // The slowest grid point alone must be within a single run's limits.
-  const RunEstimate worst = estimate_run(vehicle, solver, c);
+  const sim::RunEstimate worst = sim::estimate_run(vehicle, solver, c);
   // The least stable point: the coarsest grid (dx = lambda w0 / (v cells)) and the least
   // damping (Gamma = b / (2 M w0)), taken over each axis on its own.
   double courant_limit = 1;
@@ -270,7 +191,7 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
       if (axis.parameter == "omega0_rad_s") corner.omega0_rad_s = *hi;
       if (axis.parameter == "mass_kg") corner.mass_kg = *hi;
     }
-    courant_limit = maccormack_courant_limit(corner, solver.cells, wavelength_m, damping_kg_s);
+    courant_limit = sim::maccormack_courant_limit(corner, solver.cells, wavelength_m, damping_kg_s);
     check_courant(what + " at its least damped, coarsest point", solver, courant_limit,
                   damping_kg_s);
   }

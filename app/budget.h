@@ -1,14 +1,10 @@
-// Up-front cost estimates: a run that would take absurd time or memory is refused before it
-// starts, with the estimate in the message, instead of running for days or being killed by
-// the kernel's OOM killer halfway through a night.
-//
-// The explicit schemes (maccormack, heun-central) take a fixed number of steps:
-//   dimensionless L = lambda w0 / v, dx = L / cells, dt = courant dx, T = duration w0,
-//   steps = T / dt = duration_s * speed_m_s * cells / (courant * wavelength_m).
-// The paper's default case (64 cells, 1 m, 10 m/s, courant 0.5, 3600 s) is 4.6e6 steps and
-// 2.9e8 cell updates. The quasi-static solver's steps are adaptive and cannot be known in
-// advance: for it the grid, the outputs, the road time and the memory are bounded up front,
-// and its work while it runs (run_control: attempted steps, cell evaluations of dH/dt).
+// The run budget the configuration is held to: a run or sweep that would take absurd time
+// or memory (sim/cost.h), or that is above MacCormack's stability limit (sim/stability.h),
+// is refused before it starts, with the estimate in the message, instead of running for
+// days or being killed by the kernel's OOM killer halfway through a night. The quasi-static
+// solver's work is known only as it goes: for it the grid, the outputs, the road time and
+// the memory are bounded up front, and its work while it runs (run_control: attempted
+// steps, cell evaluations of dH/dt).
 #pragma once
 
 #include <atomic>
@@ -41,23 +37,6 @@ struct BudgetLimits {
 // for runs the configuration does not describe whole (the report's checks, fitted laws) and
 // for the quasi-static solver, whose work is known only as it goes.
 sim::RunControl run_control(const std::atomic<bool>* stop, const BudgetLimits& limits = {});
-
-struct RunEstimate {
-  bool steps_known = false;  // false for quasi-static (adaptive)
-  double steps = 0;
-  double cell_updates = 0;
-  double memory_bytes = 0;
-};
-
-RunEstimate estimate_run(const sim::Vehicle& vehicle, const sim::SolverOptions& solver,
-                         const sim::Case& c);
-
-// The largest Courant number at which MacCormack is stable on this case's grid: von Neumann
-// analysis of the (Z, Y) system (the H equation changes slowly), over the grid's modes, to
-// 1e-12. Measured: fig9 (b = 2e4) runs 1 h at 0.84 and blows up at 0.845, limit 0.8426;
-// fig10 (b = 1e5) 0.93 and 0.94, limit 0.9350. 1 when every Courant number up to 1 is.
-double maccormack_courant_limit(const sim::Vehicle& vehicle, int cells, double wavelength_m,
-                                double damping_kg_s);
 
 // Throws ConfigError ("... would take an estimated ...; refused before starting") when a
 // case of `config` (all when `case_names` is empty; unknown names are left to the caller)

@@ -25,6 +25,8 @@
 
 #include "app/budget.h"
 #include "app/config.h"
+#include "sim/cost.h"
+#include "sim/stability.h"
 #include "reduced_report.h"
 #include "run_washboard.h"
 
@@ -317,7 +319,7 @@ TEST_CASE("faults: the paper's defaults pass the budget with a wide margin", "[f
     const wr::Config c = wr::load_config(path, {});
     CHECK_NOTHROW(wr::check_sim_budget(c, {}));
     CHECK_NOTHROW(wr::check_sweep_budget(c));
-    const auto e = wr::estimate_run(c.vehicle, c.solver, c.cases.front());
+    const auto e = washboard::sim::estimate_run(c.vehicle, c.solver, c.cases.front());
     // 3600 s x 10 m/s x 64 cells / (0.5 x 1 m), plus one per output and snapshot time.
     CHECK(e.steps == 4608000 + 60 + 4);
     CHECK(e.steps * 40 < wr::BudgetLimits{}.max_steps);
@@ -335,7 +337,7 @@ TEST_CASE("faults: the step estimate is the solver's step count", "[faults][budg
   REQUIRE(run(args).status == 0);
   const nlohmann::json j = nlohmann::json::parse(slurp(dir / "fig9.json"));
   const wr::Config c = wr::load_config("", set);
-  const auto e = wr::estimate_run(c.vehicle, c.solver, *c.find_case("fig9"));
+  const auto e = washboard::sim::estimate_run(c.vehicle, c.solver, *c.find_case("fig9"));
   // An upper bound, tight to the output and snapshot times the solver lands on.
   const double steps = j["stats"]["steps"].get<double>();
   CHECK(steps <= e.steps);
@@ -576,8 +578,8 @@ TEST_CASE("faults: a Courant number above maccormack's stability limit is refuse
   namespace wr = washboard::app;
   const wr::Config c = wr::load_config("", {});
   // Measured (1 h runs): fig9 stable at 0.84, blows up at 0.845; fig10 at 0.93 and 0.94.
-  CHECK(wr::maccormack_courant_limit(c.vehicle, 64, 1.0, 2e4) == Approx(0.8426).margin(5e-4));
-  CHECK(wr::maccormack_courant_limit(c.vehicle, 64, 1.0, 1e5) == Approx(0.9350).margin(5e-4));
+  CHECK(washboard::sim::maccormack_courant_limit(c.vehicle, 64, 1.0, 2e4) == Approx(0.8426).margin(5e-4));
+  CHECK(washboard::sim::maccormack_courant_limit(c.vehicle, 64, 1.0, 1e5) == Approx(0.9350).margin(5e-4));
   struct Refused {
     std::vector<std::string> args;
     std::string says;

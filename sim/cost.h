@@ -1,0 +1,25 @@
+// What a run will cost, known before it starts, so that one that would take absurd time or
+// memory can be refused up front.
+//
+// The explicit schemes (maccormack, heun-central) take a fixed number of steps:
+//   dimensionless L = lambda w0 / v, dx = L / cells, dt = courant dx, T = duration w0,
+//   steps = T / dt = duration_s * speed_m_s * cells / (courant * wavelength_m).
+// The paper's default case (64 cells, 1 m, 10 m/s, courant 0.5, 3600 s) is 4.6e6 steps and
+// 2.9e8 cell updates. The quasi-static solver's steps are adaptive and cannot be known in
+// advance: for it only the memory is estimated.
+#pragma once
+
+#include "sim/parameters.h"
+
+namespace washboard::sim {
+
+struct RunEstimate {
+  bool steps_known = false;  // false for quasi-static (adaptive)
+  double steps = 0;
+  double cell_updates = 0;
+  double memory_bytes = 0;  // peak, results included: an upper bound
+};
+
+RunEstimate estimate_run(const Vehicle& vehicle, const SolverOptions& solver, const Case& c);
+
+}  // namespace washboard::sim
