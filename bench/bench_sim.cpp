@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/maccormack_kernel.h"
-#include "sim/model.h"
+#include "sim/detail/maccormack_kernel.h"
+#include "sim/detail/model.h"
 #include "sim/solver.h"
 
 namespace ws = washboard::sim;

@@ -10,7 +10,7 @@
 #include <glog/logging.h>
 
 #include "core/interrupt.h"
-#include "fit/fit_internal.h"
+#include "fit/detail/fit_internal.h"
 
 namespace washboard::fit {
 

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <memory>
 
-#include "fit/fit_internal.h"
+#include "fit/detail/fit_internal.h"
 #include "fit/softness_model.h"
 
 namespace washboard::fit::detail {

@@ -1,4 +1,5 @@
-file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/detail/*.cpp)
 list(FILTER sim_sources EXCLUDE REGEX "/mpi_sweep\\.cpp$")  # only with WASHBOARD_MPI, below
 add_library(washboard_sim STATIC ${sim_sources})
 target_include_directories(washboard_sim PUBLIC ${WASHBOARD_INCLUDE_ROOT})
@@ -10,7 +11,7 @@ target_compile_options(washboard_sim PRIVATE -fno-trapping-math)
 # The MacCormack kernel is built a second time for AVX2 and chosen at run time. AVX2 only,
 # no FMA: the same IEEE operations as the baseline build, so the same bits.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i[3-6]86")
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/maccormack_kernel_avx2.cpp
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/detail/maccormack_kernel_avx2.cpp
                               PROPERTIES COMPILE_OPTIONS "-mavx2")
 endif()
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/model.h"
+#include "sim/detail/model.h"
 
 namespace washboard::sim::detail {
 namespace {

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/maccormack_kernel.h"
-#include "sim/model.h"
+#include "sim/detail/maccormack_kernel.h"
+#include "sim/detail/model.h"
 
 namespace washboard::sim::detail {
 

@@ -21,7 +21,7 @@
 #include <sstream>
 #include <string>
 
-#include "sim/model.h"
+#include "sim/detail/model.h"
 
 namespace washboard::sim::detail {
 namespace {

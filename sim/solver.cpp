@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "sim/model.h"
+#include "sim/detail/model.h"
 
 namespace washboard::sim {
 

@@ -4,7 +4,7 @@
 //   maccormack    the full system H, Z, Y; predictor forward, corrector backward differences
 //   heun-central  appendix B as printed (Heun, central differences); unstable, and says so
 //   quasi-static  Z as the exact periodic steady response to H (FFT), H by adaptive RK
-// Internally every solver works in the dimensionless units of appendix A (sim/model.h).
+// Internally every solver works in the dimensionless units of appendix A (sim/detail/model.h).
 #pragma once
 
 #include <atomic>

@@ -46,7 +46,7 @@ bool maccormack_stable(double courant, double dx, double gamma, int cells) {
 
 double maccormack_courant_limit(const Vehicle& vehicle, int cells, double wavelength_m,
                                 double damping_kg_s) {
-  // Dimensionless as in sim/model.h: dx = lambda w0 / (v cells), Gamma = b / (2 M w0).
+  // Dimensionless as in sim/detail/model.h: dx = lambda w0 / (v cells), Gamma = b / (2 M w0).
   const double dx = wavelength_m * vehicle.omega0_rad_s / (vehicle.speed_m_s * cells);
   const double gamma = damping_kg_s / (2 * vehicle.mass_kg * vehicle.omega0_rad_s);
   if (maccormack_stable(1.0, dx, gamma, cells)) return 1.0;

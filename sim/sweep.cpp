@@ -10,7 +10,7 @@
 
 #include "core/file_cache.h"
 #include "core/task_pool.h"
-#include "sim/maccormack_batch.h"
+#include "sim/detail/maccormack_batch.h"
 
 namespace washboard::sim {
 
@@ -78,7 +78,7 @@ std::string describe(const std::vector<SweepAxis>& axes, const std::vector<doubl
 }
 
 // MacCormack cells that differ only in damping share a grid (dx, dt, steps, event times):
-// batches of them run side by side in one vectorised kernel (sim/maccormack_batch.h).
+// batches of them run side by side in one vectorised kernel (sim/detail/maccormack_batch.h).
 // Every other cell is a unit of its own. Units are in the order of their first cell.
 std::vector<std::vector<std::size_t>> schedule_units(const SweepInputs& inputs,
                                                      const std::vector<std::size_t>& mine) {

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "fit/consolidation_data.h"
+#include "fit/detail/fit_internal.h"
 #include "fit/fit.h"
-#include "fit/fit_internal.h"
 #include "fit/synthetic.h"
 
 using namespace washboard::fit;

@@ -6,7 +6,7 @@
 #include <atomic>
 #include <string>
 
-#include "sim/model.h"
+#include "sim/detail/model.h"
 #include "sim/solver.h"
 
 namespace ws = washboard::sim;

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "sim/case_json.h"
-#include "sim/maccormack_kernel.h"
-#include "sim/model.h"
+#include "sim/detail/maccormack_kernel.h"
+#include "sim/detail/model.h"
 #include "sim/solver.h"
 
 namespace ws = washboard::sim;

@@ -1,8 +1,8 @@
 // Compiled with -mavx2 (sim/CMakeLists.txt) and called only after a CPU check.
-#include "sim/maccormack_batch.h"
-#include "sim/maccormack_kernel.h"
+#include "sim/detail/maccormack_batch.h"
+#include "sim/detail/maccormack_kernel.h"
 
-#include "sim/maccormack_kernel.inc"
+#include "sim/detail/maccormack_kernel.inc"
 
 namespace washboard::sim::detail {
 

@@ -1,4 +1,4 @@
-// Body of the MacCormack step loops, single-cell and batched (sim/maccormack_batch.h);
+// Body of the MacCormack step loops, single-cell and batched (sim/detail/maccormack_batch.h);
 // included by maccormack_kernel_{baseline,avx2}.cpp.
 // Internal linkage and no calls into the standard library: nothing compiled here for AVX2
 // may end up shared with (and called from) baseline code.
@@ -62,7 +62,7 @@ void steps(const MacCormackArrays& a, const MacCormackConstants& k, long long co
 
 }  // namespace
 
-// The batched step (sim/maccormack_batch.h): the loops above with j's body run for W cells
+// The batched step (sim/detail/maccormack_batch.h): the loops above with j's body run for W cells
 // side by side, the same expressions element for element. Only the cell loop vectorises,
 // so W is a compile-time constant: no remainder, no runtime trip count.
 namespace {

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "sim/model.h"
+#include "sim/detail/model.h"
 
 namespace washboard::sim::detail {
 

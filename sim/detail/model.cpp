@@ -1,4 +1,4 @@
-#include "sim/model.h"
+#include "sim/detail/model.h"
 
 #include <algorithm>
 #include <cassert>

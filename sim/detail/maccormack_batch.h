@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "sim/model.h"
+#include "sim/detail/model.h"
 
 namespace washboard::sim::detail {
 

@@ -1,7 +1,7 @@
-#include "sim/maccormack_batch.h"
-#include "sim/maccormack_kernel.h"
+#include "sim/detail/maccormack_batch.h"
+#include "sim/detail/maccormack_kernel.h"
 
-#include "sim/maccormack_kernel.inc"
+#include "sim/detail/maccormack_kernel.inc"
 
 namespace washboard::sim::detail {
 

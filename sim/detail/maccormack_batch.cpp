@@ -1,4 +1,4 @@
-#include "sim/maccormack_batch.h"
+#include "sim/detail/maccormack_batch.h"
 
 #include <algorithm>
 #include <chrono>
