@@ -8,3 +8,5 @@ foreach(src ${bench_sources})
   target_link_libraries(${name} PRIVATE washboard_${stage} benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE WASHBOARD_SOURCE_DIR="${WASHBOARD_SOURCE_DIR}")
 endforeach()
+# The render benchmark draws the made-up sample figures (tests/render_samples/).
+target_link_libraries(bench_render PRIVATE washboard_render_samples)

@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "render/gl_context.h"
-#include "render/samples.h"
+#include "render_samples/render_samples.h"
 
 using namespace washboard::render;
 

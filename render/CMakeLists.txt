@@ -2,7 +2,7 @@
 # whose development files are found, "osmesa" or "egl" exactly that one, and the other's
 # package is then not even looked up, so that a system without it builds.
 set(render_sources canvas.cpp color.cpp figure.cpp figures.cpp gl_context.cpp image.cpp
-  samples.cpp text.cpp ticks.cpp)
+  text.cpp ticks.cpp)
 set(render_gl_targets)
 set(render_gl_definitions)
 if(WASHBOARD_GL STREQUAL "auto" OR WASHBOARD_GL STREQUAL "egl")

@@ -74,15 +74,14 @@ struct PhaseData {
   std::vector<double> x_centres;  // nx
   std::vector<double> y_centres;  // ny
   std::vector<int> category;      // ny * nx, row iy * nx + ix; 0.. categories; < 0 = no data
-  std::vector<std::string> category_labels = {"corrugated", "flattened", "marginal"};
+  std::vector<std::string> category_labels;  // the legend's name of each category, in order
   // Optional continuous value per cell (e.g. log10 growth ratio): a diverging colour scale
   // with a colour bar; categories then show as boundaries between cells.
   std::vector<double> shade;
-  std::string shade_label = "log_{10} growth ratio";
+  std::string shade_label;
   bool log_x = true;
   std::vector<PhaseMark> marks;
-  std::string x_label = "Damping b [kg s^{-1}]";
-  std::string y_label = "Wavelength \\lambda [m]";
+  std::string x_label, y_label;
 };
 Figure phase_figure(const PhaseData& d, const FigureSize& size = {});
 

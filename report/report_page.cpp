@@ -290,6 +290,9 @@ void phase_figures(const ReportData& d, FigureWriter& out) {
     const SweepOutcome& s = *diagram.sweep;
     if (!sweep_is_lambda_b(s)) continue;
     render::PhaseData phase;
+    phase.category_labels = {"corrugated", "flattened", "marginal"};  // phase_index's order
+    phase.x_label = "Damping b [kg s^{-1}]";
+    phase.y_label = "Wavelength \\lambda [m]";
     phase.y_centres = s.axis_values[0];
     phase.x_centres = s.axis_values[1];
     for (const sim::SweepCell& cell : s.result.cells) {

@@ -49,6 +49,9 @@ endforeach()
     "${CMAKE_CURRENT_BINARY_DIR}/test_${stage}_slow_labels.cmake")
 endforeach()
 
+# The render tests draw the made-up sample figures (tests/render_samples/).
+target_link_libraries(test_render PRIVATE washboard_render_samples)
+
 # Regression replay of the fuzz targets' findings (label "fuzz"); the libFuzzer targets
 # themselves with -DWASHBOARD_FUZZ=ON.
 add_subdirectory(fuzz)

@@ -27,7 +27,7 @@
 #include "render/figure.h"
 #include "render/figures.h"
 #include "render/gl_context.h"
-#include "render/samples.h"
+#include "render_samples/render_samples.h"
 #include "render/text.h"
 #include "render/ticks.h"
 

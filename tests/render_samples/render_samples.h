@@ -1,7 +1,7 @@
+// Fixed, made-up data for every figure type: the golden-checksum tests and the render
+// benchmark use the same pictures. Not physics, only plausible shapes; test fixtures, not
+// part of the program (library washboard_render_samples, tests/render_samples/).
 #pragma once
-
-// Fixed, made-up data for every figure type: the golden-checksum tests, the benchmark and
-// a quick look at the figures use the same pictures. Not physics, only plausible shapes.
 
 #include <string>
 #include <utility>

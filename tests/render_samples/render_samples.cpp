@@ -1,7 +1,8 @@
-#include "render/samples.h"
+#include "render_samples/render_samples.h"
 
 #include <cmath>
 
+#include "core/physical_constants.h"
 #include "render/error.h"
 
 namespace washboard::render {
@@ -39,7 +40,7 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
     SoftnessData d;
     for (double m : kMasses) {
       XYSeries s{mass_label(m), {}, {}};
-      const double p = m * 9.80665 / (3.14159265 * 0.03 * 0.03);
+      const double p = m * core::kStandardGravity_m_s2 / (3.14159265 * 0.03 * 0.03);
       double t0 = 0, h0 = 0;
       for (double t : kTimes) {
         const double h1 = settlement(m, t);
@@ -63,7 +64,8 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
       PLawPanel pp;
       pp.y_label = names[k];
       for (int i = 0; i < 5; ++i) {
-        const double p = kMasses[i] * 9.80665 / (3.14159265 * 0.03 * 0.03) / 1000;
+        const double p =
+            kMasses[i] * core::kStandardGravity_m_s2 / (3.14159265 * 0.03 * 0.03) / 1000;
         const double wobble = (i % 2 ? 1 : -1) * 0.04 * std::abs(c0[k]);
         pp.p.push_back(p);
         pp.value.push_back(c0[k] + c1[k] * p + c2[k] * p * p + wobble +
@@ -96,6 +98,10 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
         d.category.push_back(std::abs(g) < 0.06 ? 2 : g > 0 ? 0 : 1);
         if (shaded) d.shade.push_back(g * 2);
       }
+    d.category_labels = {"corrugated", "flattened", "marginal"};
+    d.shade_label = "log_{10} growth ratio";
+    d.x_label = "Damping b [kg s^{-1}]";
+    d.y_label = "Wavelength \\lambda [m]";
     d.marks = {{2.0e4, 1.0, "b = 2.0\\times10^4"}, {1.0e5, 1.0, "b = 1.0\\times10^5"}};
     out.push_back({shaded ? "phase_shaded" : "phase", phase_figure(d, size)});
   }
