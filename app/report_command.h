@@ -5,7 +5,7 @@
 // The report is built in a staging directory beside the target and renamed into place only
 // when complete: a failure at any stage leaves the previous report as it was. Only a new or
 // empty directory, or a report this program wrote (its .washboard-report marker lists every
-// file, see output_files.h), is ever replaced; anything else is refused first. Stages whose
+// file, see app/report_target.h), is ever replaced; anything else is refused first. Stages whose
 // inputs did not change come from a cache (.washboard-cache beside the target), so that an
 // unchanged nightly rebuild takes seconds.
 #pragma once
@@ -86,7 +86,7 @@ struct ReportData {
   std::vector<std::pair<std::string, double>> timings;  // stage → seconds
 };
 
-// Builds the report; returns the directory written. Throws like the pipeline functions.
+// Builds the report; returns the directory written. Throws like the other drivers.
 std::string build_report(const Config& config, const ReportOptions& options);
 
 }  // namespace washboard::app
