@@ -59,7 +59,7 @@ sanitized_tests() {
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan -L '^(fit|sim|report|app|fuzz)$' -LE '^slow$' -E 'toml\+\+' \
+    ctest --test-dir build-asan -L '^(core|fit|sim|report|app|fuzz)$' -LE '^slow$' -E 'toml\+\+' \
     --output-on-failure -j "$jobs"
 }
 

@@ -6,7 +6,7 @@ include(Catch)
 add_library(washboard_catch_main OBJECT catch_main.cpp)
 target_link_libraries(washboard_catch_main PUBLIC Catch2::Catch2)
 
-foreach(stage fit sim render report app)
+foreach(stage core fit sim render report app)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)
   if(NOT test_sources)
     continue()
