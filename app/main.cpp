@@ -12,10 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "app/commands.h"
 #include "app/config.h"
+#include "app/fit_command.h"
 #include "app/profile_command.h"
 #include "app/report_command.h"
+#include "app/sim_command.h"
+#include "app/sweep_command.h"
+#include "app/synth_command.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
 #include "core/version.h"
@@ -413,10 +416,6 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     return error(kBadInput, e.what());
   } catch (const wc::Interrupted& e) {
-    return error(130, e.what());
-  } catch (const washboard::fit::Interrupted& e) {
-    return error(130, e.what());
-  } catch (const washboard::sim::Interrupted& e) {
     return error(130, e.what());
   } catch (const washboard::sim::SolverError& e) {
     return error(kFailedComputation, e.what());

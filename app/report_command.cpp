@@ -11,13 +11,15 @@
 #include <limits>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
-#include "app/commands.h"
+#include "app/fit_command.h"
 #include "app/report_target.h"
+#include "app/sim_command.h"
+#include "app/softness.h"
+#include "app/sweep_command.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"
@@ -252,11 +254,7 @@ void stage_checks(Facts& data, const Config& config, const core::FileCache& cach
         data.heun.blew_up = true;
         data.heun.message = e.what();
       } catch (const core::Interrupted&) {
-        throw;  // (and any other interrupt exception: an interrupt is never a finding)
-      } catch (const fit::Interrupted&) {
-        throw;
-      } catch (const sim::Interrupted&) {
-        throw;
+        throw;  // an interrupt is never a finding
       } catch (const std::exception& e) {
         data.heun.outcome = {true, e.what()};
         data.heun.message = e.what();
@@ -285,7 +283,7 @@ void stage_checks(Facts& data, const Config& config, const core::FileCache& cach
 PhaseMap phase_map(const Config& config, const SweepOutcome& s) {
   PhaseMap map{s.parameters, s.axis_values,        {},
                s.result,     phase_csv(config, s), phase_json(config, s)};
-  for (const SweepAxis& axis : config.sweep.axes) map.spacing.push_back(axis.spacing);
+  map.spacing = config.sweep.spacing;
   return map;
 }
 
@@ -309,9 +307,7 @@ void stage_sweeps(Facts& data, const Config& config, const ReportOptions& option
 
 std::string build_report(const Config& config, const ReportOptions& options) {
   const auto start = clock_type::now();
-  const int jobs = options.jobs > 0
-                       ? options.jobs
-                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0 ? options.jobs : core::available_cpus();
   if (config.cases.empty()) throw ConfigError("the report needs at least one [[case]]");
   if (config.sweep.axes.empty()) throw ConfigError("the report needs [sweep] axes");
   for (const sim::Case& c : config.cases) check_snapshot_times(config, c);
@@ -319,9 +315,10 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   check_sim_budget(config, {});
   check_sweep_budget(config);
   report::build_epoch_s();
-  const std::string wanted_cache = !options.use_cache          ? ""
-                                   : options.cache_dir.empty() ? default_cache_dir(options.out_dir)
-                                                               : options.cache_dir;
+  const std::string wanted_cache = !options.use_cache ? ""
+                                   : options.cache_dir.empty()
+                                       ? core::default_cache_dir(options.out_dir)
+                                       : options.cache_dir;
   // Before any work: a directory of anyone else's files is refused, never emptied.
   const std::vector<std::string> inputs = {config.source_file, config.fit.data_file,
                                            config.softness.fit_file, config.fit.synth_recipe_file};

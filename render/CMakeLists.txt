@@ -2,7 +2,7 @@
 # whose development files are found, "osmesa" or "egl" exactly that one, and the other's
 # package is then not even looked up, so that a system without it builds.
 set(render_sources canvas.cpp color.cpp figure.cpp figures.cpp gl_context.cpp image.cpp
-  samples.cpp text.cpp ticks.cpp)
+  text.cpp ticks.cpp)
 set(render_gl_targets)
 set(render_gl_definitions)
 if(WASHBOARD_GL STREQUAL "auto" OR WASHBOARD_GL STREQUAL "egl")
@@ -37,7 +37,7 @@ message(STATUS "washboard GL backends: ${render_gl_definitions}")
 
 add_library(washboard_render STATIC ${render_sources})
 target_include_directories(washboard_render PUBLIC ${WASHBOARD_INCLUDE_ROOT})
-target_link_libraries(washboard_render PUBLIC PNG::PNG ZLIB::ZLIB Freetype::Freetype OpenSSL::Crypto
+target_link_libraries(washboard_render PUBLIC washboard_core PNG::PNG ZLIB::ZLIB Freetype::Freetype
   ${render_gl_targets})
 target_compile_definitions(washboard_render PRIVATE WASHBOARD_FONT_DIR="/usr/share/fonts/truetype/dejavu"
   ${render_gl_definitions})

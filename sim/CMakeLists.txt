@@ -1,11 +1,12 @@
-file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/detail/*.cpp)
 list(FILTER sim_sources EXCLUDE REGEX "/mpi_sweep\\.cpp$")  # only with WASHBOARD_MPI, below
 add_library(washboard_sim STATIC ${sim_sources})
 target_include_directories(washboard_sim PUBLIC ${WASHBOARD_INCLUDE_ROOT})
 # Eigen (the implicit integrator's LU, sim/quasi_static.cpp), FFTW and threads (the sweep's
 # workers) are used inside the library only: no sim header includes them. No OpenMP: sim has
 # no parallel region, and -fopenmp would only let Eigen thread its products.
-target_link_libraries(washboard_sim PUBLIC nlohmann_json::nlohmann_json
+target_link_libraries(washboard_sim PUBLIC washboard_core nlohmann_json::nlohmann_json
                       PRIVATE Eigen3::Eigen PkgConfig::FFTW Threads::Threads)
 # The hot loops select between computed values (softness line, clamps, max(0, F)); under
 # the default -ftrapping-math GCC will not if-convert them and the loops stay scalar. No
@@ -14,7 +15,7 @@ target_compile_options(washboard_sim PRIVATE -fno-trapping-math)
 # The MacCormack kernel is built a second time for AVX2 and chosen at run time. AVX2 only,
 # no FMA: the same IEEE operations as the baseline build, so the same bits.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i[3-6]86")
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/maccormack_kernel_avx2.cpp
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/detail/maccormack_kernel_avx2.cpp
                               PROPERTIES COMPILE_OPTIONS "-mavx2")
 endif()
 

@@ -4,7 +4,7 @@
 //   maccormack    the full system H, Z, Y; predictor forward, corrector backward differences
 //   heun-central  appendix B as printed (Heun, central differences); unstable, and says so
 //   quasi-static  Z as the exact periodic steady response to H (FFT), H by adaptive RK
-// Internally every solver works in the dimensionless units of appendix A (sim/model.h).
+// Internally every solver works in the dimensionless units of appendix A (sim/detail/model.h).
 #pragma once
 
 #include <atomic>
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/interrupt.h"
 #include "sim/parameters.h"
 
 namespace washboard::sim {
@@ -52,13 +53,6 @@ class SolverError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Thrown when RunControl::stop was set during a run (SIGINT, SIGTERM): the run was given
-// up, not failed.
-class Interrupted : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // How much work one run may do, and a way to stop it: the caller's limits, not inputs of the
 // model, so a result that is returned never depends on them. 0 means no limit.
 struct RunControl {
@@ -70,15 +64,15 @@ struct RunControl {
 
 // Runs one case. Throws SolverError on a blow-up or when the run would exceed `control`'s
 // budget (an explicit scheme says so before its first step; the quasi-static solver when
-// it has used the budget up), Interrupted when control.stop is set, std::invalid_argument
+// it has used the budget up), core::Interrupted when control.stop is set, std::invalid_argument
 // for a snapshot time outside [0, duration]. Ranges of the other inputs are the
 // configuration layer's job.
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                     const SolverOptions& options, const Case& c, const RunControl& control = {});
 
-// The phase rule of docs/model.md §2.4 d on samples 1..K of G (index 0, t = 0, is left out: the full solver's
-// start-up transient): corrugated if G never decreases from one sample to the next (relative
-// tolerance 1e-6) and ends above G(t_1); flattened if it never increases and ends below;
+// The phase rule of docs/model.md §2.4 d on samples 1..K of G (index 0, t = 0, is left out: the
+// full solver's start-up transient): corrugated if G never decreases from one sample to the next
+// (relative tolerance 1e-6) and ends above G(t_1); flattened if it never increases and ends below;
 // marginal otherwise (also for fewer than two samples after t = 0).
 Phase classify(const std::vector<double>& amplitude_m);
 

@@ -6,7 +6,7 @@ include(Catch)
 add_library(washboard_catch_main OBJECT catch_main.cpp)
 target_link_libraries(washboard_catch_main PUBLIC Catch2::Catch2)
 
-foreach(stage fit sim profile render report app)
+foreach(stage core fit sim profile render report app)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)
   if(NOT test_sources)
     continue()
@@ -48,6 +48,9 @@ endforeach()
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
     "${CMAKE_CURRENT_BINARY_DIR}/test_${stage}_slow_labels.cmake")
 endforeach()
+
+# The render tests draw the made-up sample figures (tests/render_samples/).
+target_link_libraries(test_render PRIVATE washboard_render_samples)
 
 # Regression replay of the fuzz targets' findings (label "fuzz"); the libFuzzer targets
 # themselves with -DWASHBOARD_FUZZ=ON.

@@ -245,7 +245,7 @@ std::map<std::string, KeyProbe> key_probes() {
   using C = const wr::Config&;
   const std::string abs = fs::absolute("probe").lexically_normal().string();
   const auto axis = [](C c, const std::string& name, const std::vector<double>& values) {
-    return std::any_of(c.sweep.axes.begin(), c.sweep.axes.end(), [&](const wr::SweepAxis& a) {
+    return std::any_of(c.sweep.axes.begin(), c.sweep.axes.end(), [&](const sim::SweepAxis& a) {
       return a.parameter == name && a.values == values;
     });
   };

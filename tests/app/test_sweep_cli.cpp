@@ -26,8 +26,10 @@ const std::string kSmall =
 
 TEST_CASE("sweep cli: the same files for --jobs 1 and --jobs 2", "[sweep][cli]") {
   const fs::path dir = fresh_dir("sweep-jobs");
-  const auto one = run_washboard("sweep --no-cache --jobs 1 --out " + (dir / "one").string() + kSmall);
-  const auto two = run_washboard("sweep --no-cache --jobs 2 --out " + (dir / "two").string() + kSmall);
+  const auto one =
+      run_washboard("sweep --no-cache --jobs 1 --out " + (dir / "one").string() + kSmall);
+  const auto two =
+      run_washboard("sweep --no-cache --jobs 2 --out " + (dir / "two").string() + kSmall);
   REQUIRE(one.status == 0);
   REQUIRE(two.status == 0);
   const std::string csv = slurp(dir / "one" / "phase.csv");
@@ -41,13 +43,15 @@ TEST_CASE("sweep cli: the same files for --jobs 1 and --jobs 2", "[sweep][cli]")
 
 TEST_CASE("sweep cli: extra swept parameters get their own column", "[sweep][cli]") {
   const fs::path dir = fresh_dir("sweep-speed");
-  const auto r = run_washboard(
-      "sweep --no-cache --out " + dir.string() +
-      " --set 'sweep={speed_m_s={values=[8, 12]}, damping_kg_s={values=[2e4]}}' --set solver.duration_s=300"
-      " --set solver.method='\"quasi-static\"'");
+  const auto r = run_washboard("sweep --no-cache --out " + dir.string() +
+                               " --set 'sweep={speed_m_s={values=[8, 12]}, "
+                               "damping_kg_s={values=[2e4]}}' --set solver.duration_s=300"
+                               " --set solver.method='\"quasi-static\"'");
   REQUIRE(r.status == 0);
   const std::string csv = slurp(dir / "phase.csv");
-  CHECK(csv.rfind("wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m,half_amplitude_time_s,speed_m_s\n", 0) == 0);
+  CHECK(csv.rfind("wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m,half_amplitude_"
+                  "time_s,speed_m_s\n",
+                  0) == 0);
   CHECK(count_lines(csv) == 3);
 }
 
@@ -85,7 +89,7 @@ TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to th
   while (std::chrono::steady_clock::now() < deadline) {
     std::size_t cells = 0;
     if (fs::exists(cache)) {
-      for (const auto& e : fs::directory_iterator(cache)) cells += e.path().extension() == ".cell";
+      for (const auto& e : fs::directory_iterator(cache)) cells += e.path().extension() == ".entry";
     }
     if (cells >= 3) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -104,7 +108,8 @@ TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to th
   const auto resumed = run_washboard("sweep --jobs 2 --cache-dir " + cache.string() + " --out " +
                                      (dir / "run").string() + big);
   REQUIRE(resumed.status == 0);
-  const auto fresh = run_washboard("sweep --no-cache --jobs 2 --out " + (dir / "fresh").string() + big);
+  const auto fresh =
+      run_washboard("sweep --no-cache --jobs 2 --out " + (dir / "fresh").string() + big);
   REQUIRE(fresh.status == 0);
   CHECK(slurp(dir / "run" / "phase.csv") == slurp(dir / "fresh" / "phase.csv"));
 }

@@ -1,6 +1,6 @@
 // fit's internals include Ceres, and with it glog, whose CHECK aborts the process: included
 // before Catch and undefined, so that every CHECK below is Catch's (reported, not fatal).
-#include "fit/fit_internal.h"
+#include "fit/detail/fit_internal.h"
 #undef CHECK
 
 #include <catch2/catch.hpp>
@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "fit/consolidation_data.h"
+#include "fit/detail/fit_internal.h"
 #include "fit/fit.h"
 #include "fit/synthetic.h"
 
@@ -264,7 +265,7 @@ TEST_CASE("fit: a set stop flag interrupts the fit", "[fit]") {
   std::atomic<bool> stop{true};
   FitOptions options;
   options.stop = &stop;
-  CHECK_THROWS_AS(fit_consolidation(d, options, nullptr), Interrupted);
+  CHECK_THROWS_AS(fit_consolidation(d, options, nullptr), washboard::core::Interrupted);
   // The solver itself stops through its iteration callback.
   double ab[2] = {0, 0};
   ceres::Problem problem;
@@ -273,7 +274,7 @@ TEST_CASE("fit: a set stop flag interrupts the fit", "[fit]") {
                              ab);
   CHECK_THROWS_AS(
       washboard::fit::detail::solve_and_cover(problem, ab, 2, 4, false, {"a", "b"}, 100, &stop),
-      Interrupted);
+      washboard::core::Interrupted);
   stop = false;
   options.monte_carlo_realisations = 0;
   CHECK_NOTHROW(fit_consolidation(d, options, nullptr));

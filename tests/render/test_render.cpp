@@ -22,14 +22,15 @@
 #include <sstream>
 #include <thread>
 
+#include "core/atomic_file.h"
 #include "render/canvas.h"
 #include "render/error.h"
 #include "render/figure.h"
 #include "render/figures.h"
 #include "render/gl_context.h"
-#include "render/samples.h"
 #include "render/text.h"
 #include "render/ticks.h"
+#include "render_samples/render_samples.h"
 
 namespace fs = std::filesystem;
 using namespace washboard::render;
@@ -103,7 +104,7 @@ TEST_CASE("PNG round trip, text chunks, no timestamp", "[render][image]") {
   CHECK(bytes.find("tIME") == std::string::npos);
   CHECK(bytes.find("Software") != std::string::npos);
   CHECK(bytes.find("round trip") != std::string::npos);
-  CHECK_THROWS_AS(im.write_png("/nonexistent-dir/x.png", ""), RenderError);
+  CHECK_THROWS_AS(im.write_png("/nonexistent-dir/x.png", ""), washboard::core::OutputError);
 }
 
 TEST_CASE("PNG encoder: any size, RGBA, noise; the same pixels give the same bytes",

@@ -16,8 +16,6 @@
 
 namespace washboard::sim::detail {
 
-inline constexpr double kStandardGravity = 9.80665;  // m/s^2, as in docs/model.md §1.1
-
 // exp(x) from arithmetic and bit operations only, so that loops calling it vectorise with
 // the baseline ISA (glibc's exp is a scalar call without -ffast-math). Relative error
 // below 2e-16 on [-708, 709]; outside, clamped (mu underflows to ~1e-308, harmless).
@@ -143,7 +141,7 @@ inline constexpr long long kCellUpdatesPerCheck = 1 << 21;
 // Beyond this many vertical units (about 1 km) a state is a blow-up, not a road.
 inline constexpr double kAbsurd = 1e6;
 
-// Throws Interrupted if control.stop is set; `t_dimensionless` says where the run was.
+// Throws core::Interrupted if control.stop is set; `t_dimensionless` says where the run was.
 void check_stop(const RunControl& control, const char* scheme, double t_dimensionless,
                 const Model& model);
 

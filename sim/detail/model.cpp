@@ -1,10 +1,12 @@
-#include "sim/model.h"
+#include "sim/detail/model.h"
 
 #include <algorithm>
 #include <cassert>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/physical_constants.h"
 
 namespace washboard::sim::detail {
 
@@ -15,7 +17,7 @@ Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& la
   const double w0 = vehicle.omega0_rad_s;
   m.time_unit_s = 1.0 / w0;
   m.length_unit_m = vehicle.speed_m_s / w0;
-  m.height_unit_m = kStandardGravity / (w0 * w0);
+  m.height_unit_m = core::kStandardGravity_m_s2 / (w0 * w0);
   m.cells = options.cells;
   m.wavelength_m = c.wavelength_m;
   m.length = c.wavelength_m / m.length_unit_m;
@@ -182,7 +184,7 @@ void check_stop(const RunControl& control, const char* scheme, double t_dimensio
     msg.precision(6);
     msg << "interrupted: " << scheme
         << " run stopped at t = " << t_dimensionless * model.time_unit_s << " s";
-    throw Interrupted(msg.str());
+    throw core::Interrupted(msg.str());
   }
 }
 
