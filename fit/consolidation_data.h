@@ -9,7 +9,6 @@
 
 namespace washboard::fit {
 
-using core::kStandardGravity_m_s2;  // the default gravity of the loads' pressures
 
 struct Reading {
   double time_s;
@@ -34,7 +33,7 @@ struct Dataset {
 
 // P = m g / (pi (d/2)^2)
 double pressure_Pa(double mass_kg, double specimen_diameter_m,
-                   double gravity_m_s2 = kStandardGravity_m_s2);
+                   double gravity_m_s2 = core::kStandardGravity_m_s2);
 
 // Strict reader of the consolidation CSV (docs/architecture.md §6.1). Every defect throws
 // InputError naming the file and line.

@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "fit/detail/fit_internal.h"
-#include "fit/softness_model.h"
+#include "fit/detail/softness_model.h"
 
 namespace washboard::fit::detail {
 

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "fit/input_error.h"
-#include "fit/softness_model.h"
+#include "fit/detail/softness_model.h"
 
 namespace washboard::fit {
 

@@ -22,7 +22,7 @@ struct SynthRecipe {
                               600, 1200, 1800, 2400, 3600, 5400, 7200, 10800, 21600};
   double specimen_diameter_m = 0.06;
   double specimen_height_m = 0.02;
-  double gravity_m_s2 = kStandardGravity_m_s2;
+  double gravity_m_s2 = core::kStandardGravity_m_s2;
   double smooth_min_width_log10c = 0.05;  // width of the smooth minimum, in log10 c
   double pressure_scale_Pa = 1e4;
   QuadraticHighFirst alpha_per_mm{0.00192764, -0.02376754, 0.1632603};
