@@ -26,6 +26,7 @@
 #include "core/sha256.h"
 #include "core/task_pool.h"
 #include "core/version.h"
+#include "render/gl_context.h"
 #include "report/findings.h"
 #include "report/page.h"
 #include "sim/case_json.h"
@@ -349,7 +350,8 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   data.provenance = report::collect_provenance();
   const std::string staging = core::make_staging_directory(target);
   try {
-    report::write_report_files(data, {options.single_file, jobs}, staging, seconds_since(start));
+    report::write_report_files(data, {options.single_file, render::drawing_threads(jobs)}, staging,
+                               seconds_since(start));
     write_report_marker(staging);
     stages.end(data);
     core::throw_if_interrupted();  // the last moment the previous report can still be kept

@@ -2,6 +2,10 @@
 // built, laid out, rasterised and read back; PNG encoding measured separately.
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <thread>
+#include <vector>
+
 #include "render/gl_context.h"
 #include "render_samples/render_samples.h"
 
@@ -18,6 +22,26 @@ void BM_Figure(benchmark::State& state, std::string name) {
   state.SetLabel(name);
 }
 
+// Every sample figure drawn and encoded as PNG, shared among `threads` threads, each in its
+// own GL context (render::GlLease): the report's "figures and page" stage in miniature.
+void BM_AllFigures(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const std::vector<std::string> names = sample_names();
+  for (const std::string& name : names) render_sample(name, kSize);  // contexts, glyphs warm
+  for (auto _ : state) {
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < names.size();)
+        benchmark::DoNotOptimize(render_sample(names[i], kSize).png_bytes("bench"));
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  state.counters["figures"] = static_cast<double>(names.size());
+}
+
 void BM_WritePng(benchmark::State& state) {
   const Image im = render_sample("consolidation", kSize);
   for (auto _ : state) im.write_png("/tmp/washboard_bench_render.png", "bench");
@@ -28,6 +52,12 @@ const bool registered = [] {
     benchmark::RegisterBenchmark(("BM_Figure/" + name).c_str(), BM_Figure, name)
         ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_WritePng/1600x1200", BM_WritePng)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_AllFigures", BM_AllFigures)
+      ->Arg(1)
+      ->Arg(2)
+      ->Arg(3)
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
   return true;
 }();
 
