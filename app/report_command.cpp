@@ -199,20 +199,15 @@ void stage_cases(Facts& data, const Config& config, const core::FileCache& cache
 
 // The linear-theory check: constant softness, tiny amplitude; both solvers against sigma.
 void stage_checks(Facts& data, const Config& config, const core::FileCache& cache, int jobs) {
-  Config linear_config = config;
-  linear_config.road.initial_amplitude_m = 1e-5;  // the tyre never leaves the road
-  // mu = 2e-3: a few times the paper's, so that a short run shows the rate.
-  const double mu = 2e-3;
-  const double c =
-      mu * config.vehicle.contact_area_m2 / (config.vehicle.mass_kg * config.vehicle.omega0_rad_s);
-  const sim::SoftnessLaw constant{0.0, 0.0, std::log10(c), std::log10(c)};
+  using Linear = sim::LinearCheckRun;
   const double damping = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
   const std::vector<double> wavenumbers = {0.35, 0.5, 0.65, 0.8, 0.9, 1.1, 1.3, 1.6};
-  const int cells = 64;
-  data.linear_design = {mu, c, linear_config.road.initial_amplitude_m, damping, cells};
+  Config linear_config = config;
+  linear_config.road.initial_amplitude_m = Linear::kInitialAmplitude_m;
   struct Pending {
     LinearCheck row;
     CaseRun mac, quasi;
+    double fit_from_s = 0;
   };
   std::vector<Pending> pending(wavenumbers.size());
   std::vector<std::function<void()>> tasks;
@@ -220,20 +215,20 @@ void stage_checks(Facts& data, const Config& config, const core::FileCache& cach
     Pending& p = pending[i];
     const double lambda =
         2 * M_PI * config.vehicle.speed_m_s / (wavenumbers[i] * config.vehicle.omega0_rad_s);
+    sim::SolverOptions base = config.solver;
+    base.method = sim::Method::kMacCormack;
+    const Linear mac = sim::linear_check_run(config.vehicle, config.road, base, lambda, damping);
+    base.method = sim::Method::kQuasiStatic;
+    const Linear quasi = sim::linear_check_run(config.vehicle, config.road, base, lambda, damping);
+    data.linear_design = {Linear::kMu, mac.c_m_per_Pa_s, Linear::kInitialAmplitude_m, damping,
+                          Linear::kCells};
     p.row.wavelength_m = lambda;
     p.row.damping_kg_s = damping;
     p.row.wavenumber = wavenumbers[i];
-    p.row.analytic_per_s = sim::linear_growth_rate_per_s(config.vehicle, c, lambda, damping);
-    sim::SolverOptions solver = config.solver;
-    solver.cells = cells;
-    solver.outputs = 40;
-    solver.rtol = 1e-9;
-    solver.duration_s = 2.0 / std::fabs(p.row.analytic_per_s);  // ln G changes by 2
-    sim::Case k{"linear", lambda, damping, {}};
-    solver.method = sim::Method::kMacCormack;
-    p.mac = {"linear", "constant", constant, solver, k, {}, false};
-    solver.method = sim::Method::kQuasiStatic;
-    p.quasi = {"linear", "constant", constant, solver, k, {}, false};
+    p.row.analytic_per_s = mac.analytic_per_s;
+    p.fit_from_s = mac.fit_from_s;
+    p.mac = {"linear", "constant", mac.law, mac.solver, mac.c, {}, false};
+    p.quasi = {"linear", "constant", quasi.law, quasi.solver, quasi.c, {}, false};
     tasks.push_back([&p, &linear_config, &cache] { run_recorded(p.mac, linear_config, cache); });
     tasks.push_back([&p, &linear_config, &cache] { run_recorded(p.quasi, linear_config, cache); });
   }
@@ -264,7 +259,7 @@ void stage_checks(Facts& data, const Config& config, const core::FileCache& cach
   }
   core::run_parallel(tasks, jobs);
   for (Pending& p : pending) {
-    const double from = 0.25 * p.mac.solver.duration_s;  // after the start-up transient
+    const double from = p.fit_from_s;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     p.row.maccormack_per_s =
         p.mac.outcome.failed ? nan : sim::measured_growth_rate_per_s(p.mac.result, from);

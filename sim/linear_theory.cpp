@@ -26,4 +26,25 @@ double measured_growth_rate_per_s(const CaseResult& result, double from_s) {
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
+LinearCheckRun linear_check_run(const Vehicle& vehicle, const Road& road, const SolverOptions& base,
+                                double wavelength_m, double damping_kg_s) {
+  LinearCheckRun run;
+  run.c_m_per_Pa_s =
+      LinearCheckRun::kMu * vehicle.contact_area_m2 / (vehicle.mass_kg * vehicle.omega0_rad_s);
+  const double log_c = std::log10(run.c_m_per_Pa_s);
+  run.law = {0.0, 0.0, log_c, log_c};
+  run.road = road;
+  run.road.initial_amplitude_m = LinearCheckRun::kInitialAmplitude_m;
+  run.analytic_per_s =
+      linear_growth_rate_per_s(vehicle, run.c_m_per_Pa_s, wavelength_m, damping_kg_s);
+  run.solver = base;
+  run.solver.cells = LinearCheckRun::kCells;
+  run.solver.outputs = 40;
+  run.solver.rtol = 1e-9;
+  run.solver.duration_s = 2.0 / std::fabs(run.analytic_per_s);
+  run.fit_from_s = 0.25 * run.solver.duration_s;
+  run.c = {"linear", wavelength_m, damping_kg_s, {}};
+  return run;
+}
+
 }  // namespace washboard::sim

@@ -17,4 +17,25 @@ double linear_growth_rate_per_s(const Vehicle& vehicle, double c_m_per_Pa_s, dou
 // outputs at t >= from_s, in 1/s.
 double measured_growth_rate_per_s(const CaseResult& result, double from_s);
 
+// One run that measures a solver against sigma, the same for the report and the tests:
+// constant softness with mu = 2e-3 (a few times the paper's, so that a short run shows the
+// rate), h0 = 10 um (the tyre never leaves the road: the linear regime), 64 cells, 40
+// outputs over a run in which ln G changes by 2, rtol 1e-9; the rate is fitted from the end
+// of the first quarter on (after the start-up transient). `base` gives the method and the
+// Courant number; `road` its softness argument.
+struct LinearCheckRun {
+  static constexpr double kMu = 2e-3;
+  static constexpr double kInitialAmplitude_m = 1e-5;
+  static constexpr int kCells = 64;
+  Road road;
+  SoftnessLaw law;  // constant: log10 c on both lines
+  SolverOptions solver;
+  Case c;
+  double c_m_per_Pa_s = 0;
+  double analytic_per_s = 0;  // sigma
+  double fit_from_s = 0;      // measured_growth_rate_per_s(result, fit_from_s)
+};
+LinearCheckRun linear_check_run(const Vehicle& vehicle, const Road& road, const SolverOptions& base,
+                                double wavelength_m, double damping_kg_s);
+
 }  // namespace washboard::sim

@@ -11,6 +11,7 @@
 #include "sim/case_json.h"
 #include "sim/detail/maccormack_kernel.h"
 #include "sim/detail/model.h"
+#include "sim/linear_theory.h"
 #include "sim/solver.h"
 
 namespace ws = washboard::sim;
@@ -72,26 +73,31 @@ TEST_CASE("linear theory: growth and decay rates of G match sigma", "[sim][linea
   const auto pair = GENERATE_COPY(Pair{1.0, 2e4}, Pair{1.0, 1e5}, Pair{2.0, 5e4}, Pair{0.8, 1e4},
                                   Pair{0.5, 2e4}, Pair{resonant_m / 0.8, 2e4},
                                   Pair{resonant_m / 0.9, 2e4}, Pair{resonant_m / 1.1, 2e4});
+  // The design the report's check uses too (sim::linear_check_run); sigma is computed here
+  // independently of sim::linear_growth_rate_per_s.
   Setup s;
   s.options.method = method;
-  s.options.cells = 64;
-  s.options.outputs = 40;
-  s.options.rtol = 1e-9;
-  s.road.initial_amplitude_m = 1e-5;  // F = 1 + H - Z stays positive: the linear regime
-  // Constant softness, mu = 2e-3: a few times the paper's, so that a short run shows it.
-  const double mu = 2e-3;
-  const double c = mu * s.vehicle.contact_area_m2 / (s.vehicle.mass_kg * s.vehicle.omega0_rad_s);
-  s.law = {0.0, 0.0, std::log10(c), std::log10(c)};
-  s.c = {"linear", pair.wavelength_m, pair.damping_kg_s, {}};
+  const ws::LinearCheckRun design =
+      ws::linear_check_run(s.vehicle, s.road, s.options, pair.wavelength_m, pair.damping_kg_s);
+  s.options = design.solver;
+  s.road = design.road;
+  s.law = design.law;
+  s.c = design.c;
+  CHECK(s.options.cells == 64);
+  CHECK(s.road.initial_amplitude_m == 1e-5);  // F = 1 + H - Z stays positive: linear regime
+  const double mu = ws::LinearCheckRun::kMu;
+  CHECK(design.c_m_per_Pa_s ==
+        Approx(mu * s.vehicle.contact_area_m2 / (s.vehicle.mass_kg * s.vehicle.omega0_rad_s)));
 
   const double w0 = s.vehicle.omega0_rad_s;
   const double k = 2 * std::numbers::pi * s.vehicle.speed_m_s / (pair.wavelength_m * w0);
   const double gamma = pair.damping_kg_s / (2 * s.vehicle.mass_kg * w0);
   const double sigma_per_s = linear_sigma(mu, k, gamma) * w0;
-  s.options.duration_s = 2.0 / std::fabs(sigma_per_s);  // log G changes by 2
+  CHECK(design.analytic_per_s == Approx(sigma_per_s).epsilon(1e-12));
+  CHECK(s.options.duration_s == Approx(2.0 / std::fabs(sigma_per_s)));  // log G changes by 2
 
   const ws::CaseResult r = s.run();
-  const double measured = log_slope(r, 0.25 * s.options.duration_s);  // after the transient
+  const double measured = log_slope(r, design.fit_from_s);  // after the transient
   INFO(ws::to_string(method) << " lambda = " << pair.wavelength_m << " m (k = " << k
                              << "), b = " << pair.damping_kg_s << " kg/s: sigma = " << sigma_per_s
                              << " /s, measured " << measured << " /s, relative error "
