@@ -1,7 +1,8 @@
 #pragma once
 
 // The paper's figures, each a function from plain data to a Figure (call render() on it).
-// Nothing here knows physics: values arrive in the units their labels name.
+// Nothing here knows physics: values arrive in the units their labels name, and every
+// label comes from the caller.
 
 #include <limits>
 #include <string>
@@ -32,8 +33,8 @@ struct LogLine {
 // Fig. 3: settlement against time on a log axis, one series per load.
 struct ConsolidationData {
   std::vector<XYSeries> loads;  // x = time [s], y = settlement [mm]
-  std::string x_label = "Elapsed time t [s]";
-  std::string y_label = "Settlement \\delta H [mm]";
+  std::string x_label;
+  std::string y_label;
 };
 Figure consolidation_figure(const ConsolidationData& d, const FigureSize& size = {});
 
@@ -43,8 +44,8 @@ struct SoftnessData {
   std::vector<XYSeries> loads;  // x = settlement [mm], y = c [m/(Pa s)]
   std::vector<LogLine> fitted;
   std::vector<LogLine> vehicle;
-  std::string x_label = "\\delta H [mm]";
-  std::string y_label = "c [m Pa^{-1} s^{-1}]";
+  std::string x_label;
+  std::string y_label;
 };
 Figure softness_figure(const SoftnessData& d, const FigureSize& size = {});
 
@@ -60,8 +61,8 @@ struct PLawPanel {
 };
 struct PLawData {
   std::vector<PLawPanel> panels;  // four in the paper: alpha, beta, gamma_a, gamma_b
-  std::string x_label = "P [kPa]";
-  std::string vehicle_label = "vehicle";
+  std::string x_label;
+  std::string vehicle_label;
 };
 Figure plaw_figure(const PLawData& d, const FigureSize& size = {});
 
@@ -92,10 +93,10 @@ struct ProfileSnapshot {
 };
 struct ProfileData {
   std::vector<ProfileSnapshot> snapshots;
-  std::string x_label = "x [m]";
-  std::string y_label = "Height [mm]";
-  std::string h_label = "H (road)";
-  std::string z_label = "Z (vehicle)";
+  std::string x_label;
+  std::string y_label;
+  std::string h_label;
+  std::string z_label;
 };
 Figure profile_figure(const ProfileData& d, const FigureSize& size = {});
 
@@ -103,8 +104,8 @@ Figure profile_figure(const ProfileData& d, const FigureSize& size = {});
 struct AmplitudeData {
   std::vector<XYSeries> series;
   bool log_y = true;
-  std::string x_label = "t [s]";
-  std::string y_label = "G(t) [m]";
+  std::string x_label;
+  std::string y_label;
 };
 Figure amplitude_figure(const AmplitudeData& d, const FigureSize& size = {});
 
@@ -121,9 +122,9 @@ Figure comparison_figure(const ComparisonData& d, const FigureSize& size = {});
 struct SolverComparisonData {
   std::vector<double> x, a, b;
   std::string a_label, b_label;
-  std::string x_label = "x [m]";
+  std::string x_label;
   std::string y_label;
-  std::string difference_label = "(b \xE2\x88\x92 a) / max|a|";
+  std::string difference_label;
 };
 Figure solver_comparison_figure(const SolverComparisonData& d, const FigureSize& size = {});
 

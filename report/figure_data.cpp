@@ -35,6 +35,8 @@ std::function<render::Image()> drawn_by(Builder builder, Data data, render::Figu
 void consolidation_figures(const Facts& d, std::vector<FigureSpec>& out) {
   const fit::MethodResult& paper = paper_method(d);
   render::ConsolidationData curves;
+  curves.x_label = "Elapsed time t [s]";
+  curves.y_label = "Settlement \\delta H [mm]";
   for (const fit::LoadResult& load : paper.loads) {
     render::XYSeries s{mass_label(load.mass_kg), {}, {}};
     for (const fit::Reading& r : load.readings) {
@@ -54,6 +56,8 @@ void consolidation_figures(const Facts& d, std::vector<FigureSpec>& out) {
        drawn_by(render::consolidation_figure, std::move(curves), {1200, 900})});
 
   render::SoftnessData soft;
+  soft.x_label = "\\delta H [mm]";
+  soft.y_label = "c [m Pa^{-1} s^{-1}]";
   for (const fit::LoadResult& load : paper.loads) {
     render::XYSeries s{mass_label(load.mass_kg), {}, {}};
     for (const fit::SoftnessPoint& p : load.points) {
@@ -98,6 +102,7 @@ void consolidation_figures(const Facts& d, std::vector<FigureSpec>& out) {
        drawn_by(render::softness_figure, std::move(soft), {1200, 900})});
 
   render::PLawData laws;
+  laws.vehicle_label = "vehicle";
   laws.x_label = "P [kPa]";
   const char* labels[4] = {"\\alpha [mm^{-1}]", "\\beta [mm^{-1}]", "\\gamma_a", "\\gamma_b"};
   const double p_max = 1.1 * v.pressure_Pa;
@@ -211,6 +216,10 @@ void profile_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_num
   for (const CaseRun& run : d.cases) {
     if (run.result.snapshots.empty()) continue;
     render::ProfileData profile;
+    profile.x_label = "x [m]";
+    profile.y_label = "Height [mm]";
+    profile.h_label = "H (road)";
+    profile.z_label = "Z (vehicle)";
     for (const sim::Snapshot& s : run.result.snapshots) {
       render::ProfileSnapshot p;
       p.title = minutes_label(s.t_s);
@@ -243,6 +252,7 @@ void profile_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_num
 
 void amplitude_figure(const Facts& d, std::vector<FigureSpec>& out, int& next_number) {
   render::AmplitudeData amplitude;
+  amplitude.x_label = "t [s]";
   amplitude.y_label = "G(t) [mm]";
   for (const auto* list : {&d.cases, &d.cases_quasi}) {
     for (const CaseRun& run : *list) {
@@ -268,6 +278,7 @@ void solver_comparison_figure(const Facts& d, std::vector<FigureSpec>& out, int&
   const CaseRun& a = d.cases.front();
   const CaseRun& b = d.cases_quasi.front();
   render::SolverComparisonData cmp;
+  cmp.difference_label = "(b \xE2\x88\x92 a) / max|a|";
   cmp.x = a.result.t_s;
   for (double g : a.result.amplitude_m) cmp.a.push_back(g * 1e3);
   for (double g : b.result.amplitude_m) cmp.b.push_back(g * 1e3);

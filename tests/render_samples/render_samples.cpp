@@ -29,6 +29,8 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
   std::vector<SampleFigure> out;
   {
     ConsolidationData d;
+    d.x_label = "Elapsed time t [s]";
+    d.y_label = "Settlement \\delta H [mm]";
     for (double m : kMasses) {
       XYSeries s{mass_label(m), {}, {}};
       for (double t : kTimes) s.x.push_back(t), s.y.push_back(settlement(m, t));
@@ -38,6 +40,8 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
   }
   {
     SoftnessData d;
+    d.x_label = "\\delta H [mm]";
+    d.y_label = "c [m Pa^{-1} s^{-1}]";
     for (double m : kMasses) {
       XYSeries s{mass_label(m), {}, {}};
       const double p = m * core::kStandardGravity_m_s2 / (3.14159265 * 0.03 * 0.03);
@@ -56,6 +60,8 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
   }
   {
     PLawData d;
+    d.x_label = "P [kPa]";
+    d.vehicle_label = "vehicle";
     const char* names[] = {"\\alpha [mm^{-1}]", "\\beta [mm^{-1}]", "\\gamma_\\alpha",
                            "\\gamma_\\beta"};
     const double c0[] = {0.5, 2.0, -8.0, 10.0}, c1[] = {-0.04, 0.12, -0.05, 0.9},
@@ -107,6 +113,10 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
   }
   {
     ProfileData d;
+    d.x_label = "x [m]";
+    d.y_label = "Height [mm]";
+    d.h_label = "H (road)";
+    d.z_label = "Z (vehicle)";
     const double times[] = {0, 600, 1800};
     const char* titles[] = {"t = 0", "t = 10 min", "t = 30 min"};
     for (int k = 0; k < 3; ++k) {
@@ -124,6 +134,8 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
   }
   {
     AmplitudeData d;
+    d.x_label = "t [s]";
+    d.y_label = "G(t) [m]";
     const double rates[] = {4e-4, -6e-4, 1e-4};
     const char* labels[] = {"\\lambda = 1.0 m, b = 2.0\\times10^4 kg/s",
                             "\\lambda = 1.0 m, b = 1.0\\times10^5 kg/s",
@@ -155,6 +167,8 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
   }
   {
     SolverComparisonData d;
+    d.x_label = "x [m]";
+    d.difference_label = "(b \xE2\x88\x92 a) / max|a|";
     d.a_label = "MacCormack";
     d.b_label = "Heun-central";
     d.y_label = "H [mm]";
