@@ -1,19 +1,15 @@
-// The one task pool, the one SHA-256 and the one file cache that every stage uses.
+// core::run_parallel and core::run_tasks: every task once, stop flags, the order of errors.
 #include <catch2/catch.hpp>
 
 #include <atomic>
-#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "core/file_cache.h"
-#include "core/sha256.h"
 #include "core/task_pool.h"
 
 namespace wc = washboard::core;
-namespace fs = std::filesystem;
 
 TEST_CASE("task pool: every task runs once, whatever the number of threads", "[core]") {
   for (int jobs : {1, 2, 7}) {
@@ -52,29 +48,4 @@ TEST_CASE("task pool: the error of the lowest task is rethrown, after all have f
   runs = 0;
   CHECK_THROWS_WITH(wc::run_tasks(10, task, {1, nullptr, true}), "task 3");
   CHECK(runs == 4);  // one thread: tasks 0..3, then no new task after the error
-}
-
-TEST_CASE("sha256: pieces give the digest of the whole", "[core]") {
-  CHECK(wc::sha256_hex("abc") ==
-        "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  wc::Sha256 sha;
-  sha.update("a");
-  sha.update("");
-  sha.update("bc");
-  CHECK(sha.hex_digest() == wc::sha256_hex("abc"));
-}
-
-TEST_CASE("file cache: a value comes back exactly under its whole key, a torn entry misses",
-          "[core]") {
-  const fs::path dir = fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "core-file-cache";
-  fs::remove_all(dir);
-  const wc::FileCache cache(dir.string());
-  CHECK_FALSE(fs::exists(dir));  // made at the first put
-  const std::string value("phase 0x1p+0\nwith a NUL \0 inside", 32);
-  cache.put("key one", value);
-  CHECK(cache.get("key one") == value);
-  CHECK_FALSE(cache.get("key two").has_value());
-  for (const auto& entry : fs::directory_iterator(dir)) fs::resize_file(entry.path(), 30);
-  CHECK_FALSE(cache.get("key one").has_value());
-  CHECK_FALSE(wc::FileCache("").get("key one").has_value());
 }
