@@ -27,6 +27,12 @@ endif()
 if(WASHBOARD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Under the sanitizers GCC 12 flags std::regex's own states (libstdc++'s
+  # regex_automaton.h, reached through library headers) as maybe uninitialised;
+  # GCC documents that -fsanitize=address can give such false positives.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(WASHBOARD_NATIVE)
   add_compile_options(-march=native)
