@@ -24,8 +24,9 @@ build_packages=(
   libssl-dev libbenchmark-dev catch2
   libopenmpi-dev openmpi-bin
 )
-# Tools the tests use beyond the build: a headless browser for the report's page test.
-test_packages=(chromium)
+# Tools the tests use beyond the build: a headless browser for the report's page test, and
+# ccache, so that the EGL-only build below compiles only what differs (render/).
+test_packages=(chromium ccache)
 
 packages=("${build_packages[@]}")
 [[ $what == test ]] && packages+=("${test_packages[@]}")
@@ -42,9 +43,16 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# ccache where installed (its cache in build/ unless CCACHE_DIR says otherwise).
+launcher=()
+if command -v ccache >/dev/null 2>&1; then
+  export CCACHE_DIR=${CCACHE_DIR:-$here/build/.ccache} CCACHE_BASEDIR=${CCACHE_BASEDIR:-$here}
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+
 # The MPI build: started without an MPI launcher it is the ordinary program (it does not
 # start MPI), so `run` and `test` share one build, and the tests cover `mpirun` too.
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DWASHBOARD_MPI=ON >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DWASHBOARD_MPI=ON "${launcher[@]}" >/dev/null
 cmake --build build -j "$jobs"
 
 # The fast tests again under AddressSanitizer + UndefinedBehaviorSanitizer (labels: every
@@ -53,7 +61,7 @@ cmake --build build -j "$jobs"
 # built.
 sanitized_tests() {
   cmake -S . -B build-asan -DWASHBOARD_SANITIZE=ON -DWASHBOARD_BENCH=OFF \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" >/dev/null
   cmake --build build-asan -j "$jobs" --target washboard test_core test_fit test_sim test_profile test_report test_app \
     fuzz_replay_consolidation_csv fuzz_replay_config_toml fuzz_replay_set_override \
     fuzz_replay_profile_data
@@ -71,8 +79,9 @@ sanitized_tests() {
 # holds against the same report drawn by the main build with OSMesa: same figures, same
 # numbers, or the step fails.
 egl_only_tests() {
+  # With the main build's other options (MPI), so that ccache serves every object but render's.
   cmake -S . -B build-egl -DWASHBOARD_GL=egl -DWASHBOARD_BENCH=OFF -DCMAKE_BUILD_TYPE=Release \
-    >/dev/null
+    -DWASHBOARD_MPI=ON "${launcher[@]}" >/dev/null
   cmake --build build-egl -j "$jobs" --target washboard test_render
   if grep -qi osmesa build-egl/compile_commands.json || ldd build-egl/washboard | grep -qi osmesa; then
     echo "setup: the EGL-only build uses OSMesa" >&2

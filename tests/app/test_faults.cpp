@@ -170,7 +170,7 @@ void check_all_finite(const nlohmann::json& j, const std::string& where) {
 }  // namespace
 
 TEST_CASE("faults: SIGKILL at random moments leaves the previous whole output or none",
-          "[faults]") {
+          "[faults][slow]") {
   std::mt19937 random(20240501);  // seeded: a failure is reproducible
   for (const KilledCommand& command : kKilledCommands) {
     INFO("washboard " << command.name);

@@ -221,7 +221,7 @@ TEST_CASE("compare: --out that compare did not write is not replaced", "[compare
 }
 
 TEST_CASE("compare: headless Chromium decodes every image of the compare page",
-          "[compare][browser]") {
+          "[compare][browser][slow]") {
   const char* chromium = "/usr/bin/chromium";
   if (!fs::exists(chromium)) {
     WARN("skipped: no " << chromium << " (scripts/setup.sh test installs Debian's chromium)");

@@ -34,7 +34,7 @@ fs::path cache_dir() {
 }  // namespace
 
 TEST_CASE("report: every compiled GL backend draws the same figures and is named",
-          "[report][backend]") {
+          "[report][backend][slow]") {
   const fs::path root = fresh_dir("report-backend");
   std::map<std::string, std::map<std::string, std::string>> sums;  // backend -> file -> sha
   for (wr::GlBackend b : wr::compiled_gl_backends()) {

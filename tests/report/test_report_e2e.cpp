@@ -386,7 +386,7 @@ std::string title_of(const std::string& html) {
 }  // namespace
 
 TEST_CASE("report: headless Chromium decodes every image, logs no console message, and shoots it",
-          "[report][e2e][browser]") {
+          "[report][e2e][browser][slow]") {
   if (!fs::exists(kChromium)) {
     WARN("skipped: no " << kChromium << " (scripts/setup.sh test installs Debian's chromium)");
     return;

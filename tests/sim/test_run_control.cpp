@@ -107,7 +107,7 @@ const ws::SoftnessLaw kStiffLaw{1.084, 1.277, -6.078, -5.223};
 }  // namespace
 
 TEST_CASE("quasi-static: the implicit integrator agrees with the explicit one on the paper's law",
-          "[sim][control][stiff]") {
+          "[sim][control][stiff][slow]") {
   ws::SolverOptions options;
   options.method = ws::Method::kQuasiStatic;
   options.duration_s = 600;
@@ -127,7 +127,7 @@ TEST_CASE("quasi-static: the implicit integrator agrees with the explicit one on
 }
 
 TEST_CASE("quasi-static: a stiff law is handed to the implicit integrator and converges",
-          "[sim][control][stiff]") {
+          "[sim][control][stiff][slow]") {
   ws::SolverOptions options;
   options.method = ws::Method::kQuasiStatic;
   const ws::Case c{"fig10", 1.0, 1e5, {}};
