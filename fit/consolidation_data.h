@@ -9,7 +9,6 @@
 
 namespace washboard::fit {
 
-
 struct Reading {
   double time_s;
   double settlement_mm;  // <= 0, downward

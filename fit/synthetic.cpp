@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "fit/input_error.h"
 #include "fit/detail/softness_model.h"
+#include "fit/input_error.h"
 
 namespace washboard::fit {
 
