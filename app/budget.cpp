@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "sim/cost.h"
+#include "sim/grid.h"
 #include "sim/stability.h"
 
 namespace washboard::app {
@@ -80,12 +81,12 @@ void check_courant(const std::string& what, const sim::SolverOptions& solver, do
 
 void check_run(const std::string& what, const sim::SolverOptions& solver, const sim::RunEstimate& e,
                const BudgetLimits& limits, double courant_limit = 1) {
-  if (solver.cells > limits.max_cells) {
+  if (e.cells > limits.max_cells) {
     refuse(what,
-           sci(solver.cells) + " grid cells" +
+           sci(e.cells) + " grid cells" +
                (e.steps_known ? " x " + sci(e.steps) + " steps" : std::string()) + " and " +
                bytes(e.memory_bytes),
-           sci(limits.max_cells) + " cells", "lower solver.cells");
+           sci(limits.max_cells) + " cells", "lower solver.cells or solver.resonance_cells");
   }
   if (solver.outputs > limits.max_outputs) {
     refuse(what, sci(solver.outputs) + " output samples", sci(limits.max_outputs),
@@ -133,7 +134,7 @@ void check_sim_budget(const Config& config, const std::vector<std::string>& case
     const sim::RunEstimate e = sim::estimate_run(config.vehicle, config.solver, c);
     const std::string what = "case \"" + c.name + "\" (" + method_name(config.solver.method) + ")";
     const double limit = config.solver.method == sim::Method::kMacCormack
-                             ? sim::maccormack_courant_limit(config.vehicle, config.solver.cells,
+                             ? sim::maccormack_courant_limit(config.vehicle, e.cells,
                                                              c.wavelength_m, c.damping_kg_s)
                              : 1.0;
     check_courant(what, config.solver, limit, c.damping_kg_s);
@@ -155,58 +156,74 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
            "lower the sweep counts");
   }
 
-  // Steps depend on speed / wavelength only; over a product grid their sum factorises into
-  // per-axis sums, so the estimate costs nothing even for a large grid.
-  sim::Vehicle vehicle = config.vehicle;
-  sim::Case c;
-  c.wavelength_m = config.cases.empty() ? 1.0 : config.cases.front().wavelength_m;
-  double others = 1, sum_speed = vehicle.speed_m_s, sum_inverse_wavelength = 1 / c.wavelength_m;
+  // Cells and steps depend on the wavelength, speed and omega0 only (sim/grid.h, sim/cost.h):
+  // the estimate runs over the product of those axes, the others multiply it.
+  std::vector<sim::Vehicle> vehicles{config.vehicle};
+  std::vector<double> wavelengths{config.cases.empty() ? 1.0
+                                                       : config.cases.front().wavelength_m};
+  double others = 1;
+  double minimum_damping = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
+  double maximum_mass = config.vehicle.mass_kg;
   for (const sim::SweepAxis& axis : config.sweep.axes) {
-    if (axis.parameter == "speed_m_s") {
-      sum_speed = 0;
-      for (double v : axis.values) sum_speed += v;
-      vehicle.speed_m_s = *std::max_element(axis.values.begin(), axis.values.end());
-    } else if (axis.parameter == "wavelength_m") {
-      sum_inverse_wavelength = 0;
-      for (double v : axis.values) sum_inverse_wavelength += 1 / v;
-      c.wavelength_m = *std::min_element(axis.values.begin(), axis.values.end());
+    if (axis.parameter == "wavelength_m") {
+      wavelengths = axis.values;
+    } else if (axis.parameter == "speed_m_s" || axis.parameter == "omega0_rad_s") {
+      std::vector<sim::Vehicle> product;
+      for (const sim::Vehicle& v : vehicles) {
+        for (double value : axis.values) {
+          sim::Vehicle w = v;
+          (axis.parameter == "speed_m_s" ? w.speed_m_s : w.omega0_rad_s) = value;
+          product.push_back(w);
+        }
+      }
+      vehicles = std::move(product);
     } else {
       others *= static_cast<double>(axis.values.size());
+      const auto [lo, hi] = std::minmax_element(axis.values.begin(), axis.values.end());
+      if (axis.parameter == "damping_kg_s") minimum_damping = *lo;
+      if (axis.parameter == "mass_kg") maximum_mass = *hi;
     }
   }
-  // The slowest grid point alone must be within a single run's limits.
-  const sim::RunEstimate worst = sim::estimate_run(vehicle, solver, c);
-  // The least stable point: the coarsest grid (dx = lambda w0 / (v cells)) and the least
-  // damping (Gamma = b / (2 M w0)), taken over each axis on its own.
-  double courant_limit = 1;
-  if (solver.method == sim::Method::kMacCormack) {
-    sim::Vehicle corner = config.vehicle;
-    double wavelength_m = config.cases.empty() ? 1.0 : config.cases.front().wavelength_m;
-    double damping_kg_s = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
-    for (const sim::SweepAxis& axis : config.sweep.axes) {
-      const auto [lo, hi] = std::minmax_element(axis.values.begin(), axis.values.end());
-      if (axis.parameter == "wavelength_m") wavelength_m = *hi;
-      if (axis.parameter == "damping_kg_s") damping_kg_s = *lo;
-      if (axis.parameter == "speed_m_s") corner.speed_m_s = *lo;
-      if (axis.parameter == "omega0_rad_s") corner.omega0_rad_s = *hi;
-      if (axis.parameter == "mass_kg") corner.mass_kg = *hi;
+  // The slowest point alone must be within a single run's limits; MacCormack's least stable
+  // point is the coarsest grid (largest dx in units of v / omega0) with the least damping
+  // (Gamma = b / (2 M w0)).
+  sim::RunEstimate worst;
+  double updates = 0, coarsest = 0, courant_limit = 1;
+  sim::Vehicle corner = config.vehicle;
+  double corner_wavelength_m = wavelengths.front();
+  for (const sim::Vehicle& v : vehicles) {
+    for (double wavelength_m : wavelengths) {
+      sim::Case c;
+      c.wavelength_m = wavelength_m;
+      const sim::RunEstimate e = sim::estimate_run(v, solver, c);
+      if (worst.cells == 0 || e.cell_updates > worst.cell_updates ||
+          (e.cell_updates == worst.cell_updates && e.cells > worst.cells)) {
+        worst = e;
+      }
+      updates += others * e.cell_updates;
+      const double dx = wavelength_m * v.omega0_rad_s / (v.speed_m_s * e.cells);
+      if (dx > coarsest) {
+        coarsest = dx;
+        corner = v;
+        corner_wavelength_m = wavelength_m;
+      }
     }
-    courant_limit = sim::maccormack_courant_limit(corner, solver.cells, wavelength_m, damping_kg_s);
+  }
+  if (solver.method == sim::Method::kMacCormack) {
+    corner.mass_kg = maximum_mass;
+    courant_limit = sim::maccormack_courant_limit(
+        corner, sim::grid_cells(corner, solver, corner_wavelength_m), corner_wavelength_m,
+        minimum_damping);
     check_courant(what + " at its least damped, coarsest point", solver, courant_limit,
-                  damping_kg_s);
+                  minimum_damping);
   }
   check_run(what + " at its slowest point", solver, worst, limits, courant_limit);
 
-  if (worst.steps_known) {
-    const double steps = others * std::ceil(solver.duration_s * sum_speed * sum_inverse_wavelength *
-                                            solver.cells / solver.courant);
-    const double updates = steps * solver.cells;
-    if (!(updates <= limits.max_sweep_cell_updates)) {
-      refuse(what, sci(updates) + " cell updates over " + sci(grid) + " grid points",
-             sci(limits.max_sweep_cell_updates) + " cell updates",
-             "lower the sweep counts, solver.duration_s or solver.cells, or use "
-             "sweep.method = \"quasi-static\"");
-    }
+  if (worst.steps_known && !(updates <= limits.max_sweep_cell_updates)) {
+    refuse(what, sci(updates) + " cell updates over " + sci(grid) + " grid points",
+           sci(limits.max_sweep_cell_updates) + " cell updates",
+           "lower the sweep counts, solver.duration_s or solver.cells, or use "
+           "sweep.method = \"quasi-static\"");
   }
 }
 

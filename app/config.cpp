@@ -39,7 +39,9 @@ source = "table1"
 
 [solver]
 method = "maccormack"
+grid = "resonance"
 cells = 64
+resonance_cells = 64
 courant = 0.5
 duration_s = 3600.0
 outputs = 60
@@ -280,8 +282,8 @@ const std::vector<std::string> kVehicleKeys = {"mass_kg", "speed_m_s", "contact_
 const std::vector<std::string> kRoadKeys = {"initial_amplitude_m", "softness_argument"};
 const std::vector<std::string> kSoftnessKeys = {"source",  "alpha_per_mm", "beta_per_mm", "gamma_a",
                                                 "gamma_b", "fit_file",     "fit_method"};
-const std::vector<std::string> kSolverKeys = {"method",     "cells",   "courant",
-                                              "duration_s", "outputs", "rtol"};
+const std::vector<std::string> kSolverKeys = {"method",  "grid",       "cells",   "resonance_cells",
+                                              "courant", "duration_s", "outputs", "rtol"};
 const std::vector<std::string> kCaseKeys = {"name", "wavelength_m", "damping_kg_s", "snapshots_s"};
 const std::vector<std::string> kFitKeys = {"data",
                                            "synth_recipe",
@@ -365,7 +367,12 @@ void read_solver(const toml::table& root, Config& c) {
   if (!t) return;
   TableReader r(*t, "solver.", kSolverKeys);
   c.solver.method = method_of(r.choice("method", "maccormack", kMethodNames));
+  c.solver.grid = r.choice("grid", "resonance", {"resonance", "per-wavelength"}) == "resonance"
+                      ? sim::Grid::kResonance
+                      : sim::Grid::kPerWavelength;
   c.solver.cells = static_cast<int>(r.integer("cells", c.solver.cells, 8));
+  c.solver.resonance_cells =
+      static_cast<int>(r.integer("resonance_cells", c.solver.resonance_cells, 8));
   const double courant = r.number("courant", c.solver.courant);
   if (!(courant > 0 && courant <= 1)) {
     fail(*t->get("courant"),

@@ -179,8 +179,10 @@ void stage_cases(Facts& data, const Config& config, const core::FileCache& cache
   Config readings[2] = {config, config};
   readings[0].road.softness_argument = sim::SoftnessArgument::kHeight;
   readings[1].road.softness_argument = sim::SoftnessArgument::kSettlement;
+  // The paper's grid (64 cells per wavelength by default): this is the paper's check.
   sim::SolverOptions quasi = config.solver;
   quasi.method = sim::Method::kQuasiStatic;
+  quasi.grid = sim::Grid::kPerWavelength;
   for (const Config& reading : readings) {
     for (const PaperCase& p : paper_cases()) {
       const sim::Case c{p.name, p.wavelength_m, p.damping_kg_s, {}};

@@ -97,7 +97,8 @@ std::string phase_csv(const Config& config, const SweepOutcome& sweep) {
   const double base_wavelength = config.cases.empty() ? 1.0 : config.cases.front().wavelength_m;
   const double base_damping = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
   std::ostringstream out;
-  out << "wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m,half_amplitude_time_s";
+  out << "wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m,half_amplitude_time_s,"
+         "trend_ratio";
   for (const auto& p : sweep.parameters) {
     if (p != "wavelength_m" && p != "damping_kg_s") out << ',' << p;
   }
@@ -106,7 +107,8 @@ std::string phase_csv(const Config& config, const SweepOutcome& sweep) {
     out << number(wavelength_axis >= 0 ? cell.values[wavelength_axis] : base_wavelength) << ','
         << number(damping_axis >= 0 ? cell.values[damping_axis] : base_damping) << ','
         << sim::to_string(cell.phase) << ',' << number(cell.growth_ratio) << ','
-        << number(cell.final_amplitude_m) << ',' << number(cell.half_amplitude_time_s);
+        << number(cell.final_amplitude_m) << ',' << number(cell.half_amplitude_time_s) << ','
+        << number(cell.trend_ratio);
     for (std::size_t a = 0; a < sweep.parameters.size(); ++a) {
       if (static_cast<int>(a) != wavelength_axis && static_cast<int>(a) != damping_axis) {
         out << ',' << number(cell.values[a]);
@@ -127,6 +129,9 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep) {
     axes.push_back({{"parameter", sweep.parameters[a]}, {"values", sweep.axis_values[a]}});
   }
   j["axes"] = axes;
+  j["grid"] = {{"rule", sim::to_string(config.solver.grid)},
+               {"cells_per_wavelength", config.solver.cells},
+               {"resonance_cells", config.solver.resonance_cells}};
   nlohmann::json cells = nlohmann::json::array();
   long long updates = 0;
   double compute_s = 0;
@@ -136,6 +141,7 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep) {
                      {"growth_ratio", cell.growth_ratio},
                      {"final_amplitude_m", cell.final_amplitude_m},
                      {"half_amplitude_time_s", cell.half_amplitude_time_s},
+                     {"trend_ratio", cell.trend_ratio},
                      {"steps", cell.steps},
                      {"cell_updates", cell.cell_updates}});
     updates += cell.cell_updates;

@@ -239,7 +239,7 @@ void profile_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_num
              "over one wavelength λ = " +
              fmt("%g", run.c.wavelength_m) + " m at the times shown; b = " +
              fmt("%g", run.c.damping_kg_s) + " kg/s, " + run.law + " softness, " +
-             sim::to_string(run.solver.method) + ", " + std::to_string(run.solver.cells) +
+             sim::to_string(run.solver.method) + ", " + std::to_string(sim::grid_cells(d.settings.vehicle, run.solver, run.c.wavelength_m)) +
              " cells. Phase: " + sim::to_string(run.result.phase) +
              " (G(T)/G(0) = " + table_number(run.result.growth_ratio) + ")." +
              (run.name == "fig9"    ? " As paper Fig. 9."

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "sim/grid.h"
+
 namespace washboard::sim {
 namespace {
 
@@ -34,7 +36,10 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
       {"gamma_b", law.gamma_b},
       {"wavelength_m", c.wavelength_m},
       {"damping_kg_s", c.damping_kg_s},
-      {"cells", options.cells},
+      {"grid", to_string(options.grid)},
+      {"cells_per_wavelength", options.cells},
+      {"resonance_cells", options.resonance_cells},
+      {"cells", grid_cells(vehicle, options, c.wavelength_m)},
       {"courant", options.courant},
       {"duration_s", options.duration_s},
       {"outputs", options.outputs},

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/grid.h"
+
 namespace washboard::sim {
 
 namespace {
@@ -12,8 +14,7 @@ constexpr double kWorkingArrays = 16;
 // A value kept in the result, in the JSON document built from it and in the written text.
 constexpr double kBytesPerOutputValue = 8 + 16 + 24;
 
-double memory_estimate(const SolverOptions& solver, std::size_t snapshots) {
-  const double n = solver.cells;
+double memory_estimate(const SolverOptions& solver, double n, std::size_t snapshots) {
   const double series = 3.0 * (static_cast<double>(solver.outputs) + 1);
   const double profiles = 3.0 * n * static_cast<double>(snapshots);
   return 8 * kWorkingArrays * n + (series + profiles) * kBytesPerOutputValue;
@@ -23,15 +24,17 @@ double memory_estimate(const SolverOptions& solver, std::size_t snapshots) {
 
 RunEstimate estimate_run(const Vehicle& vehicle, const SolverOptions& solver, const Case& c) {
   RunEstimate e;
-  e.memory_bytes = memory_estimate(solver, c.snapshots_s.size());
+  e.cells = grid_cells(vehicle, solver, c.wavelength_m);
+  const double cells = e.cells;
+  e.memory_bytes = memory_estimate(solver, cells, c.snapshots_s.size());
   if (solver.method != Method::kQuasiStatic) {
     e.steps_known = true;
     // w0 cancels: T / dt = (duration w0) / (courant lambda w0 / (v cells)).
     // Steps are shortened to land on each output and snapshot time: at most one extra each.
-    e.steps = std::ceil(solver.duration_s * vehicle.speed_m_s * solver.cells /
+    e.steps = std::ceil(solver.duration_s * vehicle.speed_m_s * cells /
                         (solver.courant * c.wavelength_m)) +
               solver.outputs + static_cast<double>(c.snapshots_s.size());
-    e.cell_updates = e.steps * solver.cells;
+    e.cell_updates = e.steps * cells;
   }
   return e;
 }

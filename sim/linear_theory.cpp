@@ -38,6 +38,7 @@ LinearCheckRun linear_check_run(const Vehicle& vehicle, const Road& road, const 
   run.analytic_per_s =
       linear_growth_rate_per_s(vehicle, run.c_m_per_Pa_s, wavelength_m, damping_kg_s);
   run.solver = base;
+  run.solver.grid = Grid::kPerWavelength;  // the check's own resolution, stated with it
   run.solver.cells = LinearCheckRun::kCells;
   run.solver.outputs = 40;
   run.solver.rtol = 1e-9;

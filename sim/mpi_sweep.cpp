@@ -44,7 +44,7 @@ struct PackedCell {
   std::uint64_t index;
   std::int32_t phase;
   std::int32_t from_cache;
-  double growth_ratio, final_amplitude_m, half_amplitude_time_s, wall_s;
+  double growth_ratio, trend_ratio, final_amplitude_m, half_amplitude_time_s, wall_s;
   std::int64_t steps, cell_updates;
 };
 
@@ -135,6 +135,7 @@ sim::SweepResult run_sweep(const sim::SweepInputs& inputs, const sim::SweepOptio
     if (!local.done[i]) continue;
     const sim::SweepCell& c = local.cells[i];
     mine.push_back({i, static_cast<std::int32_t>(c.phase), c.from_cache ? 1 : 0, c.growth_ratio,
+                    c.trend_ratio,
                     c.final_amplitude_m, c.half_amplitude_time_s, c.wall_s, c.steps,
                     c.cell_updates});
   }
@@ -181,6 +182,7 @@ sim::SweepResult run_sweep(const sim::SweepInputs& inputs, const sim::SweepOptio
     cell.phase = static_cast<sim::Phase>(p.phase);
     cell.from_cache = p.from_cache != 0;
     cell.growth_ratio = p.growth_ratio;
+    cell.trend_ratio = p.trend_ratio;
     cell.final_amplitude_m = p.final_amplitude_m;
     cell.half_amplitude_time_s = p.half_amplitude_time_s;
     cell.wall_s = p.wall_s;

@@ -38,9 +38,17 @@ struct SoftnessLaw {
 
 enum class Method { kMacCormack, kHeunCentral, kQuasiStatic };
 
+// How the grid over one wavelength is chosen (docs/model.md §2.4 f; sim/grid.h):
+//   kResonance     at least `cells` per road wavelength and `resonance_cells` per resonance
+//                  wavelength 2 pi v / omega0, the shortest length the vehicle responds to
+//   kPerWavelength exactly `cells` per road wavelength, as the paper (64)
+enum class Grid { kResonance, kPerWavelength };
+
 struct SolverOptions {
   Method method = Method::kMacCormack;
-  int cells = 64;            // grid cells over one wavelength (>= 8)
+  Grid grid = Grid::kResonance;
+  int cells = 64;            // grid cells over one wavelength (>= 8); at least, with kResonance
+  int resonance_cells = 64;  // kResonance: cells per resonance wavelength (>= 8)
   double courant = 0.5;      // dt = courant * dx for the explicit schemes, in (0, 1]
   double duration_s = 3600;  // road time simulated
   int outputs = 60;          // K equally spaced output times after t = 0 (>= 2)

@@ -7,18 +7,6 @@
 
 namespace washboard::sim {
 
-const char* to_string(Phase phase) {
-  switch (phase) {
-    case Phase::kCorrugated:
-      return "corrugated";
-    case Phase::kFlattened:
-      return "flattened";
-    case Phase::kMarginal:
-      return "marginal";
-  }
-  return "marginal";
-}
-
 const char* to_string(Method method) {
   switch (method) {
     case Method::kMacCormack:
@@ -29,19 +17,6 @@ const char* to_string(Method method) {
       return "quasi-static";
   }
   return "maccormack";
-}
-
-Phase classify(const std::vector<double>& G) {
-  constexpr double kTol = 1e-6;
-  if (G.size() < 3) return Phase::kMarginal;
-  bool never_down = true, never_up = true;
-  for (std::size_t k = 1; k + 1 < G.size(); ++k) {
-    if (G[k + 1] < G[k] * (1.0 - kTol)) never_down = false;
-    if (G[k + 1] > G[k] * (1.0 + kTol)) never_up = false;
-  }
-  if (never_down && G.back() > G[1]) return Phase::kCorrugated;
-  if (never_up && G.back() < G[1]) return Phase::kFlattened;
-  return Phase::kMarginal;
 }
 
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
@@ -71,6 +46,7 @@ CaseResult detail::finish_case(Recorder& recorder, const RunStats& stats) {
   result.phase = classify(G);
   result.final_amplitude_m = G.back();
   result.growth_ratio = G.front() > 0 ? G.back() / G.front() : 0.0;
+  result.trend_ratio = G.size() > 1 && G[1] > 0 ? G.back() / G[1] : 0.0;
   // half_amplitude_time_s: the recorder's, from the states the solver showed it.
   result.stats = stats;
   return result;

@@ -13,13 +13,12 @@
 #include <vector>
 
 #include "core/interrupt.h"
+#include "sim/grid.h"
 #include "sim/parameters.h"
+#include "sim/phase.h"
 
 namespace washboard::sim {
 
-enum class Phase { kCorrugated, kFlattened, kMarginal };
-
-const char* to_string(Phase phase);    // "corrugated" | "flattened" | "marginal"
 const char* to_string(Method method);  // "maccormack" | "heun-central" | "quasi-static"
 
 // H and Z over one wavelength at one time; x_m[j] = j * wavelength / cells.
@@ -40,6 +39,7 @@ struct CaseResult {
   std::vector<double> t_s, amplitude_m, mean_height_m;  // t_s[0] = 0, then k*T/K, k = 1..K
   Phase phase = Phase::kMarginal;
   double growth_ratio = 0;            // G(T) / G(0)
+  double trend_ratio = 0;             // G(T) / G(t_1): the change the phase rule looks at
   double final_amplitude_m = 0;       // G(T)
   double half_amplitude_time_s = -1;  // first time G < G(0)/2 (solver steps), -1 if never
   std::vector<Snapshot> snapshots;    // in the order of Case::snapshots_s
@@ -69,11 +69,5 @@ struct RunControl {
 // configuration layer's job.
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                     const SolverOptions& options, const Case& c, const RunControl& control = {});
-
-// The phase rule of docs/model.md §2.4 d on samples 1..K of G (index 0, t = 0, is left out: the
-// full solver's start-up transient): corrugated if G never decreases from one sample to the next
-// (relative tolerance 1e-6) and ends above G(t_1); flattened if it never increases and ends below;
-// marginal otherwise (also for fewer than two samples after t = 0).
-Phase classify(const std::vector<double>& amplitude_m);
 
 }  // namespace washboard::sim

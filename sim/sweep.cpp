@@ -34,14 +34,16 @@ Phase phase_of(const std::string& name, bool& ok) {
 // A cell in the cache (core::FileCache, which keeps the whole key: a collision or a damaged
 // entry is a miss, never a wrong result). The key is the cell's with this prefix, so that
 // cells and the report's stage entries never meet; the value is phase, growth ratio, final
-// amplitude, half-amplitude time, steps, cell updates, wall time (hex floats: exact), "end".
-const char* const kCellKeyPrefix = "sweep-cell 3|";
+// amplitude, half-amplitude time, trend ratio, steps, cell updates, wall time (hex floats:
+// exact), "end".
+const char* const kCellKeyPrefix = "sweep-cell 4|";
 
 bool parse_cell(const std::string& value, SweepCell& cell) {
   std::istringstream in(value);
-  std::string phase, ratio, final_amplitude, half_time, wall, end, rest;
+  std::string phase, ratio, final_amplitude, half_time, trend, wall, end, rest;
   long long steps = 0, updates = 0;
-  if (!(in >> phase >> ratio >> final_amplitude >> half_time >> steps >> updates >> wall >> end)) {
+  if (!(in >> phase >> ratio >> final_amplitude >> half_time >> trend >> steps >> updates >> wall >>
+        end)) {
     return false;
   }
   if (end != "end" || (in >> rest)) return false;
@@ -51,6 +53,7 @@ bool parse_cell(const std::string& value, SweepCell& cell) {
     cell.growth_ratio = std::stod(ratio);
     cell.final_amplitude_m = std::stod(final_amplitude);
     cell.half_amplitude_time_s = std::stod(half_time);
+    cell.trend_ratio = std::stod(trend);
     cell.wall_s = std::stod(wall);
   } catch (const std::exception&) {
     return false;
@@ -64,6 +67,7 @@ std::string cell_text(const SweepCell& cell) {
   std::ostringstream text;
   text << to_string(cell.phase) << ' ' << exact(cell.growth_ratio) << ' '
        << exact(cell.final_amplitude_m) << ' ' << exact(cell.half_amplitude_time_s) << ' '
+       << exact(cell.trend_ratio) << ' '
        << cell.steps << ' ' << cell.cell_updates << ' ' << exact(cell.wall_s) << " end\n";
   return text.str();
 }
@@ -142,7 +146,8 @@ std::string cell_key(const Vehicle& vehicle, const Road& road, const SoftnessLaw
       << ";arg=" << (road.softness_argument == SoftnessArgument::kHeight ? "height" : "settlement")
       << ";law=" << exact(law.alpha_per_mm) << "," << exact(law.beta_per_mm) << ","
       << exact(law.gamma_a) << "," << exact(law.gamma_b) << ";method=" << to_string(solver.method)
-      << ";cells=" << solver.cells << ";courant=" << exact(solver.courant)
+      << ";grid=" << to_string(solver.grid) << ";cells=" << solver.cells
+      << ";resonance_cells=" << solver.resonance_cells << ";courant=" << exact(solver.courant)
       << ";T=" << exact(solver.duration_s) << ";K=" << solver.outputs
       << ";rtol=" << exact(solver.rtol) << ";lambda=" << exact(c.wavelength_m)
       << ";b=" << exact(c.damping_kg_s);
@@ -227,6 +232,7 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
       const CaseResult& r = rs[i];
       p.cell.phase = r.phase;
       p.cell.growth_ratio = r.growth_ratio;
+      p.cell.trend_ratio = r.trend_ratio;
       p.cell.final_amplitude_m = r.final_amplitude_m;
       p.cell.half_amplitude_time_s = r.half_amplitude_time_s;
       p.cell.steps = r.stats.steps;

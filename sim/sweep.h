@@ -30,7 +30,8 @@ struct SweepInputs {
 struct SweepCell {
   std::vector<double> values;  // one per axis, in axis order
   Phase phase = Phase::kMarginal;
-  double growth_ratio = 0;
+  double growth_ratio = 0;  // G(T) / G(0)
+  double trend_ratio = 0;   // G(T) / G(t_1)
   double final_amplitude_m = 0;
   double half_amplitude_time_s = -1;  // first time G < G(0)/2, -1 if never
   long long steps = 0;

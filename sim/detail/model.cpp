@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/physical_constants.h"
+#include "sim/grid.h"
 
 namespace washboard::sim::detail {
 
@@ -18,7 +19,7 @@ Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& la
   m.time_unit_s = 1.0 / w0;
   m.length_unit_m = vehicle.speed_m_s / w0;
   m.height_unit_m = core::kStandardGravity_m_s2 / (w0 * w0);
-  m.cells = options.cells;
+  m.cells = grid_cells(vehicle, options, c.wavelength_m);
   m.wavelength_m = c.wavelength_m;
   m.length = c.wavelength_m / m.length_unit_m;
   m.dx = m.length / m.cells;

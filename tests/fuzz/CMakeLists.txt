@@ -15,7 +15,8 @@ set(fuzz_sources_consolidation_csv
 set(fuzz_config_sources
   ${WASHBOARD_SOURCE_DIR}/app/config.cpp ${WASHBOARD_SOURCE_DIR}/core/sha256.cpp
   ${WASHBOARD_SOURCE_DIR}/app/budget.cpp ${WASHBOARD_SOURCE_DIR}/sim/sweep_parameters.cpp
-  ${WASHBOARD_SOURCE_DIR}/sim/cost.cpp ${WASHBOARD_SOURCE_DIR}/sim/stability.cpp
+  ${WASHBOARD_SOURCE_DIR}/sim/cost.cpp ${WASHBOARD_SOURCE_DIR}/sim/grid.cpp
+  ${WASHBOARD_SOURCE_DIR}/sim/stability.cpp
   ${fuzz_input_sources})
 set(fuzz_sources_config_toml ${fuzz_config_sources})
 set(fuzz_sources_set_override ${fuzz_config_sources})

@@ -1,0 +1,27 @@
+#include "sim/grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace washboard::sim {
+
+const char* to_string(Grid grid) {
+  return grid == Grid::kPerWavelength ? "per-wavelength" : "resonance";
+}
+
+double resonance_wavelength_m(const Vehicle& vehicle) {
+  return 2.0 * std::numbers::pi * vehicle.speed_m_s / vehicle.omega0_rad_s;
+}
+
+int grid_cells(const Vehicle& vehicle, const SolverOptions& options, double wavelength_m) {
+  if (options.grid == Grid::kPerWavelength) return options.cells;
+  const double wanted =
+      options.resonance_cells * wavelength_m / resonance_wavelength_m(vehicle);
+  // The configuration bounds both counts; the rule cannot overflow an int for the wavelengths
+  // and speeds it accepts, but a NaN or a huge ratio must not wrap either.
+  const double capped = std::min(std::ceil(wanted / 8.0) * 8.0, 1.0e9);
+  return std::max(options.cells, std::isfinite(capped) ? static_cast<int>(capped) : options.cells);
+}
+
+}  // namespace washboard::sim

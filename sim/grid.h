@@ -1,0 +1,24 @@
+// The grid a run uses: how many cells over the road's wavelength (docs/model.md §2.4 f).
+//
+// What a run must resolve is the shortest length that matters: the road's wavelength, or the
+// resonance wavelength 2 pi v / omega0 (0.628 m for the paper's car), near which the road's
+// harmonics are amplified most. The paper's 64 cells per road wavelength give a 2 m road only
+// 20 cells per resonance wavelength, and the phase labels there change under refinement.
+#pragma once
+
+#include "sim/parameters.h"
+
+namespace washboard::sim {
+
+const char* to_string(Grid grid);  // "resonance" | "per-wavelength"
+
+// 2 pi v / omega0 [m]: the road wavelength the vehicle's spring resonates with.
+double resonance_wavelength_m(const Vehicle& vehicle);
+
+// The number of cells over one wavelength of the case: with Grid::kPerWavelength
+// `options.cells`; with Grid::kResonance the larger of `options.cells` and
+// `options.resonance_cells` x wavelength / resonance wavelength, rounded up to a multiple of
+// 8 (so that G(0) = 2 h0 on the grid, and FFT sizes stay composite).
+int grid_cells(const Vehicle& vehicle, const SolverOptions& options, double wavelength_m);
+
+}  // namespace washboard::sim
