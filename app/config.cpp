@@ -63,6 +63,8 @@ snapshots_s = [0.0, 600.0, 1800.0, 3600.0]
 method = "quasi-static"
 wavelength_m = { from = 0.4, to = 2.0, count = 32, spacing = "linear" }
 damping_kg_s = { from = 5.0e3, to = 2.0e5, count = 32, spacing = "log" }
+refine_every = 4
+solver_check_points = 1
 
 [fit]
 methods = ["paper", "global-ode"]
@@ -296,7 +298,7 @@ const std::vector<std::string> kFitKeys = {"data",
 const std::vector<std::string> kAxisKeys = {"from", "to", "count", "spacing", "values"};
 
 std::vector<std::string> sweep_keys() {
-  std::vector<std::string> keys{"method"};
+  std::vector<std::string> keys{"method", "refine_every", "solver_check_points"};
   for (const auto& p : sim::sweep_parameters()) keys.push_back(p.name);
   return keys;
 }
@@ -494,6 +496,8 @@ void read_sweep(const toml::table& root, Config& c) {
   static const std::vector<std::string> keys = sweep_keys();
   TableReader r(*t, "sweep.", keys);
   c.sweep.method = method_of(r.choice("method", "quasi-static", kMethodNames));
+  c.sweep.refine_every = static_cast<int>(r.integer("refine_every", 4, 1));
+  c.sweep.solver_check_points = static_cast<int>(r.integer("solver_check_points", 1, 1, 64));
   c.sweep.axes.clear();
   c.sweep.spacing.clear();
   // Axes in the order the file lists them: the first varies slowest.

@@ -39,6 +39,11 @@ struct SweepConfig {
   std::vector<sim::SweepAxis> axes;  // the grid is their product, first axis slowest
   std::vector<std::string> spacing;  // per axis: "linear", "log" or "values" (as the page says)
   sim::Method method = sim::Method::kQuasiStatic;
+  // The report's convergence checks of its phase maps (docs/model.md §2.4 d): every
+  // `refine_every`-th point of each axis (and the last) again on the grid refined by 2, and
+  // `solver_check_points` points per axis (centred in the grid) again with maccormack.
+  int refine_every = 4;
+  int solver_check_points = 1;
 };
 
 // What the report fits when no fit.data is given: the data set the built-in recipe makes,

@@ -16,6 +16,7 @@
 
 #include "app/budget.h"
 #include "app/fit_command.h"
+#include "app/map_checks.h"
 #include "app/report_target.h"
 #include "app/sim_command.h"
 #include "app/softness.h"
@@ -299,6 +300,8 @@ void stage_sweeps(Facts& data, const Config& config, const ReportOptions& option
   settlement.road.softness_argument = sim::SoftnessArgument::kSettlement;
   data.sweep_height = phase_map(height, compute_sweep(height, sweep, options.out_dir));
   data.sweep_settlement = phase_map(settlement, compute_sweep(settlement, sweep, options.out_dir));
+  check_phase_map(data.sweep_height, height, sweep, options.out_dir);
+  check_phase_map(data.sweep_settlement, settlement, sweep, options.out_dir);
 }
 
 }  // namespace

@@ -129,20 +129,23 @@ Figure phase_figure(const PhaseData& d, const FigureSize& size) {
   if (!xe.empty()) xa.min = xe.front(), xa.max = xe.back();
   if (!ye.empty()) ya.min = ye.front(), ya.max = ye.back();
   p.x_axis(xa).y_axis(ya);
-  // The paper's colours: corrugated red, flattened blue; a third category grey.
+  // The paper's colours: corrugated red, flattened blue; a third category grey, a fourth
+  // (e.g. undetermined) yellow, to stand out from all three.
   const Color cat[] = {Color::rgb(0xD55E00).lighter(0.35f), Color::rgb(0x0072B2).lighter(0.45f),
-                       Color::rgb(0xBBBBBB)};
+                       Color::rgb(0xBBBBBB), Color::rgb(0xF0E442)};
   double vmax = 0;
   for (double v : d.shade)
     if (std::isfinite(v)) vmax = std::max(vmax, std::abs(v));
+  if (d.shade_limit > 0) vmax = d.shade_limit;
   if (vmax == 0) vmax = 1;
   std::vector<Color> colours(nx * ny, colors::white);
   for (size_t k = 0; k < nx * ny; ++k) {
     const int c = d.category[k];
     if (shaded)
-      colours[k] = colormap(Colormap::kBlueRed, 0.5 + 0.5 * d.shade[k] / vmax);
+      colours[k] = colormap(Colormap::kBlueRed,
+                            0.5 + 0.5 * std::clamp(d.shade[k] / vmax, -1.0, 1.0));
     else if (c >= 0)
-      colours[k] = cat[std::min(c, 2)];
+      colours[k] = cat[std::min(c, 3)];
     if (c < 0) colours[k] = colors::white;
   }
   p.cells(xe, ye, colours);
@@ -160,9 +163,14 @@ Figure phase_figure(const PhaseData& d, const FigureSize& size) {
     p.colorbar(Colormap::kBlueRed, -vmax, vmax, d.shade_label);
     p.legend(LegendPlace::kNone);
   } else {
-    for (size_t c = 0; c < d.category_labels.size() && c < 3; ++c)
+    for (size_t c = 0; c < d.category_labels.size() && c < 4; ++c)
       p.legend_patch(d.category_labels[c], cat[c]);
     p.legend(LegendPlace::kOutside);
+  }
+  for (const PhaseLine& l : d.lines) {
+    if (ye.empty() || xe.empty() || l.y < ye.front() || l.y > ye.back()) continue;
+    p.line({xe.front(), xe.back()}, {l.y, l.y}, {colors::black, LineStyle::kDashed, 1.2});
+    p.text(xe.back(), l.y, l.label + " ", HAlign::kRight, VAlign::kBottom);
   }
   for (const PhaseMark& m : d.marks) {
     p.scatter({m.x}, {m.y}, {colors::white, LineStyle::kNone, 1, Marker::kCircle, 9});

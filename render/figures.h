@@ -71,17 +71,26 @@ struct PhaseMark {
   double x = 0, y = 0;
   std::string label;
 };
+// A horizontal reference line across a phase diagram, labelled at its right end.
+struct PhaseLine {
+  double y = 0;
+  std::string label;
+};
 struct PhaseData {
   std::vector<double> x_centres;  // nx
   std::vector<double> y_centres;  // ny
-  std::vector<int> category;      // ny * nx, row iy * nx + ix; 0.. categories; < 0 = no data
+  std::vector<int> category;      // ny * nx, row iy * nx + ix; 0..3; < 0 = no data
   std::vector<std::string> category_labels;  // the legend's name of each category, in order
   // Optional continuous value per cell (e.g. log10 growth ratio): a diverging colour scale
   // with a colour bar; categories then show as boundaries between cells.
   std::vector<double> shade;
   std::string shade_label;
+  // The colour scale spans -shade_limit..shade_limit; values beyond take the end colours (the
+  // caller's caption says so). 0: the largest |shade|.
+  double shade_limit = 0;
   bool log_x = true;
   std::vector<PhaseMark> marks;
+  std::vector<PhaseLine> lines;  // dashed, over the cells
   std::string x_label, y_label;
 };
 Figure phase_figure(const PhaseData& d, const FigureSize& size = {});

@@ -1,5 +1,8 @@
 #include "report/facts.h"
 
+#include <cmath>
+#include <cstdio>
+
 namespace washboard::report {
 
 const fit::MethodResult& paper_method(const Facts& d) {
@@ -35,12 +38,51 @@ const char* const kVehicleParams[5] = {"α [1/mm]", "β [1/mm]", "γ_a", "γ_b",
 const char* const kVehicleKeys[5] = {"alpha", "beta", "gamma_a", "gamma_b", "dHc_mm"};
 
 std::string phase_counts(const PhaseMap& s) {
-  int n[3] = {0, 0, 0};
-  for (const auto& c : s.result.cells) {
-    ++n[c.phase == sim::Phase::kCorrugated ? 0 : c.phase == sim::Phase::kFlattened ? 1 : 2];
+  std::size_t n[4] = {0, 0, 0, 0};
+  if (!s.labels.empty()) {
+    for (sim::Phase p : s.labels) ++n[static_cast<int>(p)];
+  } else {
+    for (const auto& c : s.result.cells) ++n[static_cast<int>(c.phase)];
   }
-  return std::to_string(n[0]) + " corrugated, " + std::to_string(n[1]) + " flattened, " +
-         std::to_string(n[2]) + " marginal";
+  std::string text = std::to_string(n[0]) + " corrugated, " + std::to_string(n[1]) +
+                     " flattened, " + std::to_string(n[2]) + " marginal";
+  if (n[3] > 0) text += ", " + std::to_string(n[3]) + " undetermined";
+  return text;
+}
+
+std::string grid_description(const Settings& settings) {
+  const sim::SolverOptions& s = settings.solver;
+  if (s.grid == sim::Grid::kPerWavelength) return std::to_string(s.cells) + " cells per wavelength";
+  char resonance[32];
+  std::snprintf(resonance, sizeof resonance, "%.3g", sim::resonance_wavelength_m(settings.vehicle));
+  return "at least " + std::to_string(s.cells) + " cells per wavelength and " +
+         std::to_string(s.resonance_cells) + " per resonance wavelength 2πv/ω0 = " + resonance +
+         " m";
+}
+
+long long paper_grid_changes(const PhaseMap& s) {
+  if (s.paper_grid.size() != s.result.cells.size()) return -1;
+  long long changed = 0;
+  for (std::size_t i = 0; i < s.paper_grid.size(); ++i) {
+    changed += s.paper_grid[i] != s.result.cells[i].phase;
+  }
+  return changed;
+}
+
+MapCheckSummary summarize(const MapCheck& check, const sim::SweepResult& map) {
+  MapCheckSummary out;
+  for (std::size_t i = 0; i < check.runs.size() && i < check.cells.size(); ++i) {
+    const sim::SweepCell& a = map.cells[check.cells[i]];
+    const sim::SweepCell& b = check.runs[i];
+    ++out.checked;
+    out.changed += a.phase != b.phase;
+    const double change = a.growth_ratio > 0 ? std::fabs(b.growth_ratio / a.growth_ratio - 1) : 0;
+    if (change > out.largest_change || out.checked == 1) {
+      out.largest_change = change;
+      out.largest_at = check.cells[i];
+    }
+  }
+  return out;
 }
 
 }  // namespace washboard::report

@@ -67,6 +67,23 @@ struct HeunCheck {
   Outcome outcome;        // failed: it could not be run (blowing up is its expected end)
 };
 
+// Some of a phase map's cells run again another way (a finer grid, the other solver): the
+// evidence that the map's labels hold (docs/model.md §2.4 d).
+struct MapCheck {
+  std::string what;                  // "the grid refined by 2", "maccormack", ...
+  std::vector<std::size_t> cells;    // the map's cells checked (indices, grid order)
+  std::vector<sim::SweepCell> runs;  // the check's run of each, in the same order
+  Outcome outcome;                   // failed: why (then `runs` is empty)
+};
+
+// What a check found: labels that differ, and the largest relative difference of G(T)/G(0).
+struct MapCheckSummary {
+  std::size_t checked = 0, changed = 0;
+  double largest_change = 0;  // |G'(T)/G'(0) / (G(T)/G(0)) - 1|
+  std::size_t largest_at = 0;  // the map cell where it is
+};
+MapCheckSummary summarize(const MapCheck& check, const sim::SweepResult& map);
+
 // One sweep of the phase diagram, with the text of its data files.
 struct PhaseMap {
   std::vector<std::string> parameters;  // axis names, in axis order
@@ -74,6 +91,12 @@ struct PhaseMap {
   std::vector<std::string> spacing;  // per axis: "linear", "log" or "values"
   sim::SweepResult result;
   std::string csv, json;  // data/phase*.csv and phase.json, as the sweep command writes them
+  sim::Grid grid = sim::Grid::kResonance;  // the grid rule of the map's runs
+  std::vector<sim::Phase> paper_grid;      // each cell's phase on the paper's grid (if other)
+  Outcome paper_grid_outcome;
+  MapCheck refined, solvers;
+  // Each cell's label with the checks applied: undetermined where a check disagrees.
+  std::vector<sim::Phase> labels;
 };
 
 // The settings the page states, from the configuration.
@@ -116,7 +139,13 @@ double truth_of(const fit::TruthParameters& t, int k);
 double table1(int k);  // Table 1 of the paper; its dHc where the two lines cross
 extern const char* const kVehicleParams[5];  // "α [1/mm]", ...
 extern const char* const kVehicleKeys[5];    // "alpha", ...
-// "N corrugated, N flattened, N marginal"
+// "N corrugated, N flattened, N marginal", and ", N undetermined" when there are any; of the
+// checked labels (PhaseMap::labels) where there are some, else of the runs.
 std::string phase_counts(const PhaseMap& s);
+// "64 cells per wavelength" or "at least 64 cells per wavelength and 64 per resonance
+// wavelength 2πv/ω0 = 0.628 m", from the settings.
+std::string grid_description(const Settings& s);
+// The cells whose label differs between the map's grid and the paper's (-1: not run).
+long long paper_grid_changes(const PhaseMap& s);
 
 }  // namespace washboard::report

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "render/figures.h"
@@ -158,9 +159,7 @@ bool sweep_is_lambda_b(const PhaseMap& s) {
          s.parameters[1] == "damping_kg_s";
 }
 
-int phase_index(sim::Phase p) {
-  return p == sim::Phase::kCorrugated ? 0 : p == sim::Phase::kFlattened ? 1 : 2;
-}
+int phase_index(sim::Phase p) { return static_cast<int>(p); }  // corrugated, flattened, ...
 
 // "λ = 0.4–2 m" with " (log)" when the axis is log-spaced.
 std::string axis_range(const PhaseMap& s, int axis, const char* symbol, const char* unit) {
@@ -170,45 +169,106 @@ std::string axis_range(const PhaseMap& s, int axis, const char* symbol, const ch
          unit + (log ? " (log)" : "");
 }
 
+// The map's labels with its checks applied (facts.h), else its runs' phases.
+std::vector<int> label_categories(const PhaseMap& s) {
+  std::vector<int> out;
+  if (s.labels.size() == s.result.cells.size()) {
+    for (sim::Phase p : s.labels) out.push_back(phase_index(p));
+  } else {
+    for (const sim::SweepCell& cell : s.result.cells) out.push_back(phase_index(cell.phase));
+  }
+  return out;
+}
+
+constexpr double kTrendShadeLimit = 0.02;
+
+struct Diagram {
+  const PhaseMap* sweep;
+  const char *number, *id, *file;
+  const char *trend_number, *trend_id, *trend_file;
+  const char* reading;
+};
+
+void phase_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec>& out) {
+  const PhaseMap& s = *diagram.sweep;
+  render::PhaseData phase;
+  phase.category_labels = {"corrugated", "flattened", "marginal"};  // phase_index's order
+  phase.x_label = "Damping b [kg s^{-1}]";
+  phase.y_label = "Wavelength \\lambda [m]";
+  phase.y_centres = s.axis_values[0];
+  phase.x_centres = s.axis_values[1];
+  phase.category = label_categories(s);
+  const bool undetermined =
+      std::count(phase.category.begin(), phase.category.end(), 3) > 0;
+  if (undetermined) phase.category_labels.push_back("undetermined");
+  for (const CaseRun& run : d.cases) {
+    phase.marks.push_back({run.c.damping_kg_s, run.c.wavelength_m, run.name});
+  }
+  out.push_back(
+      {diagram.number, diagram.id, diagram.file,
+       std::string("Phase diagram in the λ–b plane with c's argument read as the ") +
+           diagram.reading + ": " + std::to_string(s.axis_values[0].size()) + " × " +
+           std::to_string(s.axis_values[1].size()) + " runs of " +
+           fmt("%g", d.settings.solver.duration_s) + " s (" +
+           sim::to_string(d.settings.sweep_method) + ", " + grid_description(d.settings) + "), " +
+           axis_range(s, 0, "λ", "m") + ", " + axis_range(s, 1, "b", "kg/s") +
+           ". Each cell is corrugated (G(t) never falls, beyond the rule's tolerance), "
+           "flattened (never rises) or marginal, by the rule of docs/model.md §2.4 d" +
+           (undetermined ? "; undetermined where the grid refined by 2 or the other solver "
+                           "gives another label"
+                         : "") +
+           "; phase.csv has each cell's growth ratio G(T)/G(0). Marked: the report's cases. As "
+           "paper Fig. 8.",
+       std::string("Phase diagram, wavelength against damping, ") + diagram.reading, "phase",
+       drawn_by(render::phase_figure, std::move(phase), {1000, 900})});
+}
+
+// The continuous companion: log10 G(T)/G(t_1) over the map, the labels' boundaries over it,
+// and the resonance harmonics lambda = n 2 pi v / omega0.
+void trend_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec>& out) {
+  const PhaseMap& s = *diagram.sweep;
+  render::PhaseData trend;
+  trend.x_label = "Damping b [kg s^{-1}]";
+  trend.y_label = "Wavelength \\lambda [m]";
+  trend.y_centres = s.axis_values[0];
+  trend.x_centres = s.axis_values[1];
+  trend.category = label_categories(s);
+  for (const sim::SweepCell& cell : s.result.cells) {
+    trend.shade.push_back(cell.trend_ratio > 0 ? std::log10(cell.trend_ratio)
+                                               : std::numeric_limits<double>::quiet_NaN());
+  }
+  trend.shade_label = "log_{10} G(T)/G(t_1)";
+  // Growth over the run is a few per cent, flattening up to a factor 100: a scale for the
+  // growth, with the flattened cells at its blue end.
+  trend.shade_limit = kTrendShadeLimit;
+  const double resonance = sim::resonance_wavelength_m(d.settings.vehicle);
+  for (int n = 1; n <= 3; ++n) {
+    trend.lines.push_back({n * resonance, "n = " + std::to_string(n)});
+  }
+  out.push_back(
+      {diagram.trend_number, diagram.trend_id, diagram.trend_file,
+       std::string("The phase diagram with c's argument read as the ") + diagram.reading +
+           ", as a continuous quantity: log10 of G(T)/G(t_1), the change the phase rule "
+           "looks at (blue: the road flattened, red: it grew, white: no change; the colours "
+           "saturate beyond ±" + fmt("%g", kTrendShadeLimit) + ", a factor " +
+           fmt("%.3g", std::pow(10.0, kTrendShadeLimit)) + "), the labels' boundaries drawn over it. Dashed: the resonance harmonics λ = n·2πv/ω0 (n = 1, 2, "
+           "3; 2πv/ω0 = " +
+           fmt("%.3g", resonance) + " m), where the road's n-th harmonic meets the resonance.",
+       std::string("Growth G(T)/G(t_1) over the phase diagram, ") + diagram.reading, "trend",
+       drawn_by(render::phase_figure, std::move(trend), {1000, 900})});
+}
+
 void phase_figures(const Facts& d, std::vector<FigureSpec>& out) {
-  const struct {
-    const PhaseMap* sweep;
-    const char* number;
-    const char* id;
-    const char* file;
-    const char* reading;
-  } diagrams[] = {{&d.sweep_height, "8a", "fig8a", "figures/fig08a_phase_height.png",
-                   "height H (the appendix's μ(H_j, P))"},
-                  {&d.sweep_settlement, "8b", "fig8b", "figures/fig08b_phase_settlement.png",
-                   "settlement H − H0 (the main text's c(δH, P))"}};
-  for (const auto& diagram : diagrams) {
-    const PhaseMap& s = *diagram.sweep;
-    if (!sweep_is_lambda_b(s)) continue;
-    render::PhaseData phase;
-    phase.category_labels = {"corrugated", "flattened", "marginal"};  // phase_index's order
-    phase.x_label = "Damping b [kg s^{-1}]";
-    phase.y_label = "Wavelength \\lambda [m]";
-    phase.y_centres = s.axis_values[0];
-    phase.x_centres = s.axis_values[1];
-    for (const sim::SweepCell& cell : s.result.cells) {
-      phase.category.push_back(phase_index(cell.phase));
-    }
-    for (const CaseRun& run : d.cases) {
-      phase.marks.push_back({run.c.damping_kg_s, run.c.wavelength_m, run.name});
-    }
-    out.push_back(
-        {diagram.number, diagram.id, diagram.file,
-         std::string("Phase diagram in the λ–b plane with c's argument read as the ") +
-             diagram.reading + ": " + std::to_string(s.axis_values[0].size()) + " × " +
-             std::to_string(s.axis_values[1].size()) + " runs of " +
-             fmt("%g", d.settings.solver.duration_s) + " s (" +
-             sim::to_string(d.settings.sweep_method) + "), " + axis_range(s, 0, "λ", "m") + ", " +
-             axis_range(s, 1, "b", "kg/s") +
-             ". Each cell is corrugated (G(t) never decreases), flattened (never increases) or "
-             "marginal, by the rule of docs/model.md §2.4 d; phase.csv has each cell's growth "
-             "ratio G(T)/G(0). Marked: the report's cases. As paper Fig. 8.",
-         std::string("Phase diagram, wavelength against damping, ") + diagram.reading, "phase",
-         drawn_by(render::phase_figure, std::move(phase), {1000, 900})});
+  const Diagram diagrams[] = {
+      {&d.sweep_height, "8a", "fig8a", "figures/fig08a_phase_height.png", "8c", "fig8c",
+       "figures/fig08c_trend_height.png", "height H (the appendix's μ(H_j, P))"},
+      {&d.sweep_settlement, "8b", "fig8b", "figures/fig08b_phase_settlement.png", "8d", "fig8d",
+       "figures/fig08d_trend_settlement.png", "settlement H − H0 (the main text's c(δH, P))"}};
+  for (const Diagram& diagram : diagrams) {
+    if (sweep_is_lambda_b(*diagram.sweep)) phase_figure(d, diagram, out);
+  }
+  for (const Diagram& diagram : diagrams) {
+    if (sweep_is_lambda_b(*diagram.sweep)) trend_figure(d, diagram, out);
   }
 }
 

@@ -167,6 +167,78 @@ void readings_finding(const Facts& d, const std::vector<FigureSpec>& figures,
   out.push_back({"Two readings of c's argument", text});
 }
 
+// "λ = 2 m, b = 5·10³ kg/s": where cell `index` of a λ–b map lies.
+std::string cell_place(const PhaseMap& s, std::size_t index) {
+  const std::size_t nb = s.axis_values[1].size();
+  return "λ = " + fmt("%.3g", s.axis_values[0][index / nb]) +
+         " m, b = " + prose_number(s.axis_values[1][index % nb], "%.3g") + " kg/s";
+}
+
+// "3 of 81 cells change label; the largest change of G(T)/G(0) is 2.5 % (at λ = ...)"
+std::string check_sentence(const PhaseMap& s, const MapCheck& check) {
+  if (check.outcome.failed) return check.what + ": could not be run (" + check.outcome.message + ")";
+  const MapCheckSummary m = summarize(check, s.result);
+  if (m.checked == 0) return check.what + ": no cells";
+  return check.what + ": " + std::to_string(m.changed) + " of " + std::to_string(m.checked) +
+         " cells change label, the largest change of G(T)/G(0) is " +
+         fmt("%.2g", 100 * m.largest_change) + " % (" + cell_place(s, m.largest_at) + ")";
+}
+
+// The row of a λ–b map nearest to wavelength `lambda`, with its flattened fraction.
+std::string harmonic_row(const PhaseMap& s, int n, double lambda) {
+  const std::vector<double>& rows = s.axis_values[0];
+  const std::size_t nb = s.axis_values[1].size();
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (std::fabs(rows[i] - lambda) < std::fabs(rows[best] - lambda)) best = i;
+  }
+  std::size_t flattened = 0;
+  for (std::size_t j = 0; j < nb; ++j) flattened += s.labels[best * nb + j] == sim::Phase::kFlattened;
+  return "n = " + std::to_string(n) + " (" + fmt("%.3g", lambda) + " m; row λ = " +
+         fmt("%.3g", rows[best]) + " m): " + std::to_string(flattened) + " of " +
+         std::to_string(nb) + " flattened";
+}
+
+std::string harmonics_sentence(const Facts& d, const PhaseMap& s, const std::string& figure) {
+  const double resonance = sim::resonance_wavelength_m(d.settings.vehicle);
+  const std::vector<double>& rows = s.axis_values[0];
+  std::vector<std::string> parts;
+  for (int n = 1; n <= 3; ++n) {
+    const double lambda = n * resonance;
+    if (lambda >= rows.front() && lambda <= rows.back()) parts.push_back(harmonic_row(s, n, lambda));
+  }
+  if (parts.empty()) return "";
+  const std::size_t all = std::count(s.labels.begin(), s.labels.end(), sim::Phase::kFlattened);
+  return " At the resonance harmonics λ = n·2πv/ω0, where the road's n-th harmonic meets the "
+         "resonance" + (figure == "?" ? std::string() : " (Fig. " + figure + ")") + ": " +
+         joined(parts, ", ") + "; over the whole map " + std::to_string(all) + " of " +
+         std::to_string(s.labels.size()) + ".";
+}
+
+void phase_map_finding(const Facts& d, const std::vector<FigureSpec>& figures,
+                       std::vector<Finding>& out) {
+  std::string text = "The phase diagrams' runs use " + grid_description(d.settings) +
+                     " (docs/model.md §2.4 f); their labels were checked on subgrids of the map.";
+  for (const PhaseMap* s : {&d.sweep_height, &d.sweep_settlement}) {
+    if (s->axis_values.size() != 2 || s->labels.size() != s->result.cells.size()) continue;
+    const bool height = s == &d.sweep_height;
+    text += std::string(" ") + (height ? "Height" : "Settlement") + " reading: " +
+            check_sentence(*s, s->refined) + "; " + check_sentence(*s, s->solvers) + ".";
+    const long long paper = paper_grid_changes(*s);
+    if (paper >= 0) {
+      text += " On the paper's grid (" + std::to_string(d.settings.solver.cells) +
+              " cells per wavelength) " + std::to_string(paper) + " of " +
+              std::to_string(s->result.cells.size()) + " labels differ from these.";
+    } else if (s->paper_grid_outcome.failed) {
+      text += " The paper's grid could not be run (" + s->paper_grid_outcome.message + ").";
+    }
+    text += " With the checks applied (a label the finer grid or the other solver does not "
+            "confirm is undetermined): " + phase_counts(*s) + ".";
+    if (height) text += harmonics_sentence(d, *s, figure_number(figures, "trend_height"));
+  }
+  out.push_back({"The phase map, checked", text});
+}
+
 void heun_finding(const Facts& d, std::vector<Finding>& out) {
   const sim::Method configured = d.settings.solver.method;
   const std::string ours = configured == sim::Method::kMacCormack
@@ -376,6 +448,7 @@ std::vector<Finding> report_findings(const Facts& d) {
   failures_finding(d, out);
   cases_finding(d, out);
   readings_finding(d, figures, out);
+  phase_map_finding(d, figures, out);
   heun_finding(d, out);
   fast_solver_finding(d, out);
   linear_finding(d, figures, out);

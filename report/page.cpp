@@ -174,6 +174,7 @@ void set_header(const Facts& d, const FigureWriter& figures, data& view) {
   view.set("figures_consolidation", figures.group("consolidation"));
   view.set("figures_road", figures.group("road"));
   view.set("figures_phase", figures.group("phase"));
+  view.set("figures_trend", figures.group("trend"));
   view.set("figures_profiles", figures.group("profiles"));
   view.set("figures_checks", figures.group("checks"));
 }
@@ -354,6 +355,45 @@ void set_run_tables(const Facts& d, data& view) {
   view.set("linear_rows", linear_rows);
 }
 
+void set_map_checks(const Facts& d, data& view) {
+  data rows{data::type::list};
+  for (const PhaseMap* s : {&d.sweep_height, &d.sweep_settlement}) {
+    if (s->axis_values.size() != 2) continue;
+    const char* reading = s == &d.sweep_height ? "height" : "settlement";
+    for (const MapCheck* check : {&s->refined, &s->solvers}) {
+      data row;
+      row.set("reading", reading);
+      row.set("check", check->what);
+      const MapCheckSummary m = summarize(*check, s->result);
+      const bool ran = !check->outcome.failed && m.checked > 0;
+      row.set("cells", check->outcome.failed ? "failed: " + check->outcome.message
+                                             : std::to_string(m.checked));
+      row.set("changed", ran ? std::to_string(m.changed) : "—");
+      row.set("largest", ran ? fmt("%.2g", 100 * m.largest_change) + " %" : "—");
+      const std::size_t nb = s->axis_values[1].size();
+      row.set("where", ran ? "λ = " + fmt("%.3g", s->axis_values[0][m.largest_at / nb]) +
+                                 " m, b = " + prose_number(s->axis_values[1][m.largest_at % nb], "%.3g") +
+                                 " kg/s"
+                           : "—");
+      rows << row;
+    }
+    data row;
+    row.set("reading", reading);
+    row.set("check", "the paper's grid (" + std::to_string(d.settings.solver.cells) +
+                         " cells per wavelength), whole map");
+    const long long paper = paper_grid_changes(*s);
+    row.set("cells", paper >= 0 ? std::to_string(s->result.cells.size())
+                                : s->paper_grid_outcome.failed ? "failed: " + s->paper_grid_outcome.message
+                                                               : "not run (the map uses it)");
+    row.set("changed", paper >= 0 ? std::to_string(paper) : "—");
+    row.set("largest", "—");
+    row.set("where", "—");
+    rows << row;
+  }
+  view.set("map_grid", grid_description(d.settings));
+  view.set("map_check_rows", rows);
+}
+
 void set_provenance(const Facts& d, data& view) {
   const Provenance& p = d.provenance;
   view.set(
@@ -381,6 +421,7 @@ std::string index_html(const Facts& d, const FigureWriter& figures) {
   set_vehicle_table(d, view);
   set_statistics(d, view);
   set_run_tables(d, view);
+  set_map_checks(d, view);
   set_provenance(d, view);
   kainjow::mustache::mustache page{std::string(templates::index_html)};
   if (!page.is_valid()) throw std::logic_error("report template: " + page.error_message());

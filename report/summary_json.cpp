@@ -20,6 +20,59 @@ json versions_json(const Provenance& p) {
           {"freetype", p.freetype_version},   {"gl_backend", p.gl_backend}};
 }
 
+// A map cell's axis values by name.
+json cell_place(const PhaseMap& s, std::size_t index) {
+  json place = json::object();
+  std::size_t rest = index;
+  for (std::size_t a = s.axis_values.size(); a-- > 0;) {
+    place[s.parameters[a]] = s.axis_values[a][rest % s.axis_values[a].size()];
+    rest /= s.axis_values[a].size();
+  }
+  return place;
+}
+
+json check_json(const PhaseMap& s, const MapCheck& check) {
+  json out = {{"what", check.what}, {"status", check.outcome.status()}};
+  if (check.outcome.failed) {
+    out["message"] = check.outcome.message;
+    return out;
+  }
+  const MapCheckSummary m = summarize(check, s.result);
+  out["checked"] = m.checked;
+  out["changed"] = m.changed;
+  out["largest_growth_ratio_change"] = m.largest_change;
+  out["largest_at"] = m.checked ? cell_place(s, m.largest_at) : json(nullptr);
+  json cells = json::array();
+  for (std::size_t i = 0; i < check.runs.size(); ++i) {
+    const sim::SweepCell& map_cell = s.result.cells[check.cells[i]];
+    cells.push_back({{"at", cell_place(s, check.cells[i])},
+                     {"phase", sim::to_string(map_cell.phase)},
+                     {"growth_ratio", map_cell.growth_ratio},
+                     {"check_phase", sim::to_string(check.runs[i].phase)},
+                     {"check_growth_ratio", check.runs[i].growth_ratio}});
+  }
+  out["cells"] = cells;
+  return out;
+}
+
+json map_checks_json(const Settings& settings, const PhaseMap& s) {
+  json out = {{"grid", sim::to_string(s.grid)},
+              {"cells_per_wavelength", settings.solver.cells},
+              {"resonance_cells", settings.solver.resonance_cells},
+              {"labels", phase_counts(s)},
+              {"refined", check_json(s, s.refined)},
+              {"solvers", check_json(s, s.solvers)}};
+  const long long paper = paper_grid_changes(s);
+  out["paper_grid_changes"] = paper >= 0 ? json(paper) : json(nullptr);
+  if (s.paper_grid_outcome.failed) out["paper_grid_message"] = s.paper_grid_outcome.message;
+  json undetermined = json::array();
+  for (std::size_t i = 0; i < s.labels.size(); ++i) {
+    if (s.labels[i] == sim::Phase::kUndetermined) undetermined.push_back(cell_place(s, i));
+  }
+  out["undetermined"] = undetermined;
+  return out;
+}
+
 json figures_json(const std::vector<DrawnFigure>& figures) {
   json out = json::array();
   for (const DrawnFigure& e : figures) {
@@ -134,6 +187,8 @@ std::string summary_json(const Facts& d, const std::vector<DrawnFigure>& figures
   phases["height"] = phase_counts(d.sweep_height);
   phases["settlement"] = phase_counts(d.sweep_settlement);
   summary["phase_diagrams"] = phases;
+  summary["phase_map_checks"] = {{"height", map_checks_json(d.settings, d.sweep_height)},
+                                 {"settlement", map_checks_json(d.settings, d.sweep_settlement)}};
   summary["softness_readings"] = readings_json(d);
   summary["heun_central"] = {{"status", d.heun.outcome.status()},
                              {"blew_up", d.heun.blew_up},

@@ -1,0 +1,20 @@
+// The report's checks of its phase maps (docs/model.md §2.4 d): some cells run again on the
+// grid refined by 2 and with the other solver, the whole map on the paper's grid, and each
+// cell's label with the checks applied.
+#pragma once
+
+#include <string>
+
+#include "app/config.h"
+#include "app/sweep_command.h"
+#include "report/facts.h"
+
+namespace washboard::app {
+
+// Fills map.refined, map.solvers, map.paper_grid and map.labels; `config` is the map's own
+// (its reading). A check that cannot run (over the budget, a blow-up) is recorded as failed
+// in its MapCheck, not thrown; core::Interrupted is.
+void check_phase_map(report::PhaseMap& map, const Config& config,
+                     const SweepRunOptions& options, const std::string& out_dir);
+
+}  // namespace washboard::app
