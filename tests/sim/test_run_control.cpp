@@ -50,7 +50,8 @@ TEST_CASE("run control: an explicit run beyond its budget is refused before its 
   const auto method = GENERATE(ws::Method::kMacCormack, ws::Method::kHeunCentral);
   ws::SolverOptions options;
   options.method = method;
-  options.duration_s = 3600;  // 4.6e6 steps
+  options.grid = ws::Grid::kPerWavelength;  // 64 cells: the steps below are counted on it
+  options.duration_s = 3600;                // 4.6e6 steps
   ws::RunControl control;
   control.max_steps = 1e6;
   try {
@@ -70,6 +71,7 @@ TEST_CASE("run control: an explicit run beyond its budget is refused before its 
 TEST_CASE("run control: a quasi-static run stops when its budget is used up", "[sim][control]") {
   ws::SolverOptions options;
   options.method = ws::Method::kQuasiStatic;
+  options.grid = ws::Grid::kPerWavelength;  // 64 cells: the budgets below are counted on it
   const ws::CaseResult free = run(options, {});
   ws::RunControl control;
   // Half the attempts the run needs (six evaluations of 64 cells each).
@@ -130,6 +132,9 @@ TEST_CASE("quasi-static: a stiff law is handed to the implicit integrator and co
           "[sim][control][stiff][slow]") {
   ws::SolverOptions options;
   options.method = ws::Method::kQuasiStatic;
+  // The implicit integrator takes grids of up to 64 cells (sim/quasi_static.cpp); the default
+  // grid rule gives lambda = 1 m 104.
+  options.grid = ws::Grid::kPerWavelength;
   const ws::Case c{"fig10", 1.0, 1e5, {}};
   const ws::CaseResult loose = ws::run_case({}, {}, kStiffLaw, options, c, {});
   options.rtol = 1e-8;

@@ -111,6 +111,7 @@ TEST_CASE("maccormack converges at second order", "[sim][convergence]") {
   s.c = {"convergence", 1.0, 5e4, {10.0}};
   s.options.duration_s = 10.0;
   s.options.outputs = 10;
+  s.options.grid = ws::Grid::kPerWavelength;  // the ladder's cells exactly
   auto run = [&](int cells) {
     s.options.cells = cells;
     return s.run();
@@ -210,22 +211,26 @@ TEST_CASE("outputs: times, snapshots, JSON", "[sim][outputs]") {
   s.options.duration_s = 20;
   s.options.outputs = 4;
   s.c = {"out", 1.0, 2e4, {0.0, 7.25, 20.0}};
+  // The default grid rule: 64 x 1 m / 0.628 m = 101.9, rounded up to 104 cells.
+  const std::size_t n = 104;
   const ws::CaseResult r = s.run();
   REQUIRE(r.t_s.size() == 5);
   CHECK(r.t_s.front() == 0.0);
   CHECK(r.t_s.back() == 20.0);
-  CHECK(r.amplitude_m[0] == Approx(0.02).epsilon(1e-3));  // 2 h0, sampled on 64 cells
+  CHECK(r.amplitude_m[0] == Approx(0.02).epsilon(1e-3));  // 2 h0, sampled on the grid
+  CHECK(r.trend_ratio == r.amplitude_m.back() / r.amplitude_m[1]);
+  CHECK(r.growth_ratio == r.amplitude_m.back() / r.amplitude_m[0]);
   REQUIRE(r.snapshots.size() == 3);
   CHECK(r.snapshots[1].t_s == 7.25);
-  CHECK(r.snapshots[0].x_m.size() == 64);
-  CHECK(r.snapshots[0].x_m[32] == Approx(0.5));
+  CHECK(r.snapshots[0].x_m.size() == n);
+  CHECK(r.snapshots[0].x_m[n / 2] == Approx(0.5));
   if (method == ws::Method::kMacCormack) {
     CHECK(r.snapshots[0].H_m == r.snapshots[0].Z_m);  // the vehicle starts on the road
   }
   const auto [lo, hi] = std::minmax_element(r.snapshots[2].H_m.begin(), r.snapshots[2].H_m.end());
   CHECK(*hi - *lo == Approx(r.amplitude_m.back()));  // the last snapshot is the last sample
   CHECK(r.stats.steps > 0);
-  CHECK(r.stats.cell_updates == 64 * r.stats.steps);
+  CHECK(r.stats.cell_updates == static_cast<long long>(n) * r.stats.steps);
 
   const nlohmann::json j = ws::case_to_json(s.vehicle, s.road, s.law, s.options, s.c, r);
   for (const char* key : {"case", "solver", "parameters", "t_s", "amplitude_m", "mean_height_m",
@@ -234,12 +239,40 @@ TEST_CASE("outputs: times, snapshots, JSON", "[sim][outputs]") {
   }
   CHECK(j["solver"] == ws::to_string(method));
   CHECK(j["parameters"]["wavelength_m"] == 1.0);
-  CHECK(j["snapshots"][1]["H_m"].size() == 64);
+  // The rule and its two counts as configured, and the cells the run used.
+  CHECK(j["parameters"]["grid"] == "resonance");
+  CHECK(j["parameters"]["cells_per_wavelength"] == 64);
+  CHECK(j["parameters"]["resonance_cells"] == 64);
+  CHECK(j["parameters"]["cells"] == n);
+  CHECK(j["snapshots"][1]["H_m"].size() == n);
   CHECK(j["stats"]["cell_updates"] == r.stats.cell_updates);
 
   ws::CaseResult bad = r;
   bad.amplitude_m[2] = std::nan("");
   CHECK_THROWS_AS(ws::case_to_json(s.vehicle, s.road, s.law, s.options, s.c, bad), ws::SolverError);
+}
+
+TEST_CASE("outputs: the paper's grid is 64 cells per wavelength at every wavelength",
+          "[sim][outputs]") {
+  Setup s;
+  s.options.method = ws::Method::kQuasiStatic;
+  s.options.grid = ws::Grid::kPerWavelength;
+  s.options.duration_s = 20;
+  s.options.outputs = 4;
+  s.c = {"out", 2.0, 2e4, {20.0}};
+  const ws::CaseResult r = s.run();
+  CHECK(r.snapshots[0].x_m.size() == 64);
+  CHECK(r.amplitude_m[0] == Approx(0.02).epsilon(1e-3));
+  const nlohmann::json j = ws::case_to_json(s.vehicle, s.road, s.law, s.options, s.c, r);
+  CHECK(j["parameters"]["grid"] == "per-wavelength");
+  CHECK(j["parameters"]["cells_per_wavelength"] == 64);
+  CHECK(j["parameters"]["cells"] == 64);
+
+  s.options.grid = ws::Grid::kResonance;  // 64 x 2 m / 0.628 m = 203.7: 208
+  const ws::CaseResult resolved = s.run();
+  CHECK(resolved.snapshots[0].x_m.size() == 208);
+  CHECK(ws::case_to_json(s.vehicle, s.road, s.law, s.options, s.c,
+                         resolved)["parameters"]["cells"] == 208);
 }
 
 TEST_CASE("a snapshot time outside the run is refused", "[sim][outputs]") {

@@ -54,6 +54,7 @@ TEST_CASE("sweep: a small sweep's cells equal single runs of the same cases", "[
     const CaseResult single = run_case(v, r, in.law, in.solver, c);
     CHECK(result.cells[i].phase == single.phase);
     CHECK(result.cells[i].growth_ratio == single.growth_ratio);  // bit for bit
+    CHECK(result.cells[i].trend_ratio == single.trend_ratio);
     CHECK(result.cells[i].final_amplitude_m == single.final_amplitude_m);
     CHECK(result.cells[i].steps == single.stats.steps);
   }
@@ -88,11 +89,21 @@ TEST_CASE("sweep: results do not depend on jobs, and the cache returns them exac
     CHECK(a.cells[i].growth_ratio == b.cells[i].growth_ratio);
     CHECK(a.cells[i].growth_ratio == c.cells[i].growth_ratio);
     CHECK(a.cells[i].half_amplitude_time_s == c.cells[i].half_amplitude_time_s);
+    CHECK(a.cells[i].trend_ratio == c.cells[i].trend_ratio);
     CHECK(a.cells[i].phase == c.cells[i].phase);
   }
   // A different salt (program version) or solver setting is a different cell.
   two.cache_salt = "other";
   CHECK(run_sweep(in, two).computed == 6);
+  // The grid rule and its counts are solver settings too (at lambda = 0.5 m both rules give
+  // 64 cells, and the key still tells them apart).
+  SweepInputs other = in;
+  other.solver.grid = Grid::kPerWavelength;
+  CHECK(run_sweep(other, two).computed == 6);
+  other = in;
+  other.solver.resonance_cells = 128;
+  CHECK(run_sweep(other, two).computed == 6);
+  CHECK(run_sweep(in, two).cached == 6);
 }
 
 TEST_CASE("sweep: a damaged cache entry is recomputed, not trusted", "[sweep]") {
