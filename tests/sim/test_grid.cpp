@@ -108,7 +108,7 @@ TEST_CASE("the grid rule converges at the map's corners", "[sim][grid][convergen
   // 2 m (208 -> 408 cells) 0.76728 -> 0.76514 (2.8e-3, b = 5e3), 0.0056721 -> 0.0056721
   // (b = 2e5). The settlement reading: within 1e-5 but at lambda = 0.4 m, b = 2e5, where
   // the rule's 64 cells (the road's own count: it is shorter than the resonance wavelength)
-  // give 0.58516 and 128 give 0.59122 (1.03e-2); 256..2048 cells give 0.5912..0.5921.
+  // give 0.58516 and 128 give 0.59122 (1.04e-2); 256..2048 cells give 0.5912..0.5921.
   // Convergence at lambda = 2 m, b = 5e3 is not monotone either: 0.7751 / 0.7495 / 0.7624 /
   // 0.7687 / 0.7719 / 0.7719 at 64 / 128 / 256 / 512 / 1024 / 2048 cells per wavelength.
   const auto argument = GENERATE(ws::SoftnessArgument::kHeight, ws::SoftnessArgument::kSettlement);
