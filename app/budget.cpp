@@ -133,10 +133,10 @@ void check_sim_budget(const Config& config, const std::vector<std::string>& case
     }
     const sim::RunEstimate e = sim::estimate_run(config.vehicle, config.solver, c);
     const std::string what = "case \"" + c.name + "\" (" + method_name(config.solver.method) + ")";
-    const double limit = config.solver.method == sim::Method::kMacCormack
-                             ? sim::maccormack_courant_limit(config.vehicle, e.cells,
-                                                             c.wavelength_m, c.damping_kg_s)
-                             : 1.0;
+    const double limit =
+        config.solver.method == sim::Method::kMacCormack
+            ? sim::maccormack_courant_limit(config.vehicle, e.cells, c.wavelength_m, c.damping_kg_s)
+            : 1.0;
     check_courant(what, config.solver, limit, c.damping_kg_s);
     check_run(what, config.solver, e, limits, limit);
   }
@@ -159,8 +159,7 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
   // Cells and steps depend on the wavelength, speed and omega0 only (sim/grid.h, sim/cost.h):
   // the estimate runs over the product of those axes, the others multiply it.
   std::vector<sim::Vehicle> vehicles{config.vehicle};
-  std::vector<double> wavelengths{config.cases.empty() ? 1.0
-                                                       : config.cases.front().wavelength_m};
+  std::vector<double> wavelengths{config.cases.empty() ? 1.0 : config.cases.front().wavelength_m};
   double others = 1;
   double minimum_damping = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
   double maximum_mass = config.vehicle.mass_kg;
@@ -211,9 +210,9 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
   }
   if (solver.method == sim::Method::kMacCormack) {
     corner.mass_kg = maximum_mass;
-    courant_limit = sim::maccormack_courant_limit(
-        corner, sim::grid_cells(corner, solver, corner_wavelength_m), corner_wavelength_m,
-        minimum_damping);
+    courant_limit =
+        sim::maccormack_courant_limit(corner, sim::grid_cells(corner, solver, corner_wavelength_m),
+                                      corner_wavelength_m, minimum_damping);
     check_courant(what + " at its least damped, coarsest point", solver, courant_limit,
                   minimum_damping);
   }

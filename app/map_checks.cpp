@@ -10,30 +10,10 @@ namespace washboard::app {
 
 namespace {
 
-// Every k-th index of 0..n-1 and the last: the refinement check's subgrid.
-std::vector<std::size_t> every(std::size_t n, int k) {
-  std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < n; i += static_cast<std::size_t>(k)) out.push_back(i);
-  if (n > 0 && out.back() != n - 1) out.push_back(n - 1);
-  return out;
-}
-
-// p indices centred in 0..n-1 (the middle of p equal parts): away from the map's edges,
-// where its corners are the least interesting cells.
-std::vector<std::size_t> centred(std::size_t n, int p) {
-  std::vector<std::size_t> out;
-  const std::size_t count = std::min<std::size_t>(n, static_cast<std::size_t>(p));
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t index = (2 * i + 1) * n / (2 * count);
-    if (out.empty() || out.back() != index) out.push_back(index);
-  }
-  return out;
-}
-
 // Runs the map's cells at `picked` (per axis) with `check`'s solver options and method.
 void run_check(report::MapCheck& out, const report::PhaseMap& map, Config check,
-               const std::vector<std::vector<std::size_t>>& picked,
-               const SweepRunOptions& options, const std::string& out_dir) {
+               const std::vector<std::vector<std::size_t>>& picked, const SweepRunOptions& options,
+               const std::string& out_dir) {
   for (std::size_t a = 0; a < check.sweep.axes.size(); ++a) {
     check.sweep.axes[a].values.clear();
     for (std::size_t i : picked[a]) check.sweep.axes[a].values.push_back(map.axis_values[a][i]);
@@ -62,14 +42,32 @@ void run_check(report::MapCheck& out, const report::PhaseMap& map, Config check,
 
 }  // namespace
 
-void check_phase_map(report::PhaseMap& map, const Config& config,
-                     const SweepRunOptions& options, const std::string& out_dir) {
+std::vector<std::size_t> every_nth_index(std::size_t n, int k) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < n; i += static_cast<std::size_t>(k)) out.push_back(i);
+  if (n > 0 && out.back() != n - 1) out.push_back(n - 1);
+  return out;
+}
+
+// Away from the map's edges, where its corners are the least interesting cells.
+std::vector<std::size_t> centred_indices(std::size_t n, int p) {
+  std::vector<std::size_t> out;
+  const std::size_t count = std::min<std::size_t>(n, static_cast<std::size_t>(p));
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t index = (2 * i + 1) * n / (2 * count);
+    if (out.empty() || out.back() != index) out.push_back(index);
+  }
+  return out;
+}
+
+void check_phase_map(report::PhaseMap& map, const Config& config, const SweepRunOptions& options,
+                     const std::string& out_dir) {
   map.grid = config.solver.grid;
   const std::size_t axes = map.axis_values.size();
   std::vector<std::vector<std::size_t>> fine(axes), other(axes);
   for (std::size_t a = 0; a < axes; ++a) {
-    fine[a] = every(map.axis_values[a].size(), config.sweep.refine_every);
-    other[a] = centred(map.axis_values[a].size(), config.sweep.solver_check_points);
+    fine[a] = every_nth_index(map.axis_values[a].size(), config.sweep.refine_every);
+    other[a] = centred_indices(map.axis_values[a].size(), config.sweep.solver_check_points);
   }
 
   Config refined = config;

@@ -300,8 +300,12 @@ void stage_sweeps(Facts& data, const Config& config, const ReportOptions& option
   settlement.road.softness_argument = sim::SoftnessArgument::kSettlement;
   data.sweep_height = phase_map(height, compute_sweep(height, sweep, options.out_dir));
   data.sweep_settlement = phase_map(settlement, compute_sweep(settlement, sweep, options.out_dir));
-  check_phase_map(data.sweep_height, height, sweep, options.out_dir);
-  check_phase_map(data.sweep_settlement, settlement, sweep, options.out_dir);
+  // The two maps' checks side by side: a check of a few MacCormack cells keeps only as many
+  // cores busy as it has cells.
+  std::vector<std::function<void()>> checks = {
+      [&] { check_phase_map(data.sweep_height, height, sweep, options.out_dir); },
+      [&] { check_phase_map(data.sweep_settlement, settlement, sweep, options.out_dir); }};
+  core::run_parallel(checks, 2);
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
                            const std::string& out_dir);
 
 // phase.csv: wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m,
-// half_amplitude_time_s, then one column per other swept parameter.
+// half_amplitude_time_s,trend_ratio, then one column per other swept parameter.
 std::string phase_csv(const Config& config, const SweepOutcome& sweep);
 // phase.json: axes, cells, timings.
 std::string phase_json(const Config& config, const SweepOutcome& sweep);

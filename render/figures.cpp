@@ -142,8 +142,8 @@ Figure phase_figure(const PhaseData& d, const FigureSize& size) {
   for (size_t k = 0; k < nx * ny; ++k) {
     const int c = d.category[k];
     if (shaded)
-      colours[k] = colormap(Colormap::kBlueRed,
-                            0.5 + 0.5 * std::clamp(d.shade[k] / vmax, -1.0, 1.0));
+      colours[k] =
+          colormap(Colormap::kBlueRed, 0.5 + 0.5 * std::clamp(d.shade[k] / vmax, -1.0, 1.0));
     else if (c >= 0)
       colours[k] = cat[std::min(c, 3)];
     if (c < 0) colours[k] = colors::white;

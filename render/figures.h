@@ -77,9 +77,9 @@ struct PhaseLine {
   std::string label;
 };
 struct PhaseData {
-  std::vector<double> x_centres;  // nx
-  std::vector<double> y_centres;  // ny
-  std::vector<int> category;      // ny * nx, row iy * nx + ix; 0..3; < 0 = no data
+  std::vector<double> x_centres;             // nx
+  std::vector<double> y_centres;             // ny
+  std::vector<int> category;                 // ny * nx, row iy * nx + ix; 0..3; < 0 = no data
   std::vector<std::string> category_labels;  // the legend's name of each category, in order
   // Optional continuous value per cell (e.g. log10 growth ratio): a diverging colour scale
   // with a colour bar; categories then show as boundaries between cells.

@@ -79,7 +79,7 @@ struct MapCheck {
 // What a check found: labels that differ, and the largest relative difference of G(T)/G(0).
 struct MapCheckSummary {
   std::size_t checked = 0, changed = 0;
-  double largest_change = 0;  // |G'(T)/G'(0) / (G(T)/G(0)) - 1|
+  double largest_change = 0;   // |G'(T)/G'(0) / (G(T)/G(0)) - 1|
   std::size_t largest_at = 0;  // the map cell where it is
 };
 MapCheckSummary summarize(const MapCheck& check, const sim::SweepResult& map);

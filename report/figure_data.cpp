@@ -159,7 +159,9 @@ bool sweep_is_lambda_b(const PhaseMap& s) {
          s.parameters[1] == "damping_kg_s";
 }
 
-int phase_index(sim::Phase p) { return static_cast<int>(p); }  // corrugated, flattened, ...
+int phase_index(sim::Phase p) {
+  return static_cast<int>(p);
+}  // corrugated, flattened, ...
 
 // "λ = 0.4–2 m" with " (log)" when the axis is log-spaced.
 std::string axis_range(const PhaseMap& s, int axis, const char* symbol, const char* unit) {
@@ -198,8 +200,7 @@ void phase_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec
   phase.y_centres = s.axis_values[0];
   phase.x_centres = s.axis_values[1];
   phase.category = label_categories(s);
-  const bool undetermined =
-      std::count(phase.category.begin(), phase.category.end(), 3) > 0;
+  const bool undetermined = std::count(phase.category.begin(), phase.category.end(), 3) > 0;
   if (undetermined) phase.category_labels.push_back("undetermined");
   for (const CaseRun& run : d.cases) {
     phase.marks.push_back({run.c.damping_kg_s, run.c.wavelength_m, run.name});
@@ -250,8 +251,11 @@ void trend_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec
        std::string("The phase diagram with c's argument read as the ") + diagram.reading +
            ", as a continuous quantity: log10 of G(T)/G(t_1), the change the phase rule "
            "looks at (blue: the road flattened, red: it grew, white: no change; the colours "
-           "saturate beyond ±" + fmt("%g", kTrendShadeLimit) + ", a factor " +
-           fmt("%.3g", std::pow(10.0, kTrendShadeLimit)) + "), the labels' boundaries drawn over it. Dashed: the resonance harmonics λ = n·2πv/ω0 (n = 1, 2, "
+           "saturate beyond ±" +
+           fmt("%g", kTrendShadeLimit) + ", a factor " +
+           fmt("%.3g", std::pow(10.0, kTrendShadeLimit)) +
+           "), the labels' boundaries drawn over it. Dashed: the resonance harmonics λ = n·2πv/ω0 "
+           "(n = 1, 2, "
            "3; 2πv/ω0 = " +
            fmt("%.3g", resonance) + " m), where the road's n-th harmonic meets the resonance.",
        std::string("Growth G(T)/G(t_1) over the phase diagram, ") + diagram.reading, "trend",
@@ -297,9 +301,10 @@ void profile_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_num
          "Case \"" + run.name +
              "\": road surface H(x) (solid) and the vehicle's trajectory Z(x) (dashed) [mm] "
              "over one wavelength λ = " +
-             fmt("%g", run.c.wavelength_m) + " m at the times shown; b = " +
-             fmt("%g", run.c.damping_kg_s) + " kg/s, " + run.law + " softness, " +
-             sim::to_string(run.solver.method) + ", " + std::to_string(sim::grid_cells(d.settings.vehicle, run.solver, run.c.wavelength_m)) +
+             fmt("%g", run.c.wavelength_m) +
+             " m at the times shown; b = " + fmt("%g", run.c.damping_kg_s) + " kg/s, " + run.law +
+             " softness, " + sim::to_string(run.solver.method) + ", " +
+             std::to_string(sim::grid_cells(d.settings.vehicle, run.solver, run.c.wavelength_m)) +
              " cells. Phase: " + sim::to_string(run.result.phase) +
              " (G(T)/G(0) = " + table_number(run.result.growth_ratio) + ")." +
              (run.name == "fig9"    ? " As paper Fig. 9."

@@ -176,7 +176,8 @@ std::string cell_place(const PhaseMap& s, std::size_t index) {
 
 // "3 of 81 cells change label; the largest change of G(T)/G(0) is 2.5 % (at λ = ...)"
 std::string check_sentence(const PhaseMap& s, const MapCheck& check) {
-  if (check.outcome.failed) return check.what + ": could not be run (" + check.outcome.message + ")";
+  if (check.outcome.failed)
+    return check.what + ": could not be run (" + check.outcome.message + ")";
   const MapCheckSummary m = summarize(check, s.result);
   if (m.checked == 0) return check.what + ": no cells";
   return check.what + ": " + std::to_string(m.changed) + " of " + std::to_string(m.checked) +
@@ -193,9 +194,10 @@ std::string harmonic_row(const PhaseMap& s, int n, double lambda) {
     if (std::fabs(rows[i] - lambda) < std::fabs(rows[best] - lambda)) best = i;
   }
   std::size_t flattened = 0;
-  for (std::size_t j = 0; j < nb; ++j) flattened += s.labels[best * nb + j] == sim::Phase::kFlattened;
-  return "n = " + std::to_string(n) + " (" + fmt("%.3g", lambda) + " m; row λ = " +
-         fmt("%.3g", rows[best]) + " m): " + std::to_string(flattened) + " of " +
+  for (std::size_t j = 0; j < nb; ++j)
+    flattened += s.labels[best * nb + j] == sim::Phase::kFlattened;
+  return "n = " + std::to_string(n) + " (" + fmt("%.3g", lambda) +
+         " m; row λ = " + fmt("%.3g", rows[best]) + " m): " + std::to_string(flattened) + " of " +
          std::to_string(nb) + " flattened";
 }
 
@@ -205,14 +207,16 @@ std::string harmonics_sentence(const Facts& d, const PhaseMap& s, const std::str
   std::vector<std::string> parts;
   for (int n = 1; n <= 3; ++n) {
     const double lambda = n * resonance;
-    if (lambda >= rows.front() && lambda <= rows.back()) parts.push_back(harmonic_row(s, n, lambda));
+    if (lambda >= rows.front() && lambda <= rows.back())
+      parts.push_back(harmonic_row(s, n, lambda));
   }
   if (parts.empty()) return "";
   const std::size_t all = std::count(s.labels.begin(), s.labels.end(), sim::Phase::kFlattened);
   return " At the resonance harmonics λ = n·2πv/ω0, where the road's n-th harmonic meets the "
-         "resonance" + (figure == "?" ? std::string() : " (Fig. " + figure + ")") + ": " +
-         joined(parts, ", ") + "; over the whole map " + std::to_string(all) + " of " +
-         std::to_string(s.labels.size()) + ".";
+         "resonance" +
+         (figure == "?" ? std::string() : " (Fig. " + figure + ")") + ": " + joined(parts, ", ") +
+         "; over the whole map " + std::to_string(all) + " of " + std::to_string(s.labels.size()) +
+         ".";
 }
 
 void phase_map_finding(const Facts& d, const std::vector<FigureSpec>& figures,
@@ -222,8 +226,9 @@ void phase_map_finding(const Facts& d, const std::vector<FigureSpec>& figures,
   for (const PhaseMap* s : {&d.sweep_height, &d.sweep_settlement}) {
     if (s->axis_values.size() != 2 || s->labels.size() != s->result.cells.size()) continue;
     const bool height = s == &d.sweep_height;
-    text += std::string(" ") + (height ? "Height" : "Settlement") + " reading: " +
-            check_sentence(*s, s->refined) + "; " + check_sentence(*s, s->solvers) + ".";
+    text += std::string(" ") + (height ? "Height" : "Settlement") +
+            " reading: " + check_sentence(*s, s->refined) + "; " + check_sentence(*s, s->solvers) +
+            ".";
     const long long paper = paper_grid_changes(*s);
     if (paper >= 0) {
       text += " On the paper's grid (" + std::to_string(d.settings.solver.cells) +
@@ -232,8 +237,10 @@ void phase_map_finding(const Facts& d, const std::vector<FigureSpec>& figures,
     } else if (s->paper_grid_outcome.failed) {
       text += " The paper's grid could not be run (" + s->paper_grid_outcome.message + ").";
     }
-    text += " With the checks applied (a label the finer grid or the other solver does not "
-            "confirm is undetermined): " + phase_counts(*s) + ".";
+    text +=
+        " With the checks applied (a label the finer grid or the other solver does not "
+        "confirm is undetermined): " +
+        phase_counts(*s) + ".";
     if (height) text += harmonics_sentence(d, *s, figure_number(figures, "trend_height"));
   }
   out.push_back({"The phase map, checked", text});

@@ -371,10 +371,10 @@ void set_map_checks(const Facts& d, data& view) {
       row.set("changed", ran ? std::to_string(m.changed) : "—");
       row.set("largest", ran ? fmt("%.2g", 100 * m.largest_change) + " %" : "—");
       const std::size_t nb = s->axis_values[1].size();
-      row.set("where", ran ? "λ = " + fmt("%.3g", s->axis_values[0][m.largest_at / nb]) +
-                                 " m, b = " + prose_number(s->axis_values[1][m.largest_at % nb], "%.3g") +
-                                 " kg/s"
-                           : "—");
+      row.set("where",
+              ran ? "λ = " + fmt("%.3g", s->axis_values[0][m.largest_at / nb]) + " m, b = " +
+                        prose_number(s->axis_values[1][m.largest_at % nb], "%.3g") + " kg/s"
+                  : "—");
       rows << row;
     }
     data row;
@@ -382,9 +382,9 @@ void set_map_checks(const Facts& d, data& view) {
     row.set("check", "the paper's grid (" + std::to_string(d.settings.solver.cells) +
                          " cells per wavelength), whole map");
     const long long paper = paper_grid_changes(*s);
-    row.set("cells", paper >= 0 ? std::to_string(s->result.cells.size())
-                                : s->paper_grid_outcome.failed ? "failed: " + s->paper_grid_outcome.message
-                                                               : "not run (the map uses it)");
+    row.set("cells", paper >= 0                     ? std::to_string(s->result.cells.size())
+                     : s->paper_grid_outcome.failed ? "failed: " + s->paper_grid_outcome.message
+                                                    : "not run (the map uses it)");
     row.set("changed", paper >= 0 ? std::to_string(paper) : "—");
     row.set("largest", "—");
     row.set("where", "—");

@@ -57,6 +57,7 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
                          {"Z_m", finite_array(s.Z_m, "snapshot Z_m")}});
   }
   require_finite(result.growth_ratio, "growth_ratio");
+  require_finite(result.trend_ratio, "trend_ratio");
   require_finite(result.stats.wall_s, "wall_s");
   return json{
       {"case", result.case_name},
@@ -67,6 +68,7 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
       {"mean_height_m", finite_array(result.mean_height_m, "mean_height_m")},
       {"phase", to_string(result.phase)},
       {"growth_ratio", result.growth_ratio},
+      {"trend_ratio", result.trend_ratio},
       {"half_amplitude_time_s", result.half_amplitude_time_s},
       {"snapshots", snapshots},
       {"stats",
@@ -93,12 +95,15 @@ CaseResult case_from_json(const nlohmann::json& json) {
   }
   const std::string phase = json.at("phase").get<std::string>();
   known = false;
-  for (Phase p : {Phase::kCorrugated, Phase::kFlattened, Phase::kMarginal}) {
+  for (Phase p : {Phase::kCorrugated, Phase::kFlattened, Phase::kMarginal, Phase::kUndetermined}) {
     if (phase == to_string(p)) r.phase = p, known = true;
   }
   if (!known) throw std::runtime_error("case result: unknown phase \"" + phase + "\"");
   r.growth_ratio = json.at("growth_ratio").get<double>();
   r.final_amplitude_m = r.amplitude_m.back();
+  // Derived, as the solver derives it (sim/solver.cpp).
+  const std::vector<double>& G = r.amplitude_m;
+  r.trend_ratio = G.size() > 1 && G[1] > 0 ? G.back() / G[1] : 0.0;
   r.half_amplitude_time_s = json.value("half_amplitude_time_s", -1.0);
   for (const auto& s : json.at("snapshots")) {
     r.snapshots.push_back({s.at("t_s").get<double>(), s.at("x_m").get<std::vector<double>>(),

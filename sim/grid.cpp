@@ -16,8 +16,7 @@ double resonance_wavelength_m(const Vehicle& vehicle) {
 
 int grid_cells(const Vehicle& vehicle, const SolverOptions& options, double wavelength_m) {
   if (options.grid == Grid::kPerWavelength) return options.cells;
-  const double wanted =
-      options.resonance_cells * wavelength_m / resonance_wavelength_m(vehicle);
+  const double wanted = options.resonance_cells * wavelength_m / resonance_wavelength_m(vehicle);
   // The configuration bounds both counts; the rule cannot overflow an int for the wavelengths
   // and speeds it accepts, but a NaN or a huge ratio must not wrap either.
   const double capped = std::min(std::ceil(wanted / 8.0) * 8.0, 1.0e9);

@@ -135,8 +135,7 @@ sim::SweepResult run_sweep(const sim::SweepInputs& inputs, const sim::SweepOptio
     if (!local.done[i]) continue;
     const sim::SweepCell& c = local.cells[i];
     mine.push_back({i, static_cast<std::int32_t>(c.phase), c.from_cache ? 1 : 0, c.growth_ratio,
-                    c.trend_ratio,
-                    c.final_amplitude_m, c.half_amplitude_time_s, c.wall_s, c.steps,
+                    c.trend_ratio, c.final_amplitude_m, c.half_amplitude_time_s, c.wall_s, c.steps,
                     c.cell_updates});
   }
   int bytes = static_cast<int>(mine.size() * sizeof(PackedCell));

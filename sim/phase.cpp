@@ -35,6 +35,8 @@ Phase classify(const std::vector<double>& G, const PhaseRule& rule) {
   return Phase::kMarginal;
 }
 
-Phase agreed_phase(Phase a, Phase b) { return a == b ? a : Phase::kUndetermined; }
+Phase agreed_phase(Phase a, Phase b) {
+  return a == b ? a : Phase::kUndetermined;
+}
 
 }  // namespace washboard::sim

@@ -19,9 +19,10 @@ const char* to_string(Phase phase);
 
 // The tolerance of the rule, relative to G(t_1). The default is the numerical error measured
 // on the report's phase map (docs/model.md §2.4 d: the median change of G(t)/G(t_1) when the
-// grid is refined by 2 is 2.5e-4 to 9e-4; tolerances from 1e-6 to 1e-2 were tried, and 3e-4
-// flips the fewest labels under refinement): changes of G smaller than it are not resolved,
-// so they count neither as a change of direction nor as a trend.
+// grid is refined by 2 is 2.5e-4 to 9e-4; of the tolerances from 1e-6 to 1e-2 tried, none
+// makes the labels converge, and 3e-4 flips the fewest with the height reading): changes of G
+// smaller than it are not resolved, so they count neither as a change of direction nor as a
+// trend.
 struct PhaseRule {
   double ripple = 3e-4;
 };

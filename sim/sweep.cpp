@@ -24,7 +24,7 @@ std::string exact(double v) {
 }
 
 Phase phase_of(const std::string& name, bool& ok) {
-  for (Phase p : {Phase::kCorrugated, Phase::kFlattened, Phase::kMarginal}) {
+  for (Phase p : {Phase::kCorrugated, Phase::kFlattened, Phase::kMarginal, Phase::kUndetermined}) {
     if (name == to_string(p)) return p;
   }
   ok = false;
@@ -67,8 +67,8 @@ std::string cell_text(const SweepCell& cell) {
   std::ostringstream text;
   text << to_string(cell.phase) << ' ' << exact(cell.growth_ratio) << ' '
        << exact(cell.final_amplitude_m) << ' ' << exact(cell.half_amplitude_time_s) << ' '
-       << exact(cell.trend_ratio) << ' '
-       << cell.steps << ' ' << cell.cell_updates << ' ' << exact(cell.wall_s) << " end\n";
+       << exact(cell.trend_ratio) << ' ' << cell.steps << ' ' << cell.cell_updates << ' '
+       << exact(cell.wall_s) << " end\n";
   return text.str();
 }
 

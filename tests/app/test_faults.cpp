@@ -349,10 +349,12 @@ TEST_CASE("faults: the paper's defaults pass the budget with a wide margin", "[f
     CHECK_NOTHROW(wr::check_sim_budget(c, {}));
     CHECK_NOTHROW(wr::check_sweep_budget(c));
     const auto e = washboard::sim::estimate_run(c.vehicle, c.solver, c.cases.front());
-    // 3600 s x 10 m/s x 64 cells / (0.5 x 1 m), plus one per output and snapshot time.
-    CHECK(e.steps == 4608000 + 60 + 4);
-    CHECK(e.steps * 40 < wr::BudgetLimits{}.max_steps);
-    CHECK(e.cell_updates * 300 < wr::BudgetLimits{}.max_cell_updates);
+    // 3600 s x 10 m/s x 104 cells / (0.5 x 1 m), plus one per output and snapshot time: the
+    // grid rule gives lambda = 1 m 104 cells (64 per resonance wavelength 0.628 m).
+    CHECK(e.cells == 104);
+    CHECK(e.steps == 7488000 + 60 + 4);
+    CHECK(e.steps * 25 < wr::BudgetLimits{}.max_steps);
+    CHECK(e.cell_updates * 125 < wr::BudgetLimits{}.max_cell_updates);
   }
 }
 
@@ -559,6 +561,8 @@ TEST_CASE("faults: a stiff softness law runs or ends in bounded time with one li
                                            "--set",
                                            "solver.cells=" + v.cells,
                                            "--set",
+                                           "solver.grid=\"per-wavelength\"",
+                                           "--set",
                                            "softness.source=\"custom\"",
                                            "--set",
                                            "softness.alpha_per_mm=1.084",
@@ -600,12 +604,15 @@ TEST_CASE("faults: a Courant number above maccormack's stability limit is refuse
     std::vector<std::string> args;
     std::string says;
   };
+  // On the paper's grid, where the limits above were measured.
+  const std::string paper_grid = "solver.grid=\"per-wavelength\"";
   const std::vector<Refused> cases = {
-      {{"sim", "--case", "fig9", "--set", "solver.courant=0.845"},
+      {{"sim", "--case", "fig9", "--set", "solver.courant=0.845", "--set", paper_grid},
        "case \"fig9\" (maccormack): solver.courant = 0.845 is above the scheme's stability "
        "limit 0.842"},
-      {{"sim", "--set", "solver.courant=1"}, "stability limit 0.842"},
-      {{"sweep", "--set", "sweep.method=\"maccormack\"", "--set", "solver.courant=0.7"},
+      {{"sim", "--set", "solver.courant=1", "--set", paper_grid}, "stability limit 0.842"},
+      {{"sweep", "--set", "sweep.method=\"maccormack\"", "--set", "solver.courant=0.7", "--set",
+        paper_grid},
        "the sweep (maccormack) at its least damped, coarsest point: solver.courant = 0.7"},
   };
   for (const Refused& r : cases) {
@@ -620,16 +627,17 @@ TEST_CASE("faults: a Courant number above maccormack's stability limit is refuse
     CHECK_FALSE(fs::exists(dir / "out"));
   }
   // Below the limit the same case runs; the step-count hint offers only a stable raise.
-  CHECK(
-      run({"sim", "--case", "fig9", "--set", "solver.courant=0.84", "--set", "solver.duration_s=60",
-           "--set", "case.fig9.snapshots_s=[0.0]", "--out", (dir / "ok").string()})
-          .status == 0);
-  const Outcome hint =
-      run({"sim", "--set", "solver.duration_s=1e6", "--out", (dir / "out").string()});
+  CHECK(run({"sim", "--case", "fig9", "--set", "solver.courant=0.84", "--set", paper_grid, "--set",
+             "solver.duration_s=60", "--set", "case.fig9.snapshots_s=[0.0]", "--out",
+             (dir / "ok").string()})
+            .status == 0);
+  const Outcome hint = run({"sim", "--set", "solver.duration_s=1e6", "--set", paper_grid, "--out",
+                            (dir / "out").string()});
   CHECK(hint.err.find("raise solver.courant (up to 0.842, its stability limit here)") !=
         std::string::npos);
-  const Outcome at_limit = run({"sim", "--case", "fig9", "--set", "solver.courant=0.84", "--set",
-                                "solver.duration_s=1e6", "--out", (dir / "out").string()});
+  const Outcome at_limit =
+      run({"sim", "--case", "fig9", "--set", "solver.courant=0.84", "--set", paper_grid, "--set",
+           "solver.duration_s=1e6", "--out", (dir / "out").string()});
   CHECK(at_limit.status == 2);
   CHECK(at_limit.err.find("raise solver.courant") == std::string::npos);
 }

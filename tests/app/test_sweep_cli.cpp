@@ -50,7 +50,7 @@ TEST_CASE("sweep cli: extra swept parameters get their own column", "[sweep][cli
   REQUIRE(r.status == 0);
   const std::string csv = slurp(dir / "phase.csv");
   CHECK(csv.rfind("wavelength_m,damping_kg_s,phase,growth_ratio,final_amplitude_m,half_amplitude_"
-                  "time_s,speed_m_s\n",
+                  "time_s,trend_ratio,speed_m_s\n",
                   0) == 0);
   CHECK(count_lines(csv) == 3);
 }

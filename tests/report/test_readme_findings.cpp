@@ -76,7 +76,20 @@ TEST_CASE("readme: the findings quote the default report's numbers", "[report][s
   }
   CHECK(summary["softness_readings"].size() == 4);
 
-  // "blows up after 4.5 s": the time in the check's message, to one decimal.
+  // The phase maps' checks: labels changed on the refined grid, and on the paper's grid.
+  const json& height = summary["phase_map_checks"]["height"];
+  const json& settlement = summary["phase_map_checks"]["settlement"];
+  const auto of = [](const json& check) {
+    return std::to_string(check["changed"].get<long long>()) + " of " +
+           std::to_string(check["checked"].get<long long>());
+  };
+  CHECK(text.find(of(height["refined"]) + " checked labels changes with the height reading and " +
+                  of(settlement["refined"]) + " with the settlement reading") != std::string::npos);
+  CHECK(text.find("would change " + std::to_string(height["paper_grid_changes"].get<long long>()) +
+                  " and " + std::to_string(settlement["paper_grid_changes"].get<long long>()) +
+                  " of the 1024 labels") != std::string::npos);
+
+  // "blows up after 2.5 s": the time in the check's message, to one decimal.
   std::smatch m;
   const std::string heun = summary["heun_central"]["message"];
   REQUIRE(std::regex_search(heun, m, std::regex("at t = ([0-9.]+) s")));
