@@ -18,6 +18,7 @@ namespace {
 ws::CaseResult run(ws::Method method, int cells, double duration_s, double damping_kg_s) {
   ws::SolverOptions o;
   o.method = method;
+  o.grid = ws::Grid::kPerWavelength;  // the counts the benchmarks name
   o.cells = cells;
   o.duration_s = duration_s;
   return ws::run_case({}, {}, {}, o, {"bench", 1.0, damping_kg_s, {}});

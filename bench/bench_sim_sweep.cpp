@@ -38,7 +38,8 @@ std::vector<double> logarithmic(double from, double to, int count) {
   return v;
 }
 
-// The paper's Fig. 8 plane (samples/paper.toml's [sweep]), n x n cells.
+// The paper's Fig. 8 plane (samples/paper.toml's [sweep]), n x n cells, on the default grid
+// rule (64 cells per wavelength and per resonance wavelength: 64 to 208 cells).
 ws::SweepInputs fig8(ws::Method method, int n, double duration_s) {
   ws::SweepInputs in;
   in.solver.method = method;

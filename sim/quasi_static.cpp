@@ -243,7 +243,7 @@ void accept_step(const Model& model, Recorder& recorder, SteadyResponse& respons
   h = a.clipped ? std::max(h, longer) : longer;
 }
 
-// Above this many cells (the default grid) the implicit integrator is not used: on 128 cells
+// Above this many cells (the paper's grid) the implicit integrator is not used: on 128 cells
 // its Newton iteration, crossing the kink of max(0, F) at many crest cells, was measured
 // 50x slower per unit of road time, and its dense LU grows as n^3. A run whose explicit
 // step collapses on a finer grid stops (WorkBudget) instead.
