@@ -131,12 +131,12 @@ void check_sim_budget(const Config& config, const std::vector<std::string>& case
         std::find(case_names.begin(), case_names.end(), c.name) == case_names.end()) {
       continue;
     }
-    const sim::RunEstimate e = sim::estimate_run(config.vehicle, config.solver, c);
+    const sim::RunEstimate e = sim::estimate_run(config.vehicle, config.road, config.solver, c);
     const std::string what = "case \"" + c.name + "\" (" + method_name(config.solver.method) + ")";
-    const double limit =
-        config.solver.method == sim::Method::kMacCormack
-            ? sim::maccormack_courant_limit(config.vehicle, e.cells, c.wavelength_m, c.damping_kg_s)
-            : 1.0;
+    const double limit = config.solver.method == sim::Method::kMacCormack
+                             ? sim::maccormack_courant_limit(config.vehicle, e.cells,
+                                                             e.road_length_m, c.damping_kg_s)
+                             : 1.0;
     check_courant(what, config.solver, limit, c.damping_kg_s);
     check_run(what, config.solver, e, limits, limit);
   }
@@ -156,6 +156,16 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
            "lower the sweep counts");
   }
 
+  for (const sim::SweepAxis& axis : config.sweep.axes) {
+    if (axis.parameter != "wavelength_m") continue;
+    for (double v : axis.values) {
+      if (sim::road_wavelengths(config.road, v) == 0) {
+        throw ConfigError("road.length_m = " + sci(config.road.length_m) +
+                          " m is not a whole number (1 to 10^6) of the swept wavelength " + sci(v) +
+                          " m: the initial sine must close on the loop");
+      }
+    }
+  }
   // Cells and steps depend on the wavelength, speed and omega0 only (sim/grid.h, sim/cost.h):
   // the estimate runs over the product of those axes, the others multiply it.
   std::vector<sim::Vehicle> vehicles{config.vehicle};
@@ -194,13 +204,13 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
     for (double wavelength_m : wavelengths) {
       sim::Case c;
       c.wavelength_m = wavelength_m;
-      const sim::RunEstimate e = sim::estimate_run(v, solver, c);
+      const sim::RunEstimate e = sim::estimate_run(v, config.road, solver, c);
       if (worst.cells == 0 || e.cell_updates > worst.cell_updates ||
           (e.cell_updates == worst.cell_updates && e.cells > worst.cells)) {
         worst = e;
       }
       updates += others * e.cell_updates;
-      const double dx = wavelength_m * v.omega0_rad_s / (v.speed_m_s * e.cells);
+      const double dx = e.road_length_m * v.omega0_rad_s / (v.speed_m_s * e.cells);
       if (dx > coarsest) {
         coarsest = dx;
         corner = v;
@@ -210,9 +220,11 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
   }
   if (solver.method == sim::Method::kMacCormack) {
     corner.mass_kg = maximum_mass;
+    sim::Case c;
+    c.wavelength_m = corner_wavelength_m;
+    const sim::RunEstimate e = sim::estimate_run(corner, config.road, solver, c);
     courant_limit =
-        sim::maccormack_courant_limit(corner, sim::grid_cells(corner, solver, corner_wavelength_m),
-                                      corner_wavelength_m, minimum_damping);
+        sim::maccormack_courant_limit(corner, e.cells, e.road_length_m, minimum_damping);
     check_courant(what + " at its least damped, coarsest point", solver, courant_limit,
                   minimum_damping);
   }

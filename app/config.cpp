@@ -281,7 +281,7 @@ const std::vector<std::string> kTopKeys = {"vehicle", "road",  "softness", "solv
 const std::vector<std::string> kRenderKeys = {"backend"};
 const std::vector<std::string> kVehicleKeys = {"mass_kg", "speed_m_s", "contact_area_m2",
                                                "omega0_rad_s"};
-const std::vector<std::string> kRoadKeys = {"initial_amplitude_m", "softness_argument"};
+const std::vector<std::string> kRoadKeys = {"initial_amplitude_m", "softness_argument", "length_m"};
 const std::vector<std::string> kSoftnessKeys = {"source",  "alpha_per_mm", "beta_per_mm", "gamma_a",
                                                 "gamma_b", "fit_file",     "fit_method"};
 const std::vector<std::string> kSolverKeys = {"method",  "grid",       "cells",   "resonance_cells",
@@ -328,7 +328,24 @@ void read_road(const toml::table& root, Config& c) {
   const std::string arg = r.choice("softness_argument", "height", {"height", "settlement"});
   c.road.softness_argument =
       arg == "height" ? sim::SoftnessArgument::kHeight : sim::SoftnessArgument::kSettlement;
+  if (r.get("length_m")) c.road.length_m = r.positive("length_m", 0);
   r.finish();
+}
+
+// A road longer than one wavelength holds whole wavelengths of every case: the initial sine
+// must close on the loop (the swept wavelengths are checked where a sweep runs: budget.cpp).
+void check_road_length(const toml::table& root, const Config& c) {
+  if (c.road.length_m == 0) return;
+  const toml::node& node = *root.get("road")->as_table()->get("length_m");
+  auto refuse = [&](const std::string& whose, double wavelength_m) {
+    fail(node, "road.length_m = " + format_number(c.road.length_m) +
+                   " m is not a whole number (1 to 10^6) of " + whose + " wavelength " +
+                   format_number(wavelength_m) + " m: the initial sine must close on the loop");
+  };
+  for (const sim::Case& k : c.cases) {
+    if (sim::road_wavelengths(c.road, k.wavelength_m) == 0)
+      refuse("case \"" + k.name + "\"'s", k.wavelength_m);
+  }
 }
 
 void read_softness(const toml::table& root, Config& c) {
@@ -858,6 +875,7 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_solver(root, c);
   read_cases(root, c);
   read_sweep(root, c);
+  check_road_length(root, c);
   read_fit(root, c);
   read_render(root, c);
 

@@ -14,6 +14,7 @@
 
 #include "fit/fit.h"
 #include "fit/synthetic.h"
+#include "sim/grid.h"
 #include "sim/parameters.h"
 #include "sim/sweep_parameters.h"
 

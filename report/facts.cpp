@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "report/number_format.h"
+
 namespace washboard::report {
 
 const fit::MethodResult& paper_method(const Facts& d) {
@@ -56,8 +58,27 @@ std::string grid_description(const Settings& settings) {
   char resonance[32];
   std::snprintf(resonance, sizeof resonance, "%.3g", sim::resonance_wavelength_m(settings.vehicle));
   return "at least " + std::to_string(s.cells) + " cells per wavelength and " +
-         std::to_string(s.resonance_cells) + " per resonance wavelength 2πv/ω0 = " + resonance +
-         " m";
+         std::to_string(s.resonance_cells) + " per resonance wavelength 2πv/ω0 (" + resonance +
+         " m for the configured vehicle)";
+}
+
+std::string cell_description(const PhaseMap& s, std::size_t index) {
+  std::vector<std::string> parts(s.axis_values.size());
+  std::size_t rest = index;
+  for (std::size_t a = s.axis_values.size(); a-- > 0;) {
+    const double v = s.axis_values[a][rest % s.axis_values[a].size()];
+    rest /= s.axis_values[a].size();
+    const std::string& name = s.parameters[a];
+    parts[a] = name == "wavelength_m"   ? "λ = " + formatted("%.3g", v) + " m"
+               : name == "damping_kg_s" ? "b = " + prose_number(v, "%.3g") + " kg/s"
+               : name == "speed_m_s"    ? "v = " + formatted("%.4g", v) + " m/s"
+               : name == "omega0_rad_s" ? "ω0 = " + formatted("%.4g", v) + " rad/s"
+               : name == "mass_kg"      ? "M = " + formatted("%.4g", v) + " kg"
+                                        : name + " = " + formatted("%.4g", v);
+  }
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : ", ") + p;
+  return out;
 }
 
 long long paper_grid_changes(const PhaseMap& s) {

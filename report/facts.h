@@ -145,6 +145,9 @@ std::string phase_counts(const PhaseMap& s);
 // "64 cells per wavelength" or "at least 64 cells per wavelength and 64 per resonance
 // wavelength 2πv/ω0 = 0.628 m", from the settings.
 std::string grid_description(const Settings& s);
+// "λ = 1.43 m, b = 1.3·10⁴ kg/s": where cell `index` (grid order) of a map lies, each axis
+// by its symbol and unit where it has one, else by its parameter's name.
+std::string cell_description(const PhaseMap& s, std::size_t index);
 // The cells whose label differs between the map's grid and the paper's (-1: not run).
 long long paper_grid_changes(const PhaseMap& s);
 

@@ -167,13 +167,6 @@ void readings_finding(const Facts& d, const std::vector<FigureSpec>& figures,
   out.push_back({"Two readings of c's argument", text});
 }
 
-// "λ = 2 m, b = 5·10³ kg/s": where cell `index` of a λ–b map lies.
-std::string cell_place(const PhaseMap& s, std::size_t index) {
-  const std::size_t nb = s.axis_values[1].size();
-  return "λ = " + fmt("%.3g", s.axis_values[0][index / nb]) +
-         " m, b = " + prose_number(s.axis_values[1][index % nb], "%.3g") + " kg/s";
-}
-
 // "3 of 81 cells change label; the largest change of G(T)/G(0) is 2.5 % (at λ = ...)"
 std::string check_sentence(const PhaseMap& s, const MapCheck& check) {
   if (check.outcome.failed)
@@ -182,7 +175,7 @@ std::string check_sentence(const PhaseMap& s, const MapCheck& check) {
   if (m.checked == 0) return check.what + ": no cells";
   return check.what + ": " + std::to_string(m.changed) + " of " + std::to_string(m.checked) +
          " cells change label, the largest change of G(T)/G(0) is " +
-         fmt("%.2g", 100 * m.largest_change) + " % (" + cell_place(s, m.largest_at) + ")";
+         fmt("%.2g", 100 * m.largest_change) + " % (" + cell_description(s, m.largest_at) + ")";
 }
 
 // The row of a λ–b map nearest to wavelength `lambda`, with its flattened fraction.
@@ -224,7 +217,7 @@ void phase_map_finding(const Facts& d, const std::vector<FigureSpec>& figures,
   std::string text = "The phase diagrams' runs use " + grid_description(d.settings) +
                      " (docs/model.md §2.4 f); their labels were checked on subgrids of the map.";
   for (const PhaseMap* s : {&d.sweep_height, &d.sweep_settlement}) {
-    if (s->axis_values.size() != 2 || s->labels.size() != s->result.cells.size()) continue;
+    if (s->labels.size() != s->result.cells.size() || s->result.cells.empty()) continue;
     const bool height = s == &d.sweep_height;
     text += std::string(" ") + (height ? "Height" : "Settlement") +
             " reading: " + check_sentence(*s, s->refined) + "; " + check_sentence(*s, s->solvers) +
@@ -241,7 +234,11 @@ void phase_map_finding(const Facts& d, const std::vector<FigureSpec>& figures,
         " With the checks applied (a label the finer grid or the other solver does not "
         "confirm is undetermined): " +
         phase_counts(*s) + ".";
-    if (height) text += harmonics_sentence(d, *s, figure_number(figures, "trend_height"));
+    const bool lambda_b = s->parameters.size() == 2 && s->parameters[0] == "wavelength_m" &&
+                          s->parameters[1] == "damping_kg_s";
+    if (height && lambda_b) {
+      text += harmonics_sentence(d, *s, figure_number(figures, "trend_height"));
+    }
   }
   out.push_back({"The phase map, checked", text});
 }

@@ -358,7 +358,7 @@ void set_run_tables(const Facts& d, data& view) {
 void set_map_checks(const Facts& d, data& view) {
   data rows{data::type::list};
   for (const PhaseMap* s : {&d.sweep_height, &d.sweep_settlement}) {
-    if (s->axis_values.size() != 2) continue;
+    if (s->result.cells.empty()) continue;
     const char* reading = s == &d.sweep_height ? "height" : "settlement";
     for (const MapCheck* check : {&s->refined, &s->solvers}) {
       data row;
@@ -370,11 +370,7 @@ void set_map_checks(const Facts& d, data& view) {
                                              : std::to_string(m.checked));
       row.set("changed", ran ? std::to_string(m.changed) : "—");
       row.set("largest", ran ? fmt("%.2g", 100 * m.largest_change) + " %" : "—");
-      const std::size_t nb = s->axis_values[1].size();
-      row.set("where",
-              ran ? "λ = " + fmt("%.3g", s->axis_values[0][m.largest_at / nb]) + " m, b = " +
-                        prose_number(s->axis_values[1][m.largest_at % nb], "%.3g") + " kg/s"
-                  : "—");
+      row.set("where", ran ? cell_description(*s, m.largest_at) : "—");
       rows << row;
     }
     data row;

@@ -89,7 +89,8 @@ egl_only_tests() {
   fi
   ctest --test-dir build-egl -L '^render$' --output-on-failure -j "$jobs"
   local reduced=(--config samples/paper.toml --quiet --no-cache
-    --set solver.duration_s=600 --set 'case.fig9.snapshots_s=[0, 300, 600]'
+    --set solver.duration_s=600 --set 'solver.grid="per-wavelength"'
+    --set 'case.fig9.snapshots_s=[0, 300, 600]'
     --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20
     --set 'sweep={method="quasi-static", wavelength_m={from=0.5, to=2.0, count=4}, damping_kg_s={from=1e4, to=1e5, count=3, spacing="log"}}')
   ./build/washboard report --gl-backend osmesa --out build-egl/report-osmesa "${reduced[@]}" >/dev/null

@@ -28,6 +28,7 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
       {"contact_area_m2", vehicle.contact_area_m2},
       {"omega0_rad_s", vehicle.omega0_rad_s},
       {"initial_amplitude_m", road.initial_amplitude_m},
+      {"road_length_m", road_wavelengths(road, c.wavelength_m) * c.wavelength_m},
       {"softness_argument",
        road.softness_argument == SoftnessArgument::kHeight ? "height" : "settlement"},
       {"alpha_per_mm", law.alpha_per_mm},

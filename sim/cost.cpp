@@ -22,16 +22,20 @@ double memory_estimate(const SolverOptions& solver, double n, std::size_t snapsh
 
 }  // namespace
 
-RunEstimate estimate_run(const Vehicle& vehicle, const SolverOptions& solver, const Case& c) {
+RunEstimate estimate_run(const Vehicle& vehicle, const Road& road, const SolverOptions& solver,
+                         const Case& c) {
   RunEstimate e;
-  e.cells = grid_cells(vehicle, solver, c.wavelength_m);
+  e.cells = road_cells(vehicle, road, solver, c.wavelength_m);
+  e.road_length_m = road_wavelengths(road, c.wavelength_m) * c.wavelength_m;
   const double cells = e.cells;
+  // The cell size, and so the step, is the one-wavelength grid's on a road of any length.
+  const double cells_per_wavelength = grid_cells(vehicle, solver, c.wavelength_m);
   e.memory_bytes = memory_estimate(solver, cells, c.snapshots_s.size());
   if (solver.method != Method::kQuasiStatic) {
     e.steps_known = true;
     // w0 cancels: T / dt = (duration w0) / (courant lambda w0 / (v cells)).
     // Steps are shortened to land on each output and snapshot time: at most one extra each.
-    e.steps = std::ceil(solver.duration_s * vehicle.speed_m_s * cells /
+    e.steps = std::ceil(solver.duration_s * vehicle.speed_m_s * cells_per_wavelength /
                         (solver.courant * c.wavelength_m)) +
               solver.outputs + static_cast<double>(c.snapshots_s.size());
     e.cell_updates = e.steps * cells;

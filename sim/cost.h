@@ -16,12 +16,14 @@ namespace washboard::sim {
 
 struct RunEstimate {
   bool steps_known = false;  // false for quasi-static (adaptive)
-  int cells = 0;             // over one wavelength, by the grid rule
+  int cells = 0;             // over the whole road, by the grid rule (sim/grid.h road_cells)
+  double road_length_m = 0;  // the road's length: a whole number of wavelengths
   double steps = 0;
   double cell_updates = 0;
   double memory_bytes = 0;  // peak, results included: an upper bound
 };
 
-RunEstimate estimate_run(const Vehicle& vehicle, const SolverOptions& solver, const Case& c);
+RunEstimate estimate_run(const Vehicle& vehicle, const Road& road, const SolverOptions& solver,
+                         const Case& c);
 
 }  // namespace washboard::sim

@@ -23,4 +23,19 @@ int grid_cells(const Vehicle& vehicle, const SolverOptions& options, double wave
   return std::max(options.cells, std::isfinite(capped) ? static_cast<int>(capped) : options.cells);
 }
 
+int road_wavelengths(const Road& road, double wavelength_m) {
+  if (road.length_m == 0) return 1;
+  const double n = road.length_m / wavelength_m;
+  const double whole = std::round(n);
+  if (!(whole >= 1 && whole <= 1e6 && std::fabs(n - whole) <= 1e-9 * whole)) return 0;
+  return static_cast<int>(whole);
+}
+
+int road_cells(const Vehicle& vehicle, const Road& road, const SolverOptions& options,
+               double wavelength_m) {
+  const double cells = static_cast<double>(road_wavelengths(road, wavelength_m)) *
+                       grid_cells(vehicle, options, wavelength_m);
+  return cells <= 2.0e9 ? static_cast<int>(cells) : 2000000000;
+}
+
 }  // namespace washboard::sim

@@ -21,4 +21,14 @@ double resonance_wavelength_m(const Vehicle& vehicle);
 // 8 (so that G(0) = 2 h0 on the grid, and FFT sizes stay composite).
 int grid_cells(const Vehicle& vehicle, const SolverOptions& options, double wavelength_m);
 
+// How many wavelengths of the case the road holds: 1 for road.length_m = 0, else
+// length / wavelength when that is a whole number (to 1e-9 relative), else 0 (the
+// configuration refuses such a road: its sine would not close on the loop).
+int road_wavelengths(const Road& road, double wavelength_m);
+
+// The cells over the whole road: road_wavelengths x grid_cells, so that the cell size is the
+// one-wavelength run's.
+int road_cells(const Vehicle& vehicle, const Road& road, const SolverOptions& options,
+               double wavelength_m);
+
 }  // namespace washboard::sim

@@ -23,6 +23,9 @@ enum class SoftnessArgument { kHeight, kSettlement };
 
 struct Road {
   double initial_amplitude_m = 0.01;  // h0 in H0(x) = h0 sin(2 pi x / lambda)
+  // The loop's length: a whole number of the case's wavelengths (sim/grid.h road_wavelengths);
+  // 0: one wavelength, as the paper.
+  double length_m = 0;
   SoftnessArgument softness_argument = SoftnessArgument::kHeight;
 };
 

@@ -44,10 +44,10 @@ bool maccormack_stable(double courant, double dx, double gamma, int cells) {
 
 }  // namespace
 
-double maccormack_courant_limit(const Vehicle& vehicle, int cells, double wavelength_m,
+double maccormack_courant_limit(const Vehicle& vehicle, int cells, double length_m,
                                 double damping_kg_s) {
-  // Dimensionless as in sim/detail/model.h: dx = lambda w0 / (v cells), Gamma = b / (2 M w0).
-  const double dx = wavelength_m * vehicle.omega0_rad_s / (vehicle.speed_m_s * cells);
+  // Dimensionless as in sim/detail/model.h: dx = L w0 / (v cells), Gamma = b / (2 M w0).
+  const double dx = length_m * vehicle.omega0_rad_s / (vehicle.speed_m_s * cells);
   const double gamma = damping_kg_s / (2 * vehicle.mass_kg * vehicle.omega0_rad_s);
   if (maccormack_stable(1.0, dx, gamma, cells)) return 1.0;
   double lo = 0, hi = 1;

@@ -142,7 +142,7 @@ std::string cell_key(const Vehicle& vehicle, const Road& road, const SoftnessLaw
   std::ostringstream key;
   key << "v=" << salt << ";M=" << exact(vehicle.mass_kg) << ";v=" << exact(vehicle.speed_m_s)
       << ";S=" << exact(vehicle.contact_area_m2) << ";w0=" << exact(vehicle.omega0_rad_s)
-      << ";h0=" << exact(road.initial_amplitude_m)
+      << ";h0=" << exact(road.initial_amplitude_m) << ";road=" << exact(road.length_m)
       << ";arg=" << (road.softness_argument == SoftnessArgument::kHeight ? "height" : "settlement")
       << ";law=" << exact(law.alpha_per_mm) << "," << exact(law.beta_per_mm) << ","
       << exact(law.gamma_a) << "," << exact(law.gamma_b) << ";method=" << to_string(solver.method)

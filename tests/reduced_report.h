@@ -1,5 +1,8 @@
 // The reduced configuration every report test builds with: small enough for CI (a 4 x 3
-// sweep, 10 minutes of road time, 20 Monte-Carlo re-fits), the paper's cases otherwise.
+// sweep, 10 minutes of road time, 20 Monte-Carlo re-fits, the paper's grid of 64 cells per
+// wavelength: MacCormack's cost grows as the square of the cells, and these tests are of the
+// report, not of the grid; test_map_checks.cpp runs the grid rule), the paper's cases
+// otherwise.
 // The report's golden checksums are of the figures this configuration draws.
 #pragma once
 
@@ -13,7 +16,8 @@ namespace washboard::testing {
 inline std::string reduced_report_args(const std::filesystem::path& cache) {
   return " --config " WASHBOARD_SOURCE_DIR "/samples/paper.toml --quiet --cache-dir " +
          cache.string() +
-         " --set solver.duration_s=600 --set 'case.fig9.snapshots_s=[0, 300, 600]'"
+         " --set solver.duration_s=600 --set 'solver.grid=\"per-wavelength\"'"
+         " --set 'case.fig9.snapshots_s=[0, 300, 600]'"
          " --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20"
          " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=2.0, count=4}, "
          "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'";
@@ -28,6 +32,8 @@ inline std::vector<std::string> small_report_argv(const std::string& config) {
           config,
           "--set",
           "solver.duration_s=300",
+          "--set",
+          "solver.grid=\"per-wavelength\"",
           "--set",
           "case.fig9.snapshots_s=[0, 300]",
           "--set",

@@ -19,9 +19,13 @@ Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& la
   m.time_unit_s = 1.0 / w0;
   m.length_unit_m = vehicle.speed_m_s / w0;
   m.height_unit_m = core::kStandardGravity_m_s2 / (w0 * w0);
-  m.cells = grid_cells(vehicle, options, c.wavelength_m);
+  const int waves = road_wavelengths(road, c.wavelength_m);
+  assert(waves >= 1);  // the configuration refuses a road that is not whole wavelengths
+  const int per_wave = grid_cells(vehicle, options, c.wavelength_m);
+  m.cells = waves * per_wave;
   m.wavelength_m = c.wavelength_m;
-  m.length = c.wavelength_m / m.length_unit_m;
+  m.road_length_m = waves * c.wavelength_m;
+  m.length = m.road_length_m / m.length_unit_m;
   m.dx = m.length / m.cells;
   m.gamma = c.damping_kg_s / (2.0 * vehicle.mass_kg * w0);
 
@@ -44,7 +48,8 @@ Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& la
   m.H0.resize(m.cells);
   m.softness_shift.assign(m.cells, 0.0);
   for (int j = 0; j < m.cells; ++j) {
-    m.H0[j] = h0 * std::sin(2.0 * std::numbers::pi * j / m.cells);
+    // The one-wavelength run's value of this cell, exactly: the road repeats it.
+    m.H0[j] = h0 * std::sin(2.0 * std::numbers::pi * (j % per_wave) / per_wave);
     if (road.softness_argument == SoftnessArgument::kSettlement) m.softness_shift[j] = m.H0[j];
   }
   return m;
@@ -127,7 +132,7 @@ void Recorder::snapshot(int s, const double* H, const double* Z) {
   snap.H_m.resize(n);
   snap.Z_m.resize(n);
   for (int j = 0; j < n; ++j) {
-    snap.x_m[j] = model_.wavelength_m * j / n;
+    snap.x_m[j] = model_.road_length_m * j / n;
     snap.H_m[j] = H[j] * model_.height_unit_m;
     snap.Z_m[j] = Z[j] * model_.height_unit_m;
   }

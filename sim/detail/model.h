@@ -1,7 +1,8 @@
 // The road model in the dimensionless units of appendix A, shared by the three solvers.
 //
 // Units: time 1/w0, horizontal length v/w0, vertical length g/w0^2. One wavelength is the
-// periodic domain [0, L), N cells at x_j = j dx. Not part of the public interface.
+// periodic domain [0, L) is the road: one wavelength, or a whole number of them
+// (Road::length_m); N cells at x_j = j dx. Not part of the public interface.
 #pragma once
 
 #include <bit>
@@ -72,13 +73,14 @@ struct Model {
   // Unit conversions, SI per dimensionless unit.
   double time_unit_s = 0, length_unit_m = 0, height_unit_m = 0;
   int cells = 0;
-  double length = 0;  // L, one wavelength
+  double length = 0;  // L, the road: n wavelengths
   double dx = 0;
   double gamma = 0;  // Gamma = b / (2 M w0)
   Softness softness;
   std::vector<double> H0;              // initial height, N values
   std::vector<double> softness_shift;  // subtracted from H to give c's argument: 0 or H0
   double wavelength_m = 0;
+  double road_length_m = 0;  // n wavelengths
 };
 
 Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,

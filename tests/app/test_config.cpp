@@ -1,3 +1,4 @@
+#include "app/budget.h"
 #include "app/config.h"
 
 #include <catch2/catch.hpp>
@@ -120,6 +121,24 @@ TEST_CASE("config: a key that would be ignored is refused", "[config]") {
             .find("used only with softness.source = "
                   "\"fit\"") != std::string::npos);
   CHECK(error_of("", {"softness.source=custom", "softness.beta_per_mm=3"}).empty());
+}
+
+TEST_CASE("config: road.length_m holds whole wavelengths of every case, and of a sweep's",
+          "[config]") {
+  CHECK(wr::load_config("", {"road.length_m=20.0"}).road.length_m == 20.0);
+  const std::string file = write_config("road.toml", "[road]\nlength_m = 2.5\n");
+  CHECK(error_of(file) == file +
+                              ":2: road.length_m = 2.5 m is not a whole number (1 to 10^6) of case "
+                              "\"fig9\"'s wavelength 1 m: the initial sine must close on the loop");
+  CHECK(error_of("", {"road.length_m=0.5"}).find("is not a whole number") != std::string::npos);
+  CHECK(error_of("", {"road.length_m=0"}).find("must be > 0") != std::string::npos);
+  // The default sweep's wavelengths (0.4 to 2 m in 32 steps) do not divide 20 m: a sweep is
+  // refused where it would run, not a `sim` of the cases.
+  const wr::Config c = wr::load_config("", {"road.length_m=20.0"});
+  CHECK_THROWS_WITH(wr::check_sweep_budget(c),
+                    Catch::Contains("not a whole number (1 to 10^6) of the swept wavelength"));
+  CHECK_NOTHROW(wr::check_sweep_budget(
+      wr::load_config("", {"road.length_m=20.0", "sweep.wavelength_m={values=[0.5, 1.0, 2.0]}"})));
 }
 
 TEST_CASE("config: fit.methods selects the fit methods and is validated", "[config]") {
@@ -296,6 +315,7 @@ std::map<std::string, KeyProbe> key_probes() {
        {{"solver.method=heun-central"},
         [](C c) { return c.solver.method == sim::Method::kHeunCentral; }}},
       {"solver.cells", {{"solver.cells=96"}, [](C c) { return c.solver.cells == 96; }}},
+      {"road.length_m", {{"road.length_m=20.0"}, [](C c) { return c.road.length_m == 20.0; }}},
       {"solver.grid",
        {{"solver.grid=per-wavelength"},
         [](C c) { return c.solver.grid == sim::Grid::kPerWavelength; }}},

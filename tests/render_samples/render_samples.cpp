@@ -101,10 +101,15 @@ std::vector<SampleFigure> sample_figures(const FigureSize& size) {
       for (int i = 0; i < 13; ++i) {
         const double b = d.x_centres[i], lam = d.y_centres[j];
         const double g = std::log10(6e4 * lam / b);  // signed distance from a made-up boundary
-        d.category.push_back(std::abs(g) < 0.06 ? 2 : g > 0 ? 0 : 1);
+        // A fourth category along the band's edge, as the report's undetermined cells.
+        d.category.push_back(std::abs(g) < 0.06 ? 2 : std::abs(g) < 0.1 ? 3 : g > 0 ? 0 : 1);
         if (shaded) d.shade.push_back(g * 2);
       }
-    d.category_labels = {"corrugated", "flattened", "marginal"};
+    d.category_labels = {"corrugated", "flattened", "marginal", "undetermined"};
+    if (shaded) {
+      d.shade_limit = 0.5;  // the values beyond saturate
+      d.lines = {{0.55, "n = 1"}, {0.95, "n = 2"}};
+    }
     d.shade_label = "log_{10} growth ratio";
     d.x_label = "Damping b [kg s^{-1}]";
     d.y_label = "Wavelength \\lambda [m]";

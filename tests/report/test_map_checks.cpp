@@ -59,8 +59,11 @@ TEST_CASE(
     "undetermined",
     "[report][map_checks][e2e]") {
   const fs::path root = fresh_dir("map-checks");
+  // The grid rule, not the reduced configuration's paper grid: the paper's grid is then a
+  // check of its own.
   const auto r = run_washboard("report --out " + (root / "report").string() +
-                               washboard::testing::reduced_report_args(root / "cache"));
+                               washboard::testing::reduced_report_args(root / "cache") +
+                               " --set 'solver.grid=\"resonance\"'");
   INFO(r.err);
   REQUIRE(r.status == 0);
   const json summary = json::parse(slurp(root / "report" / "summary.json"));
