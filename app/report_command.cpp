@@ -180,6 +180,8 @@ void stage_cases(Facts& data, const Config& config, const core::FileCache& cache
   Config readings[2] = {config, config};
   readings[0].road.softness_argument = sim::SoftnessArgument::kHeight;
   readings[1].road.softness_argument = sim::SoftnessArgument::kSettlement;
+  // The paper's loop of one wavelength: its cases are at λ = 1 m, whatever road.length_m holds.
+  readings[0].road.length_m = readings[1].road.length_m = 0;
   // The paper's grid (64 cells per wavelength by default): this is the paper's check.
   sim::SolverOptions quasi = config.solver;
   quasi.method = sim::Method::kQuasiStatic;
@@ -207,6 +209,7 @@ void stage_checks(Facts& data, const Config& config, const core::FileCache& cach
   const std::vector<double> wavenumbers = {0.35, 0.5, 0.65, 0.8, 0.9, 1.1, 1.3, 1.6};
   Config linear_config = config;
   linear_config.road.initial_amplitude_m = Linear::kInitialAmplitude_m;
+  linear_config.road.length_m = 0;  // one wavelength: sigma(k) is the growth of that one mode
   struct Pending {
     LinearCheck row;
     CaseRun mac, quasi;

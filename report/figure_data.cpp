@@ -295,16 +295,20 @@ void profile_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_num
     // The paper's two cases keep the paper's numbers; others follow ours.
     const int number = run.name == "fig9" ? 9 : run.name == "fig10" ? 10 : next_number++;
     const std::string n = std::to_string(number);
+    const int waves = sim::road_wavelengths(d.settings.road, run.c.wavelength_m);
+    const std::string span = waves == 1
+                                 ? "over one wavelength λ = " + fmt("%g", run.c.wavelength_m) + " m"
+                                 : "over the road of " + std::to_string(waves) +
+                                       " wavelengths λ = " + fmt("%g", run.c.wavelength_m) + " m";
     out.push_back(
         {n, "fig" + n,
          "figures/fig" + std::string(number < 10 ? "0" : "") + n + "_profiles_" + run.name + ".png",
          "Case \"" + run.name +
-             "\": road surface H(x) (solid) and the vehicle's trajectory Z(x) (dashed) [mm] "
-             "over one wavelength λ = " +
-             fmt("%g", run.c.wavelength_m) +
-             " m at the times shown; b = " + fmt("%g", run.c.damping_kg_s) + " kg/s, " + run.law +
-             " softness, " + sim::to_string(run.solver.method) + ", " +
-             std::to_string(sim::grid_cells(d.settings.vehicle, run.solver, run.c.wavelength_m)) +
+             "\": road surface H(x) (solid) and the vehicle's trajectory Z(x) (dashed) [mm] " +
+             span + " at the times shown; b = " + fmt("%g", run.c.damping_kg_s) + " kg/s, " +
+             run.law + " softness, " + sim::to_string(run.solver.method) + ", " +
+             std::to_string(sim::road_cells(d.settings.vehicle, d.settings.road, run.solver,
+                                            run.c.wavelength_m)) +
              " cells. Phase: " + sim::to_string(run.result.phase) +
              " (G(T)/G(0) = " + table_number(run.result.growth_ratio) + ")." +
              (run.name == "fig9"    ? " As paper Fig. 9."

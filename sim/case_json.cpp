@@ -40,7 +40,7 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
       {"grid", to_string(options.grid)},
       {"cells_per_wavelength", options.cells},
       {"resonance_cells", options.resonance_cells},
-      {"cells", grid_cells(vehicle, options, c.wavelength_m)},
+      {"cells", road_cells(vehicle, road, options, c.wavelength_m)},
       {"courant", options.courant},
       {"duration_s", options.duration_s},
       {"outputs", options.outputs},

@@ -34,6 +34,7 @@ LinearCheckRun linear_check_run(const Vehicle& vehicle, const Road& road, const 
   const double log_c = std::log10(run.c_m_per_Pa_s);
   run.law = {0.0, 0.0, log_c, log_c};
   run.road = road;
+  run.road.length_m = 0;  // one wavelength: sigma(k) is the growth of that one mode
   run.road.initial_amplitude_m = LinearCheckRun::kInitialAmplitude_m;
   run.analytic_per_s =
       linear_growth_rate_per_s(vehicle, run.c_m_per_Pa_s, wavelength_m, damping_kg_s);

@@ -65,7 +65,7 @@ struct RunControl {
 // Runs one case. Throws SolverError on a blow-up or when the run would exceed `control`'s
 // budget (an explicit scheme says so before its first step; the quasi-static solver when
 // it has used the budget up), core::Interrupted when control.stop is set, std::invalid_argument
-// for a snapshot time outside [0, duration]. Ranges of the other inputs are the
+// for a snapshot time outside [0, duration] or a road that is not whole wavelengths. Ranges of the other inputs are the
 // configuration layer's job.
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                     const SolverOptions& options, const Case& c, const RunControl& control = {});

@@ -20,7 +20,12 @@ Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& la
   m.length_unit_m = vehicle.speed_m_s / w0;
   m.height_unit_m = core::kStandardGravity_m_s2 / (w0 * w0);
   const int waves = road_wavelengths(road, c.wavelength_m);
-  assert(waves >= 1);  // the configuration refuses a road that is not whole wavelengths
+  if (waves < 1) {  // the configuration refuses such a road; a library caller may not
+    std::ostringstream msg;
+    msg << "case '" << c.name << "': a road of " << road.length_m
+        << " m is not a whole number of its wavelength " << c.wavelength_m << " m";
+    throw std::invalid_argument(msg.str());
+  }
   const int per_wave = grid_cells(vehicle, options, c.wavelength_m);
   m.cells = waves * per_wave;
   m.wavelength_m = c.wavelength_m;
