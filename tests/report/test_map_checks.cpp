@@ -1,5 +1,7 @@
 // The report's checks of its phase maps (app/map_checks.h; docs/model.md §2.4 d), through the
-// binary on the reduced configuration: a 4 x 3 map, 10 minutes of road time.
+// binary on the reduced configuration: a 4 x 3 map, 10 minutes of road time. The end-to-end
+// test is [slow] (its MacCormack runs on the grid rule cost a minute under the sanitizers);
+// every report test runs the checks' code, on the paper's grid.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -57,7 +59,7 @@ TEST_CASE("map checks: subgrids are every n-th point and the last, and centred p
 TEST_CASE(
     "map checks: the report checks each map, and a label a check does not confirm is "
     "undetermined",
-    "[report][map_checks][e2e]") {
+    "[report][map_checks][e2e][slow]") {
   const fs::path root = fresh_dir("map-checks");
   // The grid rule, not the reduced configuration's paper grid: the paper's grid is then a
   // check of its own.
