@@ -160,9 +160,7 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
     if (axis.parameter != "wavelength_m") continue;
     for (double v : axis.values) {
       if (sim::road_wavelengths(config.road, v) == 0) {
-        throw ConfigError("road.length_m = " + sci(config.road.length_m) +
-                          " m is not a whole number (1 to 10^6) of the swept wavelength " + sci(v) +
-                          " m: the initial sine must close on the loop");
+        throw ConfigError(road_length_refusal(config.road.length_m, "the swept", v));
       }
     }
   }
@@ -196,10 +194,9 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
   // The slowest point alone must be within a single run's limits; MacCormack's least stable
   // point is the coarsest grid (largest dx in units of v / omega0) with the least damping
   // (Gamma = b / (2 M w0)).
-  sim::RunEstimate worst;
+  sim::RunEstimate worst, corner_estimate;
   double updates = 0, coarsest = 0, courant_limit = 1;
   sim::Vehicle corner = config.vehicle;
-  double corner_wavelength_m = wavelengths.front();
   for (const sim::Vehicle& v : vehicles) {
     for (double wavelength_m : wavelengths) {
       sim::Case c;
@@ -214,17 +211,14 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
       if (dx > coarsest) {
         coarsest = dx;
         corner = v;
-        corner_wavelength_m = wavelength_m;
+        corner_estimate = e;
       }
     }
   }
   if (solver.method == sim::Method::kMacCormack) {
-    corner.mass_kg = maximum_mass;
-    sim::Case c;
-    c.wavelength_m = corner_wavelength_m;
-    const sim::RunEstimate e = sim::estimate_run(corner, config.road, solver, c);
-    courant_limit =
-        sim::maccormack_courant_limit(corner, e.cells, e.road_length_m, minimum_damping);
+    corner.mass_kg = maximum_mass;  // the grid does not depend on the mass
+    courant_limit = sim::maccormack_courant_limit(corner, corner_estimate.cells,
+                                                  corner_estimate.road_length_m, minimum_damping);
     check_courant(what + " at its least damped, coarsest point", solver, courant_limit,
                   minimum_damping);
   }

@@ -332,15 +332,23 @@ void read_road(const toml::table& root, Config& c) {
   r.finish();
 }
 
+}  // namespace
+
+std::string road_length_refusal(double length_m, const std::string& whose, double wavelength_m) {
+  return "road.length_m = " + format_number(length_m) + " m is not a whole number (1 to 10^6) of " +
+         whose + " wavelength " + format_number(wavelength_m) +
+         " m: the initial sine must close on the loop";
+}
+
+namespace {
+
 // A road longer than one wavelength holds whole wavelengths of every case: the initial sine
 // must close on the loop (the swept wavelengths are checked where a sweep runs: budget.cpp).
 void check_road_length(const toml::table& root, const Config& c) {
   if (c.road.length_m == 0) return;
   const toml::node& node = *root.get("road")->as_table()->get("length_m");
   auto refuse = [&](const std::string& whose, double wavelength_m) {
-    fail(node, "road.length_m = " + format_number(c.road.length_m) +
-                   " m is not a whole number (1 to 10^6) of " + whose + " wavelength " +
-                   format_number(wavelength_m) + " m: the initial sine must close on the loop");
+    fail(node, road_length_refusal(c.road.length_m, whose, wavelength_m));
   };
   for (const sim::Case& k : c.cases) {
     if (sim::road_wavelengths(c.road, k.wavelength_m) == 0)

@@ -95,6 +95,10 @@ struct Config {
 // built-in and --set paths to the current directory.
 Config load_config(const std::string& path, const std::vector<std::string>& overrides);
 
+// "road.length_m = 2.5 m is not a whole number (1 to 10^6) of <whose> wavelength 1 m: ...":
+// the one wording of that refusal, for the configuration's cases and a sweep's wavelengths.
+std::string road_length_refusal(double length_m, const std::string& whose, double wavelength_m);
+
 // The synthetic data set's recipe (docs/model.md §4) from a TOML file with one [synth]
 // table (samples/synthetic.toml); empty path: the built-in recipe. Throws ConfigError.
 fit::SynthRecipe load_synth_recipe(const std::string& path);

@@ -86,18 +86,12 @@ void check_phase_map(report::PhaseMap& map, const Config& config, const SweepRun
   if (config.solver.grid != sim::Grid::kPerWavelength) {
     Config paper = config;
     paper.solver.grid = sim::Grid::kPerWavelength;
-    try {
-      check_sweep_budget(paper);
-      for (const sim::SweepCell& c : compute_sweep(paper, options, out_dir).result.cells) {
-        map.paper_grid.push_back(c.phase);
-      }
-    } catch (const ConfigError& e) {
-      map.paper_grid.clear();
-      map.paper_grid_outcome = {true, e.what()};
-    } catch (const sim::SolverError& e) {
-      map.paper_grid.clear();
-      map.paper_grid_outcome = {true, e.what()};
-    }
+    std::vector<std::vector<std::size_t>> all(axes);
+    for (std::size_t a = 0; a < axes; ++a) all[a] = every_nth_index(map.axis_values[a].size(), 1);
+    report::MapCheck whole;
+    run_check(whole, map, paper, all, options, out_dir);
+    for (const sim::SweepCell& c : whole.runs) map.paper_grid.push_back(c.phase);
+    map.paper_grid_outcome = whole.outcome;
   }
 
   map.labels.clear();
