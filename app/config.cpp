@@ -15,6 +15,9 @@
 #include "core/sha256.h"
 #include "fit/input_error.h"
 #include "fit/input_file.h"
+#include "profile/iso8608.h"
+#include "profile/profile_data.h"
+#include "sim/grid.h"
 
 namespace washboard::app {
 namespace fs = std::filesystem;
@@ -173,6 +176,14 @@ class TableReader {
     return *v;
   }
 
+  bool boolean(const std::string& key, bool fallback) {
+    const toml::node* node = get(key);
+    if (!node) return fallback;
+    auto v = node->value_exact<bool>();
+    if (!v) fail(*node, name(key) + " must be true or false (got " + type_name(*node) + ")");
+    return *v;
+  }
+
   std::string string(const std::string& key, const std::string& fallback) {
     const toml::node* node = get(key);
     if (!node) return fallback;
@@ -276,12 +287,36 @@ const toml::table* section(const toml::table& root, const std::string& key) {
   return node->as_table();
 }
 
-const std::vector<std::string> kTopKeys = {"vehicle", "road",  "softness", "solver",
-                                           "case",    "sweep", "fit",      "render"};
+const std::vector<std::string> kTopKeys = {"vehicle", "road",   "softness",
+                                           "solver",  "case",   "sweep",
+                                           "fit",     "render", "wavelength_selection"};
 const std::vector<std::string> kRenderKeys = {"backend"};
+const std::vector<std::string> kWavelengthKeys = {
+    "enabled", "length_m",   "iso_class", "n_min_cycles_per_m", "n_max_cycles_per_m",
+    "seed",    "speeds_m_s", "snapshots"};
 const std::vector<std::string> kVehicleKeys = {"mass_kg", "speed_m_s", "contact_area_m2",
                                                "omega0_rad_s"};
-const std::vector<std::string> kRoadKeys = {"initial_amplitude_m", "softness_argument", "length_m"};
+const std::vector<std::string> kRoadKeys = {"initial_amplitude_m",
+                                            "softness_argument",
+                                            "length_m",
+                                            "initial",
+                                            "seed",
+                                            "iso_class",
+                                            "gd_n0_m3",
+                                            "waviness",
+                                            "rms_m",
+                                            "n_min_cycles_per_m",
+                                            "n_max_cycles_per_m",
+                                            "profile_file",
+                                            "profile_x_unit",
+                                            "profile_z_unit",
+                                            "profile_periodic"};
+// The keys of each initial profile but the sine's.
+const std::vector<std::string> kRandomRoadKeys = {"seed", "iso_class", "gd_n0_m3", "waviness",
+                                                  "rms_m"};
+const std::vector<std::string> kFileRoadKeys = {"profile_file", "profile_x_unit", "profile_z_unit",
+                                                "profile_periodic"};
+const std::vector<std::string> kBandKeys = {"n_min_cycles_per_m", "n_max_cycles_per_m"};
 const std::vector<std::string> kSoftnessKeys = {"source",  "alpha_per_mm", "beta_per_mm", "gamma_a",
                                                 "gamma_b", "fit_file",     "fit_method"};
 const std::vector<std::string> kSolverKeys = {"method",  "grid",       "cells",   "resonance_cells",
@@ -320,6 +355,115 @@ void read_vehicle(const toml::table& root, Config& c) {
   r.finish();
 }
 
+// A node the user wrote (a file or --set), not one of the built-in defaults.
+bool user_set(const toml::node* node) {
+  return node && node->source().path && *node->source().path != kDefaultsName;
+}
+
+// Keys that belong to another initial profile than the one chosen are refused, not ignored.
+void refuse_keys_of_other_profiles(const toml::table& t, TableReader& r,
+                                   const std::string& initial) {
+  const auto refuse = [&](const std::vector<std::string>& keys, const std::string& wanted) {
+    for (const std::string& key : keys) {
+      if (const toml::node* node = t.get(key);
+          node && wanted.find('"' + initial + '"') == std::string::npos)
+        fail(*node, r.name(key) + " is used only with road.initial = " + wanted +
+                        " (initial is \"" + initial + "\")");
+    }
+  };
+  refuse(kRandomRoadKeys, "\"random\"");
+  refuse(kFileRoadKeys, "\"file\"");
+  refuse(kBandKeys, "\"random\" or \"file\"");
+  if (initial != "sine" && user_set(t.get("initial_amplitude_m"))) {
+    fail(*t.get("initial_amplitude_m"),
+         "road.initial_amplitude_m is the sine's (road.initial is \"" + initial +
+             "\": its roughness sets the heights)");
+  }
+}
+
+void read_roughness(const toml::table& t, TableReader& r, sim::Road& road) {
+  if (!t.get("length_m"))
+    fail(*t.get("initial"), "road.initial = \"random\" needs road.length_m (the loop's length)");
+  int given = 0;
+  for (const char* key : {"iso_class", "gd_n0_m3", "rms_m"}) given += t.get(key) != nullptr;
+  if (given != 1) {
+    fail(*t.get("initial"),
+         std::string("road.initial = \"random\" needs exactly one of road.iso_class, ") +
+             "road.gd_n0_m3 (a power-law PSD) and road.rms_m (a white band); " +
+             std::to_string(given) + " given");
+  }
+  sim::Roughness& rough = road.roughness;
+  rough.seed =
+      static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  if (t.get("iso_class")) {
+    const std::string letter = r.choice("iso_class", "A", {"A", "B", "C", "D", "E", "F", "G", "H"});
+    rough.gd_n0_m3 = profile::iso_class_centre_m3(letter[0] - 'A');
+  }
+  rough.gd_n0_m3 = r.positive("gd_n0_m3", rough.gd_n0_m3);
+  rough.waviness = r.non_negative("waviness", rough.waviness);
+  if (t.get("rms_m")) {
+    if (t.get("waviness"))
+      fail(*t.get("waviness"),
+           "road.waviness is the power law's, not the white band's (road.rms_m)");
+    rough.spectrum = sim::Roughness::Spectrum::kWhite;
+    rough.rms_m = r.positive("rms_m", 0);
+  }
+}
+
+void read_measured_road(const toml::table& t, TableReader& r, sim::Road& road) {
+  if (t.get("length_m")) {
+    fail(*t.get("length_m"),
+         "road.length_m is the measured profile's with road.initial = \"file\"");
+  }
+  if (!t.get("profile_file"))
+    fail(*t.get("initial"), "road.initial = \"file\" needs road.profile_file");
+  profile::ProfileReadOptions options;
+  const auto unit = [&](const char* key, const char* fallback) {
+    const std::string u = r.choice(key, fallback, {"m", "mm"});
+    return profile::parse_length_unit(u);
+  };
+  options.x_unit = unit("profile_x_unit", "m");
+  options.z_unit = unit("profile_z_unit", "mm");
+  const profile::ProfileData data = profile::read_profile(r.path("profile_file", ""), options);
+  road.measured_height_m = data.height_m;
+  road.measured_spacing_m = data.spacing_m;
+  road.measured_periodic = r.boolean("profile_periodic", false);
+  road.length_m = data.spacing_m * static_cast<double>(data.height_m.size());
+}
+
+void read_band(const toml::table& t, TableReader& r, sim::Road& road) {
+  road.n_min_cycles_per_m = r.non_negative("n_min_cycles_per_m", road.n_min_cycles_per_m);
+  road.n_max_cycles_per_m = r.positive("n_max_cycles_per_m", road.n_max_cycles_per_m);
+  const toml::node* band_node = t.get("n_max_cycles_per_m");
+  if (!band_node) band_node = t.get("n_min_cycles_per_m");
+  const toml::node& where_band = band_node ? *band_node : *t.get("initial");
+  if (!(road.n_min_cycles_per_m < road.n_max_cycles_per_m)) {
+    const toml::node* n_min = t.get("n_min_cycles_per_m");
+    fail(n_min ? *n_min : where_band,
+         "road.n_min_cycles_per_m = " + format_number(road.n_min_cycles_per_m) +
+             " must be below road.n_max_cycles_per_m = " + format_number(road.n_max_cycles_per_m));
+  }
+  const sim::HarmonicRange h =
+      sim::band_harmonics(road.length_m, road.n_min_cycles_per_m, road.n_max_cycles_per_m);
+  if (h.last < h.first) {
+    fail(where_band, "the band " + format_number(road.n_min_cycles_per_m) + " .. " +
+                         format_number(road.n_max_cycles_per_m) +
+                         " cycles/m holds no harmonic of the " + format_number(road.length_m) +
+                         " m loop (they are spaced 1 / length = " +
+                         format_number(1.0 / road.length_m) + " cycles/m)");
+  }
+  if (road.initial == sim::RoadInitial::kFile) {
+    const double nyquist = 0.5 / road.measured_spacing_m;
+    if (road.n_max_cycles_per_m > nyquist * (1 + 1e-9)) {
+      fail(where_band, "road.n_max_cycles_per_m = " + format_number(road.n_max_cycles_per_m) +
+                           " cycles/m is above the measured profile's Nyquist frequency " +
+                           format_number(nyquist) + " cycles/m (spacing " +
+                           format_number(road.measured_spacing_m) +
+                           " m): the profile cannot resolve the band");
+    }
+  }
+}
+
 void read_road(const toml::table& root, Config& c) {
   const toml::table* t = section(root, "road");
   if (!t) return;
@@ -328,7 +472,15 @@ void read_road(const toml::table& root, Config& c) {
   const std::string arg = r.choice("softness_argument", "height", {"height", "settlement"});
   c.road.softness_argument =
       arg == "height" ? sim::SoftnessArgument::kHeight : sim::SoftnessArgument::kSettlement;
+  const std::string initial = r.choice("initial", "sine", {"sine", "random", "file"});
+  refuse_keys_of_other_profiles(*t, r, initial);
+  c.road.initial = initial == "sine"     ? sim::RoadInitial::kSine
+                   : initial == "random" ? sim::RoadInitial::kRandom
+                                         : sim::RoadInitial::kFile;
   if (r.get("length_m")) c.road.length_m = r.positive("length_m", 0);
+  if (c.road.initial == sim::RoadInitial::kRandom) read_roughness(*t, r, c.road);
+  if (c.road.initial == sim::RoadInitial::kFile) read_measured_road(*t, r, c.road);
+  if (c.road.initial != sim::RoadInitial::kSine) read_band(*t, r, c.road);
   r.finish();
 }
 
@@ -340,11 +492,37 @@ std::string road_length_refusal(double length_m, const std::string& whose, doubl
          " m: the initial sine must close on the loop";
 }
 
+void require_sine_road(const Config& config, const std::string& what) {
+  if (config.road.initial == sim::RoadInitial::kSine) return;
+  throw ConfigError(what +
+                    " runs the sine of road.initial = \"sine\" (its cases and sweeps are "
+                    "over the sine's wavelength); a road of road.initial = \"" +
+                    (config.road.initial == sim::RoadInitial::kRandom ? "random" : "file") +
+                    "\" runs with `washboard sim`");
+}
+
 namespace {
 
 // A road longer than one wavelength holds whole wavelengths of every case: the initial sine
 // must close on the loop (the swept wavelengths are checked where a sweep runs: budget.cpp).
-void check_road_length(const toml::table& root, const Config& c) {
+// A road that is not a sine has no use for a case's wavelength: one the user gave is refused,
+// the built-in cases' are dropped.
+void check_road_against_cases(const toml::table& root, Config& c) {
+  if (c.road.initial != sim::RoadInitial::kSine) {
+    const toml::array* cases = root.get("case") ? root.get("case")->as_array() : nullptr;
+    for (std::size_t i = 0; cases && i < cases->size(); ++i) {
+      const toml::node* node = cases->get(i)->as_table()->get("wavelength_m");
+      if (user_set(node)) {
+        fail(*node, "case \"" + c.cases[i].name +
+                        "\": wavelength_m is the sine's; with road.initial = \"" +
+                        (c.road.initial == sim::RoadInitial::kRandom ? "random" : "file") +
+                        "\" the road's wavelengths are its band (road.n_min_cycles_per_m, "
+                        "road.n_max_cycles_per_m)");
+      }
+    }
+    for (sim::Case& k : c.cases) k.wavelength_m = 0;
+    return;
+  }
   if (c.road.length_m == 0) return;
   const toml::node& node = *root.get("road")->as_table()->get("length_m");
   auto refuse = [&](const std::string& whose, double wavelength_m) {
@@ -439,9 +617,10 @@ void read_cases(const toml::table& root, Config& c) {
                            "\" must be 1-64 letters, digits, '_', '-' or '.' (it names a file)");
     }
     if (!names.insert(k.name).second) fail(*name_node, "duplicate case name \"" + k.name + "\"");
-    if (!t->get("wavelength_m")) fail(item, "case \"" + k.name + "\" needs wavelength_m");
+    const bool sine = c.road.initial == sim::RoadInitial::kSine;
+    if (sine && !t->get("wavelength_m")) fail(item, "case \"" + k.name + "\" needs wavelength_m");
     if (!t->get("damping_kg_s")) fail(item, "case \"" + k.name + "\" needs damping_kg_s");
-    k.wavelength_m = r.positive("wavelength_m", 0);
+    if (t->get("wavelength_m")) k.wavelength_m = r.positive("wavelength_m", 0);
     k.damping_kg_s = r.non_negative("damping_kg_s", 0);
     k.snapshots_s = r.numbers("snapshots_s", {});
     for (double s : k.snapshots_s) {
@@ -592,6 +771,49 @@ void read_fit(const toml::table& root, Config& c) {
   o.monte_carlo_seed = static_cast<std::uint64_t>(
       r.integer("monte_carlo_seed", static_cast<long long>(o.monte_carlo_seed), 0,
                 std::numeric_limits<long long>::max()));
+  r.finish();
+}
+
+void read_wavelength_selection(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "wavelength_selection");
+  if (!t) return;
+  TableReader r(*t, "wavelength_selection.", kWavelengthKeys);
+  WavelengthSelectionConfig& w = c.wavelength_selection;
+  w.enabled = r.boolean("enabled", w.enabled);
+  w.length_m = r.positive("length_m", w.length_m);
+  w.iso_class = r.choice("iso_class", w.iso_class, {"A", "B", "C", "D", "E", "F", "G", "H"});
+  w.n_min_cycles_per_m = r.non_negative("n_min_cycles_per_m", w.n_min_cycles_per_m);
+  w.n_max_cycles_per_m = r.positive("n_max_cycles_per_m", w.n_max_cycles_per_m);
+  w.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<long long>(w.seed), 0,
+                                                std::numeric_limits<std::int64_t>::max()));
+  w.snapshots = static_cast<int>(r.integer("snapshots", w.snapshots, 2, 1000));
+  if (t->get("speeds_m_s")) {
+    const toml::node& node = *t->get("speeds_m_s");
+    w.speeds_m_s = r.numbers("speeds_m_s", {});
+    if (w.speeds_m_s.empty())
+      fail(node, "wavelength_selection.speeds_m_s needs at least one speed");
+    for (std::size_t i = 0; i < w.speeds_m_s.size(); ++i) {
+      if (!(w.speeds_m_s[i] > 0) || (i > 0 && !(w.speeds_m_s[i] > w.speeds_m_s[i - 1]))) {
+        fail(node, "wavelength_selection.speeds_m_s must be positive and increasing (got " +
+                       format_number(w.speeds_m_s[i]) + " m/s at position " +
+                       std::to_string(i + 1) + ")");
+      }
+    }
+  }
+  const toml::node& band = t->get("n_max_cycles_per_m")   ? *t->get("n_max_cycles_per_m")
+                           : t->get("n_min_cycles_per_m") ? *t->get("n_min_cycles_per_m")
+                                                          : static_cast<const toml::node&>(*t);
+  if (!(w.n_min_cycles_per_m < w.n_max_cycles_per_m)) {
+    fail(band, "wavelength_selection.n_min_cycles_per_m = " + format_number(w.n_min_cycles_per_m) +
+                   " must be below n_max_cycles_per_m = " + format_number(w.n_max_cycles_per_m));
+  }
+  const sim::HarmonicRange h =
+      sim::band_harmonics(w.length_m, w.n_min_cycles_per_m, w.n_max_cycles_per_m);
+  if (h.last < h.first) {
+    fail(band, "the wavelength selection's band " + format_number(w.n_min_cycles_per_m) + " .. " +
+                   format_number(w.n_max_cycles_per_m) + " cycles/m holds no harmonic of its " +
+                   format_number(w.length_m) + " m loop");
+  }
   r.finish();
 }
 
@@ -848,6 +1070,7 @@ const std::vector<std::string>& valid_keys() {
     add("sweep", sweep_keys());
     add("fit", kFitKeys);
     add("render", kRenderKeys);
+    add("wavelength_selection", kWavelengthKeys);
     return out;
   }();
   return keys;
@@ -883,9 +1106,10 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_solver(root, c);
   read_cases(root, c);
   read_sweep(root, c);
-  check_road_length(root, c);
+  check_road_against_cases(root, c);
   read_fit(root, c);
   read_render(root, c);
+  read_wavelength_selection(root, c);
 
   std::ostringstream effective;
   effective << root;

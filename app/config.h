@@ -7,6 +7,7 @@
 // file and line (or the --set argument) it came from. Nothing is clamped.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -69,6 +70,20 @@ struct RenderConfig {
   std::string backend = "auto";  // GL backend: "auto", "osmesa" or "egl"
 };
 
+// The report's wavelength selection (docs/model.md §2.8): a loop from ISO 8608 roughness,
+// run quasi-static over solver.duration_s with the configuration's vehicle law, reading and
+// grid and its first case's damping, at the vehicle's speed and at each of `speeds_m_s`.
+// Not in the built-in defaults, so that a configuration without the table keeps its SHA-256.
+struct WavelengthSelectionConfig {
+  bool enabled = true;
+  double length_m = 20.0;       // the loop; harmonics 1 / length apart
+  std::string iso_class = "B";  // A .. H: a good unpaved road is B
+  double n_min_cycles_per_m = 0.2, n_max_cycles_per_m = 5.0;  // wavelengths 0.2 .. 5 m
+  std::uint64_t seed = 1;
+  std::vector<double> speeds_m_s = {4, 6, 8, 10, 12, 14, 16, 18, 20};  // 14 .. 72 km/h
+  int snapshots = 31;  // profiles kept at the vehicle's speed, for the space-time figure
+};
+
 struct Config {
   sim::Vehicle vehicle;
   sim::Road road;
@@ -78,6 +93,7 @@ struct Config {
   SweepConfig sweep;
   FitConfig fit;
   RenderConfig render;
+  WavelengthSelectionConfig wavelength_selection;
 
   // Provenance: the file it came from ("" for built-in defaults), its text, the --set
   // arguments applied, and a SHA-256 over the effective configuration.
@@ -98,6 +114,11 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
 // "road.length_m = 2.5 m is not a whole number (1 to 10^6) of <whose> wavelength 1 m: ...":
 // the one wording of that refusal, for the configuration's cases and a sweep's wavelengths.
 std::string road_length_refusal(double length_m, const std::string& whose, double wavelength_m);
+
+// Throws ConfigError unless road.initial is "sine": the report reproduces the paper's sine
+// cases and a sweep maps the sine's wavelength; random and measured roads run with
+// `washboard sim`. `what` names the command ("the report", "a sweep").
+void require_sine_road(const Config& config, const std::string& what);
 
 // The synthetic data set's recipe (docs/model.md §4) from a TOML file with one [synth]
 // table (samples/synthetic.toml); empty path: the built-in recipe. Throws ConfigError.

@@ -15,12 +15,14 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
+#include "app/case_cache.h"
 #include "app/fit_command.h"
 #include "app/map_checks.h"
 #include "app/report_target.h"
 #include "app/sim_command.h"
 #include "app/softness.h"
 #include "app/sweep_command.h"
+#include "app/wavelength_selection.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"
@@ -74,30 +76,6 @@ class Stages {
   clock_type::time_point start_;
 };
 
-// A case run, from the cache when its every input is the same.
-void run_cached(CaseRun& run, const Config& config, const core::FileCache& cache) {
-  std::ostringstream key;
-  key << "case 2|"
-      << sim::cell_key(config.vehicle, config.road, run.softness, run.solver, run.c,
-                       core::cache_identity())
-      << "|name=" << run.c.name << "|snapshots=";
-  for (double s : run.c.snapshots_s) key << s << ',';
-  if (auto hit = cache.get(key.str())) {
-    try {
-      run.result = sim::case_from_json(nlohmann::json::parse(*hit));
-      run.from_cache = true;
-      return;
-    } catch (const std::exception&) {
-      // A damaged entry: compute again.
-    }
-  }
-  run.result = sim::run_case(config.vehicle, config.road, run.softness, run.solver, run.c,
-                             run_control(&core::interrupt_flag()));
-  const nlohmann::json json =
-      sim::case_to_json(config.vehicle, config.road, run.softness, run.solver, run.c, run.result);
-  cache.put(key.str(), json.dump());
-}
-
 std::string law_name(const Config& config) {
   switch (config.softness.source) {
     case SoftnessSource::kTable1:
@@ -130,16 +108,6 @@ void stage_fit(Facts& data, const Config& c) {
     }
   }
   data.fit_json = fit::to_json_text(data.fit);
-}
-
-// A side run that fails is recorded; SolverError is how a run fails.
-void run_recorded(CaseRun& run, const Config& config, const core::FileCache& cache) {
-  try {
-    run_cached(run, config, cache);
-  } catch (const sim::SolverError& e) {
-    run.outcome = {true, e.what()};
-    run.result = {};
-  }
 }
 
 void stage_cases(Facts& data, const Config& config, const core::FileCache& cache, int jobs) {
@@ -318,6 +286,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   const int jobs = options.jobs > 0 ? options.jobs : core::available_cpus();
   if (config.cases.empty()) throw ConfigError("the report needs at least one [[case]]");
   if (config.sweep.axes.empty()) throw ConfigError("the report needs [sweep] axes");
+  require_sine_road(config, "the report");
   for (const sim::Case& c : config.cases) check_snapshot_times(config, c);
   // Absurd sizes, a bad SOURCE_DATE_EPOCH: bad input, refused before any work.
   check_sim_budget(config, {});
@@ -348,6 +317,9 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   stages.end(data);
   stages.begin("sweeps");
   stage_sweeps(data, config, options, cache_dir);
+  stages.end(data);
+  stages.begin("wavelength selection");
+  stage_wavelength_selection(data, config, cache, jobs);
   stages.end(data);
   stages.begin("checks");
   stage_checks(data, config, cache, jobs);

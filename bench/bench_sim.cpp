@@ -1,7 +1,8 @@
 // Road-model throughput (the README's speed targets): maccormack >= 1e8 cell updates/s on one core
 // at 64 cells; quasi-static, lambda = 1 m, 1 h of road time, 128 cells, under 10 ms. Memory per
 // case is the state (7 (N + 2) doubles for maccormack, 12 N for quasi-static) plus K + 1 samples
-// and the requested snapshots: nothing grows with the number of steps.
+// and the requested snapshots: nothing grows with the number of steps. A rough 20 m road:
+// quasi-static 1 h under 1 s, MacCormack at the one-wavelength run's cell-update rate.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -86,6 +87,46 @@ void BM_MacCormack1h(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MacCormack1h)->Iterations(1)->Unit(benchmark::kSecond);
+
+// A 20 m loop from ISO 8608 class-B roughness (band 0.25 .. 2 m, 64 cells per 0.25 m: 5120
+// cells), the paper's vehicle and Table 1: the target is 1 h quasi-static under 1 s
+// on one core, and MacCormack at the cell-update rate of the one-wavelength run.
+ws::Road rough_road() {
+  ws::Road road;
+  road.initial = ws::RoadInitial::kRandom;
+  road.length_m = 20.0;
+  road.roughness.gd_n0_m3 = 64e-6;
+  road.roughness.seed = 7;
+  road.n_min_cycles_per_m = 0.5;
+  road.n_max_cycles_per_m = 4.0;
+  return road;
+}
+
+void BM_RoughRoadQuasiStatic1h(benchmark::State& state) {
+  ws::SolverOptions o;
+  o.method = ws::Method::kQuasiStatic;
+  for (auto _ : state) {
+    const ws::CaseResult r = ws::run_case({}, rough_road(), {}, o, {"rough", 0.0, 2e4, {}});
+    benchmark::DoNotOptimize(r.amplitude_m.back());
+    state.counters["cells"] = static_cast<double>(r.spectra.n_cycles_per_m.size() * 2);
+    state.counters["steps"] = static_cast<double>(r.stats.steps);
+  }
+}
+BENCHMARK(BM_RoughRoadQuasiStatic1h)->Unit(benchmark::kMillisecond);
+
+void BM_RoughRoadMacCormack(benchmark::State& state) {
+  ws::SolverOptions o;
+  o.duration_s = 5.0;
+  long long updates = 0;
+  for (auto _ : state) {
+    const ws::CaseResult r = ws::run_case({}, rough_road(), {}, o, {"rough", 0.0, 2e4, {}});
+    updates += r.stats.cell_updates;
+    benchmark::DoNotOptimize(r.amplitude_m.back());
+  }
+  state.counters["cell_updates_per_s"] =
+      benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RoughRoadMacCormack)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -7,8 +7,11 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
+
+#include "core/fftw_planner.h"
 
 namespace washboard::profile {
 
@@ -21,16 +24,25 @@ class RealFft {
       : n_(n),
         in_(fftw_alloc_real(n)),
         out_(fftw_alloc_complex(n / 2 + 1)),
-        plan_(fftw_plan_dft_r2c_1d(static_cast<int>(n), in_, out_, FFTW_ESTIMATE)) {
+        plan_(make_plan(n, in_, out_)) {
     if (!in_ || !out_ || !plan_) throw std::bad_alloc();
   }
   ~RealFft() {
-    fftw_destroy_plan(plan_);
+    {
+      std::lock_guard<std::mutex> lock(core::fftw_planner_mutex());
+      fftw_destroy_plan(plan_);
+    }
     fftw_free(out_);
     fftw_free(in_);
   }
   RealFft(const RealFft&) = delete;
   RealFft& operator=(const RealFft&) = delete;
+
+  static fftw_plan make_plan(std::size_t n, double* in, fftw_complex* out) {
+    if (!in || !out) return nullptr;
+    std::lock_guard<std::mutex> lock(core::fftw_planner_mutex());
+    return fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_ESTIMATE);
+  }
 
   double* input() { return in_; }
   void run() { fftw_execute(plan_); }

@@ -379,4 +379,63 @@ Image spring_mass_sketch(const FigureSize& size) {
   return c.rasterize();
 }
 
+Figure heatmap_figure(const HeatmapData& d, const FigureSize& size) {
+  const size_t nx = d.x_edges.size() < 2 ? 0 : d.x_edges.size() - 1;
+  const size_t ny = d.y_edges.size() < 2 ? 0 : d.y_edges.size() - 1;
+  if (nx == 0 || ny == 0 || d.values.size() != nx * ny)
+    throw RenderError("heat map: " + std::to_string(d.values.size()) + " values for a " +
+                      std::to_string(nx) + " x " + std::to_string(ny) + " grid");
+  double vmax = d.limit;
+  if (!(vmax > 0)) {
+    vmax = 0;
+    for (double v : d.values)
+      if (std::isfinite(v)) vmax = std::max(vmax, std::abs(v));
+  }
+  if (!(vmax > 0)) vmax = 1;
+  std::vector<Color> colours(nx * ny);
+  for (size_t k = 0; k < colours.size(); ++k)
+    colours[k] =
+        colormap(Colormap::kBlueRed, 0.5 + 0.5 * std::clamp(d.values[k] / vmax, -1.0, 1.0));
+  Figure fig(size.width, size.height, 1, 1, size.scale);
+  Panel& p = fig.panel();
+  Axis xa{d.x_label}, ya{d.y_label};
+  xa.min = d.x_edges.front(), xa.max = d.x_edges.back();
+  ya.min = d.y_edges.front(), ya.max = d.y_edges.back();
+  p.x_axis(xa).y_axis(ya);
+  p.cells(d.x_edges, d.y_edges, colours);
+  p.colorbar(Colormap::kBlueRed, -vmax, vmax, d.value_label);
+  p.legend(LegendPlace::kNone);
+  return fig;
+}
+
+Figure panels_figure(const std::vector<LinesPanel>& panels, const FigureSize& size) {
+  const int rows = std::max<int>(1, int(panels.size()));
+  Figure fig(size.width, size.height, rows, 1, size.scale);
+  for (int r = 0; r < int(panels.size()); ++r) {
+    const LinesPanel& d = panels[r];
+    Panel& p = fig.panel(r, 0);
+    p.x_axis({d.x_label, d.log_x ? AxisScale::kLog10 : AxisScale::kLinear})
+        .y_axis({d.y_label, d.log_y ? AxisScale::kLog10 : AxisScale::kLinear});
+    for (const HorizontalBand& b : d.bands) {
+      // Across the data's x range: a band has no x extent of its own.
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const auto* group : {&d.lines, &d.points})
+        for (const XYSeries& s : *group)
+          for (double x : s.x)
+            if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+      if (lo < hi)
+        p.band({lo, hi}, {b.lo, b.lo}, {b.hi, b.hi}, colors::grey.lighter(0.6f), b.label);
+    }
+    int colour = 0;
+    for (const XYSeries& s : d.lines)
+      p.line(s.x, s.y, {categorical(colour++), LineStyle::kSolid, 1.8}, s.label);
+    for (const XYSeries& s : d.points)
+      p.scatter(s.x, s.y, {categorical(colour++), LineStyle::kNone, 1.4, Marker::kCircle, 8, false},
+                s.label);
+    for (const VerticalMark& m : d.marks)
+      p.vline(m.x, {colors::black, LineStyle::kDashed, 1.2}, m.label);
+  }
+  return fig;
+}
+
 }  // namespace washboard::render

@@ -165,6 +165,31 @@ struct LogLogBandsData {
 };
 Figure loglog_bands_figure(const LogLogBandsData& d, const FigureSize& size = {});
 
+// A signed quantity over a rectangular grid (x across, y up), on a diverging colour scale
+// symmetric about 0 with a colour bar; values beyond `limit` take the end colours.
+struct HeatmapData {
+  std::vector<double> x_edges, y_edges;  // nx + 1, ny + 1, increasing
+  std::vector<double> values;            // ny * nx, row iy * nx + ix from the lowest y
+  double limit = 0;                      // 0: the largest |value|
+  std::string x_label, y_label, value_label;
+};
+Figure heatmap_figure(const HeatmapData& d, const FigureSize& size = {});
+
+// Panels stacked top to bottom, each with lines (solid, one colour each), points (open
+// markers), an optional shaded horizontal band and dashed vertical marks, all in the legend.
+struct HorizontalBand {
+  double lo = 0, hi = 0;
+  std::string label;
+};
+struct LinesPanel {
+  std::vector<XYSeries> lines, points;
+  std::vector<HorizontalBand> bands;
+  std::vector<VerticalMark> marks;
+  bool log_x = false, log_y = false;
+  std::string x_label, y_label;
+};
+Figure panels_figure(const std::vector<LinesPanel>& panels, const FigureSize& size = {});
+
 // Fig. 7(b): the spring-mass model, drawn from primitives (no data).
 Image spring_mass_sketch(const FigureSize& size = {});
 

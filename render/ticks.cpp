@@ -69,6 +69,33 @@ std::vector<Tick> linear_ticks(double lo, double hi, int target) {
 
 }  // namespace
 
+namespace {
+
+// Under two decades in view, plain numbers read better than one lonely 10^n, and on a log
+// axis they must be spaced by ratio, not difference: labels at 1, 2 and 5 times the powers
+// of ten (every digit when that gives fewer than three), minor ticks at the other digits.
+std::vector<Tick> short_log_ticks(double lo, double hi) {
+  const auto inside = [&](double v) { return v >= lo * (1 - 1e-12) && v <= hi * (1 + 1e-12); };
+  const int d0 = int(std::floor(std::log10(lo))), d1 = int(std::floor(std::log10(hi)));
+  const auto majors_of = [&](std::initializer_list<int> digits) {
+    std::vector<double> v;
+    for (int d = d0; d <= d1; ++d)
+      for (int m : digits)
+        if (inside(m * std::pow(10.0, d))) v.push_back(m * std::pow(10.0, d));
+    return v;
+  };
+  std::vector<double> majors = majors_of({1, 2, 5});
+  if (majors.size() < 3) majors = majors_of({1, 2, 3, 4, 5, 6, 7, 8, 9});
+  std::vector<Tick> ticks;
+  for (double v : majors_of({1, 2, 3, 4, 5, 6, 7, 8, 9})) {
+    const bool major = std::find(majors.begin(), majors.end(), v) != majors.end();
+    ticks.push_back({v, major, major ? format_ticks({v}).front() : ""});
+  }
+  return ticks;
+}
+
+}  // namespace
+
 std::vector<std::string> format_ticks(const std::vector<double>& values) {
   std::vector<std::string> out;
   double big = 0;
@@ -100,13 +127,7 @@ std::vector<Tick> compute_ticks(double lo, double hi, AxisScale scale, int targe
   const double l0 = std::log10(lo), l1 = std::log10(hi);
   const int d0 = int(std::ceil(l0 - 1e-9)), d1 = int(std::floor(l1 + 1e-9));
   const int decades = d1 - d0 + 1;
-  if (decades < 2) {
-    // Less than a decade in view: plain numbers read better than one lonely 10^n.
-    std::vector<Tick> t = linear_ticks(lo, hi, std::max(3, target_major - 2));
-    t.erase(std::remove_if(t.begin(), t.end(), [](const Tick& x) { return x.value <= 0; }),
-            t.end());
-    return t;
-  }
+  if (decades < 2) return short_log_ticks(lo, hi);
   std::vector<Tick> ticks;
   const int every = std::max(1, int(std::ceil(decades / double(std::max(target_major, 2)))));
   for (int d = int(std::floor(l0)); d <= d1; ++d) {

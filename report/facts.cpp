@@ -106,4 +106,10 @@ MapCheckSummary summarize(const MapCheck& check, const sim::SweepResult& map) {
   return out;
 }
 
+double WavelengthRun::selected_m() const {
+  const std::vector<double>& d = run.result.spectra.dominant_wavelength_m;
+  if (run.outcome.failed || d.empty()) return std::nan("");
+  return d.back();
+}
+
 }  // namespace washboard::report

@@ -100,6 +100,24 @@ struct PhaseMap {
 };
 
 // The settings the page states, from the configuration.
+// The wavelength a rough road selects (docs/model.md §2.8): a loop from ISO 8608 roughness
+// at the configured vehicle, then the same road at other speeds; quasi-static, 1 h.
+struct WavelengthRun {
+  double speed_m_s = 0;
+  double lambda_star_m = 0;  // the linear theory's fastest-growing wavelength at this speed
+  CaseRun run;               // result.spectra holds the dominant wavelength at each output
+  // The dominant wavelength at the end of the run, NaN where the run failed or has none.
+  double selected_m() const;
+};
+struct WavelengthSelection {
+  sim::Road road;  // random: length, roughness, band, seed
+  std::string iso_class;
+  WavelengthRun at_speed;  // the configured speed, with snapshots for the space-time figure
+  std::vector<WavelengthRun> speeds;
+  double field_min_m = 0.3, field_max_m = 0.9;  // field washboards (Mays & Faybishenko 2000)
+  bool ran = false;                             // false: the report left it out
+};
+
 struct Settings {
   sim::Vehicle vehicle;
   sim::Road road;
@@ -127,6 +145,7 @@ struct Facts {
   LinearDesign linear_design;
   std::vector<LinearCheck> linear;
   HeunCheck heun;
+  WavelengthSelection wavelength;
   std::vector<std::pair<std::string, double>> timings;  // stage → seconds
 };
 

@@ -319,6 +319,141 @@ void profile_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_num
   }
 }
 
+// (H - its mean over x) / its rms, over x and t: the road's undulation as it forms, each time
+// on its own scale (a road that flattens loses two orders of magnitude of rms, and one colour
+// scale would show only its first minutes). Columns are averaged in blocks so that the figure
+// has at most ~800 of them.
+render::HeatmapData space_time(const WavelengthSelection& w, const CaseRun& run) {
+  render::HeatmapData m;
+  const std::vector<sim::Snapshot>& snaps = run.result.snapshots;
+  const std::size_t cells = snaps.front().H_m.size();
+  const std::size_t block = (cells + 799) / 800, columns = cells / block;
+  for (std::size_t i = 0; i <= columns; ++i)
+    m.x_edges.push_back(w.road.length_m * static_cast<double>(i * block) / cells);
+  const double dt = snaps.size() > 1 ? snaps[1].t_s - snaps[0].t_s : 1.0;
+  for (std::size_t k = 0; k < snaps.size(); ++k)
+    m.y_edges.push_back((snaps[k].t_s - 0.5 * dt) / 60);
+  m.y_edges.push_back((snaps.back().t_s + 0.5 * dt) / 60);
+  m.y_edges.front() = std::max(m.y_edges.front(), 0.0);
+  m.y_edges.back() = snaps.back().t_s / 60;
+  for (const sim::Snapshot& s : snaps) {
+    double mean = 0, square = 0;
+    for (double h : s.H_m) mean += h;
+    mean /= static_cast<double>(s.H_m.size());
+    for (double h : s.H_m) square += (h - mean) * (h - mean);
+    const double rms = std::sqrt(square / static_cast<double>(s.H_m.size()));
+    for (std::size_t i = 0; i < columns; ++i) {
+      double sum = 0;
+      for (std::size_t j = i * block; j < (i + 1) * block; ++j) sum += s.H_m[j] - mean;
+      m.values.push_back(rms > 0 ? sum / static_cast<double>(block) / rms : 0.0);
+    }
+  }
+  m.limit = 3;  // three standard deviations
+  m.x_label = "x [m]";
+  m.y_label = "t [min]";
+  m.value_label = "(H − mean_x H) / rms";
+  return m;
+}
+
+// The PSD at t = 0, T/4, T/2 and T over the band, log-log, 1/lambda* marked.
+render::LinesPanel spectra_panel(const WavelengthSelection& w, const WavelengthRun& r) {
+  render::LinesPanel p;
+  const sim::RoadSpectra& s = r.run.result.spectra;
+  const std::size_t K = s.gd_m3.size() - 1;
+  for (std::size_t k : {std::size_t{0}, K / 4, K / 2, K}) {
+    render::XYSeries line{minutes_label(r.run.result.t_s[k]), {}, {}};
+    for (std::size_t i = 0; i < s.n_cycles_per_m.size(); ++i) {
+      const double n = s.n_cycles_per_m[i];
+      if (n < w.road.n_min_cycles_per_m || n > w.road.n_max_cycles_per_m || !(s.gd_m3[k][i] > 0))
+        continue;
+      line.x.push_back(n);
+      line.y.push_back(s.gd_m3[k][i]);
+    }
+    p.lines.push_back(std::move(line));
+  }
+  p.marks.push_back({1 / r.lambda_star_m, "1/\\lambda* (linear theory)"});
+  p.log_x = p.log_y = true;
+  p.x_label = "n [cycles/m]";
+  p.y_label = "G_d(n) [m^3]";
+  return p;
+}
+
+// The selected wavelength against speed, and the excitation frequency v / lambda.
+std::vector<render::LinesPanel> speed_panels(const WavelengthSelection& w) {
+  render::LinesPanel top, bottom;
+  render::XYSeries star{"linear theory \\lambda*", {}, {}}, selected{"model, at the end", {}, {}};
+  render::XYSeries star_f{"linear theory v/\\lambda*", {}, {}}, selected_f{"model", {}, {}};
+  for (const WavelengthRun& r : w.speeds) {
+    star.x.push_back(r.speed_m_s);
+    star.y.push_back(r.lambda_star_m);
+    star_f.x.push_back(r.speed_m_s);
+    star_f.y.push_back(r.speed_m_s / r.lambda_star_m);
+    const double l = r.selected_m();
+    if (!std::isfinite(l)) continue;
+    selected.x.push_back(r.speed_m_s);
+    selected.y.push_back(l);
+    selected_f.x.push_back(r.speed_m_s);
+    selected_f.y.push_back(r.speed_m_s / l);
+  }
+  top.lines = {star};
+  top.points = {selected};
+  top.bands = {{w.field_min_m, w.field_max_m, "field washboards"}};
+  top.x_label = "v [m/s]";
+  top.y_label = "\\lambda [m]";
+  bottom.lines = {star_f};
+  bottom.points = {selected_f};
+  bottom.x_label = "v [m/s]";
+  bottom.y_label = "v / \\lambda [Hz]";
+  return {top, bottom};
+}
+
+void wavelength_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_number) {
+  const WavelengthSelection& w = d.wavelength;
+  if (!w.ran) return;
+  const WavelengthRun& r = w.at_speed;
+  const std::string road = fmt("%g", w.road.length_m) + " m loop from ISO 8608 class " +
+                           w.iso_class + " roughness (band " +
+                           fmt("%g", 1 / w.road.n_max_cycles_per_m) + "–" +
+                           fmt("%g", 1 / w.road.n_min_cycles_per_m) + " m, seed " +
+                           std::to_string(w.road.roughness.seed) + ")";
+  const std::string run_text = ", b = " + fmt("%g", r.run.c.damping_kg_s) + " kg/s, " +
+                               reading_name(w.road.softness_argument) + " reading, quasi-static";
+  if (!r.run.outcome.failed && !r.run.result.snapshots.empty()) {
+    const std::string n = std::to_string(next_number++);
+    out.push_back({n, "fig" + n, "figures/fig" + n + "_wavelength_space_time.png",
+                   "The road from roughness: H less its mean over x, in units of its rms at "
+                   "that time (so that every time shows its pattern; the rms itself is in the "
+                   "findings and Fig. " +
+                       std::to_string(next_number) + "), along a " + road +
+                       " (x) and in time (t, upwards) at v = " + fmt("%g", r.speed_m_s) + " m/s" +
+                       run_text + "; the colour scale ends at ±3 rms.",
+                   "Road height over distance and time from random roughness", "wavelength",
+                   drawn_by(render::heatmap_figure, space_time(w, r.run), {1400, 1000})});
+    const std::string m = std::to_string(next_number++);
+    out.push_back(
+        {m, "fig" + m, "figures/fig" + m + "_wavelength_spectra.png",
+         "The road's displacement PSD G_d(n) [m³] (ISO 8608 units) at four times, on the " + road +
+             " at v = " + fmt("%g", r.speed_m_s) + " m/s" + run_text +
+             "; dashed: 1/λ* of the linear theory, λ* = " + table_number(r.lambda_star_m) + " m.",
+         "Road spectra at four times with the linear theory's wavelength", "wavelength",
+         [p = spectra_panel(w, r)] {
+           return render::panels_figure({p}, {1200, 900}).render();
+         }});
+  }
+  const std::string n = std::to_string(next_number++);
+  out.push_back(
+      {n, "fig" + n, "figures/fig" + n + "_wavelength_speed.png",
+       "The wavelength the road selects against vehicle speed: the dominant wavelength after " +
+           fmt("%g", d.settings.solver.duration_s / 60) + " min (points) on the " + road +
+           run_text +
+           ", beside the linear theory's λ*(v) (line) and field washboards' 0.3–0.9 m (shaded; "
+           "Mays & Faybishenko 2000); below, the excitation frequency v/λ [Hz].",
+       "Selected wavelength and excitation frequency against speed", "wavelength",
+       [panels = speed_panels(w)] {
+         return render::panels_figure(panels, {1200, 1100}).render();
+       }});
+}
+
 void amplitude_figure(const Facts& d, std::vector<FigureSpec>& out, int& next_number) {
   render::AmplitudeData amplitude;
   amplitude.x_label = "t [s]";
@@ -408,6 +543,7 @@ std::vector<FigureSpec> report_figures(const Facts& d) {
   phase_figures(d, out);
   int next_number = 11;
   profile_figures(d, out, next_number);
+  wavelength_figures(d, out, next_number);
   amplitude_figure(d, out, next_number);
   solver_comparison_figure(d, out, next_number);
   linear_theory_figure(d, out, next_number);

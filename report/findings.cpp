@@ -67,6 +67,16 @@ std::vector<std::string> failures(const Facts& d) {
     }
   }
   if (d.heun.outcome.failed) out.push_back("heun-central check: " + d.heun.outcome.message);
+  const WavelengthSelection& w = d.wavelength;
+  std::vector<const WavelengthRun*> rough = {&w.at_speed};
+  for (const WavelengthRun& r : w.speeds)
+    if (r.speed_m_s != w.at_speed.speed_m_s) rough.push_back(&r);
+  for (const WavelengthRun* r : rough) {
+    if (w.ran && r->run.outcome.failed) {
+      out.push_back("the rough road at v = " + fmt("%g", r->speed_m_s) +
+                    " m/s: " + r->run.outcome.message);
+    }
+  }
   return out;
 }
 
@@ -241,6 +251,63 @@ void phase_map_finding(const Facts& d, const std::vector<FigureSpec>& figures,
     }
   }
   out.push_back({"The phase map, checked", text});
+}
+
+bool in_field(const WavelengthSelection& w, double lambda_m) {
+  return lambda_m >= w.field_min_m && lambda_m <= w.field_max_m;
+}
+
+std::string wavelength_at_speed(const Facts& d, const std::vector<FigureSpec>& figures) {
+  const WavelengthSelection& w = d.wavelength;
+  const WavelengthRun& r = w.at_speed;
+  const double l = r.selected_m();
+  const std::string road = "On a " + fmt("%g", w.road.length_m) + " m loop from ISO 8608 class " +
+                           w.iso_class + " roughness at v = " + fmt("%g", r.speed_m_s) +
+                           " m/s (b = " + prose_number(r.run.c.damping_kg_s) + " kg/s, " +
+                           reading_name(w.road.softness_argument) + " reading)";
+  if (!std::isfinite(l)) return road + " the run gave no dominant wavelength.";
+  const sim::RoadSpectra& s = r.run.result.spectra;
+  return road + ", the dominant wavelength after " + fmt("%g", r.run.result.t_s.back() / 60) +
+         " min is " + table_number(l) + " m, " + fmt("%.2f", l / r.lambda_star_m) +
+         " times the linear theory's λ* = " + table_number(r.lambda_star_m) + " m, " +
+         (in_field(w, l) ? "inside" : "outside") + " the field washboards' " +
+         fmt("%g", w.field_min_m) + "–" + fmt("%g", w.field_max_m) +
+         " m; the road's rms went from " + table_number(1e3 * s.rms_m.front()) + " to " +
+         table_number(1e3 * s.rms_m.back()) + " mm (Figs. " +
+         figure_number(figures, "wavelength_space_time") + ", " +
+         figure_number(figures, "wavelength_spectra") + ").";
+}
+
+std::string wavelength_by_speed(const Facts& d, const std::vector<FigureSpec>& figures) {
+  const WavelengthSelection& w = d.wavelength;
+  double lo = HUGE_VAL, hi = -HUGE_VAL, ratio_lo = HUGE_VAL, ratio_hi = -HUGE_VAL;
+  double f_lo = HUGE_VAL, f_hi = -HUGE_VAL;
+  long inside = 0, n = 0;
+  for (const WavelengthRun& r : w.speeds) {
+    const double l = r.selected_m();
+    if (!std::isfinite(l)) continue;
+    ++n;
+    inside += in_field(w, l);
+    lo = std::min(lo, l), hi = std::max(hi, l);
+    ratio_lo = std::min(ratio_lo, l / r.lambda_star_m);
+    ratio_hi = std::max(ratio_hi, l / r.lambda_star_m);
+    f_lo = std::min(f_lo, r.speed_m_s / l), f_hi = std::max(f_hi, r.speed_m_s / l);
+  }
+  if (n == 0) return " No speed of the sweep gave a dominant wavelength.";
+  return " Over v = " + fmt("%g", w.speeds.front().speed_m_s) + "–" +
+         fmt("%g", w.speeds.back().speed_m_s) + " m/s the selected wavelength spans " +
+         table_number(lo) + "–" + table_number(hi) + " m (" + fmt("%.2f", ratio_lo) + "–" +
+         fmt("%.2f", ratio_hi) + " times λ*), " + std::to_string(inside) + " of " +
+         std::to_string(n) + " in the field range, and the excitation frequency v/λ stays within " +
+         fmt("%.3g", f_lo) + "–" + fmt("%.3g", f_hi) + " Hz (Fig. " +
+         figure_number(figures, "wavelength_speed") + ").";
+}
+
+void wavelength_finding(const Facts& d, const std::vector<FigureSpec>& figures,
+                        std::vector<Finding>& out) {
+  if (!d.wavelength.ran) return;
+  out.push_back({"The wavelength a rough road selects",
+                 wavelength_at_speed(d, figures) + wavelength_by_speed(d, figures)});
 }
 
 void heun_finding(const Facts& d, std::vector<Finding>& out) {
@@ -453,6 +520,7 @@ std::vector<Finding> report_findings(const Facts& d) {
   cases_finding(d, out);
   readings_finding(d, figures, out);
   phase_map_finding(d, figures, out);
+  wavelength_finding(d, figures, out);
   heun_finding(d, out);
   fast_solver_finding(d, out);
   linear_finding(d, figures, out);

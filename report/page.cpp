@@ -176,6 +176,7 @@ void set_header(const Facts& d, const FigureWriter& figures, data& view) {
   view.set("figures_phase", figures.group("phase"));
   view.set("figures_trend", figures.group("trend"));
   view.set("figures_profiles", figures.group("profiles"));
+  view.set("figures_wavelength", figures.group("wavelength"));
   view.set("figures_checks", figures.group("checks"));
 }
 
@@ -390,6 +391,35 @@ void set_map_checks(const Facts& d, data& view) {
   view.set("map_check_rows", rows);
 }
 
+void set_wavelength_table(const Facts& d, data& view) {
+  const WavelengthSelection& w = d.wavelength;
+  view.set("has_wavelength", w.ran);
+  view.set("checks_number", w.ran ? "4" : "3");
+  if (!w.ran) return;
+  view.set("wavelength_intro",
+           "Which wavelength a rough road selects (docs/model.md §2.8): a " +
+               fmt("%g", w.road.length_m) + " m loop from ISO 8608 class " + w.iso_class +
+               " roughness (wavelengths " + fmt("%g", 1 / w.road.n_max_cycles_per_m) + "–" +
+               fmt("%g", 1 / w.road.n_min_cycles_per_m) + " m, seed " +
+               std::to_string(w.road.roughness.seed) +
+               "), run quasi-static with the report's vehicle law, first at the configured "
+               "speed and then at each speed below, beside the linear theory's fastest-growing "
+               "wavelength λ* (docs/model.md §2.6).");
+  data rows{data::type::list};
+  for (const WavelengthRun& r : w.speeds) {
+    const double l = r.selected_m();
+    data row;
+    row.set("speed", fmt("%g", r.speed_m_s));
+    row.set("lambda_star", table_number(r.lambda_star_m));
+    row.set("selected", std::isfinite(l) ? table_number(l) : "—");
+    row.set("ratio", std::isfinite(l) ? fmt("%.3f", l / r.lambda_star_m) : "—");
+    row.set("frequency", std::isfinite(l) ? table_number(r.speed_m_s / l) : "—");
+    row.set("status", r.run.outcome.failed ? "failed: " + r.run.outcome.message : "ok");
+    rows << row;
+  }
+  view.set("wavelength_rows", rows);
+}
+
 void set_provenance(const Facts& d, data& view) {
   const Provenance& p = d.provenance;
   view.set(
@@ -418,6 +448,7 @@ std::string index_html(const Facts& d, const FigureWriter& figures) {
   set_statistics(d, view);
   set_run_tables(d, view);
   set_map_checks(d, view);
+  set_wavelength_table(d, view);
   set_provenance(d, view);
   kainjow::mustache::mustache page{std::string(templates::index_html)};
   if (!page.is_valid()) throw std::logic_error("report template: " + page.error_message());

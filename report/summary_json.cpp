@@ -170,6 +170,38 @@ json linear_json(const Facts& d) {
   return out;
 }
 
+json wavelength_run_json(const WavelengthRun& r) {
+  const double l = r.selected_m();
+  json entry = {{"speed_m_s", r.speed_m_s},
+                {"lambda_star_m", r.lambda_star_m},
+                {"selected_wavelength_m", std::isfinite(l) ? json(l) : json(nullptr)},
+                {"status", r.run.outcome.status()}};
+  if (r.run.outcome.failed) entry["message"] = r.run.outcome.message;
+  const sim::RoadSpectra& s = r.run.result.spectra;
+  if (!s.rms_m.empty()) {
+    entry["rms_m"] = {s.rms_m.front(), s.rms_m.back()};  // at t = 0 and at the end
+  }
+  return entry;
+}
+
+// The wavelength selection (docs/model.md §2.8), or null when the report left it out.
+json wavelength_json(const Facts& d) {
+  const WavelengthSelection& w = d.wavelength;
+  if (!w.ran) return nullptr;
+  json speeds = json::array();
+  for (const WavelengthRun& r : w.speeds) speeds.push_back(wavelength_run_json(r));
+  return {{"road_length_m", w.road.length_m},
+          {"iso_class", w.iso_class},
+          {"gd_n0_m3", w.road.roughness.gd_n0_m3},
+          {"seed", w.road.roughness.seed},
+          {"n_min_cycles_per_m", w.road.n_min_cycles_per_m},
+          {"n_max_cycles_per_m", w.road.n_max_cycles_per_m},
+          {"damping_kg_s", w.at_speed.run.c.damping_kg_s},
+          {"field_range_m", {w.field_min_m, w.field_max_m}},
+          {"at_speed", wavelength_run_json(w.at_speed)},
+          {"speeds", speeds}};
+}
+
 }  // namespace
 
 std::string summary_json(const Facts& d, const std::vector<DrawnFigure>& figures) {
@@ -194,6 +226,7 @@ std::string summary_json(const Facts& d, const std::vector<DrawnFigure>& figures
                              {"blew_up", d.heun.blew_up},
                              {"message", d.heun.message}};
   summary["linear_theory"] = linear_json(d);
+  summary["wavelength_selection"] = wavelength_json(d);
   return summary.dump(1) + "\n";
 }
 

@@ -60,8 +60,11 @@ cmake --build build -j "$jobs"
 # labelled slow), and the fuzz-regression replay. Only the executables those tests need are
 # built.
 sanitized_tests() {
+  # -O1 -g1 (line tables: enough for the sanitizers' stack traces): the instrumented build
+  # compiles in about 40 % of the time -O2 -g takes (fit/fit.cpp: 38 s against 110 s).
   cmake -S . -B build-asan -DWASHBOARD_SANITIZE=ON -DWASHBOARD_BENCH=OFF \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" >/dev/null
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+    "${launcher[@]}" >/dev/null
   cmake --build build-asan -j "$jobs" --target washboard test_core test_fit test_sim test_profile test_report test_app \
     fuzz_replay_consolidation_csv fuzz_replay_config_toml fuzz_replay_set_override \
     fuzz_replay_profile_data
@@ -92,7 +95,8 @@ egl_only_tests() {
     --set solver.duration_s=600 --set 'solver.grid="per-wavelength"'
     --set 'case.fig9.snapshots_s=[0, 300, 600]'
     --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20
-    --set 'sweep={method="quasi-static", wavelength_m={from=0.5, to=2.0, count=4}, damping_kg_s={from=1e4, to=1e5, count=3, spacing="log"}}')
+    --set 'sweep={method="quasi-static", wavelength_m={from=0.5, to=2.0, count=4}, damping_kg_s={from=1e4, to=1e5, count=3, spacing="log"}}'
+    --set 'wavelength_selection={length_m=5.0, n_min_cycles_per_m=0.4, n_max_cycles_per_m=3.0, speeds_m_s=[8.0, 12.0], snapshots=6}')
   ./build/washboard report --gl-backend osmesa --out build-egl/report-osmesa "${reduced[@]}" >/dev/null
   ./build-egl/washboard report --out build-egl/report-egl "${reduced[@]}" >/dev/null
   ./build-egl/washboard compare build-egl/report-osmesa build-egl/report-egl --out build-egl/compare

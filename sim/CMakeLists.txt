@@ -3,11 +3,12 @@ file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 list(FILTER sim_sources EXCLUDE REGEX "/mpi_sweep\\.cpp$")  # only with WASHBOARD_MPI, below
 add_library(washboard_sim STATIC ${sim_sources})
 target_include_directories(washboard_sim PUBLIC ${WASHBOARD_INCLUDE_ROOT})
+# profile: the road's spectra are the measured profiles' (one normalisation, one peak finder).
 # Eigen (the implicit integrator's LU, sim/quasi_static.cpp), FFTW and threads (the sweep's
 # workers) are used inside the library only: no sim header includes them. No OpenMP: sim has
 # no parallel region, and -fopenmp would only let Eigen thread its products.
 target_link_libraries(washboard_sim PUBLIC washboard_core nlohmann_json::nlohmann_json
-                      PRIVATE Eigen3::Eigen PkgConfig::FFTW Threads::Threads)
+                      PRIVATE washboard_profile Eigen3::Eigen PkgConfig::FFTW Threads::Threads)
 # The hot loops select between computed values (softness line, clamps, max(0, F)); under
 # the default -ftrapping-math GCC will not if-convert them and the loops stay scalar. No
 # code here reads floating-point exception flags, so results are unchanged.

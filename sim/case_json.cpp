@@ -17,6 +17,56 @@ nlohmann::json finite_array(const std::vector<double>& v, const std::string& wha
   return nlohmann::json(v);
 }
 
+const char* to_string(RoadInitial initial) {
+  return initial == RoadInitial::kRandom ? "random"
+         : initial == RoadInitial::kFile ? "file"
+                                         : "sine";
+}
+
+// The initial profile's parameters beside the others; the sine's wavelength and amplitude
+// mean nothing for it and are left out.
+void add_road_parameters(const Road& road, nlohmann::json& p) {
+  p.erase("wavelength_m");
+  p.erase("initial_amplitude_m");
+  p["road_initial"] = to_string(road.initial);
+  p["n_min_cycles_per_m"] = road.n_min_cycles_per_m;
+  p["n_max_cycles_per_m"] = road.n_max_cycles_per_m;
+  if (road.initial == RoadInitial::kFile) {
+    p["measured_spacing_m"] = road.measured_spacing_m;
+    p["measured_points"] = road.measured_height_m.size();
+    p["measured_periodic"] = road.measured_periodic;
+    return;
+  }
+  const Roughness& r = road.roughness;
+  p["seed"] = r.seed;
+  if (r.spectrum == Roughness::Spectrum::kWhite) {
+    p["roughness"] = "white";
+    p["rms_m"] = r.rms_m;
+  } else {
+    p["roughness"] = "power-law";
+    p["gd_n0_m3"] = r.gd_n0_m3;
+    p["waviness"] = r.waviness;
+  }
+}
+
+// NaN (no peak) is null: JSON has no NaN.
+nlohmann::json or_null(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
+  return a;
+}
+
+nlohmann::json spectra_json(const RoadSpectra& s) {
+  nlohmann::json gd = nlohmann::json::array();
+  for (const auto& row : s.gd_m3) gd.push_back(finite_array(row, "spectrum gd_m3"));
+  return {{"n_cycles_per_m", finite_array(s.n_cycles_per_m, "spectrum n_cycles_per_m")},
+          {"bin_cycles_per_m", s.bin_cycles_per_m},
+          {"gd_m3", gd},
+          {"rms_m", finite_array(s.rms_m, "spectrum rms_m")},
+          {"dominant_wavelength_m", or_null(s.dominant_wavelength_m)},
+          {"dominant_band_m", {s.band_min_m, s.band_max_m}}};
+}
+
 }  // namespace
 
 nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
@@ -28,7 +78,7 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
       {"contact_area_m2", vehicle.contact_area_m2},
       {"omega0_rad_s", vehicle.omega0_rad_s},
       {"initial_amplitude_m", road.initial_amplitude_m},
-      {"road_length_m", road_wavelengths(road, c.wavelength_m) * c.wavelength_m},
+      {"road_length_m", road_grid(vehicle, road, options, c.wavelength_m).length_m},
       {"softness_argument",
        road.softness_argument == SoftnessArgument::kHeight ? "height" : "settlement"},
       {"alpha_per_mm", law.alpha_per_mm},
@@ -46,6 +96,7 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
       {"outputs", options.outputs},
       {"rtol", options.rtol},
   };
+  if (road.initial != RoadInitial::kSine) add_road_parameters(road, parameters);
   for (const auto& [key, value] : parameters.items()) {
     if (value.is_number()) require_finite(value.get<double>(), "parameter " + key);
   }
@@ -60,7 +111,7 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
   require_finite(result.growth_ratio, "growth_ratio");
   require_finite(result.trend_ratio, "trend_ratio");
   require_finite(result.stats.wall_s, "wall_s");
-  return json{
+  json out{
       {"case", result.case_name},
       {"solver", to_string(result.method)},
       {"parameters", parameters},
@@ -77,6 +128,8 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
         {"cell_updates", result.stats.cell_updates},
         {"wall_s", result.stats.wall_s}}},
   };
+  if (!result.spectra.empty()) out["spectrum"] = spectra_json(result.spectra);
+  return out;
 }
 
 CaseResult case_from_json(const nlohmann::json& json) {
@@ -110,6 +163,18 @@ CaseResult case_from_json(const nlohmann::json& json) {
     r.snapshots.push_back({s.at("t_s").get<double>(), s.at("x_m").get<std::vector<double>>(),
                            s.at("H_m").get<std::vector<double>>(),
                            s.at("Z_m").get<std::vector<double>>()});
+  }
+  if (json.contains("spectrum")) {
+    const auto& s = json.at("spectrum");
+    RoadSpectra& sp = r.spectra;
+    sp.n_cycles_per_m = s.at("n_cycles_per_m").get<std::vector<double>>();
+    sp.bin_cycles_per_m = s.at("bin_cycles_per_m").get<double>();
+    sp.gd_m3 = s.at("gd_m3").get<std::vector<std::vector<double>>>();
+    sp.rms_m = s.at("rms_m").get<std::vector<double>>();
+    for (const auto& d : s.at("dominant_wavelength_m"))
+      sp.dominant_wavelength_m.push_back(d.is_null() ? std::nan("") : d.get<double>());
+    sp.band_min_m = s.at("dominant_band_m").at(0).get<double>();
+    sp.band_max_m = s.at("dominant_band_m").at(1).get<double>();
   }
   const auto& stats = json.at("stats");
   r.stats.steps = stats.at("steps").get<long long>();

@@ -31,11 +31,46 @@ int road_wavelengths(const Road& road, double wavelength_m) {
   return static_cast<int>(whole);
 }
 
+namespace {
+
+// Up to a multiple of 8, capped so that no count wraps an int (the budget refuses far less).
+int cells_of(double wanted) {
+  const double capped = std::min(std::ceil(wanted / 8.0) * 8.0, 2.0e9);
+  return std::isfinite(capped) ? std::max(8, static_cast<int>(capped)) : 2000000000;
+}
+
+}  // namespace
+
+HarmonicRange band_harmonics(double length_m, double n_min_cycles_per_m,
+                             double n_max_cycles_per_m) {
+  // A band edge on a harmonic, to rounding, includes it.
+  const double slack = 1e-9;
+  HarmonicRange h;
+  const double first = std::ceil(n_min_cycles_per_m * length_m - slack);
+  h.first = first < 2.0e9 ? std::max(1, static_cast<int>(first)) : 2000000000;
+  const double last = std::floor(n_max_cycles_per_m * length_m + slack);
+  h.last = last < 2.0e9 ? static_cast<int>(last) : 2000000000;
+  return h;
+}
+
+RoadGrid road_grid(const Vehicle& vehicle, const Road& road, const SolverOptions& options,
+                   double wavelength_m) {
+  if (road.initial == RoadInitial::kSine) {
+    const int waves = road_wavelengths(road, wavelength_m);
+    const double cells = static_cast<double>(waves) * grid_cells(vehicle, options, wavelength_m);
+    return {cells <= 2.0e9 ? static_cast<int>(cells) : 2000000000, waves * wavelength_m};
+  }
+  const double length = road.length_m;
+  double wanted = options.cells * length * road.n_max_cycles_per_m;
+  if (options.grid == Grid::kResonance) {
+    wanted = std::max(wanted, options.resonance_cells * length / resonance_wavelength_m(vehicle));
+  }
+  return {cells_of(wanted), length};
+}
+
 int road_cells(const Vehicle& vehicle, const Road& road, const SolverOptions& options,
                double wavelength_m) {
-  const double cells = static_cast<double>(road_wavelengths(road, wavelength_m)) *
-                       grid_cells(vehicle, options, wavelength_m);
-  return cells <= 2.0e9 ? static_cast<int>(cells) : 2000000000;
+  return road_grid(vehicle, road, options, wavelength_m).cells;
 }
 
 }  // namespace washboard::sim

@@ -26,8 +26,29 @@ int grid_cells(const Vehicle& vehicle, const SolverOptions& options, double wave
 // configuration refuses such a road: its sine would not close on the loop).
 int road_wavelengths(const Road& road, double wavelength_m);
 
-// The cells over the whole road: road_wavelengths x grid_cells, so that the cell size is the
-// one-wavelength run's.
+// The loop's harmonics m / length inside [n_min, n_max] [cycles/m] (n_min 0: from the
+// fundamental): first and last m, last < first when the band holds none.
+struct HarmonicRange {
+  int first = 1, last = 0;
+};
+HarmonicRange band_harmonics(double length_m, double n_min_cycles_per_m, double n_max_cycles_per_m);
+
+// The road's grid: its length and its cells, x_j = j length / cells.
+//   sine          road_wavelengths x grid_cells, so that the cell size is the one-wavelength
+//                 run's (the case's wavelength is the shortest one resolved)
+//   random, file  solver.cells per the band's shortest wavelength 1 / road.n_max_cycles_per_m,
+//                 and with Grid::kResonance at least solver.resonance_cells per resonance
+//                 wavelength, over road.length_m; rounded up to a multiple of 8
+// cells is 0 when the road is not a whole number of the sine's wavelengths (refused).
+struct RoadGrid {
+  int cells = 0;
+  double length_m = 0;
+  double cell_m() const { return length_m / cells; }
+};
+RoadGrid road_grid(const Vehicle& vehicle, const Road& road, const SolverOptions& options,
+                   double wavelength_m);
+
+// road_grid(...).cells.
 int road_cells(const Vehicle& vehicle, const Road& road, const SolverOptions& options,
                double wavelength_m);
 

@@ -15,6 +15,35 @@ double linear_growth_rate_per_s(const Vehicle& vehicle, double c_m_per_Pa_s, dou
   return mu * k2 * (1 - k2) / ((1 - k2) * (1 - k2) + 4 * gamma * gamma * k2) * w0;
 }
 
+double fastest_growing_wavelength_m(const Vehicle& vehicle, double damping_kg_s) {
+  const double gamma = damping_kg_s / (2 * vehicle.mass_kg * vehicle.omega0_rad_s);
+  const auto shape = [gamma](double k) {
+    const double k2 = k * k;
+    return k2 * (1 - k2) / ((1 - k2) * (1 - k2) + 4 * gamma * gamma * k2);
+  };
+  // A scan brackets the maximum (the shape can be sharp for small damping), then golden
+  // section narrows it to rounding.
+  constexpr int kScan = 4096;
+  int best = 1;
+  for (int i = 2; i < kScan; ++i) {
+    if (shape(static_cast<double>(i) / kScan) > shape(static_cast<double>(best) / kScan)) best = i;
+  }
+  double a = static_cast<double>(best - 1) / kScan, b = static_cast<double>(best + 1) / kScan;
+  const double r = 0.5 * (std::sqrt(5.0) - 1);
+  double c = b - r * (b - a), d = a + r * (b - a);
+  for (int i = 0; i < 200 && b - a > 1e-15; ++i) {
+    if (shape(c) > shape(d)) {
+      b = d;
+    } else {
+      a = c;
+    }
+    c = b - r * (b - a);
+    d = a + r * (b - a);
+  }
+  const double k_star = 0.5 * (a + b);
+  return 2 * std::numbers::pi * vehicle.speed_m_s / (k_star * vehicle.omega0_rad_s);
+}
+
 double measured_growth_rate_per_s(const CaseResult& result, double from_s) {
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (std::size_t i = 0; i < result.t_s.size(); ++i) {

@@ -13,6 +13,11 @@ namespace washboard::sim {
 double linear_growth_rate_per_s(const Vehicle& vehicle, double c_m_per_Pa_s, double wavelength_m,
                                 double damping_kg_s);
 
+// The wavelength the linear theory selects: lambda* = 2 pi v / (k* w0), k* the maximum of
+// sigma over k, in (0, 1) for every damping (just below the resonance). Independent of the
+// softness, which only scales sigma.
+double fastest_growing_wavelength_m(const Vehicle& vehicle, double damping_kg_s);
+
 // The growth rate of G(t) a run shows: the least-squares slope of ln G against t over the
 // outputs at t >= from_s, in 1/s.
 double measured_growth_rate_per_s(const CaseResult& result, double from_s);

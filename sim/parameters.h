@@ -4,6 +4,7 @@
 // the solvers (sim/solver.h) read them. Defaults are the paper's values.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,12 +22,47 @@ struct Vehicle {
 // itself (the appendix's mu(H_j, P); reproduces the paper) or the settlement H - H0.
 enum class SoftnessArgument { kHeight, kSettlement };
 
+// The road's initial profile (docs/model.md §2.7): the paper's sine of the case's wavelength,
+// random roughness, or a measured profile.
+enum class RoadInitial { kSine, kRandom, kFile };
+
+// Random roughness (RoadInitial::kRandom): a Gaussian profile, the sum of the loop's
+// harmonics n = m / length inside the band, each with independent normal cosine and sine
+// coefficients of variance Gd(n) dn (dn = 1 / length), drawn from a seeded mt19937_64, so
+// that a seed gives the same road on every platform.
+struct Roughness {
+  enum class Spectrum {
+    kPowerLaw,  // Gd(n) = gd_n0_m3 (n / n0)^-waviness, n0 = 0.1 cycles/m (ISO 8608)
+    kWhite,     // Gd flat over the band, the realisation scaled to rms_m exactly
+  };
+  Spectrum spectrum = Spectrum::kPowerLaw;
+  double gd_n0_m3 = 16e-6;  // Gd(n0); 16e-6 m^3 is the centre of ISO 8608 class A
+  double waviness = 2.0;    // w
+  double rms_m = 0;         // kWhite
+  std::uint64_t seed = 1;
+};
+
 struct Road {
   double initial_amplitude_m = 0.01;  // h0 in H0(x) = h0 sin(2 pi x / lambda)
-  // The loop's length: a whole number of the case's wavelengths (sim/grid.h road_wavelengths);
-  // 0: one wavelength, as the paper.
+  // The loop's length: with a sine a whole number of the case's wavelengths
+  // (sim/grid.h road_wavelengths), 0 meaning one wavelength, as the paper; with random
+  // roughness required; with a measured profile the profile's (points x spacing).
   double length_m = 0;
   SoftnessArgument softness_argument = SoftnessArgument::kHeight;
+
+  RoadInitial initial = RoadInitial::kSine;
+  Roughness roughness;  // kRandom
+  // kRandom and kFile: the band of spatial frequencies the initial profile holds [cycles/m]
+  // (n_min 0: from the loop's fundamental 1 / length_m). Its shortest wavelength sets the
+  // grid (sim/grid.h road_grid).
+  double n_min_cycles_per_m = 0;
+  double n_max_cycles_per_m = 4.0;
+  // kFile: the measured heights, evenly spaced; the loop is their length (points x spacing).
+  // An open stretch (not periodic) has the line from its first to its last point removed,
+  // so that the loop closes without a step; a loop track (periodic) is taken as it is.
+  std::vector<double> measured_height_m;
+  double measured_spacing_m = 0;
+  bool measured_periodic = false;
 };
 
 // The vehicle-pressure softness law, paper eq. (2): log10 c [m/(Pa s)] against dH [mm],

@@ -21,6 +21,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/fftw_planner.h"
 #include "sim/detail/model.h"
 
 namespace washboard::sim::detail {
@@ -135,12 +136,6 @@ class WorkBudget {
   double progress_ = 0, needed_ = 0, left_ = 0;
 };
 
-// FFTW's planner is not thread-safe, and sweeps run cases in parallel; execution is.
-std::mutex& fftw_planner_mutex() {
-  static std::mutex m;
-  return m;
-}
-
 class SteadyResponse {
  public:
   explicit SteadyResponse(const Model& m) : n_(m.cells), modes_(m.cells / 2 + 1) {
@@ -148,7 +143,7 @@ class SteadyResponse {
     spec_ = fftw_alloc_complex(modes_);
     out_ = fftw_alloc_real(n_);
     {
-      std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+      std::lock_guard<std::mutex> lock(core::fftw_planner_mutex());
       forward_ = fftw_plan_dft_r2c_1d(n_, in_, spec_, FFTW_ESTIMATE);
       backward_ = fftw_plan_dft_c2r_1d(n_, spec_, out_, FFTW_ESTIMATE);
     }
@@ -166,7 +161,7 @@ class SteadyResponse {
   }
   ~SteadyResponse() {
     {
-      std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+      std::lock_guard<std::mutex> lock(core::fftw_planner_mutex());
       fftw_destroy_plan(forward_);
       fftw_destroy_plan(backward_);
     }

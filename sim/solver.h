@@ -27,6 +27,22 @@ struct Snapshot {
   std::vector<double> x_m, H_m, Z_m;
 };
 
+// The road's one-sided displacement PSD at every output time (ISO 8608 units, the sum of Gd
+// over the bins times the bin width is the variance of H - mean H), kept for every road but
+// the paper's one-wavelength sine. A mode's amplitude is sqrt(2 Gd dn) (the Nyquist bin:
+// sqrt(Gd dn)), so each mode's growth can be read from it.
+struct RoadSpectra {
+  std::vector<double> n_cycles_per_m;      // the loop's harmonics 1 .. cells / 2
+  double bin_cycles_per_m = 0;             // dn = 1 / road length
+  std::vector<std::vector<double>> gd_m3;  // [output k = 0 .. K][bin]
+  std::vector<double> rms_m;               // of H - mean H, per output
+  // The PSD peak between band_min_m and band_max_m (profile::dominant_wavelength), NaN where
+  // the spectrum has none (a flat road).
+  std::vector<double> dominant_wavelength_m;
+  double band_min_m = 0, band_max_m = 0;
+  bool empty() const { return gd_m3.empty(); }
+};
+
 struct RunStats {
   long long steps = 0;         // accepted time steps
   long long cell_updates = 0;  // cells x steps
@@ -43,6 +59,7 @@ struct CaseResult {
   double final_amplitude_m = 0;       // G(T)
   double half_amplitude_time_s = -1;  // first time G < G(0)/2 (solver steps), -1 if never
   std::vector<Snapshot> snapshots;    // in the order of Case::snapshots_s
+  RoadSpectra spectra;                // empty for the paper's one-wavelength sine
   RunStats stats;
 };
 
@@ -65,8 +82,8 @@ struct RunControl {
 // Runs one case. Throws SolverError on a blow-up or when the run would exceed `control`'s
 // budget (an explicit scheme says so before its first step; the quasi-static solver when
 // it has used the budget up), core::Interrupted when control.stop is set, std::invalid_argument
-// for a snapshot time outside [0, duration] or a road that is not whole wavelengths. Ranges of the other inputs are the
-// configuration layer's job.
+// for a snapshot time outside [0, duration] or a road that is not whole wavelengths. Ranges of the
+// other inputs are the configuration layer's job.
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                     const SolverOptions& options, const Case& c, const RunControl& control = {});
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/file_cache.h"
+#include "core/sha256.h"
 #include "core/task_pool.h"
 #include "sim/detail/maccormack_batch.h"
 
@@ -151,6 +152,20 @@ std::string cell_key(const Vehicle& vehicle, const Road& road, const SoftnessLaw
       << ";T=" << exact(solver.duration_s) << ";K=" << solver.outputs
       << ";rtol=" << exact(solver.rtol) << ";lambda=" << exact(c.wavelength_m)
       << ";b=" << exact(c.damping_kg_s);
+  if (road.initial == RoadInitial::kRandom) {
+    const Roughness& r = road.roughness;
+    key << ";random=" << r.seed << "," << exact(r.gd_n0_m3) << "," << exact(r.waviness) << ","
+        << exact(r.rms_m) << (r.spectrum == Roughness::Spectrum::kWhite ? ",white" : ",power");
+  } else if (road.initial == RoadInitial::kFile) {
+    // The heights themselves, in a digest: a file of the same name may hold another road.
+    key << ";file=" << exact(road.measured_spacing_m) << "," << road.measured_periodic << ","
+        << core::sha256_hex(
+               std::string_view(reinterpret_cast<const char*>(road.measured_height_m.data()),
+                                road.measured_height_m.size() * sizeof(double)));
+  }
+  if (road.initial != RoadInitial::kSine) {
+    key << ";band=" << exact(road.n_min_cycles_per_m) << "," << exact(road.n_max_cycles_per_m);
+  }
   return key.str();
 }
 

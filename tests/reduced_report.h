@@ -1,9 +1,8 @@
 // The reduced configuration every report test builds with: small enough for CI (a 4 x 3
-// sweep, 10 minutes of road time, 20 Monte-Carlo re-fits, the paper's grid of 64 cells per
-// wavelength: MacCormack's cost grows as the square of the cells, and these tests are of the
-// report, not of the grid; test_map_checks.cpp runs the grid rule), the paper's cases
-// otherwise.
-// The report's golden checksums are of the figures this configuration draws.
+// sweep, 10 minutes of road time, 20 Monte-Carlo re-fits, a 5 m rough road at 3 speeds, the paper's
+// grid of 64 cells per wavelength: MacCormack's cost grows as the square of the cells, and these
+// tests are of the report, not of the grid; test_map_checks.cpp runs the grid rule), the paper's
+// cases otherwise. The report's golden checksums are of the figures this configuration draws.
 #pragma once
 
 #include <filesystem>
@@ -20,7 +19,9 @@ inline std::string reduced_report_args(const std::filesystem::path& cache) {
          " --set 'case.fig9.snapshots_s=[0, 300, 600]'"
          " --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20"
          " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=2.0, count=4}, "
-         "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'";
+         "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'"
+         " --set 'wavelength_selection={length_m=5.0, n_min_cycles_per_m=0.4, "
+         "n_max_cycles_per_m=3.0, speeds_m_s=[8.0, 12.0], snapshots=6}'";
 }
 
 // Smaller still, for tests that run the report many times (kills, refusals): a 3 x 3
@@ -42,7 +43,10 @@ inline std::vector<std::string> small_report_argv(const std::string& config) {
           "fit.monte_carlo_realisations=5",
           "--set",
           "sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=1.5, count=3}, "
-          "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}"};
+          "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}",
+          "--set",
+          "wavelength_selection={length_m=5.0, n_min_cycles_per_m=0.4, n_max_cycles_per_m=3.0, "
+          "speeds_m_s=[8.0, 12.0], snapshots=6}"};
 }
 
 }  // namespace washboard::testing

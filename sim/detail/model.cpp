@@ -7,9 +7,40 @@
 #include <stdexcept>
 
 #include "core/physical_constants.h"
+#include "profile/spectrum.h"
 #include "sim/grid.h"
+#include "sim/road_profile.h"
 
 namespace washboard::sim::detail {
+
+namespace {
+
+// H0 on the model's grid, and the band its spectrum's peak is looked for in.
+void initial_profile(const Vehicle& vehicle, const Road& road, const SolverOptions& options,
+                     const Case& c, Model& m) {
+  const double cell_m = m.road_length_m / m.cells;
+  if (road.initial == RoadInitial::kSine) {
+    const int per_wave = grid_cells(vehicle, options, c.wavelength_m);
+    const double h0 = road.initial_amplitude_m / m.height_unit_m;
+    m.H0.resize(m.cells);
+    for (int j = 0; j < m.cells; ++j) {
+      // The one-wavelength run's value of this cell, exactly: the road repeats it.
+      m.H0[j] = h0 * std::sin(2.0 * std::numbers::pi * (j % per_wave) / per_wave);
+    }
+    m.keep_spectra = road.length_m != 0;
+    m.band_min_m = 4 * cell_m;
+    m.band_max_m = 0.5 * m.road_length_m;
+    return;
+  }
+  m.H0 = road_heights(road_modes(road), m.cells);
+  for (double& h : m.H0) h /= m.height_unit_m;
+  m.keep_spectra = true;
+  m.band_min_m = 1.0 / road.n_max_cycles_per_m;
+  const double longest = road.n_min_cycles_per_m > 0 ? 1.0 / road.n_min_cycles_per_m : HUGE_VAL;
+  m.band_max_m = std::min(longest, 0.5 * m.road_length_m);
+}
+
+}  // namespace
 
 Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                  const SolverOptions& options, const Case& c) {
@@ -19,17 +50,16 @@ Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& la
   m.time_unit_s = 1.0 / w0;
   m.length_unit_m = vehicle.speed_m_s / w0;
   m.height_unit_m = core::kStandardGravity_m_s2 / (w0 * w0);
-  const int waves = road_wavelengths(road, c.wavelength_m);
-  if (waves < 1) {  // the configuration refuses such a road; a library caller may not
+  const RoadGrid grid = road_grid(vehicle, road, options, c.wavelength_m);
+  if (grid.cells < 1) {  // the configuration refuses such a road; a library caller may not
     std::ostringstream msg;
     msg << "case '" << c.name << "': a road of " << road.length_m
         << " m is not a whole number of its wavelength " << c.wavelength_m << " m";
     throw std::invalid_argument(msg.str());
   }
-  const int per_wave = grid_cells(vehicle, options, c.wavelength_m);
-  m.cells = waves * per_wave;
+  m.cells = grid.cells;
   m.wavelength_m = c.wavelength_m;
-  m.road_length_m = waves * c.wavelength_m;
+  m.road_length_m = grid.length_m;
   m.length = m.road_length_m / m.length_unit_m;
   m.dx = m.length / m.cells;
   m.gamma = c.damping_kg_s / (2.0 * vehicle.mass_kg * w0);
@@ -49,13 +79,11 @@ Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& la
     m.softness.a_cross = cross_mm / unit_mm;
   }
 
-  const double h0 = road.initial_amplitude_m / m.height_unit_m;
-  m.H0.resize(m.cells);
-  m.softness_shift.assign(m.cells, 0.0);
-  for (int j = 0; j < m.cells; ++j) {
-    // The one-wavelength run's value of this cell, exactly: the road repeats it.
-    m.H0[j] = h0 * std::sin(2.0 * std::numbers::pi * (j % per_wave) / per_wave);
-    if (road.softness_argument == SoftnessArgument::kSettlement) m.softness_shift[j] = m.H0[j];
+  initial_profile(vehicle, road, options, c, m);
+  if (road.softness_argument == SoftnessArgument::kSettlement) {
+    m.softness_shift = m.H0;
+  } else {
+    m.softness_shift.assign(m.cells, 0.0);
   }
   return m;
 }
@@ -113,6 +141,14 @@ Recorder::Recorder(const Model& model, const SolverOptions& options, const Case&
   result_.amplitude_m.resize(K + 1);
   result_.mean_height_m.resize(K + 1);
   for (int k = 0; k <= K; ++k) result_.t_s[k] = T * k / K;
+  if (model.keep_spectra) {
+    RoadSpectra& sp = result_.spectra;
+    sp.gd_m3.resize(K + 1);
+    sp.rms_m.resize(K + 1);
+    sp.dominant_wavelength_m.resize(K + 1);
+    sp.band_min_m = model.band_min_m;
+    sp.band_max_m = model.band_max_m;
+  }
   result_.snapshots.resize(c.snapshots_s.size());
   for (std::size_t s = 0; s < c.snapshots_s.size(); ++s) {
     result_.snapshots[s].t_s = c.snapshots_s[s];
@@ -128,6 +164,24 @@ void Recorder::sample(int k, const double* H) {
   }
   result_.amplitude_m[k] = (hi - lo) * model_.height_unit_m;
   result_.mean_height_m[k] = sum / model_.cells * model_.height_unit_m;
+  if (model_.keep_spectra) sample_spectrum(k, H);
+}
+
+void Recorder::sample_spectrum(int k, const double* H) {
+  std::vector<double> h_m(H, H + model_.cells);
+  for (double& h : h_m) h *= model_.height_unit_m;
+  const profile::Spectrum s =
+      profile::loop_spectrum(profile::detrended(h_m, true), model_.road_length_m / model_.cells);
+  RoadSpectra& sp = result_.spectra;
+  if (sp.n_cycles_per_m.empty()) {
+    sp.n_cycles_per_m = s.n_cycles_per_m;
+    sp.bin_cycles_per_m = s.bin_cycles_per_m;
+  }
+  sp.rms_m[k] = std::sqrt(profile::spectrum_variance_m2(s));
+  const profile::DominantResult peak =
+      profile::dominant_wavelength(s, model_.band_min_m, model_.band_max_m);
+  sp.dominant_wavelength_m[k] = peak.peak ? peak.peak->wavelength_m : std::nan("");
+  sp.gd_m3[k] = s.gd_m3;
 }
 
 void Recorder::snapshot(int s, const double* H, const double* Z) {

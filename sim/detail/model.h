@@ -80,7 +80,11 @@ struct Model {
   std::vector<double> H0;              // initial height, N values
   std::vector<double> softness_shift;  // subtracted from H to give c's argument: 0 or H0
   double wavelength_m = 0;
-  double road_length_m = 0;  // n wavelengths
+  double road_length_m = 0;
+  // Spectra are kept (CaseResult::spectra) for every road but one wavelength of a sine,
+  // the dominant wavelength searched between these two [m].
+  bool keep_spectra = false;
+  double band_min_m = 0, band_max_m = 0;
 };
 
 Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
@@ -118,6 +122,7 @@ class Recorder {
   double watched_t_s_ = 0, watched_G_m_ = 0;  // the last state watched
 
   void sample(int k, const double* H);
+  void sample_spectrum(int k, const double* H);
   void snapshot(int s, const double* H, const double* Z);
 };
 

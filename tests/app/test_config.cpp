@@ -273,7 +273,65 @@ std::map<std::string, KeyProbe> key_probes() {
                       return axis(c, name, {0.5, 0.75});
                     }};
   };
+  // A measured profile for the road.initial = "file" keys: 100 points, 1 cm apart, heights in
+  // mm (or in m, for profile_z_unit).
+  const std::string profile = fs::absolute("probe_profile.txt").lexically_normal().string();
+  {
+    std::ofstream out(profile);
+    for (int i = 0; i < 100; ++i) out << 0.01 * i << ' ' << (i % 7) << '\n';
+  }
+  const std::vector<std::string> random{"road.initial=random", "road.length_m=5.0",
+                                        "road.rms_m=1e-3"};
+  const auto with_random = [=](std::vector<std::string> more) {
+    more.insert(more.begin(), random.begin(), random.end());
+    return more;
+  };
+  const std::vector<std::string> file{"road.initial=file", "road.profile_file=\"" + profile + "\""};
+  const auto with_file = [=](std::vector<std::string> more) {
+    more.insert(more.begin(), file.begin(), file.end());
+    return more;
+  };
   return {
+      {"road.initial", {random, [](C c) { return c.road.initial == sim::RoadInitial::kRandom; }}},
+      {"road.seed",
+       {with_random({"road.seed=17"}), [](C c) { return c.road.roughness.seed == 17; }}},
+      {"road.rms_m",
+       {random,
+        [](C c) {
+          return c.road.roughness.spectrum == sim::Roughness::Spectrum::kWhite &&
+                 c.road.roughness.rms_m == 1e-3;
+        }}},
+      {"road.iso_class",
+       {{"road.initial=random", "road.length_m=5.0", "road.iso_class=C"},
+        [](C c) { return c.road.roughness.gd_n0_m3 == 256e-6; }}},
+      {"road.gd_n0_m3",
+       {{"road.initial=random", "road.length_m=5.0", "road.gd_n0_m3=1e-5"},
+        [](C c) { return c.road.roughness.gd_n0_m3 == 1e-5; }}},
+      {"road.waviness",
+       {{"road.initial=random", "road.length_m=5.0", "road.gd_n0_m3=1e-5", "road.waviness=2.5"},
+        [](C c) { return c.road.roughness.waviness == 2.5; }}},
+      {"road.n_min_cycles_per_m",
+       {with_random({"road.n_min_cycles_per_m=0.5"}),
+        [](C c) { return c.road.n_min_cycles_per_m == 0.5; }}},
+      {"road.n_max_cycles_per_m",
+       {with_random({"road.n_max_cycles_per_m=3.0"}),
+        [](C c) { return c.road.n_max_cycles_per_m == 3.0; }}},
+      {"road.profile_file",
+       {file,
+        [](C c) {
+          return c.road.initial == sim::RoadInitial::kFile &&
+                 c.road.measured_height_m.size() == 100 && c.road.measured_height_m[1] == 1e-3;
+        }}},
+      {"road.profile_x_unit",
+       {with_file({"road.profile_x_unit=mm", "road.n_max_cycles_per_m=4000"}),
+        [](C c) { return std::fabs(c.road.measured_spacing_m - 1e-5) < 1e-12; }}},
+      {"road.profile_z_unit",
+       {with_file({"road.profile_z_unit=m"}),
+        [](C c) {
+          return c.road.measured_height_m.size() == 100 && c.road.measured_height_m[1] == 1;
+        }}},
+      {"road.profile_periodic",
+       {with_file({"road.profile_periodic=true"}), [](C c) { return c.road.measured_periodic; }}},
       {"vehicle.mass_kg",
        {{"vehicle.mass_kg=1500"}, [](C c) { return c.vehicle.mass_kg == 1500; }}},
       {"vehicle.speed_m_s",
@@ -371,6 +429,31 @@ std::map<std::string, KeyProbe> key_probes() {
       {"fit.monte_carlo_seed",
        {{"fit.monte_carlo_seed=42"}, [](C c) { return c.fit.options.monte_carlo_seed == 42; }}},
       {"render.backend", {{"render.backend=egl"}, [](C c) { return c.render.backend == "egl"; }}},
+      {"wavelength_selection.enabled",
+       {{"wavelength_selection.enabled=false"},
+        [](C c) { return !c.wavelength_selection.enabled; }}},
+      {"wavelength_selection.length_m",
+       {{"wavelength_selection.length_m=10.0"},
+        [](C c) { return c.wavelength_selection.length_m == 10.0; }}},
+      {"wavelength_selection.iso_class",
+       {{"wavelength_selection.iso_class=C"},
+        [](C c) { return c.wavelength_selection.iso_class == "C"; }}},
+      {"wavelength_selection.n_min_cycles_per_m",
+       {{"wavelength_selection.n_min_cycles_per_m=0.5"},
+        [](C c) { return c.wavelength_selection.n_min_cycles_per_m == 0.5; }}},
+      {"wavelength_selection.n_max_cycles_per_m",
+       {{"wavelength_selection.n_max_cycles_per_m=3.0"},
+        [](C c) { return c.wavelength_selection.n_max_cycles_per_m == 3.0; }}},
+      {"wavelength_selection.seed",
+       {{"wavelength_selection.seed=9"}, [](C c) { return c.wavelength_selection.seed == 9; }}},
+      {"wavelength_selection.speeds_m_s",
+       {{"wavelength_selection.speeds_m_s=[5.0, 15.0]"},
+        [](C c) {
+          return c.wavelength_selection.speeds_m_s == std::vector<double>{5, 15};
+        }}},
+      {"wavelength_selection.snapshots",
+       {{"wavelength_selection.snapshots=4"},
+        [](C c) { return c.wavelength_selection.snapshots == 4; }}},
   };
 }
 

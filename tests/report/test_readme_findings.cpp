@@ -89,6 +89,28 @@ TEST_CASE("readme: the findings quote the default report's numbers", "[report][s
                   " and " + std::to_string(settlement["paper_grid_changes"].get<long long>()) +
                   " of the 1024 labels") != std::string::npos);
 
+  // The wavelength a rough road selects: at the vehicle's speed and over the speeds.
+  const json& w = summary["wavelength_selection"];
+  using washboard::report::table_number;
+  const double at = w["at_speed"]["selected_wavelength_m"].get<double>();
+  CHECK(text.find(table_number(at) + " m at 10 m/s (" +
+                  fixed("%.2f", at / w["at_speed"]["lambda_star_m"].get<double>()) + " λ*)") !=
+        std::string::npos);
+  double lo = HUGE_VAL, hi = 0, f_lo = HUGE_VAL, f_hi = 0;
+  int inside = 0;
+  for (const json& r : w["speeds"]) {
+    const double l = r["selected_wavelength_m"].get<double>(), v = r["speed_m_s"].get<double>();
+    lo = std::min(lo, l), hi = std::max(hi, l);
+    f_lo = std::min(f_lo, v / l), f_hi = std::max(f_hi, v / l);
+    inside += l >= 0.3 && l <= 0.9;
+  }
+  CHECK(text.find("over 4–20 m/s " + table_number(lo) + "–" + table_number(hi) + " m") !=
+        std::string::npos);
+  CHECK(text.find("v/λ within " + fixed("%.3g", f_lo) + "–" + fixed("%.3g", f_hi) + " Hz") !=
+        std::string::npos);
+  CHECK(text.find("at " + std::to_string(inside) + " of " + std::to_string(w["speeds"].size()) +
+                  " speeds") != std::string::npos);
+
   // "blows up after 2.5 s": the time in the check's message, to one decimal.
   std::smatch m;
   const std::string heun = summary["heun_central"]["message"];

@@ -77,6 +77,7 @@ json without_timings(json j) {
 static void check_files(const fs::path& dir);
 static void check_images(const fs::path& dir);
 static void check_tables(const fs::path& dir);
+static void check_wavelength_selection(const fs::path& dir);
 
 TEST_CASE("report: files, figures and tables of a reduced report", "[report][e2e]") {
   const fs::path& dir = shared_report();
@@ -88,6 +89,46 @@ TEST_CASE("report: files, figures and tables of a reduced report", "[report][e2e
   }
   SECTION("the tables show the numbers of fit.json") {
     check_tables(dir);
+  }
+  SECTION("the wavelength selection: the rough road's runs, figures and table") {
+    check_wavelength_selection(dir);
+  }
+}
+
+static void check_wavelength_selection(const fs::path& dir) {
+  const json summary = json::parse(slurp(dir / "summary.json"));
+  const json& w = summary["wavelength_selection"];
+  REQUIRE(w.is_object());
+  CHECK(w["road_length_m"] == 5.0);
+  CHECK(w["iso_class"] == "B");
+  CHECK(w["gd_n0_m3"].get<double>() == Approx(64e-6));
+  REQUIRE(w["speeds"].size() == 2);
+  const std::string html = slurp(dir / "index.html");
+  CHECK(html.find("<h2 id=\"wavelength\">3. Wavelength selection</h2>") != std::string::npos);
+  CHECK(html.find("4. Checks of the numerics") != std::string::npos);
+  for (const json& r : w["speeds"]) {
+    INFO(r.dump());
+    CHECK(r["status"] == "ok");
+    // The road selects the linear theory's wavelength to a few per cent (measured: 2.3 % at
+    // 8 m/s, 2.8 % at 12 m/s on this 5 m loop after 10 min); within 10 %, from both sides.
+    const double ratio =
+        r["selected_wavelength_m"].get<double>() / r["lambda_star_m"].get<double>();
+    CHECK(ratio > 0.9);
+    CHECK(ratio < 1.1);
+    // lambda* = 2 pi v / (k* w0): proportional to speed.
+    CHECK(r["lambda_star_m"].get<double>() / r["speed_m_s"].get<double>() ==
+          Approx(w["at_speed"]["lambda_star_m"].get<double>() / 10.0).epsilon(1e-9));
+    // Its row in the page's table.
+    char speed[32];
+    std::snprintf(speed, sizeof speed, "<tr><td>%g</td>", r["speed_m_s"].get<double>());
+    CHECK(html.find(speed) != std::string::npos);
+  }
+  for (const char* f : {"wavelength_space_time", "wavelength_spectra", "wavelength_speed"}) {
+    INFO(f);
+    bool found = false;
+    for (const json& fig : summary["figures"])
+      found = found || fig["file"].get<std::string>().find(f) != std::string::npos;
+    CHECK(found);
   }
 }
 

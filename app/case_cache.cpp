@@ -1,0 +1,48 @@
+#include "app/case_cache.h"
+
+#include <exception>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/budget.h"
+#include "core/interrupt.h"
+#include "core/version.h"
+#include "sim/case_json.h"
+#include "sim/sweep.h"
+
+namespace washboard::app {
+
+void run_cached(report::CaseRun& run, const Config& config, const core::FileCache& cache) {
+  std::ostringstream key;
+  key << "case 2|"
+      << sim::cell_key(config.vehicle, config.road, run.softness, run.solver, run.c,
+                       core::cache_identity())
+      << "|name=" << run.c.name << "|snapshots=";
+  for (double s : run.c.snapshots_s) key << s << ',';
+  if (auto hit = cache.get(key.str())) {
+    try {
+      run.result = sim::case_from_json(nlohmann::json::parse(*hit));
+      run.from_cache = true;
+      return;
+    } catch (const std::exception&) {
+      // A damaged entry: compute again.
+    }
+  }
+  run.result = sim::run_case(config.vehicle, config.road, run.softness, run.solver, run.c,
+                             run_control(&core::interrupt_flag()));
+  const nlohmann::json json =
+      sim::case_to_json(config.vehicle, config.road, run.softness, run.solver, run.c, run.result);
+  cache.put(key.str(), json.dump());
+}
+
+void run_recorded(report::CaseRun& run, const Config& config, const core::FileCache& cache) {
+  try {
+    run_cached(run, config, cache);
+  } catch (const sim::SolverError& e) {
+    run.outcome = {true, e.what()};
+    run.result = {};
+  }
+}
+
+}  // namespace washboard::app

@@ -1,0 +1,19 @@
+// The report's case runs, from its stage cache when every input is the same (docs/
+// architecture.md §6.7): the cases, their checks and the wavelength selection share it.
+#pragma once
+
+#include "app/config.h"
+#include "core/file_cache.h"
+#include "report/facts.h"
+
+namespace washboard::app {
+
+// Runs `run` on `config`'s vehicle and road (or takes it from `cache`) and keeps the result.
+// Throws what sim::run_case throws.
+void run_cached(report::CaseRun& run, const Config& config, const core::FileCache& cache);
+
+// The same for a side run, whose failure is a finding: a sim::SolverError is recorded in
+// run.outcome instead of thrown.
+void run_recorded(report::CaseRun& run, const Config& config, const core::FileCache& cache);
+
+}  // namespace washboard::app

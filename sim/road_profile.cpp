@@ -1,0 +1,158 @@
+#include "sim/road_profile.h"
+
+#include <fftw3.h>
+
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <mutex>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/fftw_planner.h"
+
+namespace washboard::sim {
+
+namespace {
+
+constexpr double kIsoN0_cycles_per_m = 0.1;
+
+// Uniform on (0, 1] from the generator's raw 64 bits: the standard fixes mt19937_64's
+// output, not the distributions', so the road is made from the raw stream alone.
+double uniform_open(std::mt19937_64& g) {
+  return (static_cast<double>(g() >> 11) + 1.0) * 0x1p-53;
+}
+
+// A pair of independent standard normals (Box-Muller).
+void normal_pair(std::mt19937_64& g, double& a, double& b) {
+  const double r = std::sqrt(-2.0 * std::log(uniform_open(g)));
+  const double theta = 2.0 * std::numbers::pi * uniform_open(g);
+  a = r * std::cos(theta);
+  b = r * std::sin(theta);
+}
+
+double psd_m3(const Roughness& r, double n, double white_level) {
+  if (r.spectrum == Roughness::Spectrum::kWhite) return white_level;
+  return r.gd_n0_m3 * std::pow(n / kIsoN0_cycles_per_m, -r.waviness);
+}
+
+std::string text(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+// A transform made once: planned and destroyed under the program's planner lock.
+template <class MakePlan>
+void execute_once(MakePlan make) {
+  fftw_plan plan;
+  {
+    std::lock_guard<std::mutex> lock(core::fftw_planner_mutex());
+    plan = make();
+  }
+  fftw_execute(plan);
+  std::lock_guard<std::mutex> lock(core::fftw_planner_mutex());
+  fftw_destroy_plan(plan);
+}
+
+void require_harmonics(const HarmonicRange& h, const Road& road) {
+  if (h.last >= h.first) return;
+  throw std::invalid_argument("the band " + text(road.n_min_cycles_per_m) + " .. " +
+                              text(road.n_max_cycles_per_m) +
+                              " cycles/m holds no harmonic of a loop of " + text(road.length_m) +
+                              " m (they are spaced 1 / length)");
+}
+
+}  // namespace
+
+RoadModes random_road_modes(const Road& road) {
+  const HarmonicRange h =
+      band_harmonics(road.length_m, road.n_min_cycles_per_m, road.n_max_cycles_per_m);
+  require_harmonics(h, road);
+  const Roughness& r = road.roughness;
+  const double dn = 1.0 / road.length_m;
+  const double band = (h.last - h.first + 1) * dn;
+  const double white = r.rms_m * r.rms_m / band;
+  std::mt19937_64 generator(r.seed);
+  RoadModes modes;
+  modes.length_m = road.length_m;
+  modes.first = h.first;
+  double variance = 0;
+  for (int m = h.first; m <= h.last; ++m) {
+    const double sd = std::sqrt(psd_m3(r, m * dn, white) * dn);
+    double a = 0, b = 0;
+    normal_pair(generator, a, b);
+    modes.cos_m.push_back(sd * a);
+    modes.sin_m.push_back(sd * b);
+    variance += 0.5 * (sd * a * sd * a + sd * b * sd * b);
+  }
+  if (r.spectrum == Roughness::Spectrum::kWhite && variance > 0) {
+    const double scale = r.rms_m / std::sqrt(variance);
+    for (std::size_t i = 0; i < modes.cos_m.size(); ++i) {
+      modes.cos_m[i] *= scale;
+      modes.sin_m[i] *= scale;
+    }
+  }
+  return modes;
+}
+
+RoadModes measured_road_modes(const Road& road) {
+  const std::vector<double>& h = road.measured_height_m;
+  const int n = static_cast<int>(h.size());
+  const double nyquist = 0.5 / road.measured_spacing_m;
+  if (road.n_max_cycles_per_m > nyquist * (1 + 1e-9)) {
+    throw std::invalid_argument("road.n_max_cycles_per_m = " + text(road.n_max_cycles_per_m) +
+                                " cycles/m is above the measured profile's Nyquist frequency " +
+                                text(nyquist) + " cycles/m (spacing " +
+                                text(road.measured_spacing_m) + " m): the band cannot be resolved");
+  }
+  const HarmonicRange range =
+      band_harmonics(road.length_m, road.n_min_cycles_per_m, road.n_max_cycles_per_m);
+  require_harmonics(range, road);
+  std::vector<double> in(h);
+  if (!road.measured_periodic && n > 1) {
+    const double rise = h[n - 1] - h[0];
+    for (int i = 0; i < n; ++i) in[i] -= rise * i / (n - 1);
+  }
+  std::vector<fftw_complex> out(static_cast<std::size_t>(n / 2 + 1));
+  execute_once([&] { return fftw_plan_dft_r2c_1d(n, in.data(), out.data(), FFTW_ESTIMATE); });
+  RoadModes modes;
+  modes.length_m = road.length_m;
+  modes.first = range.first;
+  for (int m = range.first; m <= range.last; ++m) {
+    // The Nyquist harmonic of an even profile stands for itself: half the weight.
+    const double w = (2 * m == n ? 1.0 : 2.0) / n;
+    modes.cos_m.push_back(w * out[m][0]);
+    modes.sin_m.push_back(-w * out[m][1]);
+  }
+  return modes;
+}
+
+RoadModes road_modes(const Road& road) {
+  assert(road.initial != RoadInitial::kSine);
+  return road.initial == RoadInitial::kRandom ? random_road_modes(road) : measured_road_modes(road);
+}
+
+std::vector<double> road_heights(const RoadModes& modes, int cells) {
+  const int last = modes.first + static_cast<int>(modes.cos_m.size()) - 1;
+  assert(2 * last < cells);
+  (void)last;
+  std::vector<fftw_complex> spectrum(static_cast<std::size_t>(cells / 2 + 1));
+  for (auto& x : spectrum) x[0] = x[1] = 0;
+  // c2r computes x_j = sum_k X_k e^{+2 pi i j k / N} over the full Hermitian spectrum, so
+  // X_m = (c - i s) / 2 gives c cos + s sin.
+  for (std::size_t i = 0; i < modes.cos_m.size(); ++i) {
+    const std::size_t m = static_cast<std::size_t>(modes.first) + i;
+    spectrum[m][0] = 0.5 * modes.cos_m[i];
+    spectrum[m][1] = -0.5 * modes.sin_m[i];
+  }
+  std::vector<double> heights(static_cast<std::size_t>(cells));
+  execute_once(
+      [&] { return fftw_plan_dft_c2r_1d(cells, spectrum.data(), heights.data(), FFTW_ESTIMATE); });
+  return heights;
+}
+
+}  // namespace washboard::sim

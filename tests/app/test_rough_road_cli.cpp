@@ -1,0 +1,170 @@
+// road.initial = "random" | "file" through the binary: the road's spectrum in the case JSON,
+// every refusal one line with exit 2 and nothing written.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "run_washboard.h"
+
+using washboard::testing::count_lines;
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kRandomRoad =
+    " --set 'road.initial=\"random\"' --set road.length_m=10.0"
+    " --set 'road.iso_class=\"B\"' --set road.n_min_cycles_per_m=0.5"
+    " --set road.n_max_cycles_per_m=3.0 --set 'solver.method=\"quasi-static\"'"
+    " --set solver.duration_s=600 --set solver.outputs=6 --set 'case.fig9.snapshots_s=[]'";
+const std::string kRandom = " --case fig9" + kRandomRoad;
+
+}  // namespace
+
+TEST_CASE("rough road cli: random roughness, seeded, with its spectrum in the case JSON",
+          "[cli][rough_road]") {
+  const fs::path dir = fresh_dir("rough-road-random");
+  const auto a =
+      run_washboard("sim --out " + (dir / "a").string() + kRandom + " --set road.seed=4");
+  const auto b =
+      run_washboard("sim --out " + (dir / "b").string() + kRandom + " --set road.seed=4");
+  const auto c =
+      run_washboard("sim --out " + (dir / "c").string() + kRandom + " --set road.seed=5");
+  INFO(a.err << b.err << c.err);
+  REQUIRE(a.status == 0);
+  REQUIRE(b.status == 0);
+  REQUIRE(c.status == 0);
+  json ja = json::parse(slurp(dir / "a" / "fig9.json"));
+  json jb = json::parse(slurp(dir / "b" / "fig9.json"));
+  const json jc = json::parse(slurp(dir / "c" / "fig9.json"));
+  const json& p = ja["parameters"];
+  CHECK(p["road_initial"] == "random");
+  CHECK(p["roughness"] == "power-law");
+  CHECK(p["gd_n0_m3"].get<double>() == Approx(64e-6));  // class B's centre
+  CHECK(p["seed"] == 4);
+  CHECK_FALSE(p.contains("wavelength_m"));  // the sine's, not this road's
+  CHECK(p["cells"] == 64 * 10 * 3);         // 64 cells per 1 / n_max, over 10 m
+  const json& s = ja["spectrum"];
+  CHECK(s["n_cycles_per_m"].size() == 64 * 10 * 3 / 2);
+  CHECK(s["bin_cycles_per_m"].get<double>() == Approx(0.1));
+  CHECK(s["gd_m3"].size() == 7);  // t = 0 and the 6 outputs
+  CHECK(s["rms_m"].size() == 7);
+  CHECK(s["dominant_band_m"][0].get<double>() == Approx(1 / 3.0));
+  CHECK(s["dominant_band_m"][1].get<double>() == Approx(2.0));
+  // The initial road's spectrum holds the band only: sum Gd dn over it is rms^2.
+  double variance = 0;
+  for (double g : s["gd_m3"][0]) variance += g * 0.1;
+  CHECK(std::sqrt(variance) == Approx(s["rms_m"][0].get<double>()).epsilon(1e-9));
+  // The same seed: the same file but for the time measured; another seed: another road.
+  ja["stats"].erase("wall_s");
+  jb["stats"].erase("wall_s");
+  CHECK(ja == jb);
+  CHECK(jc["spectrum"]["rms_m"][0] != s["rms_m"][0]);
+}
+
+TEST_CASE("rough road cli: a measured profile is the road, its length the profile's",
+          "[cli][rough_road]") {
+  const fs::path dir = fresh_dir("rough-road-file");
+  {
+    std::ofstream out(dir / "track.csv");
+    out.precision(17);
+    out << "distance_m,height_mm\n";
+    for (int i = 0; i < 1000; ++i) {
+      const double x = 0.01 * i;
+      out << x << ',' << 2.0 * std::sin(2 * std::numbers::pi * x / 0.5) << '\n';
+    }
+  }
+  const std::string args =
+      " --case fig9 --set 'road.initial=\"file\"' --set 'road.profile_file=\"" +
+      (dir / "track.csv").string() +
+      "\"' --set road.profile_periodic=true --set 'solver.method=\"quasi-static\"'"
+      " --set solver.duration_s=60 --set solver.outputs=2"
+      " --set 'case.fig9.snapshots_s=[0.0]'";
+  const auto run = run_washboard("sim --out " + (dir / "out").string() + args);
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const json j = json::parse(slurp(dir / "out" / "fig9.json"));
+  CHECK(j["parameters"]["road_initial"] == "file");
+  CHECK(j["parameters"]["road_length_m"].get<double>() == Approx(10.0));
+  CHECK(j["parameters"]["measured_points"] == 1000);
+  // 2 mm amplitude at 0.5 m: rms sqrt(2) mm, the dominant wavelength 0.5 m.
+  CHECK(j["spectrum"]["rms_m"][0].get<double>() == Approx(2e-3 / std::sqrt(2.0)).epsilon(1e-9));
+  CHECK(j["spectrum"]["dominant_wavelength_m"][0].get<double>() == Approx(0.5).epsilon(1e-6));
+  CHECK(j["snapshots"][0]["H_m"][0].get<double>() == Approx(0).margin(1e-12));
+}
+
+TEST_CASE("rough road cli: bad roughness is one line, exit 2, nothing written",
+          "[cli][rough_road]") {
+  const fs::path dir = fresh_dir("rough-road-refused");
+  struct Bad {
+    std::string set, says;
+  };
+  const Bad bad[] = {
+      {"--set 'road.iso_class=\"J\"'", "road.iso_class must be one of \"A\""},
+      {"--set road.seed=1.5", "road.seed must be an integer"},
+      {"--set road.seed=-1", "road.seed must be >= 0"},
+      {"--set road.n_min_cycles_per_m=2.95 --set road.n_max_cycles_per_m=2.99",
+       "holds no harmonic of the 10 m loop"},
+      {"--set road.n_min_cycles_per_m=4", "must be below road.n_max_cycles_per_m"},
+      {"--set road.rms_m=1e-3", "exactly one of road.iso_class"},
+      {"--set road.initial_amplitude_m=0.02", "road.initial_amplitude_m is the sine's"},
+      {"--set 'road.profile_file=\"x.csv\"'", "used only with road.initial = \"file\""},
+      {"--set case.fig9.wavelength_m=1.0", "wavelength_m is the sine's"},
+  };
+  for (const Bad& b : bad) {
+    INFO(b.set);
+    const auto r = run_washboard("sim --out " + (dir / "out").string() + kRandom + " " + b.set);
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find(b.says) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  const auto no_length = run_washboard("sim --out " + (dir / "out").string() +
+                                       " --set 'road.initial=\"random\"' --set road.rms_m=1e-3");
+  CHECK(no_length.status == 2);
+  CHECK(no_length.err.find("needs road.length_m") != std::string::npos);
+  for (const char* command : {"report", "sweep"}) {
+    INFO(command);
+    const auto r =
+        run_washboard(std::string(command) + " --out " + (dir / "out").string() + kRandomRoad);
+    INFO(r.err);
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find("runs with `washboard sim`") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+}
+
+TEST_CASE("rough road cli: a bad wavelength selection is one line, exit 2, nothing written",
+          "[cli][rough_road]") {
+  const fs::path dir = fresh_dir("wavelength-selection-refused");
+  struct Bad {
+    std::string set, says;
+  };
+  const Bad bad[] = {
+      {"wavelength_selection.iso_class='\"Z\"'", "wavelength_selection.iso_class must be one of"},
+      {"'wavelength_selection.speeds_m_s=[8.0, 6.0]'", "must be positive and increasing"},
+      {"'wavelength_selection.speeds_m_s=[]'", "needs at least one speed"},
+      {"wavelength_selection.snapshots=1", "wavelength_selection.snapshots must be >= 2"},
+      {"wavelength_selection.n_max_cycles_per_m=0.1", "must be below n_max_cycles_per_m"},
+      {"wavelength_selection.length_m=-1", "wavelength_selection.length_m must be > 0"},
+      {"wavelength_selection.speed=3", "unknown key 'wavelength_selection.speed'"},
+  };
+  for (const Bad& b : bad) {
+    INFO(b.set);
+    const auto r = run_washboard("report --out " + (dir / "out").string() + " --set " + b.set);
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find(b.says) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+}
