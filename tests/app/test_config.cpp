@@ -275,7 +275,9 @@ std::map<std::string, KeyProbe> key_probes() {
   };
   // A measured profile for the road.initial = "file" keys: 100 points, 1 cm apart, heights in
   // mm (or in m, for profile_z_unit).
-  const std::string profile = fs::absolute("probe_profile.txt").lexically_normal().string();
+  fs::create_directories(WASHBOARD_TEST_OUTPUT_DIR);
+  const std::string profile =
+      (fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "probe_profile.txt").lexically_normal().string();
   {
     std::ofstream out(profile);
     for (int i = 0; i < 100; ++i) out << 0.01 * i << ' ' << (i % 7) << '\n';
