@@ -289,7 +289,10 @@ const toml::table* section(const toml::table& root, const std::string& key) {
 
 const std::vector<std::string> kTopKeys = {"vehicle", "road",   "softness",
                                            "solver",  "case",   "sweep",
-                                           "fit",     "render", "wavelength_selection"};
+                                           "fit",     "render", "wavelength_selection",
+                                           "profiles"};
+const std::vector<std::string> kProfilesKeys = {"files", "speeds_m_s", "x_unit", "z_unit",
+                                                "periodic"};
 const std::vector<std::string> kRenderKeys = {"backend"};
 const std::vector<std::string> kWavelengthKeys = {
     "enabled", "length_m",   "iso_class", "n_min_cycles_per_m", "n_max_cycles_per_m",
@@ -817,6 +820,41 @@ void read_wavelength_selection(const toml::table& root, Config& c) {
   r.finish();
 }
 
+void read_profiles(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "profiles");
+  if (!t) return;
+  TableReader r(*t, "profiles.", kProfilesKeys);
+  ProfilesConfig& p = c.profiles;
+  const toml::node* files = r.get("files");
+  if (!files || !files->is_array()) {
+    fail(files ? *files : static_cast<const toml::node&>(*t),
+         "profiles.files must be an array of profile files");
+  }
+  for (const toml::node& item : *files->as_array()) {
+    auto v = item.value_exact<std::string>();
+    if (!v || v->empty()) fail(item, "profiles.files must hold file names");
+    fs::path path(*v);
+    if (path.is_relative() && item.source().path && item.source().path->rfind("--set ", 0) != 0) {
+      path = fs::path(*item.source().path).parent_path() / path;
+    }
+    p.files.push_back(fs::absolute(path).lexically_normal().string());
+  }
+  p.speeds_m_s = r.numbers("speeds_m_s", {});
+  if (p.speeds_m_s.size() != p.files.size()) {
+    fail(t->get("speeds_m_s") ? *t->get("speeds_m_s") : *files,
+         "profiles.speeds_m_s needs one speed per file (" + std::to_string(p.files.size()) +
+             " files, " + std::to_string(p.speeds_m_s.size()) + " speeds)");
+  }
+  for (double v : p.speeds_m_s) {
+    if (!(v > 0))
+      fail(*t->get("speeds_m_s"), "profiles.speeds_m_s must be > 0 (got " + format_number(v) + ")");
+  }
+  p.x_unit = r.choice("x_unit", p.x_unit, {"m", "mm"});
+  p.z_unit = r.choice("z_unit", p.z_unit, {"m", "mm"});
+  p.periodic = r.boolean("periodic", p.periodic);
+  r.finish();
+}
+
 void read_render(const toml::table& root, Config& c) {
   const toml::table* t = section(root, "render");
   if (!t) return;
@@ -1071,6 +1109,7 @@ const std::vector<std::string>& valid_keys() {
     add("fit", kFitKeys);
     add("render", kRenderKeys);
     add("wavelength_selection", kWavelengthKeys);
+    add("profiles", kProfilesKeys);
     return out;
   }();
   return keys;
@@ -1110,6 +1149,7 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_fit(root, c);
   read_render(root, c);
   read_wavelength_selection(root, c);
+  read_profiles(root, c);
 
   std::ostringstream effective;
   effective << root;

@@ -84,6 +84,16 @@ struct WavelengthSelectionConfig {
   int snapshots = 31;  // profiles kept at the vehicle's speed, for the space-time figure
 };
 
+// Measured road profiles the report sets beside the model's selected wavelength
+// ([profiles]; docs/model.md §2.8): each file read as `washboard profile` reads it, with the
+// speed of the traffic that drove it. Not in the built-in defaults.
+struct ProfilesConfig {
+  std::vector<std::string> files;  // absolute
+  std::vector<double> speeds_m_s;  // one per file
+  std::string x_unit = "m", z_unit = "mm";
+  bool periodic = false;  // loop tracks (analysed whole) or open stretches (Welch)
+};
+
 struct Config {
   sim::Vehicle vehicle;
   sim::Road road;
@@ -94,6 +104,7 @@ struct Config {
   FitConfig fit;
   RenderConfig render;
   WavelengthSelectionConfig wavelength_selection;
+  ProfilesConfig profiles;
 
   // Provenance: the file it came from ("" for built-in defaults), its text, the --set
   // arguments applied, and a SHA-256 over the effective configuration.

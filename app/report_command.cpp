@@ -291,14 +291,16 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   // Absurd sizes, a bad SOURCE_DATE_EPOCH: bad input, refused before any work.
   check_sim_budget(config, {});
   check_sweep_budget(config);
+  std::vector<report::MeasuredProfile> measured = measured_profiles(config);
   report::build_epoch_s();
   const std::string wanted_cache = !options.use_cache ? ""
                                    : options.cache_dir.empty()
                                        ? core::default_cache_dir(options.out_dir)
                                        : options.cache_dir;
   // Before any work: a directory of anyone else's files is refused, never emptied.
-  const std::vector<std::string> inputs = {config.source_file, config.fit.data_file,
-                                           config.softness.fit_file, config.fit.synth_recipe_file};
+  std::vector<std::string> inputs = {config.source_file, config.fit.data_file,
+                                     config.softness.fit_file, config.fit.synth_recipe_file};
+  inputs.insert(inputs.end(), config.profiles.files.begin(), config.profiles.files.end());
   const std::string target = check_report_target(options.out_dir, inputs, wanted_cache);
   const std::string cache_dir = core::usable_cache_directory(wanted_cache);
   const core::NewDirectoryGuard new_parent(target), new_cache(cache_dir, true);
@@ -319,7 +321,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   stage_sweeps(data, config, options, cache_dir);
   stages.end(data);
   stages.begin("wavelength selection");
-  stage_wavelength_selection(data, config, cache, jobs);
+  stage_wavelength_selection(data, config, cache, jobs, std::move(measured));
   stages.end(data);
   stages.begin("checks");
   stage_checks(data, config, cache, jobs);

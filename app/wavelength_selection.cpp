@@ -1,16 +1,21 @@
 #include "app/wavelength_selection.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <string>
 
 #include "app/case_cache.h"
 #include "app/softness.h"
 #include "core/task_pool.h"
+#include "profile/analysis.h"
 #include "profile/iso8608.h"
 #include "sim/linear_theory.h"
 
 namespace washboard::app {
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -29,11 +34,45 @@ struct SpeedRun {
 
 }  // namespace
 
+std::vector<report::MeasuredProfile> measured_profiles(const Config& config) {
+  const ProfilesConfig& p = config.profiles;
+  if (!p.files.empty() && !config.wavelength_selection.enabled) {
+    throw ConfigError(
+        "[profiles] are set beside the report's wavelength selection, which "
+        "wavelength_selection.enabled = false leaves out");
+  }
+  profile::ProfileReadOptions read;
+  read.x_unit = profile::parse_length_unit(p.x_unit);
+  read.z_unit = profile::parse_length_unit(p.z_unit);
+  profile::AnalysisOptions analysis;
+  analysis.periodic = p.periodic;
+  std::vector<report::MeasuredProfile> out;
+  for (std::size_t i = 0; i < p.files.size(); ++i) {
+    const profile::ProfileAnalysis a =
+        profile::analyse_profile(profile::read_profile(p.files[i], read), analysis);
+    report::MeasuredProfile m;
+    m.name = fs::path(p.files[i]).filename().string();
+    m.speed_m_s = p.speeds_m_s[i];
+    m.length_m = a.length_m;
+    m.spacing_m = a.spacing_m;
+    m.rms_m = a.rms_m;
+    m.dominant_m = a.dominant.peak ? a.dominant.peak->wavelength_m : std::nan("");
+    m.reason = a.dominant.reason;
+    m.band_min_m = a.band_min_m;
+    m.band_max_m = a.band_max_m;
+    if (a.iso.class_index) m.iso_class = profile::iso_class_letter(*a.iso.class_index);
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
 void stage_wavelength_selection(report::Facts& data, const Config& config,
-                                const core::FileCache& cache, int jobs) {
+                                const core::FileCache& cache, int jobs,
+                                std::vector<report::MeasuredProfile> measured) {
   const WavelengthSelectionConfig& design = config.wavelength_selection;
   if (!design.enabled) return;
   report::WavelengthSelection& w = data.wavelength;
+  w.measured = std::move(measured);
   w.road = config.road;
   w.road.initial = sim::RoadInitial::kRandom;
   w.road.length_m = design.length_m;
@@ -63,7 +102,12 @@ void stage_wavelength_selection(report::Facts& data, const Config& config,
   for (int k = 0; k < design.snapshots; ++k)
     times.push_back(config.solver.duration_s * k / (design.snapshots - 1));
   w.at_speed = make(config.vehicle.speed_m_s, times);
-  for (double v : design.speeds_m_s) w.speeds.push_back(make(v, {}));
+  // The configured speeds and each measured profile's, in order, each once.
+  std::vector<double> speeds = design.speeds_m_s;
+  for (const report::MeasuredProfile& m : w.measured) speeds.push_back(m.speed_m_s);
+  std::sort(speeds.begin(), speeds.end());
+  speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
+  for (double v : speeds) w.speeds.push_back(make(v, {}));
 
   // A speed of the list that is the configured one is that run, without its snapshots.
   std::vector<SpeedRun> runs;

@@ -112,4 +112,10 @@ double WavelengthRun::selected_m() const {
   return d.back();
 }
 
+const WavelengthRun* WavelengthSelection::at(double speed_m_s) const {
+  for (const WavelengthRun& r : speeds)
+    if (r.speed_m_s == speed_m_s) return &r;
+  return nullptr;
+}
+
 }  // namespace washboard::report

@@ -109,13 +109,27 @@ struct WavelengthRun {
   // The dominant wavelength at the end of the run, NaN where the run failed or has none.
   double selected_m() const;
 };
+// A measured profile ([profiles]) set beside the model at the speed its traffic drives.
+struct MeasuredProfile {
+  std::string name;  // the file's name
+  double speed_m_s = 0;
+  double length_m = 0, spacing_m = 0, rms_m = 0;
+  double dominant_m = 0;  // NaN when there is none: then `reason`
+  std::string reason;
+  double band_min_m = 0, band_max_m = 0;  // wavelengths searched
+  std::string iso_class;                  // "A" .. "H", or "" when the profile is too short
+};
+
 struct WavelengthSelection {
   sim::Road road;  // random: length, roughness, band, seed
   std::string iso_class;
   WavelengthRun at_speed;  // the configured speed, with snapshots for the space-time figure
   std::vector<WavelengthRun> speeds;
   double field_min_m = 0.3, field_max_m = 0.9;  // field washboards (Mays & Faybishenko 2000)
-  bool ran = false;                             // false: the report left it out
+  std::vector<MeasuredProfile> measured;
+  bool ran = false;  // false: the report left it out
+  // The run at `speed_m_s` (every measured profile's speed is one of `speeds`); null if none.
+  const WavelengthRun* at(double speed_m_s) const;
 };
 
 struct Settings {

@@ -395,13 +395,23 @@ std::vector<render::LinesPanel> speed_panels(const WavelengthSelection& w) {
     selected_f.x.push_back(r.speed_m_s);
     selected_f.y.push_back(r.speed_m_s / l);
   }
+  render::XYSeries measured{"measured profiles", {}, {}}, measured_f{"measured profiles", {}, {}};
+  for (const MeasuredProfile& m : w.measured) {
+    if (!std::isfinite(m.dominant_m)) continue;
+    measured.x.push_back(m.speed_m_s);
+    measured.y.push_back(m.dominant_m);
+    measured_f.x.push_back(m.speed_m_s);
+    measured_f.y.push_back(m.speed_m_s / m.dominant_m);
+  }
   top.lines = {star};
   top.points = {selected};
+  if (!measured.x.empty()) top.points.push_back(measured);
   top.bands = {{w.field_min_m, w.field_max_m, "field washboards"}};
   top.x_label = "v [m/s]";
   top.y_label = "\\lambda [m]";
   bottom.lines = {star_f};
   bottom.points = {selected_f};
+  if (!measured_f.x.empty()) bottom.points.push_back(measured_f);
   bottom.x_label = "v [m/s]";
   bottom.y_label = "v / \\lambda [Hz]";
   return {top, bottom};
@@ -447,7 +457,11 @@ void wavelength_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_
            fmt("%g", d.settings.solver.duration_s / 60) + " min (points) on the " + road +
            run_text +
            ", beside the linear theory's λ*(v) (line) and field washboards' 0.3–0.9 m (shaded; "
-           "Mays & Faybishenko 2000); below, the excitation frequency v/λ [Hz].",
+           "Mays & Faybishenko 2000)" +
+           (w.measured.empty() ? std::string()
+                               : " and the dominant wavelength of each measured profile at its "
+                                 "traffic's speed") +
+           "; below, the excitation frequency v/λ [Hz].",
        "Selected wavelength and excitation frequency against speed", "wavelength",
        [panels = speed_panels(w)] {
          return render::panels_figure(panels, {1200, 1100}).render();

@@ -303,11 +303,27 @@ std::string wavelength_by_speed(const Facts& d, const std::vector<FigureSpec>& f
          figure_number(figures, "wavelength_speed") + ").";
 }
 
+// "The measured profile a.csv (v = 8 m/s): dominant wavelength 0.52 m, 0.93 times the
+// model's 0.5632 m at that speed, inside the field range."
+std::string measured_sentence(const WavelengthSelection& w, const MeasuredProfile& m) {
+  const std::string head = " The measured profile " + m.name + " (v = " + fmt("%g", m.speed_m_s) +
+                           " m/s, " + table_number(m.length_m) + " m)";
+  if (!std::isfinite(m.dominant_m)) return head + " has no dominant wavelength: " + m.reason + ".";
+  const WavelengthRun* model = w.at(m.speed_m_s);
+  const double l = model ? model->selected_m() : std::nan("");
+  return head + ": dominant wavelength " + table_number(m.dominant_m) + " m, " +
+         (std::isfinite(l) ? fmt("%.2f", m.dominant_m / l) + " times the model's " +
+                                 table_number(l) + " m at that speed, "
+                           : std::string("the model's run at that speed gave none, ")) +
+         (in_field(w, m.dominant_m) ? "inside" : "outside") + " the field range.";
+}
+
 void wavelength_finding(const Facts& d, const std::vector<FigureSpec>& figures,
                         std::vector<Finding>& out) {
   if (!d.wavelength.ran) return;
-  out.push_back({"The wavelength a rough road selects",
-                 wavelength_at_speed(d, figures) + wavelength_by_speed(d, figures)});
+  std::string text = wavelength_at_speed(d, figures) + wavelength_by_speed(d, figures);
+  for (const MeasuredProfile& m : d.wavelength.measured) text += measured_sentence(d.wavelength, m);
+  out.push_back({"The wavelength a rough road selects", text});
 }
 
 void heun_finding(const Facts& d, std::vector<Finding>& out) {

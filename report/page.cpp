@@ -418,6 +418,23 @@ void set_wavelength_table(const Facts& d, data& view) {
     rows << row;
   }
   view.set("wavelength_rows", rows);
+  data measured{data::type::list};
+  for (const MeasuredProfile& m : w.measured) {
+    const WavelengthRun* model = w.at(m.speed_m_s);
+    const double l = model ? model->selected_m() : std::nan("");
+    data row;
+    row.set("file", m.name);
+    row.set("speed", fmt("%g", m.speed_m_s));
+    row.set("length", table_number(m.length_m));
+    row.set("rms", table_number(1e3 * m.rms_m));
+    row.set("dominant",
+            std::isfinite(m.dominant_m) ? table_number(m.dominant_m) : "— (" + m.reason + ")");
+    row.set("model", std::isfinite(l) ? table_number(l) : "—");
+    row.set("iso", m.iso_class.empty() ? "—" : m.iso_class);
+    measured << row;
+  }
+  view.set("has_measured", !w.measured.empty());
+  view.set("measured_rows", measured);
 }
 
 void set_provenance(const Facts& d, data& view) {

@@ -190,6 +190,23 @@ json wavelength_json(const Facts& d) {
   if (!w.ran) return nullptr;
   json speeds = json::array();
   for (const WavelengthRun& r : w.speeds) speeds.push_back(wavelength_run_json(r));
+  json measured = json::array();
+  for (const MeasuredProfile& m : w.measured) {
+    const WavelengthRun* model = w.at(m.speed_m_s);
+    const double l = model ? model->selected_m() : std::nan("");
+    json entry = {
+        {"file", m.name},
+        {"speed_m_s", m.speed_m_s},
+        {"length_m", m.length_m},
+        {"spacing_m", m.spacing_m},
+        {"rms_m", m.rms_m},
+        {"dominant_band_m", {m.band_min_m, m.band_max_m}},
+        {"dominant_wavelength_m", std::isfinite(m.dominant_m) ? json(m.dominant_m) : json(nullptr)},
+        {"model_wavelength_m", std::isfinite(l) ? json(l) : json(nullptr)},
+        {"iso8608_class", m.iso_class.empty() ? json(nullptr) : json(m.iso_class)}};
+    if (!std::isfinite(m.dominant_m)) entry["dominant_wavelength_reason"] = m.reason;
+    measured.push_back(entry);
+  }
   return {{"road_length_m", w.road.length_m},
           {"iso_class", w.iso_class},
           {"gd_n0_m3", w.road.roughness.gd_n0_m3},
@@ -199,7 +216,8 @@ json wavelength_json(const Facts& d) {
           {"damping_kg_s", w.at_speed.run.c.damping_kg_s},
           {"field_range_m", {w.field_min_m, w.field_max_m}},
           {"at_speed", wavelength_run_json(w.at_speed)},
-          {"speeds", speeds}};
+          {"speeds", speeds},
+          {"measured_profiles", measured}};
 }
 
 }  // namespace

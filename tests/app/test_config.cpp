@@ -431,6 +431,24 @@ std::map<std::string, KeyProbe> key_probes() {
       {"fit.monte_carlo_seed",
        {{"fit.monte_carlo_seed=42"}, [](C c) { return c.fit.options.monte_carlo_seed == 42; }}},
       {"render.backend", {{"render.backend=egl"}, [](C c) { return c.render.backend == "egl"; }}},
+      {"profiles.files",
+       {{"profiles.files=[\"a.csv\"]", "profiles.speeds_m_s=[9.0]"},
+        [](C c) {
+          return c.profiles.files.size() == 1 &&
+                 c.profiles.files[0] == fs::absolute("a.csv").lexically_normal().string();
+        }}},
+      {"profiles.speeds_m_s",
+       {{"profiles.files=[\"a.csv\", \"b.csv\"]", "profiles.speeds_m_s=[9.0, 12.5]"},
+        [](C c) {
+          return c.profiles.speeds_m_s == std::vector<double>{9.0, 12.5};
+        }}},
+      {"profiles.x_unit",
+       {{"profiles.files=[]", "profiles.x_unit=mm"},
+        [](C c) { return c.profiles.x_unit == "mm"; }}},
+      {"profiles.z_unit",
+       {{"profiles.files=[]", "profiles.z_unit=m"}, [](C c) { return c.profiles.z_unit == "m"; }}},
+      {"profiles.periodic",
+       {{"profiles.files=[]", "profiles.periodic=true"}, [](C c) { return c.profiles.periodic; }}},
       {"wavelength_selection.enabled",
        {{"wavelength_selection.enabled=false"},
         [](C c) { return !c.wavelength_selection.enabled; }}},

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reduced_report.h"
 #include "run_washboard.h"
 
 using washboard::testing::count_lines;
@@ -158,6 +159,81 @@ TEST_CASE("rough road cli: a bad wavelength selection is one line, exit 2, nothi
       {"wavelength_selection.n_max_cycles_per_m=0.1", "must be below n_max_cycles_per_m"},
       {"wavelength_selection.length_m=-1", "wavelength_selection.length_m must be > 0"},
       {"wavelength_selection.speed=3", "unknown key 'wavelength_selection.speed'"},
+  };
+  for (const Bad& b : bad) {
+    INFO(b.set);
+    const auto r = run_washboard("report --out " + (dir / "out").string() + " --set " + b.set);
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find(b.says) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+}
+
+namespace {
+
+// A measured open stretch: 30 m at 1 cm, a 3 mm corrugation of 0.6 m pitch on a gentle slope.
+fs::path write_washboard_profile(const fs::path& dir) {
+  const fs::path path = dir / "washboard.csv";
+  std::ofstream out(path);
+  out.precision(17);
+  out << "x_m,z_mm\n";
+  for (int i = 0; i < 3000; ++i) {
+    const double x = 0.01 * i;
+    out << x << ',' << 3.0 * std::sin(2 * std::numbers::pi * x / 0.6) + 0.1 * x << '\n';
+  }
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("rough road cli: a measured profile beside the model in the report",
+          "[cli][rough_road][slow]") {
+  const fs::path dir = fresh_dir("profiles-report");
+  const fs::path profile = write_washboard_profile(dir);
+  const auto r =
+      run_washboard("report --out " + (dir / "report").string() +
+                    washboard::testing::reduced_report_args(dir / "cache") +
+                    " --set 'profiles={files=[\"" + profile.string() + "\"], speeds_m_s=[9.0]}'");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const json summary = json::parse(slurp(dir / "report" / "summary.json"));
+  const json& w = summary["wavelength_selection"];
+  REQUIRE(w["measured_profiles"].size() == 1);
+  const json& m = w["measured_profiles"][0];
+  CHECK(m["file"] == "washboard.csv");
+  CHECK(m["speed_m_s"] == 9.0);
+  CHECK(m["dominant_wavelength_m"].get<double>() == Approx(0.6).epsilon(0.01));
+  // The profile's speed joins the model's speeds (8, 9, 12; the vehicle's 10 m/s is its own
+  // run), and the model's wavelength there is that run's.
+  REQUIRE(w["speeds"].size() == 3);
+  CHECK(w["speeds"][1]["speed_m_s"] == 9.0);
+  CHECK(m["model_wavelength_m"] == w["speeds"][1]["selected_wavelength_m"]);
+  const std::string html = slurp(dir / "report" / "index.html");
+  CHECK(html.find("<h3>Measured profiles</h3>") != std::string::npos);
+  CHECK(html.find("The measured profile washboard.csv (v = 9 m/s") != std::string::npos);
+}
+
+TEST_CASE("rough road cli: bad measured profiles are refused before any run", "[cli][rough_road]") {
+  const fs::path dir = fresh_dir("profiles-refused");
+  const fs::path good = write_washboard_profile(dir);
+  {
+    std::ofstream bad(dir / "bad.csv");
+    bad << "x_m,z_mm\n0,1\n0.01,nan\n";
+  }
+  struct Bad {
+    std::string set, says;
+  };
+  const Bad bad[] = {
+      {"'profiles={files=[\"" + (dir / "bad.csv").string() + "\"], speeds_m_s=[9.0]}'",
+       "bad.csv:3:"},
+      {"'profiles={files=[\"" + good.string() + "\"], speeds_m_s=[]}'",
+       "one speed per file (1 files, 0 speeds)"},
+      {"'profiles={files=[\"" + good.string() + "\"], speeds_m_s=[-1.0]}'",
+       "profiles.speeds_m_s must be > 0"},
+      {"'profiles={files=[\"" + good.string() +
+           "\"], speeds_m_s=[9.0]}' --set wavelength_selection.enabled=false",
+       "wavelength_selection.enabled = false leaves out"},
   };
   for (const Bad& b : bad) {
     INFO(b.set);
