@@ -86,7 +86,9 @@ void check_run(const std::string& what, const sim::SolverOptions& solver, const 
            sci(e.cells) + " grid cells" +
                (e.steps_known ? " x " + sci(e.steps) + " steps" : std::string()) + " and " +
                bytes(e.memory_bytes),
-           sci(limits.max_cells) + " cells", "lower solver.cells or solver.resonance_cells");
+           sci(limits.max_cells) + " cells",
+           "lower solver.cells or solver.resonance_cells, or shorten the road (road.length_m; "
+           "for a random or measured road also road.n_max_cycles_per_m)");
   }
   if (solver.outputs > limits.max_outputs) {
     refuse(what, sci(solver.outputs) + " output samples", sci(limits.max_outputs),
@@ -137,8 +139,9 @@ void check_sim_budget(const Config& config, const std::vector<std::string>& case
                              ? sim::maccormack_courant_limit(config.vehicle, e.cells,
                                                              e.road_length_m, c.damping_kg_s)
                              : 1.0;
-    check_courant(what, config.solver, limit, c.damping_kg_s);
+    // The size first: a Courant limit computed on an absurd grid means nothing.
     check_run(what, config.solver, e, limits, limit);
+    check_courant(what, config.solver, limit, c.damping_kg_s);
   }
 }
 

@@ -1,8 +1,9 @@
 // The road model in the dimensionless units of appendix A, shared by the three solvers.
 //
-// Units: time 1/w0, horizontal length v/w0, vertical length g/w0^2. One wavelength is the
-// periodic domain [0, L) is the road: one wavelength, or a whole number of them
-// (Road::length_m); N cells at x_j = j dx. Not part of the public interface.
+// Units: time 1/w0, horizontal length v/w0, vertical length g/w0^2. The periodic domain
+// [0, L) is the road: one wavelength of the sine, a whole number of them (Road::length_m), or
+// a random or measured loop (sim/road_profile.h); N cells at x_j = j dx. Not part of the
+// public interface.
 #pragma once
 
 #include <bit>
