@@ -446,25 +446,8 @@ void read_band(const toml::table& t, TableReader& r, sim::Road& road) {
          "road.n_min_cycles_per_m = " + format_number(road.n_min_cycles_per_m) +
              " must be below road.n_max_cycles_per_m = " + format_number(road.n_max_cycles_per_m));
   }
-  const sim::HarmonicRange h =
-      sim::band_harmonics(road.length_m, road.n_min_cycles_per_m, road.n_max_cycles_per_m);
-  if (h.last < h.first) {
-    fail(where_band, "the band " + format_number(road.n_min_cycles_per_m) + " .. " +
-                         format_number(road.n_max_cycles_per_m) +
-                         " cycles/m holds no harmonic of the " + format_number(road.length_m) +
-                         " m loop (they are spaced 1 / length = " +
-                         format_number(1.0 / road.length_m) + " cycles/m)");
-  }
-  if (road.initial == sim::RoadInitial::kFile) {
-    const double nyquist = 0.5 / road.measured_spacing_m;
-    if (road.n_max_cycles_per_m > nyquist * (1 + 1e-9)) {
-      fail(where_band, "road.n_max_cycles_per_m = " + format_number(road.n_max_cycles_per_m) +
-                           " cycles/m is above the measured profile's Nyquist frequency " +
-                           format_number(nyquist) + " cycles/m (spacing " +
-                           format_number(road.measured_spacing_m) +
-                           " m): the profile cannot resolve the band");
-    }
-  }
+  const std::string why = sim::band_refusal(road);
+  if (!why.empty()) fail(where_band, why);
 }
 
 void read_road(const toml::table& root, Config& c) {
@@ -500,8 +483,7 @@ void require_sine_road(const Config& config, const std::string& what) {
   throw ConfigError(what +
                     " runs the sine of road.initial = \"sine\" (its cases and sweeps are "
                     "over the sine's wavelength); a road of road.initial = \"" +
-                    (config.road.initial == sim::RoadInitial::kRandom ? "random" : "file") +
-                    "\" runs with `washboard sim`");
+                    sim::to_string(config.road.initial) + "\" runs with `washboard sim`");
 }
 
 namespace {
@@ -518,7 +500,7 @@ void check_road_against_cases(const toml::table& root, Config& c) {
       if (user_set(node)) {
         fail(*node, "case \"" + c.cases[i].name +
                         "\": wavelength_m is the sine's; with road.initial = \"" +
-                        (c.road.initial == sim::RoadInitial::kRandom ? "random" : "file") +
+                        sim::to_string(c.road.initial) +
                         "\" the road's wavelengths are its band (road.n_min_cycles_per_m, "
                         "road.n_max_cycles_per_m)");
       }
@@ -810,13 +792,13 @@ void read_wavelength_selection(const toml::table& root, Config& c) {
     fail(band, "wavelength_selection.n_min_cycles_per_m = " + format_number(w.n_min_cycles_per_m) +
                    " must be below n_max_cycles_per_m = " + format_number(w.n_max_cycles_per_m));
   }
-  const sim::HarmonicRange h =
-      sim::band_harmonics(w.length_m, w.n_min_cycles_per_m, w.n_max_cycles_per_m);
-  if (h.last < h.first) {
-    fail(band, "the wavelength selection's band " + format_number(w.n_min_cycles_per_m) + " .. " +
-                   format_number(w.n_max_cycles_per_m) + " cycles/m holds no harmonic of its " +
-                   format_number(w.length_m) + " m loop");
-  }
+  sim::Road road;  // the road the report will run, for the one band check
+  road.initial = sim::RoadInitial::kRandom;
+  road.length_m = w.length_m;
+  road.n_min_cycles_per_m = w.n_min_cycles_per_m;
+  road.n_max_cycles_per_m = w.n_max_cycles_per_m;
+  const std::string why = sim::band_refusal(road);
+  if (!why.empty()) fail(band, "wavelength_selection: " + why);
   r.finish();
 }
 

@@ -17,12 +17,6 @@ nlohmann::json finite_array(const std::vector<double>& v, const std::string& wha
   return nlohmann::json(v);
 }
 
-const char* to_string(RoadInitial initial) {
-  return initial == RoadInitial::kRandom ? "random"
-         : initial == RoadInitial::kFile ? "file"
-                                         : "sine";
-}
-
 // The initial profile's parameters beside the others; the sine's wavelength and amplitude
 // mean nothing for it and are left out.
 void add_road_parameters(const Road& road, nlohmann::json& p) {

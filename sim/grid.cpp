@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace washboard::sim {
 
@@ -51,6 +52,30 @@ HarmonicRange band_harmonics(double length_m, double n_min_cycles_per_m,
   const double last = std::floor(n_max_cycles_per_m * length_m + slack);
   h.last = last < 2.0e9 ? static_cast<int>(last) : 2000000000;
   return h;
+}
+
+std::string band_refusal(const Road& road) {
+  const auto text = [](double v) {
+    std::ostringstream out;
+    out.precision(12);
+    out << v;
+    return out.str();
+  };
+  const HarmonicRange h =
+      band_harmonics(road.length_m, road.n_min_cycles_per_m, road.n_max_cycles_per_m);
+  if (h.last < h.first) {
+    return "the band " + text(road.n_min_cycles_per_m) + " .. " + text(road.n_max_cycles_per_m) +
+           " cycles/m holds no harmonic of the " + text(road.length_m) +
+           " m loop (they are spaced 1 / length = " + text(1.0 / road.length_m) + " cycles/m)";
+  }
+  const double nyquist = 0.5 / road.measured_spacing_m;
+  if (road.initial == RoadInitial::kFile && road.n_max_cycles_per_m > nyquist * (1 + 1e-9)) {
+    return "road.n_max_cycles_per_m = " + text(road.n_max_cycles_per_m) +
+           " cycles/m is above the measured profile's Nyquist frequency " + text(nyquist) +
+           " cycles/m (spacing " + text(road.measured_spacing_m) +
+           " m): the profile cannot resolve the band";
+  }
+  return "";
 }
 
 RoadGrid road_grid(const Vehicle& vehicle, const Road& road, const SolverOptions& options,

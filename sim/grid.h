@@ -6,6 +6,8 @@
 // 20 cells per resonance wavelength, and the phase labels there change under refinement.
 #pragma once
 
+#include <string>
+
 #include "sim/parameters.h"
 
 namespace washboard::sim {
@@ -32,6 +34,12 @@ struct HarmonicRange {
   int first = 1, last = 0;
 };
 HarmonicRange band_harmonics(double length_m, double n_min_cycles_per_m, double n_max_cycles_per_m);
+
+// Why the band of a random or measured road cannot be, or "" when it can: it must hold at
+// least one harmonic of the loop, and a measured profile must resolve it (n_max at most its
+// Nyquist frequency 1 / (2 spacing)). One check for the configuration, which refuses with
+// this text at the key's line, and for the solvers (std::invalid_argument).
+std::string band_refusal(const Road& road);
 
 // The road's grid: its length and its cells, x_j = j length / cells.
 //   sine          road_wavelengths x grid_cells, so that the cell size is the one-wavelength

@@ -25,6 +25,12 @@ enum class SoftnessArgument { kHeight, kSettlement };
 // The road's initial profile (docs/model.md §2.7): the paper's sine of the case's wavelength,
 // random roughness, or a measured profile.
 enum class RoadInitial { kSine, kRandom, kFile };
+// "sine" | "random" | "file", as road.initial spells them.
+inline const char* to_string(RoadInitial initial) {
+  return initial == RoadInitial::kRandom ? "random"
+         : initial == RoadInitial::kFile ? "file"
+                                         : "sine";
+}
 
 // Random roughness (RoadInitial::kRandom): a Gaussian profile, the sum of the loop's
 // harmonics n = m / length inside the band, each with independent normal cosine and sine

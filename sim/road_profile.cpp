@@ -38,13 +38,6 @@ double psd_m3(const Roughness& r, double n, double white_level) {
   return r.gd_n0_m3 * std::pow(n / kIsoN0_cycles_per_m, -r.waviness);
 }
 
-std::string text(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
-
 // A transform made once: planned and destroyed under the program's planner lock.
 template <class MakePlan>
 void execute_once(MakePlan make) {
@@ -58,20 +51,17 @@ void execute_once(MakePlan make) {
   fftw_destroy_plan(plan);
 }
 
-void require_harmonics(const HarmonicRange& h, const Road& road) {
-  if (h.last >= h.first) return;
-  throw std::invalid_argument("the band " + text(road.n_min_cycles_per_m) + " .. " +
-                              text(road.n_max_cycles_per_m) +
-                              " cycles/m holds no harmonic of a loop of " + text(road.length_m) +
-                              " m (they are spaced 1 / length)");
+void require_band(const Road& road) {
+  const std::string why = band_refusal(road);
+  if (!why.empty()) throw std::invalid_argument(why);
 }
 
 }  // namespace
 
 RoadModes random_road_modes(const Road& road) {
+  require_band(road);
   const HarmonicRange h =
       band_harmonics(road.length_m, road.n_min_cycles_per_m, road.n_max_cycles_per_m);
-  require_harmonics(h, road);
   const Roughness& r = road.roughness;
   const double dn = 1.0 / road.length_m;
   const double band = (h.last - h.first + 1) * dn;
@@ -102,16 +92,9 @@ RoadModes random_road_modes(const Road& road) {
 RoadModes measured_road_modes(const Road& road) {
   const std::vector<double>& h = road.measured_height_m;
   const int n = static_cast<int>(h.size());
-  const double nyquist = 0.5 / road.measured_spacing_m;
-  if (road.n_max_cycles_per_m > nyquist * (1 + 1e-9)) {
-    throw std::invalid_argument("road.n_max_cycles_per_m = " + text(road.n_max_cycles_per_m) +
-                                " cycles/m is above the measured profile's Nyquist frequency " +
-                                text(nyquist) + " cycles/m (spacing " +
-                                text(road.measured_spacing_m) + " m): the band cannot be resolved");
-  }
+  require_band(road);
   const HarmonicRange range =
       band_harmonics(road.length_m, road.n_min_cycles_per_m, road.n_max_cycles_per_m);
-  require_harmonics(range, road);
   std::vector<double> in(h);
   if (!road.measured_periodic && n > 1) {
     const double rise = h[n - 1] - h[0];

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +29,23 @@ const std::string kRandomRoad =
     " --set road.n_max_cycles_per_m=3.0 --set 'solver.method=\"quasi-static\"'"
     " --set solver.duration_s=600 --set solver.outputs=6 --set 'case.fig9.snapshots_s=[]'";
 const std::string kRandom = " --case fig9" + kRandomRoad;
+
+// A refused input: `args` after `--out DIR`, and what the one line must say.
+struct Bad {
+  std::string args, says;
+};
+
+// Each is one line on stderr, exit 2, and no output directory.
+void check_refused(const std::string& command, const fs::path& dir, const std::vector<Bad>& bad) {
+  for (const Bad& b : bad) {
+    INFO(b.args);
+    const auto r = run_washboard(command + " --out " + (dir / "out").string() + " " + b.args);
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find(b.says) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+}
 
 }  // namespace
 
@@ -106,10 +124,7 @@ TEST_CASE("rough road cli: a measured profile is the road, its length the profil
 TEST_CASE("rough road cli: bad roughness is one line, exit 2, nothing written",
           "[cli][rough_road]") {
   const fs::path dir = fresh_dir("rough-road-refused");
-  struct Bad {
-    std::string set, says;
-  };
-  const Bad bad[] = {
+  const std::vector<Bad> bad = {
       {"--set 'road.iso_class=\"J\"'", "road.iso_class must be one of \"A\""},
       {"--set road.seed=1.5", "road.seed must be an integer"},
       {"--set road.seed=-1", "road.seed must be >= 0"},
@@ -121,14 +136,7 @@ TEST_CASE("rough road cli: bad roughness is one line, exit 2, nothing written",
       {"--set 'road.profile_file=\"x.csv\"'", "used only with road.initial = \"file\""},
       {"--set case.fig9.wavelength_m=1.0", "wavelength_m is the sine's"},
   };
-  for (const Bad& b : bad) {
-    INFO(b.set);
-    const auto r = run_washboard("sim --out " + (dir / "out").string() + kRandom + " " + b.set);
-    CHECK(r.status == 2);
-    CHECK(count_lines(r.err) == 1);
-    CHECK(r.err.find(b.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(dir / "out"));
-  }
+  check_refused("sim" + kRandom, dir, bad);
   const auto no_length = run_washboard("sim --out " + (dir / "out").string() +
                                        " --set 'road.initial=\"random\"' --set road.rms_m=1e-3");
   CHECK(no_length.status == 2);
@@ -148,26 +156,17 @@ TEST_CASE("rough road cli: bad roughness is one line, exit 2, nothing written",
 TEST_CASE("rough road cli: a bad wavelength selection is one line, exit 2, nothing written",
           "[cli][rough_road]") {
   const fs::path dir = fresh_dir("wavelength-selection-refused");
-  struct Bad {
-    std::string set, says;
+  const std::vector<Bad> bad = {
+      {"--set wavelength_selection.iso_class='\"Z\"'",
+       "wavelength_selection.iso_class must be one of"},
+      {"--set 'wavelength_selection.speeds_m_s=[8.0, 6.0]'", "must be positive and increasing"},
+      {"--set 'wavelength_selection.speeds_m_s=[]'", "needs at least one speed"},
+      {"--set wavelength_selection.snapshots=1", "wavelength_selection.snapshots must be >= 2"},
+      {"--set wavelength_selection.n_max_cycles_per_m=0.1", "must be below n_max_cycles_per_m"},
+      {"--set wavelength_selection.length_m=-1", "wavelength_selection.length_m must be > 0"},
+      {"--set wavelength_selection.speed=3", "unknown key 'wavelength_selection.speed'"},
   };
-  const Bad bad[] = {
-      {"wavelength_selection.iso_class='\"Z\"'", "wavelength_selection.iso_class must be one of"},
-      {"'wavelength_selection.speeds_m_s=[8.0, 6.0]'", "must be positive and increasing"},
-      {"'wavelength_selection.speeds_m_s=[]'", "needs at least one speed"},
-      {"wavelength_selection.snapshots=1", "wavelength_selection.snapshots must be >= 2"},
-      {"wavelength_selection.n_max_cycles_per_m=0.1", "must be below n_max_cycles_per_m"},
-      {"wavelength_selection.length_m=-1", "wavelength_selection.length_m must be > 0"},
-      {"wavelength_selection.speed=3", "unknown key 'wavelength_selection.speed'"},
-  };
-  for (const Bad& b : bad) {
-    INFO(b.set);
-    const auto r = run_washboard("report --out " + (dir / "out").string() + " --set " + b.set);
-    CHECK(r.status == 2);
-    CHECK(count_lines(r.err) == 1);
-    CHECK(r.err.find(b.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(dir / "out"));
-  }
+  check_refused("report", dir, bad);
 }
 
 namespace {
@@ -221,26 +220,16 @@ TEST_CASE("rough road cli: bad measured profiles are refused before any run", "[
     std::ofstream bad(dir / "bad.csv");
     bad << "x_m,z_mm\n0,1\n0.01,nan\n";
   }
-  struct Bad {
-    std::string set, says;
-  };
-  const Bad bad[] = {
-      {"'profiles={files=[\"" + (dir / "bad.csv").string() + "\"], speeds_m_s=[9.0]}'",
+  const std::vector<Bad> bad = {
+      {"--set 'profiles={files=[\"" + (dir / "bad.csv").string() + "\"], speeds_m_s=[9.0]}'",
        "bad.csv:3:"},
-      {"'profiles={files=[\"" + good.string() + "\"], speeds_m_s=[]}'",
+      {"--set 'profiles={files=[\"" + good.string() + "\"], speeds_m_s=[]}'",
        "one speed per file (1 files, 0 speeds)"},
-      {"'profiles={files=[\"" + good.string() + "\"], speeds_m_s=[-1.0]}'",
+      {"--set 'profiles={files=[\"" + good.string() + "\"], speeds_m_s=[-1.0]}'",
        "profiles.speeds_m_s must be > 0"},
-      {"'profiles={files=[\"" + good.string() +
+      {"--set 'profiles={files=[\"" + good.string() +
            "\"], speeds_m_s=[9.0]}' --set wavelength_selection.enabled=false",
        "wavelength_selection.enabled = false leaves out"},
   };
-  for (const Bad& b : bad) {
-    INFO(b.set);
-    const auto r = run_washboard("report --out " + (dir / "out").string() + " --set " + b.set);
-    CHECK(r.status == 2);
-    CHECK(count_lines(r.err) == 1);
-    CHECK(r.err.find(b.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(dir / "out"));
-  }
+  check_refused("report", dir, bad);
 }
