@@ -126,6 +126,26 @@ sim::RunControl run_control(const std::atomic<bool>* stop, const BudgetLimits& l
   return control;
 }
 
+namespace {
+
+sim::Vehicle traffic_envelope(const Config& config) {
+  if (config.traffic.empty()) return config.vehicle;
+  std::vector<sim::VehicleClass> classes;
+  for (const TrafficClass& k : config.traffic)
+    classes.push_back({k.name, k.vehicle, 0, k.share, {}});
+  return sim::envelope_vehicle(classes);
+}
+
+std::vector<double> class_dampings(const Config& config, const sim::Case& c) {
+  if (config.traffic.empty()) return {c.damping_kg_s};
+  std::vector<double> out;
+  for (const TrafficClass& k : config.traffic)
+    out.push_back(k.damping_kg_s.value_or(c.damping_kg_s));
+  return out;
+}
+
+}  // namespace
+
 void check_sim_budget(const Config& config, const std::vector<std::string>& case_names,
                       const BudgetLimits& limits) {
   for (const sim::Case& c : config.cases) {
@@ -133,15 +153,22 @@ void check_sim_budget(const Config& config, const std::vector<std::string>& case
         std::find(case_names.begin(), case_names.end(), c.name) == case_names.end()) {
       continue;
     }
-    const sim::RunEstimate e = sim::estimate_run(config.vehicle, config.road, config.solver, c);
+    // A traffic's grid and step are its most demanding class's (sim/grid.h envelope_vehicle);
+    // every class updates its own vertical state on each cell.
+    const sim::Vehicle vehicle = traffic_envelope(config);
+    sim::RunEstimate e = sim::estimate_run(vehicle, config.road, config.solver, c);
+    e.cell_updates *= std::max<double>(1, config.traffic.size());
     const std::string what = "case \"" + c.name + "\" (" + method_name(config.solver.method) + ")";
-    const double limit = config.solver.method == sim::Method::kMacCormack
-                             ? sim::maccormack_courant_limit(config.vehicle, e.cells,
-                                                             e.road_length_m, c.damping_kg_s)
-                             : 1.0;
+    double limit = 1.0;
+    const std::vector<double> dampings = class_dampings(config, c);
+    for (double damping : dampings) {
+      if (config.solver.method != sim::Method::kMacCormack) break;
+      limit = std::min(limit,
+                       sim::maccormack_courant_limit(vehicle, e.cells, e.road_length_m, damping));
+    }
     // The size first: a Courant limit computed on an absurd grid means nothing.
     check_run(what, config.solver, e, limits, limit);
-    check_courant(what, config.solver, limit, c.damping_kg_s);
+    check_courant(what, config.solver, limit, *std::min_element(dampings.begin(), dampings.end()));
   }
 }
 

@@ -12,12 +12,14 @@
 
 #include <toml++/toml.h>
 
+#include "core/physical_constants.h"
 #include "core/sha256.h"
 #include "fit/input_error.h"
 #include "fit/input_file.h"
 #include "profile/iso8608.h"
 #include "profile/profile_data.h"
 #include "sim/grid.h"
+#include "sim/traffic.h"
 
 namespace washboard::app {
 namespace fs = std::filesystem;
@@ -299,6 +301,10 @@ const std::vector<std::string> kWavelengthKeys = {
     "seed",    "speeds_m_s", "snapshots"};
 const std::vector<std::string> kVehicleKeys = {"mass_kg", "speed_m_s", "contact_area_m2",
                                                "omega0_rad_s"};
+// A [[vehicle]] class's: the vehicle's, and its own damping (else the case's) and share.
+const std::vector<std::string> kVehicleClassKeys = {
+    "name", "mass_kg", "speed_m_s", "contact_area_m2", "omega0_rad_s", "damping_kg_s", "share"};
+const std::vector<std::string> kSpeedDistributionKeys = {"mean", "sd", "classes"};
 const std::vector<std::string> kRoadKeys = {"initial_amplitude_m",
                                             "softness_argument",
                                             "length_m",
@@ -347,15 +353,111 @@ sim::Method method_of(const std::string& name) {
   return *parse_method(name);
 }
 
-void read_vehicle(const toml::table& root, Config& c) {
-  const toml::table* t = section(root, "vehicle");
-  if (!t) return;
-  TableReader r(*t, "vehicle.", kVehicleKeys);
-  c.vehicle.mass_kg = r.positive("mass_kg", c.vehicle.mass_kg);
-  c.vehicle.speed_m_s = r.positive("speed_m_s", c.vehicle.speed_m_s);
-  c.vehicle.contact_area_m2 = r.positive("contact_area_m2", c.vehicle.contact_area_m2);
-  c.vehicle.omega0_rad_s = r.positive("omega0_rad_s", c.vehicle.omega0_rad_s);
+bool valid_case_name(const std::string& name);
+
+// speed_m_s = {mean, sd, classes}: the class as `classes` classes at the Gauss-Hermite
+// speeds (sim/traffic.h), each with its weight of the class's share.
+std::vector<TrafficClass> expand_speed_distribution(const toml::node& node,
+                                                    const std::string& prefix,
+                                                    const TrafficClass& base) {
+  const toml::table& t = *node.as_table();
+  TableReader r(t, prefix + "speed_m_s.", kSpeedDistributionKeys);
+  for (const char* key : {"mean", "sd"}) {
+    if (!t.get(key)) fail(node, prefix + "speed_m_s needs " + key + " (and optionally classes)");
+  }
+  const double mean = r.positive("mean", 0);
+  const double sd = r.positive("sd", 0);
+  const int count = static_cast<int>(r.integer("classes", 5, 1, 64));
   r.finish();
+  const sim::SpeedClasses speeds = sim::gauss_hermite_speeds(mean, sd, count);
+  std::vector<TrafficClass> out;
+  for (std::size_t k = 0; k < speeds.nodes.size(); ++k) {
+    TrafficClass cls = base;
+    cls.name = base.name + "-" + std::to_string(k + 1);
+    cls.vehicle.speed_m_s = speeds.nodes[k].speed_m_s;
+    cls.share = base.share * speeds.nodes[k].weight;
+    out.push_back(cls);
+  }
+  return out;
+}
+
+// One class from a [vehicle] table or a [[vehicle]] entry: the paper's car where a key is
+// not given.
+std::vector<TrafficClass> read_vehicle_class(const toml::table& t, TableReader& r,
+                                             const std::string& prefix, TrafficClass cls) {
+  cls.vehicle.mass_kg = r.positive("mass_kg", cls.vehicle.mass_kg);
+  cls.vehicle.contact_area_m2 = r.positive("contact_area_m2", cls.vehicle.contact_area_m2);
+  cls.vehicle.omega0_rad_s = r.positive("omega0_rad_s", cls.vehicle.omega0_rad_s);
+  const toml::node* speed = t.get("speed_m_s");
+  if (speed && speed->is_table()) {
+    r.get("speed_m_s");
+    return expand_speed_distribution(*speed, prefix, cls);
+  }
+  cls.vehicle.speed_m_s = r.positive("speed_m_s", cls.vehicle.speed_m_s);
+  return {cls};
+}
+
+// [[vehicle]]: each entry a class with a unique name, shares > 0 that sum to 1.
+void read_traffic(const toml::array& array, Config& c) {
+  std::set<std::string> names;
+  double total = 0;
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const toml::node& item = *array.get(i);
+    const toml::table* t = item.as_table();
+    if (!t) fail(item, "each [[vehicle]] must be a table");
+    TableReader r(*t, "vehicle.", kVehicleClassKeys);
+    TrafficClass cls;
+    cls.entry = static_cast<int>(i);
+    cls.name = r.string("name", "vehicle" + std::to_string(i + 1));
+    if (!valid_case_name(cls.name)) {
+      fail(t->get("name") ? *t->get("name") : item,
+           "vehicle.name \"" + cls.name + "\" must be 1-64 letters, digits, '_', '-' or '.'");
+    }
+    if (!names.insert(cls.name).second) {
+      fail(*t->get("name"), "duplicate vehicle name \"" + cls.name + "\"");
+    }
+    if (t->get("damping_kg_s")) cls.damping_kg_s = r.non_negative("damping_kg_s", 0);
+    if (!t->get("share") && array.size() > 1) {
+      fail(item, "vehicle \"" + cls.name + "\" needs a share (the fraction of the road's " +
+                     "loading time; the shares of [[vehicle]] sum to 1)");
+    }
+    cls.share = r.positive("share", 1.0);
+    if (cls.share > 1) {
+      fail(*t->get("share"), "vehicle.share of \"" + cls.name + "\" must be <= 1 (got " +
+                                 format_number(cls.share) + ")");
+    }
+    total += cls.share;
+    for (TrafficClass& k : read_vehicle_class(*t, r, "vehicle.", cls)) {
+      c.traffic.push_back(std::move(k));
+    }
+    r.finish();
+  }
+  if (array.empty()) fail(array, "[[vehicle]] needs at least one vehicle class");
+  if (std::fabs(total - 1.0) > 1e-9) {
+    fail(*array.get(0), "the shares of [[vehicle]] sum to " + format_number(total) +
+                            ", not 1 (each is the fraction of the road's loading time)");
+  }
+}
+
+void read_vehicle(const toml::table& root, Config& c) {
+  const toml::node* node = root.get("vehicle");
+  if (!node) return;
+  if (const toml::array* array = node->as_array()) {
+    read_traffic(*array, c);
+    c.vehicle = c.traffic.front().vehicle;
+    return;
+  }
+  const toml::table* t = section(root, "vehicle");
+  TableReader r(*t, "vehicle.", kVehicleKeys);
+  TrafficClass cls;
+  cls.name = "vehicle";
+  cls.vehicle = c.vehicle;
+  std::vector<TrafficClass> classes = read_vehicle_class(*t, r, "vehicle.", cls);
+  r.finish();
+  c.vehicle = classes.front().vehicle;
+  // A speed distribution makes the one [vehicle] a traffic of classes; a plain [vehicle]
+  // stays the paper's one vehicle.
+  if (t->get("speed_m_s") && t->get("speed_m_s")->is_table()) c.traffic = std::move(classes);
 }
 
 // A node the user wrote (a file or --set), not one of the built-in defaults.
@@ -476,6 +578,49 @@ std::string road_length_refusal(double length_m, const std::string& whose, doubl
   return "road.length_m = " + format_number(length_m) + " m is not a whole number (1 to 10^6) of " +
          whose + " wavelength " + format_number(wavelength_m) +
          " m: the initial sine must close on the loop";
+}
+
+namespace {
+
+// heun-central (the appendix as printed, kept to show its instability) runs one vehicle.
+// Table 1 is the law at the paper's vehicle pressure: a class pressing otherwise needs the
+// fitted P-laws (or a law of its own), not the paper's numbers taken as if they held there.
+void check_traffic_against_softness(const toml::table& root, const Config& c) {
+  if (c.softness.source != SoftnessSource::kTable1) return;
+  const sim::Vehicle paper;
+  const double paper_Pa = paper.mass_kg / paper.contact_area_m2;
+  for (const TrafficClass& k : c.traffic) {
+    const double P = k.vehicle.mass_kg / k.vehicle.contact_area_m2;
+    if (std::fabs(P / paper_Pa - 1) <= 1e-9) continue;
+    const toml::node* vehicle = root.get("vehicle");
+    const toml::node* where = k.entry >= 0 ? vehicle->as_array()->get(k.entry) : vehicle;
+    std::ostringstream msg;
+    msg.precision(6);
+    msg << "vehicle \"" << k.name << "\" presses " << P * core::kStandardGravity_m_s2
+        << " Pa, but softness.source = \"table1\" holds at the paper's vehicle pressure "
+        << paper_Pa * core::kStandardGravity_m_s2
+        << " Pa only: use softness.source = \"fit\" (the fitted P-laws at each class's "
+           "pressure) or \"custom\"";
+    fail(*where, msg.str());
+  }
+}
+
+void check_traffic_against_solver(const toml::table& root, const Config& c) {
+  if (!c.mixed_traffic() || c.solver.method != sim::Method::kHeunCentral) return;
+  const toml::node* method = root.at_path("solver.method").node();
+  fail(method ? *method : *root.get("vehicle"),
+       "solver.method = \"heun-central\" runs one vehicle, not mixed traffic (" +
+           std::to_string(c.traffic.size()) + " classes): use maccormack or quasi-static");
+}
+
+}  // namespace
+
+void require_one_vehicle(const Config& config, const std::string& what) {
+  if (!config.mixed_traffic()) return;
+  throw ConfigError(what + " runs one vehicle; the configuration's traffic has " +
+                    std::to_string(config.traffic.size()) +
+                    " classes ([[vehicle]] or a speed distribution): mixed traffic runs with "
+                    "`washboard sim`");
 }
 
 void require_sine_road(const Config& config, const std::string& what) {
@@ -976,8 +1121,11 @@ void apply_override(toml::table& root, const std::string& assignment) {
   // would then be blamed: refuse here, at the override that does it.
   const toml::node* existing = target->get(parts.back());
   const bool top_table = parts.size() == 1 && parts.back() != "case";
-  if ((existing && existing->is_table() && !parsed_value->is_table()) ||
-      (top_table && !parsed_value->is_table())) {
+  // [vehicle] may become mixed traffic: vehicle=[{...}, {...}], an array of tables.
+  const bool traffic =
+      parts.size() == 1 && parts.back() == "vehicle" && parsed_value->is_array_of_tables();
+  if (!traffic && ((existing && existing->is_table() && !parsed_value->is_table()) ||
+                   (top_table && !parsed_value->is_table()))) {
     throw ConfigError(origin + ": '" + key + "' is a table; set one of its keys (" + key +
                       ".KEY=VALUE) or give a table ({KEY = VALUE, ...})");
   }
@@ -1082,7 +1230,8 @@ const std::vector<std::string>& valid_keys() {
     auto add = [&](const std::string& section, const std::vector<std::string>& names) {
       for (const auto& n : names) out.push_back(section + "." + n);
     };
-    add("vehicle", kVehicleKeys);
+    add("vehicle", kVehicleClassKeys);
+    for (const auto& k : kSpeedDistributionKeys) out.push_back("vehicle.speed_m_s." + k);
     add("road", kRoadKeys);
     add("softness", kSoftnessKeys);
     add("solver", kSolverKeys);
@@ -1125,6 +1274,8 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_road(root, c);
   read_softness(root, c);
   read_solver(root, c);
+  check_traffic_against_solver(root, c);
+  check_traffic_against_softness(root, c);
   read_cases(root, c);
   read_sweep(root, c);
   check_road_against_cases(root, c);

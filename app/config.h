@@ -94,8 +94,20 @@ struct ProfilesConfig {
   bool periodic = false;  // loop tracks (analysed whole) or open stretches (Welch)
 };
 
-struct Config {
+// One class of mixed traffic as configured ([[vehicle]]; docs/architecture.md §5.2): the
+// vehicle, its damping (none: each case's), and its share of the road's loading time. A
+// speed distribution is already expanded into classes here (sim/traffic.h). The class's
+// softness law is the softness source's at its pressure (app/softness.h traffic_softness).
+struct TrafficClass {
+  std::string name;
   sim::Vehicle vehicle;
+  std::optional<double> damping_kg_s;
+  double share = 1.0;
+  int entry = -1;  // the [[vehicle]] entry it came from (0-based); -1: the [vehicle] table
+};
+
+struct Config {
+  sim::Vehicle vehicle;  // with mixed traffic, the first class's
   sim::Road road;
   SoftnessConfig softness;
   sim::SolverOptions solver;
@@ -105,6 +117,10 @@ struct Config {
   RenderConfig render;
   WavelengthSelectionConfig wavelength_selection;
   ProfilesConfig profiles;
+  // [[vehicle]] classes, or a [vehicle] whose speed is a distribution; empty for the one
+  // [vehicle] of the paper's model. Shares sum to 1 (checked).
+  std::vector<TrafficClass> traffic;
+  bool mixed_traffic() const { return traffic.size() > 1; }
 
   // Provenance: the file it came from ("" for built-in defaults), its text, the --set
   // arguments applied, and a SHA-256 over the effective configuration.
@@ -130,6 +146,10 @@ std::string road_length_refusal(double length_m, const std::string& whose, doubl
 // cases and a sweep maps the sine's wavelength; random and measured roads run with
 // `washboard sim`. `what` names the command ("the report", "a sweep").
 void require_sine_road(const Config& config, const std::string& what);
+
+// Throws ConfigError for mixed traffic (more than one vehicle class): `what` (the report, a
+// sweep) runs one vehicle; mixed traffic runs with `washboard sim`.
+void require_one_vehicle(const Config& config, const std::string& what);
 
 // The synthetic data set's recipe (docs/model.md §4) from a TOML file with one [synth]
 // table (samples/synthetic.toml); empty path: the built-in recipe. Throws ConfigError.

@@ -287,6 +287,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   if (config.cases.empty()) throw ConfigError("the report needs at least one [[case]]");
   if (config.sweep.axes.empty()) throw ConfigError("the report needs [sweep] axes");
   require_sine_road(config, "the report");
+  require_one_vehicle(config, "the report");
   for (const sim::Case& c : config.cases) check_snapshot_times(config, c);
   // Absurd sizes, a bad SOURCE_DATE_EPOCH: bad input, refused before any work.
   check_sim_budget(config, {});

@@ -1,5 +1,6 @@
 #include "app/sim_command.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <sstream>
@@ -24,6 +25,35 @@ std::string number_text(double v) {
   std::ostringstream out;
   out << v;
   return out.str();
+}
+
+// "; vehicle "truck" has its softness law from the fit extrapolated 3.2 times beyond the
+// fitted loads' pressures" for each such class: the likely reason a mixed run failed.
+std::string extrapolation_note(const Config& config, const std::vector<ClassSoftness>& softness) {
+  std::string note;
+  for (std::size_t i = 0; i < softness.size(); ++i) {
+    if (!softness[i].extrapolated) continue;
+    char factor[32];
+    std::snprintf(factor, sizeof factor, "%.3g", softness[i].outside_factor);
+    note += "; vehicle \"" + config.traffic[i].name + "\" has its softness law from the fit " +
+            "extrapolated " + factor + " times beyond the fitted loads' pressures";
+  }
+  return note;
+}
+
+// Where each class's law came from, and how far its pressure lies outside the fitted loads.
+void add_class_softness(const Config& config, const std::vector<ClassSoftness>& softness,
+                        nlohmann::json& json) {
+  const char* source = config.softness.source == SoftnessSource::kFit      ? "fit"
+                       : config.softness.source == SoftnessSource::kCustom ? "custom"
+                                                                           : "table1";
+  nlohmann::json& classes = json["parameters"]["traffic"];
+  for (std::size_t i = 0; i < softness.size(); ++i) {
+    classes[i]["softness_source"] = source;
+    if (!softness[i].from_fit) continue;
+    classes[i]["outside_fit_factor"] = softness[i].outside_factor;
+    classes[i]["extrapolated"] = softness[i].extrapolated;
+  }
 }
 
 }  // namespace
@@ -62,7 +92,12 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
   if (cases.empty()) throw ConfigError("the configuration has no [[case]] to run");
   for (const sim::Case* c : cases) check_snapshot_times(config, *c);
   check_sim_budget(config, case_names);
-  const sim::SoftnessLaw law = vehicle_softness(config);
+  // One [vehicle] runs with the law of the configured source; a traffic (one class or more)
+  // with each class's law at its own pressure.
+  const bool traffic = !config.traffic.empty();
+  const sim::SoftnessLaw law = traffic ? sim::SoftnessLaw{} : vehicle_softness(config);
+  const std::vector<ClassSoftness> softness =
+      traffic ? traffic_softness(config) : std::vector<ClassSoftness>{};
 
   // Cases are independent: one per thread; every file is written only once all succeeded.
   std::vector<std::pair<std::string, std::string>> outputs(cases.size());
@@ -71,15 +106,21 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
     tasks.push_back([&, i] {
       const sim::Case& c = *cases[i];
       sim::CaseResult result;
+      const std::vector<sim::VehicleClass> classes =
+          traffic ? case_traffic(config, softness, c) : std::vector<sim::VehicleClass>{};
       try {
-        result = sim::run_case(config.vehicle, config.road, law, config.solver, c,
-                               run_control(&core::interrupt_flag()));
+        result = traffic ? sim::run_traffic(classes, config.road, config.solver, c,
+                                            run_control(&core::interrupt_flag()))
+                         : sim::run_case(config.vehicle, config.road, law, config.solver, c,
+                                         run_control(&core::interrupt_flag()));
       } catch (const sim::SolverError& e) {
         throw sim::SolverError("case \"" + c.name + "\" (" + sim::to_string(config.solver.method) +
-                               "): " + e.what());
+                               "): " + e.what() + extrapolation_note(config, softness));
       }
-      const nlohmann::json json =
-          sim::case_to_json(config.vehicle, config.road, law, config.solver, c, result);
+      nlohmann::json json =
+          traffic ? sim::case_to_json(classes, config.road, config.solver, c, result)
+                  : sim::case_to_json(config.vehicle, config.road, law, config.solver, c, result);
+      if (config.mixed_traffic()) add_class_softness(config, softness, json);
       outputs[i] = {(fs::path(out_dir) / (c.name + ".json")).string(), json.dump(1) + "\n"};
     });
   }

@@ -1,7 +1,14 @@
 #include "app/softness.h"
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
 #include <nlohmann/json.hpp>
 
+#include "core/physical_constants.h"
+#include "fit/consolidation_data.h"
 #include "fit/fit.h"
 #include "fit/input_error.h"
 #include "fit/input_file.h"
@@ -39,6 +46,60 @@ sim::SoftnessLaw vehicle_softness(const Config& config) {
   const nlohmann::json fit = read_json_file(path, "the fit results (softness.fit_file)");
   const fit::VehicleLaw law = fit::vehicle_law_from_json(fit, config.softness.fit_method, path);
   return {law.alpha_per_mm, law.beta_per_mm, law.gamma_a, law.gamma_b};
+}
+
+double paper_extrapolation_factor() {
+  const double vehicle = 1000.0 * core::kStandardGravity_m_s2 / 0.16;
+  return vehicle / fit::pressure_Pa(6.4, 0.06);
+}
+
+std::vector<ClassSoftness> traffic_softness(const Config& config) {
+  std::vector<ClassSoftness> out;
+  std::optional<fit::PressureLaws> laws;
+  if (config.softness.source == SoftnessSource::kFit) {
+    const std::string& path = config.softness.fit_file;
+    const nlohmann::json fit = read_json_file(path, "the fit results (softness.fit_file)");
+    try {
+      laws = fit::pressure_laws_from_json(fit, config.softness.fit_method, path);
+    } catch (const fit::InputError& e) {
+      throw ConfigError(e.what());
+    }
+  }
+  for (const TrafficClass& k : config.traffic) {
+    ClassSoftness s;
+    s.pressure_Pa = k.vehicle.mass_kg * core::kStandardGravity_m_s2 / k.vehicle.contact_area_m2;
+    switch (config.softness.source) {
+      case SoftnessSource::kTable1:  // at the paper's pressure only (load_config checks)
+        break;
+      case SoftnessSource::kCustom:
+        s.law = config.softness.custom;
+        break;
+      case SoftnessSource::kFit: {
+        const fit::VehicleLaw v = laws->at(s.pressure_Pa);
+        s.law = {v.alpha_per_mm, v.beta_per_mm, v.gamma_a, v.gamma_b};
+        s.from_fit = true;
+        s.outside_factor = std::max(
+            {1.0, s.pressure_Pa / laws->fitted_max_Pa, laws->fitted_min_Pa / s.pressure_Pa});
+        // The paper's own vehicle is exactly at the paper's factor: not beyond it.
+        s.extrapolated = s.outside_factor > paper_extrapolation_factor() * (1 + 1e-9);
+        break;
+      }
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<sim::VehicleClass> case_traffic(const Config& config,
+                                            const std::vector<ClassSoftness>& softness,
+                                            const sim::Case& c) {
+  std::vector<sim::VehicleClass> out;
+  for (std::size_t i = 0; i < config.traffic.size(); ++i) {
+    const TrafficClass& k = config.traffic[i];
+    out.push_back(
+        {k.name, k.vehicle, k.damping_kg_s.value_or(c.damping_kg_s), k.share, softness[i].law});
+  }
+  return out;
 }
 
 }  // namespace washboard::app

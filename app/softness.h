@@ -2,6 +2,8 @@
 // table says where it comes from.
 #pragma once
 
+#include <vector>
+
 #include "app/config.h"
 #include "sim/parameters.h"
 
@@ -10,5 +12,30 @@ namespace washboard::app {
 // Table 1, custom lines, or a method's vehicle law read from a fit.json (ConfigError when
 // that file cannot be read or holds no such law).
 sim::SoftnessLaw vehicle_softness(const Config& config);
+
+// The softness law of one class of mixed traffic (docs/model.md §2.9), at its own pressure
+// P = M g / S: Table 1 holds at the paper's vehicle pressure only (load_config refuses
+// a class at another); a custom law is taken as it is for every class; a fit's
+// P-laws are evaluated at P, and how far P lies outside the loads they were fitted to is
+// measured: outside_factor = P / largest (or smallest / P; 1 inside), an extrapolation when
+// beyond the paper's own, its vehicle pressure over its largest load (2.76).
+struct ClassSoftness {
+  sim::SoftnessLaw law;
+  double pressure_Pa = 0;
+  bool from_fit = false;
+  double outside_factor = 1;  // from_fit only
+  bool extrapolated = false;
+};
+std::vector<ClassSoftness> traffic_softness(const Config& config);
+
+// The paper's extrapolation: M = 1000 kg on 0.16 m^2 over the 6.4 kg load on the 6 cm
+// specimen, 61292 / 22198 = 2.761.
+double paper_extrapolation_factor();
+
+// The classes a case runs under: the configuration's traffic with each class's law, and
+// the case's damping where a class has none of its own.
+std::vector<sim::VehicleClass> case_traffic(const Config& config,
+                                            const std::vector<ClassSoftness>& softness,
+                                            const sim::Case& c);
 
 }  // namespace washboard::app

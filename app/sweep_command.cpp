@@ -34,6 +34,7 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
                            const std::string& out_dir) {
   if (config.sweep.axes.empty()) throw ConfigError("the configuration has no [sweep] axes");
   require_sine_road(config, "a sweep");
+  require_one_vehicle(config, "a sweep");
   check_sweep_budget(config);
   sim::SweepInputs inputs;
   inputs.vehicle = config.vehicle;

@@ -128,6 +128,44 @@ void BM_RoughRoadMacCormack(benchmark::State& state) {
 }
 BENCHMARK(BM_RoughRoadMacCormack)->Unit(benchmark::kMillisecond);
 
+// Mixed traffic (model.md §2.9): the paper's car and `classes - 1` copies of it 20 % faster,
+// equal shares, 64 cells per wavelength; a class-cell update is one class's Z, Y on a cell.
+ws::CaseResult run_traffic(ws::Method method, int classes, double duration_s) {
+  std::vector<ws::VehicleClass> traffic(classes);
+  for (int i = 0; i < classes; ++i) {
+    traffic[i].share = 1.0 / classes;
+    if (i > 0) traffic[i].vehicle.speed_m_s = 12.0;
+  }
+  ws::SolverOptions o;
+  o.method = method;
+  o.grid = ws::Grid::kPerWavelength;
+  o.duration_s = duration_s;
+  return ws::run_traffic(traffic, {}, o, {"bench", 1.0, 2e4, {}});
+}
+
+void BM_TrafficMacCormack(benchmark::State& state) {
+  long long updates = 0;
+  for (auto _ : state) {
+    const ws::CaseResult r =
+        run_traffic(ws::Method::kMacCormack, static_cast<int>(state.range(0)), 60.0);
+    updates += r.stats.cell_updates;
+    benchmark::DoNotOptimize(r.amplitude_m.back());
+  }
+  state.counters["class_cell_updates_per_s"] =
+      benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TrafficMacCormack)->Arg(2)->Arg(5)->Unit(benchmark::kMillisecond);
+
+void BM_TrafficQuasiStatic1h(benchmark::State& state) {
+  for (auto _ : state) {
+    const ws::CaseResult r =
+        run_traffic(ws::Method::kQuasiStatic, static_cast<int>(state.range(0)), 3600.0);
+    benchmark::DoNotOptimize(r.amplitude_m.back());
+    state.counters["steps"] = static_cast<double>(r.stats.steps);
+  }
+}
+BENCHMARK(BM_TrafficQuasiStatic1h)->Arg(2)->Arg(5)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

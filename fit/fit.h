@@ -221,4 +221,18 @@ struct VehicleLaw {
 VehicleLaw vehicle_law_from_json(const nlohmann::json& fit_json, const std::string& method,
                                  const std::string& source_name = "fit.json");
 
+// A method's four P-laws from a fit.json, for the softness law of a vehicle at any pressure
+// (mixed traffic: each class at its own M g / S).
+struct PressureLaws {
+  std::array<PressureLaw, 4> laws;  // alpha, beta, gamma_a, gamma_b; coefficients_P only
+  double fitted_min_Pa = 0, fitted_max_Pa = 0;  // the loads they were fitted to
+  double vehicle_pressure_Pa = 0;               // where the fit evaluated `vehicle`
+  VehicleLaw vehicle;                           // the fit's own values there
+  // The law at `pressure_Pa`: `vehicle` itself at vehicle_pressure_Pa, else the P-laws.
+  VehicleLaw at(double pressure_Pa) const;
+};
+// InputError (naming `source_name`) when the method, a law or its loads are missing.
+PressureLaws pressure_laws_from_json(const nlohmann::json& fit_json, const std::string& method,
+                                     const std::string& source_name = "fit.json");
+
 }  // namespace washboard::fit

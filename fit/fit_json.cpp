@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "core/physical_constants.h"
@@ -270,6 +271,59 @@ VehicleLaw vehicle_law_from_json(const nlohmann::json& fj, const std::string& me
   };
   VehicleLaw law{get("alpha"), get("beta"), get("gamma_a"), get("gamma_b")};
   return law;
+}
+
+VehicleLaw PressureLaws::at(double pressure_Pa) const {
+  if (pressure_Pa == vehicle_pressure_Pa) return vehicle;
+  return {evaluate(laws[0], pressure_Pa).value, evaluate(laws[1], pressure_Pa).value,
+          evaluate(laws[2], pressure_Pa).value, evaluate(laws[3], pressure_Pa).value};
+}
+
+PressureLaws pressure_laws_from_json(const nlohmann::json& fj, const std::string& method,
+                                     const std::string& source) {
+  PressureLaws out;
+  out.vehicle = vehicle_law_from_json(fj, method, source);  // checks methods.<method>.vehicle
+  const auto& m = fj["methods"][method];
+  const std::string where = "methods." + method;
+  auto number = [&](const nlohmann::json& v, const std::string& what) {
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+      throw InputError(source, 0, where + "." + what + " is missing or not a finite number");
+    return v.get<double>();
+  };
+  out.vehicle_pressure_Pa =
+      number(m["vehicle"].value("pressure_Pa", nlohmann::json()), "vehicle.pressure_Pa");
+  const char* names[4] = {"alpha", "beta", "gamma_a", "gamma_b"};
+  if (!m.contains("plaws") || !m["plaws"].is_object())
+    throw InputError(source, 0, where + ".plaws is missing (the fit has no P-laws)");
+  std::vector<double> masses;
+  for (int i = 0; i < 4; ++i) {
+    const nlohmann::json pl = m["plaws"].value(names[i], nlohmann::json());
+    const nlohmann::json coefficients =
+        pl.is_object() ? pl.value("coefficients", nlohmann::json()) : nlohmann::json();
+    if (!coefficients.is_array() || coefficients.size() != 3)
+      throw InputError(source, 0, where + ".plaws." + names[i] + ".coefficients must be 3 numbers");
+    out.laws[i].parameter = names[i];
+    for (int a = 0; a < 3; ++a) {
+      out.laws[i].coefficients_P[a] =
+          number(coefficients[a], std::string("plaws.") + names[i] + ".coefficients");
+    }
+    if (pl.contains("masses_kg") && pl["masses_kg"].is_array()) {
+      for (const auto& mass : pl["masses_kg"]) masses.push_back(number(mass, "masses_kg"));
+    }
+  }
+  out.fitted_min_Pa = HUGE_VAL;
+  out.fitted_max_Pa = 0;
+  for (const auto& load : m.value("loads", nlohmann::json::array())) {
+    if (!load.is_object()) throw InputError(source, 0, where + ".loads[] must be objects");
+    const double mass = number(load.value("mass_kg", nlohmann::json()), "loads[].mass_kg");
+    if (std::find(masses.begin(), masses.end(), mass) == masses.end()) continue;
+    const double P = number(load.value("pressure_Pa", nlohmann::json()), "loads[].pressure_Pa");
+    out.fitted_min_Pa = std::min(out.fitted_min_Pa, P);
+    out.fitted_max_Pa = std::max(out.fitted_max_Pa, P);
+  }
+  if (!(out.fitted_max_Pa > 0))
+    throw InputError(source, 0, where + ": the loads the P-laws were fitted to are not listed");
+  return out;
 }
 
 }  // namespace washboard::fit

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/physical_constants.h"
 #include "sim/grid.h"
 
 namespace washboard::sim {
@@ -123,6 +124,41 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
         {"wall_s", result.stats.wall_s}}},
   };
   if (!result.spectra.empty()) out["spectrum"] = spectra_json(result.spectra);
+  return out;
+}
+
+nlohmann::json case_to_json(const std::vector<VehicleClass>& traffic, const Road& road,
+                            const SolverOptions& options, const Case& c, const CaseResult& result) {
+  const VehicleClass& first = traffic.front();
+  Case with_damping = c;
+  with_damping.damping_kg_s = first.damping_kg_s;
+  nlohmann::json out = case_to_json(first.vehicle, road, first.law, options, with_damping, result);
+  if (traffic.size() == 1) return out;
+  nlohmann::json& p = out["parameters"];
+  const Vehicle envelope = envelope_vehicle(traffic);
+  p["road_length_m"] = road_grid(envelope, road, options, c.wavelength_m).length_m;
+  p["cells"] = road_cells(envelope, road, options, c.wavelength_m);
+  for (const char* key : {"mass_kg", "speed_m_s", "contact_area_m2", "omega0_rad_s", "damping_kg_s",
+                          "alpha_per_mm", "beta_per_mm", "gamma_a", "gamma_b"}) {
+    p.erase(key);
+  }
+  nlohmann::json classes = nlohmann::json::array();
+  for (const VehicleClass& k : traffic) {
+    const Vehicle& v = k.vehicle;
+    classes.push_back({{"name", k.name},
+                       {"share", k.share},
+                       {"mass_kg", v.mass_kg},
+                       {"speed_m_s", v.speed_m_s},
+                       {"contact_area_m2", v.contact_area_m2},
+                       {"omega0_rad_s", v.omega0_rad_s},
+                       {"damping_kg_s", k.damping_kg_s},
+                       {"pressure_Pa", v.mass_kg * core::kStandardGravity_m_s2 / v.contact_area_m2},
+                       {"alpha_per_mm", k.law.alpha_per_mm},
+                       {"beta_per_mm", k.law.beta_per_mm},
+                       {"gamma_a", k.law.gamma_a},
+                       {"gamma_b", k.law.gamma_b}});
+  }
+  p["traffic"] = classes;
   return out;
 }
 

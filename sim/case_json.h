@@ -15,6 +15,13 @@ namespace washboard::sim {
 nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                             const SolverOptions& options, const Case& c, const CaseResult& result);
 
+// A mixed traffic's case (sim::run_traffic): parameters as above with the first class's
+// vehicle, the traffic's grid, and `traffic`, one entry per class (name, vehicle, damping,
+// share, its pressure M g / S and softness law) instead of one damping and law. One class
+// is case_to_json's file exactly (its damping as the case's).
+nlohmann::json case_to_json(const std::vector<VehicleClass>& traffic, const Road& road,
+                            const SolverOptions& options, const Case& c, const CaseResult& result);
+
 // The inverse of case_to_json, for results kept in a cache: exact, since nlohmann::json
 // writes doubles so that they read back bit for bit. Throws std::runtime_error if malformed.
 CaseResult case_from_json(const nlohmann::json& json);

@@ -15,6 +15,25 @@ double resonance_wavelength_m(const Vehicle& vehicle) {
   return 2.0 * std::numbers::pi * vehicle.speed_m_s / vehicle.omega0_rad_s;
 }
 
+Vehicle envelope_vehicle(const std::vector<VehicleClass>& traffic) {
+  Vehicle envelope = traffic.front().vehicle;
+  if (traffic.size() == 1) return envelope;
+  double fastest = 0, shortest = HUGE_VAL;  // speed, v / omega0
+  int shortest_class = 0;
+  for (std::size_t i = 0; i < traffic.size(); ++i) {
+    const Vehicle& v = traffic[i].vehicle;
+    fastest = std::max(fastest, v.speed_m_s);
+    if (v.speed_m_s / v.omega0_rad_s < shortest) {
+      shortest = v.speed_m_s / v.omega0_rad_s;
+      shortest_class = static_cast<int>(i);
+    }
+  }
+  const Vehicle& s = traffic[shortest_class].vehicle;
+  envelope.speed_m_s = fastest;
+  envelope.omega0_rad_s = s.omega0_rad_s * (fastest / s.speed_m_s);
+  return envelope;
+}
+
 int grid_cells(const Vehicle& vehicle, const SolverOptions& options, double wavelength_m) {
   if (options.grid == Grid::kPerWavelength) return options.cells;
   const double wanted = options.resonance_cells * wavelength_m / resonance_wavelength_m(vehicle);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "sim/parameters.h"
 
@@ -16,6 +17,11 @@ const char* to_string(Grid grid);  // "resonance" | "per-wavelength"
 
 // 2 pi v / omega0 [m]: the road wavelength the vehicle's spring resonates with.
 double resonance_wavelength_m(const Vehicle& vehicle);
+
+// The vehicle a traffic's grid and explicit time step are set by (docs/model.md §2.9): the
+// fastest class's speed and the frequency that makes 2 pi v / omega0 the shortest
+// resonance wavelength of any class; mass and area the first class's. One class: its own.
+Vehicle envelope_vehicle(const std::vector<VehicleClass>& traffic);
 
 // The number of cells over one wavelength of the case: with Grid::kPerWavelength
 // `options.cells`; with Grid::kResonance the larger of `options.cells` and

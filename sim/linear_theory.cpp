@@ -15,6 +15,16 @@ double linear_growth_rate_per_s(const Vehicle& vehicle, double c_m_per_Pa_s, dou
   return mu * k2 * (1 - k2) / ((1 - k2) * (1 - k2) + 4 * gamma * gamma * k2) * w0;
 }
 
+double linear_growth_rate_per_s(const std::vector<VehicleClass>& traffic, double c_m_per_Pa_s,
+                                double wavelength_m) {
+  double sigma = 0;
+  for (const VehicleClass& k : traffic) {
+    sigma +=
+        k.share * linear_growth_rate_per_s(k.vehicle, c_m_per_Pa_s, wavelength_m, k.damping_kg_s);
+  }
+  return sigma;
+}
+
 double fastest_growing_wavelength_m(const Vehicle& vehicle, double damping_kg_s) {
   const double gamma = damping_kg_s / (2 * vehicle.mass_kg * vehicle.omega0_rad_s);
   const auto shape = [gamma](double k) {

@@ -3,6 +3,8 @@
 // then grows or decays as exp(sigma t).
 #pragma once
 
+#include <vector>
+
 #include "sim/parameters.h"
 #include "sim/solver.h"
 
@@ -12,6 +14,12 @@ namespace washboard::sim {
 // c [m/(Pa s)]; k = 2 pi v / (lambda w0), Gamma = b / (2 M w0), mu = c M w0 / S.
 double linear_growth_rate_per_s(const Vehicle& vehicle, double c_m_per_Pa_s, double wavelength_m,
                                 double damping_kg_s);
+
+// The rate of a mixed traffic (docs/model.md §2.9): the linearised H_t is the
+// share-weighted sum of the classes', so sigma = sum_i share_i sigma_i, each sigma_i the
+// rate of class i alone (its vehicle, its damping) at constant softness c.
+double linear_growth_rate_per_s(const std::vector<VehicleClass>& traffic, double c_m_per_Pa_s,
+                                double wavelength_m);
 
 // The wavelength the linear theory selects: lambda* = 2 pi v / (k* w0), k* the maximum of
 // sigma over k, in (0, 1) for every damping (just below the resonance). Independent of the

@@ -11,8 +11,171 @@
 
 namespace washboard::sim::detail {
 
+namespace {
+
+inline double max0(double v) {
+  return v > 0.0 ? v : 0.0;
+}
+
+// Mixed traffic (docs/model.md §2.9), the one-vehicle scheme for every class c:
+//   Z_t = -u Z_x + Y,  Y_t = -u Y_x - 2 Gamma (Y - H_t - u H_x) - r2 (Z - H),
+//   H_t = -sum_c mu_c(a) max(0, 1 + r2_c (H - Z_c)),
+// predictor forward, corrector backward differences, then the average. Arrays with ghost
+// cells as the one-vehicle kernel's (sim/detail/maccormack_kernel.h); per class Z, Y, Zs, Ys.
+class MixtureState {
+ public:
+  explicit MixtureState(const Model& m)
+      : n_(m.cells),
+        classes_(m.mixture.size()),
+        H_(n_ + 2),
+        Hs_(n_ + 2),
+        f_(n_ + 2),
+        shift_(n_ + 2),
+        vertical_(4 * classes_ * (n_ + 2), 0.0) {
+    for (int j = 0; j < n_; ++j) {
+      H_[j + 1] = m.H0[j];
+      shift_[j + 1] = m.softness_shift[j];
+      for (std::size_t c = 0; c < classes_; ++c) Z(c)[j + 1] = m.H0[j];
+    }
+  }
+  double* H() { return H_.data(); }
+  double* Z(std::size_t c) { return &vertical_[(4 * c) * (n_ + 2)]; }
+  double* Y(std::size_t c) { return &vertical_[(4 * c + 1) * (n_ + 2)]; }
+  double* Zs(std::size_t c) { return &vertical_[(4 * c + 2) * (n_ + 2)]; }
+  double* Ys(std::size_t c) { return &vertical_[(4 * c + 3) * (n_ + 2)]; }
+
+  // Largest |value| of the state, infinity if any is NaN.
+  double worst() {
+    double w = max_abs_or_inf(&H_[1], n_);
+    for (std::size_t c = 0; c < classes_; ++c) {
+      w = std::max({w, max_abs_or_inf(&Z(c)[1], n_), max_abs_or_inf(&Y(c)[1], n_)});
+    }
+    return w;
+  }
+
+  void steps(const Model& m, double dt, long long count) {
+    const double r = dt / m.dx;
+    for (long long step = 0; step < count; ++step) {
+      H_[n_ + 1] = H_[1];
+      for (std::size_t c = 0; c < classes_; ++c) {
+        Z(c)[n_ + 1] = Z(c)[1];
+        Y(c)[n_ + 1] = Y(c)[1];
+      }
+      settling(m, H_.data(), false);
+      for (int j = 1; j <= n_; ++j) Hs_[j] = H_[j] + dt * f_[j];
+      for (std::size_t c = 0; c < classes_; ++c) predictor(m.mixture[c], c, dt, r);
+      Hs_[0] = Hs_[n_];
+      for (std::size_t c = 0; c < classes_; ++c) {
+        Zs(c)[0] = Zs(c)[n_];
+        Ys(c)[0] = Ys(c)[n_];
+      }
+      settling(m, Hs_.data(), true);
+      for (std::size_t c = 0; c < classes_; ++c) corrector(m.mixture[c], c, dt, r);
+      for (int j = 1; j <= n_; ++j) H_[j] = 0.5 * (H_[j] + (Hs_[j] + dt * f_[j]));
+    }
+  }
+
+ private:
+  // f = H_t of the heights `h` against every class's Z (starred: the predictor's Zs).
+  void settling(const Model& m, const double* __restrict h, bool starred) {
+    double* __restrict f = f_.data();
+    const double* __restrict sh = shift_.data();
+    for (int j = 1; j <= n_; ++j) f[j] = 0.0;
+    for (std::size_t c = 0; c < classes_; ++c) {
+      const ClassTerms& k = m.mixture[c];
+      const double* __restrict z = starred ? Zs(c) : Z(c);
+      for (int j = 1; j <= n_; ++j) {
+        f[j] -= k.softness.mu(h[j] - sh[j]) * max0(1.0 + k.r2 * (h[j] - z[j]));
+      }
+    }
+  }
+
+  void predictor(const ClassTerms& k, std::size_t c, double dt, double r) {
+    const double ur = k.u * r, g2 = k.two_gamma, g2ur = k.two_gamma * ur, r2 = k.r2;
+    const double* __restrict H = H_.data();
+    const double* __restrict f = f_.data();
+    const double* __restrict Zc = Z(c);
+    const double* __restrict Yc = Y(c);
+    double* __restrict Zsc = Zs(c);
+    double* __restrict Ysc = Ys(c);
+    for (int j = 1; j <= n_; ++j) {
+      Zsc[j] = Zc[j] - ur * (Zc[j + 1] - Zc[j]) + dt * Yc[j];
+      Ysc[j] = Yc[j] - ur * (Yc[j + 1] - Yc[j]) + g2ur * (H[j + 1] - H[j]) +
+               dt * (g2 * (f[j] - Yc[j]) - r2 * (Zc[j] - H[j]));
+    }
+  }
+
+  void corrector(const ClassTerms& k, std::size_t c, double dt, double r) {
+    const double ur = k.u * r, g2 = k.two_gamma, g2ur = k.two_gamma * ur, r2 = k.r2;
+    const double* __restrict Hs = Hs_.data();
+    const double* __restrict f = f_.data();
+    double* __restrict Zc = Z(c);
+    double* __restrict Yc = Y(c);
+    const double* __restrict Zsc = Zs(c);
+    const double* __restrict Ysc = Ys(c);
+    for (int j = 1; j <= n_; ++j) {
+      const double z = Zsc[j] - ur * (Zsc[j] - Zsc[j - 1]) + dt * Ysc[j];
+      const double y = Ysc[j] - ur * (Ysc[j] - Ysc[j - 1]) + g2ur * (Hs[j] - Hs[j - 1]) +
+                       dt * (g2 * (f[j] - Ysc[j]) - r2 * (Zsc[j] - Hs[j]));
+      Zc[j] = 0.5 * (Zc[j] + z);
+      Yc[j] = 0.5 * (Yc[j] + y);
+    }
+  }
+
+  int n_;
+  std::size_t classes_;
+  std::vector<double> H_, Hs_, f_, shift_, vertical_;
+};
+
+void run_maccormack_mixture(const Model& model, const SolverOptions& options,
+                            const RunControl& control, Recorder& recorder, RunStats& stats) {
+  const int n = model.cells;
+  MixtureState state(model);
+  recorder.record_initial(&state.H()[1], &state.Z(0)[1]);
+  double fastest = 0;
+  for (const ClassTerms& k : model.mixture) fastest = std::max(fastest, k.u);
+  const double dt_max = options.courant * model.dx / fastest;
+  explicit_steps_within_budget("maccormack", recorder.event_times(), dt_max, model, control);
+  const long long per_step = static_cast<long long>(n) * model.mixture.size();
+  const long long kCheckEvery = std::clamp<long long>(kCellUpdatesPerCheck / per_step, 1, 1024);
+  constexpr long long kWatchEvery = 64;
+  double t = 0;
+  long long steps = 0;
+  const std::vector<double>& events = recorder.event_times();
+  for (std::size_t e = 0; e < events.size(); ++e) {
+    const double span = events[e] - t;
+    const long long count = std::max(1LL, static_cast<long long>(std::ceil(span / dt_max)));
+    const double dt = span / count;
+    for (long long done = 0; done < count;) {
+      const long long chunk =
+          std::min(recorder.watching() ? kWatchEvery : kCheckEvery, count - done);
+      state.steps(model, dt, chunk);
+      done += chunk;
+      steps += chunk;
+      const double worst = state.worst();
+      if (!(worst <= kAbsurd)) {
+        throw_unstable(
+            "maccormack", t + done * dt, steps, model,
+            std::isfinite(worst) ? "values beyond 1e6 vertical units" : "non-finite values");
+      }
+      check_stop(control, "maccormack", t + done * dt, model);
+      if (done < count) recorder.watch(t + done * dt, &state.H()[1]);
+    }
+    t = events[e];
+    recorder.record(e, &state.H()[1], &state.Z(0)[1]);
+  }
+  stats.steps = steps;
+  stats.cell_updates = steps * per_step;
+}
+
+}  // namespace
+
 void run_maccormack(const Model& model, const SolverOptions& options, const RunControl& control,
                     Recorder& recorder, RunStats& stats) {
+  if (!model.mixture.empty()) {
+    run_maccormack_mixture(model, options, control, recorder, stats);
+    return;
+  }
   const int n = model.cells;
   std::vector<double> H(n + 2), Z(n + 2), Y(n + 2), Hs(n + 2), Zs(n + 2), Ys(n + 2), shift(n + 2);
   for (int j = 0; j < n; ++j) {

@@ -100,6 +100,19 @@ struct SolverOptions {
   double rtol = 1e-6;        // quasi-static: relative error tolerance of the H integrator
 };
 
+// One class of vehicles in mixed traffic (docs/model.md §2.9): a vehicle, its damping, its
+// own softness law (the road's c at the class's pressure M g / S), and its share, the
+// fraction of the road's loading time it has (the shares of a traffic sum to 1). The road
+// settles under the sum, H_t = -sum_i share_i c_i(H) P_i F_i; each class has its own
+// vertical state travelling at its own speed. One class of share 1 is the paper's model.
+struct VehicleClass {
+  std::string name;
+  Vehicle vehicle;
+  double damping_kg_s = 2.0e4;
+  double share = 1.0;
+  SoftnessLaw law;
+};
+
 struct Case {
   std::string name;
   double wavelength_m = 1.0;

@@ -13,9 +13,11 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <memory>
 #include <mutex>
 #include <numbers>
 #include <sstream>
@@ -38,7 +40,7 @@ class WorkBudget {
   WorkBudget(const Model& m, const RunControl& control, double T) : m_(m), T_(T) {
     if (control.max_steps > 0) max_attempts_ = control.max_steps;
     if (control.max_cell_evaluations > 0) max_evaluations_ = control.max_cell_evaluations;
-    cost_ = 6.0 * m.cells;
+    cost_ = 6.0 * m.cells * std::max<std::size_t>(1, m.mixture.size());
   }
 
   // From now on an attempt costs this many cell evaluations; the collapse test restarts.
@@ -116,7 +118,10 @@ class WorkBudget {
   [[noreturn]] void fail(double t, double h, const double* H, const std::string& why) const {
     double mu_max = 0;
     for (int j = 0; j < m_.cells; ++j) {
-      mu_max = std::max(mu_max, m_.softness.mu(H[j] - m_.softness_shift[j]));
+      const double a = H[j] - m_.softness_shift[j];
+      double mu = m_.mixture.empty() ? m_.softness.mu(a) : 0.0;
+      for (const ClassTerms& k : m_.mixture) mu += k.softness.mu(a);
+      mu_max = std::max(mu_max, mu);
     }
     std::ostringstream msg;
     msg.precision(3);
@@ -136,11 +141,16 @@ class WorkBudget {
   double progress_ = 0, needed_ = 0, left_ = 0;
 };
 
+// Z of H for the vehicle (operator()) or for every class of a mixture (all()). A class of
+// speed u, frequency ratio squared r2 and damping 2 Gamma (in the first class's units) has
+// (r2 - u^2 k^2 + 2i Gamma u k) Z_k = (r2 + 2i Gamma u k) H_k; the first class's response,
+// which snapshots record, is the one-vehicle formula.
 class SteadyResponse {
  public:
   explicit SteadyResponse(const Model& m) : n_(m.cells), modes_(m.cells / 2 + 1) {
     in_ = fftw_alloc_real(n_);
     spec_ = fftw_alloc_complex(modes_);
+    product_ = fftw_alloc_complex(modes_);
     out_ = fftw_alloc_real(n_);
     {
       std::lock_guard<std::mutex> lock(core::fftw_planner_mutex());
@@ -158,6 +168,19 @@ class SteadyResponse {
       tr_[k] = t.real();
       ti_[k] = t.imag();
     }
+    for (const ClassTerms& c : m.mixture) {
+      std::vector<double> re(modes_), im(modes_);
+      for (int k = 0; k < modes_; ++k) {
+        const double kk = 2.0 * std::numbers::pi * k / m.length;
+        const std::complex<double> damp(0.0, c.two_gamma * c.u * kk);
+        const std::complex<double> t =
+            (c.r2 + damp) / (c.r2 - c.u * c.u * kk * kk + damp) / static_cast<double>(n_);
+        re[k] = t.real();
+        im[k] = t.imag();
+      }
+      class_tr_.push_back(std::move(re));
+      class_ti_.push_back(std::move(im));
+    }
   }
   ~SteadyResponse() {
     {
@@ -167,6 +190,7 @@ class SteadyResponse {
     }
     fftw_free(in_);
     fftw_free(spec_);
+    fftw_free(product_);
     fftw_free(out_);
   }
   SteadyResponse(const SteadyResponse&) = delete;
@@ -186,13 +210,32 @@ class SteadyResponse {
     return out_;
   }
 
+  // Z of every class of the mixture, class c at Z[c * cells]: one forward transform.
+  void all(const double* H, double* Z) {
+    std::copy(H, H + n_, in_);
+    fftw_execute(forward_);
+    for (std::size_t c = 0; c < class_tr_.size(); ++c) {
+      const double* tr = class_tr_[c].data();
+      const double* ti = class_ti_[c].data();
+      for (int k = 0; k < modes_; ++k) {
+        const double re = spec_[k][0], im = spec_[k][1];
+        product_[k][0] = re * tr[k] - im * ti[k];
+        product_[k][1] = re * ti[k] + im * tr[k];
+      }
+      // The same sizes and alignment as the plan's arrays (fftw_alloc): new-array execute.
+      fftw_execute_dft_c2r(backward_, product_, Z + c * n_);
+    }
+  }
+
  private:
   int n_, modes_;
   double* in_;
   fftw_complex* spec_;
+  fftw_complex* product_;
   double* out_;
   fftw_plan forward_, backward_;
   std::vector<double> tr_, ti_;  // T(k) / N
+  std::vector<std::vector<double>> class_tr_, class_ti_;
 };
 
 double max_abs(const std::vector<double>& v) {
@@ -377,11 +420,30 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
   const Softness soft = model.softness;
   const double* shift = model.softness_shift.data();
 
+  // A mixture's Z of every class; its Z buffers must be aligned as FFTW's (fftw_alloc).
+  const std::size_t classes = model.mixture.size();
+  struct FftwFree {
+    void operator()(double* p) const { fftw_free(p); }
+  };
+  std::unique_ptr<double, FftwFree> mixture_Z(classes ? fftw_alloc_real(classes * n) : nullptr);
   auto rhs = [&](const double* H, double* dH) {
-    const double* __restrict Z = response(H);
-    for (int j = 0; j < n; ++j) {
-      const double F = 1.0 + H[j] - Z[j];
-      dH[j] = -soft.mu(H[j] - shift[j]) * (F > 0.0 ? F : 0.0);
+    if (classes == 0) {
+      const double* __restrict Z = response(H);
+      for (int j = 0; j < n; ++j) {
+        const double F = 1.0 + H[j] - Z[j];
+        dH[j] = -soft.mu(H[j] - shift[j]) * (F > 0.0 ? F : 0.0);
+      }
+      return;
+    }
+    response.all(H, mixture_Z.get());
+    std::fill(dH, dH + n, 0.0);
+    for (std::size_t c = 0; c < classes; ++c) {
+      const ClassTerms& k = model.mixture[c];
+      const double* __restrict Z = mixture_Z.get() + c * n;
+      for (int j = 0; j < n; ++j) {
+        const double F = 1.0 + k.r2 * (H[j] - Z[j]);
+        dH[j] -= k.softness.mu(H[j] - shift[j]) * (F > 0.0 ? F : 0.0);
+      }
     }
   };
 
@@ -419,13 +481,14 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
   WorkBudget budget(model, control, T);
   std::size_t e = 0;
   if (implicit_from_start) {
+    assert(classes == 0);
     integrate_implicit(model, options, control, recorder, response, budget, H, t, h, e, steps);
     e = events.size();
   }
   while (e < events.size()) {
     check_stop(control, "quasi-static", t, model);
     if (budget.attempt(t, h, H.data())) {
-      if (n <= kMaxImplicitCells) {
+      if (n <= kMaxImplicitCells && classes == 0) {
         integrate_implicit(model, options, control, recorder, response, budget, H, t, h, e, steps);
         break;
       }

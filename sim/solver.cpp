@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "sim/detail/model.h"
 
@@ -21,8 +22,18 @@ const char* to_string(Method method) {
 
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                     const SolverOptions& options, const Case& c, const RunControl& control) {
+  return run_traffic({VehicleClass{"", vehicle, c.damping_kg_s, 1.0, law}}, road, options, c,
+                     control);
+}
+
+CaseResult run_traffic(const std::vector<VehicleClass>& traffic, const Road& road,
+                       const SolverOptions& options, const Case& c, const RunControl& control) {
+  if (traffic.empty()) throw std::invalid_argument("a traffic needs at least one vehicle class");
+  if (traffic.size() > 1 && options.method == Method::kHeunCentral) {
+    throw std::invalid_argument("heun-central runs one vehicle class, not a mixed traffic");
+  }
   const auto start = std::chrono::steady_clock::now();
-  const detail::Model model = detail::make_model(vehicle, road, law, options, c);
+  const detail::Model model = detail::make_model(traffic, road, options, c);
   detail::Recorder recorder(model, options, c);
   RunStats stats;
   switch (options.method) {

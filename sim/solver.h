@@ -45,7 +45,7 @@ struct RoadSpectra {
 
 struct RunStats {
   long long steps = 0;         // accepted time steps
-  long long cell_updates = 0;  // cells x steps
+  long long cell_updates = 0;  // cells x steps (x classes for a mixed traffic's maccormack)
   double wall_s = 0;
 };
 
@@ -86,5 +86,16 @@ struct RunControl {
 // other inputs are the configuration layer's job.
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                     const SolverOptions& options, const Case& c, const RunControl& control = {});
+
+// Runs one case under mixed traffic (docs/model.md §2.9): every class with its own speed,
+// damping, softness law and share (summing to 1); c.damping_kg_s is not read. One class is
+// run_case's model exactly (the same numbers, bit for bit). The grid resolves the
+// shortest resonance wavelength of any class, and an explicit step is the fastest class's
+// Courant limit (sim/grid.h envelope_vehicle); H and Z of snapshots are on the first class's
+// grid, Z the first class's. Method::kHeunCentral runs one vehicle only
+// (std::invalid_argument otherwise); the quasi-static solver's implicit fallback for stiff
+// laws is not available to a mixture (a collapsing step stops the run, SolverError).
+CaseResult run_traffic(const std::vector<VehicleClass>& traffic, const Road& road,
+                       const SolverOptions& options, const Case& c, const RunControl& control = {});
 
 }  // namespace washboard::sim

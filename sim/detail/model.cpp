@@ -40,17 +40,40 @@ void initial_profile(const Vehicle& vehicle, const Road& road, const SolverOptio
   m.band_max_m = std::min(longest, 0.5 * m.road_length_m);
 }
 
+// mu(a) of `law` for a vehicle of mass M and area S in units whose time is 1 / w0_ref and
+// whose height is unit_mm millimetres; ln_share (0 for one vehicle) folds the share in.
+Softness softness_in_units(const SoftnessLaw& law, const Vehicle& vehicle, double w0_ref,
+                           double unit_mm, double ln_share) {
+  // ln mu = ln10 * log10 c + ln(M w0 / S), log10 c linear in dH [mm] = a * height_unit_mm.
+  const double ln10 = std::numbers::ln10;
+  const double ln_scale = std::log(vehicle.mass_kg * w0_ref / vehicle.contact_area_m2) + ln_share;
+  Softness soft;
+  soft.slope_a = ln10 * law.alpha_per_mm * unit_mm;
+  soft.offset_a = ln10 * law.gamma_a + ln_scale;
+  soft.slope_b = ln10 * law.beta_per_mm * unit_mm;
+  soft.offset_b = ln10 * law.gamma_b + ln_scale;
+  // Parallel lines (e.g. constant softness, alpha = beta = 0) never cross: the primary
+  // line then holds everywhere.
+  if (law.alpha_per_mm != law.beta_per_mm) {
+    const double cross_mm = (law.gamma_b - law.gamma_a) / (law.alpha_per_mm - law.beta_per_mm);
+    soft.a_cross = cross_mm / unit_mm;
+  }
+  return soft;
+}
+
 }  // namespace
 
-Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+Model make_model(const std::vector<VehicleClass>& traffic, const Road& road,
                  const SolverOptions& options, const Case& c) {
-  assert(options.cells >= 8);
+  assert(options.cells >= 8 && !traffic.empty());
+  const Vehicle& vehicle = traffic.front().vehicle;
+  const Vehicle envelope = envelope_vehicle(traffic);
   Model m;
   const double w0 = vehicle.omega0_rad_s;
   m.time_unit_s = 1.0 / w0;
   m.length_unit_m = vehicle.speed_m_s / w0;
   m.height_unit_m = core::kStandardGravity_m_s2 / (w0 * w0);
-  const RoadGrid grid = road_grid(vehicle, road, options, c.wavelength_m);
+  const RoadGrid grid = road_grid(envelope, road, options, c.wavelength_m);
   if (grid.cells < 1) {  // the configuration refuses such a road; a library caller may not
     std::ostringstream msg;
     msg << "case '" << c.name << "': a road of " << road.length_m
@@ -62,24 +85,19 @@ Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& la
   m.road_length_m = grid.length_m;
   m.length = m.road_length_m / m.length_unit_m;
   m.dx = m.length / m.cells;
-  m.gamma = c.damping_kg_s / (2.0 * vehicle.mass_kg * w0);
-
-  // ln mu = ln10 * log10 c + ln(M w0 / S), log10 c linear in dH [mm] = a * height_unit_mm.
-  const double ln10 = std::numbers::ln10;
   const double unit_mm = m.height_unit_m * 1e3;
-  const double ln_scale = std::log(vehicle.mass_kg * w0 / vehicle.contact_area_m2);
-  m.softness.slope_a = ln10 * law.alpha_per_mm * unit_mm;
-  m.softness.offset_a = ln10 * law.gamma_a + ln_scale;
-  m.softness.slope_b = ln10 * law.beta_per_mm * unit_mm;
-  m.softness.offset_b = ln10 * law.gamma_b + ln_scale;
-  // Parallel lines (e.g. constant softness, alpha = beta = 0) never cross: the primary
-  // line then holds everywhere.
-  if (law.alpha_per_mm != law.beta_per_mm) {
-    const double cross_mm = (law.gamma_b - law.gamma_a) / (law.alpha_per_mm - law.beta_per_mm);
-    m.softness.a_cross = cross_mm / unit_mm;
+  m.gamma = traffic.front().damping_kg_s / (2.0 * vehicle.mass_kg * w0);
+  m.softness = softness_in_units(traffic.front().law, vehicle, w0, unit_mm, 0.0);
+  if (traffic.size() > 1) {
+    for (const VehicleClass& k : traffic) {
+      const double ratio = k.vehicle.omega0_rad_s / w0;
+      m.mixture.push_back({k.vehicle.speed_m_s / vehicle.speed_m_s, ratio * ratio,
+                           k.damping_kg_s / (k.vehicle.mass_kg * w0),
+                           softness_in_units(k.law, k.vehicle, w0, unit_mm, std::log(k.share))});
+    }
   }
 
-  initial_profile(vehicle, road, options, c, m);
+  initial_profile(envelope, road, options, c, m);
   if (road.softness_argument == SoftnessArgument::kSettlement) {
     m.softness_shift = m.H0;
   } else {
@@ -261,7 +279,8 @@ long long explicit_steps_within_budget(const char* scheme, const std::vector<dou
     steps += std::max(1.0, std::ceil((e - t) / dt_max));
     t = e;
   }
-  const double updates = steps * model.cells;
+  // A mixture's class updates its own vertical state on every cell.
+  const double updates = steps * model.cells * std::max<double>(1, model.mixture.size());
   const bool too_many_steps = control.max_steps > 0 && steps > control.max_steps;
   if (too_many_steps || (control.max_cell_updates > 0 && updates > control.max_cell_updates)) {
     std::ostringstream msg;

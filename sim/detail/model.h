@@ -70,6 +70,14 @@ struct Softness {
   }
 };
 
+// One class of a mixed traffic in the first class's units (docs/model.md §2.9): speed u,
+// frequency ratio squared r2, damping 2 Gamma = b / (M w0_ref), and its softness rate with
+// the share folded into mu: H_t = -sum_i mu_i(a) max(0, 1 + r2_i (H - Z_i)).
+struct ClassTerms {
+  double u = 1, r2 = 1, two_gamma = 0;
+  Softness softness;
+};
+
 struct Model {
   // Unit conversions, SI per dimensionless unit.
   double time_unit_s = 0, length_unit_m = 0, height_unit_m = 0;
@@ -78,6 +86,10 @@ struct Model {
   double dx = 0;
   double gamma = 0;  // Gamma = b / (2 M w0)
   Softness softness;
+  // Mixed traffic (two classes or more): every class, the first included; empty for one
+  // vehicle, whose terms are gamma and softness above (the solvers' one-vehicle loops are
+  // kept as they were, so that one class gives the paper model's numbers bit for bit).
+  std::vector<ClassTerms> mixture;
   std::vector<double> H0;              // initial height, N values
   std::vector<double> softness_shift;  // subtracted from H to give c's argument: 0 or H0
   double wavelength_m = 0;
@@ -88,8 +100,15 @@ struct Model {
   double band_min_m = 0, band_max_m = 0;
 };
 
-Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+// The model of a traffic (one class or more; c.damping_kg_s is not read, each class has its
+// own). Units are the first class's.
+Model make_model(const std::vector<VehicleClass>& traffic, const Road& road,
                  const SolverOptions& options, const Case& c);
+// One vehicle with the case's damping.
+inline Model make_model(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                        const SolverOptions& options, const Case& c) {
+  return make_model({VehicleClass{"", vehicle, c.damping_kg_s, 1.0, law}}, road, options, c);
+}
 
 // The times a solver must land on exactly (dimensionless, increasing, last = duration), and
 // the bookkeeping of what to record there. Memory: K samples plus the requested snapshots.

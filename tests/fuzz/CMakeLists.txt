@@ -16,7 +16,7 @@ set(fuzz_config_sources
   ${WASHBOARD_SOURCE_DIR}/app/config.cpp ${WASHBOARD_SOURCE_DIR}/core/sha256.cpp
   ${WASHBOARD_SOURCE_DIR}/app/budget.cpp ${WASHBOARD_SOURCE_DIR}/sim/sweep_parameters.cpp
   ${WASHBOARD_SOURCE_DIR}/sim/cost.cpp ${WASHBOARD_SOURCE_DIR}/sim/grid.cpp
-  ${WASHBOARD_SOURCE_DIR}/sim/stability.cpp
+  ${WASHBOARD_SOURCE_DIR}/sim/stability.cpp ${WASHBOARD_SOURCE_DIR}/sim/traffic.cpp
   ${WASHBOARD_SOURCE_DIR}/profile/profile_data.cpp ${WASHBOARD_SOURCE_DIR}/profile/iso8608.cpp
   ${fuzz_input_sources})
 set(fuzz_sources_config_toml ${fuzz_config_sources})
@@ -32,7 +32,8 @@ function(washboard_fuzz_executable name target)
     # (upstream issues #190, #295; regression/set_override/toml-unreachable-whitespace);
     # toml_unicode_check below shows that the Debian library turns every one of them into
     # a clean parse error.
-    target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus)
+    # Eigen: the speed distribution's Gauss-Hermite nodes (sim/traffic.cpp).
+    target_link_libraries(${name} PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen)
   endif()
 endfunction()
 

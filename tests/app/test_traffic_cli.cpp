@@ -1,0 +1,166 @@
+// Mixed traffic through the binary ([[vehicle]], speed distributions, each class's softness
+// law at its pressure): what the case JSON says, and every refusal one line, exit 2, nothing
+// written.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "run_washboard.h"
+
+using washboard::testing::count_lines;
+using washboard::testing::fresh_dir;
+using washboard::testing::run_washboard;
+using washboard::testing::slurp;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kShort =
+    " --case fig9 --set 'solver.method=\"quasi-static\"' --set solver.duration_s=600"
+    " --set solver.outputs=6 --set 'case.fig9.snapshots_s=[]'";
+
+std::string write(const fs::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir / name) << text;
+  return (dir / name).string();
+}
+
+// The case JSON without its wall-clock time.
+std::string without_wall_time(const std::string& text) {
+  json j = json::parse(text);
+  j["stats"].erase("wall_s");
+  return j.dump();
+}
+
+}  // namespace
+
+TEST_CASE("traffic cli: one [[vehicle]] is the paper's [vehicle], byte for byte",
+          "[cli][traffic]") {
+  const fs::path dir = fresh_dir("traffic-one-class");
+  const std::string one = write(dir, "one.toml", "[[vehicle]]\nname = \"car\"\n");
+  const auto a = run_washboard("sim --out " + (dir / "a").string() + kShort);
+  const auto b = run_washboard("sim --config " + one + " --out " + (dir / "b").string() + kShort);
+  INFO(a.err << b.err);
+  REQUIRE(a.status == 0);
+  REQUIRE(b.status == 0);
+  CHECK(without_wall_time(slurp(dir / "a" / "fig9.json")) ==
+        without_wall_time(slurp(dir / "b" / "fig9.json")));
+}
+
+TEST_CASE("traffic cli: classes, a speed distribution, and laws at each class's pressure",
+          "[cli][traffic]") {
+  const fs::path dir = fresh_dir("traffic-classes");
+  const auto fit = run_washboard("fit --data " WASHBOARD_SOURCE_DIR
+                                 "/samples/consolidation_synthetic.csv --out " +
+                                 (dir / "fit").string() + " --set fit.monte_carlo_realisations=0");
+  REQUIRE(fit.status == 0);
+  const std::string config = write(dir, "traffic.toml", R"([softness]
+source = "fit"
+fit_file = "fit/fit.json"
+fit_method = "global-ode"
+
+[[vehicle]]
+name = "car"
+share = 0.9
+
+[[vehicle]]
+name = "van"
+share = 0.1
+mass_kg = 1600.0
+contact_area_m2 = 0.22
+omega0_rad_s = 80.0
+damping_kg_s = 3.0e4
+speed_m_s = { mean = 8.0, sd = 1.5, classes = 3 }
+)");
+  const auto r =
+      run_washboard("sim --config " + config + " --out " + (dir / "out").string() + kShort);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const json j = json::parse(slurp(dir / "out" / "fig9.json"));
+  const json& p = j["parameters"];
+  CHECK_FALSE(p.contains("damping_kg_s"));  // each class has its own
+  CHECK_FALSE(p.contains("alpha_per_mm"));
+  const json& classes = p["traffic"];
+  REQUIRE(classes.size() == 4);  // the car and three van speeds
+  double total = 0;
+  for (const json& k : classes) total += k["share"].get<double>();
+  CHECK(total == Approx(1.0).epsilon(1e-12));
+  CHECK(classes[0]["name"] == "car");
+  CHECK(classes[0]["damping_kg_s"].get<double>() == 2e4);  // the case's: the car has none
+  CHECK(classes[0]["extrapolated"] == false);  // the paper's vehicle: 2.76 times, its own
+  CHECK(classes[0]["outside_fit_factor"].get<double>() == Approx(2.7612).epsilon(1e-4));
+  // The van: 1600 kg g / 0.22 m^2 = 71321 Pa, 3.21 times the largest fitted load.
+  for (int i = 1; i <= 3; ++i) {
+    const json& k = classes[i];
+    CHECK(k["name"] == "van-" + std::to_string(i));
+    CHECK(k["pressure_Pa"].get<double>() == Approx(1600 * 9.80665 / 0.22));
+    CHECK(k["outside_fit_factor"].get<double>() == Approx(3.2130).epsilon(1e-4));
+    CHECK(k["extrapolated"] == true);
+    CHECK(k["damping_kg_s"].get<double>() == 3e4);
+    CHECK(k["softness_source"] == "fit");
+  }
+  // Three Gauss-Hermite nodes: 8 -+ sqrt(3) 1.5 with weights 1/6, 2/3, 1/6 of 0.1.
+  CHECK(classes[2]["speed_m_s"].get<double>() == Approx(8.0));
+  CHECK(classes[1]["speed_m_s"].get<double>() == Approx(8.0 - std::sqrt(3.0) * 1.5));
+  CHECK(classes[1]["share"].get<double>() == Approx(0.1 / 6));
+  CHECK(classes[2]["share"].get<double>() == Approx(0.1 * 2 / 3));
+  // A class at another pressure has another law: the P-laws evaluated there.
+  CHECK(classes[1]["gamma_a"].get<double>() != Approx(classes[0]["gamma_a"].get<double>()));
+  const json fit_json = json::parse(slurp(dir / "fit" / "fit.json"));
+  CHECK(classes[0]["gamma_a"] == fit_json["methods"]["global-ode"]["vehicle"]["gamma_a"]["value"]);
+}
+
+TEST_CASE("traffic cli: bad traffic is refused", "[cli][traffic]") {
+  const fs::path dir = fresh_dir("traffic-refused");
+  struct Bad {
+    std::string toml, says, extra;
+  };
+  const std::string two = "[[vehicle]]\nname = \"a\"\nshare = 0.5\n[[vehicle]]\nname = \"b\"\n";
+  const std::vector<Bad> bad = {
+      {two + "share = 0.4\n", "sum to 0.9, not 1", ""},
+      {two + "share = -0.5\n", "vehicle.share must be > 0", ""},
+      {two + "share = 0.5\nspeed_m_s = 0.0\n", "vehicle.speed_m_s must be > 0", ""},
+      {two, "vehicle \"b\" needs a share", ""},
+      {"[[vehicle]]\nname = \"a\"\nshare = 0.5\n[[vehicle]]\nname = \"a\"\nshare = 0.5\n",
+       "duplicate vehicle name \"a\"", ""},
+      {two + "share = 0.5\ncolour = 1\n", "unknown key", ""},
+      {two + "share = 0.5\nmass_kg = 5000.0\n",
+       "vehicle \"b\" presses 306458 Pa, but softness.source = \"table1\" holds", ""},
+      {"[vehicle]\nspeed_m_s = { mean = 10.0 }\n", "vehicle.speed_m_s needs sd", ""},
+      {"[vehicle]\nspeed_m_s = { mean = 10.0, sd = 0.0 }\n", "vehicle.speed_m_s.sd must be > 0",
+       ""},
+      {"[vehicle]\nspeed_m_s = { mean = 10.0, sd = 1.0, classes = 0 }\n",
+       "vehicle.speed_m_s.classes must be >= 1", ""},
+      {two + "share = 0.5\n", "heun-central\" runs one vehicle",
+       " --set 'solver.method=\"heun-central\"'"},
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const std::string config = write(dir, "bad" + std::to_string(i) + ".toml", bad[i].toml);
+    INFO(bad[i].toml);
+    const auto r = run_washboard("sim --config " + config + " --out " + (dir / "out").string() +
+                                 kShort + bad[i].extra);
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find(bad[i].says) != std::string::npos);
+    // FILE:LINE, or the --set that made it wrong
+    CHECK(r.err.find(bad[i].extra.empty() ? config : "--set solver.method") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  // The report and a sweep run one vehicle.
+  const std::string mixed = write(dir, "mixed.toml", two + "share = 0.5\n");
+  for (const std::string command : {"report", "sweep"}) {
+    INFO(command);
+    const auto r =
+        run_washboard(command + " --config " + mixed + " --out " + (dir / "out").string());
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find("runs one vehicle") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+}
