@@ -289,10 +289,12 @@ const toml::table* section(const toml::table& root, const std::string& key) {
   return node->as_table();
 }
 
-const std::vector<std::string> kTopKeys = {"vehicle", "road",   "softness",
-                                           "solver",  "case",   "sweep",
-                                           "fit",     "render", "wavelength_selection",
-                                           "profiles"};
+const std::vector<std::string> kTopKeys = {"vehicle",  "road",       "softness",
+                                           "solver",   "case",       "sweep",
+                                           "fit",      "render",     "wavelength_selection",
+                                           "profiles", "uncertainty"};
+const std::vector<std::string> kUncertaintyKeys = {"enabled", "samples", "source", "seed",
+                                                   "points"};
 const std::vector<std::string> kProfilesKeys = {"files", "speeds_m_s", "x_unit", "z_unit",
                                                 "periodic"};
 const std::vector<std::string> kRenderKeys = {"backend"};
@@ -904,6 +906,20 @@ void read_fit(const toml::table& root, Config& c) {
   r.finish();
 }
 
+void read_uncertainty(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "uncertainty");
+  if (!t) return;
+  TableReader r(*t, "uncertainty.", kUncertaintyKeys);
+  UncertaintyConfig& u = c.uncertainty;
+  u.enabled = r.boolean("enabled", true);
+  u.samples = static_cast<int>(r.integer("samples", u.samples, 1, 100000));
+  u.source = r.choice("source", u.source, {"covariance", "monte-carlo"});
+  u.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<long long>(u.seed), 0,
+                                                std::numeric_limits<std::int64_t>::max()));
+  u.points = static_cast<int>(r.integer("points", u.points, 2, 1000));
+  r.finish();
+}
+
 void read_wavelength_selection(const toml::table& root, Config& c) {
   const toml::table* t = section(root, "wavelength_selection");
   if (!t) return;
@@ -1241,6 +1257,7 @@ const std::vector<std::string>& valid_keys() {
     add("render", kRenderKeys);
     add("wavelength_selection", kWavelengthKeys);
     add("profiles", kProfilesKeys);
+    add("uncertainty", kUncertaintyKeys);
     return out;
   }();
   return keys;
@@ -1283,6 +1300,7 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_render(root, c);
   read_wavelength_selection(root, c);
   read_profiles(root, c);
+  read_uncertainty(root, c);
 
   std::ostringstream effective;
   effective << root;

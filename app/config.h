@@ -94,6 +94,19 @@ struct ProfilesConfig {
   bool periodic = false;  // loop tracks (analysed whole) or open stretches (Welch)
 };
 
+// The report's doubt (docs/model.md §3.2): `samples` vehicle laws drawn from each fit
+// method's uncertainty, and for each the report's cases and a coarse phase map (`points` per
+// axis over the range of [sweep]'s wavelength and damping axes, their spacing) with the
+// sweep's method and the configured reading. Not in the built-in defaults: a configuration
+// without the table keeps its SHA-256, and the report does not run it.
+struct UncertaintyConfig {
+  bool enabled = false;               // true when the table is given, unless it says false
+  int samples = 32;                   // per fit method
+  std::string source = "covariance";  // or "monte-carlo" (the fit's refits)
+  std::uint64_t seed = 1;
+  int points = 16;  // per axis of the coarse map
+};
+
 // One class of mixed traffic as configured ([[vehicle]]; docs/architecture.md §5.2): the
 // vehicle, its damping (none: each case's), and its share of the road's loading time. A
 // speed distribution is already expanded into classes here (sim/traffic.h). The class's
@@ -117,6 +130,7 @@ struct Config {
   RenderConfig render;
   WavelengthSelectionConfig wavelength_selection;
   ProfilesConfig profiles;
+  UncertaintyConfig uncertainty;
   // [[vehicle]] classes, or a [vehicle] whose speed is a distribution; empty for the one
   // [vehicle] of the paper's model. Shares sum to 1 (checked).
   std::vector<TrafficClass> traffic;

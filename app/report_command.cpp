@@ -22,6 +22,7 @@
 #include "app/sim_command.h"
 #include "app/softness.h"
 #include "app/sweep_command.h"
+#include "app/uncertainty.h"
 #include "app/wavelength_selection.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
@@ -257,13 +258,19 @@ PhaseMap phase_map(const Config& config, const SweepOutcome& s) {
   return map;
 }
 
-void stage_sweeps(Facts& data, const Config& config, const ReportOptions& options,
-                  const std::string& cache_dir) {
+// How the report's sweeps run: its jobs, and the cache of cells beside the stage cache.
+SweepRunOptions report_sweep_options(const ReportOptions& options, const std::string& cache_dir) {
   SweepRunOptions sweep;
   sweep.jobs = options.jobs;
   sweep.use_cache = !cache_dir.empty();  // off too when it cannot be written
   sweep.cache_dir = cache_dir.empty() ? "" : (fs::path(cache_dir) / "cells").string();
   sweep.progress = options.progress;
+  return sweep;
+}
+
+void stage_sweeps(Facts& data, const Config& config, const ReportOptions& options,
+                  const std::string& cache_dir) {
+  const SweepRunOptions sweep = report_sweep_options(options, cache_dir);
   // Each map is labelled with the reading it was computed with, whatever the configuration's.
   Config height = config;
   height.road.softness_argument = sim::SoftnessArgument::kHeight;
@@ -292,6 +299,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   // Absurd sizes, a bad SOURCE_DATE_EPOCH: bad input, refused before any work.
   check_sim_budget(config, {});
   check_sweep_budget(config);
+  if (config.uncertainty.enabled) uncertainty_axes(config);  // the sweep it needs, or exit 2
   std::vector<report::MeasuredProfile> measured = measured_profiles(config);
   report::build_epoch_s();
   const std::string wanted_cache = !options.use_cache ? ""
@@ -321,6 +329,11 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   stages.begin("sweeps");
   stage_sweeps(data, config, options, cache_dir);
   stages.end(data);
+  if (config.uncertainty.enabled) {
+    stages.begin("uncertainty");
+    stage_uncertainty(data, config, cache, report_sweep_options(options, cache_dir));
+    stages.end(data);
+  }
   stages.begin("wavelength selection");
   stage_wavelength_selection(data, config, cache, jobs, std::move(measured));
   stages.end(data);

@@ -697,6 +697,7 @@ FitReport fit_consolidation(const Dataset& data, const FitOptions& options,
         mc.failed = failed[k];
         mc.seed = options.monte_carlo_seed;
         mc.wall_s = wall[k];
+        mc.refits = samples[k];
         const auto& s = samples[k];
         const double n = static_cast<double>(s.size());
         for (int i = 0; i < 5; ++i) {

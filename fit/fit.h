@@ -153,6 +153,9 @@ struct MonteCarloSummary {
   // Half the 15.9 %-84.1 % range: equals sigma for a Gaussian spread, but is not ruled by the
   // few realisations where alpha - beta nearly vanishes and dHc flies off.
   std::array<double, 5> sigma_robust{};
+  // Each realisation's vehicle estimates (as mean), in realisation order, those that fitted:
+  // the refits a sampled vehicle law can be drawn from (fit/law_samples.h).
+  std::vector<std::array<double, 5>> refits;
   double wall_s = 0;
 };
 

@@ -141,7 +141,9 @@ Figure phase_figure(const PhaseData& d, const FigureSize& size) {
   std::vector<Color> colours(nx * ny, colors::white);
   for (size_t k = 0; k < nx * ny; ++k) {
     const int c = d.category[k];
-    if (shaded)
+    if (shaded && d.sequential)
+      colours[k] = colormap(Colormap::kViridis, std::clamp(d.shade[k] / vmax, 0.0, 1.0));
+    else if (shaded)
       colours[k] =
           colormap(Colormap::kBlueRed, 0.5 + 0.5 * std::clamp(d.shade[k] / vmax, -1.0, 1.0));
     else if (c >= 0)
@@ -160,7 +162,11 @@ Figure phase_figure(const PhaseData& d, const FigureSize& size) {
         if (iy + 1 < ny && d.category[(iy + 1) * nx + ix] != c)
           p.line({xe[ix], xe[ix + 1]}, {ye[iy + 1], ye[iy + 1]}, edge);
       }
-    p.colorbar(Colormap::kBlueRed, -vmax, vmax, d.shade_label);
+    if (d.sequential) {
+      p.colorbar(Colormap::kViridis, 0.0, vmax, d.shade_label);
+    } else {
+      p.colorbar(Colormap::kBlueRed, -vmax, vmax, d.shade_label);
+    }
     p.legend(LegendPlace::kNone);
   } else {
     for (size_t c = 0; c < d.category_labels.size() && c < 4; ++c)

@@ -88,6 +88,9 @@ struct PhaseData {
   // The colour scale spans -shade_limit..shade_limit; values beyond take the end colours (the
   // caller's caption says so). 0: the largest |shade|.
   double shade_limit = 0;
+  // A sequential scale instead (viridis, 0..shade_limit), for a quantity that is never
+  // negative, e.g. a probability.
+  bool sequential = false;
   bool log_x = true;
   std::vector<PhaseMark> marks;
   std::vector<PhaseLine> lines;  // dashed, over the cells

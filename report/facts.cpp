@@ -118,4 +118,10 @@ const WavelengthRun* WavelengthSelection::at(double speed_m_s) const {
   return nullptr;
 }
 
+Probability probability(int k, int n) {
+  if (n <= 0) return {std::nan(""), std::nan("")};
+  const double p = static_cast<double>(k) / n;
+  return {p, std::sqrt(p * (1 - p) / n)};
+}
+
 }  // namespace washboard::report

@@ -3,6 +3,8 @@
 // (summary_json.h) and the page (page.h) are each a function of these and nothing else.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -132,6 +134,46 @@ struct WavelengthSelection {
   const WavelengthRun* at(double speed_m_s) const;
 };
 
+// The fit's doubt carried into the road model (docs/model.md §3.2): for one fit method,
+// vehicle laws drawn from its uncertainty, each run on the report's cases and on a coarse
+// phase map, and the phase of each case and cell counted over them.
+struct UncertainCase {
+  std::string name;
+  double wavelength_m = 0, damping_kg_s = 0;
+  sim::Phase point_phase = sim::Phase::kMarginal;  // with the method's estimate itself
+  double point_growth_ratio = 0;
+  std::vector<double> growth_ratios;  // G(T)/G(0) per sample that ran
+  std::array<int, 3> counts{};        // corrugated, flattened, marginal
+  int failed = 0;                     // samples whose run failed (blow-up, budget)
+  std::string first_failure;
+};
+struct UncertaintyMethod {
+  std::string method;  // the fit method
+  int samples = 0;
+  Outcome outcome;  // failed: no covariance, too few refits, a failed point-estimate map
+  std::vector<UncertainCase> cases;
+  std::vector<sim::Phase> point;          // the coarse map with the estimate, cell order
+  std::vector<std::array<int, 3>> cells;  // per cell: corrugated, flattened, marginal
+  std::vector<int> failed;                // per cell: samples that failed
+};
+struct Uncertainty {
+  bool ran = false;
+  std::string source;  // "covariance" | "monte-carlo"
+  std::uint64_t seed = 0;
+  int samples = 0;
+  sim::Method method = sim::Method::kQuasiStatic;
+  sim::SoftnessArgument reading = sim::SoftnessArgument::kHeight;
+  std::vector<std::vector<double>> axis_values;  // wavelength_m, damping_kg_s
+  std::vector<UncertaintyMethod> methods;
+  std::string csv, json;  // data/phase_uncertainty.csv and .json
+};
+// The binomial estimate of a probability from `k` of `n` and its standard error
+// sqrt(p (1 - p) / n); NaN for n = 0.
+struct Probability {
+  double p = 0, se = 0;
+};
+Probability probability(int k, int n);
+
 struct Settings {
   sim::Vehicle vehicle;
   sim::Road road;
@@ -160,6 +202,7 @@ struct Facts {
   std::vector<LinearCheck> linear;
   HeunCheck heun;
   WavelengthSelection wavelength;
+  Uncertainty uncertainty;
   std::vector<std::pair<std::string, double>> timings;  // stage → seconds
 };
 

@@ -276,6 +276,56 @@ void phase_figures(const Facts& d, std::vector<FigureSpec>& out) {
   }
 }
 
+// The fit's doubt over the λ–b plane (docs/model.md §3.2): P(corrugated) over the sampled
+// vehicle laws of each fit method, the estimate's phase boundaries drawn over it.
+void uncertainty_figures(const Facts& d, std::vector<FigureSpec>& out) {
+  const Uncertainty& u = d.uncertainty;
+  if (!u.ran) return;
+  const char* letters = "efgh";
+  int index = 0;
+  for (const UncertaintyMethod& m : u.methods) {
+    if (m.outcome.failed || index >= 4) continue;
+    render::PhaseData map;
+    map.x_label = "Damping b [kg s^{-1}]";
+    map.y_label = "Wavelength \\lambda [m]";
+    map.y_centres = u.axis_values[0];
+    map.x_centres = u.axis_values[1];
+    int uncertain = 0;
+    for (std::size_t k = 0; k < m.point.size(); ++k) {
+      map.category.push_back(phase_index(m.point[k]));
+      const Probability p = probability(m.cells[k][0], m.samples - m.failed[k]);
+      map.shade.push_back(p.p);
+      uncertain += p.p > 0 && p.p < 1;
+    }
+    map.shade_label = "P(corrugated)";
+    map.shade_limit = 1;
+    map.sequential = true;
+    for (const CaseRun& run : d.cases) {
+      map.marks.push_back({run.c.damping_kg_s, run.c.wavelength_m, run.name});
+    }
+    const std::string number = std::string("8") + letters[index++];
+    const std::string source =
+        u.source == "monte-carlo" ? "its first " + std::to_string(m.samples) + " Monte-Carlo refits"
+                                  : std::to_string(m.samples) +
+                                        " draws from the normal of its estimate and delta-method "
+                                        "covariance (seed " +
+                                        std::to_string(u.seed) + ")";
+    out.push_back(
+        {number, "fig" + number, "figures/fig0" + number + "_uncertainty_" + m.method + ".png",
+         "How sure the phase map is of each cell under the " + m.method +
+             " fit's uncertainty: the fraction of sampled vehicle laws (" + source +
+             ") for which the cell is corrugated, on " + std::to_string(u.axis_values[0].size()) +
+             " × " + std::to_string(u.axis_values[1].size()) + " cells (" +
+             sim::to_string(u.method) + ", c's argument read as the " + reading_name(u.reading) +
+             "); lines: the boundaries of the phases the estimate itself gives. " +
+             std::to_string(uncertain) + " of " + std::to_string(m.point.size()) +
+             " cells are neither always nor never corrugated. data/phase_uncertainty.csv has "
+             "each cell's probabilities with their binomial standard errors.",
+         "Probability of corrugation over the phase diagram, " + m.method + " fit", "phase",
+         drawn_by(render::phase_figure, std::move(map), {1000, 900})});
+  }
+}
+
 void profile_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_number) {
   for (const CaseRun& run : d.cases) {
     if (run.result.snapshots.empty()) continue;
@@ -555,6 +605,7 @@ std::vector<FigureSpec> report_figures(const Facts& d) {
   std::vector<FigureSpec> out;
   consolidation_figures(d, out);
   phase_figures(d, out);
+  uncertainty_figures(d, out);
   int next_number = 11;
   profile_figures(d, out, next_number);
   wavelength_figures(d, out, next_number);

@@ -326,6 +326,71 @@ void wavelength_finding(const Facts& d, const std::vector<FigureSpec>& figures,
   out.push_back({"The wavelength a rough road selects", text});
 }
 
+// "fig9 (λ = 1 m, b = 20000 kg/s; the estimate: corrugated) is corrugated in 31, flattened in
+// 0 and marginal in 1 of 32 sampled vehicle laws"
+std::string uncertain_case_sentence(const UncertainCase& c) {
+  const int ran = static_cast<int>(c.growth_ratios.size());
+  std::string text = "\"" + c.name + "\" (λ = " + fmt("%g", c.wavelength_m) +
+                     " m, b = " + prose_number(c.damping_kg_s) +
+                     " kg/s; the estimate: " + sim::to_string(c.point_phase) +
+                     ") is corrugated in " + std::to_string(c.counts[0]) + ", flattened in " +
+                     std::to_string(c.counts[1]) + " and marginal in " +
+                     std::to_string(c.counts[2]) + " of " + std::to_string(ran) +
+                     " sampled vehicle laws";
+  if (ran > 1) {
+    std::vector<double> g = c.growth_ratios;
+    std::sort(g.begin(), g.end());
+    text += ", G(T)/G(0) from " + table_number(g.front()) + " to " + table_number(g.back());
+  }
+  if (c.failed > 0) {
+    text += " (" + std::to_string(c.failed) + " more failed: " + c.first_failure + ")";
+  }
+  return text;
+}
+
+void uncertainty_finding(const Facts& d, const std::vector<FigureSpec>& figures,
+                         std::vector<Finding>& out) {
+  const Uncertainty& u = d.uncertainty;
+  if (!u.ran) return;
+  std::vector<std::string> parts;
+  for (const UncertaintyMethod& m : u.methods) {
+    if (m.outcome.failed) {
+      parts.push_back("The " + m.method +
+                      " fit's uncertainty could not be sampled: " + m.outcome.message + ".");
+      continue;
+    }
+    std::vector<std::string> cases;
+    for (const UncertainCase& c : m.cases) cases.push_back(uncertain_case_sentence(c));
+    int uncertain = 0, flips = 0;
+    for (std::size_t k = 0; k < m.point.size(); ++k) {
+      const int ran = m.samples - m.failed[k];
+      const int same = m.cells[k][m.point[k] == sim::Phase::kCorrugated  ? 0
+                                  : m.point[k] == sim::Phase::kFlattened ? 1
+                                                                         : 2];
+      uncertain += m.cells[k][0] > 0 && m.cells[k][0] < ran;
+      flips += 2 * same < ran;  // most samples disagree with the estimate
+    }
+    const std::string how = u.source == "monte-carlo"
+                                ? std::to_string(m.samples) + " of its Monte-Carlo refits"
+                                : std::to_string(m.samples) +
+                                      " laws drawn from its estimate's normal with the full "
+                                      "delta-method covariance";
+    parts.push_back("With the " + m.method + " fit's uncertainty (" + how + "), " + joined(cases) +
+                    ". Over the coarse " + std::to_string(u.axis_values[0].size()) + " × " +
+                    std::to_string(u.axis_values[1].size()) + " map (Fig. " +
+                    figure_number(figures, "uncertainty_" + m.method) + "), " +
+                    std::to_string(uncertain) + " of " + std::to_string(m.point.size()) +
+                    " cells are corrugated for some sampled laws and not for others; in " +
+                    std::to_string(flips) + (flips == 1 ? " cell" : " cells") +
+                    " most samples disagree with the estimate's phase.");
+  }
+  std::string text;
+  for (const std::string& p : parts) text += (text.empty() ? "" : " ") + p;
+  out.push_back({"How sure the phases are", text + " (" + sim::to_string(u.method) +
+                                                " runs; probabilities with binomial standard "
+                                                "errors in data/phase_uncertainty.csv.)"});
+}
+
 void heun_finding(const Facts& d, std::vector<Finding>& out) {
   const sim::Method configured = d.settings.solver.method;
   const std::string ours = configured == sim::Method::kMacCormack
@@ -537,6 +602,7 @@ std::vector<Finding> report_findings(const Facts& d) {
   readings_finding(d, figures, out);
   phase_map_finding(d, figures, out);
   wavelength_finding(d, figures, out);
+  uncertainty_finding(d, figures, out);
   heun_finding(d, out);
   fast_solver_finding(d, out);
   linear_finding(d, figures, out);

@@ -488,6 +488,10 @@ void write_data_files(const Facts& d, const fs::path& data_dir) {
   core::write_file_atomic((data_dir / "phase.csv").string(), d.sweep_height.csv);
   core::write_file_atomic((data_dir / "phase.json").string(), d.sweep_height.json);
   core::write_file_atomic((data_dir / "phase_settlement.csv").string(), d.sweep_settlement.csv);
+  if (d.uncertainty.ran) {
+    core::write_file_atomic((data_dir / "phase_uncertainty.csv").string(), d.uncertainty.csv);
+    core::write_file_atomic((data_dir / "phase_uncertainty.json").string(), d.uncertainty.json);
+  }
   core::write_file_atomic((data_dir / "config.toml").string(), d.settings.effective_toml + "\n");
 }
 

@@ -185,6 +185,28 @@ json wavelength_run_json(const WavelengthRun& r) {
 }
 
 // The wavelength selection (docs/model.md §2.8), or null when the report left it out.
+// The doubt's summary: data/phase_uncertainty.json without its per-cell list, each method's
+// count of cells that are corrugated for some sampled laws and not for others instead.
+json uncertainty_json(const Facts& d) {
+  const Uncertainty& u = d.uncertainty;
+  if (!u.ran) return nullptr;
+  json j = json::parse(u.json);
+  for (std::size_t i = 0; i < u.methods.size(); ++i) {
+    const UncertaintyMethod& m = u.methods[i];
+    json& jm = j["methods"][i];
+    if (m.outcome.failed) continue;
+    jm.erase("cells");
+    int uncertain = 0;
+    for (std::size_t k = 0; k < m.point.size(); ++k) {
+      uncertain += m.cells[k][0] > 0 && m.cells[k][0] < m.samples - m.failed[k];
+    }
+    jm["uncertain_cells"] = uncertain;
+    jm["map_cells"] = m.point.size();
+  }
+  j["file"] = "data/phase_uncertainty.json";
+  return j;
+}
+
 json wavelength_json(const Facts& d) {
   const WavelengthSelection& w = d.wavelength;
   if (!w.ran) return nullptr;
@@ -245,6 +267,7 @@ std::string summary_json(const Facts& d, const std::vector<DrawnFigure>& figures
                              {"message", d.heun.message}};
   summary["linear_theory"] = linear_json(d);
   summary["wavelength_selection"] = wavelength_json(d);
+  if (d.uncertainty.ran) summary["uncertainty"] = uncertainty_json(d);
   return summary.dump(1) + "\n";
 }
 

@@ -1,6 +1,8 @@
 // washboard report, end to end, on a reduced configuration (small sweep, short runs).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -78,6 +80,7 @@ static void check_files(const fs::path& dir);
 static void check_images(const fs::path& dir);
 static void check_tables(const fs::path& dir);
 static void check_wavelength_selection(const fs::path& dir);
+static void check_uncertainty(const fs::path& dir);
 
 TEST_CASE("report: files, figures and tables of a reduced report", "[report][e2e]") {
   const fs::path& dir = shared_report();
@@ -93,6 +96,51 @@ TEST_CASE("report: files, figures and tables of a reduced report", "[report][e2e
   SECTION("the wavelength selection: the rough road's runs, figures and table") {
     check_wavelength_selection(dir);
   }
+  SECTION("the doubt: sampled laws' phases, their binomial errors, figures and finding") {
+    check_uncertainty(dir);
+  }
+}
+
+static void check_uncertainty(const fs::path& dir) {
+  const json u = json::parse(slurp(dir / "data" / "phase_uncertainty.json"));
+  CHECK(u["source"] == "covariance");
+  const int n = u["samples"].get<int>();
+  CHECK(n == 6);  // tests/reduced_report.h
+  REQUIRE(u["methods"].size() == 2);
+  const std::string html = slurp(dir / "index.html");
+  const json summary = json::parse(slurp(dir / "summary.json"));
+  for (const json& m : u["methods"]) {
+    INFO(m["method"]);
+    REQUIRE(m["status"] == "ok");
+    REQUIRE(m["cells"].size() == 9);  // points = 3 per axis
+    for (const json& cell : m["cells"]) {
+      const int ran = n - cell["failed"].get<int>();
+      int total = 0;
+      for (const char* phase : {"corrugated", "flattened", "marginal"}) {
+        const json& p = cell["phases"][phase];
+        const int k = p["count"].get<int>();
+        total += k;
+        if (ran == 0) continue;
+        const double prob = static_cast<double>(k) / ran;
+        CHECK(p["p"].get<double>() == Approx(prob).epsilon(1e-15));
+        CHECK(p["se"].get<double>() == Approx(std::sqrt(prob * (1 - prob) / ran)).margin(1e-15));
+      }
+      CHECK(total == ran);
+    }
+    const json& fig9 = m["cases"][0];
+    CHECK(fig9["case"] == "fig9");
+    const std::string sentence =
+        "is corrugated in " + std::to_string(fig9["phases"]["corrugated"]["count"].get<int>()) +
+        ", flattened in " + std::to_string(fig9["phases"]["flattened"]["count"].get<int>());
+    CHECK(html.find(sentence) != std::string::npos);
+    CHECK(fs::exists(dir / "figures" /
+                     ("fig08" + std::string(m["method"] == "paper" ? "e" : "f") + "_uncertainty_" +
+                      m["method"].get<std::string>() + ".png")));
+  }
+  CHECK(summary["uncertainty"]["methods"][0].contains("uncertain_cells"));
+  CHECK_FALSE(summary["uncertainty"]["methods"][0].contains("cells"));
+  const std::string csv = slurp(dir / "data" / "phase_uncertainty.csv");
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 1 + 2 * 9);
 }
 
 static void check_wavelength_selection(const fs::path& dir) {

@@ -1,0 +1,291 @@
+#include "app/uncertainty.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "app/budget.h"
+#include "app/case_cache.h"
+#include "core/interrupt.h"
+#include "core/task_pool.h"
+#include "core/version.h"
+#include "fit/law_samples.h"
+#include "sim/sweep.h"
+
+namespace washboard::app {
+
+namespace {
+
+sim::SoftnessLaw law_of(const fit::LawValues& v) {
+  return {v[0], v[1], v[2], v[3]};
+}
+
+int phase_index(sim::Phase p) {
+  return p == sim::Phase::kCorrugated ? 0 : p == sim::Phase::kFlattened ? 1 : 2;
+}
+
+// The map of one law; throws sim::SolverError when a cell fails.
+sim::SweepResult coarse_map(const Config& config, const sim::SoftnessLaw& law,
+                            const std::vector<sim::SweepAxis>& axes, const SweepRunOptions& run) {
+  sim::SweepInputs inputs;
+  inputs.vehicle = config.vehicle;
+  inputs.road = config.road;
+  inputs.law = law;
+  inputs.solver = config.solver;
+  inputs.solver.method = config.sweep.method;
+  inputs.base.wavelength_m = config.cases.front().wavelength_m;
+  inputs.base.damping_kg_s = config.cases.front().damping_kg_s;
+  inputs.axes = axes;
+  sim::SweepOptions options;
+  options.jobs = run.jobs;
+  options.cache_dir = run.use_cache ? run.cache_dir : "";
+  options.cache_salt = core::cache_identity();
+  options.stop = &core::interrupt_flag();
+  options.budget = run_control(nullptr);
+  sim::SweepResult result = sim::run_sweep(inputs, options);
+  if (result.interrupted) throw core::Interrupted("interrupted: uncertainty map");
+  return result;
+}
+
+std::string sci(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+}  // namespace
+
+std::vector<sim::SweepAxis> uncertainty_axes(const Config& config) {
+  std::vector<sim::SweepAxis> out;
+  for (const char* name : {"wavelength_m", "damping_kg_s"}) {
+    const sim::SweepAxis* axis = nullptr;
+    std::string spacing;
+    for (std::size_t i = 0; i < config.sweep.axes.size(); ++i) {
+      if (config.sweep.axes[i].parameter == name) {
+        axis = &config.sweep.axes[i];
+        spacing = i < config.sweep.spacing.size() ? config.sweep.spacing[i] : "linear";
+      }
+    }
+    if (!axis || config.sweep.axes.size() != 2) {
+      throw ConfigError(
+          "[uncertainty] maps the phase over wavelength_m and damping_kg_s: the [sweep] must "
+          "have exactly those two axes");
+    }
+    const double from = axis->values.front(), to = axis->values.back();
+    const int n = config.uncertainty.points;
+    sim::SweepAxis coarse{name, {}};
+    for (int i = 0; i < n; ++i) {
+      const double f = static_cast<double>(i) / (n - 1);
+      coarse.values.push_back(spacing == "log"
+                                  ? std::exp(std::log(from) + f * (std::log(to) - std::log(from)))
+                                  : from + f * (to - from));
+    }
+    coarse.values.front() = from;
+    coarse.values.back() = to;
+    out.push_back(coarse);
+  }
+  return out;
+}
+
+report::UncertaintyMethod count_phases(const Config& config, const std::string& method,
+                                       const sim::SoftnessLaw& point,
+                                       const std::vector<sim::SoftnessLaw>& laws,
+                                       const std::vector<sim::SweepAxis>& axes,
+                                       const core::FileCache& cache, const SweepRunOptions& sweep) {
+  report::UncertaintyMethod m;
+  m.method = method;
+  m.samples = static_cast<int>(laws.size());
+  sim::SolverOptions solver = config.solver;
+  solver.method = config.sweep.method;
+
+  // The cases: the estimate and every sample, all independent.
+  struct Runs {
+    report::CaseRun point;
+    std::vector<report::CaseRun> samples;
+  };
+  std::vector<Runs> runs(config.cases.size());
+  std::vector<std::function<void()>> tasks;
+  for (std::size_t i = 0; i < config.cases.size(); ++i) {
+    sim::Case c = config.cases[i];
+    c.snapshots_s.clear();
+    runs[i].point = {c.name, "fit: " + method, point, solver, c, {}, false};
+    for (const sim::SoftnessLaw& law : laws) {
+      runs[i].samples.push_back(
+          {c.name, "fit: " + method + " (sampled)", law, solver, c, {}, false});
+    }
+  }
+  for (Runs& r : runs) {
+    tasks.push_back([&r, &config, &cache] { run_recorded(r.point, config, cache); });
+    for (report::CaseRun& s : r.samples) {
+      tasks.push_back([&s, &config, &cache] { run_recorded(s, config, cache); });
+    }
+  }
+  core::run_parallel(tasks, sweep.jobs);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const sim::Case& c = config.cases[i];
+    report::UncertainCase u{c.name, c.wavelength_m, c.damping_kg_s};
+    if (runs[i].point.outcome.failed) {
+      m.outcome = {true, "the estimate's run of case \"" + c.name +
+                             "\" failed: " + runs[i].point.outcome.message};
+      return m;
+    }
+    u.point_phase = runs[i].point.result.phase;
+    u.point_growth_ratio = runs[i].point.result.growth_ratio;
+    for (const report::CaseRun& s : runs[i].samples) {
+      if (s.outcome.failed) {
+        if (u.failed++ == 0) u.first_failure = s.outcome.message;
+        continue;
+      }
+      u.growth_ratios.push_back(s.result.growth_ratio);
+      ++u.counts[phase_index(s.result.phase)];
+    }
+    m.cases.push_back(std::move(u));
+  }
+
+  // The coarse map: the estimate, then each sample (each map runs its cells in parallel).
+  try {
+    for (const sim::SweepCell& cell : coarse_map(config, point, axes, sweep).cells) {
+      m.point.push_back(cell.phase);
+    }
+  } catch (const sim::SolverError& e) {
+    m.outcome = {true, std::string("the estimate's coarse map failed: ") + e.what()};
+    return m;
+  }
+  m.cells.assign(m.point.size(), {0, 0, 0});
+  m.failed.assign(m.point.size(), 0);
+  for (const sim::SoftnessLaw& law : laws) {
+    core::throw_if_interrupted();
+    try {
+      const sim::SweepResult r = coarse_map(config, law, axes, sweep);
+      for (std::size_t k = 0; k < r.cells.size(); ++k) ++m.cells[k][phase_index(r.cells[k].phase)];
+    } catch (const sim::SolverError&) {
+      for (int& f : m.failed) ++f;
+    }
+  }
+  return m;
+}
+
+void stage_uncertainty(report::Facts& data, const Config& config, const core::FileCache& cache,
+                       const SweepRunOptions& sweep) {
+  const UncertaintyConfig& u = config.uncertainty;
+  if (!u.enabled) return;
+  report::Uncertainty& out = data.uncertainty;
+  out.ran = true;
+  out.source = u.source;
+  out.seed = u.seed;
+  out.samples = u.samples;
+  out.method = config.sweep.method;
+  out.reading = config.road.softness_argument;
+  const std::vector<sim::SweepAxis> axes = uncertainty_axes(config);
+  for (const sim::SweepAxis& a : axes) out.axis_values.push_back(a.values);
+  const fit::LawSampling sampling =
+      u.source == "monte-carlo" ? fit::LawSampling::kMonteCarlo : fit::LawSampling::kCovariance;
+  for (const fit::MethodResult& m : data.fit.methods) {
+    if (m.status != "ok") continue;
+    const sim::SoftnessLaw point{m.vehicle.alpha.value, m.vehicle.beta.value,
+                                 m.vehicle.gamma_a.value, m.vehicle.gamma_b.value};
+    std::vector<sim::SoftnessLaw> laws;
+    try {
+      // One seed per method, so that adding a method does not change another's samples.
+      const std::uint64_t seed = u.seed + 0x9E3779B97F4A7C15ULL * (out.methods.size() + 1);
+      for (const fit::LawValues& v : fit::sample_vehicle_laws(m, u.samples, seed, sampling)) {
+        laws.push_back(law_of(v));
+      }
+    } catch (const std::invalid_argument& e) {
+      report::UncertaintyMethod failed;
+      failed.method = m.name;
+      failed.outcome = {true, e.what()};
+      out.methods.push_back(std::move(failed));
+      continue;
+    }
+    out.methods.push_back(count_phases(config, m.name, point, laws, axes, cache, sweep));
+  }
+  out.csv = uncertainty_csv(out);
+  out.json = uncertainty_json(out);
+}
+
+std::string uncertainty_csv(const report::Uncertainty& u) {
+  std::string csv =
+      "method,wavelength_m,damping_kg_s,point_phase,samples,failed,p_corrugated,se_corrugated,"
+      "p_flattened,se_flattened,p_marginal,se_marginal\n";
+  for (const report::UncertaintyMethod& m : u.methods) {
+    if (m.outcome.failed) continue;
+    const std::size_t nb = u.axis_values[1].size();
+    for (std::size_t k = 0; k < m.point.size(); ++k) {
+      const int ran = m.samples - m.failed[k];
+      csv += m.method + "," + sci(u.axis_values[0][k / nb]) + "," + sci(u.axis_values[1][k % nb]) +
+             "," + sim::to_string(m.point[k]) + "," + std::to_string(m.samples) + "," +
+             std::to_string(m.failed[k]);
+      for (int i = 0; i < 3; ++i) {
+        const report::Probability p = report::probability(m.cells[k][i], ran);
+        csv += "," + sci(p.p) + "," + sci(p.se);
+      }
+      csv += "\n";
+    }
+  }
+  return csv;
+}
+
+std::string uncertainty_json(const report::Uncertainty& u) {
+  using nlohmann::json;
+  auto probabilities = [](const std::array<int, 3>& counts, int ran) {
+    json j;
+    const char* names[3] = {"corrugated", "flattened", "marginal"};
+    for (int i = 0; i < 3; ++i) {
+      const report::Probability p = report::probability(counts[i], ran);
+      j[names[i]] = {{"count", counts[i]},
+                     {"p", ran > 0 ? json(p.p) : json(nullptr)},
+                     {"se", ran > 0 ? json(p.se) : json(nullptr)}};
+    }
+    return j;
+  };
+  json methods = json::array();
+  for (const report::UncertaintyMethod& m : u.methods) {
+    json jm{{"method", m.method}, {"samples", m.samples}};
+    if (m.outcome.failed) {
+      jm["status"] = "failed";
+      jm["message"] = m.outcome.message;
+      methods.push_back(jm);
+      continue;
+    }
+    jm["status"] = "ok";
+    json cases = json::array();
+    for (const report::UncertainCase& c : m.cases) {
+      const int ran = static_cast<int>(c.growth_ratios.size());
+      cases.push_back({{"case", c.name},
+                       {"wavelength_m", c.wavelength_m},
+                       {"damping_kg_s", c.damping_kg_s},
+                       {"point_phase", sim::to_string(c.point_phase)},
+                       {"point_growth_ratio", c.point_growth_ratio},
+                       {"growth_ratios", c.growth_ratios},
+                       {"failed", c.failed},
+                       {"phases", probabilities(c.counts, ran)}});
+    }
+    jm["cases"] = cases;
+    json cells = json::array();
+    const std::size_t nb = u.axis_values[1].size();
+    for (std::size_t k = 0; k < m.point.size(); ++k) {
+      cells.push_back({{"wavelength_m", u.axis_values[0][k / nb]},
+                       {"damping_kg_s", u.axis_values[1][k % nb]},
+                       {"point_phase", sim::to_string(m.point[k])},
+                       {"failed", m.failed[k]},
+                       {"phases", probabilities(m.cells[k], m.samples - m.failed[k])}});
+    }
+    jm["cells"] = cells;
+    methods.push_back(jm);
+  }
+  json j{{"source", u.source},
+         {"seed", u.seed},
+         {"samples", u.samples},
+         {"solver", sim::to_string(u.method)},
+         {"softness_argument", report::reading_name(u.reading)},
+         {"axes", {{"wavelength_m", u.axis_values[0]}, {"damping_kg_s", u.axis_values[1]}}},
+         {"standard_error", "binomial: sqrt(p (1 - p) / n), n the samples that ran"},
+         {"methods", methods}};
+  return j.dump(1) + "\n";
+}
+
+}  // namespace washboard::app
