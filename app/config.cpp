@@ -289,10 +289,13 @@ const toml::table* section(const toml::table& root, const std::string& key) {
   return node->as_table();
 }
 
-const std::vector<std::string> kTopKeys = {"vehicle",  "road",       "softness",
-                                           "solver",   "case",       "sweep",
-                                           "fit",      "render",     "wavelength_selection",
-                                           "profiles", "uncertainty"};
+const std::vector<std::string> kTopKeys = {"vehicle",  "road",        "softness",
+                                           "solver",   "case",        "sweep",
+                                           "fit",      "render",      "wavelength_selection",
+                                           "profiles", "uncertainty", "mixed_traffic"};
+const std::vector<std::string> kMixedTrafficKeys = {
+    "enabled",         "name",         "mass_kg",      "speed_m_s",
+    "contact_area_m2", "omega0_rad_s", "damping_kg_s", "shares"};
 const std::vector<std::string> kUncertaintyKeys = {"enabled", "samples", "source", "seed",
                                                    "points"};
 const std::vector<std::string> kProfilesKeys = {"files", "speeds_m_s", "x_unit", "z_unit",
@@ -608,7 +611,7 @@ void check_traffic_against_softness(const toml::table& root, const Config& c) {
 }
 
 void check_traffic_against_solver(const toml::table& root, const Config& c) {
-  if (!c.mixed_traffic() || c.solver.method != sim::Method::kHeunCentral) return;
+  if (!c.has_mixed_traffic() || c.solver.method != sim::Method::kHeunCentral) return;
   const toml::node* method = root.at_path("solver.method").node();
   fail(method ? *method : *root.get("vehicle"),
        "solver.method = \"heun-central\" runs one vehicle, not mixed traffic (" +
@@ -618,7 +621,7 @@ void check_traffic_against_solver(const toml::table& root, const Config& c) {
 }  // namespace
 
 void require_one_vehicle(const Config& config, const std::string& what) {
-  if (!config.mixed_traffic()) return;
+  if (!config.has_mixed_traffic()) return;
   throw ConfigError(what + " runs one vehicle; the configuration's traffic has " +
                     std::to_string(config.traffic.size()) +
                     " classes ([[vehicle]] or a speed distribution): mixed traffic runs with "
@@ -917,6 +920,37 @@ void read_uncertainty(const toml::table& root, Config& c) {
   u.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<long long>(u.seed), 0,
                                                 std::numeric_limits<std::int64_t>::max()));
   u.points = static_cast<int>(r.integer("points", u.points, 2, 1000));
+  r.finish();
+}
+
+void read_mixed_traffic(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "mixed_traffic");
+  if (!t) return;
+  TableReader r(*t, "mixed_traffic.", kMixedTrafficKeys);
+  MixedTrafficConfig& m = c.mixed_traffic;
+  m.enabled = r.boolean("enabled", true);
+  m.name = r.string("name", m.name);
+  if (!valid_case_name(m.name)) {
+    fail(*t->get("name"),
+         "mixed_traffic.name \"" + m.name + "\" must be 1-64 letters, digits, '_', '-' or '.'");
+  }
+  m.heavy.mass_kg = r.positive("mass_kg", m.heavy.mass_kg);
+  m.heavy.speed_m_s = r.positive("speed_m_s", m.heavy.speed_m_s);
+  m.heavy.contact_area_m2 = r.positive("contact_area_m2", m.heavy.contact_area_m2);
+  m.heavy.omega0_rad_s = r.positive("omega0_rad_s", m.heavy.omega0_rad_s);
+  m.damping_kg_s = r.positive("damping_kg_s", m.damping_kg_s);
+  if (t->get("shares")) {
+    const toml::node& node = *t->get("shares");
+    m.shares = r.numbers("shares", {});
+    if (m.shares.empty()) fail(node, "mixed_traffic.shares needs at least one share");
+    for (std::size_t i = 0; i < m.shares.size(); ++i) {
+      const double s = m.shares[i];
+      if (!(s >= 0 && s < 1) || (i > 0 && !(s > m.shares[i - 1]))) {
+        fail(node, "mixed_traffic.shares must be in [0, 1) and increasing (got " +
+                       format_number(s) + " at position " + std::to_string(i + 1) + ")");
+      }
+    }
+  }
   r.finish();
 }
 
@@ -1258,6 +1292,7 @@ const std::vector<std::string>& valid_keys() {
     add("wavelength_selection", kWavelengthKeys);
     add("profiles", kProfilesKeys);
     add("uncertainty", kUncertaintyKeys);
+    add("mixed_traffic", kMixedTrafficKeys);
     return out;
   }();
   return keys;
@@ -1301,6 +1336,7 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_wavelength_selection(root, c);
   read_profiles(root, c);
   read_uncertainty(root, c);
+  read_mixed_traffic(root, c);
 
   std::ostringstream effective;
   effective << root;

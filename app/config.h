@@ -107,6 +107,17 @@ struct UncertaintyConfig {
   int points = 16;  // per axis of the coarse map
 };
 
+// The report's mixed-traffic example (docs/model.md §2.9): the configured vehicle with a
+// share of a heavier class, each at its own pressure under each fit method's P-laws, on the
+// report's cases, with the sweep's solver. Not in the built-in defaults.
+struct MixedTrafficConfig {
+  bool enabled = false;  // true when the table is given, unless it says false
+  std::string name = "van";
+  sim::Vehicle heavy{1600.0, 8.0, 0.22, 80.0};  // mass, speed, contact area, omega0
+  double damping_kg_s = 3.0e4;
+  std::vector<double> shares = {0.0, 0.1, 0.2, 0.3, 0.5};  // the heavy class's, increasing
+};
+
 // One class of mixed traffic as configured ([[vehicle]]; docs/architecture.md §5.2): the
 // vehicle, its damping (none: each case's), and its share of the road's loading time. A
 // speed distribution is already expanded into classes here (sim/traffic.h). The class's
@@ -131,10 +142,11 @@ struct Config {
   WavelengthSelectionConfig wavelength_selection;
   ProfilesConfig profiles;
   UncertaintyConfig uncertainty;
+  MixedTrafficConfig mixed_traffic;
   // [[vehicle]] classes, or a [vehicle] whose speed is a distribution; empty for the one
   // [vehicle] of the paper's model. Shares sum to 1 (checked).
   std::vector<TrafficClass> traffic;
-  bool mixed_traffic() const { return traffic.size() > 1; }
+  bool has_mixed_traffic() const { return traffic.size() > 1; }
 
   // Provenance: the file it came from ("" for built-in defaults), its text, the --set
   // arguments applied, and a SHA-256 over the effective configuration.

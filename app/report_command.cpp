@@ -18,6 +18,7 @@
 #include "app/case_cache.h"
 #include "app/fit_command.h"
 #include "app/map_checks.h"
+#include "app/mixed_traffic.h"
 #include "app/report_target.h"
 #include "app/sim_command.h"
 #include "app/softness.h"
@@ -299,7 +300,10 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   // Absurd sizes, a bad SOURCE_DATE_EPOCH: bad input, refused before any work.
   check_sim_budget(config, {});
   check_sweep_budget(config);
-  if (config.uncertainty.enabled) uncertainty_axes(config);  // the sweep it needs, or exit 2
+  if (config.uncertainty.enabled) {
+    uncertainty_axes(config);  // the sweep it needs, or exit 2
+    check_uncertainty_budget(config);
+  }
   std::vector<report::MeasuredProfile> measured = measured_profiles(config);
   report::build_epoch_s();
   const std::string wanted_cache = !options.use_cache ? ""
@@ -332,6 +336,11 @@ std::string build_report(const Config& config, const ReportOptions& options) {
   if (config.uncertainty.enabled) {
     stages.begin("uncertainty");
     stage_uncertainty(data, config, cache, report_sweep_options(options, cache_dir));
+    stages.end(data);
+  }
+  if (config.mixed_traffic.enabled) {
+    stages.begin("mixed traffic");
+    stage_mixed_traffic(data, config, jobs);
     stages.end(data);
   }
   stages.begin("wavelength selection");

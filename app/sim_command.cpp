@@ -120,7 +120,7 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
       nlohmann::json json =
           traffic ? sim::case_to_json(classes, config.road, config.solver, c, result)
                   : sim::case_to_json(config.vehicle, config.road, law, config.solver, c, result);
-      if (config.mixed_traffic()) add_class_softness(config, softness, json);
+      if (config.has_mixed_traffic()) add_class_softness(config, softness, json);
       outputs[i] = {(fs::path(out_dir) / (c.name + ".json")).string(), json.dump(1) + "\n"};
     });
   }

@@ -58,6 +58,25 @@ std::string sci(double v) {
 
 }  // namespace
 
+void check_uncertainty_budget(const Config& config) {
+  const BudgetLimits limits;
+  const UncertaintyConfig& u = config.uncertainty;
+  // Per fit method (at most the two the program has): a map of points^2 cells per sample.
+  const double methods = static_cast<double>(config.fit.options.methods.size());
+  const double runs =
+      methods * u.samples * (static_cast<double>(u.points) * u.points + config.cases.size());
+  if (runs > limits.max_sweep_cells) {
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "[uncertainty] would take %.3g runs (%g fit methods x %d samples x (%d x %d "
+                  "cells + %zu cases)), beyond the sweep budget of %.3g: refused before "
+                  "starting; lower uncertainty.samples or uncertainty.points",
+                  runs, methods, u.samples, u.points, u.points, config.cases.size(),
+                  limits.max_sweep_cells);
+    throw ConfigError(text);
+  }
+}
+
 std::vector<sim::SweepAxis> uncertainty_axes(const Config& config) {
   std::vector<sim::SweepAxis> out;
   for (const char* name : {"wavelength_m", "damping_kg_s"}) {

@@ -17,6 +17,10 @@ namespace washboard::app {
 // the sweep is not over those two.
 std::vector<sim::SweepAxis> uncertainty_axes(const Config& config);
 
+// Throws ConfigError when the runs [uncertainty] asks for (fit methods x samples x (cells of
+// the coarse map + cases)) exceed the sweep budget (app/budget.h).
+void check_uncertainty_budget(const Config& config);
+
 // Counts, per case and per cell of `axes`, the phases `laws` give (each law one sample) and
 // the phases of `point` (the estimate itself); the runs use the sweep's method and the
 // configured reading and grid. A sample whose run fails is counted as failed (a whole

@@ -174,6 +174,35 @@ struct Probability {
 };
 Probability probability(int k, int n);
 
+// The mixed-traffic example (docs/model.md §2.9): the vehicle with a share of a heavier
+// class on the report's cases, per fit method with each class's law at its own pressure.
+struct TrafficRun {
+  double share = 0;  // the heavy class's
+  Outcome outcome;
+  sim::Phase phase = sim::Phase::kMarginal;
+  double growth_ratio = 0;  // G(T)/G(0)
+};
+struct TrafficMethod {
+  std::string method;
+  Outcome outcome;  // failed: the method has no P-laws
+  sim::SoftnessLaw car_law, heavy_law;
+  double outside_factor = 1;  // of the heavy class's pressure, beyond the fitted loads
+  bool extrapolated = false;  // beyond the paper's own factor
+  std::vector<std::vector<TrafficRun>> cases;  // [case][share]
+};
+struct MixedTraffic {
+  bool ran = false;
+  std::string heavy_name;
+  sim::Vehicle heavy;
+  double heavy_damping_kg_s = 0;
+  double car_pressure_Pa = 0, heavy_pressure_Pa = 0, fitted_max_Pa = 0;
+  double paper_factor = 0;  // the paper's own extrapolation, 2.76
+  std::vector<double> shares;
+  std::vector<std::string> case_names;
+  sim::Method method = sim::Method::kQuasiStatic;
+  std::vector<TrafficMethod> methods;
+};
+
 struct Settings {
   sim::Vehicle vehicle;
   sim::Road road;
@@ -203,6 +232,7 @@ struct Facts {
   HeunCheck heun;
   WavelengthSelection wavelength;
   Uncertainty uncertainty;
+  MixedTraffic traffic;
   std::vector<std::pair<std::string, double>> timings;  // stage → seconds
 };
 

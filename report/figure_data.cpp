@@ -326,6 +326,46 @@ void uncertainty_figures(const Facts& d, std::vector<FigureSpec>& out) {
   }
 }
 
+// The mixed-traffic example: G(T)/G(0) of each case against the heavy class's share, one
+// line per case and fit method.
+void traffic_figure(const Facts& d, std::vector<FigureSpec>& out, int& next_number) {
+  const MixedTraffic& t = d.traffic;
+  if (!t.ran) return;
+  render::LinesPanel panel;
+  panel.log_y = true;
+  panel.x_label = "Share of the " + t.heavy_name + " in the loading time";
+  panel.y_label = "G(T)/G(0)";
+  for (const TrafficMethod& m : t.methods) {
+    if (m.outcome.failed) continue;
+    for (std::size_t i = 0; i < t.case_names.size(); ++i) {
+      render::XYSeries line;
+      line.label = t.case_names[i] + ", " + m.method + " fit";
+      for (const TrafficRun& r : m.cases[i]) {
+        if (r.outcome.failed || !(r.growth_ratio > 0)) continue;
+        line.x.push_back(r.share);
+        line.y.push_back(r.growth_ratio);
+      }
+      if (!line.x.empty()) panel.lines.push_back(std::move(line));
+    }
+  }
+  if (panel.lines.empty()) return;
+  const std::string n = std::to_string(next_number++);
+  out.push_back({n, "fig" + n, "figures/fig" + n + "_mixed_traffic.png",
+                 "Mixed traffic: G(T)/G(0) after " + fmt("%g", d.settings.solver.duration_s) +
+                     " s against the share of the loading time under a " + t.heavy_name + " (" +
+                     fmt("%g", t.heavy.mass_kg) + " kg on " + fmt("%g", t.heavy.contact_area_m2) +
+                     " m², " + fmt("%g", t.heavy.speed_m_s) +
+                     " m/s, ω0 = " + fmt("%g", t.heavy.omega0_rad_s) +
+                     " rad/s, b = " + prose_number(t.heavy_damping_kg_s) +
+                     " kg/s), the rest the configured vehicle at the case's damping; each class's "
+                     "softness law that fit's P-laws at its own pressure (" +
+                     fmt("%.0f", t.car_pressure_Pa) + " and " + fmt("%.0f", t.heavy_pressure_Pa) +
+                     " Pa); " + sim::to_string(t.method) + " (docs/model.md §2.9).",
+                 "Growth of the corrugation against the share of heavier vehicles", "traffic",
+                 drawn_by(render::panels_figure, std::vector<render::LinesPanel>{std::move(panel)},
+                          {1200, 900})});
+}
+
 void profile_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_number) {
   for (const CaseRun& run : d.cases) {
     if (run.result.snapshots.empty()) continue;
@@ -612,6 +652,7 @@ std::vector<FigureSpec> report_figures(const Facts& d) {
   amplitude_figure(d, out, next_number);
   solver_comparison_figure(d, out, next_number);
   linear_theory_figure(d, out, next_number);
+  traffic_figure(d, out, next_number);
   out.push_back({"7", "fig7", "figures/fig07_spring_mass.png",
                  "The effective spring model: a vehicle of mass M on a spring of eigenfrequency "
                  "ω0 with damping b, travelling at v over the road surface H(x, t); Z is the "

@@ -391,6 +391,56 @@ void uncertainty_finding(const Facts& d, const std::vector<FigureSpec>& figures,
                                                 "errors in data/phase_uncertainty.csv.)"});
 }
 
+// "corrugated at 0–0.2 (G(T)/G(0) 1.02 to 1.01), flattened at 0.3–0.5 (0.41 to 0.02)": the
+// runs of one phase along the shares.
+std::string traffic_case_sentence(const std::vector<TrafficRun>& runs) {
+  std::vector<std::string> parts;
+  for (std::size_t a = 0; a < runs.size();) {
+    std::size_t b = a;
+    const bool failed = runs[a].outcome.failed;
+    while (b + 1 < runs.size() && runs[b + 1].outcome.failed == failed &&
+           (failed || runs[b + 1].phase == runs[a].phase)) {
+      ++b;
+    }
+    const std::string at = fmt("%g", runs[a].share) + (b > a ? "–" + fmt("%g", runs[b].share) : "");
+    parts.push_back(failed ? "failed at " + at + " (" + runs[a].outcome.message + ")"
+                           : std::string(sim::to_string(runs[a].phase)) + " at " + at +
+                                 " (G(T)/G(0) " + table_number(runs[a].growth_ratio) +
+                                 (b > a ? " to " + table_number(runs[b].growth_ratio) : "") + ")");
+    a = b + 1;
+  }
+  return joined(parts, ", ");
+}
+
+void traffic_finding(const Facts& d, const std::vector<FigureSpec>& figures,
+                     std::vector<Finding>& out) {
+  const MixedTraffic& t = d.traffic;
+  if (!t.ran) return;
+  const double factor = t.fitted_max_Pa > 0 ? t.heavy_pressure_Pa / t.fitted_max_Pa : 0;
+  std::string text = "A share of the loading time under a " + t.heavy_name + " (" +
+                     fmt("%g", t.heavy.mass_kg) + " kg at " + fmt("%.0f", t.heavy_pressure_Pa) +
+                     " Pa, " + fmt("%.3g", factor) + " times the largest fitted load" +
+                     (factor > t.paper_factor ? ": its law is an extrapolation beyond the paper's "
+                                                "own " +
+                                                    fmt("%.3g", t.paper_factor) + " times"
+                                              : "") +
+                     "), by share of the " + t.heavy_name + " (Fig. " +
+                     figure_number(figures, "mixed_traffic") + ", " + sim::to_string(t.method) +
+                     ").";
+  for (const TrafficMethod& m : t.methods) {
+    if (m.outcome.failed) {
+      text += " " + m.method + ": " + m.outcome.message + ".";
+      continue;
+    }
+    std::vector<std::string> cases;
+    for (std::size_t i = 0; i < t.case_names.size(); ++i) {
+      cases.push_back("\"" + t.case_names[i] + "\" " + traffic_case_sentence(m.cases[i]));
+    }
+    text += " With the " + m.method + " fit's laws, " + joined(cases) + ".";
+  }
+  out.push_back({"Mixed traffic", text});
+}
+
 void heun_finding(const Facts& d, std::vector<Finding>& out) {
   const sim::Method configured = d.settings.solver.method;
   const std::string ours = configured == sim::Method::kMacCormack
@@ -603,6 +653,7 @@ std::vector<Finding> report_findings(const Facts& d) {
   phase_map_finding(d, figures, out);
   wavelength_finding(d, figures, out);
   uncertainty_finding(d, figures, out);
+  traffic_finding(d, figures, out);
   heun_finding(d, out);
   fast_solver_finding(d, out);
   linear_finding(d, figures, out);

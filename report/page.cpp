@@ -177,6 +177,7 @@ void set_header(const Facts& d, const FigureWriter& figures, data& view) {
   view.set("figures_trend", figures.group("trend"));
   view.set("figures_profiles", figures.group("profiles"));
   view.set("figures_wavelength", figures.group("wavelength"));
+  view.set("figures_traffic", figures.group("traffic"));
   view.set("figures_checks", figures.group("checks"));
 }
 
@@ -391,6 +392,53 @@ void set_map_checks(const Facts& d, data& view) {
   view.set("map_check_rows", rows);
 }
 
+void set_traffic_table(const Facts& d, data& view) {
+  const MixedTraffic& t = d.traffic;
+  view.set("has_traffic", t.ran);
+  if (!t.ran) return;
+  std::string laws;
+  for (const TrafficMethod& m : t.methods) {
+    if (m.outcome.failed) continue;
+    laws += (laws.empty() ? "" : "; ") + m.method +
+            ": α = " + table_number(m.heavy_law.alpha_per_mm) +
+            " /mm, β = " + table_number(m.heavy_law.beta_per_mm) +
+            " /mm, γ_a = " + table_number(m.heavy_law.gamma_a) +
+            ", γ_b = " + table_number(m.heavy_law.gamma_b);
+  }
+  const double factor = t.fitted_max_Pa > 0 ? t.heavy_pressure_Pa / t.fitted_max_Pa : 0;
+  view.set("traffic_intro",
+           "The configured vehicle with a share of the road's loading time under a " +
+               t.heavy_name +
+               " (docs/model.md §2.9), each class with its own vertical state "
+               "at its own speed and its own softness law, the fit's P-laws evaluated at its "
+               "pressure: " +
+               fmt("%.0f", t.heavy_pressure_Pa) + " Pa for the " + t.heavy_name + ", " +
+               fmt("%.3g", factor) + " times the largest fitted load" +
+               (factor > t.paper_factor
+                    ? ", beyond the paper's own extrapolation of " + fmt("%.3g", t.paper_factor) +
+                          " times (its vehicle over its largest load): an "
+                          "extrapolation of the P-laws"
+                    : ", within the paper's own extrapolation of " + fmt("%.3g", t.paper_factor) +
+                          " times") +
+               ". The " + t.heavy_name + "'s laws: " + laws + ".");
+  data rows{data::type::list};
+  for (const TrafficMethod& m : t.methods) {
+    for (std::size_t i = 0; i < t.case_names.size() && !m.outcome.failed; ++i) {
+      for (const TrafficRun& r : m.cases[i]) {
+        data row;
+        row.set("method", m.method);
+        row.set("name", t.case_names[i]);
+        row.set("share", fmt("%g", r.share));
+        row.set("status", r.outcome.failed ? "failed: " + r.outcome.message : "ok");
+        row.set("phase", r.outcome.failed ? "—" : sim::to_string(r.phase));
+        row.set("ratio", r.outcome.failed ? "—" : table_number(r.growth_ratio));
+        rows << row;
+      }
+    }
+  }
+  view.set("traffic_rows", rows);
+}
+
 void set_wavelength_table(const Facts& d, data& view) {
   const WavelengthSelection& w = d.wavelength;
   view.set("has_wavelength", w.ran);
@@ -466,6 +514,7 @@ std::string index_html(const Facts& d, const FigureWriter& figures) {
   set_run_tables(d, view);
   set_map_checks(d, view);
   set_wavelength_table(d, view);
+  set_traffic_table(d, view);
   set_provenance(d, view);
   kainjow::mustache::mustache page{std::string(templates::index_html)};
   if (!page.is_valid()) throw std::logic_error("report template: " + page.error_message());

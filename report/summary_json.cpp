@@ -207,6 +207,60 @@ json uncertainty_json(const Facts& d) {
   return j;
 }
 
+json traffic_json(const Facts& d) {
+  const MixedTraffic& t = d.traffic;
+  json methods = json::array();
+  for (const TrafficMethod& m : t.methods) {
+    json jm{{"method", m.method}, {"status", m.outcome.status()}};
+    if (m.outcome.failed) {
+      jm["message"] = m.outcome.message;
+      methods.push_back(jm);
+      continue;
+    }
+    auto law = [](const sim::SoftnessLaw& l) {
+      return json{{"alpha_per_mm", l.alpha_per_mm},
+                  {"beta_per_mm", l.beta_per_mm},
+                  {"gamma_a", l.gamma_a},
+                  {"gamma_b", l.gamma_b}};
+    };
+    jm["vehicle_law"] = law(m.car_law);
+    jm["heavy_law"] = law(m.heavy_law);
+    jm["outside_fit_factor"] = m.outside_factor;
+    jm["extrapolated"] = m.extrapolated;
+    json cases = json::array();
+    for (std::size_t i = 0; i < t.case_names.size(); ++i) {
+      json runs = json::array();
+      for (const TrafficRun& r : m.cases[i]) {
+        json jr{{"share", r.share}, {"status", r.outcome.status()}};
+        if (r.outcome.failed) {
+          jr["message"] = r.outcome.message;
+        } else {
+          jr["phase"] = sim::to_string(r.phase);
+          jr["growth_ratio"] = r.growth_ratio;
+        }
+        runs.push_back(jr);
+      }
+      cases.push_back({{"case", t.case_names[i]}, {"runs", runs}});
+    }
+    jm["cases"] = cases;
+    methods.push_back(jm);
+  }
+  return {{"heavy",
+           {{"name", t.heavy_name},
+            {"mass_kg", t.heavy.mass_kg},
+            {"speed_m_s", t.heavy.speed_m_s},
+            {"contact_area_m2", t.heavy.contact_area_m2},
+            {"omega0_rad_s", t.heavy.omega0_rad_s},
+            {"damping_kg_s", t.heavy_damping_kg_s},
+            {"pressure_Pa", t.heavy_pressure_Pa}}},
+          {"vehicle_pressure_Pa", t.car_pressure_Pa},
+          {"fitted_max_pressure_Pa", t.fitted_max_Pa},
+          {"paper_extrapolation_factor", t.paper_factor},
+          {"solver", sim::to_string(t.method)},
+          {"shares", t.shares},
+          {"methods", methods}};
+}
+
 json wavelength_json(const Facts& d) {
   const WavelengthSelection& w = d.wavelength;
   if (!w.ran) return nullptr;
@@ -268,6 +322,7 @@ std::string summary_json(const Facts& d, const std::vector<DrawnFigure>& figures
   summary["linear_theory"] = linear_json(d);
   summary["wavelength_selection"] = wavelength_json(d);
   if (d.uncertainty.ran) summary["uncertainty"] = uncertainty_json(d);
+  if (d.traffic.ran) summary["mixed_traffic"] = traffic_json(d);
   return summary.dump(1) + "\n";
 }
 

@@ -97,7 +97,7 @@ egl_only_tests() {
     --set 'case.fig10.snapshots_s=[0, 600]' --set fit.monte_carlo_realisations=20
     --set 'sweep={method="quasi-static", wavelength_m={from=0.5, to=2.0, count=4}, damping_kg_s={from=1e4, to=1e5, count=3, spacing="log"}}'
     --set 'wavelength_selection={length_m=5.0, n_min_cycles_per_m=0.4, n_max_cycles_per_m=3.0, speeds_m_s=[8.0, 12.0], snapshots=6}'
-    --set 'uncertainty={samples=6, points=3}')
+    --set 'uncertainty={samples=6, points=3}' --set 'mixed_traffic={shares=[0.0, 0.5]}')
   ./build/washboard report --gl-backend osmesa --out build-egl/report-osmesa "${reduced[@]}" >/dev/null
   ./build-egl/washboard report --out build-egl/report-egl "${reduced[@]}" >/dev/null
   ./build-egl/washboard compare build-egl/report-osmesa build-egl/report-egl --out build-egl/compare

@@ -1,9 +1,10 @@
 // The reduced configuration every report test builds with: small enough for CI (a 4 x 3
 // sweep, 10 minutes of road time, 20 Monte-Carlo re-fits, a 5 m rough road at 3 speeds, 6
-// sampled vehicle laws per fit method over a 3 x 3 map, the paper's
-// grid of 64 cells per wavelength: MacCormack's cost grows as the square of the cells, and these
-// tests are of the report, not of the grid; test_map_checks.cpp runs the grid rule), the paper's
-// cases otherwise. The report's golden checksums are of the figures this configuration draws.
+// sampled vehicle laws per fit method over a 3 x 3 map, a van at 0 and 50 % of the traffic, the
+// paper's grid of 64 cells per wavelength: MacCormack's cost grows as the square of the cells, and
+// these tests are of the report, not of the grid; test_map_checks.cpp runs the grid rule), the
+// paper's cases otherwise. The report's golden checksums are of the figures this configuration
+// draws.
 #pragma once
 
 #include <filesystem>
@@ -23,7 +24,7 @@ inline std::string reduced_report_args(const std::filesystem::path& cache) {
          "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}'"
          " --set 'wavelength_selection={length_m=5.0, n_min_cycles_per_m=0.4, "
          "n_max_cycles_per_m=3.0, speeds_m_s=[8.0, 12.0], snapshots=6}'"
-         " --set 'uncertainty={samples=6, points=3}'";
+         " --set 'uncertainty={samples=6, points=3}' --set 'mixed_traffic={shares=[0.0, 0.5]}'";
 }
 
 // Smaller still, for tests that run the report many times (kills, refusals): a 3 x 3

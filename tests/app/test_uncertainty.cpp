@@ -74,3 +74,14 @@ TEST_CASE("uncertainty: the coarse map needs a wavelength-damping sweep", "[unce
                            "to=15.0, count=3}, damping_kg_s={from=1e4, to=1e5, count=3}}"});
   CHECK_THROWS_AS(wr::uncertainty_axes(speed), wr::ConfigError);
 }
+
+TEST_CASE("uncertainty: a request beyond the sweep budget is refused before any run",
+          "[uncertainty]") {
+  const wr::Config fine = wr::load_config("", {"uncertainty.samples=32", "uncertainty.points=16"});
+  CHECK_NOTHROW(wr::check_uncertainty_budget(fine));
+  const wr::Config huge =
+      wr::load_config("", {"uncertainty.samples=100000", "uncertainty.points=16"});
+  CHECK_THROWS_WITH(wr::check_uncertainty_budget(huge),
+                    Catch::Contains("beyond the sweep budget") &&
+                        Catch::Contains("lower uncertainty.samples or uncertainty.points"));
+}

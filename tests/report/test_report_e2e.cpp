@@ -81,6 +81,7 @@ static void check_images(const fs::path& dir);
 static void check_tables(const fs::path& dir);
 static void check_wavelength_selection(const fs::path& dir);
 static void check_uncertainty(const fs::path& dir);
+static void check_mixed_traffic(const fs::path& dir);
 
 TEST_CASE("report: files, figures and tables of a reduced report", "[report][e2e]") {
   const fs::path& dir = shared_report();
@@ -99,6 +100,43 @@ TEST_CASE("report: files, figures and tables of a reduced report", "[report][e2e
   SECTION("the doubt: sampled laws' phases, their binomial errors, figures and finding") {
     check_uncertainty(dir);
   }
+  SECTION("mixed traffic: a van's share, each class's law at its pressure, extrapolation stated") {
+    check_mixed_traffic(dir);
+  }
+}
+
+static void check_mixed_traffic(const fs::path& dir) {
+  const json summary = json::parse(slurp(dir / "summary.json"));
+  const json& t = summary["mixed_traffic"];
+  CHECK(t["heavy"]["pressure_Pa"].get<double>() == Approx(1600 * 9.80665 / 0.22));
+  CHECK(t["fitted_max_pressure_Pa"].get<double>() == Approx(6.4 * 9.80665 / (M_PI * 0.03 * 0.03)));
+  CHECK(t["paper_extrapolation_factor"].get<double>() == Approx(2.7612).epsilon(1e-4));
+  REQUIRE(t["methods"].size() == 2);
+  const std::string html = slurp(dir / "index.html");
+  CHECK(html.find("3.21 times the largest fitted load: its law is an extrapolation") !=
+        std::string::npos);
+  for (const json& m : t["methods"]) {
+    INFO(m["method"]);
+    REQUIRE(m["status"] == "ok");
+    CHECK(m["extrapolated"] == true);
+    CHECK(m["outside_fit_factor"].get<double>() == Approx(3.2130).epsilon(1e-4));
+    CHECK(m["heavy_law"]["gamma_a"] != m["vehicle_law"]["gamma_a"]);
+    // No van: the report's own quasi-static run of the case with that fit's law, bit for bit.
+    const json& fig9 = m["cases"][0];
+    REQUIRE(fig9["case"] == "fig9");
+    const json& none = fig9["runs"][0];
+    REQUIRE(none["share"] == 0.0);
+    bool found = false;
+    for (const json& c : summary["cases"]) {
+      if (c["name"] == "fig9" && c["softness"] == "fit: " + m["method"].get<std::string>()) {
+        CHECK(none["growth_ratio"] == c["growth_ratio"]);
+        found = true;
+      }
+    }
+    CHECK(found);
+    CHECK(fig9["runs"][1]["growth_ratio"] != none["growth_ratio"]);  // half the time a van
+  }
+  CHECK(fs::exists(dir / "figures" / "fig17_mixed_traffic.png"));
 }
 
 static void check_uncertainty(const fs::path& dir) {
