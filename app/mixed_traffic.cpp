@@ -66,8 +66,7 @@ void stage_mixed_traffic(report::Facts& data, const Config& config, int jobs) {
     }
     // The vehicle's law is the method's own estimate at its pressure (the report's cases use
     // it); the heavy class's the P-laws at its pressure.
-    tm.car_law = {m.vehicle.alpha.value, m.vehicle.beta.value, m.vehicle.gamma_a.value,
-                  m.vehicle.gamma_b.value};
+    tm.car_law = fitted_vehicle_law(m);
     tm.heavy_law = law_at(m, t.heavy_pressure_Pa);
     t.fitted_max_Pa = fitted_max_Pa(m);
     tm.outside_factor = std::max(1.0, t.heavy_pressure_Pa / t.fitted_max_Pa);

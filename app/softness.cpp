@@ -48,6 +48,11 @@ sim::SoftnessLaw vehicle_softness(const Config& config) {
   return {law.alpha_per_mm, law.beta_per_mm, law.gamma_a, law.gamma_b};
 }
 
+sim::SoftnessLaw fitted_vehicle_law(const fit::MethodResult& m) {
+  return {m.vehicle.alpha.value, m.vehicle.beta.value, m.vehicle.gamma_a.value,
+          m.vehicle.gamma_b.value};
+}
+
 double paper_extrapolation_factor() {
   const double vehicle = 1000.0 * core::kStandardGravity_m_s2 / 0.16;
   return vehicle / fit::pressure_Pa(6.4, 0.06);

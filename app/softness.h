@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/config.h"
+#include "fit/fit.h"
 #include "sim/parameters.h"
 
 namespace washboard::app {
@@ -12,6 +13,9 @@ namespace washboard::app {
 // Table 1, custom lines, or a method's vehicle law read from a fit.json (ConfigError when
 // that file cannot be read or holds no such law).
 sim::SoftnessLaw vehicle_softness(const Config& config);
+
+// A fit method's vehicle estimate as the road model's law.
+sim::SoftnessLaw fitted_vehicle_law(const fit::MethodResult& method);
 
 // The softness law of one class of mixed traffic (docs/model.md §2.9), at its own pressure
 // P = M g / S: Table 1 holds at the paper's vehicle pressure only (load_config refuses

@@ -9,6 +9,7 @@
 
 #include "app/budget.h"
 #include "app/case_cache.h"
+#include "app/softness.h"
 #include "core/interrupt.h"
 #include "core/task_pool.h"
 #include "core/version.h"
@@ -204,8 +205,7 @@ void stage_uncertainty(report::Facts& data, const Config& config, const core::Fi
       u.source == "monte-carlo" ? fit::LawSampling::kMonteCarlo : fit::LawSampling::kCovariance;
   for (const fit::MethodResult& m : data.fit.methods) {
     if (m.status != "ok") continue;
-    const sim::SoftnessLaw point{m.vehicle.alpha.value, m.vehicle.beta.value,
-                                 m.vehicle.gamma_a.value, m.vehicle.gamma_b.value};
+    const sim::SoftnessLaw point = fitted_vehicle_law(m);
     std::vector<sim::SoftnessLaw> laws;
     try {
       // One seed per method, so that adding a method does not change another's samples.
