@@ -621,6 +621,10 @@ void check_traffic_against_solver(const toml::table& root, const Config& c) {
 }  // namespace
 
 void require_one_vehicle(const Config& config, const std::string& what) {
+  if (config.traffic.size() == 1 && config.traffic.front().damping_kg_s) {
+    throw ConfigError(what + " takes each case's damping: the damping_kg_s of [[vehicle]] \"" +
+                      config.traffic.front().name + "\" is used by `washboard sim` only");
+  }
   if (!config.has_mixed_traffic()) return;
   throw ConfigError(what + " runs one vehicle; the configuration's traffic has " +
                     std::to_string(config.traffic.size()) +

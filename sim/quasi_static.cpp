@@ -210,8 +210,8 @@ class SteadyResponse {
     return out_;
   }
 
-  // Z of every class of the mixture, class c at Z[c * cells]: one forward transform.
-  void all(const double* H, double* Z) {
+  // Z of every class of the mixture into Z[c] (fftw_alloc'ed): one forward transform.
+  void all(const double* H, double* const* Z) {
     std::copy(H, H + n_, in_);
     fftw_execute(forward_);
     for (std::size_t c = 0; c < class_tr_.size(); ++c) {
@@ -223,7 +223,7 @@ class SteadyResponse {
         product_[k][1] = re * ti[k] + im * tr[k];
       }
       // The same sizes and alignment as the plan's arrays (fftw_alloc): new-array execute.
-      fftw_execute_dft_c2r(backward_, product_, Z + c * n_);
+      fftw_execute_dft_c2r(backward_, product_, Z[c]);
     }
   }
 
@@ -420,12 +420,19 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
   const Softness soft = model.softness;
   const double* shift = model.softness_shift.data();
 
-  // A mixture's Z of every class; its Z buffers must be aligned as FFTW's (fftw_alloc).
+  // A mixture's Z of every class, each buffer from fftw_alloc: FFTW's new-array execute
+  // needs the alignment of the plan's arrays, which an offset into one buffer would not keep
+  // for every cell count.
   const std::size_t classes = model.mixture.size();
   struct FftwFree {
     void operator()(double* p) const { fftw_free(p); }
   };
-  std::unique_ptr<double, FftwFree> mixture_Z(classes ? fftw_alloc_real(classes * n) : nullptr);
+  std::vector<std::unique_ptr<double, FftwFree>> mixture_Z;
+  std::vector<double*> mixture_out;
+  for (std::size_t c = 0; c < classes; ++c) {
+    mixture_Z.emplace_back(fftw_alloc_real(n));
+    mixture_out.push_back(mixture_Z.back().get());
+  }
   auto rhs = [&](const double* H, double* dH) {
     if (classes == 0) {
       const double* __restrict Z = response(H);
@@ -435,11 +442,11 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
       }
       return;
     }
-    response.all(H, mixture_Z.get());
+    response.all(H, mixture_out.data());
     std::fill(dH, dH + n, 0.0);
     for (std::size_t c = 0; c < classes; ++c) {
       const ClassTerms& k = model.mixture[c];
-      const double* __restrict Z = mixture_Z.get() + c * n;
+      const double* __restrict Z = mixture_out[c];
       for (int j = 0; j < n; ++j) {
         const double F = 1.0 + k.r2 * (H[j] - Z[j]);
         dH[j] -= k.softness.mu(H[j] - shift[j]) * (F > 0.0 ? F : 0.0);

@@ -152,15 +152,20 @@ TEST_CASE("traffic cli: bad traffic is refused", "[cli][traffic]") {
     CHECK(r.err.find(bad[i].extra.empty() ? config : "--set solver.method") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "out"));
   }
-  // The report and a sweep run one vehicle.
+  // The report and a sweep run one vehicle, at each case's damping.
   const std::string mixed = write(dir, "mixed.toml", two + "share = 0.5\n");
+  const std::string own = write(dir, "own.toml", "[[vehicle]]\ndamping_kg_s = 3e4\n");
   for (const std::string command : {"report", "sweep"}) {
-    INFO(command);
-    const auto r =
-        run_washboard(command + " --config " + mixed + " --out " + (dir / "out").string());
-    CHECK(r.status == 2);
-    CHECK(count_lines(r.err) == 1);
-    CHECK(r.err.find("runs one vehicle") != std::string::npos);
-    CHECK_FALSE(fs::exists(dir / "out"));
+    for (const auto& [config, says] :
+         {std::pair{mixed, std::string("runs one vehicle")},
+          std::pair{own, std::string("is used by `washboard sim` only")}}) {
+      INFO(command << " " << config);
+      const auto r =
+          run_washboard(command + " --config " + config + " --out " + (dir / "out").string());
+      CHECK(r.status == 2);
+      CHECK(count_lines(r.err) == 1);
+      CHECK(r.err.find(says) != std::string::npos);
+      CHECK_FALSE(fs::exists(dir / "out"));
+    }
   }
 }

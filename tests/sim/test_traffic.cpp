@@ -153,3 +153,20 @@ TEST_CASE("a speed distribution as Gauss-Hermite classes", "[sim][traffic]") {
   CHECK(one.nodes[0].speed_m_s == Approx(10.0).epsilon(1e-15));
   CHECK(one.nodes[0].weight == 1.0);
 }
+
+TEST_CASE("a quasi-static mixture runs on any cell count", "[sim][traffic]") {
+  // 9 cells: FFT buffers of sizes that are no multiple of the SIMD width (maccormack's own
+  // stability limit refuses so coarse a grid; the budget says so before a run).
+  ws::SolverOptions options;
+  options.method = ws::Method::kQuasiStatic;
+  options.grid = ws::Grid::kPerWavelength;
+  options.cells = 9;
+  options.duration_s = 60;
+  options.outputs = 4;
+  const ws::Case c{"odd", 1.0, 2e4, {}};
+  const ws::CaseResult one = ws::run_case(ws::Vehicle{}, {}, ws::SoftnessLaw{}, options, c);
+  const ws::CaseResult two = ws::run_traffic({car(0.5), car(0.5)}, {}, options, c);
+  for (std::size_t k = 0; k < one.amplitude_m.size(); ++k) {
+    CHECK(two.amplitude_m[k] == Approx(one.amplitude_m[k]).epsilon(1e-9));
+  }
+}
