@@ -587,7 +587,6 @@ std::string road_length_refusal(double length_m, const std::string& whose, doubl
 
 namespace {
 
-// heun-central (the appendix as printed, kept to show its instability) runs one vehicle.
 // Table 1 is the law at the paper's vehicle pressure: a class pressing otherwise needs the
 // fitted P-laws (or a law of its own), not the paper's numbers taken as if they held there.
 void check_traffic_against_softness(const toml::table& root, const Config& c) {
@@ -610,6 +609,7 @@ void check_traffic_against_softness(const toml::table& root, const Config& c) {
   }
 }
 
+// heun-central (the appendix as printed, kept to show its instability) runs one vehicle.
 void check_traffic_against_solver(const toml::table& root, const Config& c) {
   if (!c.has_mixed_traffic() || c.solver.method != sim::Method::kHeunCentral) return;
   const toml::node* method = root.at_path("solver.method").node();

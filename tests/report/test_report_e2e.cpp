@@ -392,10 +392,14 @@ TEST_CASE("report: a side run that fails is recorded and the report still writte
           "[report][e2e]") {
   const fs::path root = fresh_dir("report-side-failure");
   // A 2 t car: the fitted laws, extrapolated to twice the pressure, make the quasi-static
-  // re-run of a case unstable. The configured cases (Table 1, maccormack) run.
+  // re-run of a case unstable. The configured cases (Table 1, maccormack) run. Without the
+  // sampled laws and the traffic example: their runs under such laws fail too, each only
+  // once its step has collapsed (seconds apiece, minutes under the sanitizers), and the
+  // recording of a failure is the same.
   const auto r =
       run_washboard("report --out " + (root / "report").string() + reduced(root / "cache") +
-                    " --set vehicle.mass_kg=2000 --set fit.monte_carlo_realisations=1");
+                    " --set vehicle.mass_kg=2000 --set fit.monte_carlo_realisations=1"
+                    " --set uncertainty.enabled=false --set mixed_traffic.enabled=false");
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());
