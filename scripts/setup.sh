@@ -56,22 +56,25 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DWASHBOARD_MPI=ON "${launcher[@]
 cmake --build build -j "$jobs"
 
 # The fast tests again under AddressSanitizer + UndefinedBehaviorSanitizer (labels: every
-# stage but render, whose work happens inside Mesa, which is not instrumented; nothing
-# labelled slow), and the fuzz-regression replay. Only the executables those tests need are
-# built.
+# stage but render, whose work happens inside Mesa, which is not instrumented, and report,
+# whose end-to-end tests each build whole reports: under the sanitizers the report's code
+# runs inside the instrumented program through the app tests that build reports (faults,
+# output safety, interrupts, the CLI); nothing labelled slow), and the fuzz-regression
+# replay. Only the executables those tests need are built: the whole job must stay under 30
+# minutes on 2 cores.
 sanitized_tests() {
   # -O1 -g1 (line tables: enough for the sanitizers' stack traces): the instrumented build
   # compiles in about 40 % of the time -O2 -g takes (fit/fit.cpp: 38 s against 110 s).
   cmake -S . -B build-asan -DWASHBOARD_SANITIZE=ON -DWASHBOARD_BENCH=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     "${launcher[@]}" >/dev/null
-  cmake --build build-asan -j "$jobs" --target washboard test_core test_fit test_sim test_profile test_report test_app \
+  cmake --build build-asan -j "$jobs" --target washboard test_core test_fit test_sim test_profile test_app \
     fuzz_replay_consolidation_csv fuzz_replay_config_toml fuzz_replay_set_override \
     fuzz_replay_profile_data
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan -L '^(core|fit|sim|profile|report|app|fuzz)$' -LE '^slow$' -E 'toml\+\+' \
+    ctest --test-dir build-asan -L '^(core|fit|sim|profile|app|fuzz)$' -LE '^slow$' -E 'toml\+\+' \
     --output-on-failure -j "$jobs"
 }
 

@@ -128,8 +128,9 @@ TEST_CASE("output safety: report refuses a directory it did not write, byte for 
   CHECK_FALSE(fs::exists("/.washboard-cache"));
 }
 
+// [slow]: two whole reports; file semantics, not memory: left out of the sanitizer run.
 TEST_CASE("output safety: report replaces only its own report, through a symbolic link",
-          "[safety]") {
+          "[safety][slow]") {
   const fs::path root = fresh_dir("safety-own");
   const fs::path out = root / "report";
   REQUIRE(run(with(small_report(kPaper), {"--out", out.string()})).status == 0);

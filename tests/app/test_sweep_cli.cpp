@@ -68,8 +68,9 @@ TEST_CASE("sweep cli: bad axes are refused with exit 2 and nothing written", "[s
   }
 }
 
+// [slow]: three sweeps and a kill; left out of the sanitizer run.
 TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to the same files",
-          "[sweep][cli]") {
+          "[sweep][cli][slow]") {
   const fs::path dir = fresh_dir("sweep-interrupt");
   const std::string big =
       " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.4, to=2.0, count=24}, "
