@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <optional>
 
+#include "app/softness.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
-#include "core/physical_constants.h"
 #include "fit/input_file.h"
 
 namespace washboard::app {
@@ -26,8 +26,7 @@ fit::FitReport compute_fit(const Config& config, const std::string& data_file) {
 
 fit::FitReport compute_fit(const Config& config, const fit::Dataset& data) {
   fit::FitOptions options = config.fit.options;
-  options.vehicle_pressure_Pa =
-      config.vehicle.mass_kg * core::kStandardGravity_m_s2 / config.vehicle.contact_area_m2;
+  options.vehicle_pressure_Pa = contact_pressure_Pa(config.vehicle);
   options.stop = &core::interrupt_flag();
   // The truth is known only for data this recipe made: same seed, said so in the header.
   std::optional<fit::SynthRecipe> recipe;

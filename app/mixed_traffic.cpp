@@ -7,17 +7,12 @@
 #include "app/budget.h"
 #include "app/softness.h"
 #include "core/interrupt.h"
-#include "core/physical_constants.h"
 #include "core/task_pool.h"
 #include "sim/solver.h"
 
 namespace washboard::app {
 
 namespace {
-
-double pressure_of(const sim::Vehicle& v) {
-  return v.mass_kg * core::kStandardGravity_m_s2 / v.contact_area_m2;
-}
 
 // The method's law at `pressure_Pa` from its P-laws (alpha, beta, gamma_a, gamma_b).
 sim::SoftnessLaw law_at(const fit::MethodResult& m, double pressure_Pa) {
@@ -47,8 +42,8 @@ void stage_mixed_traffic(report::Facts& data, const Config& config, int jobs) {
   t.heavy_damping_kg_s = mc.damping_kg_s;
   t.shares = mc.shares;
   t.method = config.sweep.method;
-  t.car_pressure_Pa = pressure_of(config.vehicle);
-  t.heavy_pressure_Pa = pressure_of(mc.heavy);
+  t.car_pressure_Pa = contact_pressure_Pa(config.vehicle);
+  t.heavy_pressure_Pa = contact_pressure_Pa(mc.heavy);
   t.paper_factor = paper_extrapolation_factor();
   for (const sim::Case& c : config.cases) t.case_names.push_back(c.name);
   sim::SolverOptions solver = config.solver;

@@ -48,13 +48,17 @@ sim::SoftnessLaw vehicle_softness(const Config& config) {
   return {law.alpha_per_mm, law.beta_per_mm, law.gamma_a, law.gamma_b};
 }
 
+double contact_pressure_Pa(const sim::Vehicle& vehicle) {
+  return vehicle.mass_kg * core::kStandardGravity_m_s2 / vehicle.contact_area_m2;
+}
+
 sim::SoftnessLaw fitted_vehicle_law(const fit::MethodResult& m) {
   return {m.vehicle.alpha.value, m.vehicle.beta.value, m.vehicle.gamma_a.value,
           m.vehicle.gamma_b.value};
 }
 
 double paper_extrapolation_factor() {
-  const double vehicle = 1000.0 * core::kStandardGravity_m_s2 / 0.16;
+  const double vehicle = contact_pressure_Pa(sim::Vehicle{});  // 1000 kg on 0.16 m^2
   return vehicle / fit::pressure_Pa(6.4, 0.06);
 }
 
@@ -72,7 +76,7 @@ std::vector<ClassSoftness> traffic_softness(const Config& config) {
   }
   for (const TrafficClass& k : config.traffic) {
     ClassSoftness s;
-    s.pressure_Pa = k.vehicle.mass_kg * core::kStandardGravity_m_s2 / k.vehicle.contact_area_m2;
+    s.pressure_Pa = contact_pressure_Pa(k.vehicle);
     switch (config.softness.source) {
       case SoftnessSource::kTable1:  // at the paper's pressure only (load_config checks)
         break;

@@ -14,6 +14,11 @@ namespace washboard::app {
 // that file cannot be read or holds no such law).
 sim::SoftnessLaw vehicle_softness(const Config& config);
 
+// The static pressure a vehicle puts on the road, M g / S [Pa]: one expression for the fit's
+// vehicle pressure (fit_command.cpp) and each traffic class's, so that a class at the fit's
+// own vehicle pressure compares equal to it bit for bit (fit::PressureLaws::at).
+double contact_pressure_Pa(const sim::Vehicle& vehicle);
+
 // A fit method's vehicle estimate as the road model's law.
 sim::SoftnessLaw fitted_vehicle_law(const fit::MethodResult& method);
 
