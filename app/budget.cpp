@@ -195,14 +195,39 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
     }
   }
   // Cells and steps depend on the wavelength, speed and omega0 only (sim/grid.h, sim/cost.h):
-  // the estimate runs over the product of those axes, the others multiply it.
-  std::vector<sim::Vehicle> vehicles{config.vehicle};
+  // the estimate runs over the product of those axes, the others multiply it. A traffic's
+  // grid and step are its most demanding class's: its classes at every value their axes
+  // take make one envelope (sim::envelope_vehicle), and each class updates every cell.
+  std::vector<sim::Vehicle> vehicles{traffic_envelope(config)};
   std::vector<double> wavelengths{config.cases.empty() ? 1.0 : config.cases.front().wavelength_m};
   double others = 1;
-  double minimum_damping = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
+  double case_damping = config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s;
+  double class_damping = HUGE_VAL;  // the least of the classes' own
   double maximum_mass = config.vehicle.mass_kg;
+  std::vector<sim::VehicleClass> swept;  // every class at every value of its axes
+  for (const TrafficClass& k : config.traffic) {
+    swept.push_back({k.name, k.vehicle, 0, k.share, {}});
+    maximum_mass = std::max(maximum_mass, k.vehicle.mass_kg);
+    if (k.damping_kg_s) class_damping = std::min(class_damping, *k.damping_kg_s);
+  }
   for (const sim::SweepAxis& axis : config.sweep.axes) {
-    if (axis.parameter == "wavelength_m") {
+    const auto [lo, hi] = std::minmax_element(axis.values.begin(), axis.values.end());
+    if (!axis.vehicle_class.empty()) {
+      others *= static_cast<double>(axis.values.size());
+      if (axis.parameter == "damping_kg_s") class_damping = std::min(class_damping, *lo);
+      if (axis.parameter == "mass_kg") maximum_mass = std::max(maximum_mass, *hi);
+      if (axis.parameter != "speed_m_s" && axis.parameter != "omega0_rad_s") continue;
+      const std::size_t n = swept.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        if (swept[i].name != axis.vehicle_class) continue;
+        for (double value : axis.values) {
+          sim::VehicleClass k = swept[i];
+          (axis.parameter == "speed_m_s" ? k.vehicle.speed_m_s : k.vehicle.omega0_rad_s) = value;
+          swept.push_back(k);
+        }
+      }
+      vehicles = {sim::envelope_vehicle(swept)};
+    } else if (axis.parameter == "wavelength_m") {
       wavelengths = axis.values;
     } else if (axis.parameter == "speed_m_s" || axis.parameter == "omega0_rad_s") {
       std::vector<sim::Vehicle> product;
@@ -216,11 +241,12 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
       vehicles = std::move(product);
     } else {
       others *= static_cast<double>(axis.values.size());
-      const auto [lo, hi] = std::minmax_element(axis.values.begin(), axis.values.end());
-      if (axis.parameter == "damping_kg_s") minimum_damping = *lo;
+      if (axis.parameter == "damping_kg_s") case_damping = *lo;
       if (axis.parameter == "mass_kg") maximum_mass = *hi;
     }
   }
+  const double minimum_damping = std::min(case_damping, class_damping);
+  const double classes = std::max<double>(1, config.traffic.size());
   // The slowest point alone must be within a single run's limits; MacCormack's least stable
   // point is the coarsest grid (largest dx in units of v / omega0) with the least damping
   // (Gamma = b / (2 M w0)).
@@ -231,7 +257,8 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
     for (double wavelength_m : wavelengths) {
       sim::Case c;
       c.wavelength_m = wavelength_m;
-      const sim::RunEstimate e = sim::estimate_run(v, config.road, solver, c);
+      sim::RunEstimate e = sim::estimate_run(v, config.road, solver, c);
+      e.cell_updates *= classes;
       if (worst.cells == 0 || e.cell_updates > worst.cell_updates ||
           (e.cell_updates == worst.cell_updates && e.cells > worst.cells)) {
         worst = e;

@@ -344,7 +344,7 @@ const std::vector<std::string> kFitKeys = {"data",
                                            "left_points",
                                            "monte_carlo_realisations",
                                            "monte_carlo_seed"};
-const std::vector<std::string> kAxisKeys = {"from", "to", "count", "spacing", "values"};
+const std::vector<std::string> kAxisKeys = {"from", "to", "count", "spacing", "values", "class"};
 
 std::vector<std::string> sweep_keys() {
   std::vector<std::string> keys{"method", "refine_every", "solver_check_points"};
@@ -783,6 +783,7 @@ sim::SweepAxis read_axis(const toml::node& node, const sim::SweepParameter& para
   TableReader r(*t, "sweep." + parameter + ".", kAxisKeys);
   sim::SweepAxis axis;
   axis.parameter = parameter;
+  axis.vehicle_class = r.string("class", "");
   if (t->get("values")) {
     spacing = "values";
     axis.values = r.numbers("values", {});
@@ -833,6 +834,62 @@ sim::SweepAxis read_axis(const toml::node& node, const sim::SweepParameter& para
   return axis;
 }
 
+// A sweep axis of mixed traffic (docs/architecture.md §5.3): `class` names the class whose
+// field it sets; a vehicle field of a traffic of several classes must say which; a share
+// needs a class and another class to rescale. A class's mass or contact area changes its
+// pressure, so its law: Table 1 cannot follow it. One class: the axis is that class's.
+void check_axis_against_traffic(const toml::node& node, const Config& c, sim::SweepAxis& axis) {
+  const sim::SweepParameter& p = sim::sweep_parameter(axis.parameter);
+  const std::string key = "sweep." + axis.parameter;
+  const toml::node& at =
+      node.as_table() && node.as_table()->get("class") ? *node.as_table()->get("class") : node;
+  std::string names;
+  for (const TrafficClass& k : c.traffic) names += (names.empty() ? "" : ", ") + k.name;
+  if (axis.vehicle_class.empty()) {
+    if (!p.field) {
+      fail(node, key + " needs class = NAME, the [[vehicle]] class whose share it sets" +
+                     (names.empty() ? std::string(" (the configuration has one vehicle)")
+                                    : " (one of " + names + ")"));
+    }
+    const bool vehicle_field = p.class_field && axis.parameter != "damping_kg_s";
+    if (vehicle_field && c.traffic.size() == 1) axis.vehicle_class = c.traffic.front().name;
+    if (vehicle_field && c.traffic.size() > 1) {
+      fail(node, key + ": the traffic has " + std::to_string(c.traffic.size()) + " classes (" +
+                     names + "): say whose with class = NAME");
+    }
+    if (axis.vehicle_class.empty()) return;
+  }
+  if (!p.class_field) {
+    fail(at, key + " is the " + (axis.parameter == "wavelength_m" ? "case's" : "road's") +
+                 ", not a vehicle class's: drop its class");
+  }
+  if (c.traffic.empty()) {
+    fail(at, key + ".class needs [[vehicle]] classes (the configuration has one [vehicle])");
+  }
+  bool found = false;
+  for (const TrafficClass& k : c.traffic) found = found || k.name == axis.vehicle_class;
+  if (!found) {
+    fail(at, key + ".class \"" + axis.vehicle_class +
+                 "\" names no vehicle class (the traffic has " + names + ")");
+  }
+  if (axis.parameter == "share") {
+    if (c.traffic.size() < 2) {
+      fail(at, key + " needs two vehicle classes or more: the other shares are rescaled");
+    }
+    for (double v : axis.values) {
+      if (!(v <= 1)) fail(node, key + " values must be <= 1 (got " + format_number(v) + ")");
+    }
+  }
+  if ((axis.parameter == "mass_kg" || axis.parameter == "contact_area_m2") &&
+      c.softness.source == SoftnessSource::kTable1) {
+    fail(node,
+         key + " of class \"" + axis.vehicle_class +
+             "\" changes its pressure, but softness.source = \"table1\" holds at the paper's "
+             "vehicle pressure only: use softness.source = \"fit\" (the fitted P-laws at each "
+             "cell's pressure) or \"custom\"");
+  }
+}
+
 void read_sweep(const toml::table& root, Config& c) {
   const toml::table* t = section(root, "sweep");
   if (!t) return;
@@ -860,8 +917,14 @@ void read_sweep(const toml::table& root, Config& c) {
   std::stable_sort(ordered.begin(), ordered.end(),
                    [](const Read& a, const Read& b) { return a.position < b.position; });
   for (Read& read : ordered) {
+    check_axis_against_traffic(*r.get(read.axis.parameter), c, read.axis);
     c.sweep.axes.push_back(std::move(read.axis));
     c.sweep.spacing.push_back(read.spacing);
+  }
+  if (c.has_mixed_traffic() && c.sweep.method == sim::Method::kHeunCentral) {
+    fail(*r.get("method"), "sweep.method = \"heun-central\" runs one vehicle, not mixed traffic (" +
+                               std::to_string(c.traffic.size()) +
+                               " classes): use maccormack or quasi-static");
   }
   r.finish();
 }

@@ -33,6 +33,10 @@ nlohmann::json read_json_file(const std::string& path, const std::string& what) 
 
 }  // namespace
 
+nlohmann::json read_fit_json(const std::string& path) {
+  return read_json_file(path, "the fit results (softness.fit_file)");
+}
+
 sim::SoftnessLaw vehicle_softness(const Config& config) {
   switch (config.softness.source) {
     case SoftnessSource::kTable1:
@@ -43,7 +47,7 @@ sim::SoftnessLaw vehicle_softness(const Config& config) {
       break;
   }
   const std::string& path = config.softness.fit_file;
-  const nlohmann::json fit = read_json_file(path, "the fit results (softness.fit_file)");
+  const nlohmann::json fit = read_fit_json(path);
   const fit::VehicleLaw law = fit::vehicle_law_from_json(fit, config.softness.fit_method, path);
   return {law.alpha_per_mm, law.beta_per_mm, law.gamma_a, law.gamma_b};
 }
@@ -62,40 +66,45 @@ double paper_extrapolation_factor() {
   return vehicle / fit::pressure_Pa(6.4, 0.06);
 }
 
+ClassSoftnessLaws::ClassSoftnessLaws(const Config& config)
+    : source_(config.softness.source), custom_(config.softness.custom) {
+  if (source_ != SoftnessSource::kFit) return;
+  const std::string& path = config.softness.fit_file;
+  const nlohmann::json fit = read_fit_json(path);
+  try {
+    laws_ = fit::pressure_laws_from_json(fit, config.softness.fit_method, path);
+  } catch (const fit::InputError& e) {
+    throw ConfigError(e.what());
+  }
+}
+
+ClassSoftness ClassSoftnessLaws::at(const sim::Vehicle& vehicle) const {
+  ClassSoftness s;
+  s.pressure_Pa = contact_pressure_Pa(vehicle);
+  switch (source_) {
+    case SoftnessSource::kTable1:  // at the paper's pressure only (load_config checks)
+      break;
+    case SoftnessSource::kCustom:
+      s.law = custom_;
+      break;
+    case SoftnessSource::kFit: {
+      const fit::VehicleLaw v = laws_->at(s.pressure_Pa);
+      s.law = {v.alpha_per_mm, v.beta_per_mm, v.gamma_a, v.gamma_b};
+      s.from_fit = true;
+      s.outside_factor = std::max(
+          {1.0, s.pressure_Pa / laws_->fitted_max_Pa, laws_->fitted_min_Pa / s.pressure_Pa});
+      // The paper's own vehicle is exactly at the paper's factor: not beyond it.
+      s.extrapolated = s.outside_factor > paper_extrapolation_factor() * (1 + 1e-9);
+      break;
+    }
+  }
+  return s;
+}
+
 std::vector<ClassSoftness> traffic_softness(const Config& config) {
+  const ClassSoftnessLaws laws(config);
   std::vector<ClassSoftness> out;
-  std::optional<fit::PressureLaws> laws;
-  if (config.softness.source == SoftnessSource::kFit) {
-    const std::string& path = config.softness.fit_file;
-    const nlohmann::json fit = read_json_file(path, "the fit results (softness.fit_file)");
-    try {
-      laws = fit::pressure_laws_from_json(fit, config.softness.fit_method, path);
-    } catch (const fit::InputError& e) {
-      throw ConfigError(e.what());
-    }
-  }
-  for (const TrafficClass& k : config.traffic) {
-    ClassSoftness s;
-    s.pressure_Pa = contact_pressure_Pa(k.vehicle);
-    switch (config.softness.source) {
-      case SoftnessSource::kTable1:  // at the paper's pressure only (load_config checks)
-        break;
-      case SoftnessSource::kCustom:
-        s.law = config.softness.custom;
-        break;
-      case SoftnessSource::kFit: {
-        const fit::VehicleLaw v = laws->at(s.pressure_Pa);
-        s.law = {v.alpha_per_mm, v.beta_per_mm, v.gamma_a, v.gamma_b};
-        s.from_fit = true;
-        s.outside_factor = std::max(
-            {1.0, s.pressure_Pa / laws->fitted_max_Pa, laws->fitted_min_Pa / s.pressure_Pa});
-        // The paper's own vehicle is exactly at the paper's factor: not beyond it.
-        s.extrapolated = s.outside_factor > paper_extrapolation_factor() * (1 + 1e-9);
-        break;
-      }
-    }
-    out.push_back(s);
-  }
+  for (const TrafficClass& k : config.traffic) out.push_back(laws.at(k.vehicle));
   return out;
 }
 

@@ -2,13 +2,20 @@
 // table says where it comes from.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "app/config.h"
 #include "fit/fit.h"
 #include "sim/parameters.h"
 
 namespace washboard::app {
+
+// softness.fit_file's JSON (ConfigError when it cannot be read or parsed).
+nlohmann::json read_fit_json(const std::string& path);
 
 // Table 1, custom lines, or a method's vehicle law read from a fit.json (ConfigError when
 // that file cannot be read or holds no such law).
@@ -36,6 +43,19 @@ struct ClassSoftness {
   bool extrapolated = false;
 };
 std::vector<ClassSoftness> traffic_softness(const Config& config);
+
+// The same for any vehicle, with the fit's P-laws read once: for a sweep, whose cells give a
+// class other masses and contact areas (sim::SweepInputs::class_law).
+class ClassSoftnessLaws {
+ public:
+  explicit ClassSoftnessLaws(const Config& config);  // ConfigError: the fit cannot be read
+  ClassSoftness at(const sim::Vehicle& vehicle) const;
+
+ private:
+  SoftnessSource source_;
+  sim::SoftnessLaw custom_;
+  std::optional<fit::PressureLaws> laws_;
+};
 
 // The paper's extrapolation: M = 1000 kg on 0.16 m^2 over the 6.4 kg load on the 6 cm
 // specimen, 61292 / 22198 = 2.761.

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +11,7 @@
 #include "app/budget.h"
 #include "app/progress_line.h"
 #include "app/softness.h"
+#include "app/uncertainty.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"
@@ -28,30 +31,51 @@ std::string number(double v) {
   return buffer;
 }
 
+// The configured traffic as a sweep sweeps it: each class with its law at its pressure, its
+// own damping if it has one or a damping axis of its own, and the law of any other pressure
+// a cell gives it.
+void add_traffic(const Config& config, sim::SweepInputs& inputs) {
+  const auto laws = std::make_shared<const ClassSoftnessLaws>(config);
+  for (const TrafficClass& k : config.traffic) {
+    sim::SweptClass swept{
+        {k.name, k.vehicle, k.damping_kg_s.value_or(0), k.share, laws->at(k.vehicle).law},
+        k.damping_kg_s.has_value()};
+    for (const sim::SweepAxis& axis : config.sweep.axes) {
+      swept.own_damping =
+          swept.own_damping || (axis.parameter == "damping_kg_s" && axis.vehicle_class == k.name);
+    }
+    inputs.traffic.push_back(std::move(swept));
+  }
+  inputs.class_law = [laws](const sim::Vehicle& v) { return laws->at(v).law; };
+}
+
 }  // namespace
 
-SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
-                           const std::string& out_dir) {
-  if (config.sweep.axes.empty()) throw ConfigError("the configuration has no [sweep] axes");
-  require_sine_road(config, "a sweep");
-  require_one_vehicle(config, "a sweep");
-  check_sweep_budget(config);
+namespace {
+
+sim::SweepInputs sweep_inputs(const Config& config) {
   sim::SweepInputs inputs;
   inputs.vehicle = config.vehicle;
   inputs.road = config.road;
-  inputs.law = vehicle_softness(config);
   inputs.solver = config.solver;
   inputs.solver.method = config.sweep.method;
+  if (config.traffic.empty()) {
+    inputs.law = vehicle_softness(config);
+  } else {
+    add_traffic(config, inputs);
+  }
   if (!config.cases.empty()) {
     inputs.base.wavelength_m = config.cases.front().wavelength_m;
     inputs.base.damping_kg_s = config.cases.front().damping_kg_s;
   }
   inputs.axes = config.sweep.axes;
-  SweepOutcome outcome;
-  for (const auto& axis : config.sweep.axes) {
-    outcome.parameters.push_back(axis.parameter);
-    outcome.axis_values.push_back(axis.values);
-  }
+  return inputs;
+}
+
+// One sweep in this process or, under MPI, over every rank (a collective call); `what`
+// names it on the progress line. Throws core::Interrupted if stopped early.
+sim::SweepResult run_inputs(const sim::SweepInputs& inputs, const SweepRunOptions& options,
+                            const std::string& out_dir, const std::string& what) {
   sim::SweepOptions sweep;
   sweep.jobs = options.jobs;
   sweep.rank = options.rank;
@@ -65,25 +89,42 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
   sweep.stop = &core::interrupt_flag();
   sweep.budget = run_control(nullptr);
   // Under MPI only rank 0 shows progress, and of its own share of the cells.
-  ProgressLine line(options.ranks > 1 ? "sweep, rank 0 of " + std::to_string(options.ranks)
-                                      : "sweep");
+  ProgressLine line(options.ranks > 1 ? what + ", rank 0 of " + std::to_string(options.ranks)
+                                      : what);
   if (options.progress) {
     sweep.progress = [&line](std::size_t done, std::size_t total) { line.update(done, total); };
   }
 #ifdef WASHBOARD_HAVE_MPI
-  outcome.result =
+  sim::SweepResult result =
       options.ranks > 1 ? sim::mpi::run_sweep(inputs, sweep) : sim::run_sweep(inputs, sweep);
 #else
-  outcome.result = sim::run_sweep(inputs, sweep);
+  sim::SweepResult result = sim::run_sweep(inputs, sweep);
 #endif
-  if (outcome.result.interrupted) {
+  if (result.interrupted) {
     std::size_t done = 0;
-    for (bool d : outcome.result.done) done += d;
+    for (bool d : result.done) done += d;
     throw core::Interrupted(
-        "interrupted after " + std::to_string(done) + " of " +
-        std::to_string(outcome.result.done.size()) +
-        " cells; the finished cells are cached: run the same command again to resume");
+        "interrupted after " + std::to_string(done) + " of " + std::to_string(result.done.size()) +
+        " cells" + (what == "sweep" ? "" : " (" + what + ")") +
+        "; the finished cells are cached: run the same command again to resume");
   }
+  return result;
+}
+
+}  // namespace
+
+SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
+                           const std::string& out_dir) {
+  if (config.sweep.axes.empty()) throw ConfigError("the configuration has no [sweep] axes");
+  require_sine_road(config, "a sweep");
+  check_sweep_budget(config);
+  const sim::SweepInputs inputs = sweep_inputs(config);
+  SweepOutcome outcome;
+  for (const auto& axis : config.sweep.axes) {
+    outcome.parameters.push_back(axis.label());
+    outcome.axis_values.push_back(axis.values);
+  }
+  outcome.result = run_inputs(inputs, options, out_dir, "sweep");
   return outcome;
 }
 
@@ -121,16 +162,49 @@ std::string phase_csv(const Config& config, const SweepOutcome& sweep) {
   return out.str();
 }
 
+namespace {
+
+// The swept traffic's classes as configured, each with its pressure and, under fitted laws,
+// how far outside the fitted loads it lies (a cell that changes a class's mass or area moves
+// its pressure from there).
+nlohmann::json traffic_json(const Config& config) {
+  const std::vector<ClassSoftness> softness = traffic_softness(config);
+  nlohmann::json classes = nlohmann::json::array();
+  for (std::size_t i = 0; i < config.traffic.size(); ++i) {
+    const TrafficClass& k = config.traffic[i];
+    nlohmann::json c = {{"name", k.name},
+                        {"mass_kg", k.vehicle.mass_kg},
+                        {"speed_m_s", k.vehicle.speed_m_s},
+                        {"contact_area_m2", k.vehicle.contact_area_m2},
+                        {"omega0_rad_s", k.vehicle.omega0_rad_s},
+                        {"share", k.share},
+                        {"pressure_Pa", softness[i].pressure_Pa}};
+    c["damping_kg_s"] = k.damping_kg_s ? nlohmann::json(*k.damping_kg_s) : nlohmann::json("case");
+    if (softness[i].from_fit) {
+      c["outside_fit_factor"] = softness[i].outside_factor;
+      c["extrapolated"] = softness[i].extrapolated;
+    }
+    classes.push_back(c);
+  }
+  return classes;
+}
+
+}  // namespace
+
 std::string phase_json(const Config& config, const SweepOutcome& sweep) {
   nlohmann::json j;
   j["solver"] = sim::to_string(config.sweep.method);
   j["softness_argument"] =
       config.road.softness_argument == sim::SoftnessArgument::kHeight ? "height" : "settlement";
   nlohmann::json axes = nlohmann::json::array();
-  for (std::size_t a = 0; a < sweep.parameters.size(); ++a) {
-    axes.push_back({{"parameter", sweep.parameters[a]}, {"values", sweep.axis_values[a]}});
+  for (std::size_t a = 0; a < config.sweep.axes.size(); ++a) {
+    const sim::SweepAxis& axis = config.sweep.axes[a];
+    nlohmann::json ja = {{"parameter", axis.parameter}, {"values", sweep.axis_values[a]}};
+    if (!axis.vehicle_class.empty()) ja["class"] = axis.vehicle_class;
+    axes.push_back(ja);
   }
   j["axes"] = axes;
+  if (!config.traffic.empty()) j["traffic"] = traffic_json(config);
   j["grid"] = {{"rule", sim::to_string(config.solver.grid)},
                {"cells_per_wavelength", config.solver.cells},
                {"resonance_cells", config.solver.resonance_cells}};
@@ -161,15 +235,36 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep) {
 
 std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
                                            const std::string& out_dir) {
+  check_sweep_uncertainty(config);
   const SweepOutcome sweep = compute_sweep(config, options, out_dir);
+  // Every rank runs the sampled laws' sweeps too (collective calls); rank 0 counts them.
+  std::optional<report::Uncertainty> doubt;
+  if (config.uncertainty.enabled) {
+    const sim::SweepInputs inputs = sweep_inputs(config);
+    int sample = 0;
+    doubt = sweep_uncertainty(config, inputs, sweep.result, [&](const sim::SweepInputs& in) {
+      return run_inputs(in, options, out_dir,
+                        "uncertainty, law " + std::to_string(++sample) + " of " +
+                            std::to_string(config.uncertainty.samples));
+    });
+  }
   if (options.rank != 0) return {};  // MPI: rank 0 has every cell and writes the files
-  const std::string csv = phase_csv(config, sweep);
-  const std::string json = phase_json(config, sweep);
   core::ensure_directory(out_dir);
-  const std::string csv_path = (fs::path(out_dir) / "phase.csv").string();
-  const std::string json_path = (fs::path(out_dir) / "phase.json").string();
-  core::write_files_atomic({{json_path, json}, {csv_path, csv}});
-  return {csv_path, json_path};
+  const fs::path dir(out_dir);
+  std::vector<std::pair<std::string, std::string>> files = {
+      {(dir / "phase.json").string(), phase_json(config, sweep)},
+      {(dir / "phase.csv").string(), phase_csv(config, sweep)}};
+  if (doubt) {
+    files.push_back({(dir / "phase_uncertainty.json").string(), doubt->json});
+    files.push_back({(dir / "phase_uncertainty.csv").string(), doubt->csv});
+  }
+  core::write_files_atomic(files);
+  std::vector<std::string> paths;  // each CSV before its JSON
+  for (std::size_t i = 0; i < files.size(); i += 2) {
+    paths.push_back(files[i + 1].first);
+    paths.push_back(files[i].first);
+  }
+  return paths;
 }
 
 }  // namespace washboard::app

@@ -28,9 +28,9 @@ int phase_index(sim::Phase p) {
   return p == sim::Phase::kCorrugated ? 0 : p == sim::Phase::kFlattened ? 1 : 2;
 }
 
-// The map of one law; throws sim::SolverError when a cell fails.
-sim::SweepResult coarse_map(const Config& config, const sim::SoftnessLaw& law,
-                            const std::vector<sim::SweepAxis>& axes, const SweepRunOptions& run) {
+// The coarse map's sweep for one law.
+sim::SweepInputs coarse_inputs(const Config& config, const sim::SoftnessLaw& law,
+                               const std::vector<sim::SweepAxis>& axes) {
   sim::SweepInputs inputs;
   inputs.vehicle = config.vehicle;
   inputs.road = config.road;
@@ -40,6 +40,11 @@ sim::SweepResult coarse_map(const Config& config, const sim::SoftnessLaw& law,
   inputs.base.wavelength_m = config.cases.front().wavelength_m;
   inputs.base.damping_kg_s = config.cases.front().damping_kg_s;
   inputs.axes = axes;
+  return inputs;
+}
+
+// Runs it in this process; throws sim::SolverError when a cell fails.
+sim::SweepResult coarse_run(const sim::SweepInputs& inputs, const SweepRunOptions& run) {
   sim::SweepOptions options;
   options.jobs = run.jobs;
   options.cache_dir = run.use_cache ? run.cache_dir : "";
@@ -49,6 +54,20 @@ sim::SweepResult coarse_map(const Config& config, const sim::SoftnessLaw& law,
   sim::SweepResult result = sim::run_sweep(inputs, options);
   if (result.interrupted) throw core::Interrupted("interrupted: uncertainty map");
   return result;
+}
+
+// What every uncertainty run says of itself: the configuration's draws, the sweep's solver
+// and reading, the map's axes.
+report::Uncertainty uncertainty_of(const Config& config, const std::vector<sim::SweepAxis>& axes) {
+  report::Uncertainty out;
+  out.ran = true;
+  out.source = config.uncertainty.source;
+  out.seed = config.uncertainty.seed;
+  out.samples = config.uncertainty.samples;
+  out.method = config.sweep.method;
+  out.reading = config.road.softness_argument;
+  for (const sim::SweepAxis& a : axes) out.axis_values.push_back(a.values);
+  return out;
 }
 
 std::string sci(double v) {
@@ -167,40 +186,111 @@ report::UncertaintyMethod count_phases(const Config& config, const std::string& 
 
   // The coarse map: the estimate, then each sample (each map runs its cells in parallel).
   try {
-    for (const sim::SweepCell& cell : coarse_map(config, point, axes, sweep).cells) {
+    for (const sim::SweepCell& cell : coarse_run(coarse_inputs(config, point, axes), sweep).cells) {
       m.point.push_back(cell.phase);
     }
   } catch (const sim::SolverError& e) {
     m.outcome = {true, std::string("the estimate's coarse map failed: ") + e.what()};
     return m;
   }
-  m.cells.assign(m.point.size(), {0, 0, 0});
-  m.failed.assign(m.point.size(), 0);
+  sim::SweepInputs inputs = coarse_inputs(config, point, axes);
+  count_map_phases(m, inputs, laws,
+                   [&](const sim::SweepInputs& in) { return coarse_run(in, sweep); });
+  return m;
+}
+
+void count_map_phases(report::UncertaintyMethod& m, sim::SweepInputs inputs,
+                      const std::vector<sim::SoftnessLaw>& laws, const SweepRunner& run) {
+  const std::size_t cells = sim::sweep_size(inputs);
+  m.cells.assign(cells, {0, 0, 0});
+  m.failed.assign(cells, 0);
   for (const sim::SoftnessLaw& law : laws) {
     core::throw_if_interrupted();
+    inputs.law = law;
     try {
-      const sim::SweepResult r = coarse_map(config, law, axes, sweep);
+      const sim::SweepResult r = run(inputs);
       for (std::size_t k = 0; k < r.cells.size(); ++k) ++m.cells[k][phase_index(r.cells[k].phase)];
     } catch (const sim::SolverError&) {
       for (int& f : m.failed) ++f;
     }
   }
-  return m;
+}
+
+std::uint64_t law_seed(std::uint64_t seed, const std::string& method) {
+  // The report's order of the methods: paper first.
+  const std::uint64_t index = method == fit::kMethodPaper ? 1 : 2;
+  return seed + 0x9E3779B97F4A7C15ULL * index;
+}
+
+void check_sweep_uncertainty(const Config& config) {
+  const UncertaintyConfig& u = config.uncertainty;
+  if (!u.enabled) return;
+  if (config.softness.source != SoftnessSource::kFit) {
+    throw ConfigError(
+        "[uncertainty] in a sweep samples the fitted vehicle law: it needs softness.source = "
+        "\"fit\" with softness.fit_file (the report samples the fit it runs itself)");
+  }
+  if (u.source != "covariance") {
+    throw ConfigError(
+        "uncertainty.source = \"monte-carlo\" in a sweep: fit.json keeps the refits' spread, "
+        "not each refit; use \"covariance\" (the report samples its own refits)");
+  }
+  if (!config.traffic.empty()) {
+    throw ConfigError("[uncertainty] in a sweep samples one vehicle's law, not mixed traffic");
+  }
+  uncertainty_axes(config);  // the sweep must be over wavelength_m and damping_kg_s
+  const BudgetLimits limits;
+  double cells = 1;
+  for (const sim::SweepAxis& a : config.sweep.axes) cells *= static_cast<double>(a.values.size());
+  if (cells * u.samples > limits.max_sweep_cells) {
+    char text[300];
+    std::snprintf(text, sizeof text,
+                  "[uncertainty] would take %.3g runs (%d samples x %.0f cells), beyond the "
+                  "sweep budget of %.3g: refused before starting; lower uncertainty.samples or "
+                  "the sweep counts",
+                  cells * u.samples, u.samples, cells, limits.max_sweep_cells);
+    throw ConfigError(text);
+  }
+}
+
+report::Uncertainty sweep_uncertainty(const Config& config, const sim::SweepInputs& inputs,
+                                      const sim::SweepResult& point, const SweepRunner& run) {
+  const UncertaintyConfig& u = config.uncertainty;
+  report::Uncertainty out = uncertainty_of(config, inputs.axes);
+  report::UncertaintyMethod m;
+  m.method = config.softness.fit_method;
+  m.samples = u.samples;
+  for (const sim::SweepCell& cell : point.cells) m.point.push_back(cell.phase);
+  std::vector<sim::SoftnessLaw> laws;
+  try {
+    fit::MethodResult estimate;
+    estimate.name = m.method;
+    const nlohmann::json fj = read_fit_json(config.softness.fit_file);
+    estimate.vehicle = fit::vehicle_estimate_from_json(fj, m.method, config.softness.fit_file);
+    const fit::LawSampling sampling = fit::LawSampling::kCovariance;
+    for (const fit::LawValues& v :
+         fit::sample_vehicle_laws(estimate, u.samples, law_seed(u.seed, m.method), sampling)) {
+      laws.push_back(law_of(v));
+    }
+  } catch (const fit::InputError& e) {
+    throw ConfigError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(config.softness.fit_file + ": " + e.what());
+  }
+  count_map_phases(m, inputs, laws, run);
+  out.methods.push_back(std::move(m));
+  out.csv = uncertainty_csv(out);
+  out.json = uncertainty_json(out);
+  return out;
 }
 
 void stage_uncertainty(report::Facts& data, const Config& config, const core::FileCache& cache,
                        const SweepRunOptions& sweep) {
   const UncertaintyConfig& u = config.uncertainty;
   if (!u.enabled) return;
-  report::Uncertainty& out = data.uncertainty;
-  out.ran = true;
-  out.source = u.source;
-  out.seed = u.seed;
-  out.samples = u.samples;
-  out.method = config.sweep.method;
-  out.reading = config.road.softness_argument;
   const std::vector<sim::SweepAxis> axes = uncertainty_axes(config);
-  for (const sim::SweepAxis& a : axes) out.axis_values.push_back(a.values);
+  report::Uncertainty& out = data.uncertainty;
+  out = uncertainty_of(config, axes);
   const fit::LawSampling sampling =
       u.source == "monte-carlo" ? fit::LawSampling::kMonteCarlo : fit::LawSampling::kCovariance;
   for (const fit::MethodResult& m : data.fit.methods) {
@@ -208,8 +298,7 @@ void stage_uncertainty(report::Facts& data, const Config& config, const core::Fi
     const sim::SoftnessLaw point = fitted_vehicle_law(m);
     std::vector<sim::SoftnessLaw> laws;
     try {
-      // One seed per method, so that adding a method does not change another's samples.
-      const std::uint64_t seed = u.seed + 0x9E3779B97F4A7C15ULL * (out.methods.size() + 1);
+      const std::uint64_t seed = law_seed(u.seed, m.name);
       for (const fit::LawValues& v : fit::sample_vehicle_laws(m, u.samples, seed, sampling)) {
         laws.push_back(law_of(v));
       }

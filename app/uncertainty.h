@@ -2,6 +2,8 @@
 // uncertainty ([uncertainty]), each run on the report's cases and on a coarse phase map.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,26 @@ report::UncertaintyMethod count_phases(const Config& config, const std::string& 
                                        const std::vector<sim::SoftnessLaw>& laws,
                                        const std::vector<sim::SweepAxis>& axes,
                                        const core::FileCache& cache, const SweepRunOptions& sweep);
+
+// The cells of `inputs` under each of `laws` (inputs.law replaced), their phases counted into
+// m.cells; a law whose map fails (sim::SolverError) counts as failed in every cell. `run`
+// runs one sweep (in this process, or over MPI ranks); core::Interrupted is thrown.
+using SweepRunner = std::function<sim::SweepResult(const sim::SweepInputs&)>;
+void count_map_phases(report::UncertaintyMethod& m, sim::SweepInputs inputs,
+                      const std::vector<sim::SoftnessLaw>& laws, const SweepRunner& run);
+
+// The seed of a fit method's draws: one per method (paper, global-ode), so that adding a
+// method does not change another's samples, and `washboard sweep` draws the report's.
+std::uint64_t law_seed(std::uint64_t seed, const std::string& method);
+
+// `washboard sweep` with [uncertainty] (docs/architecture.md §5.12): the sampled laws of the
+// fit's method (softness.fit_file, fit_method; source "covariance"), each over every cell of
+// the sweep; `point` the sweep's own cells (the estimate). ConfigError before any run when
+// the configuration cannot: no fitted law, a sweep not over wavelength_m and damping_kg_s,
+// monte-carlo (fit.json keeps no refits), mixed traffic, or beyond the sweep budget.
+void check_sweep_uncertainty(const Config& config);
+report::Uncertainty sweep_uncertainty(const Config& config, const sim::SweepInputs& inputs,
+                                      const sim::SweepResult& point, const SweepRunner& run);
 
 // Fills data.uncertainty when [uncertainty] is enabled: for each fit method that gave an
 // estimate, config.uncertainty.samples laws (fit/law_samples.h), counted by count_phases.

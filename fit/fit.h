@@ -224,6 +224,13 @@ struct VehicleLaw {
 VehicleLaw vehicle_law_from_json(const nlohmann::json& fit_json, const std::string& method,
                                  const std::string& source_name = "fit.json");
 
+// A method's vehicle law with its 4 x 4 covariance (alpha, beta, gamma_a, gamma_b) from a
+// fit.json, for drawing sampled laws (fit/law_samples.h); the covariance is absent when the
+// file has none (null). InputError when the method's law is missing or the matrix malformed.
+VehicleEstimate vehicle_estimate_from_json(const nlohmann::json& fit_json,
+                                           const std::string& method,
+                                           const std::string& source_name = "fit.json");
+
 // A method's four P-laws from a fit.json, for the softness law of a vehicle at any pressure
 // (mixed traffic: each class at its own M g / S).
 struct PressureLaws {

@@ -273,6 +273,38 @@ VehicleLaw vehicle_law_from_json(const nlohmann::json& fj, const std::string& me
   return law;
 }
 
+VehicleEstimate vehicle_estimate_from_json(const nlohmann::json& fj, const std::string& method,
+                                           const std::string& source) {
+  const VehicleLaw law = vehicle_law_from_json(fj, method, source);  // checks the values
+  const auto& v = fj["methods"][method]["vehicle"];
+  VehicleEstimate out;
+  out.alpha.value = law.alpha_per_mm;
+  out.beta.value = law.beta_per_mm;
+  out.gamma_a.value = law.gamma_a;
+  out.gamma_b.value = law.gamma_b;
+  if (v.contains("pressure_Pa") && v["pressure_Pa"].is_number()) {
+    out.pressure_Pa = v["pressure_Pa"].get<double>();
+  }
+  if (!v.contains("covariance") || v["covariance"].is_null()) return out;
+  const auto& c = v["covariance"];
+  Matrix m;
+  bool ok = c.is_array() && c.size() == 4;
+  for (std::size_t i = 0; ok && i < 4; ++i) {
+    ok = c[i].is_array() && c[i].size() == 4;
+    m.emplace_back();
+    for (std::size_t j = 0; ok && j < 4; ++j) {
+      ok = c[i][j].is_number() && std::isfinite(c[i][j].get<double>());
+      if (ok) m.back().push_back(c[i][j].get<double>());
+    }
+  }
+  if (!ok) {
+    throw InputError(source, 0,
+                     "methods." + method + ".vehicle.covariance is not a 4 x 4 matrix of numbers");
+  }
+  out.covariance = std::move(m);
+  return out;
+}
+
 VehicleLaw PressureLaws::at(double pressure_Pa) const {
   if (pressure_Pa == vehicle_pressure_Pa) return vehicle;
   return {evaluate(laws[0], pressure_Pa).value, evaluate(laws[1], pressure_Pa).value,

@@ -172,12 +172,11 @@ sim::SweepResult run_sweep(const sim::SweepInputs& inputs, const sim::SweepOptio
   const std::size_t total = sim::sweep_size(inputs);
   result.cells.resize(total);
   result.done.assign(total, false);
-  sim::Vehicle vehicle;
-  sim::Road road;
-  sim::Case c;
+  sim::CellInputs in;
   for (const PackedCell& p : all) {
     sim::SweepCell& cell = result.cells[p.index];
-    sim::cell_inputs(inputs, p.index, vehicle, road, c, cell.values);
+    sim::cell_inputs(inputs, p.index, in);
+    cell.values = in.values;
     cell.phase = static_cast<sim::Phase>(p.phase);
     cell.from_cache = p.from_cache != 0;
     cell.growth_ratio = p.growth_ratio;

@@ -1,6 +1,7 @@
 #include "sim/sweep.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -77,9 +78,83 @@ std::string describe(const std::vector<SweepAxis>& axes, const std::vector<doubl
   std::ostringstream out;
   out.precision(6);
   for (std::size_t a = 0; a < axes.size(); ++a) {
-    out << (a ? ", " : "") << axes[a].parameter << " = " << values[a];
+    out << (a ? ", " : "") << axes[a].label() << " = " << values[a];
   }
   return out.str();
+}
+
+// Refuses, before any work, axes that name no parameter, a class the traffic does not have,
+// a place the parameter does not have, or law samples that are not there.
+void check_axes(const SweepInputs& inputs) {
+  int shares = 0;
+  for (const SweepAxis& axis : inputs.axes) {
+    if (axis.parameter == kLawSampleAxis) {
+      if (!inputs.traffic.empty()) {
+        throw std::invalid_argument("sweep: law samples are for one vehicle, not mixed traffic");
+      }
+      for (double v : axis.values) {
+        if (!(v >= 0 && v < static_cast<double>(inputs.laws.size()) && v == std::floor(v))) {
+          throw std::invalid_argument("sweep: law sample " + std::to_string(v) + " is not one of " +
+                                      std::to_string(inputs.laws.size()));
+        }
+      }
+      continue;
+    }
+    const SweepParameter& p = sweep_parameter(axis.parameter);  // unknown: throws
+    if (axis.vehicle_class.empty()) {
+      if (!p.field) throw std::invalid_argument("sweep: " + axis.parameter + " needs a class");
+      continue;
+    }
+    if (!p.class_field) {
+      throw std::invalid_argument("sweep: " + axis.parameter + " is not a vehicle class's");
+    }
+    bool found = false;
+    for (const SweptClass& k : inputs.traffic)
+      found = found || k.vehicle_class.name == axis.vehicle_class;
+    if (!found) throw std::invalid_argument("sweep: no vehicle class '" + axis.vehicle_class + "'");
+    if (axis.parameter == "share") {
+      if (++shares > 1) throw std::invalid_argument("sweep: one share axis at most");
+      if (inputs.traffic.size() < 2) {
+        throw std::invalid_argument("sweep: a share axis needs two vehicle classes or more");
+      }
+      for (double v : axis.values) {
+        if (!(v >= 0 && v <= 1)) throw std::invalid_argument("sweep: a share must be in [0, 1]");
+      }
+    }
+  }
+}
+
+// The classes of a cell: the swept traffic with the case's damping where a class has none
+// of its own, the class axes applied, the shares rescaled and the empty classes left out.
+std::vector<VehicleClass> cell_traffic(const SweepInputs& inputs, const std::vector<double>& values,
+                                       const Case& c) {
+  std::vector<VehicleClass> classes;
+  std::vector<bool> pressed(inputs.traffic.size(), false);  // mass or contact area changed
+  for (const SweptClass& k : inputs.traffic) {
+    classes.push_back(k.vehicle_class);
+    if (!k.own_damping) classes.back().damping_kg_s = c.damping_kg_s;
+  }
+  for (std::size_t a = 0; a < inputs.axes.size(); ++a) {
+    const SweepAxis& axis = inputs.axes[a];
+    if (axis.vehicle_class.empty()) continue;
+    for (std::size_t i = 0; i < classes.size(); ++i) {
+      if (classes[i].name != axis.vehicle_class) continue;
+      if (axis.parameter == "share") {
+        const double own = inputs.traffic[i].vehicle_class.share;
+        for (std::size_t j = 0; j < classes.size(); ++j) {
+          if (j != i) classes[j].share *= (1 - values[a]) / (1 - own);
+        }
+      }
+      *sweep_parameter(axis.parameter).class_field(classes[i]) = values[a];
+      pressed[i] = pressed[i] || axis.parameter == "mass_kg" || axis.parameter == "contact_area_m2";
+    }
+  }
+  std::vector<VehicleClass> out;
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    if (pressed[i] && inputs.class_law) classes[i].law = inputs.class_law(classes[i].vehicle);
+    if (classes[i].share > 0) out.push_back(std::move(classes[i]));
+  }
+  return out;
 }
 
 // MacCormack cells that differ only in damping share a grid (dx, dt, steps, event times):
@@ -88,19 +163,16 @@ std::string describe(const std::vector<SweepAxis>& axes, const std::vector<doubl
 std::vector<std::vector<std::size_t>> schedule_units(const SweepInputs& inputs,
                                                      const std::vector<std::size_t>& mine) {
   std::vector<std::vector<std::size_t>> units;
-  if (inputs.solver.method != Method::kMacCormack) {
+  if (inputs.solver.method != Method::kMacCormack || !inputs.traffic.empty()) {
     for (const std::size_t index : mine) units.push_back({index});
     return units;
   }
   std::map<std::string, std::size_t> open;  // grid key -> the unit still taking cells
-  Vehicle vehicle;
-  Road road;
-  Case c;
-  std::vector<double> values;
+  CellInputs cell;
   for (const std::size_t index : mine) {
-    cell_inputs(inputs, index, vehicle, road, c, values);
-    c.damping_kg_s = 0;
-    const std::string grid = cell_key(vehicle, road, inputs.law, inputs.solver, c, "");
+    cell_inputs(inputs, index, cell);
+    cell.c.damping_kg_s = 0;
+    const std::string grid = cell_key(cell.vehicle, cell.road, cell.law, inputs.solver, cell.c, "");
     const auto it = open.find(grid);
     if (it != open.end() && units[it->second].size() < detail::kMaxBatch) {
       units[it->second].push_back(index);
@@ -120,22 +192,28 @@ std::size_t sweep_size(const SweepInputs& inputs) {
   return n;
 }
 
-void cell_inputs(const SweepInputs& inputs, std::size_t index, Vehicle& vehicle, Road& road,
-                 Case& c, std::vector<double>& values) {
-  vehicle = inputs.vehicle;
-  road = inputs.road;
-  c = inputs.base;
-  c.snapshots_s.clear();
-  values.assign(inputs.axes.size(), 0.0);
+void cell_inputs(const SweepInputs& inputs, std::size_t index, CellInputs& cell) {
+  cell.vehicle = inputs.vehicle;
+  cell.road = inputs.road;
+  cell.law = inputs.law;
+  cell.c = inputs.base;
+  cell.c.snapshots_s.clear();
+  cell.values.assign(inputs.axes.size(), 0.0);
   // Row-major: the last axis varies fastest.
   for (std::size_t a = inputs.axes.size(); a-- > 0;) {
     const auto& axis = inputs.axes[a];
     const std::size_t n = axis.values.size();
-    values[a] = axis.values[index % n];
+    cell.values[a] = axis.values[index % n];
     index /= n;
-    *sweep_parameter(axis.parameter).field(vehicle, road, c) = values[a];
+    if (axis.parameter == kLawSampleAxis) {
+      cell.law = inputs.laws[static_cast<std::size_t>(cell.values[a])];
+    } else if (axis.vehicle_class.empty()) {
+      *sweep_parameter(axis.parameter).field(cell.vehicle, cell.road, cell.c) = cell.values[a];
+    }
   }
-  c.name = "cell";
+  cell.c.name = "cell";
+  cell.traffic.clear();
+  if (!inputs.traffic.empty()) cell.traffic = cell_traffic(inputs, cell.values, cell.c);
 }
 
 std::string cell_key(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
@@ -169,8 +247,24 @@ std::string cell_key(const Vehicle& vehicle, const Road& road, const SoftnessLaw
   return key.str();
 }
 
+std::string cell_key(const std::vector<VehicleClass>& traffic, const Road& road,
+                     const SolverOptions& solver, const Case& c, const std::string& salt) {
+  const VehicleClass& first = traffic.front();
+  std::ostringstream key;
+  key << cell_key(first.vehicle, road, first.law, solver, c, salt) << ";traffic=";
+  for (const VehicleClass& k : traffic) {
+    const SoftnessLaw& law = k.law;
+    key << "[M=" << exact(k.vehicle.mass_kg) << ",v=" << exact(k.vehicle.speed_m_s)
+        << ",S=" << exact(k.vehicle.contact_area_m2) << ",w0=" << exact(k.vehicle.omega0_rad_s)
+        << ",b=" << exact(k.damping_kg_s) << ",share=" << exact(k.share)
+        << ",law=" << exact(law.alpha_per_mm) << "," << exact(law.beta_per_mm) << ","
+        << exact(law.gamma_a) << "," << exact(law.gamma_b) << "]";
+  }
+  return key.str();
+}
+
 SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
-  for (const auto& axis : inputs.axes) sweep_parameter(axis.parameter);  // unknown: refused early
+  check_axes(inputs);
   const auto start = std::chrono::steady_clock::now();
   const std::size_t total = sweep_size(inputs);
   SweepResult result;
@@ -204,18 +298,18 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
       std::size_t index;
       SweepCell cell;
       std::string key;
-      Vehicle vehicle;
-      Road road;
-      Case c;
+      CellInputs in;
     };
     std::vector<Pending> todo;
-    std::vector<double> values;
     for (const std::size_t index : units[u]) {
-      Pending p{index, {}, {}, {}, {}, {}};
-      cell_inputs(inputs, index, p.vehicle, p.road, p.c, values);
-      p.cell.values = values;
+      Pending p{index, {}, {}, {}};
+      cell_inputs(inputs, index, p.in);
+      p.cell.values = p.in.values;
       p.key = kCellKeyPrefix +
-              cell_key(p.vehicle, p.road, inputs.law, inputs.solver, p.c, options.cache_salt);
+              (p.in.traffic.empty()
+                   ? cell_key(p.in.vehicle, p.in.road, p.in.law, inputs.solver, p.in.c,
+                              options.cache_salt)
+                   : cell_key(p.in.traffic, p.in.road, inputs.solver, p.in.c, options.cache_salt));
       const auto hit = cache.get(p.key);
       if (hit && parse_cell(*hit, p.cell)) {
         finish(index, std::move(p.cell), true);
@@ -227,13 +321,16 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options) {
     std::vector<CaseResult> rs;
     std::size_t bad = 0;
     try {
-      if (todo.size() == 1) {
+      const CellInputs& first = todo[0].in;
+      if (!first.traffic.empty()) {
+        rs.push_back(run_traffic(first.traffic, first.road, inputs.solver, first.c, control));
+      } else if (todo.size() == 1) {
         rs.push_back(
-            run_case(todo[0].vehicle, todo[0].road, inputs.law, inputs.solver, todo[0].c, control));
+            run_case(first.vehicle, first.road, first.law, inputs.solver, first.c, control));
       } else {
         std::vector<Case> cases;
-        for (const Pending& p : todo) cases.push_back(p.c);
-        rs = detail::run_maccormack_batch(todo[0].vehicle, todo[0].road, inputs.law, inputs.solver,
+        for (const Pending& p : todo) cases.push_back(p.in.c);
+        rs = detail::run_maccormack_batch(first.vehicle, first.road, first.law, inputs.solver,
                                           cases, bad, control);
       }
     } catch (const core::Interrupted&) {

@@ -1,7 +1,8 @@
 // Sweeps: the road model run over a grid of parameters, in parallel, resumable.
 //
 // A sweep is the product of its axes (the first varies slowest); each cell is one full run
-// of `run_case` with the axis values put into the vehicle, road or case. Cells are
+// of `run_case` (or `run_traffic`) with the axis values put into the vehicle, road, case or
+// a class of mixed traffic. Cells are
 // independent and deterministic, so the results do not depend on the number of jobs, the
 // order of completion, the cache, or (with SweepOptions::rank/ranks) the number of MPI
 // ranks.
@@ -18,6 +19,13 @@
 
 namespace washboard::sim {
 
+// A class of swept mixed traffic: its damping is each cell's case damping unless it has its
+// own (then a damping axis of the class sets it; a case damping axis does not).
+struct SweptClass {
+  VehicleClass vehicle_class;
+  bool own_damping = false;
+};
+
 struct SweepInputs {
   Vehicle vehicle;
   Road road;
@@ -25,6 +33,29 @@ struct SweepInputs {
   SolverOptions solver;
   Case base;  // wavelength and damping for cells that do not sweep them; no snapshots
   std::vector<SweepAxis> axes;
+
+  // Mixed traffic (docs/model.md §2.9): when not empty, every cell runs these classes with
+  // run_traffic, and `vehicle` and `law` are not used. An axis naming a class sets that
+  // class's field. A share axis sets its class's share s and scales every other share by
+  // (1 - s) / (1 - s0), s0 the class's own, so that the shares still sum to 1; a class left
+  // with share 0 is left out of the cell (share 0: the others alone; 1: the class alone).
+  std::vector<SweptClass> traffic;
+  // The softness law of a class at the mass and contact area a cell gives it (the law
+  // depends on the pressure M g / S); empty: a class keeps its law whatever its pressure.
+  std::function<SoftnessLaw(const Vehicle&)> class_law;
+
+  // The vehicle laws an axis kLawSampleAxis picks from by index (one vehicle only).
+  std::vector<SoftnessLaw> laws;
+};
+
+// Everything one cell runs with.
+struct CellInputs {
+  Vehicle vehicle;
+  Road road;
+  SoftnessLaw law;
+  Case c;
+  std::vector<VehicleClass> traffic;  // empty: one vehicle
+  std::vector<double> values;         // one per axis, in axis order
 };
 
 struct SweepCell {
@@ -61,9 +92,8 @@ struct SweepResult {
 
 std::size_t sweep_size(const SweepInputs& inputs);
 
-// The vehicle, road and case of cell `index` (grid order).
-void cell_inputs(const SweepInputs& inputs, std::size_t index, Vehicle& vehicle, Road& road,
-                 Case& c, std::vector<double>& values);
+// The inputs of cell `index` (grid order).
+void cell_inputs(const SweepInputs& inputs, std::size_t index, CellInputs& cell);
 
 // Runs (or loads) every cell of this rank. A SolverError in any cell stops the sweep and is
 // rethrown with the cell's parameters in its message. A stop request ends the sweep with
@@ -72,6 +102,9 @@ SweepResult run_sweep(const SweepInputs& inputs, const SweepOptions& options);
 
 // The canonical text that determines a cell's result: every input, exactly.
 std::string cell_key(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                     const SolverOptions& solver, const Case& c, const std::string& salt);
+// The same for a cell of mixed traffic: cell_key of its first class, then every class.
+std::string cell_key(const std::vector<VehicleClass>& traffic, const Road& road,
                      const SolverOptions& solver, const Case& c, const std::string& salt);
 
 }  // namespace washboard::sim

@@ -6,14 +6,20 @@ namespace washboard::sim {
 
 const std::vector<SweepParameter>& sweep_parameters() {
   static const std::vector<SweepParameter> parameters = {
-      {"wavelength_m", true, [](Vehicle&, Road&, Case& c) { return &c.wavelength_m; }},
-      {"damping_kg_s", false, [](Vehicle&, Road&, Case& c) { return &c.damping_kg_s; }},
-      {"speed_m_s", true, [](Vehicle& v, Road&, Case&) { return &v.speed_m_s; }},
-      {"omega0_rad_s", true, [](Vehicle& v, Road&, Case&) { return &v.omega0_rad_s; }},
-      {"mass_kg", true, [](Vehicle& v, Road&, Case&) { return &v.mass_kg; }},
-      {"contact_area_m2", true, [](Vehicle& v, Road&, Case&) { return &v.contact_area_m2; }},
+      {"wavelength_m", true, [](Vehicle&, Road&, Case& c) { return &c.wavelength_m; }, nullptr},
+      {"damping_kg_s", false, [](Vehicle&, Road&, Case& c) { return &c.damping_kg_s; },
+       [](VehicleClass& k) { return &k.damping_kg_s; }},
+      {"speed_m_s", true, [](Vehicle& v, Road&, Case&) { return &v.speed_m_s; },
+       [](VehicleClass& k) { return &k.vehicle.speed_m_s; }},
+      {"omega0_rad_s", true, [](Vehicle& v, Road&, Case&) { return &v.omega0_rad_s; },
+       [](VehicleClass& k) { return &k.vehicle.omega0_rad_s; }},
+      {"mass_kg", true, [](Vehicle& v, Road&, Case&) { return &v.mass_kg; },
+       [](VehicleClass& k) { return &k.vehicle.mass_kg; }},
+      {"contact_area_m2", true, [](Vehicle& v, Road&, Case&) { return &v.contact_area_m2; },
+       [](VehicleClass& k) { return &k.vehicle.contact_area_m2; }},
       {"initial_amplitude_m", false,
-       [](Vehicle&, Road& r, Case&) { return &r.initial_amplitude_m; }},
+       [](Vehicle&, Road& r, Case&) { return &r.initial_amplitude_m; }, nullptr},
+      {"share", false, nullptr, [](VehicleClass& k) { return &k.share; }},
   };
   return parameters;
 }

@@ -464,6 +464,15 @@ std::map<std::string, KeyProbe> key_probes() {
       {"sweep.mass_kg", sweep_probe("mass_kg")},
       {"sweep.contact_area_m2", sweep_probe("contact_area_m2")},
       {"sweep.initial_amplitude_m", sweep_probe("initial_amplitude_m")},
+      {"sweep.share",
+       {{"vehicle=[{name=\"car\", share=0.8}, {name=\"slow\", speed_m_s=6.0, share=0.2}]",
+         "sweep.share={class=\"slow\", values=[0.0, 0.5]}"},
+        [=](C c) {
+          return std::any_of(c.sweep.axes.begin(), c.sweep.axes.end(), [](const sim::SweepAxis& a) {
+            return a.parameter == "share" && a.vehicle_class == "slow" &&
+                   a.values == std::vector<double>{0.0, 0.5};
+          });
+        }}},
       {"fit.data", {{"fit.data=probe"}, [=](C c) { return c.fit.data_file == abs; }}},
       {"fit.synth_recipe",
        {{"fit.synth_recipe=probe"}, [=](C c) { return c.fit.synth_recipe_file == abs; }}},

@@ -54,6 +54,43 @@ TEST_CASE("sweep mpi: 2 ranks write the same files as one process", "[sweep][mpi
         before_timings(slurp(dir / "two" / "phase.json")));
 }
 
+TEST_CASE("sweep mpi: sampled laws and a traffic's share are distributed like any cell",
+          "[sweep][mpi]") {
+  const fs::path dir = fresh_dir("sweep-mpi-doubt");
+  const auto fit = run_washboard("fit --data " WASHBOARD_SOURCE_DIR
+                                 "/samples/consolidation_synthetic.csv --out " +
+                                 (dir / "fit").string() + " --set fit.monte_carlo_realisations=0");
+  REQUIRE(fit.status == 0);
+  const std::string doubt = kSmall + " --set 'softness={source=\"fit\", fit_file=\"" +
+                            (dir / "fit" / "fit.json").string() +
+                            "\"}' --set 'uncertainty={samples=3}'";
+  const std::string traffic =
+      " --set 'vehicle=[{name=\"car\", share=0.8}, {name=\"slow\", speed_m_s=6.0, share=0.2}]'"
+      " --set 'sweep={method=\"quasi-static\", share={class=\"slow\", from=0, to=0.6, count=7},"
+      " damping_kg_s={values=[2e4]}}' --set solver.duration_s=900";
+  for (const std::string& args : {doubt, traffic}) {
+    INFO(args);
+    const std::string one = (dir / "one").string(), two = (dir / "two").string();
+    fs::remove_all(one);
+    fs::remove_all(two);
+    const auto a = run_washboard("sweep --no-cache --jobs 1 --out " + one + args);
+    REQUIRE(a.status == 0);
+    const auto b = run_washboard("sweep --no-cache --jobs 1 --out " + two + args, kMpirun);
+    INFO(b.err);
+    REQUIRE(b.status == 0);
+    CHECK(count_lines(b.out) == count_lines(a.out));
+    for (const fs::path& f : fs::directory_iterator(one)) {
+      const std::string name = f.filename().string();
+      INFO(name);
+      if (name == "phase.json") {
+        CHECK(before_timings(slurp(f)) == before_timings(slurp(fs::path(two) / name)));
+      } else {
+        CHECK(slurp(f) == slurp(fs::path(two) / name));
+      }
+    }
+  }
+}
+
 TEST_CASE("sweep mpi: the cell cache is shared by the ranks and resumes a sweep", "[sweep][mpi]") {
   const fs::path dir = fresh_dir("sweep-mpi-cache");
   const std::string cache = " --cache-dir " + (dir / "cache").string();

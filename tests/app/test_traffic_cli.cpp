@@ -152,10 +152,10 @@ TEST_CASE("traffic cli: bad traffic is refused", "[cli][traffic]") {
     CHECK(r.err.find(bad[i].extra.empty() ? config : "--set solver.method") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "out"));
   }
-  // The report and a sweep run one vehicle, at each case's damping.
+  // The report runs one vehicle, at each case's damping.
   const std::string mixed = write(dir, "mixed.toml", two + "share = 0.5\n");
   const std::string own = write(dir, "own.toml", "[[vehicle]]\ndamping_kg_s = 3e4\n");
-  for (const std::string command : {"report", "sweep"}) {
+  for (const std::string command : {"report"}) {
     for (const auto& [config, says] :
          {std::pair{mixed, std::string("runs one vehicle")},
           std::pair{own, std::string("is used by `washboard sim` only")}}) {
@@ -168,4 +168,112 @@ TEST_CASE("traffic cli: bad traffic is refused", "[cli][traffic]") {
       CHECK_FALSE(fs::exists(dir / "out"));
     }
   }
+}
+
+namespace {
+
+const std::string kCarAndVan = R"([softness]
+source = "custom"
+
+[[vehicle]]
+name = "car"
+share = 0.8
+
+[[vehicle]]
+name = "van"
+mass_kg = 1600.0
+speed_m_s = 8.0
+contact_area_m2 = 0.22
+omega0_rad_s = 80.0
+damping_kg_s = 3.0e4
+share = 0.2
+
+[solver]
+duration_s = 600.0
+outputs = 6
+
+[sweep]
+method = "quasi-static"
+share = { class = "van", values = [0.0, 0.2, 1.0] }
+damping_kg_s = { values = [2.0e4] }
+)";
+
+}  // namespace
+
+TEST_CASE("traffic cli: a sweep over a class's share, the others rescaled", "[cli][traffic]") {
+  const fs::path dir = fresh_dir("traffic-sweep");
+  const std::string config = write(dir, "traffic.toml", kCarAndVan);
+  const auto mixed =
+      run_washboard("sweep --no-cache --config " + config + " --out " + (dir / "mixed").string());
+  INFO(mixed.err);
+  REQUIRE(mixed.status == 0);
+  // The car alone (share 0 of the van) is the paper's vehicle: the one-vehicle sweep's cell.
+  const std::string alone = write(dir, "alone.toml", R"([softness]
+source = "custom"
+[solver]
+duration_s = 600.0
+outputs = 6
+[sweep]
+method = "quasi-static"
+damping_kg_s = { values = [2.0e4] }
+)");
+  const auto one =
+      run_washboard("sweep --no-cache --config " + alone + " --out " + (dir / "one").string());
+  REQUIRE(one.status == 0);
+  const json m = json::parse(slurp(dir / "mixed" / "phase.json"));
+  const json o = json::parse(slurp(dir / "one" / "phase.json"));
+  REQUIRE(m["cells"].size() == 3);
+  CHECK(m["cells"][0]["growth_ratio"] == o["cells"][0]["growth_ratio"]);  // bit for bit
+  CHECK(m["cells"][0]["steps"] == o["cells"][0]["steps"]);
+  CHECK(m["cells"][1]["growth_ratio"] != o["cells"][0]["growth_ratio"]);
+  CHECK(m["cells"][2]["growth_ratio"] != m["cells"][1]["growth_ratio"]);
+  CHECK(m["axes"][0]["parameter"] == "share");
+  CHECK(m["axes"][0]["class"] == "van");
+  REQUIRE(m["traffic"].size() == 2);
+  CHECK(m["traffic"][0]["damping_kg_s"] == "case");
+  CHECK(m["traffic"][1]["damping_kg_s"] == 3.0e4);
+  CHECK(std::fabs(m["traffic"][1]["pressure_Pa"].get<double>() - 1600 * 9.80665 / 0.22) < 1e-6);
+  const std::string csv = slurp(dir / "mixed" / "phase.csv");
+  CHECK(csv.substr(0, csv.find('\n')).find(",share[van]") != std::string::npos);
+}
+
+TEST_CASE("traffic cli: bad traffic sweep axes are refused", "[cli][traffic]") {
+  const fs::path dir = fresh_dir("traffic-sweep-refused");
+  const std::string config = write(dir, "traffic.toml", kCarAndVan);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"sweep.share={values=[0.1]}", "sweep.share needs class = NAME"},
+      {"sweep.share={class=\"truck\",values=[0.1]}",
+       "names no vehicle class (the traffic has car, van)"},
+      {"sweep.share={class=\"van\",values=[1.5]}", "sweep.share values must be <= 1"},
+      {"sweep.share={class=\"van\",values=[-0.1]}", "sweep.share values must be >= 0"},
+      {"sweep.wavelength_m={class=\"van\",values=[1.0]}", "not a vehicle class's"},
+      {"sweep.speed_m_s={values=[5.0]}", "the traffic has 2 classes (car, van): say whose"},
+      {"sweep.method=\"heun-central\"", "runs one vehicle, not mixed traffic"},
+  };
+  for (const auto& [set, says] : bad) {
+    INFO(set);
+    const auto r = run_washboard("sweep --config " + config + " --out " + (dir / "out").string() +
+                                 " --set '" + set + "'");
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find(says) != std::string::npos);
+    CHECK(r.err.find("--set ") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  // Table 1 holds at the paper's pressure only: a class's mass cannot move it there.
+  const std::string paper = write(dir, "paper.toml",
+                                  "[[vehicle]]\nname = \"car\"\nshare = 0.5\n[[vehicle]]\nname = "
+                                  "\"slow\"\nspeed_m_s = 6.0\nshare = 0.5\n");
+  const auto t = run_washboard("sweep --config " + paper + " --out " + (dir / "out").string() +
+                               " --set 'sweep.mass_kg={class=\"slow\",values=[1200.0]}'");
+  CHECK(t.status == 2);
+  CHECK(count_lines(t.err) == 1);
+  CHECK(t.err.find("changes its pressure, but softness.source = \"table1\"") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out"));
+  // One vehicle has no class to name, and no share to sweep.
+  const auto r = run_washboard("sweep --out " + (dir / "out").string() +
+                               " --set 'sweep.share={values=[0.1]}'");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("the configuration has one vehicle") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out"));
 }

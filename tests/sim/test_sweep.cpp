@@ -25,16 +25,13 @@ SweepInputs small_sweep() {
 TEST_CASE("sweep: cells are in row-major order, the last axis fastest", "[sweep]") {
   const SweepInputs in = small_sweep();
   REQUIRE(sweep_size(in) == 6);
-  Vehicle v;
-  Road r;
-  Case c;
-  std::vector<double> values;
-  cell_inputs(in, 1, v, r, c, values);
-  CHECK(values == std::vector<double>{0.5, 1e5});
-  CHECK(c.wavelength_m == 0.5);
-  CHECK(c.damping_kg_s == 1e5);
-  cell_inputs(in, 4, v, r, c, values);
-  CHECK(values == std::vector<double>{1.5, 2e4});
+  CellInputs cell;
+  cell_inputs(in, 1, cell);
+  CHECK(cell.values == std::vector<double>{0.5, 1e5});
+  CHECK(cell.c.wavelength_m == 0.5);
+  CHECK(cell.c.damping_kg_s == 1e5);
+  cell_inputs(in, 4, cell);
+  CHECK(cell.values == std::vector<double>{1.5, 2e4});
 }
 
 TEST_CASE("sweep: a small sweep's cells equal single runs of the same cases", "[sweep]") {
@@ -46,11 +43,11 @@ TEST_CASE("sweep: a small sweep's cells equal single runs of the same cases", "[
   CHECK_FALSE(result.interrupted);
   CHECK(result.computed == 6);
   for (std::size_t i = 0; i < 6; ++i) {
-    Vehicle v;
-    Road r;
-    Case c;
-    std::vector<double> values;
-    cell_inputs(in, i, v, r, c, values);
+    CellInputs cell;
+    cell_inputs(in, i, cell);
+    const Vehicle& v = cell.vehicle;
+    const Road& r = cell.road;
+    const Case& c = cell.c;
     const CaseResult single = run_case(v, r, in.law, in.solver, c);
     CHECK(result.cells[i].phase == single.phase);
     CHECK(result.cells[i].growth_ratio == single.growth_ratio);  // bit for bit
@@ -191,11 +188,11 @@ TEST_CASE("sweep: batched maccormack cells equal single runs bit for bit", "[swe
     bool halved = false;
     for (std::size_t i = 0; i < 2 * dampings; ++i) {
       INFO("dampings " << dampings << " cell " << i);
-      Vehicle v;
-      Road r;
-      Case c;
-      std::vector<double> values;
-      cell_inputs(in, i, v, r, c, values);
+      CellInputs inputs;
+      cell_inputs(in, i, inputs);
+      const Vehicle& v = inputs.vehicle;
+      const Road& r = inputs.road;
+      const Case& c = inputs.c;
       const CaseResult single = run_case(v, r, in.law, in.solver, c);
       const SweepCell& cell = result.cells[i];
       CHECK(cell.phase == single.phase);
@@ -228,11 +225,11 @@ TEST_CASE("sweep: a blow-up in a maccormack batch names its cell, as run_case do
   REQUIRE_FALSE(message.empty());
   bool matched = false;
   for (std::size_t i = 0; i < 3; ++i) {
-    Vehicle v;
-    Road r;
-    Case c;
-    std::vector<double> values;
-    cell_inputs(in, i, v, r, c, values);
+    CellInputs cell;
+    cell_inputs(in, i, cell);
+    const Vehicle& v = cell.vehicle;
+    const Road& r = cell.road;
+    const Case& c = cell.c;
     std::string single;
     try {
       run_case(v, r, in.law, in.solver, c);
@@ -241,10 +238,141 @@ TEST_CASE("sweep: a blow-up in a maccormack batch names its cell, as run_case do
     }
     std::ostringstream suffix;
     suffix.precision(6);
-    suffix << " (sweep cell wavelength_m = " << values[0] << ", damping_kg_s = " << values[1]
-           << ")";
+    suffix << " (sweep cell wavelength_m = " << cell.values[0]
+           << ", damping_kg_s = " << cell.values[1] << ")";
     matched = matched || message == single + suffix.str();
   }
   CHECK(matched);
   INFO(message);
+}
+
+namespace {
+
+// A car and a van of their own damping, on the small sweep's settings, quasi-static.
+SweepInputs traffic_sweep() {
+  SweepInputs in;
+  in.solver.method = Method::kQuasiStatic;
+  in.solver.duration_s = 600;
+  in.solver.outputs = 10;
+  in.base.wavelength_m = 1.0;
+  in.base.damping_kg_s = 2e4;
+  VehicleClass car{"car", Vehicle{}, 0, 0.8, SoftnessLaw{}};
+  VehicleClass van{"van", Vehicle{1600.0, 8.0, 0.22, 80.0}, 3e4, 0.2, SoftnessLaw{}};
+  van.law.alpha_per_mm *= 1.5;  // a law of its own, so that leaving the class out shows
+  in.traffic = {{car, false}, {van, true}};
+  return in;
+}
+
+}  // namespace
+
+TEST_CASE("sweep: a share axis rescales the other classes and leaves out an empty one",
+          "[sweep][traffic]") {
+  SweepInputs in = traffic_sweep();
+  in.axes = {{"share", {0.0, 0.5, 1.0}, "van"}};
+  SweepOptions options;
+  options.jobs = 2;
+  const SweepResult result = run_sweep(in, options);
+  REQUIRE(result.computed == 3);
+
+  CellInputs cell;
+  cell_inputs(in, 1, cell);
+  REQUIRE(cell.traffic.size() == 2);
+  CHECK(cell.traffic[0].share == 0.5);  // 0.8 (1 - 0.5) / (1 - 0.2)
+  CHECK(cell.traffic[1].share == 0.5);
+  CHECK(cell.traffic[0].damping_kg_s == 2e4);  // the case's
+  CHECK(cell.traffic[1].damping_kg_s == 3e4);  // its own
+  const CaseResult mixed = run_traffic(cell.traffic, cell.road, in.solver, cell.c);
+  CHECK(result.cells[1].growth_ratio == mixed.growth_ratio);
+
+  // Share 0: the car alone, the paper's model bit for bit; share 1: the van alone.
+  cell_inputs(in, 0, cell);
+  REQUIRE(cell.traffic.size() == 1);
+  CHECK(cell.traffic[0].name == "car");
+  CHECK(cell.traffic[0].share == 1.0);
+  const CaseResult car = run_case(Vehicle{}, {}, SoftnessLaw{}, in.solver, cell.c);
+  CHECK(result.cells[0].growth_ratio == car.growth_ratio);
+  CHECK(result.cells[0].steps == car.stats.steps);
+  cell_inputs(in, 2, cell);
+  REQUIRE(cell.traffic.size() == 1);
+  CHECK(cell.traffic[0].name == "van");
+  const CaseResult van = run_traffic(cell.traffic, cell.road, in.solver, cell.c);
+  CHECK(result.cells[2].growth_ratio == van.growth_ratio);
+  CHECK(result.cells[0].growth_ratio != result.cells[2].growth_ratio);
+  CHECK(result.cells[1].growth_ratio != result.cells[0].growth_ratio);
+  CHECK(result.cells[1].growth_ratio != result.cells[2].growth_ratio);
+}
+
+TEST_CASE(
+    "sweep: a class's field goes to that class, a case's damping to the classes "
+    "without their own",
+    "[sweep][traffic]") {
+  SweepInputs in = traffic_sweep();
+  int laws = 0;
+  in.class_law = [&laws](const Vehicle& v) {
+    ++laws;
+    SoftnessLaw law;
+    law.gamma_a += 1e-6 * v.mass_kg;
+    return law;
+  };
+  in.axes = {{"damping_kg_s", {1e4, 5e4}},
+             {"speed_m_s", {6.0, 12.0}, "van"},
+             {"mass_kg", {1200.0, 2000.0}, "van"}};
+  CellInputs cell;
+  cell_inputs(in, 7, cell);  // 5e4, 12, 2000
+  CHECK(cell.c.damping_kg_s == 5e4);
+  REQUIRE(cell.traffic.size() == 2);
+  CHECK(cell.traffic[0].damping_kg_s == 5e4);
+  CHECK(cell.traffic[0].vehicle.speed_m_s == Vehicle{}.speed_m_s);
+  CHECK(cell.traffic[1].damping_kg_s == 3e4);
+  CHECK(cell.traffic[1].vehicle.speed_m_s == 12.0);
+  CHECK(cell.traffic[1].vehicle.mass_kg == 2000.0);
+  CHECK(cell.traffic[1].law.gamma_a == SoftnessLaw{}.gamma_a + 2e-3);
+  CHECK(cell.traffic[0].law.gamma_a == SoftnessLaw{}.gamma_a);  // its mass unchanged
+  CHECK(laws == 1);
+  // The key holds every class: another van speed is another cell.
+  CellInputs other;
+  cell_inputs(in, 5, other);  // 5e4, 6, 2000
+  CHECK(cell_key(cell.traffic, cell.road, in.solver, cell.c, "") !=
+        cell_key(other.traffic, other.road, in.solver, other.c, ""));
+}
+
+TEST_CASE("sweep: traffic axes that name no class, the wrong place or two shares are refused",
+          "[sweep][traffic]") {
+  SweepInputs in = traffic_sweep();
+  const std::vector<std::vector<SweepAxis>> bad = {
+      {{"share", {0.1}}},                                  // a share of no class
+      {{"share", {0.1}, "truck"}},                         // no such class
+      {{"wavelength_m", {1.0}, "van"}},                    // not a class's
+      {{"share", {0.1}, "van"}, {"share", {0.1}, "car"}},  // two share axes
+      {{"share", {1.5}, "van"}},                           // beyond 1
+      {{kLawSampleAxis, {0.0}}},                           // law samples with traffic
+  };
+  for (const auto& axes : bad) {
+    in.axes = axes;
+    INFO(axes.front().label());
+    CHECK_THROWS_AS(run_sweep(in, {}), std::invalid_argument);
+  }
+  in.traffic.resize(1);
+  in.traffic[0].vehicle_class.share = 1.0;
+  in.axes = {{"share", {0.5}, "car"}};
+  CHECK_THROWS_AS(run_sweep(in, {}), std::invalid_argument);  // one class: nothing to rescale
+}
+
+TEST_CASE("sweep: a law-sample axis runs each cell with the law it picks", "[sweep]") {
+  SweepInputs in = small_sweep();
+  SoftnessLaw softer;
+  softer.alpha_per_mm *= 2;
+  in.laws = {SoftnessLaw{}, softer};
+  in.axes = {{kLawSampleAxis, {0, 1}}, {"damping_kg_s", {2e4, 1e5}}};
+  const SweepResult result = run_sweep(in, {});
+  REQUIRE(result.computed == 4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    CellInputs cell;
+    cell_inputs(in, i, cell);
+    const CaseResult single = run_case(cell.vehicle, cell.road, in.laws[i / 2], in.solver, cell.c);
+    CHECK(result.cells[i].growth_ratio == single.growth_ratio);
+  }
+  CHECK(result.cells[0].growth_ratio != result.cells[2].growth_ratio);
+  in.axes = {{kLawSampleAxis, {2}}};
+  CHECK_THROWS_AS(run_sweep(in, {}), std::invalid_argument);
 }
