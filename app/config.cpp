@@ -811,15 +811,7 @@ sim::SweepAxis read_axis(const toml::node& node, const sim::SweepParameter& para
     if (count == 1 && from != to) {
       fail(*t->get("count"), "sweep." + parameter + ": count = 1 needs from == to");
     }
-    for (long long i = 0; i < count; ++i) {
-      const double f = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
-      axis.values.push_back(log_spacing
-                                ? std::exp(std::log(from) + f * (std::log(to) - std::log(from)))
-                                : from + f * (to - from));
-    }
-    // Land the ends exactly, whatever the rounding of exp/log.
-    axis.values.front() = from;
-    axis.values.back() = to;
+    axis.values = sim::spaced_values(from, to, count, log_spacing);
   }
   r.finish();
   for (double v : axis.values) {

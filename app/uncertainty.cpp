@@ -115,16 +115,7 @@ std::vector<sim::SweepAxis> uncertainty_axes(const Config& config) {
     }
     const double from = axis->values.front(), to = axis->values.back();
     const int n = config.uncertainty.points;
-    sim::SweepAxis coarse{name, {}};
-    for (int i = 0; i < n; ++i) {
-      const double f = static_cast<double>(i) / (n - 1);
-      coarse.values.push_back(spacing == "log"
-                                  ? std::exp(std::log(from) + f * (std::log(to) - std::log(from)))
-                                  : from + f * (to - from));
-    }
-    coarse.values.front() = from;
-    coarse.values.back() = to;
-    out.push_back(coarse);
+    out.push_back({name, sim::spaced_values(from, to, n, spacing == "log")});
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include "sim/sweep_parameters.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace washboard::sim {
@@ -22,6 +23,20 @@ const std::vector<SweepParameter>& sweep_parameters() {
       {"share", false, nullptr, [](VehicleClass& k) { return &k.share; }},
   };
   return parameters;
+}
+
+std::vector<double> spaced_values(double from, double to, long long count, bool log) {
+  std::vector<double> values;
+  for (long long i = 0; i < count; ++i) {
+    const double f = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
+    values.push_back(log ? std::exp(std::log(from) + f * (std::log(to) - std::log(from)))
+                         : from + f * (to - from));
+  }
+  if (count > 0) {
+    values.front() = from;
+    values.back() = to;
+  }
+  return values;
 }
 
 const SweepParameter& sweep_parameter(const std::string& name) {

@@ -26,6 +26,10 @@ const std::vector<SweepParameter>& sweep_parameters();
 // The parameter called `name`; std::invalid_argument when there is none.
 const SweepParameter& sweep_parameter(const std::string& name);
 
+// `count` values from `from` to `to`, evenly spaced (log: evenly in log, from, to > 0), the
+// ends exactly from and to whatever the rounding of exp and log; count = 1: {from}.
+std::vector<double> spaced_values(double from, double to, long long count, bool log);
+
 // The axis the uncertainty runs add (not a [sweep] key): its values index
 // SweepInputs::laws, the vehicle law of each cell.
 inline constexpr const char* kLawSampleAxis = "law_sample";
