@@ -3,11 +3,18 @@
 // current H. A steady profile moving under the vehicle has D/Dt = d/dx, so eq. (A2) gives,
 // for H = H_k e^{ikx}, (1 - k^2 + 2i Gamma k) Z_k = (1 + 2i Gamma k) H_k. With FFTW's
 // convention (inverse transform sums X_m e^{+2 pi i m j / N}) mode m has k = 2 pi m / L.
-// Only H_t = -mu(H) max(0, 1 + H - Z[H]) is stepped, by Dormand-Prince 5(4) with error
-// control (SolverOptions::rtol, relative to max |H|: H crosses zero, so a per-cell
-// relative error would be meaningless). When a stiff softness law collapses that step size
-// (WorkBudget), the rest of the run is stepped by backward Euler (integrate_implicit); the
-// paper's cases never get there, so their results are the explicit integrator's.
+// Only H_t = -mu(H) max(0, 1 + H - Z[H]) is stepped, with error control (SolverOptions::rtol,
+// relative to max |H|: H crosses zero, so a per-cell relative error would be meaningless).
+// Two regimes need two integrators. The start-up transient (cells leaving and regaining
+// contact, the kink of max(0, F) crossed again and again) is limited by accuracy, and there
+// Dormand-Prince 5(4), of high order, takes the fewest evaluations. After it the road is
+// slow but stiff: where the tyre presses F has settled to nearly 0 and H follows it at the
+// rate mu, so an explicit step is held to 3.3 / (largest rate) however slowly G changes (the
+// paper's 1 h case, 128 cells: 950 of 1142 DP5 attempts). Once DP5 detects that (DOPRI5's
+// stiffness test), the linearly implicit Rosenbrock-W method ROS34PW2 takes over
+// (integrate_rosenbrock): L-stable, its steps are bounded by its error only and grow to the
+// output spacing. When a stiff softness law collapses even that step size (WorkBudget), the
+// rest of the run is stepped by backward Euler (integrate_implicit).
 #include <fftw3.h>
 
 #include <Eigen/Dense>
@@ -30,9 +37,10 @@ namespace washboard::sim::detail {
 namespace {
 
 // The bound on one run's work (RunControl): attempted steps, and cells x evaluations of
-// dH/dt (six per explicit attempt; an implicit one is costed by its LU factorisation too).
-// Stiffness shows as a step size that shrinks until the run would need far more than its
-// budget: the explicit integrator then hands over to the implicit one, and when that one
+// dH/dt (six per DP5 attempt, four per Rosenbrock attempt; a Rosenbrock or implicit one is
+// costed by its LU factorisation too). Stiffness shows as a step size that shrinks until the
+// run would need far more than its budget: the explicit or Rosenbrock integrator then hands
+// over to the implicit one, and when that one
 // collapses too, or at the latest when the budget is used up, the run stops with the time
 // reached, the step size and the largest softness rate.
 class WorkBudget {
@@ -244,7 +252,7 @@ double max_abs(const std::vector<double>& v) {
   return m;
 }
 
-// A step both integrators accepted: its length, how much longer the next may be (before
+// A step an integrator accepted: its length, how much longer the next may be (before
 // the cap of 5x), whether it was clipped to meet the next event, and what to say if it is
 // too short to advance t.
 struct Accepted {
@@ -253,7 +261,7 @@ struct Accepted {
   const char* underflow;
 };
 
-// The bookkeeping of an accepted step, the same for both integrators: t advances (onto the
+// The bookkeeping of an accepted step, the same for every integrator: t advances (onto the
 // event exactly when clipped to it), `next` becomes H, the event's output is recorded (or a
 // watched change noted), and h becomes the next proposal; a clipped step, shortened only to
 // meet the event, says nothing about the step the error allows, so it keeps a longer h.
@@ -411,48 +419,319 @@ void integrate_implicit(const Model& model, const SolverOptions& options, const 
   }
 }
 
+// dH/dt of the vehicle or of the mixture, and for the Rosenbrock integrator its Jacobian
+// J_ji = diag_j [i = j] + sum_c coupling_cj kernel_c[(j - i) mod n] [i != j]: the softness
+// terms are local, the contact force couples the cells through each class's circulant steady
+// response (kernel_c, its response to a unit height in cell 0).
+class Rates {
+ public:
+  Rates(const Model& m, SteadyResponse& response)
+      : m_(m), response_(response), n_(m.cells), classes_(m.mixture.size()) {
+    // Each buffer from fftw_alloc: FFTW's new-array execute needs the alignment of the
+    // plan's arrays, which an offset into one buffer would not keep for every cell count.
+    for (std::size_t c = 0; c < classes_; ++c) {
+      buffers_.emplace_back(fftw_alloc_real(n_));
+      Z_.push_back(buffers_.back().get());
+    }
+    std::vector<double> unit(n_, 0.0);
+    unit[0] = 1.0;
+    if (classes_ == 0) {
+      const double* z = response(unit.data());
+      kernel_.assign(z, z + n_);
+    } else {
+      response.all(unit.data(), Z_.data());
+      for (double* z : Z_) kernel_.insert(kernel_.end(), z, z + n_);
+    }
+  }
+
+  // Classes (one for one vehicle): the rows of coupling.
+  int terms() const { return std::max<int>(1, static_cast<int>(classes_)); }
+  const double* kernel(int c) const { return kernel_.data() + static_cast<std::size_t>(c) * n_; }
+
+  void operator()(const double* H, double* dH) { evaluate<false>(H, dH, nullptr, nullptr); }
+  // dH/dt and the Jacobian at H: diag (n values) and coupling (terms() x n).
+  void linearised(const double* H, double* dH, double* diag, double* coupling) {
+    evaluate<true>(H, dH, diag, coupling);
+  }
+
+  // Each class's kernel applied to x: terms() buffers of n values, overwritten by the next
+  // call (the contact force's coupling of the cells).
+  const double* const* respond(const double* x) {
+    if (classes_ == 0) {
+      single_[0] = response_(x);
+      return single_;
+    }
+    response_.all(x, Z_.data());
+    return Z_.data();
+  }
+
+ private:
+  template <bool kJacobian>
+  void evaluate(const double* H, double* dH, double* diag, double* coupling) {
+    const double* shift = m_.softness_shift.data();
+    if (classes_ == 0) {
+      const Softness soft = m_.softness;
+      const double z0 = kernel_[0];
+      const double* __restrict Z = response_(H);
+      for (int j = 0; j < n_; ++j) {
+        const double a = H[j] - shift[j];
+        const double F = 1.0 + H[j] - Z[j];
+        const double mu = soft.mu(a);
+        const double pressed = F > 0.0 ? F : 0.0;
+        dH[j] = -mu * pressed;
+        if constexpr (kJacobian) {
+          const double slope = a > soft.a_cross ? soft.slope_a : soft.slope_b;
+          const double touching = F > 0.0 ? mu : 0.0;
+          coupling[j] = touching;
+          diag[j] = -(slope * mu * pressed + touching * (1.0 - z0));
+        }
+      }
+      return;
+    }
+    response_.all(H, Z_.data());
+    std::fill(dH, dH + n_, 0.0);
+    if constexpr (kJacobian) std::fill(diag, diag + n_, 0.0);
+    for (std::size_t c = 0; c < classes_; ++c) {
+      const ClassTerms& k = m_.mixture[c];
+      const double z0 = kernel_[c * n_];
+      const double* __restrict Z = Z_[c];
+      for (int j = 0; j < n_; ++j) {
+        const double a = H[j] - shift[j];
+        const double F = 1.0 + k.r2 * (H[j] - Z[j]);
+        const double mu = k.softness.mu(a);
+        const double pressed = F > 0.0 ? F : 0.0;
+        dH[j] -= mu * pressed;
+        if constexpr (kJacobian) {
+          const double slope = a > k.softness.a_cross ? k.softness.slope_a : k.softness.slope_b;
+          const double touching = F > 0.0 ? mu * k.r2 : 0.0;
+          coupling[c * n_ + j] = touching;
+          diag[j] -= slope * mu * pressed + touching * (1.0 - z0);
+        }
+      }
+    }
+  }
+
+  struct FftwFree {
+    void operator()(double* p) const { fftw_free(p); }
+  };
+  const Model& m_;
+  SteadyResponse& response_;
+  int n_;
+  std::size_t classes_;
+  std::vector<std::unique_ptr<double, FftwFree>> buffers_;
+  std::vector<double*> Z_;
+  const double* single_[1] = {nullptr};
+  std::vector<double> kernel_;
+};
+
+// In-place LU factorisation with partial pivoting of the row-major m x m matrix a (row swaps
+// in piv, applied to whole rows as LAPACK's getrf does), and the solve with it.
+void lu_factor(double* a, int m, int* piv) {
+  for (int k = 0; k < m; ++k) {
+    int p = k;
+    double largest = std::fabs(a[k * m + k]);
+    for (int i = k + 1; i < m; ++i) {
+      if (std::fabs(a[i * m + k]) > largest) {
+        largest = std::fabs(a[i * m + k]);
+        p = i;
+      }
+    }
+    piv[k] = p;
+    if (p != k) std::swap_ranges(a + k * m, a + k * m + m, a + p * m);
+    // A zero pivot gives infinities, then a NaN error estimate: the step is rejected.
+    const double inverse = 1.0 / a[k * m + k];
+    for (int i = k + 1; i < m; ++i) {
+      const double l = a[i * m + k] *= inverse;
+      for (int q = k + 1; q < m; ++q) a[i * m + q] -= l * a[k * m + q];
+    }
+  }
+}
+
+void lu_solve(const double* a, int m, const int* piv, double* b) {
+  for (int k = 0; k < m; ++k) std::swap(b[k], b[piv[k]]);
+  for (int i = 1; i < m; ++i) {
+    double sum = b[i];
+    for (int q = 0; q < i; ++q) sum -= a[i * m + q] * b[q];
+    b[i] = sum;
+  }
+  for (int i = m - 1; i >= 0; --i) {
+    double sum = b[i];
+    for (int q = i + 1; q < m; ++q) sum -= a[i * m + q] * b[q];
+    b[i] = sum / a[i * m + i];
+  }
+}
+
+// The diagonal of ROS34PW2's stage matrix (below), gamma: W is 1 / (h gamma) - J.
+constexpr double kRosenbrockGamma = 4.3586652150845900e-01;
+// Rows of the Rosenbrock matrix kept whole (the stiff cells, below): their dense LU costs
+// m^3 / 3, a few microseconds at the paper's grid, where about 30 cells are stiff.
+constexpr int kMaxDenseRows = 96;
+// A cell is stiff when h gamma times its contact coupling exceeds this: below, the coupling
+// is left to the W-method's approximate Jacobian (its order holds for any matrix; only the
+// error constant grows with h |J - W|).
+constexpr double kStiffCoupling = 0.05;
+
+// The cells whose contact coupling is stiff at the step h: h gamma sum_c coupling_cj above
+// kStiffCoupling (gamma the Rosenbrock method's diagonal); strength[j] that sum.
+int stiff_cells(const double* coupling, int n, int terms, double h, int* stiff = nullptr,
+                double* strength = nullptr) {
+  int m = 0;
+  for (int j = 0; j < n; ++j) {
+    double s = 0;
+    for (int c = 0; c < terms; ++c) s += coupling[c * n + j];
+    if (strength != nullptr) strength[j] = s;
+    if (kRosenbrockGamma * h * s > kStiffCoupling) {
+      if (stiff != nullptr) stiff[m] = j;
+      ++m;
+    }
+  }
+  return m;
+}
+
+// The rest of a run whose explicit steps have become bound by stability, from time t with
+// the heights H, next event e and proposed step h, by the Rosenbrock-W method ROS34PW2 (Rang
+// & Angermann 2005; in the transformed variables U_i = sum_j gamma_ij k_j of Hairer & Wanner
+// IV.7): (1 / (h gamma) - W) U_i = f(H + sum_j a_ij U_j) + sum_j c_ij U_j / h, H_new = H +
+// sum_i m_i U_i. Stiffly accurate and L-stable, of order 3 for ANY W, with an embedded
+// solution of order 2. After its start-up transient the run settles to where, in the cells
+// the tyre presses, F is nearly 0 and H follows it at the rate mu: an explicit step is held
+// to 3.3 / (largest rate) however slowly the road changes, while this one is bounded by its
+// error only. W is the Jacobian at the step's start (Rates), whole in the rows of the stiff
+// cells (h gamma coupling above kStiffCoupling; at most kMaxDenseRows, the most strongly
+// coupled) and diagonal in the others, where the coupling is weak: the stiff rows' dense LU
+// and the weak rows' division are an exact solve of W. Cheaper matrices cost more steps: in
+// the cells near F = 0 the coupling is as large as the diagonal, and on the paper's 1 h case
+// ROS34PW2 run throughout took 1896 steps with the diagonal alone and 1664 with a circulant W
+// (the coefficients frozen at their means; mu varies 1000x along the road) against 473 with
+// the whole Jacobian. An attempt costs four evaluations of dH/dt plus the LU.
+void integrate_rosenbrock(const Model& model, const SolverOptions& options,
+                          const RunControl& control, Recorder& recorder, SteadyResponse& response,
+                          Rates& rates, WorkBudget& budget, std::vector<double>& H, double t,
+                          double h, std::size_t e, long long& steps) {
+  constexpr double gamma = kRosenbrockGamma;
+  constexpr double a21 = 2.0;
+  constexpr double a31 = 1.4192173174557647, a32 = -0.2592322116729697;
+  constexpr double a41 = 4.18476048231916, a42 = -0.28519201735549593, a43 = 2.294280360279042;
+  constexpr double c21 = -4.588560720558084;
+  constexpr double c31 = -4.18476048231916, c32 = 0.28519201735549593;
+  constexpr double c41 = -6.368179200128358, c42 = -6.795620944466837, c43 = 2.870098604331056;
+  // H_new - (the embedded solution) = sum_i e_i U_i; m_i = a_4i and m_4 = 1 (stiffly accurate).
+  constexpr double e1 = 0.27774994764796723, e2 = -1.4032398951759988, e3 = 1.7726301276675507,
+                   e4 = 0.5;
+
+  const int n = model.cells;
+  const int terms = rates.terms();
+  const std::size_t classes = model.mixture.size();
+  std::vector<double> Hn(n), Y(n), f0(n), diag(n), coupling(static_cast<std::size_t>(terms) * n),
+      weak(n), r(n), U1(n), U2(n), U3(n), U4(n), strength(n);
+  std::vector<int> stiff(n), pivots(kMaxDenseRows);
+  std::vector<double> block(static_cast<std::size_t>(kMaxDenseRows) * kMaxDenseRows),
+      rhs_block(kMaxDenseRows);
+  int m = 0;
+  const std::vector<double>& events = recorder.event_times();
+  const double rtol = options.rtol;
+
+  // x = W^-1 r: the weak rows by division, then the stiff block with the weak cells' part
+  // of its coupling moved to the right-hand side.
+  auto solve = [&](const double* rp, double* x) {
+    for (int j = 0; j < n; ++j) x[j] = rp[j] * weak[j];
+    if (m == 0) return;
+    for (int p = 0; p < m; ++p) x[stiff[p]] = 0.0;
+    const double* const* coupled = rates.respond(x);
+    for (int p = 0; p < m; ++p) {
+      const int j = stiff[p];
+      double sum = rp[j];
+      for (int c = 0; c < terms; ++c) sum += coupling[c * n + j] * coupled[c][j];
+      rhs_block[p] = sum;
+    }
+    lu_solve(block.data(), m, pivots.data(), rhs_block.data());
+    for (int p = 0; p < m; ++p) x[stiff[p]] = rhs_block[p];
+  };
+
+  rates.linearised(H.data(), f0.data(), diag.data(), coupling.data());
+  budget.restart(4.0 * n * terms, t);
+  while (e < events.size()) {
+    check_stop(control, "quasi-static", t, model);
+    if (budget.attempt(t, h, H.data())) {
+      if (n <= kMaxImplicitCells && classes == 0) {
+        integrate_implicit(model, options, control, recorder, response, budget, H, t, h, e, steps);
+        return;
+      }
+      if (budget.settled()) budget.collapsed(t, h, H.data());
+    }
+    const bool clipped = t + h >= events[e] * (1 - 1e-14);
+    const double step = clipped ? events[e] - t : h;
+    const double inv = 1.0 / (gamma * step), per = 1.0 / step;
+    // W for this step; a positive diagonal (a softness law falling with height) is left out
+    // of the weak rows, so that their 1 / (h gamma) - W never vanishes.
+    for (int j = 0; j < n; ++j) weak[j] = 1.0 / (inv - std::min(diag[j], 0.0));
+    m = stiff_cells(coupling.data(), n, terms, step, stiff.data(), strength.data());
+    if (m > kMaxDenseRows) {
+      std::nth_element(stiff.begin(), stiff.begin() + kMaxDenseRows, stiff.begin() + m,
+                       [&](int i, int j) { return strength[i] > strength[j]; });
+      m = kMaxDenseRows;
+      std::sort(stiff.begin(), stiff.begin() + m);
+    }
+    for (int p = 0; p < m; ++p) {
+      const int j = stiff[p];
+      for (int q = 0; q < m; ++q) {
+        const int i = stiff[q];
+        double w = 0;
+        if (i != j) {
+          const int lag = j >= i ? j - i : j - i + n;
+          for (int c = 0; c < terms; ++c) w -= coupling[c * n + j] * rates.kernel(c)[lag];
+        } else {
+          w = inv - diag[j];
+        }
+        block[p * m + q] = w;
+      }
+    }
+    lu_factor(block.data(), m, pivots.data());
+    budget.charge(std::pow(static_cast<double>(m), 3) / 100.0);
+    solve(f0.data(), U1.data());
+    for (int j = 0; j < n; ++j) Y[j] = H[j] + a21 * U1[j];
+    rates(Y.data(), r.data());
+    for (int j = 0; j < n; ++j) r[j] += per * c21 * U1[j];
+    solve(r.data(), U2.data());
+    for (int j = 0; j < n; ++j) Y[j] = H[j] + a31 * U1[j] + a32 * U2[j];
+    rates(Y.data(), r.data());
+    for (int j = 0; j < n; ++j) r[j] += per * (c31 * U1[j] + c32 * U2[j]);
+    solve(r.data(), U3.data());
+    for (int j = 0; j < n; ++j) Y[j] = H[j] + a41 * U1[j] + a42 * U2[j] + a43 * U3[j];
+    rates(Y.data(), r.data());
+    for (int j = 0; j < n; ++j) r[j] += per * (c41 * U1[j] + c42 * U2[j] + c43 * U3[j]);
+    solve(r.data(), U4.data());
+    double err = 0;
+    for (int j = 0; j < n; ++j) {
+      Hn[j] = Y[j] + U4[j];
+      const double a = std::fabs(e1 * U1[j] + e2 * U2[j] + e3 * U3[j] + e4 * U4[j]);
+      err = a > err || a != a ? a : err;  // a NaN must reject the step, not vanish in max
+    }
+    err /= rtol * std::max({max_abs(H), max_abs(Hn), 1e-300});
+    if (err <= 1.0) {
+      const double grow = err > 0 ? 0.9 / std::cbrt(err) : 5.0;
+      accept_step(model, recorder, response,
+                  {step, grow, clipped, "step size underflow (Rosenbrock)"}, H, Hn, t, h, e, steps);
+      if (e < events.size()) rates.linearised(H.data(), f0.data(), diag.data(), coupling.data());
+    } else {
+      h = step * (std::isfinite(err) ? std::max(0.2, 0.9 / std::cbrt(err)) : 0.2);
+      if (h < 1e-12 * std::max(1.0, t)) {
+        throw_unstable(
+            "quasi-static", t, steps, model,
+            std::isfinite(err) ? "step size underflow (Rosenbrock)" : "non-finite heights");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void run_quasi_static(const Model& model, const SolverOptions& options, const RunControl& control,
                       Recorder& recorder, RunStats& stats, bool implicit_from_start) {
   const int n = model.cells;
   SteadyResponse response(model);
-  const Softness soft = model.softness;
-  const double* shift = model.softness_shift.data();
-
-  // A mixture's Z of every class, each buffer from fftw_alloc: FFTW's new-array execute
-  // needs the alignment of the plan's arrays, which an offset into one buffer would not keep
-  // for every cell count.
+  Rates rates(model, response);
   const std::size_t classes = model.mixture.size();
-  struct FftwFree {
-    void operator()(double* p) const { fftw_free(p); }
-  };
-  std::vector<std::unique_ptr<double, FftwFree>> mixture_Z;
-  std::vector<double*> mixture_out;
-  for (std::size_t c = 0; c < classes; ++c) {
-    mixture_Z.emplace_back(fftw_alloc_real(n));
-    mixture_out.push_back(mixture_Z.back().get());
-  }
-  auto rhs = [&](const double* H, double* dH) {
-    if (classes == 0) {
-      const double* __restrict Z = response(H);
-      for (int j = 0; j < n; ++j) {
-        const double F = 1.0 + H[j] - Z[j];
-        dH[j] = -soft.mu(H[j] - shift[j]) * (F > 0.0 ? F : 0.0);
-      }
-      return;
-    }
-    response.all(H, mixture_out.data());
-    std::fill(dH, dH + n, 0.0);
-    for (std::size_t c = 0; c < classes; ++c) {
-      const ClassTerms& k = model.mixture[c];
-      const double* __restrict Z = mixture_out[c];
-      for (int j = 0; j < n; ++j) {
-        const double F = 1.0 + k.r2 * (H[j] - Z[j]);
-        dH[j] -= k.softness.mu(H[j] - shift[j]) * (F > 0.0 ? F : 0.0);
-      }
-    }
-  };
 
   // Dormand-Prince 5(4) tableau; the last stage is the next step's first (FSAL).
   constexpr double a21 = 1.0 / 5;
@@ -469,7 +748,7 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
 
   std::vector<double> H(model.H0), Hn(n), tmp(n), k1(n), k2(n), k3(n), k4(n), k5(n), k6(n), k7(n);
   recorder.record_initial(H.data(), response(H.data()));
-  rhs(H.data(), k1.data());
+  rates(H.data(), k1.data());
   if (!std::isfinite(max_abs_or_inf(k1.data(), n))) {
     throw_unstable("quasi-static", 0, 0, model,
                    "dH/dt is not finite at the start (the softness law's c overflows at the "
@@ -487,6 +766,20 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
   const std::vector<double>& events = recorder.event_times();
   WorkBudget budget(model, control, T);
   std::size_t e = 0;
+  // Stiffness as DOPRI5 detects it (Hairer & Wanner, II.10): h |k7 - k6| / |y7 - y6| estimates
+  // h times the largest rate; past DP5's stability boundary (3.3 on the real axis) for 15
+  // accepted steps, not interrupted by 6 below it, the step is bound by stability. The
+  // Rosenbrock integrator takes over at the next event: the same run on a road of n
+  // wavelengths, whose FFTs round differently, hands over at the same time (the transient's
+  // step sequence, crossing the kink of max(0, F), amplifies rounding differences).
+  // It does so only where the cells it must couple exactly, at the longest step the events
+  // allow, fit its dense block; on a longer road (more contact patches) DP5 goes on.
+  int stiff_steps = 0, nonstiff_steps = 0;
+  double longest_gap = events[0];
+  for (std::size_t k = 1; k < events.size(); ++k) {
+    longest_gap = std::max(longest_gap, events[k] - events[k - 1]);
+  }
+  std::vector<double> diag(n), coupling(static_cast<std::size_t>(rates.terms()) * n);
   if (implicit_from_start) {
     assert(classes == 0);
     integrate_implicit(model, options, control, recorder, response, budget, H, t, h, e, steps);
@@ -504,23 +797,23 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
     const bool clipped = t + h >= events[e] * (1 - 1e-14);
     const double step = clipped ? events[e] - t : h;
     for (int j = 0; j < n; ++j) tmp[j] = H[j] + step * a21 * k1[j];
-    rhs(tmp.data(), k2.data());
+    rates(tmp.data(), k2.data());
     for (int j = 0; j < n; ++j) tmp[j] = H[j] + step * (a31 * k1[j] + a32 * k2[j]);
-    rhs(tmp.data(), k3.data());
+    rates(tmp.data(), k3.data());
     for (int j = 0; j < n; ++j) tmp[j] = H[j] + step * (a41 * k1[j] + a42 * k2[j] + a43 * k3[j]);
-    rhs(tmp.data(), k4.data());
+    rates(tmp.data(), k4.data());
     for (int j = 0; j < n; ++j) {
       tmp[j] = H[j] + step * (a51 * k1[j] + a52 * k2[j] + a53 * k3[j] + a54 * k4[j]);
     }
-    rhs(tmp.data(), k5.data());
+    rates(tmp.data(), k5.data());
     for (int j = 0; j < n; ++j) {
       tmp[j] = H[j] + step * (a61 * k1[j] + a62 * k2[j] + a63 * k3[j] + a64 * k4[j] + a65 * k5[j]);
     }
-    rhs(tmp.data(), k6.data());
+    rates(tmp.data(), k6.data());
     for (int j = 0; j < n; ++j) {
       Hn[j] = H[j] + step * (b1 * k1[j] + b3 * k3[j] + b4 * k4[j] + b5 * k5[j] + b6 * k6[j]);
     }
-    rhs(Hn.data(), k7.data());
+    rates(Hn.data(), k7.data());
     double err = 0;
     for (int j = 0; j < n; ++j) {
       const double d =
@@ -531,9 +824,31 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
     err /= rtol * std::max({max_abs(H), max_abs(Hn), 1e-300});
     if (err <= 1.0) {
       const double grow = err > 0 ? 0.9 * std::pow(err, -0.2) : 5.0;
+      double rate = 0, distance = 0;
+      for (int j = 0; j < n; ++j) {
+        rate = std::max(rate, std::fabs(k7[j] - k6[j]));
+        distance = std::max(distance, std::fabs(Hn[j] - tmp[j]));
+      }
       accept_step(model, recorder, response, {step, grow, clipped, "step size underflow"}, H, Hn, t,
                   h, e, steps);
       k1.swap(k7);  // first same as last
+      if (!clipped) {
+        if (step * rate > 3.25 * distance) {
+          ++stiff_steps;
+          nonstiff_steps = 0;
+        } else if (++nonstiff_steps >= 6) {
+          stiff_steps = 0;
+        }
+      }
+      if (stiff_steps >= 15 && e < events.size()) {
+        stiff_steps = 0;
+        rates.linearised(H.data(), k6.data(), diag.data(), coupling.data());
+        if (stiff_cells(coupling.data(), n, rates.terms(), longest_gap) <= kMaxDenseRows) {
+          integrate_rosenbrock(model, options, control, recorder, response, rates, budget, H, t, h,
+                               e, steps);
+          break;
+        }
+      }
     } else {
       const double shrink = std::isfinite(err) ? std::max(0.2, 0.9 * std::pow(err, -0.2)) : 0.2;
       h = step * shrink;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "sim/solver.h"
 
@@ -40,10 +41,19 @@ TEST_CASE("a sine on a road of n wavelengths gives the one-wavelength run's G(t)
     for (std::size_t k = 0; k < a.amplitude_m.size(); ++k) {
       worst = std::max(worst, std::fabs(b.amplitude_m[k] / a.amplitude_m[k] - 1));
     }
-    CHECK(worst < 1e-9);  // rounding only: the same cells, the same steps
+    CHECK(worst < 1e-9);  // rounding only: the same cells
     if (method == ws::Method::kMacCormack) CHECK(b.amplitude_m == a.amplitude_m);
     CHECK(b.phase == a.phase);
-    CHECK(b.stats.cell_updates == 3 * a.stats.cell_updates);
+    if (method == ws::Method::kMacCormack) {
+      CHECK(b.stats.cell_updates == 3 * a.stats.cell_updates);  // the same steps
+    } else {
+      // Three times the cells a step. The adaptive steps follow the rounding through the
+      // start-up transient, whose rejections at the kink of max(0, F) amplify it: measured
+      // 163 and 166 steps (DP5 alone, before the Rosenbrock handover: 930 on one wavelength
+      // and on 3, but 931 on 2 and 926 on 5).
+      CHECK(b.stats.cell_updates == 3 * b.stats.steps * (a.stats.cell_updates / a.stats.steps));
+      CHECK(std::abs(b.stats.steps - a.stats.steps) <= a.stats.steps / 20);
+    }
     // The snapshot spans the whole road, three periods of the one-wavelength profile.
     REQUIRE(b.snapshots.size() == 1);
     const std::vector<double>& H = b.snapshots[0].H_m;
