@@ -13,10 +13,12 @@ target_link_libraries(washboard_sim PUBLIC washboard_core nlohmann_json::nlohman
 # the default -ftrapping-math GCC will not if-convert them and the loops stay scalar. No
 # code here reads floating-point exception flags, so results are unchanged.
 target_compile_options(washboard_sim PRIVATE -fno-trapping-math)
-# The MacCormack kernel is built a second time for AVX2 and chosen at run time. AVX2 only,
-# no FMA: the same IEEE operations as the baseline build, so the same bits.
+# The MacCormack kernel and the quasi-static contact loop are built a second time for AVX2 and
+# chosen at run time. AVX2 only, no FMA: the same IEEE operations as the baseline build, so the
+# same bits.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i[3-6]86")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/detail/maccormack_kernel_avx2.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/detail/contact_kernel_avx2.cpp
                               PROPERTIES COMPILE_OPTIONS "-mavx2")
 endif()
 

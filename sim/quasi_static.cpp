@@ -31,6 +31,7 @@
 #include <string>
 
 #include "core/fftw_planner.h"
+#include "sim/detail/contact_kernel.h"
 #include "sim/detail/model.h"
 
 namespace washboard::sim::detail {
@@ -448,10 +449,59 @@ class Rates {
   int terms() const { return std::max<int>(1, static_cast<int>(classes_)); }
   const double* kernel(int c) const { return kernel_.data() + static_cast<std::size_t>(c) * n_; }
 
-  void operator()(const double* H, double* dH) { evaluate<false>(H, dH, nullptr, nullptr); }
+  void operator()(const double* H, double* dH) {
+    const double* shift = m_.softness_shift.data();
+    if (classes_ == 0) {
+      kernels_.vehicle(n_, H, response_(H), shift, m_.softness, dH);
+      return;
+    }
+    response_.all(H, Z_.data());
+    std::fill(dH, dH + n_, 0.0);
+    for (std::size_t c = 0; c < classes_; ++c) {
+      const ClassTerms& k = m_.mixture[c];
+      kernels_.add_class(n_, H, Z_[c], shift, k.softness, k.r2, dH);
+    }
+  }
+
   // dH/dt and the Jacobian at H: diag (n values) and coupling (terms() x n).
   void linearised(const double* H, double* dH, double* diag, double* coupling) {
-    evaluate<true>(H, dH, diag, coupling);
+    const double* shift = m_.softness_shift.data();
+    if (classes_ == 0) {
+      const Softness soft = m_.softness;
+      const double z0 = kernel_[0];
+      const double* __restrict Z = response_(H);
+      for (int j = 0; j < n_; ++j) {
+        const double a = H[j] - shift[j];
+        const double F = 1.0 + H[j] - Z[j];
+        const double mu = soft.mu(a);
+        const double pressed = F > 0.0 ? F : 0.0;
+        const double slope = a > soft.a_cross ? soft.slope_a : soft.slope_b;
+        const double touching = F > 0.0 ? mu : 0.0;
+        dH[j] = -mu * pressed;
+        coupling[j] = touching;
+        diag[j] = -(slope * mu * pressed + touching * (1.0 - z0));
+      }
+      return;
+    }
+    response_.all(H, Z_.data());
+    std::fill(dH, dH + n_, 0.0);
+    std::fill(diag, diag + n_, 0.0);
+    for (std::size_t c = 0; c < classes_; ++c) {
+      const ClassTerms& k = m_.mixture[c];
+      const double z0 = kernel_[c * n_];
+      const double* __restrict Z = Z_[c];
+      for (int j = 0; j < n_; ++j) {
+        const double a = H[j] - shift[j];
+        const double F = 1.0 + k.r2 * (H[j] - Z[j]);
+        const double mu = k.softness.mu(a);
+        const double pressed = F > 0.0 ? F : 0.0;
+        const double slope = a > k.softness.a_cross ? k.softness.slope_a : k.softness.slope_b;
+        const double touching = F > 0.0 ? mu * k.r2 : 0.0;
+        dH[j] -= mu * pressed;
+        coupling[c * n_ + j] = touching;
+        diag[j] -= slope * mu * pressed + touching * (1.0 - z0);
+      }
+    }
   }
 
   // Each class's kernel applied to x: terms() buffers of n values, overwritten by the next
@@ -466,56 +516,12 @@ class Rates {
   }
 
  private:
-  template <bool kJacobian>
-  void evaluate(const double* H, double* dH, double* diag, double* coupling) {
-    const double* shift = m_.softness_shift.data();
-    if (classes_ == 0) {
-      const Softness soft = m_.softness;
-      const double z0 = kernel_[0];
-      const double* __restrict Z = response_(H);
-      for (int j = 0; j < n_; ++j) {
-        const double a = H[j] - shift[j];
-        const double F = 1.0 + H[j] - Z[j];
-        const double mu = soft.mu(a);
-        const double pressed = F > 0.0 ? F : 0.0;
-        dH[j] = -mu * pressed;
-        if constexpr (kJacobian) {
-          const double slope = a > soft.a_cross ? soft.slope_a : soft.slope_b;
-          const double touching = F > 0.0 ? mu : 0.0;
-          coupling[j] = touching;
-          diag[j] = -(slope * mu * pressed + touching * (1.0 - z0));
-        }
-      }
-      return;
-    }
-    response_.all(H, Z_.data());
-    std::fill(dH, dH + n_, 0.0);
-    if constexpr (kJacobian) std::fill(diag, diag + n_, 0.0);
-    for (std::size_t c = 0; c < classes_; ++c) {
-      const ClassTerms& k = m_.mixture[c];
-      const double z0 = kernel_[c * n_];
-      const double* __restrict Z = Z_[c];
-      for (int j = 0; j < n_; ++j) {
-        const double a = H[j] - shift[j];
-        const double F = 1.0 + k.r2 * (H[j] - Z[j]);
-        const double mu = k.softness.mu(a);
-        const double pressed = F > 0.0 ? F : 0.0;
-        dH[j] -= mu * pressed;
-        if constexpr (kJacobian) {
-          const double slope = a > k.softness.a_cross ? k.softness.slope_a : k.softness.slope_b;
-          const double touching = F > 0.0 ? mu * k.r2 : 0.0;
-          coupling[c * n_ + j] = touching;
-          diag[j] -= slope * mu * pressed + touching * (1.0 - z0);
-        }
-      }
-    }
-  }
-
   struct FftwFree {
     void operator()(double* p) const { fftw_free(p); }
   };
   const Model& m_;
   SteadyResponse& response_;
+  const ContactKernels kernels_ = contact_kernels();  // the CPU's build of the hot loop
   int n_;
   std::size_t classes_;
   std::vector<std::unique_ptr<double, FftwFree>> buffers_;

@@ -1,0 +1,25 @@
+#include "sim/detail/contact_kernel.h"
+
+#include "sim/detail/contact_kernel.inc"
+
+namespace washboard::sim::detail {
+
+void contact_rates_baseline(int n, const double* __restrict H, const double* __restrict Z,
+                            const double* __restrict shift, Softness s, double* __restrict dH) {
+  vehicle_rates(n, H, Z, shift, s, dH);
+}
+
+void contact_class_rates_baseline(int n, const double* __restrict H, const double* __restrict Z,
+                                  const double* __restrict shift, Softness s, double r2,
+                                  double* __restrict dH) {
+  class_rates(n, H, Z, shift, s, r2, dH);
+}
+
+ContactKernels contact_kernels() {
+#if defined(__x86_64__) || defined(__i386__)
+  if (__builtin_cpu_supports("avx2")) return {&contact_rates_avx2, &contact_class_rates_avx2};
+#endif
+  return {&contact_rates_baseline, &contact_class_rates_baseline};
+}
+
+}  // namespace washboard::sim::detail
