@@ -1,6 +1,6 @@
 // Road-model throughput (the README's speed targets): maccormack >= 1e8 cell updates/s on one core
 // at 64 cells; quasi-static, lambda = 1 m, 1 h of road time, 128 cells, under 10 ms. Memory per
-// case is the state (7 (N + 2) doubles for maccormack, 12 N for quasi-static) plus K + 1 samples
+// case is the state (7 (N + 2) doubles for maccormack, 18 N for quasi-static) plus K + 1 samples
 // and the requested snapshots: nothing grows with the number of steps. A rough 20 m road:
 // quasi-static 1 h under 1 s, MacCormack at the one-wavelength run's cell-update rate.
 #include <benchmark/benchmark.h>

@@ -9,8 +9,9 @@ namespace washboard::sim {
 namespace {
 
 // Working arrays of `cells` doubles each solver keeps (maccormack: 7; heun-central about as
-// many; quasi-static: 11 Runge-Kutta stages and buffers plus the FFT's): an upper bound.
-constexpr double kWorkingArrays = 16;
+// many; quasi-static: H, 9 Runge-Kutta stages and buffers, which its Rosenbrock integrator
+// takes over, the Jacobian's 2, the steady response's kernel and the FFT's 5): an upper bound.
+constexpr double kWorkingArrays = 20;
 // A value kept in the result, in the JSON document built from it and in the written text.
 constexpr double kBytesPerOutputValue = 8 + 16 + 24;
 

@@ -577,22 +577,43 @@ constexpr int kMaxDenseRows = 96;
 // error constant grows with h |J - W|).
 constexpr double kStiffCoupling = 0.05;
 
-// The cells whose contact coupling is stiff at the step h: h gamma sum_c coupling_cj above
-// kStiffCoupling (gamma the Rosenbrock method's diagonal); strength[j] that sum.
-int stiff_cells(const double* coupling, int n, int terms, double h, int* stiff = nullptr,
-                double* strength = nullptr) {
+// The sum over classes of cell j's contact coupling (coupling: terms rows of n).
+double coupling_strength(const double* coupling, int n, int terms, int j) {
+  double s = 0;
+  for (int c = 0; c < terms; ++c) s += coupling[c * n + j];
+  return s;
+}
+
+// The cells whose contact coupling is stiff at the step h (h gamma times its strength above
+// kStiffCoupling, gamma the Rosenbrock method's diagonal), into stiff; their count.
+int stiff_cells(const double* coupling, int n, int terms, double h, int* stiff = nullptr) {
   int m = 0;
   for (int j = 0; j < n; ++j) {
-    double s = 0;
-    for (int c = 0; c < terms; ++c) s += coupling[c * n + j];
-    if (strength != nullptr) strength[j] = s;
-    if (kRosenbrockGamma * h * s > kStiffCoupling) {
+    if (kRosenbrockGamma * h * coupling_strength(coupling, n, terms, j) > kStiffCoupling) {
       if (stiff != nullptr) stiff[m] = j;
       ++m;
     }
   }
   return m;
 }
+
+// The arrays of N values the integrators work in: DP5's stages, and the Jacobian at the
+// handover; the Rosenbrock integrator takes them over, so the run needs no more memory.
+struct WorkArrays {
+  explicit WorkArrays(int n, int terms)
+      : Hn(n),
+        tmp(n),
+        k1(n),
+        k2(n),
+        k3(n),
+        k4(n),
+        k5(n),
+        k6(n),
+        k7(n),
+        diag(n),
+        coupling(static_cast<std::size_t>(terms) * n) {}
+  std::vector<double> Hn, tmp, k1, k2, k3, k4, k5, k6, k7, diag, coupling;
+};
 
 // The rest of a run whose explicit steps have become bound by stability, from time t with
 // the heights H, next event e and proposed step h, by the Rosenbrock-W method ROS34PW2 (Rang
@@ -612,8 +633,9 @@ int stiff_cells(const double* coupling, int n, int terms, double h, int* stiff =
 // the whole Jacobian. An attempt costs four evaluations of dH/dt plus the LU.
 void integrate_rosenbrock(const Model& model, const SolverOptions& options,
                           const RunControl& control, Recorder& recorder, SteadyResponse& response,
-                          Rates& rates, WorkBudget& budget, std::vector<double>& H, double t,
-                          double h, std::size_t e, long long& steps) {
+                          Rates& rates, WorkBudget& budget, WorkArrays& work,
+                          std::vector<double>& H, double t, double h, std::size_t e,
+                          long long& steps) {
   constexpr double gamma = kRosenbrockGamma;
   constexpr double a21 = 2.0;
   constexpr double a31 = 1.4192173174557647, a32 = -0.2592322116729697;
@@ -628,8 +650,18 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
   const int n = model.cells;
   const int terms = rates.terms();
   const std::size_t classes = model.mixture.size();
-  std::vector<double> Hn(n), Y(n), f0(n), diag(n), coupling(static_cast<std::size_t>(terms) * n),
-      weak(n), r(n), U1(n), U2(n), U3(n), U4(n), strength(n);
+  // DP5's arrays: the stages U_i where its stages were, f(H) in its first.
+  std::vector<double>& Hn = work.Hn;
+  std::vector<double>& Y = work.tmp;
+  std::vector<double>& f0 = work.k1;
+  std::vector<double>& r = work.k2;
+  std::vector<double>& U1 = work.k3;
+  std::vector<double>& U2 = work.k4;
+  std::vector<double>& U3 = work.k5;
+  std::vector<double>& U4 = work.k6;
+  std::vector<double>& weak = work.k7;  // 1 / W_jj in the weak rows
+  std::vector<double>& diag = work.diag;
+  std::vector<double>& coupling = work.coupling;
   std::vector<int> stiff(n), pivots(kMaxDenseRows);
   std::vector<double> block(static_cast<std::size_t>(kMaxDenseRows) * kMaxDenseRows),
       rhs_block(kMaxDenseRows);
@@ -671,10 +703,13 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
     // W for this step; a positive diagonal (a softness law falling with height) is left out
     // of the weak rows, so that their 1 / (h gamma) - W never vanishes.
     for (int j = 0; j < n; ++j) weak[j] = 1.0 / (inv - std::min(diag[j], 0.0));
-    m = stiff_cells(coupling.data(), n, terms, step, stiff.data(), strength.data());
+    m = stiff_cells(coupling.data(), n, terms, step, stiff.data());
     if (m > kMaxDenseRows) {
       std::nth_element(stiff.begin(), stiff.begin() + kMaxDenseRows, stiff.begin() + m,
-                       [&](int i, int j) { return strength[i] > strength[j]; });
+                       [&](int i, int j) {
+                         return coupling_strength(coupling.data(), n, terms, i) >
+                                coupling_strength(coupling.data(), n, terms, j);
+                       });
       m = kMaxDenseRows;
       std::sort(stiff.begin(), stiff.begin() + m);
     }
@@ -752,7 +787,17 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
   constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                    e6 = 22.0 / 525, e7 = -1.0 / 40;
 
-  std::vector<double> H(model.H0), Hn(n), tmp(n), k1(n), k2(n), k3(n), k4(n), k5(n), k6(n), k7(n);
+  WorkArrays work(n, rates.terms());
+  std::vector<double> H(model.H0);
+  std::vector<double>& Hn = work.Hn;
+  std::vector<double>& tmp = work.tmp;
+  std::vector<double>& k1 = work.k1;
+  std::vector<double>& k2 = work.k2;
+  std::vector<double>& k3 = work.k3;
+  std::vector<double>& k4 = work.k4;
+  std::vector<double>& k5 = work.k5;
+  std::vector<double>& k6 = work.k6;
+  std::vector<double>& k7 = work.k7;
   recorder.record_initial(H.data(), response(H.data()));
   rates(H.data(), k1.data());
   if (!std::isfinite(max_abs_or_inf(k1.data(), n))) {
@@ -785,7 +830,6 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
   for (std::size_t k = 1; k < events.size(); ++k) {
     longest_gap = std::max(longest_gap, events[k] - events[k - 1]);
   }
-  std::vector<double> diag(n), coupling(static_cast<std::size_t>(rates.terms()) * n);
   if (implicit_from_start) {
     assert(classes == 0);
     integrate_implicit(model, options, control, recorder, response, budget, H, t, h, e, steps);
@@ -848,10 +892,10 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
       }
       if (stiff_steps >= 15 && e < events.size()) {
         stiff_steps = 0;
-        rates.linearised(H.data(), k6.data(), diag.data(), coupling.data());
-        if (stiff_cells(coupling.data(), n, rates.terms(), longest_gap) <= kMaxDenseRows) {
-          integrate_rosenbrock(model, options, control, recorder, response, rates, budget, H, t, h,
-                               e, steps);
+        rates.linearised(H.data(), k6.data(), work.diag.data(), work.coupling.data());
+        if (stiff_cells(work.coupling.data(), n, rates.terms(), longest_gap) <= kMaxDenseRows) {
+          integrate_rosenbrock(model, options, control, recorder, response, rates, budget, work, H,
+                               t, h, e, steps);
           break;
         }
       }
