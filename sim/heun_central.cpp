@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/detail/explicit_march.h"
 #include "sim/detail/model.h"
 
 namespace washboard::sim::detail {
@@ -37,54 +38,60 @@ void rhs(const Model& m, Fields& in, Fields& out) {
   }
 }
 
+// The scheme's state for the march (sim/detail/explicit_march.h).
+class HeunState {
+ public:
+  explicit HeunState(const Model& m) : m_(m), n_(m.cells), R_(n_), star_(n_), f0_(n_), f1_(n_) {
+    for (int j = 0; j < n_; ++j) R_.H[j + 1] = R_.Z[j + 1] = m.H0[j];
+  }
+  const double* H() const { return &R_.H[1]; }
+  const double* Z() const { return &R_.Z[1]; }
+  double worst() const {
+    return std::max(
+        {max_abs_or_inf(&R_.H[1], n_), max_abs_or_inf(&R_.Z[1], n_), max_abs_or_inf(&R_.Y[1], n_)});
+  }
+  static const char* blown_up(bool finite) {
+    return finite ? "|H|, |Z| or |Y| beyond 1e6 vertical units (central differences with Heun "
+                    "amplify every mode; use maccormack)"
+                  : "non-finite values (central differences with Heun amplify every mode; use "
+                    "maccormack)";
+  }
+
+  void steps(double dt, long long count) {
+    for (long long i = 0; i < count; ++i) {
+      rhs(m_, R_, f0_);
+      for (int j = 1; j <= n_; ++j) {
+        star_.H[j] = R_.H[j] + dt * f0_.H[j];
+        star_.Z[j] = R_.Z[j] + dt * f0_.Z[j];
+        star_.Y[j] = R_.Y[j] + dt * f0_.Y[j];
+      }
+      rhs(m_, star_, f1_);
+      for (int j = 1; j <= n_; ++j) {
+        R_.H[j] += 0.5 * dt * (f0_.H[j] + f1_.H[j]);
+        R_.Z[j] += 0.5 * dt * (f0_.Z[j] + f1_.Z[j]);
+        R_.Y[j] += 0.5 * dt * (f0_.Y[j] + f1_.Y[j]);
+      }
+    }
+  }
+
+ private:
+  const Model& m_;
+  int n_;
+  Fields R_, star_, f0_, f1_;
+};
+
 }  // namespace
 
 void run_heun_central(const Model& model, const SolverOptions& options, const RunControl& control,
                       Recorder& recorder, RunStats& stats) {
-  const int n = model.cells;
-  Fields R(n), star(n), f0(n), f1(n);
-  for (int j = 0; j < n; ++j) R.H[j + 1] = R.Z[j + 1] = model.H0[j];
-  recorder.record_initial(&R.H[1], &R.Z[1]);
+  HeunState state(model);
+  recorder.record_initial(state.H(), state.Z());
   const double dt_max = options.courant * model.dx;
   explicit_steps_within_budget("heun-central", recorder.event_times(), dt_max, model, control);
-  double t = 0;
-  long long steps = 0;
-  const std::vector<double>& events = recorder.event_times();
-  for (std::size_t e = 0; e < events.size(); ++e) {
-    const double span = events[e] - t;
-    const long long count = std::max(1LL, static_cast<long long>(std::ceil(span / dt_max)));
-    const double dt = span / count;
-    for (long long i = 0; i < count; ++i) {
-      check_stop(control, "heun-central", t + i * dt, model);
-      rhs(model, R, f0);
-      for (int j = 1; j <= n; ++j) {
-        star.H[j] = R.H[j] + dt * f0.H[j];
-        star.Z[j] = R.Z[j] + dt * f0.Z[j];
-        star.Y[j] = R.Y[j] + dt * f0.Y[j];
-      }
-      rhs(model, star, f1);
-      for (int j = 1; j <= n; ++j) {
-        R.H[j] += 0.5 * dt * (f0.H[j] + f1.H[j]);
-        R.Z[j] += 0.5 * dt * (f0.Z[j] + f1.Z[j]);
-        R.Y[j] += 0.5 * dt * (f0.Y[j] + f1.Y[j]);
-      }
-      ++steps;
-      const double worst = std::max(
-          {max_abs_or_inf(&R.H[1], n), max_abs_or_inf(&R.Z[1], n), max_abs_or_inf(&R.Y[1], n)});
-      if (!(worst <= kAbsurd)) {
-        throw_unstable("heun-central", t + (i + 1) * dt, steps, model,
-                       std::isfinite(worst)
-                           ? "|H|, |Z| or |Y| beyond 1e6 vertical units (central differences "
-                             "with Heun amplify every mode; use maccormack)"
-                           : "non-finite values (central differences with Heun amplify every "
-                             "mode; use maccormack)");
-      }
-    }
-    t = events[e];
-    recorder.record(e, &R.H[1], &R.Z[1]);
-  }
-  stats.steps = steps;
-  stats.cell_updates = steps * n;
+  // Every step checked: the scheme amplifies every mode, and the run should stop at the
+  // step its state leaves the plausible, not a thousand steps later.
+  stats.steps = march_explicit("heun-central", model, control, recorder, dt_max, 1, state);
+  stats.cell_updates = stats.steps * model.cells;
 }
 
 }  // namespace washboard::sim::detail

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/detail/explicit_march.h"
 #include "sim/detail/maccormack_kernel.h"
 #include "sim/detail/model.h"
 
@@ -25,7 +26,8 @@ inline double max0(double v) {
 class MixtureState {
  public:
   explicit MixtureState(const Model& m)
-      : n_(m.cells),
+      : m_(m),
+        n_(m.cells),
         classes_(m.mixture.size()),
         H_(n_ + 2),
         Hs_(n_ + 2),
@@ -38,7 +40,8 @@ class MixtureState {
       for (std::size_t c = 0; c < classes_; ++c) Z(c)[j + 1] = m.H0[j];
     }
   }
-  double* H() { return H_.data(); }
+  double* H() { return &H_[1]; }
+  double* Z() { return &Z(0)[1]; }
   double* Z(std::size_t c) { return &vertical_[(4 * c) * (n_ + 2)]; }
   double* Y(std::size_t c) { return &vertical_[(4 * c + 1) * (n_ + 2)]; }
   double* Zs(std::size_t c) { return &vertical_[(4 * c + 2) * (n_ + 2)]; }
@@ -53,7 +56,12 @@ class MixtureState {
     return w;
   }
 
-  void steps(const Model& m, double dt, long long count) {
+  static const char* blown_up(bool finite) {
+    return finite ? "values beyond 1e6 vertical units" : "non-finite values";
+  }
+
+  void steps(double dt, long long count) {
+    const Model& m = m_;
     const double r = dt / m.dx;
     for (long long step = 0; step < count; ++step) {
       H_[n_ + 1] = H_[1];
@@ -122,6 +130,7 @@ class MixtureState {
     }
   }
 
+  const Model& m_;
   int n_;
   std::size_t classes_;
   std::vector<double> H_, Hs_, f_, shift_, vertical_;
@@ -129,44 +138,65 @@ class MixtureState {
 
 void run_maccormack_mixture(const Model& model, const SolverOptions& options,
                             const RunControl& control, Recorder& recorder, RunStats& stats) {
-  const int n = model.cells;
   MixtureState state(model);
-  recorder.record_initial(&state.H()[1], &state.Z(0)[1]);
+  recorder.record_initial(state.H(), state.Z());
   double fastest = 0;
   for (const ClassTerms& k : model.mixture) fastest = std::max(fastest, k.u);
   const double dt_max = options.courant * model.dx / fastest;
   explicit_steps_within_budget("maccormack", recorder.event_times(), dt_max, model, control);
-  const long long per_step = static_cast<long long>(n) * model.mixture.size();
-  const long long kCheckEvery = std::clamp<long long>(kCellUpdatesPerCheck / per_step, 1, 1024);
-  constexpr long long kWatchEvery = 64;
-  double t = 0;
-  long long steps = 0;
-  const std::vector<double>& events = recorder.event_times();
-  for (std::size_t e = 0; e < events.size(); ++e) {
-    const double span = events[e] - t;
-    const long long count = std::max(1LL, static_cast<long long>(std::ceil(span / dt_max)));
-    const double dt = span / count;
-    for (long long done = 0; done < count;) {
-      const long long chunk =
-          std::min(recorder.watching() ? kWatchEvery : kCheckEvery, count - done);
-      state.steps(model, dt, chunk);
-      done += chunk;
-      steps += chunk;
-      const double worst = state.worst();
-      if (!(worst <= kAbsurd)) {
-        throw_unstable(
-            "maccormack", t + done * dt, steps, model,
-            std::isfinite(worst) ? "values beyond 1e6 vertical units" : "non-finite values");
-      }
-      check_stop(control, "maccormack", t + done * dt, model);
-      if (done < count) recorder.watch(t + done * dt, &state.H()[1]);
-    }
-    t = events[e];
-    recorder.record(e, &state.H()[1], &state.Z(0)[1]);
-  }
-  stats.steps = steps;
-  stats.cell_updates = steps * per_step;
+  const long long per_step = static_cast<long long>(model.cells) * model.mixture.size();
+  stats.steps = march_explicit("maccormack", model, control, recorder, dt_max,
+                               check_interval(per_step), state);
+  stats.cell_updates = stats.steps * per_step;
 }
+
+// The one-vehicle state and its kernel (maccormack_kernel.inc, AVX2 where the CPU has it).
+class VehicleState {
+ public:
+  explicit VehicleState(const Model& m)
+      : m_(m),
+        n_(m.cells),
+        H_(n_ + 2),
+        Z_(n_ + 2),
+        Y_(n_ + 2),
+        Hs_(n_ + 2),
+        Zs_(n_ + 2),
+        Ys_(n_ + 2),
+        shift_(n_ + 2),
+        arrays_{n_,         H_.data(),  Z_.data(),  Y_.data(),
+                Hs_.data(), Zs_.data(), Ys_.data(), shift_.data()},
+        kernel_(maccormack_kernel()) {
+    for (int j = 0; j < n_; ++j) {
+      H_[j + 1] = Z_[j + 1] = m.H0[j];
+      shift_[j + 1] = m.softness_shift[j];
+    }
+  }
+  const double* H() const { return &H_[1]; }
+  const double* Z() const { return &Z_[1]; }
+  static const char* blown_up(bool finite) { return MixtureState::blown_up(finite); }
+
+  double worst() const {
+    return std::max(
+        {max_abs_or_inf(&H_[1], n_), max_abs_or_inf(&Z_[1], n_), max_abs_or_inf(&Y_[1], n_)});
+  }
+
+  void steps(double dt, long long count) {
+    if (dt != dt_) {  // equal steps between two events: the constants change per event only
+      dt_ = dt;
+      k_ = {dt, dt / m_.dx, 2.0 * m_.gamma, 2.0 * m_.gamma * dt / m_.dx, m_.softness};
+    }
+    kernel_(arrays_, k_, count);
+  }
+
+ private:
+  const Model& m_;
+  int n_;
+  std::vector<double> H_, Z_, Y_, Hs_, Zs_, Ys_, shift_;
+  MacCormackArrays arrays_;
+  MacCormackKernel kernel_;
+  double dt_ = -1;
+  MacCormackConstants k_{};
+};
 
 }  // namespace
 
@@ -176,60 +206,13 @@ void run_maccormack(const Model& model, const SolverOptions& options, const RunC
     run_maccormack_mixture(model, options, control, recorder, stats);
     return;
   }
-  const int n = model.cells;
-  std::vector<double> H(n + 2), Z(n + 2), Y(n + 2), Hs(n + 2), Zs(n + 2), Ys(n + 2), shift(n + 2);
-  for (int j = 0; j < n; ++j) {
-    H[j + 1] = Z[j + 1] = model.H0[j];
-    shift[j + 1] = model.softness_shift[j];
-  }
-  const MacCormackArrays arrays{n,         H.data(),  Z.data(),  Y.data(),
-                                Hs.data(), Zs.data(), Ys.data(), shift.data()};
-  const MacCormackKernel kernel = maccormack_kernel();
-  recorder.record_initial(&H[1], &Z[1]);
-
+  VehicleState state(model);
+  recorder.record_initial(state.H(), state.Z());
   const double dt_max = options.courant * model.dx;
   explicit_steps_within_budget("maccormack", recorder.event_times(), dt_max, model, control);
-  // Checking every step would cost more than the step; a blow-up of a stable scheme is
-  // still caught long before it turns into NaN everywhere. On a large grid, more often:
-  // the check is also where a stop request is seen (about every 10 ms).
-  const long long kCheckEvery = std::clamp<long long>(kCellUpdatesPerCheck / n, 1, 1024);
-  // Until G has halved (if it does), the recorder watches G this often: a few hundredths of
-  // a second of road time, at the cost of one pass over H per 64 steps.
-  constexpr long long kWatchEvery = 64;
-  double t = 0;
-  long long steps = 0;
-  auto check = [&](double now) {
-    const double worst =
-        std::max({max_abs_or_inf(&H[1], n), max_abs_or_inf(&Z[1], n), max_abs_or_inf(&Y[1], n)});
-    if (!(worst <= kAbsurd)) {
-      throw_unstable(
-          "maccormack", now, steps, model,
-          std::isfinite(worst) ? "values beyond 1e6 vertical units" : "non-finite values");
-    }
-  };
-  const std::vector<double>& events = recorder.event_times();
-  for (std::size_t e = 0; e < events.size(); ++e) {
-    // Equal steps no longer than the Courant limit that land exactly on the event.
-    const double span = events[e] - t;
-    const long long count = std::max(1LL, static_cast<long long>(std::ceil(span / dt_max)));
-    const double dt = span / count;
-    const MacCormackConstants k{dt, dt / model.dx, 2.0 * model.gamma,
-                                2.0 * model.gamma * dt / model.dx, model.softness};
-    for (long long done = 0; done < count;) {
-      const long long chunk =
-          std::min(recorder.watching() ? kWatchEvery : kCheckEvery, count - done);
-      kernel(arrays, k, chunk);
-      done += chunk;
-      steps += chunk;
-      check(t + done * dt);
-      check_stop(control, "maccormack", t + done * dt, model);
-      if (done < count) recorder.watch(t + done * dt, &H[1]);
-    }
-    t = events[e];
-    recorder.record(e, &H[1], &Z[1]);
-  }
-  stats.steps = steps;
-  stats.cell_updates = steps * n;
+  stats.steps = march_explicit("maccormack", model, control, recorder, dt_max,
+                               check_interval(model.cells), state);
+  stats.cell_updates = stats.steps * model.cells;
 }
 
 }  // namespace washboard::sim::detail
