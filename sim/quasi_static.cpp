@@ -20,7 +20,6 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -296,130 +295,6 @@ void accept_step(const Model& model, Recorder& recorder, SteadyResponse& respons
 // step collapses on a finer grid stops (WorkBudget) instead.
 constexpr int kMaxImplicitCells = 64;
 
-// The rest of a stiff run, from time t with the heights H, next event e and proposed step h,
-// by backward Euler: X = H + step f(X), f(H) = -mu(a) max(0, 1 + H - Z[H]), solved by Newton's
-// method with the exact Jacobian (Z[H] the circulant steady response, so
-// J = -diag(mu' F+ + mu [F > 0]) + diag(mu [F > 0]) C) and a backtracking line search. A stiff
-// law makes mu huge where the tyre presses: there H settles until the contact force F is
-// nearly 0 and stays on the kink of max(0, F), which an explicit or Rosenbrock step must
-// resolve at the rate mu for ever after; the implicit equation lands on it instead. Local
-// error step / 2 |f(X) - f(H)| (first order), relative to max |H| as the explicit one.
-void integrate_implicit(const Model& model, const SolverOptions& options, const RunControl& control,
-                        Recorder& recorder, SteadyResponse& response, WorkBudget& budget,
-                        std::vector<double>& H, double t, double h, std::size_t e,
-                        long long& steps) {
-  const int n = model.cells;
-  std::vector<double> unit(n, 0.0);
-  unit[0] = 1.0;
-  const double* z0 = response(unit.data());
-  const std::vector<double> kernel(z0, z0 + n);  // Z_j = sum_i kernel[(j - i) mod n] H_i
-  const Softness soft = model.softness;
-  const double* shift = model.softness_shift.data();
-  std::vector<double> f(n), f0(n), diag(n), coupling(n), scale(n), X(n), trial(n), r(n);
-  auto evaluate = [&](const double* Hp, std::vector<double>& out, bool jacobian) {
-    const double* Z = response(Hp);
-    for (int j = 0; j < n; ++j) {
-      const double a = Hp[j] - shift[j];
-      const double mu = soft.mu(a), F = 1.0 + Hp[j] - Z[j];
-      const bool touching = F > 0.0;
-      out[j] = touching ? -mu * F : 0.0;
-      if (jacobian) {
-        const double slope = a > soft.a_cross ? soft.slope_a : soft.slope_b;
-        coupling[j] = touching ? mu : 0.0;
-        diag[j] = touching ? mu * (slope * F + 1.0) : 0.0;
-      }
-    }
-  };
-  // The residual of X = H + step f(X), each row divided by 1 + step |d f_j / d X_j| at H.
-  auto residual = [&](const std::vector<double>& Xp, double step, std::vector<double>& out) {
-    evaluate(Xp.data(), f, false);
-    double worst = 0;
-    for (int j = 0; j < n; ++j) {
-      out[j] = (Xp[j] - H[j] - step * f[j]) * scale[j];
-      const double a = std::fabs(out[j]);
-      worst = a > worst || a != a ? a : worst;
-    }
-    return worst;
-  };
-
-  Eigen::MatrixXd W(n, n);
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
-  Eigen::VectorXd rhs(n), delta(n);
-  const std::vector<double>& events = recorder.event_times();
-  constexpr int kNewtonIterations = 10;
-  // Costs in cell evaluations of dH/dt (about 20 ns each): a residual is one per cell, an LU
-  // factorisation about n^3 / 100.
-  const double lu_cost = std::pow(static_cast<double>(n), 3) / 100.0;
-  budget.restart(2.0 * n, t);
-  while (e < events.size()) {
-    check_stop(control, "quasi-static", t, model);
-    if (budget.attempt(t, h, H.data()) && budget.settled()) budget.collapsed(t, h, H.data());
-    const bool clipped = t + h >= events[e] * (1 - 1e-14);
-    const double step = clipped ? events[e] - t : h;
-    const double tol = options.rtol * std::max(max_abs(H), 1e-300);
-    evaluate(H.data(), f0, true);
-    for (int j = 0; j < n; ++j) scale[j] = 1.0 / (1.0 + step * diag[j]);
-    X = H;
-    double res = residual(X, step, r);
-    bool converged = false;
-    // The Jacobian is factorised again only when an iteration fell short of a fourfold
-    // reduction of the residual: the factorisation is the cost of a step.
-    bool refresh = true;
-    for (int it = 0; it < kNewtonIterations && std::isfinite(res); ++it) {
-      if (refresh) {
-        evaluate(X.data(), f, true);
-        for (int i = 0; i < n; ++i) {
-          for (int j = 0; j < n; ++j) {
-            W(j, i) = -step * coupling[j] * kernel[(j - i + n) % n] * scale[j];
-          }
-        }
-        for (int j = 0; j < n; ++j) W(j, j) += (1.0 + step * diag[j]) * scale[j];
-        lu.compute(W);
-        budget.charge(lu_cost + n);
-      }
-      residual(X, step, r);
-      for (int j = 0; j < n; ++j) rhs[j] = -r[j];
-      delta = lu.solve(rhs);
-      double lambda = 1.0, next = HUGE_VAL;
-      for (int halving = 0; halving < 8; ++halving, lambda *= 0.5) {
-        for (int j = 0; j < n; ++j) trial[j] = X[j] + lambda * delta[j];
-        next = residual(trial, step, r);
-        budget.charge(n);
-        if (next <= (1.0 - 1e-4 * lambda) * res) break;
-      }
-      X.swap(trial);
-      refresh = !(next <= 0.25 * res);
-      res = next;
-      if (lambda * delta.cwiseAbs().maxCoeff() <= 1e-3 * tol && res <= 1e-2 * tol) {
-        converged = true;
-        break;
-      }
-    }
-    double err = HUGE_VAL;
-    if (converged) {
-      evaluate(X.data(), f, false);
-      err = 0;
-      for (int j = 0; j < n; ++j) {
-        const double a = 0.5 * step * std::fabs(f[j] - f0[j]);
-        err = a > err || a != a ? a : err;
-      }
-      err /= options.rtol * std::max({max_abs(H), max_abs(X), 1e-300});
-    }
-    if (err <= 1.0) {
-      const double grow = err > 0 ? 0.9 / std::sqrt(err) : 5.0;
-      accept_step(model, recorder, response,
-                  {step, grow, clipped, "step size underflow (implicit)"}, H, X, t, h, e, steps);
-    } else {
-      h = step * (std::isfinite(err) ? std::max(0.2, 0.9 / std::sqrt(err)) : 0.25);
-      if (h < 1e-12 * std::max(1.0, t)) {
-        throw_unstable("quasi-static", t, steps, model,
-                       converged ? "step size underflow (implicit)"
-                                 : "the implicit step's Newton iteration did not converge");
-      }
-    }
-  }
-}
-
 // dH/dt of the vehicle or of the mixture, and for the Rosenbrock integrator its Jacobian
 // J_ji = diag_j [i = j] + sum_c coupling_cj kernel_c[(j - i) mod n] [i != j]: the softness
 // terms are local, the contact force couples the cells through each class's circulant steady
@@ -529,6 +404,127 @@ class Rates {
   const double* single_[1] = {nullptr};
   std::vector<double> kernel_;
 };
+
+// The rest of a stiff run, from time t with the heights H, next event e and proposed step h,
+// by backward Euler: X = H + step f(X), f(H) = -mu(a) max(0, 1 + H - Z[H]) (for a mixture the
+// sum over its classes), solved by Newton's method with the exact Jacobian (Rates: Z[H] the
+// circulant steady response, so J = -diag(mu' F+ + mu [F > 0]) + diag(mu [F > 0]) C, per
+// class with its own C) and a backtracking line search. A stiff
+// law makes mu huge where the tyre presses: there H settles until the contact force F is
+// nearly 0 and stays on the kink of max(0, F), which an explicit or Rosenbrock step must
+// resolve at the rate mu for ever after; the implicit equation lands on it instead. Local
+// error step / 2 |f(X) - f(H)| (first order), relative to max |H| as the explicit one.
+void integrate_implicit(const Model& model, const SolverOptions& options, const RunControl& control,
+                        Recorder& recorder, SteadyResponse& response, Rates& rates,
+                        WorkBudget& budget, std::vector<double>& H, double t, double h,
+                        std::size_t e, long long& steps) {
+  const int n = model.cells;
+  const int terms = rates.terms();
+  std::vector<double> f(n), f0(n), diag(n), coupling(static_cast<std::size_t>(terms) * n), scale(n),
+      X(n), trial(n), r(n);
+  // The local rate of row j: the softness terms and the contact force's own cell,
+  // -J_jj + (each class's coupling of the cell to itself), as large as the row's stiffness.
+  auto local_rates = [&] {
+    for (int j = 0; j < n; ++j) {
+      double rate = -diag[j];
+      for (int c = 0; c < terms; ++c) rate += coupling[c * n + j] * rates.kernel(c)[0];
+      scale[j] = rate;
+    }
+  };
+  // The residual of X = H + step f(X), each row divided by 1 + step |d f_j / d X_j| at H.
+  auto residual = [&](const std::vector<double>& Xp, double step, std::vector<double>& out) {
+    rates(Xp.data(), f.data());
+    double worst = 0;
+    for (int j = 0; j < n; ++j) {
+      out[j] = (Xp[j] - H[j] - step * f[j]) * scale[j];
+      const double a = std::fabs(out[j]);
+      worst = a > worst || a != a ? a : worst;
+    }
+    return worst;
+  };
+
+  Eigen::MatrixXd W(n, n);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
+  Eigen::VectorXd rhs(n), delta(n);
+  const std::vector<double>& events = recorder.event_times();
+  constexpr int kNewtonIterations = 10;
+  // Costs in cell evaluations of dH/dt (about 20 ns each): a residual is one per cell, an LU
+  // factorisation about n^3 / 100.
+  const double lu_cost = std::pow(static_cast<double>(n), 3) / 100.0;
+  budget.restart(2.0 * n * terms, t);
+  while (e < events.size()) {
+    check_stop(control, "quasi-static", t, model);
+    if (budget.attempt(t, h, H.data()) && budget.settled()) budget.collapsed(t, h, H.data());
+    const bool clipped = t + h >= events[e] * (1 - 1e-14);
+    const double step = clipped ? events[e] - t : h;
+    const double tol = options.rtol * std::max(max_abs(H), 1e-300);
+    rates.linearised(H.data(), f0.data(), diag.data(), coupling.data());
+    local_rates();
+    for (int j = 0; j < n; ++j) scale[j] = 1.0 / (1.0 + step * scale[j]);
+    X = H;
+    double res = residual(X, step, r);
+    bool converged = false;
+    // The Jacobian is factorised again only when an iteration fell short of a fourfold
+    // reduction of the residual: the factorisation is the cost of a step.
+    bool refresh = true;
+    for (int it = 0; it < kNewtonIterations && std::isfinite(res); ++it) {
+      if (refresh) {
+        // W = I - step J, J_jj = diag_j and J_ji = sum_c coupling_cj kernel_c[(j - i) mod n].
+        rates.linearised(X.data(), f.data(), diag.data(), coupling.data());
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < n; ++j) {
+            double sum = 0;
+            for (int c = 0; c < terms; ++c) {
+              sum += coupling[c * n + j] * rates.kernel(c)[(j - i + n) % n];
+            }
+            W(j, i) = i == j ? (1.0 - step * diag[j]) * scale[j] : -step * sum * scale[j];
+          }
+        }
+        lu.compute(W);
+        budget.charge(lu_cost + n);
+      }
+      residual(X, step, r);
+      for (int j = 0; j < n; ++j) rhs[j] = -r[j];
+      delta = lu.solve(rhs);
+      double lambda = 1.0, next = HUGE_VAL;
+      for (int halving = 0; halving < 8; ++halving, lambda *= 0.5) {
+        for (int j = 0; j < n; ++j) trial[j] = X[j] + lambda * delta[j];
+        next = residual(trial, step, r);
+        budget.charge(n);
+        if (next <= (1.0 - 1e-4 * lambda) * res) break;
+      }
+      X.swap(trial);
+      refresh = !(next <= 0.25 * res);
+      res = next;
+      if (lambda * delta.cwiseAbs().maxCoeff() <= 1e-3 * tol && res <= 1e-2 * tol) {
+        converged = true;
+        break;
+      }
+    }
+    double err = HUGE_VAL;
+    if (converged) {
+      rates(X.data(), f.data());
+      err = 0;
+      for (int j = 0; j < n; ++j) {
+        const double a = 0.5 * step * std::fabs(f[j] - f0[j]);
+        err = a > err || a != a ? a : err;
+      }
+      err /= options.rtol * std::max({max_abs(H), max_abs(X), 1e-300});
+    }
+    if (err <= 1.0) {
+      const double grow = err > 0 ? 0.9 / std::sqrt(err) : 5.0;
+      accept_step(model, recorder, response,
+                  {step, grow, clipped, "step size underflow (implicit)"}, H, X, t, h, e, steps);
+    } else {
+      h = step * (std::isfinite(err) ? std::max(0.2, 0.9 / std::sqrt(err)) : 0.25);
+      if (h < 1e-12 * std::max(1.0, t)) {
+        throw_unstable("quasi-static", t, steps, model,
+                       converged ? "step size underflow (implicit)"
+                                 : "the implicit step's Newton iteration did not converge");
+      }
+    }
+  }
+}
 
 // In-place LU factorisation with partial pivoting of the row-major m x m matrix a (row swaps
 // in piv, applied to whole rows as LAPACK's getrf does), and the solve with it.
@@ -649,7 +645,6 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
 
   const int n = model.cells;
   const int terms = rates.terms();
-  const std::size_t classes = model.mixture.size();
   // DP5's arrays: the stages U_i where its stages were, f(H) in its first.
   std::vector<double>& Hn = work.Hn;
   std::vector<double>& Y = work.tmp;
@@ -691,8 +686,9 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
   while (e < events.size()) {
     check_stop(control, "quasi-static", t, model);
     if (budget.attempt(t, h, H.data())) {
-      if (n <= kMaxImplicitCells && classes == 0) {
-        integrate_implicit(model, options, control, recorder, response, budget, H, t, h, e, steps);
+      if (n <= kMaxImplicitCells) {
+        integrate_implicit(model, options, control, recorder, response, rates, budget, H, t, h, e,
+                           steps);
         return;
       }
       if (budget.settled()) budget.collapsed(t, h, H.data());
@@ -772,7 +768,6 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
   const int n = model.cells;
   SteadyResponse response(model);
   Rates rates(model, response);
-  const std::size_t classes = model.mixture.size();
 
   // Dormand-Prince 5(4) tableau; the last stage is the next step's first (FSAL).
   constexpr double a21 = 1.0 / 5;
@@ -831,15 +826,16 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
     longest_gap = std::max(longest_gap, events[k] - events[k - 1]);
   }
   if (implicit_from_start) {
-    assert(classes == 0);
-    integrate_implicit(model, options, control, recorder, response, budget, H, t, h, e, steps);
+    integrate_implicit(model, options, control, recorder, response, rates, budget, H, t, h, e,
+                       steps);
     e = events.size();
   }
   while (e < events.size()) {
     check_stop(control, "quasi-static", t, model);
     if (budget.attempt(t, h, H.data())) {
-      if (n <= kMaxImplicitCells && classes == 0) {
-        integrate_implicit(model, options, control, recorder, response, budget, H, t, h, e, steps);
+      if (n <= kMaxImplicitCells) {
+        integrate_implicit(model, options, control, recorder, response, rates, budget, H, t, h, e,
+                           steps);
         break;
       }
       if (budget.settled()) budget.collapsed(t, h, H.data());

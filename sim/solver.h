@@ -93,8 +93,8 @@ CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw&
 // shortest resonance wavelength of any class, and an explicit step is the fastest class's
 // Courant limit (sim/grid.h envelope_vehicle); H and Z of snapshots are on the first class's
 // grid, Z the first class's. Method::kHeunCentral runs one vehicle only
-// (std::invalid_argument otherwise); the quasi-static solver's implicit fallback for stiff
-// laws is not available to a mixture (a collapsing step stops the run, SolverError).
+// (std::invalid_argument otherwise); the quasi-static solver hands a stiff mixture over to
+// its Rosenbrock and implicit integrators as it does one vehicle.
 CaseResult run_traffic(const std::vector<VehicleClass>& traffic, const Road& road,
                        const SolverOptions& options, const Case& c, const RunControl& control = {});
 

@@ -170,3 +170,33 @@ TEST_CASE("a quasi-static mixture runs on any cell count", "[sim][traffic]") {
     CHECK(two.amplitude_m[k] == Approx(one.amplitude_m[k]).epsilon(1e-9));
   }
 }
+
+TEST_CASE("a stiff mixture is handed to the implicit integrator and equals one vehicle",
+          "[sim][traffic][stiff]") {
+  // The stiff custom law of the run-control tests (10^12 times Table 1 at the crest), on 64
+  // cells where the implicit integrator takes over: two identical classes of shares 0.3 and
+  // 0.7 are the one vehicle, through the handover and backward Euler's Newton iterations.
+  const ws::SoftnessLaw stiff{1.084, 1.277, -6.078, -5.223};
+  ws::SolverOptions options;
+  options.method = ws::Method::kQuasiStatic;
+  options.grid = ws::Grid::kPerWavelength;
+  options.duration_s = 900;
+  options.outputs = 15;
+  const ws::Case c{"fig10", 1.0, 1e5, {}};
+  const ws::CaseResult one = ws::run_case(ws::Vehicle{}, {}, stiff, options, c);
+  std::vector<ws::VehicleClass> traffic{car(0.3), car(0.7)};
+  for (ws::VehicleClass& k : traffic) {
+    k.law = stiff;
+    k.damping_kg_s = c.damping_kg_s;
+  }
+  const ws::CaseResult two = ws::run_traffic(traffic, {}, options, c);
+  INFO("steps " << one.stats.steps << " and " << two.stats.steps);
+  CHECK(two.phase == one.phase);
+  CHECK(two.stats.steps < 20000);  // not the explicit step's collapse
+  REQUIRE(two.amplitude_m.size() == one.amplitude_m.size());
+  for (std::size_t k = 0; k < one.amplitude_m.size(); ++k) {
+    // Both first order in time at rtol 1e-6 relative to max |H| = G(0) / 2, with different
+    // rounding in the sum over classes: within the error each keeps.
+    CHECK(two.amplitude_m[k] == Approx(one.amplitude_m[k]).margin(1e-5 * one.amplitude_m[0]));
+  }
+}
