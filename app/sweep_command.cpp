@@ -236,13 +236,15 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep) {
 std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
                                            const std::string& out_dir) {
   check_sweep_uncertainty(config);
+  const std::vector<sim::SoftnessLaw> laws =
+      config.uncertainty.enabled ? sweep_laws(config) : std::vector<sim::SoftnessLaw>{};
   const SweepOutcome sweep = compute_sweep(config, options, out_dir);
   // Every rank runs the sampled laws' sweeps too (collective calls); rank 0 counts them.
   std::optional<report::Uncertainty> doubt;
   if (config.uncertainty.enabled) {
     const sim::SweepInputs inputs = sweep_inputs(config);
     int sample = 0;
-    doubt = sweep_uncertainty(config, inputs, sweep.result, [&](const sim::SweepInputs& in) {
+    doubt = sweep_uncertainty(config, inputs, laws, sweep.result, [&](const sim::SweepInputs& in) {
       return run_inputs(in, options, out_dir,
                         "uncertainty, law " + std::to_string(++sample) + " of " +
                             std::to_string(config.uncertainty.samples));

@@ -244,23 +244,16 @@ void check_sweep_uncertainty(const Config& config) {
   }
 }
 
-report::Uncertainty sweep_uncertainty(const Config& config, const sim::SweepInputs& inputs,
-                                      const sim::SweepResult& point, const SweepRunner& run) {
+std::vector<sim::SoftnessLaw> sweep_laws(const Config& config) {
   const UncertaintyConfig& u = config.uncertainty;
-  report::Uncertainty out = uncertainty_of(config, inputs.axes);
-  report::UncertaintyMethod m;
-  m.method = config.softness.fit_method;
-  m.samples = u.samples;
-  for (const sim::SweepCell& cell : point.cells) m.point.push_back(cell.phase);
   std::vector<sim::SoftnessLaw> laws;
   try {
     fit::MethodResult estimate;
-    estimate.name = m.method;
+    estimate.name = config.softness.fit_method;
     const nlohmann::json fj = read_fit_json(config.softness.fit_file);
-    estimate.vehicle = fit::vehicle_estimate_from_json(fj, m.method, config.softness.fit_file);
-    const fit::LawSampling sampling = fit::LawSampling::kCovariance;
-    for (const fit::LawValues& v :
-         fit::sample_vehicle_laws(estimate, u.samples, law_seed(u.seed, m.method), sampling)) {
+    estimate.vehicle = fit::vehicle_estimate_from_json(fj, estimate.name, config.softness.fit_file);
+    for (const fit::LawValues& v : fit::sample_vehicle_laws(
+             estimate, u.samples, law_seed(u.seed, estimate.name), fit::LawSampling::kCovariance)) {
       laws.push_back(law_of(v));
     }
   } catch (const fit::InputError& e) {
@@ -268,6 +261,17 @@ report::Uncertainty sweep_uncertainty(const Config& config, const sim::SweepInpu
   } catch (const std::invalid_argument& e) {
     throw ConfigError(config.softness.fit_file + ": " + e.what());
   }
+  return laws;
+}
+
+report::Uncertainty sweep_uncertainty(const Config& config, const sim::SweepInputs& inputs,
+                                      const std::vector<sim::SoftnessLaw>& laws,
+                                      const sim::SweepResult& point, const SweepRunner& run) {
+  report::Uncertainty out = uncertainty_of(config, inputs.axes);
+  report::UncertaintyMethod m;
+  m.method = config.softness.fit_method;
+  m.samples = static_cast<int>(laws.size());
+  for (const sim::SweepCell& cell : point.cells) m.point.push_back(cell.phase);
   count_map_phases(m, inputs, laws, run);
   out.methods.push_back(std::move(m));
   out.csv = uncertainty_csv(out);

@@ -46,11 +46,15 @@ std::uint64_t law_seed(std::uint64_t seed, const std::string& method);
 
 // `washboard sweep` with [uncertainty] (docs/architecture.md §5.12): the sampled laws of the
 // fit's method (softness.fit_file, fit_method; source "covariance"), each over every cell of
-// the sweep; `point` the sweep's own cells (the estimate). ConfigError before any run when
-// the configuration cannot: no fitted law, a sweep not over wavelength_m and damping_kg_s,
-// monte-carlo (fit.json keeps no refits), mixed traffic, or beyond the sweep budget.
+// the sweep. check_sweep_uncertainty throws ConfigError when the configuration cannot: no
+// fitted law, a sweep not over wavelength_m and damping_kg_s, monte-carlo (fit.json keeps
+// no refits), mixed traffic, or beyond the sweep budget; sweep_laws when fit.json holds no
+// usable covariance. Both before any run. sweep_uncertainty counts the phases, `point` the
+// sweep's own cells (the estimate).
 void check_sweep_uncertainty(const Config& config);
+std::vector<sim::SoftnessLaw> sweep_laws(const Config& config);
 report::Uncertainty sweep_uncertainty(const Config& config, const sim::SweepInputs& inputs,
+                                      const std::vector<sim::SoftnessLaw>& laws,
                                       const sim::SweepResult& point, const SweepRunner& run);
 
 // Fills data.uncertainty when [uncertainty] is enabled: for each fit method that gave an
