@@ -121,4 +121,15 @@ TEST_CASE("sweep uncertainty: what it cannot sample is refused before any run",
     CHECK(r.err.find(says) != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "out"));
   }
+  // A fit.json without the covariance: refused before the sweep's cells run.
+  json fj = json::parse(slurp(fit));
+  fj["methods"]["paper"]["vehicle"]["covariance"] = nullptr;
+  std::ofstream(dir / "nocov.json") << fj.dump();
+  const auto r = run_washboard("sweep --no-cache --progress --out " + (dir / "out").string() +
+                               sweep_args(dir / "nocov.json"));
+  CHECK(r.status == 2);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.err.find("has no covariance of its vehicle law") != std::string::npos);
+  CHECK(r.err.find("sweep:") == std::string::npos);  // no progress line: no cell ran
+  CHECK_FALSE(fs::exists(dir / "out"));
 }
