@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/detail/contact_kernel.h"
 #include "sim/detail/explicit_march.h"
 #include "sim/detail/maccormack_kernel.h"
 #include "sim/detail/model.h"
@@ -13,10 +14,6 @@
 namespace washboard::sim::detail {
 
 namespace {
-
-inline double max0(double v) {
-  return v > 0.0 ? v : 0.0;
-}
 
 // Mixed traffic (docs/model.md §2.9), the one-vehicle scheme for every class c:
 //   Z_t = -u Z_x + Y,  Y_t = -u Y_x - 2 Gamma (Y - H_t - u H_x) - r2 (Z - H),
@@ -84,17 +81,15 @@ class MixtureState {
   }
 
  private:
-  // f = H_t of the heights `h` against every class's Z (starred: the predictor's Zs).
-  void settling(const Model& m, const double* __restrict h, bool starred) {
-    double* __restrict f = f_.data();
-    const double* __restrict sh = shift_.data();
-    for (int j = 1; j <= n_; ++j) f[j] = 0.0;
+  // f = H_t of the heights `h` against every class's Z (starred: the predictor's Zs), by the
+  // contact loop the quasi-static solver uses (its AVX2 build where the CPU has it).
+  void settling(const Model& m, const double* h, bool starred) {
+    double* f = f_.data();
+    std::fill(f + 1, f + n_ + 1, 0.0);
     for (std::size_t c = 0; c < classes_; ++c) {
       const ClassTerms& k = m.mixture[c];
-      const double* __restrict z = starred ? Zs(c) : Z(c);
-      for (int j = 1; j <= n_; ++j) {
-        f[j] -= k.softness.mu(h[j] - sh[j]) * max0(1.0 + k.r2 * (h[j] - z[j]));
-      }
+      const double* z = starred ? Zs(c) : Z(c);
+      contact_.add_class(n_, h + 1, z + 1, shift_.data() + 1, k.softness, k.r2, f + 1);
     }
   }
 
@@ -131,6 +126,7 @@ class MixtureState {
   }
 
   const Model& m_;
+  const ContactKernels contact_ = contact_kernels();
   int n_;
   std::size_t classes_;
   std::vector<double> H_, Hs_, f_, shift_, vertical_;
