@@ -526,6 +526,24 @@ void integrate_implicit(const Model& model, const SolverOptions& options, const 
   }
 }
 
+// The head of an attempt of DP5 or ROS34PW2: the stop flag, the budget, and when the step has
+// collapsed, the rest of the run by backward Euler (true: the run is finished) where the grid
+// allows it, or the run's end (SolverError).
+bool handed_to_implicit(const Model& model, const SolverOptions& options, const RunControl& control,
+                        Recorder& recorder, SteadyResponse& response, Rates& rates,
+                        WorkBudget& budget, std::vector<double>& H, double t, double h,
+                        std::size_t e, long long& steps) {
+  check_stop(control, "quasi-static", t, model);
+  if (!budget.attempt(t, h, H.data())) return false;
+  if (model.cells <= kMaxImplicitCells) {
+    integrate_implicit(model, options, control, recorder, response, rates, budget, H, t, h, e,
+                       steps);
+    return true;
+  }
+  if (budget.settled()) budget.collapsed(t, h, H.data());
+  return false;
+}
+
 // In-place LU factorisation with partial pivoting of the row-major m x m matrix a (row swaps
 // in piv, applied to whole rows as LAPACK's getrf does), and the solve with it.
 void lu_factor(double* a, int m, int* piv) {
@@ -684,14 +702,9 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
   rates.linearised(H.data(), f0.data(), diag.data(), coupling.data());
   budget.restart(4.0 * n * terms, t);
   while (e < events.size()) {
-    check_stop(control, "quasi-static", t, model);
-    if (budget.attempt(t, h, H.data())) {
-      if (n <= kMaxImplicitCells) {
-        integrate_implicit(model, options, control, recorder, response, rates, budget, H, t, h, e,
-                           steps);
-        return;
-      }
-      if (budget.settled()) budget.collapsed(t, h, H.data());
+    if (handed_to_implicit(model, options, control, recorder, response, rates, budget, H, t, h, e,
+                           steps)) {
+      return;
     }
     const bool clipped = t + h >= events[e] * (1 - 1e-14);
     const double step = clipped ? events[e] - t : h;
@@ -831,14 +844,9 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
     e = events.size();
   }
   while (e < events.size()) {
-    check_stop(control, "quasi-static", t, model);
-    if (budget.attempt(t, h, H.data())) {
-      if (n <= kMaxImplicitCells) {
-        integrate_implicit(model, options, control, recorder, response, rates, budget, H, t, h, e,
-                           steps);
-        break;
-      }
-      if (budget.settled()) budget.collapsed(t, h, H.data());
+    if (handed_to_implicit(model, options, control, recorder, response, rates, budget, H, t, h, e,
+                           steps)) {
+      break;
     }
     const bool clipped = t + h >= events[e] * (1 - 1e-14);
     const double step = clipped ? events[e] - t : h;
