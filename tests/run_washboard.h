@@ -58,6 +58,17 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
   return dir;
 }
 
+// DIR/fit/fit.json from the shipped synthetic data (no Monte-Carlo refits: a second), for
+// the tests that read a fit's laws (softness.source = "fit").
+inline std::filesystem::path sample_fit_json(const std::filesystem::path& dir) {
+  const CommandResult fit = run_washboard(
+      "fit --data " WASHBOARD_SOURCE_DIR "/samples/consolidation_synthetic.csv --out " +
+      (dir / "fit").string() + " --set fit.monte_carlo_realisations=0");
+  INFO(fit.err);
+  REQUIRE(fit.status == 0);
+  return dir / "fit" / "fit.json";
+}
+
 inline std::size_t count_lines(const std::string& text) {
   std::size_t n = 0;
   for (char c : text) n += c == '\n';

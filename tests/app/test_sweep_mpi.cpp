@@ -57,12 +57,8 @@ TEST_CASE("sweep mpi: 2 ranks write the same files as one process", "[sweep][mpi
 TEST_CASE("sweep mpi: sampled laws and a traffic's share are distributed like any cell",
           "[sweep][mpi]") {
   const fs::path dir = fresh_dir("sweep-mpi-doubt");
-  const auto fit = run_washboard("fit --data " WASHBOARD_SOURCE_DIR
-                                 "/samples/consolidation_synthetic.csv --out " +
-                                 (dir / "fit").string() + " --set fit.monte_carlo_realisations=0");
-  REQUIRE(fit.status == 0);
   const std::string doubt = kSmall + " --set 'softness={source=\"fit\", fit_file=\"" +
-                            (dir / "fit" / "fit.json").string() +
+                            washboard::testing::sample_fit_json(dir).string() +
                             "\"}' --set 'uncertainty={samples=3}'";
   const std::string traffic =
       " --set 'vehicle=[{name=\"car\", share=0.8}, {name=\"slow\", speed_m_s=6.0, share=0.2}]'"

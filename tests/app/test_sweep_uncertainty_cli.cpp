@@ -15,6 +15,7 @@
 using washboard::testing::count_lines;
 using washboard::testing::fresh_dir;
 using washboard::testing::run_washboard;
+using washboard::testing::sample_fit_json;
 using washboard::testing::slurp;
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -34,20 +35,12 @@ std::string sweep_args(const fs::path& fit) {
   return s;
 }
 
-fs::path fit_json(const fs::path& dir) {
-  const auto fit = run_washboard("fit --data " WASHBOARD_SOURCE_DIR
-                                 "/samples/consolidation_synthetic.csv --out " +
-                                 (dir / "fit").string() + " --set fit.monte_carlo_realisations=0");
-  REQUIRE(fit.status == 0);
-  return dir / "fit" / "fit.json";
-}
-
 }  // namespace
 
 TEST_CASE("sweep uncertainty: every cell's counts add up and carry the binomial error",
           "[cli][uncertainty]") {
   const fs::path dir = fresh_dir("sweep-uncertainty");
-  const fs::path fit = fit_json(dir);
+  const fs::path fit = sample_fit_json(dir);
   const auto r =
       run_washboard("sweep --no-cache --out " + (dir / "out").string() + sweep_args(fit));
   INFO(r.err);
@@ -83,7 +76,7 @@ TEST_CASE("sweep uncertainty: every cell's counts add up and carry the binomial 
 TEST_CASE("sweep uncertainty: a law without doubt gives the estimate's phase with P = 1",
           "[cli][uncertainty]") {
   const fs::path dir = fresh_dir("sweep-uncertainty-exact");
-  json fj = json::parse(slurp(fit_json(dir)));
+  json fj = json::parse(slurp(sample_fit_json(dir)));
   for (auto& row : fj["methods"]["paper"]["vehicle"]["covariance"]) {
     for (auto& v : row) v = 0.0;
   }
@@ -104,7 +97,7 @@ TEST_CASE("sweep uncertainty: a law without doubt gives the estimate's phase wit
 TEST_CASE("sweep uncertainty: what it cannot sample is refused before any run",
           "[cli][uncertainty]") {
   const fs::path dir = fresh_dir("sweep-uncertainty-refused");
-  const fs::path fit = fit_json(dir);
+  const fs::path fit = sample_fit_json(dir);
   const std::vector<std::pair<std::string, std::string>> bad = {
       {" --set 'softness={source=\"custom\"}'", "needs softness.source = \"fit\""},
       {" --set uncertainty.source=\"monte-carlo\"", "fit.json keeps the refits' spread"},

@@ -56,10 +56,7 @@ TEST_CASE("traffic cli: one [[vehicle]] is the paper's [vehicle], byte for byte"
 TEST_CASE("traffic cli: classes, a speed distribution, and laws at each class's pressure",
           "[cli][traffic]") {
   const fs::path dir = fresh_dir("traffic-classes");
-  const auto fit = run_washboard("fit --data " WASHBOARD_SOURCE_DIR
-                                 "/samples/consolidation_synthetic.csv --out " +
-                                 (dir / "fit").string() + " --set fit.monte_carlo_realisations=0");
-  REQUIRE(fit.status == 0);
+  washboard::testing::sample_fit_json(dir);  // fit/fit.json, as the configuration names it
   const std::string config = write(dir, "traffic.toml", R"([softness]
 source = "fit"
 fit_file = "fit/fit.json"
