@@ -118,13 +118,13 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
   if (config.sweep.axes.empty()) throw ConfigError("the configuration has no [sweep] axes");
   require_sine_road(config, "a sweep");
   check_sweep_budget(config);
-  const sim::SweepInputs inputs = sweep_inputs(config);
   SweepOutcome outcome;
+  outcome.inputs = sweep_inputs(config);
   for (const auto& axis : config.sweep.axes) {
     outcome.parameters.push_back(axis.label());
     outcome.axis_values.push_back(axis.values);
   }
-  outcome.result = run_inputs(inputs, options, out_dir, "sweep");
+  outcome.result = run_inputs(outcome.inputs, options, out_dir, "sweep");
   return outcome;
 }
 
@@ -242,13 +242,13 @@ std::vector<std::string> run_sweep_command(const Config& config, const SweepRunO
   // Every rank runs the sampled laws' sweeps too (collective calls); rank 0 counts them.
   std::optional<report::Uncertainty> doubt;
   if (config.uncertainty.enabled) {
-    const sim::SweepInputs inputs = sweep_inputs(config);
     int sample = 0;
-    doubt = sweep_uncertainty(config, inputs, laws, sweep.result, [&](const sim::SweepInputs& in) {
-      return run_inputs(in, options, out_dir,
-                        "uncertainty, law " + std::to_string(++sample) + " of " +
-                            std::to_string(config.uncertainty.samples));
-    });
+    doubt = sweep_uncertainty(
+        config, sweep.inputs, laws, sweep.result, [&](const sim::SweepInputs& in) {
+          return run_inputs(in, options, out_dir,
+                            "uncertainty, law " + std::to_string(++sample) + " of " +
+                                std::to_string(config.uncertainty.samples));
+        });
   }
   if (options.rank != 0) return {};  // MPI: rank 0 has every cell and writes the files
   core::ensure_directory(out_dir);

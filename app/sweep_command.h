@@ -20,6 +20,7 @@ struct SweepRunOptions {
 
 // The sweep's cells with their inputs, as sim::run_sweep returns them.
 struct SweepOutcome {
+  sim::SweepInputs inputs;              // what every cell ran with
   std::vector<std::string> parameters;  // axis names, in axis order
   std::vector<std::vector<double>> axis_values;
   sim::SweepResult result;
