@@ -6,6 +6,7 @@
 #include "app/softness.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
+#include "core/owned_files.h"
 #include "fit/input_file.h"
 
 namespace washboard::app {
@@ -40,14 +41,14 @@ fit::FitReport compute_fit(const Config& config, const fit::Dataset& data) {
 
 std::string run_fit_command(const Config& config, const std::string& data_file,
                             const std::string& out_dir) {
+  const std::string path = (fs::path(out_dir) / "fit.json").string();
+  core::check_outputs({path}, core::OutputKind::kChosenName);
   const fit::FitReport report = compute_fit(config, data_file);
   fit::require_success(report);  // a method that did not converge: exit 1, no fit.json
   core::throw_if_interrupted();
   const std::string text = fit::to_json_text(report);
   const core::NewDirectoryGuard new_directory(out_dir);
-  core::ensure_directory(out_dir);
-  const std::string path = (fs::path(out_dir) / "fit.json").string();
-  core::write_file_atomic(path, text);
+  core::write_outputs({{path, text}}, core::OutputKind::kChosenName);
   return path;
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
+#include "core/owned_files.h"
 #include "render/figures.h"
 
 namespace washboard::app {
@@ -99,6 +100,11 @@ void parse_band(const std::string& band, profile::AnalysisOptions& options) {
 }
 
 std::vector<std::string> run_profile_command(const ProfileCommandOptions& o) {
+  const fs::path dir(o.out_dir);
+  const std::vector<std::string> paths = {
+      (dir / "profile.json").string(), (dir / "profile.png").string(), (dir / "psd.png").string()};
+  for (const std::string& path : paths) refuse_overwriting_data(o.data_file, path);
+  core::check_outputs(paths, core::OutputKind::kChosenName);
   const profile::ProfileData data = profile::read_profile(o.data_file, o.read);
   const profile::ProfileAnalysis a = profile::analyse_profile(data, o.analysis);
   const std::string json = profile::to_json_text(a);
@@ -111,18 +117,10 @@ std::vector<std::string> run_profile_command(const ProfileCommandOptions& o) {
   const std::string psd_png =
       psd_figure(a).render().png_bytes("washboard profile PSD: " + o.data_file);
   core::throw_if_interrupted();
-  const fs::path dir(o.out_dir);
-  const std::vector<std::pair<std::string, std::string>> files = {
-      {(dir / "profile.json").string(), json},
-      {(dir / "profile.png").string(), profile_png},
-      {(dir / "psd.png").string(), psd_png}};
-  for (const auto& [path, bytes] : files) refuse_overwriting_data(o.data_file, path);
   const core::NewDirectoryGuard new_directory(o.out_dir);
-  core::ensure_directory(o.out_dir);
-  core::write_files_atomic(files);
-  std::vector<std::string> written;
-  for (const auto& [path, bytes] : files) written.push_back(path);
-  return written;
+  core::write_outputs({{paths[0], json}, {paths[1], profile_png}, {paths[2], psd_png}},
+                      core::OutputKind::kChosenName);
+  return paths;
 }
 
 }  // namespace washboard::app

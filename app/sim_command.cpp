@@ -12,6 +12,7 @@
 #include "app/softness.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
+#include "core/owned_files.h"
 #include "core/task_pool.h"
 #include "sim/case_json.h"
 #include "sim/solver.h"
@@ -77,6 +78,14 @@ void check_snapshot_times(const Config& config, const sim::Case& c) {
   }
 }
 
+namespace {
+
+std::string case_output_path(const std::string& out_dir, const sim::Case& c) {
+  return (fs::path(out_dir) / (c.name + ".json")).string();
+}
+
+}  // namespace
+
 std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
                                  const std::string& out_dir, int jobs) {
   std::vector<const sim::Case*> cases;
@@ -92,6 +101,9 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
   if (cases.empty()) throw ConfigError("the configuration has no [[case]] to run");
   for (const sim::Case* c : cases) check_snapshot_times(config, *c);
   check_sim_budget(config, case_names);
+  std::vector<std::string> paths;
+  for (const sim::Case* c : cases) paths.push_back(case_output_path(out_dir, *c));
+  core::check_outputs(paths, core::OutputKind::kChosenName);  // before hours of work
   // One [vehicle] runs with the law of the configured source; a traffic (one class or more)
   // with each class's law at its own pressure.
   const bool traffic = !config.traffic.empty();
@@ -121,17 +133,14 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
           traffic ? sim::case_to_json(classes, config.road, config.solver, c, result)
                   : sim::case_to_json(config.vehicle, config.road, law, config.solver, c, result);
       if (config.has_mixed_traffic()) add_class_softness(config, softness, json);
-      outputs[i] = {(fs::path(out_dir) / (c.name + ".json")).string(), json.dump(1) + "\n"};
+      outputs[i] = {paths[i], json.dump(1) + "\n"};
     });
   }
   core::run_parallel(tasks, jobs);
   core::throw_if_interrupted();
   const core::NewDirectoryGuard new_directory(out_dir);
-  core::ensure_directory(out_dir);
-  core::write_files_atomic(outputs);
-  std::vector<std::string> written;
-  for (const auto& [path, text] : outputs) written.push_back(path);
-  return written;
+  core::write_outputs(outputs, core::OutputKind::kChosenName);
+  return paths;
 }
 
 }  // namespace washboard::app

@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"
+#include "core/owned_files.h"
 #include "core/version.h"
 #ifdef WASHBOARD_HAVE_MPI
 #include "sim/mpi_sweep.h"
@@ -236,6 +237,14 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep) {
 std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
                                            const std::string& out_dir) {
   check_sweep_uncertainty(config);
+  // Each CSV before its JSON, as printed.
+  std::vector<std::string> paths;
+  for (const char* stem : {"phase", "phase_uncertainty"}) {
+    if (std::string(stem) == "phase_uncertainty" && !config.uncertainty.enabled) continue;
+    paths.push_back((fs::path(out_dir) / (std::string(stem) + ".csv")).string());
+    paths.push_back((fs::path(out_dir) / (std::string(stem) + ".json")).string());
+  }
+  core::check_outputs(paths, core::OutputKind::kChosenName);  // before any cell runs
   const std::vector<sim::SoftnessLaw> laws =
       config.uncertainty.enabled ? sweep_laws(config) : std::vector<sim::SoftnessLaw>{};
   const SweepOutcome sweep = compute_sweep(config, options, out_dir);
@@ -251,21 +260,13 @@ std::vector<std::string> run_sweep_command(const Config& config, const SweepRunO
         });
   }
   if (options.rank != 0) return {};  // MPI: rank 0 has every cell and writes the files
-  core::ensure_directory(out_dir);
-  const fs::path dir(out_dir);
-  std::vector<std::pair<std::string, std::string>> files = {
-      {(dir / "phase.json").string(), phase_json(config, sweep)},
-      {(dir / "phase.csv").string(), phase_csv(config, sweep)}};
+  std::vector<std::pair<std::string, std::string>> files = {{paths[0], phase_csv(config, sweep)},
+                                                            {paths[1], phase_json(config, sweep)}};
   if (doubt) {
-    files.push_back({(dir / "phase_uncertainty.json").string(), doubt->json});
-    files.push_back({(dir / "phase_uncertainty.csv").string(), doubt->csv});
+    files.push_back({paths[2], doubt->csv});
+    files.push_back({paths[3], doubt->json});
   }
-  core::write_files_atomic(files);
-  std::vector<std::string> paths;  // each CSV before its JSON
-  for (std::size_t i = 0; i < files.size(); i += 2) {
-    paths.push_back(files[i + 1].first);
-    paths.push_back(files[i].first);
-  }
+  core::write_outputs(files, core::OutputKind::kChosenName);
   return paths;
 }
 

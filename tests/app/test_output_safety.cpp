@@ -203,7 +203,7 @@ TEST_CASE("output safety: a failed run leaves no new directory", "[safety]") {
   }
 }
 
-TEST_CASE("output safety: synth writes through devices, FIFOs and links, never replaces them",
+TEST_CASE("output safety: synth writes through devices, FIFOs and links to its own files",
           "[safety]") {
   const fs::path dir = fresh_dir("safety-synth");
   const Outcome whole = run({"synth", "--out", (dir / "data.csv").string()});
@@ -215,20 +215,42 @@ TEST_CASE("output safety: synth writes through devices, FIFOs and links, never r
     const Outcome o = run({"synth", "--out", "-"});
     CHECK(o.status == 0);
     CHECK(o.out == csv);
-    CHECK(snapshot(dir).size() == 1);
+    CHECK(snapshot(dir).size() == 2);  // data.csv and its ledger
   }
-  SECTION("a symbolic link to a regular file: the target replaced, the link kept") {
-    std::ofstream(dir / "target.csv") << "old\n";
-    fs::create_symlink("target.csv", dir / "link.csv");
+  SECTION("a file of anyone else is refused, byte for byte intact; one of ours is replaced") {
+    std::ofstream(dir / "mine.csv") << "my measurements\n";
+    const Outcome o = run({"synth", "--out", (dir / "mine.csv").string()});
+    CHECK(o.status == 2);
+    check_one_error_line(o);
+    CHECK(o.err.find("mine.csv: exists and washboard did not write it") != std::string::npos);
+    CHECK(slurp(dir / "mine.csv") == "my measurements\n");
+    const Outcome again = run({"synth", "--out", (dir / "data.csv").string()});
+    CHECK(again.status == 0);
+    CHECK(slurp(dir / "data.csv") == csv);
+  }
+  SECTION("a symbolic link to a file of ours: the target replaced, the link kept") {
+    fs::create_directories(dir / "elsewhere");
+    REQUIRE(run({"synth", "--out", (dir / "elsewhere" / "target.csv").string()}).status == 0);
+    std::ofstream(dir / "elsewhere" / "target.csv", std::ios::app) << "";  // unchanged
+    fs::create_symlink("elsewhere/target.csv", dir / "link.csv");
     const Outcome o = run({"synth", "--out", (dir / "link.csv").string()});
     CHECK(o.status == 0);
     CHECK(fs::is_symlink(dir / "link.csv"));
-    CHECK(slurp(dir / "target.csv") == csv);
+    CHECK(slurp(dir / "elsewhere" / "target.csv") == csv);
+  }
+  SECTION("a symbolic link to a file of anyone else is refused, the file intact") {
+    std::ofstream(dir / "theirs.csv") << "old\n";
+    fs::create_symlink("theirs.csv", dir / "link.csv");
+    const Outcome o = run({"synth", "--out", (dir / "link.csv").string()});
+    CHECK(o.status == 2);
+    check_one_error_line(o);
+    CHECK(fs::is_symlink(dir / "link.csv"));
+    CHECK(slurp(dir / "theirs.csv") == "old\n");
   }
   SECTION("a symbolic link to nothing is refused and kept") {
     fs::create_symlink("missing.csv", dir / "dangling.csv");
     const Outcome o = run({"synth", "--out", (dir / "dangling.csv").string()});
-    CHECK(o.status == 1);
+    CHECK(o.status == 2);
     check_one_error_line(o);
     CHECK(fs::is_symlink(dir / "dangling.csv"));
     CHECK_FALSE(fs::exists(dir / "missing.csv"));
@@ -273,6 +295,82 @@ TEST_CASE("output safety: synth writes through devices, FIFOs and links, never r
     CHECK(f.err.find(full.string() + ": cannot write: No space left on device") !=
           std::string::npos);
     CHECK(is_char_device(full));
+  }
+}
+
+// A sweep of two cells: the quickest command that writes files of names it chooses.
+std::vector<std::string> tiny_sweep(const fs::path& out) {
+  return {"sweep",
+          "--no-cache",
+          "--out",
+          out.string(),
+          "--set",
+          "sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=1.5, count=2}, "
+          "damping_kg_s={values=[1e4]}}"};
+}
+
+TEST_CASE("output safety: sim, sweep, fit and profile replace in --out only files they wrote",
+          "[safety]") {
+  const fs::path dir = fresh_dir("safety-chosen-names");
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  std::ofstream(dir / "precious.txt") << "not washboard's\n";
+  auto refused_intact = [&](const std::vector<std::string>& args, const std::string& why) {
+    const auto before = snapshot(dir);
+    const Outcome o = run(args);
+    INFO(o.err);
+    CHECK(o.status == 2);
+    check_one_error_line(o);
+    CHECK(o.err.find(why) != std::string::npos);
+    CHECK(snapshot(dir) == before);
+  };
+  SECTION("a file of that name that washboard did not write") {
+    std::ofstream(out / "phase.csv") << "mine\n";
+    refused_intact(tiny_sweep(out), "out/phase.csv: exists and washboard did not write it");
+    std::ofstream(out / "fig9.json") << "{}\n";
+    refused_intact({"sim", "--case", "fig9", "--out", out.string()},
+                   "out/fig9.json: exists and washboard did not write it");
+    std::ofstream(out / "fit.json") << "{}\n";
+    refused_intact({"fit", "--data", WASHBOARD_SOURCE_DIR "/samples/consolidation_synthetic.csv",
+                    "--out", out.string()},
+                   "out/fit.json: exists");
+    std::ofstream(out / "psd.png") << "a picture\n";
+    refused_intact({"profile", "--data", (out / "phase.csv").string(), "--out", out.string()},
+                   "out/psd.png: exists");
+  }
+  SECTION("a symbolic link of that name: never written through, wherever it points") {
+    fs::create_symlink(dir / "precious.txt", out / "phase.csv");
+    refused_intact(tiny_sweep(out), "out/phase.csv: is a symbolic link");
+    fs::create_symlink(dir / "nothing-yet.json", out / "phase.json");
+    fs::remove(out / "phase.csv");
+    refused_intact(tiny_sweep(out), "out/phase.json: is a symbolic link");
+  }
+  SECTION("a FIFO of that name: refused at once, no reader needed") {
+    REQUIRE(::mkfifo((out / "phase.json").c_str(), 0644) == 0);
+    refused_intact(tiny_sweep(out), "out/phase.json: is a FIFO");
+  }
+  SECTION("--out a regular file or a device: refused before any cell runs") {
+    refused_intact(tiny_sweep(dir / "precious.txt"), "exists and is not a directory");
+  }
+  SECTION("its own files are replaced; once edited by hand they are no longer its own") {
+    REQUIRE(run(tiny_sweep(out)).status == 0);
+    REQUIRE(run({"sim", "--case", "fig9", "--set", "solver.duration_s=10", "--set",
+                 "case.fig9.snapshots_s=[0.0, 10.0]", "--out", out.string()})
+                .status == 0);
+    CHECK(run(tiny_sweep(out)).status == 0);  // the sim's entry kept beside the sweep's
+    const std::string ledger = slurp(out / ".washboard-outputs");
+    CHECK(ledger.rfind("washboard outputs, format 1\n", 0) == 0);
+    for (const char* name : {" phase.csv\n", " phase.json\n", " fig9.json\n"}) {
+      CHECK(ledger.find(name) != std::string::npos);
+    }
+    CHECK(count_lines(ledger) == 5);  // format, comment, three files: no stale entries
+    std::ofstream(out / "phase.csv", std::ios::app) << "my note\n";
+    refused_intact(tiny_sweep(out), "out/phase.csv: exists and washboard did not write it");
+  }
+  SECTION("a ledger that is not washboard's is not trusted nor replaced") {
+    std::ofstream(out / "phase.csv") << "mine\n";
+    std::ofstream(out / ".washboard-outputs") << "my own list\nabc 5 phase.csv\n";
+    refused_intact(tiny_sweep(out), "out/.washboard-outputs: does not begin with");
   }
 }
 

@@ -78,6 +78,7 @@ TEST_CASE("sweep mpi: sampled laws and a traffic's share are distributed like an
     for (const fs::path& f : fs::directory_iterator(one)) {
       const std::string name = f.filename().string();
       INFO(name);
+      if (name == ".washboard-outputs") continue;  // phase.json's hash holds its timings
       if (name == "phase.json") {
         CHECK(before_timings(slurp(f)) == before_timings(slurp(fs::path(two) / name)));
       } else {
