@@ -12,7 +12,6 @@
 
 #include <toml++/toml.h>
 
-#include "core/physical_constants.h"
 #include "core/sha256.h"
 #include "fit/input_error.h"
 #include "fit/input_file.h"
@@ -591,18 +590,17 @@ namespace {
 // fitted P-laws (or a law of its own), not the paper's numbers taken as if they held there.
 void check_traffic_against_softness(const toml::table& root, const Config& c) {
   if (c.softness.source != SoftnessSource::kTable1) return;
-  const sim::Vehicle paper;
-  const double paper_Pa = paper.mass_kg / paper.contact_area_m2;
+  const double paper_Pa = sim::contact_pressure_Pa(sim::Vehicle{});
   for (const TrafficClass& k : c.traffic) {
-    const double P = k.vehicle.mass_kg / k.vehicle.contact_area_m2;
+    const double P = sim::contact_pressure_Pa(k.vehicle);
     if (std::fabs(P / paper_Pa - 1) <= 1e-9) continue;
     const toml::node* vehicle = root.get("vehicle");
     const toml::node* where = k.entry >= 0 ? vehicle->as_array()->get(k.entry) : vehicle;
     std::ostringstream msg;
     msg.precision(6);
-    msg << "vehicle \"" << k.name << "\" presses " << P * core::kStandardGravity_m_s2
+    msg << "vehicle \"" << k.name << "\" presses " << P
         << " Pa, but softness.source = \"table1\" holds at the paper's vehicle pressure "
-        << paper_Pa * core::kStandardGravity_m_s2
+        << paper_Pa
         << " Pa only: use softness.source = \"fit\" (the fitted P-laws at each class's "
            "pressure) or \"custom\"";
     fail(*where, msg.str());

@@ -1,8 +1,10 @@
 #include "app/mixed_traffic.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
+#include <utility>
 
 #include "app/budget.h"
 #include "app/softness.h"
@@ -21,13 +23,15 @@ sim::SoftnessLaw law_at(const fit::MethodResult& m, double pressure_Pa) {
   return {v[0], v[1], v[2], v[3]};
 }
 
-// The largest pressure of the loads the P-laws were fitted to (those not excluded).
-double fitted_max_Pa(const fit::MethodResult& m) {
-  double max = 0;
+// The smallest and largest pressures of the loads the P-laws were fitted to (not excluded).
+std::pair<double, double> fitted_range_Pa(const fit::MethodResult& m) {
+  double min = HUGE_VAL, max = 0;
   for (const fit::LoadResult& l : m.loads) {
-    if (!l.excluded) max = std::max(max, l.pressure_Pa);
+    if (l.excluded) continue;
+    min = std::min(min, l.pressure_Pa);
+    max = std::max(max, l.pressure_Pa);
   }
-  return max;
+  return {min, max};
 }
 
 }  // namespace
@@ -63,9 +67,16 @@ void stage_mixed_traffic(report::Facts& data, const Config& config, int jobs) {
     // it); the heavy class's the P-laws at its pressure.
     tm.car_law = fitted_vehicle_law(m);
     tm.heavy_law = law_at(m, t.heavy_pressure_Pa);
-    t.fitted_max_Pa = fitted_max_Pa(m);
-    tm.outside_factor = std::max(1.0, t.heavy_pressure_Pa / t.fitted_max_Pa);
-    tm.extrapolated = tm.outside_factor > t.paper_factor * (1 + 1e-9);
+    const auto [min_Pa, max_Pa] = fitted_range_Pa(m);
+    const FitExtrapolation e = fit_extrapolation(t.heavy_pressure_Pa, min_Pa, max_Pa);
+    tm.outside_factor = e.factor;
+    tm.extrapolated = e.beyond_paper;
+    if (t.fitted_max_Pa == 0) {  // the methods fit the same loads: the first says it
+      t.fitted_min_Pa = min_Pa;
+      t.fitted_max_Pa = max_Pa;
+      t.outside_factor = e.factor;
+      t.extrapolated = e.beyond_paper;
+    }
     tm.cases.assign(config.cases.size(), std::vector<report::TrafficRun>(mc.shares.size()));
     t.methods.push_back(std::move(tm));
   }

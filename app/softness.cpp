@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/physical_constants.h"
 #include "fit/consolidation_data.h"
 #include "fit/fit.h"
 #include "fit/input_error.h"
@@ -52,10 +51,6 @@ sim::SoftnessLaw vehicle_softness(const Config& config) {
   return {law.alpha_per_mm, law.beta_per_mm, law.gamma_a, law.gamma_b};
 }
 
-double contact_pressure_Pa(const sim::Vehicle& vehicle) {
-  return vehicle.mass_kg * core::kStandardGravity_m_s2 / vehicle.contact_area_m2;
-}
-
 sim::SoftnessLaw fitted_vehicle_law(const fit::MethodResult& m) {
   return {m.vehicle.alpha.value, m.vehicle.beta.value, m.vehicle.gamma_a.value,
           m.vehicle.gamma_b.value};
@@ -64,6 +59,14 @@ sim::SoftnessLaw fitted_vehicle_law(const fit::MethodResult& m) {
 double paper_extrapolation_factor() {
   const double vehicle = contact_pressure_Pa(sim::Vehicle{});  // 1000 kg on 0.16 m^2
   return vehicle / fit::pressure_Pa(6.4, 0.06);
+}
+
+FitExtrapolation fit_extrapolation(double pressure_Pa, double fitted_min_Pa, double fitted_max_Pa) {
+  FitExtrapolation e;
+  e.factor = std::max({1.0, pressure_Pa / fitted_max_Pa, fitted_min_Pa / pressure_Pa});
+  // The paper's own vehicle is exactly at the paper's factor: not beyond it.
+  e.beyond_paper = e.factor > paper_extrapolation_factor() * (1 + 1e-9);
+  return e;
 }
 
 ClassSoftnessLaws::ClassSoftnessLaws(const Config& config)
@@ -91,10 +94,10 @@ ClassSoftness ClassSoftnessLaws::at(const sim::Vehicle& vehicle) const {
       const fit::VehicleLaw v = laws_->at(s.pressure_Pa);
       s.law = {v.alpha_per_mm, v.beta_per_mm, v.gamma_a, v.gamma_b};
       s.from_fit = true;
-      s.outside_factor = std::max(
-          {1.0, s.pressure_Pa / laws_->fitted_max_Pa, laws_->fitted_min_Pa / s.pressure_Pa});
-      // The paper's own vehicle is exactly at the paper's factor: not beyond it.
-      s.extrapolated = s.outside_factor > paper_extrapolation_factor() * (1 + 1e-9);
+      const FitExtrapolation e =
+          fit_extrapolation(s.pressure_Pa, laws_->fitted_min_Pa, laws_->fitted_max_Pa);
+      s.outside_factor = e.factor;
+      s.extrapolated = e.beyond_paper;
       break;
     }
   }

@@ -21,10 +21,7 @@ nlohmann::json read_fit_json(const std::string& path);
 // that file cannot be read or holds no such law).
 sim::SoftnessLaw vehicle_softness(const Config& config);
 
-// The static pressure a vehicle puts on the road, M g / S [Pa]: one expression for the fit's
-// vehicle pressure (fit_command.cpp) and each traffic class's, so that a class at the fit's
-// own vehicle pressure compares equal to it bit for bit (fit::PressureLaws::at).
-double contact_pressure_Pa(const sim::Vehicle& vehicle);
+using sim::contact_pressure_Pa;
 
 // A fit method's vehicle estimate as the road model's law.
 sim::SoftnessLaw fitted_vehicle_law(const fit::MethodResult& method);
@@ -35,6 +32,15 @@ sim::SoftnessLaw fitted_vehicle_law(const fit::MethodResult& method);
 // P-laws are evaluated at P, and how far P lies outside the loads they were fitted to is
 // measured: outside_factor = P / largest (or smallest / P; 1 inside), an extrapolation when
 // beyond the paper's own, its vehicle pressure over its largest load (2.76).
+// How far a pressure lies outside [fitted_min_Pa, fitted_max_Pa], the pressures of the loads
+// a fit's P-laws were fitted to: factor = P / max above, min / P below, 1 inside; an
+// extrapolation when beyond the paper's own (paper_extrapolation_factor()).
+struct FitExtrapolation {
+  double factor = 1;
+  bool beyond_paper = false;
+};
+FitExtrapolation fit_extrapolation(double pressure_Pa, double fitted_min_Pa, double fitted_max_Pa);
+
 struct ClassSoftness {
   sim::SoftnessLaw law;
   double pressure_Pa = 0;

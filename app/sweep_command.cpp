@@ -34,12 +34,14 @@ std::string number(double v) {
 
 // The configured traffic as a sweep sweeps it: each class with its law at its pressure, its
 // own damping if it has one or a damping axis of its own, and the law of any other pressure
-// a cell gives it.
-void add_traffic(const Config& config, sim::SweepInputs& inputs) {
+// a cell gives it. Returns each configured class's softness (phase.json states them).
+std::vector<ClassSoftness> add_traffic(const Config& config, sim::SweepInputs& inputs) {
   const auto laws = std::make_shared<const ClassSoftnessLaws>(config);
+  std::vector<ClassSoftness> softness;
   for (const TrafficClass& k : config.traffic) {
+    softness.push_back(laws->at(k.vehicle));
     sim::SweptClass swept{
-        {k.name, k.vehicle, k.damping_kg_s.value_or(0), k.share, laws->at(k.vehicle).law},
+        {k.name, k.vehicle, k.damping_kg_s.value_or(0), k.share, softness.back().law},
         k.damping_kg_s.has_value()};
     for (const sim::SweepAxis& axis : config.sweep.axes) {
       swept.own_damping =
@@ -48,13 +50,14 @@ void add_traffic(const Config& config, sim::SweepInputs& inputs) {
     inputs.traffic.push_back(std::move(swept));
   }
   inputs.class_law = [laws](const sim::Vehicle& v) { return laws->at(v).law; };
+  return softness;
 }
 
 }  // namespace
 
 namespace {
 
-sim::SweepInputs sweep_inputs(const Config& config) {
+sim::SweepInputs sweep_inputs(const Config& config, std::vector<ClassSoftness>& softness) {
   sim::SweepInputs inputs;
   inputs.vehicle = config.vehicle;
   inputs.road = config.road;
@@ -63,7 +66,7 @@ sim::SweepInputs sweep_inputs(const Config& config) {
   if (config.traffic.empty()) {
     inputs.law = vehicle_softness(config);
   } else {
-    add_traffic(config, inputs);
+    softness = add_traffic(config, inputs);
   }
   if (!config.cases.empty()) {
     inputs.base.wavelength_m = config.cases.front().wavelength_m;
@@ -120,7 +123,7 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
   require_sine_road(config, "a sweep");
   check_sweep_budget(config);
   SweepOutcome outcome;
-  outcome.inputs = sweep_inputs(config);
+  outcome.inputs = sweep_inputs(config, outcome.traffic_softness);
   for (const auto& axis : config.sweep.axes) {
     outcome.parameters.push_back(axis.label());
     outcome.axis_values.push_back(axis.values);
@@ -168,8 +171,7 @@ namespace {
 // The swept traffic's classes as configured, each with its pressure and, under fitted laws,
 // how far outside the fitted loads it lies (a cell that changes a class's mass or area moves
 // its pressure from there).
-nlohmann::json traffic_json(const Config& config) {
-  const std::vector<ClassSoftness> softness = traffic_softness(config);
+nlohmann::json traffic_json(const Config& config, const std::vector<ClassSoftness>& softness) {
   nlohmann::json classes = nlohmann::json::array();
   for (std::size_t i = 0; i < config.traffic.size(); ++i) {
     const TrafficClass& k = config.traffic[i];
@@ -205,7 +207,7 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep) {
     axes.push_back(ja);
   }
   j["axes"] = axes;
-  if (!config.traffic.empty()) j["traffic"] = traffic_json(config);
+  if (!config.traffic.empty()) j["traffic"] = traffic_json(config, sweep.traffic_softness);
   j["grid"] = {{"rule", sim::to_string(config.solver.grid)},
                {"cells_per_wavelength", config.solver.cells},
                {"resonance_cells", config.solver.resonance_cells}};

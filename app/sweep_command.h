@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/config.h"
+#include "app/softness.h"
 #include "sim/sweep.h"
 
 namespace washboard::app {
@@ -24,6 +25,7 @@ struct SweepOutcome {
   std::vector<std::string> parameters;  // axis names, in axis order
   std::vector<std::vector<double>> axis_values;
   sim::SweepResult result;
+  std::vector<ClassSoftness> traffic_softness;  // each configured class's (empty: [vehicle])
 };
 
 // Runs the configured sweep (throws core::Interrupted if stopped early).

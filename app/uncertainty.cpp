@@ -76,25 +76,35 @@ std::string sci(double v) {
   return buffer;
 }
 
+std::string g3(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
+// Refuses `runs` sampled runs beyond the sweep budget (before any of them), saying how they
+// add up (`how`) and what else than the samples to lower.
+void check_sampled_runs(double runs, const std::string& how, const std::string& lower) {
+  const BudgetLimits limits;
+  if (runs <= limits.max_sweep_cells) return;
+  throw ConfigError("[uncertainty] would take " + g3(runs) + " runs (" + how +
+                    "), beyond the sweep budget of " + g3(limits.max_sweep_cells) +
+                    ": refused before starting; lower uncertainty.samples or " + lower);
+}
+
 }  // namespace
 
 void check_uncertainty_budget(const Config& config) {
-  const BudgetLimits limits;
   const UncertaintyConfig& u = config.uncertainty;
   // Per fit method (at most the two the program has): a map of points^2 cells per sample.
   const double methods = static_cast<double>(config.fit.options.methods.size());
   const double runs =
       methods * u.samples * (static_cast<double>(u.points) * u.points + config.cases.size());
-  if (runs > limits.max_sweep_cells) {
-    char text[400];
-    std::snprintf(text, sizeof text,
-                  "[uncertainty] would take %.3g runs (%g fit methods x %d samples x (%d x %d "
-                  "cells + %zu cases)), beyond the sweep budget of %.3g: refused before "
-                  "starting; lower uncertainty.samples or uncertainty.points",
-                  runs, methods, u.samples, u.points, u.points, config.cases.size(),
-                  limits.max_sweep_cells);
-    throw ConfigError(text);
-  }
+  check_sampled_runs(runs,
+                     g3(methods) + " fit methods x " + std::to_string(u.samples) + " samples x (" +
+                         std::to_string(u.points) + " x " + std::to_string(u.points) + " cells + " +
+                         std::to_string(config.cases.size()) + " cases)",
+                     "uncertainty.points");
 }
 
 std::vector<sim::SweepAxis> uncertainty_axes(const Config& config) {
@@ -230,18 +240,11 @@ void check_sweep_uncertainty(const Config& config) {
     throw ConfigError("[uncertainty] in a sweep samples one vehicle's law, not mixed traffic");
   }
   uncertainty_axes(config);  // the sweep must be over wavelength_m and damping_kg_s
-  const BudgetLimits limits;
   double cells = 1;
   for (const sim::SweepAxis& a : config.sweep.axes) cells *= static_cast<double>(a.values.size());
-  if (cells * u.samples > limits.max_sweep_cells) {
-    char text[300];
-    std::snprintf(text, sizeof text,
-                  "[uncertainty] would take %.3g runs (%d samples x %.0f cells), beyond the "
-                  "sweep budget of %.3g: refused before starting; lower uncertainty.samples or "
-                  "the sweep counts",
-                  cells * u.samples, u.samples, cells, limits.max_sweep_cells);
-    throw ConfigError(text);
-  }
+  check_sampled_runs(cells * u.samples,
+                     std::to_string(u.samples) + " samples x " + sci(cells) + " cells",
+                     "the sweep counts");
 }
 
 std::vector<sim::SoftnessLaw> sweep_laws(const Config& config) {

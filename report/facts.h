@@ -195,8 +195,11 @@ struct MixedTraffic {
   std::string heavy_name;
   sim::Vehicle heavy;
   double heavy_damping_kg_s = 0;
-  double car_pressure_Pa = 0, heavy_pressure_Pa = 0, fitted_max_Pa = 0;
-  double paper_factor = 0;  // the paper's own extrapolation, 2.76
+  double car_pressure_Pa = 0, heavy_pressure_Pa = 0;
+  double fitted_min_Pa = 0, fitted_max_Pa = 0;  // the fitted loads' pressures (0: no fit)
+  double outside_factor = 1;  // the heavy class's, beyond them (app::fit_extrapolation)
+  bool extrapolated = false;  // beyond the paper's own factor
+  double paper_factor = 0;    // the paper's own extrapolation, 2.76
   std::vector<double> shares;
   std::vector<std::string> case_names;
   sim::Method method = sim::Method::kQuasiStatic;

@@ -416,17 +416,11 @@ void traffic_finding(const Facts& d, const std::vector<FigureSpec>& figures,
                      std::vector<Finding>& out) {
   const MixedTraffic& t = d.traffic;
   if (!t.ran) return;
-  const double factor = t.fitted_max_Pa > 0 ? t.heavy_pressure_Pa / t.fitted_max_Pa : 0;
   std::string text = "A share of the loading time under a " + t.heavy_name + " (" +
                      fmt("%g", t.heavy.mass_kg) + " kg at " + fmt("%.0f", t.heavy_pressure_Pa) +
-                     " Pa, " + fmt("%.3g", factor) + " times the largest fitted load" +
-                     (factor > t.paper_factor ? ": its law is an extrapolation beyond the paper's "
-                                                "own " +
-                                                    fmt("%.3g", t.paper_factor) + " times"
-                                              : "") +
-                     "), by share of the " + t.heavy_name + " (Fig. " +
-                     figure_number(figures, "mixed_traffic") + ", " + sim::to_string(t.method) +
-                     ").";
+                     " Pa, " + fitted_load_phrase(t) + "), by share of the " + t.heavy_name +
+                     " (Fig. " + figure_number(figures, "mixed_traffic") + ", " +
+                     sim::to_string(t.method) + ").";
   for (const TrafficMethod& m : t.methods) {
     if (m.outcome.failed) {
       text += " " + m.method + ": " + m.outcome.message + ".";
@@ -642,6 +636,19 @@ const std::vector<PaperCase>& paper_cases() {
   static const std::vector<PaperCase> cases = {{"fig9", 1.0, 2.0e4, sim::Phase::kCorrugated},
                                                {"fig10", 1.0, 1.0e5, sim::Phase::kFlattened}};
   return cases;
+}
+
+std::string fitted_load_phrase(const MixedTraffic& t) {
+  if (t.fitted_max_Pa == 0) return "no fit to compare its pressure with";
+  const bool below = t.heavy_pressure_Pa < t.fitted_min_Pa;
+  std::string text = t.outside_factor == 1 ? std::string("within the fitted loads")
+                                           : fmt("%.3g", t.outside_factor) + " times the " +
+                                                 (below ? "smallest" : "largest") + " fitted load";
+  if (t.extrapolated) {
+    text += ": its law is an extrapolation beyond the paper's own " + fmt("%.3g", t.paper_factor) +
+            " times";
+  }
+  return text;
 }
 
 std::vector<Finding> report_findings(const Facts& d) {

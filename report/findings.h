@@ -34,6 +34,11 @@ inline constexpr double kDeltaAboveSpreadFactor = 1.25;
 // Linear-theory rows with |k − 1| up to this are "next to the resonance".
 inline constexpr double kResonanceBand = 0.2;
 
+// Where the mixed-traffic example's heavy class presses against the loads the P-laws were
+// fitted to: "3.21 times the largest fitted load", "… the smallest …" or "within the
+// fitted loads", with ": an extrapolation beyond the paper's own 2.76 times" when it is.
+std::string fitted_load_phrase(const MixedTraffic& t);
+
 // The findings, in the page's order. Needs the paper fit method in d.fit.
 std::vector<Finding> report_findings(const Facts& d);
 

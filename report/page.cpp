@@ -405,7 +405,6 @@ void set_traffic_table(const Facts& d, data& view) {
             " /mm, γ_a = " + table_number(m.heavy_law.gamma_a) +
             ", γ_b = " + table_number(m.heavy_law.gamma_b);
   }
-  const double factor = t.fitted_max_Pa > 0 ? t.heavy_pressure_Pa / t.fitted_max_Pa : 0;
   view.set("traffic_intro",
            "The configured vehicle with a share of the road's loading time under a " +
                t.heavy_name +
@@ -413,13 +412,11 @@ void set_traffic_table(const Facts& d, data& view) {
                "at its own speed and its own softness law, the fit's P-laws evaluated at its "
                "pressure: " +
                fmt("%.0f", t.heavy_pressure_Pa) + " Pa for the " + t.heavy_name + ", " +
-               fmt("%.3g", factor) + " times the largest fitted load" +
-               (factor > t.paper_factor
-                    ? ", beyond the paper's own extrapolation of " + fmt("%.3g", t.paper_factor) +
-                          " times (its vehicle over its largest load): an "
-                          "extrapolation of the P-laws"
-                    : ", within the paper's own extrapolation of " + fmt("%.3g", t.paper_factor) +
-                          " times") +
+               fitted_load_phrase(t) +
+               (t.extrapolated ? ""
+                               : " (the paper's own extrapolation, its vehicle over its "
+                                 "largest load, is " +
+                                     fmt("%.3g", t.paper_factor) + " times)") +
                ". The " + t.heavy_name + "'s laws: " + laws + ".");
   data rows{data::type::list};
   for (const TrafficMethod& m : t.methods) {

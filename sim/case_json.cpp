@@ -3,7 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include "core/physical_constants.h"
 #include "sim/grid.h"
 
 namespace washboard::sim {
@@ -152,7 +151,7 @@ nlohmann::json case_to_json(const std::vector<VehicleClass>& traffic, const Road
                        {"contact_area_m2", v.contact_area_m2},
                        {"omega0_rad_s", v.omega0_rad_s},
                        {"damping_kg_s", k.damping_kg_s},
-                       {"pressure_Pa", v.mass_kg * core::kStandardGravity_m_s2 / v.contact_area_m2},
+                       {"pressure_Pa", contact_pressure_Pa(v)},
                        {"alpha_per_mm", k.law.alpha_per_mm},
                        {"beta_per_mm", k.law.beta_per_mm},
                        {"gamma_a", k.law.gamma_a},

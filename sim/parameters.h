@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/physical_constants.h"
+
 namespace washboard::sim {
 
 // The vehicle as the paper's effective spring (section III.A).
@@ -17,6 +19,13 @@ struct Vehicle {
   double contact_area_m2 = 0.16;  // four 20 cm x 20 cm tyre patches
   double omega0_rad_s = 100.0;
 };
+
+// The static pressure a vehicle puts on the road, M g / S [Pa]: the one expression for the
+// fit's vehicle pressure, each traffic class's and the case files', so that a class at the
+// fit's own vehicle pressure compares equal to it bit for bit (fit::PressureLaws::at).
+inline double contact_pressure_Pa(const Vehicle& v) {
+  return v.mass_kg * core::kStandardGravity_m_s2 / v.contact_area_m2;
+}
 
 // What c's first argument means in the road model (docs/model.md §2.4 a): the height H
 // itself (the appendix's mu(H_j, P); reproduces the paper) or the settlement H - H0.
