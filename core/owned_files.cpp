@@ -158,6 +158,9 @@ Target linked_target(const std::string& path, OutputKind kind) {
 }
 
 Target target_of(const std::string& path, OutputKind kind) {
+  if (fs::path(path).filename() == kLedgerName) {
+    refuse(path, "is the name of washboard's list of the files it wrote; choose another name");
+  }
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) return absent_target(path);
   if (S_ISLNK(st.st_mode)) return linked_target(path, kind);

@@ -48,6 +48,11 @@ TEST_CASE("owned files: replaced while they match the ledger, refused once chang
   std::ofstream(a, std::ios::trunc) << "tw0\n";  // same size, other bytes
   CHECK_THROWS_AS(wc::write_outputs({{a, "three\n"}}, kChosen), wc::OutputRefused);
   CHECK(slurp(a) == "tw0\n");
+  // An output named as the ledger would be overwritten by it.
+  CHECK_THROWS_AS(wc::write_outputs({{(dir / wc::kLedgerName).string(), "data\n"}},
+                                    wc::OutputKind::kNamedByUser),
+                  wc::OutputRefused);
+  CHECK(slurp(dir / wc::kLedgerName).rfind(wc::kLedgerLine, 0) == 0);
 }
 
 TEST_CASE("owned files: a crash after the ledger and before the renames leaves a match", "[core]") {
