@@ -52,10 +52,39 @@ render::XYSeries drawn_profile(const profile::ProfileData& data) {
   return s;
 }
 
+// The PSD drawn at most kDrawnColumns points across on its logarithmic axis, the lowest and
+// the highest bin of each column: a long profile's 262 144 bins took 4 s to draw, and a
+// figure cannot show more (its bins are even in n, so most fall in the top decade).
+render::XYSeries drawn_psd(const profile::Spectrum& psd) {
+  render::XYSeries s;
+  const std::vector<double>& n = psd.n_cycles_per_m;
+  const std::vector<double>& g = psd.gd_m3;
+  const double lo = std::log(n.front()), span = std::log(n.back()) - lo;
+  auto column = [&](std::size_t i) {
+    return span > 0 ? static_cast<long>((std::log(n[i]) - lo) / span * kDrawnColumns) : 0L;
+  };
+  for (std::size_t b = 0; b < n.size();) {
+    std::size_t e = b + 1;
+    while (e < n.size() && column(e) == column(b)) ++e;
+    std::size_t low = b, high = b;
+    for (std::size_t i = b; i < e; ++i) {
+      if (g[i] < g[low]) low = i;
+      if (g[i] > g[high]) high = i;
+    }
+    for (const std::size_t i : {std::min(low, high), std::max(low, high)}) {
+      s.x.push_back(n[i]);
+      s.y.push_back(g[i]);
+      if (low == high) break;
+    }
+    b = e;
+  }
+  return s;
+}
+
 render::Figure psd_figure(const profile::ProfileAnalysis& a) {
   render::LogLogBandsData d;
-  d.line = {a.periodic ? "periodogram (loop)" : "Welch (Hann, 50 % overlap)", a.psd.n_cycles_per_m,
-            a.psd.gd_m3};
+  const render::XYSeries drawn = drawn_psd(a.psd);
+  d.line = {a.periodic ? "periodogram (loop)" : "Welch (Hann, 50 % overlap)", drawn.x, drawn.y};
   d.x_label = "Spatial frequency n [cycles m^{-1}]";
   d.y_label = "G_{d}(n) [m^{3}]";
   d.bands_label = "ISO 8608 classes A\xE2\x80\x93H";
@@ -99,12 +128,13 @@ void parse_band(const std::string& band, profile::AnalysisOptions& options) {
   options.band_max_m = hi;
 }
 
-std::vector<std::string> run_profile_command(const ProfileCommandOptions& o) {
+std::vector<std::string> run_profile_command(ProfileCommandOptions o) {
   const fs::path dir(o.out_dir);
   const std::vector<std::string> paths = {
       (dir / "profile.json").string(), (dir / "profile.png").string(), (dir / "psd.png").string()};
   for (const std::string& path : paths) refuse_overwriting_data(o.data_file, path);
   core::check_outputs(paths, core::OutputKind::kChosenName);
+  o.read.stop = o.analysis.stop = &core::interrupt_flag();
   const profile::ProfileData data = profile::read_profile(o.data_file, o.read);
   const profile::ProfileAnalysis a = profile::analyse_profile(data, o.analysis);
   const std::string json = profile::to_json_text(a);
@@ -114,6 +144,7 @@ std::vector<std::string> run_profile_command(const ProfileCommandOptions& o) {
   p.y_label = a.periodic ? "Height [mm] (loop)" : "Height [mm]";
   const std::string profile_png =
       render::line_plot_figure(p).render().png_bytes("washboard profile: " + o.data_file);
+  core::throw_if_interrupted();
   const std::string psd_png =
       psd_figure(a).render().png_bytes("washboard profile PSD: " + o.data_file);
   core::throw_if_interrupted();

@@ -24,6 +24,6 @@ void parse_band(const std::string& text, profile::AnalysisOptions& options);
 // profile.json into DIR, all or none. Throws profile::InputError (bad data, exit 2) before
 // anything is written; core::OutputError or render::RenderError (exit 1) when writing or
 // drawing fails. Returns the files written.
-std::vector<std::string> run_profile_command(const ProfileCommandOptions& options);
+std::vector<std::string> run_profile_command(ProfileCommandOptions options);
 
 }  // namespace washboard::app

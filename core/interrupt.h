@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <string>
 
 namespace washboard::core {
 
@@ -23,5 +24,13 @@ const std::atomic<bool>& interrupt_flag();
 void install_interrupt_handlers();
 
 void throw_if_interrupted();  // throws Interrupted if the flag is set
+
+// Throws Interrupted("<what> was interrupted") when `stop` is set: for the stages that are
+// given their stop request (fit, profile), so that tests can pass their own flag.
+inline void throw_if_stopped(const std::atomic<bool>* stop, const char* what) {
+  if (stop && stop->load(std::memory_order_relaxed)) {
+    throw Interrupted(std::string(what) + " was interrupted");
+  }
+}
 
 }  // namespace washboard::core

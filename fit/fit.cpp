@@ -82,7 +82,7 @@ ceres::Solver::Options quiet_solver_options(int max_iterations) {
 }
 
 void check_stop(const std::atomic<bool>* stop) {
-  if (stop && stop->load()) throw core::Interrupted("the fit was interrupted");
+  core::throw_if_stopped(stop, "the fit");
 }
 
 Matrix to_matrix(const Eigen::MatrixXd& m) {

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/interrupt.h"
+
 namespace washboard::profile {
 
 namespace {
@@ -43,12 +45,17 @@ ProfileAnalysis analyse_profile(const ProfileData& data, const AnalysisOptions& 
   a.length_m = data.spacing_m * static_cast<double>(options.periodic ? n : n - 1);
   a.band_min_m = options.band_min_m;
   a.band_max_m = options.band_max_m;
+  const std::atomic<bool>* stop = options.stop;
+  core::throw_if_stopped(stop, "the profile analysis");
   a.rms_m = rms_of(detrended(data.height_m, options.periodic));
   // Finite heights can still square past the largest double; JSON would say null.
   if (!std::isfinite(a.rms_m))
     throw InputError(data.source, 0, "heights too large to analyse (their variance overflows)");
-  a.psd = options.periodic ? loop_spectrum(data.height_m, data.spacing_m)
-                           : welch_spectrum(data.height_m, data.spacing_m, options.segment_points);
+  core::throw_if_stopped(stop, "the profile analysis");
+  a.psd = options.periodic
+              ? loop_spectrum(data.height_m, data.spacing_m)
+              : welch_spectrum(data.height_m, data.spacing_m, options.segment_points, stop);
+  core::throw_if_stopped(stop, "the profile analysis");
   a.dominant = dominant_wavelength(a.psd, options.band_min_m, options.band_max_m);
   if (!a.dominant.peak) {
     a.peak_prominence_reason = a.dominant.reason;
@@ -58,7 +65,7 @@ ProfileAnalysis analyse_profile(const ProfileData& data, const AnalysisOptions& 
     a.peak_prominence = a.dominant.peak->prominence;
   }
   a.iso = iso8608_class(a.psd);
-  a.iri = international_roughness_index(data.height_m, data.spacing_m, options.periodic);
+  a.iri = international_roughness_index(data.height_m, data.spacing_m, options.periodic, {}, stop);
   return a;
 }
 

@@ -3,6 +3,7 @@
 // the reason it cannot be given.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -23,6 +24,7 @@ struct AnalysisOptions {
   double band_min_m = kDefaultBandMin_m;  // wavelengths searched for the dominant one
   double band_max_m = kDefaultBandMax_m;
   std::size_t segment_points = 0;  // Welch segment (open stretch); 0: default_segment_points
+  const std::atomic<bool>* stop = nullptr;  // polled between stages and in their loops
 };
 
 struct ProfileAnalysis {

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/interrupt.h"
+
 namespace washboard::profile {
 
 namespace {
@@ -68,7 +70,8 @@ class SmoothedSlope {
 }  // namespace
 
 IriResult international_roughness_index(const std::vector<double>& height_m, double spacing_m,
-                                        bool periodic, const GoldenCar& car) {
+                                        bool periodic, const GoldenCar& car,
+                                        const std::atomic<bool>* stop) {
   IriResult r;
   const std::size_t n = height_m.size();
   const double length_m = spacing_m * static_cast<double>(periodic ? n : n - 1);
@@ -91,10 +94,14 @@ IriResult international_roughness_index(const std::vector<double>& height_m, dou
   const std::size_t steps = slope.count();
   if (periodic) {
     const auto laps = static_cast<std::size_t>(std::ceil(kIriLoopWarmUp_m / length_m));
-    for (std::size_t i = 0; i < laps * steps; ++i) z = t.st * z + t.pr * slope(i % steps);
+    for (std::size_t i = 0; i < laps * steps; ++i) {
+      if (i % 65536 == 0) core::throw_if_stopped(stop, "the IRI");
+      z = t.st * z + t.pr * slope(i % steps);
+    }
   }
   double sum = 0;
   for (std::size_t i = 0; i < steps; ++i) {
+    if (i % 65536 == 0) core::throw_if_stopped(stop, "the IRI");
     z = t.st * z + t.pr * slope(i);
     sum += std::abs(z(0) - z(2));
   }

@@ -8,6 +8,7 @@
 // each step), as E1926 does.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,7 +40,9 @@ struct IriResult {
 
 // IRI of heights `height_m` every `spacing_m`. An open profile as E1926 (the car starts on
 // the slope of the first 11 m); a loop (`periodic`) in its steady state, one lap measured.
+// `stop` is polled every 2^16 samples (core::Interrupted when set).
 IriResult international_roughness_index(const std::vector<double>& height_m, double spacing_m,
-                                        bool periodic, const GoldenCar& car = {});
+                                        bool periodic, const GoldenCar& car = {},
+                                        const std::atomic<bool>* stop = nullptr);
 
 }  // namespace washboard::profile

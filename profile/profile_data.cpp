@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/interrupt.h"
+
 namespace washboard::profile {
 
 namespace {
@@ -203,6 +205,7 @@ ProfileData parse_profile(std::string_view text, const std::string& name,
   Reader reader(name, options);
   std::size_t pos = 0;
   while (pos < text.size()) {
+    if (reader.line_no() % 4096 == 0) core::throw_if_stopped(options.stop, "reading the profile");
     const auto nl = text.find('\n', pos);
     const auto end = nl == std::string_view::npos ? text.size() : nl;
     if (end - pos > kMaxLineBytes)
@@ -235,6 +238,7 @@ ProfileData read_profile(const std::string& path, const ProfileReadOptions& opti
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) throw InputError(path, 0, std::string("cannot read: ") + std::strerror(errno));
     if (n == 0) break;
+    core::throw_if_stopped(options.stop, "reading the profile");
     total += static_cast<std::size_t>(n);
     if (total > kMaxFileBytes)
       reader.fail(0, "larger than the " + std::to_string(kMaxFileBytes >> 20) + " MiB limit");

@@ -7,6 +7,7 @@
 // spaced to within 1 % (or be resampled onto an even grid on request).
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,9 @@ struct ProfileReadOptions {
   LengthUnit x_unit = LengthUnit::kMetre;       // distance column
   LengthUnit z_unit = LengthUnit::kMillimetre;  // height column, as profilometers write it
   bool resample = false;  // uneven spacing: interpolate linearly instead of refusing
+  // Polled every 64 KiB read (a 512 MiB file takes the better part of a minute): when set,
+  // core::Interrupted.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // Limits of what the reader takes: a line longer than kMaxLineBytes is refused at that line

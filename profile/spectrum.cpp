@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/fftw_planner.h"
+#include "core/interrupt.h"
 
 namespace washboard::profile {
 
@@ -148,7 +149,7 @@ std::size_t default_segment_points(std::size_t n_points) {
 }
 
 Spectrum welch_spectrum(const std::vector<double>& height_m, double spacing_m,
-                        std::size_t segment_points) {
+                        std::size_t segment_points, const std::atomic<bool>* stop) {
   const std::size_t n = height_m.size();
   const std::size_t m = segment_points == 0 ? default_segment_points(n) : segment_points;
   if (m < 8) throw std::invalid_argument("a Welch segment needs at least 8 points");
@@ -172,6 +173,7 @@ Spectrum welch_spectrum(const std::vector<double>& height_m, double spacing_m,
   const std::size_t step = std::max<std::size_t>(1, m / 2);
   std::size_t segments = 0;
   for (std::size_t start = 0; start + m <= n; start += step, ++segments) {
+    core::throw_if_stopped(stop, "the PSD");
     double* in = fft.input();
     for (std::size_t j = 0; j < m; ++j) in[j] = w[j] * z[start + j];
     fft.run();

@@ -8,6 +8,7 @@
 // overlapping by half, their periodograms averaged.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -37,9 +38,9 @@ std::size_t default_segment_points(std::size_t n_points);
 // Welch's estimate for an open stretch (detrended here), segments of `segment_points`
 // (0: default_segment_points) with 50 % overlap; the last partial segment is left out.
 // Throws std::invalid_argument when the segment is shorter than 8 points or longer than
-// the stretch.
+// the stretch. `stop` is polled at every segment (core::Interrupted when set).
 Spectrum welch_spectrum(const std::vector<double>& height_m, double spacing_m,
-                        std::size_t segment_points = 0);
+                        std::size_t segment_points = 0, const std::atomic<bool>* stop = nullptr);
 
 // Sum of Gd dn over the bins: the variance the spectrum accounts for [m^2].
 double spectrum_variance_m2(const Spectrum& s);

@@ -1,15 +1,18 @@
 // The whole analysis and its profile.json.
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "core/interrupt.h"
 #include "profile/analysis.h"
 
 namespace wp = washboard::profile;
+namespace wc = washboard::core;
 
 namespace {
 
@@ -53,4 +56,22 @@ TEST_CASE("options that cannot apply are refused", "[profile][analysis]") {
   CHECK_THROWS_AS(wp::analyse_profile(d, o), std::invalid_argument);
   o.periodic = true, o.segment_points = 64;
   CHECK_THROWS_AS(wp::analyse_profile(d, o), std::invalid_argument);
+}
+
+TEST_CASE("a stop request ends reading and analysis with core::Interrupted", "[profile][stop]") {
+  std::atomic<bool> stop{true};
+  wp::AnalysisOptions o;
+  o.stop = &stop;
+  CHECK_THROWS_AS(wp::analyse_profile(flat_profile(4096, 0.05, 1e-3), o), wc::Interrupted);
+  // Each stage polls on its own: the PSD's segments and the IRI's samples.
+  CHECK_THROWS_AS(wp::welch_spectrum(flat_profile(4096, 0.05, 1e-3).height_m, 0.05, 256, &stop),
+                  wc::Interrupted);
+  CHECK_THROWS_AS(wp::international_roughness_index(flat_profile(4096, 0.05, 1e-3).height_m, 0.05,
+                                                    false, {}, &stop),
+                  wc::Interrupted);
+  wp::ProfileReadOptions r;
+  r.stop = &stop;
+  CHECK_THROWS_AS(wp::parse_profile("x,z\n0,1\n0.1,2\n", "road.csv", r), wc::Interrupted);
+  stop = false;
+  CHECK_NOTHROW(wp::analyse_profile(flat_profile(4096, 0.05, 1e-3), o));
 }
