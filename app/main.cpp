@@ -272,8 +272,18 @@ struct ReportCommand {
     options.progress = options.progress || (!options.quiet && ::isatty(2));
     washboard::render::select_gl_backend(
         *washboard::render::parse_gl_backend(gl_backend.empty() ? c.render.backend : gl_backend));
-    std::printf("%s\n", wa::build_report(c, options).c_str());
+    const wa::ReportOutcome r = wa::build_report(c, options);
+    std::printf("%s\n", r.out_dir.c_str());
+    if (r.failures.empty()) return;
+    std::fflush(stdout);
+    std::string list;
+    for (const std::string& f : r.failures) list += (list.empty() ? "" : "; ") + f;
+    status = error(kFailedComputation,
+                   r.out_dir + ": written, but " + std::to_string(r.failures.size()) +
+                       (r.failures.size() == 1 ? " run or check" : " runs or checks") +
+                       " of the report failed (its findings and summary.json list them): " + list);
   }
+  int status = 0;
 };
 
 struct ProfileCommand {
@@ -431,5 +441,5 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return error(kFailedComputation, std::string("internal error: ") + e.what());
   }
-  return compare.status;
+  return report.status != 0 ? report.status : compare.status;
 }

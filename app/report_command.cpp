@@ -288,7 +288,7 @@ void stage_sweeps(Facts& data, const Config& config, const ReportOptions& option
 
 }  // namespace
 
-std::string build_report(const Config& config, const ReportOptions& options) {
+ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   const auto start = clock_type::now();
   const int jobs = options.jobs > 0 ? options.jobs : core::available_cpus();
   if (config.cases.empty()) throw ConfigError("the report needs at least one [[case]]");
@@ -365,7 +365,7 @@ std::string build_report(const Config& config, const ReportOptions& options) {
     fs::remove_all(staging, ec);
     throw;
   }
-  return options.out_dir;
+  return {options.out_dir, report::report_failures(data)};
 }
 
 }  // namespace washboard::app

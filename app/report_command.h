@@ -11,6 +11,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app/config.h"
 #include "report/facts.h"
@@ -27,7 +28,15 @@ struct ReportOptions {
   std::string cache_dir;  // default: .washboard-cache beside out_dir
 };
 
-// Builds the report; returns the directory written. Throws like the other drivers.
-std::string build_report(const Config& config, const ReportOptions& options);
+// What a report run did: the directory written, and the runs and checks of its own that
+// failed (a case unstable under a fitted law, a fit method that did not converge): each is
+// on the page and in summary.json, and any of them makes the command's status 1.
+struct ReportOutcome {
+  std::string out_dir;
+  std::vector<std::string> failures;
+};
+
+// Builds the report. Throws like the other drivers (nothing is replaced then).
+ReportOutcome build_report(const Config& config, const ReportOptions& options);
 
 }  // namespace washboard::app

@@ -39,49 +39,8 @@ double max_relative_difference(const sim::CaseResult& a, const sim::CaseResult& 
   return worst;
 }
 
-// Every run or check of the report's own that failed, one "what: why" each.
-std::vector<std::string> failures(const Facts& d) {
-  std::vector<std::string> out;
-  for (const fit::MethodResult& m : d.fit.methods) {
-    if (!m.failure.empty()) out.push_back("fit method " + m.name + ": " + m.failure);
-  }
-  for (const auto* list : {&d.cases_quasi, &d.cases_fitted}) {
-    for (const CaseRun& run : *list) {
-      if (run.outcome.failed) {
-        out.push_back("case \"" + run.name + "\" (" + sim::to_string(run.solver.method) + ", " +
-                      run.law + "): " + run.outcome.message);
-      }
-    }
-  }
-  for (const ReadingRun& r : d.readings) {
-    if (r.run.outcome.failed) {
-      out.push_back("the paper's case \"" + r.run.name + "\" with the " + reading_name(r.reading) +
-                    " reading (" + sim::to_string(r.run.solver.method) +
-                    "): " + r.run.outcome.message);
-    }
-  }
-  for (const LinearCheck& r : d.linear) {
-    if (r.outcome.failed) {
-      out.push_back("linear-theory check at λ = " + table_number(r.wavelength_m) +
-                    " m: " + r.outcome.message);
-    }
-  }
-  if (d.heun.outcome.failed) out.push_back("heun-central check: " + d.heun.outcome.message);
-  const WavelengthSelection& w = d.wavelength;
-  std::vector<const WavelengthRun*> rough = {&w.at_speed};
-  for (const WavelengthRun& r : w.speeds)
-    if (r.speed_m_s != w.at_speed.speed_m_s) rough.push_back(&r);
-  for (const WavelengthRun* r : rough) {
-    if (w.ran && r->run.outcome.failed) {
-      out.push_back("the rough road at v = " + fmt("%g", r->speed_m_s) +
-                    " m/s: " + r->run.outcome.message);
-    }
-  }
-  return out;
-}
-
 void failures_finding(const Facts& d, std::vector<Finding>& out) {
-  const std::vector<std::string> failed = failures(d);
+  const std::vector<std::string> failed = report_failures(d);
   if (failed.empty()) return;
   out.push_back(
       {"Runs and checks that failed",
@@ -636,6 +595,47 @@ const std::vector<PaperCase>& paper_cases() {
   static const std::vector<PaperCase> cases = {{"fig9", 1.0, 2.0e4, sim::Phase::kCorrugated},
                                                {"fig10", 1.0, 1.0e5, sim::Phase::kFlattened}};
   return cases;
+}
+
+// Every run or check of the report's own that failed, one "what: why" each.
+std::vector<std::string> report_failures(const Facts& d) {
+  std::vector<std::string> out;
+  for (const fit::MethodResult& m : d.fit.methods) {
+    if (!m.failure.empty()) out.push_back("fit method " + m.name + ": " + m.failure);
+  }
+  for (const auto* list : {&d.cases_quasi, &d.cases_fitted}) {
+    for (const CaseRun& run : *list) {
+      if (run.outcome.failed) {
+        out.push_back("case \"" + run.name + "\" (" + sim::to_string(run.solver.method) + ", " +
+                      run.law + "): " + run.outcome.message);
+      }
+    }
+  }
+  for (const ReadingRun& r : d.readings) {
+    if (r.run.outcome.failed) {
+      out.push_back("the paper's case \"" + r.run.name + "\" with the " + reading_name(r.reading) +
+                    " reading (" + sim::to_string(r.run.solver.method) +
+                    "): " + r.run.outcome.message);
+    }
+  }
+  for (const LinearCheck& r : d.linear) {
+    if (r.outcome.failed) {
+      out.push_back("linear-theory check at λ = " + table_number(r.wavelength_m) +
+                    " m: " + r.outcome.message);
+    }
+  }
+  if (d.heun.outcome.failed) out.push_back("heun-central check: " + d.heun.outcome.message);
+  const WavelengthSelection& w = d.wavelength;
+  std::vector<const WavelengthRun*> rough = {&w.at_speed};
+  for (const WavelengthRun& r : w.speeds)
+    if (r.speed_m_s != w.at_speed.speed_m_s) rough.push_back(&r);
+  for (const WavelengthRun* r : rough) {
+    if (w.ran && r->run.outcome.failed) {
+      out.push_back("the rough road at v = " + fmt("%g", r->speed_m_s) +
+                    " m/s: " + r->run.outcome.message);
+    }
+  }
+  return out;
 }
 
 std::string fitted_load_phrase(const MixedTraffic& t) {

@@ -39,6 +39,10 @@ inline constexpr double kResonanceBand = 0.2;
 // fitted loads", with ": an extrapolation beyond the paper's own 2.76 times" when it is.
 std::string fitted_load_phrase(const MixedTraffic& t);
 
+// Every run or check of the report's own that failed, one "what: why" each: the page's
+// "Runs and checks that failed", and the reason `washboard report` exits 1 though written.
+std::vector<std::string> report_failures(const Facts& d);
+
 // The findings, in the page's order. Needs the paper fit method in d.fit.
 std::vector<Finding> report_findings(const Facts& d);
 

@@ -401,8 +401,12 @@ TEST_CASE("report: a side run that fails is recorded and the report still writte
                     " --set vehicle.mass_kg=2000 --set fit.monte_carlo_realisations=1"
                     " --set uncertainty.enabled=false --set mixed_traffic.enabled=false");
   INFO(r.err);
-  REQUIRE(r.status == 0);
-  CHECK(r.err.empty());
+  // Written, and exit 1 all the same: an unattended run must not pass a failure as success.
+  REQUIRE(r.status == 1);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.err.find("report: written, but ") != std::string::npos);
+  CHECK(r.err.find("quasi-static scheme went unstable") != std::string::npos);
+  CHECK(r.out == (root / "report").string() + "\n");
   const json summary = json::parse(slurp(root / "report" / "summary.json"));
   CHECK(failed_entries(summary) > 0);
   for (const auto& c : summary["cases"]) {
@@ -427,7 +431,10 @@ TEST_CASE("report: a fit method that fails is recorded unless the softness law c
   const auto r =
       run_washboard("report --out " + (root / "report").string() + reduced(root / "cache") + data);
   INFO(r.err);
-  REQUIRE(r.status == 0);
+  REQUIRE(r.status == 1);  // written, but a method of its own failed
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.err.find(": written, but ") != std::string::npos);
+  CHECK(r.err.find("fit method global-ode: did not converge") != std::string::npos);
   const json summary = json::parse(slurp(root / "report" / "summary.json"));
   CHECK(failed_entries(summary) > 0);
   const json& global = summary["vehicle"]["methods"]["global-ode"];
