@@ -38,44 +38,210 @@ void Canvas::reset_clip() {
   clip_rect_ = {0, 0, double(width_), double(height_)};
 }
 
-Canvas::Item& Canvas::current_item(bool text) {
-  if (items_.empty() || items_.back().text != text ||
+Canvas::Item& Canvas::current_item(bool text, bool opaque) {
+  if (items_.empty() || items_.back().text != text || items_.back().opaque != opaque ||
       !std::equal(clip_, clip_ + 4, items_.back().clip)) {
-    Item item{{clip_[0], clip_[1], clip_[2], clip_[3]}, text, 0, 0};
+    Item item{{clip_[0], clip_[1], clip_[2], clip_[3]}, text, opaque, 0, 0};
     item.begin = item.end = text ? glyphs_.size() : verts_.size();
     items_.push_back(item);
   }
   return items_.back();
 }
 
-void Canvas::tri(Vec2 a, Vec2 b, Vec2 c, Color col) {
-  Item& item = current_item(false);
-  auto u8 = [](float v) {
-    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.f, 1.f) * 255));
-  };
-  const std::uint8_t r = u8(col.r), g = u8(col.g), bl = u8(col.b), al = u8(col.a);
-  for (Vec2 p : {a, b, c}) verts_.push_back({float(p.x), float(p.y), -1.f, -1.f, r, g, bl, al});
+namespace {
+
+std::uint8_t u8(float v) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.f, 1.f) * 255));
+}
+
+Vec2 operator+(Vec2 a, Vec2 b) {
+  return {a.x + b.x, a.y + b.y};
+}
+Vec2 operator-(Vec2 a, Vec2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+Vec2 operator*(Vec2 a, double k) {
+  return {a.x * k, a.y * k};
+}
+double dot(Vec2 a, Vec2 b) {
+  return a.x * b.x + a.y * b.y;
+}
+double cross(Vec2 a, Vec2 b) {
+  return a.x * b.y - a.y * b.x;
+}
+double length(Vec2 a) {
+  return std::hypot(a.x, a.y);
+}
+// Left normal of a unit direction.
+Vec2 normal(Vec2 d) {
+  return {-d.y, d.x};
+}
+
+// The offset that moves both lines with unit normals n0 and n1 by one pixel: their miter.
+// Longer than `limit` (a sharp corner) it is shortened to `limit` along the bisector.
+Vec2 miter(Vec2 n0, Vec2 n1, double limit) {
+  const double k = 1 + dot(n0, n1);
+  const Vec2 m = n0 + n1;
+  if (k * limit * limit < 2) {
+    const double len = length(m);
+    return len < 1e-9 ? n0 : m * (limit / len);
+  }
+  return m * (1 / k);
+}
+
+// Beyond this miter length (in line widths, a turn sharper than about 125 degrees) a
+// polyline is broken into strips joined by a round wedge, since the miter would spike.
+constexpr double kMiterLimit = 2.2;
+
+}  // namespace
+
+Canvas::Paint Canvas::paint(Color c) {
+  return {u8(c.r), u8(c.g), u8(c.b), std::clamp(c.a, 0.f, 1.f)};
+}
+
+void Canvas::tri(Vec2 a, float ca, Vec2 b, float cb, Vec2 c, float cc, const Paint& k) {
+  Item& item = current_item(false, opaque_);
+  verts_.push_back({float(a.x), float(a.y), -1.f, -1.f, k.r, k.g, k.b, u8(k.a * ca)});
+  verts_.push_back({float(b.x), float(b.y), -1.f, -1.f, k.r, k.g, k.b, u8(k.a * cb)});
+  verts_.push_back({float(c.x), float(c.y), -1.f, -1.f, k.r, k.g, k.b, u8(k.a * cc)});
   item.end = verts_.size();
 }
 
-void Canvas::fill_rect(const Rect& r, Color c) {
-  tri({r.x0, r.y0}, {r.x1, r.y0}, {r.x1, r.y1}, c);
-  tri({r.x0, r.y0}, {r.x1, r.y1}, {r.x0, r.y1}, c);
+void Canvas::quad(Vec2 a, float ca, Vec2 b, float cb, Vec2 c, float cc, Vec2 d, float cd,
+                  const Paint& k) {
+  tri(a, ca, b, cb, c, cc, k);
+  tri(a, ca, c, cc, d, cd, k);
 }
 
-void Canvas::fill_convex(const std::vector<Vec2>& p, Color c) {
-  for (size_t i = 1; i + 1 < p.size(); ++i) tri(p[0], p[i], p[i + 1], c);
+void Canvas::ribbon(const std::vector<Section>& s, const Paint& k) {
+  for (size_t i = 0; i + 1 < s.size(); ++i) {
+    const Section &a = s[i], &b = s[i + 1];
+    quad(a.p[0], 0, b.p[0], 0, b.p[1], b.cover, a.p[1], a.cover, k);
+    quad(a.p[1], a.cover, b.p[1], b.cover, b.p[2], b.cover, a.p[2], a.cover, k);
+    quad(a.p[2], a.cover, b.p[2], b.cover, b.p[3], 0, a.p[3], 0, k);
+  }
+}
+
+void Canvas::fan(Vec2 c, double a0, double sweep, double hi, double ho, float cover,
+                 const Paint& k) {
+  const int n = std::clamp(int(std::ceil(std::abs(sweep) * std::sqrt(ho) * 2)), 2, 96);
+  Vec2 prev{std::cos(a0), std::sin(a0)};
+  for (int i = 1; i <= n; ++i) {
+    const double a = a0 + sweep * i / n;
+    const Vec2 cur{std::cos(a), std::sin(a)};
+    if (hi > 0) tri(c, cover, c + prev * hi, cover, c + cur * hi, cover, k);
+    quad(c + prev * hi, cover, c + prev * ho, 0, c + cur * ho, 0, c + cur * hi, cover, k);
+    prev = cur;
+  }
+}
+
+void Canvas::fill_rect(const Rect& r, Color c) {
+  if (!(r.x1 > r.x0 && r.y1 > r.y0)) return;
+  fill_convex({{r.x0, r.y0}, {r.x1, r.y0}, {r.x1, r.y1}, {r.x0, r.y1}}, c);
+}
+
+void Canvas::fill_cell(const Rect& r, Color c) {
+  const double x0 = std::round(r.x0), x1 = std::round(r.x1);
+  const double y0 = std::round(r.y0), y1 = std::round(r.y1);
+  if (!(x1 > x0 && y1 > y0)) return;
+  const Paint k = paint(c);
+  // An opaque cell is drawn without blending: a heatmap covers most of a panel, and
+  // llvmpipe's blending of it was a third of such a figure's time.
+  opaque_ = k.a >= 1;
+  quad({x0, y0}, 1, {x1, y0}, 1, {x1, y1}, 1, {x0, y1}, 1, k);
+  opaque_ = false;
+}
+
+void Canvas::fill_convex(const std::vector<Vec2>& poly, Color c) {
+  std::vector<Vec2> p;
+  for (const Vec2& q : poly)
+    if (std::isfinite(q.x) && std::isfinite(q.y) && (p.empty() || length(q - p.back()) > 1e-9))
+      p.push_back(q);
+  while (p.size() > 1 && length(p.back() - p.front()) <= 1e-9) p.pop_back();
+  const size_t n = p.size();
+  if (n < 3) return;
+  double area = 0, perimeter = 0;
+  for (size_t i = 0; i < n; ++i) {
+    area += cross(p[i], p[(i + 1) % n]);
+    perimeter += length(p[(i + 1) % n] - p[i]);
+  }
+  area /= 2;
+  if (std::abs(area) < 1e-12) return;
+  // Outward unit normals of the edges, whichever way the polygon winds.
+  const double side = area > 0 ? -1 : 1;
+  std::vector<Vec2> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 d = p[(i + 1) % n] - p[i];
+    out[i] = normal(d * (1 / length(d))) * side;
+  }
+  // Half a pixel in, unless the polygon is thinner than a pixel: its inradius bounds how far
+  // the core may shrink before it turns inside out.
+  const double in = std::min(0.5, 2 * std::abs(area) / perimeter);
+  std::vector<Vec2> inner(n), outer(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 v = miter(out[(i + n - 1) % n], out[i], 4);
+    inner[i] = p[i] - v * in;
+    outer[i] = p[i] + v * 0.5;
+  }
+  const Paint k = paint(c);
+  for (size_t i = 1; i + 1 < n; ++i) tri(inner[0], 1, inner[i], 1, inner[i + 1], 1, k);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = (i + 1) % n;
+    quad(inner[i], 1, outer[i], 0, outer[j], 0, inner[j], 1, k);
+  }
+}
+
+void Canvas::fill_band(const std::vector<Vec2>& upper, const std::vector<Vec2>& lower, Color c) {
+  const size_t n = std::min(upper.size(), lower.size());
+  if (n < 2) return;
+  // Per polyline and vertex: the miter pointing away from the other polyline.
+  auto offsets = [&](const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+    std::vector<Vec2> seg(n - 1), v(n);
+    for (size_t i = 0; i + 1 < n; ++i) {
+      const Vec2 d = a[i + 1] - a[i];
+      const double len = length(d);
+      seg[i] = len > 1e-9 ? normal(d * (1 / len)) : Vec2{0, 0};
+    }
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 n0 = seg[i > 0 ? i - 1 : 0], n1 = seg[i + 1 < n ? i : n - 2];
+      Vec2 m = length(n0) == 0 ? n1 : length(n1) == 0 ? n0 : miter(n0, n1, 3);
+      if (length(m) == 0) m = {0, 1};
+      v[i] = dot(m, a[i] - b[i]) < 0 ? m * -1 : m;
+    }
+    return v;
+  };
+  const std::vector<Vec2> vu = offsets(upper, lower), vl = offsets(lower, upper);
+  std::vector<Section> s;
+  s.reserve(n + 2);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 u = upper[i], l = lower[i];
+    const double t = length(u - l);
+    Section q{{u + vu[i] * 0.5, u - vu[i] * 0.5, l - vl[i] * 0.5, l + vl[i] * 0.5}, 1};
+    // Thinner than a pixel: no core, and the cover of the pixel it crosses.
+    if (t < 1) q.p[1] = q.p[2] = (u + l) * 0.5, q.cover = float(t);
+    s.push_back(q);
+  }
+  // The open ends fade over half a pixel beyond the first and last pair.
+  auto end = [&](const Section& q, Vec2 towards) {
+    const Vec2 d = (q.p[1] + q.p[2]) * 0.5 - towards;
+    const double len = length(d);
+    Section e = q;
+    e.cover = 0;
+    if (len > 1e-9)
+      for (Vec2& p : e.p) p = p + d * (0.5 / len);
+    return e;
+  };
+  s.insert(s.begin(), end(s.front(), (s[1].p[1] + s[1].p[2]) * 0.5));
+  s.push_back(end(s.back(), (s[s.size() - 2].p[1] + s[s.size() - 2].p[2]) * 0.5));
+  ribbon(s, paint(c));
 }
 
 void Canvas::disc(Vec2 c, double r, Color col) {
-  const int n = std::clamp(int(std::ceil(r * 2.5)), 8, 64);
-  Vec2 prev{c.x + r, c.y};
-  for (int i = 1; i <= n; ++i) {
-    const double a = 2 * std::numbers::pi * i / n;
-    const Vec2 cur{c.x + r * std::cos(a), c.y + r * std::sin(a)};
-    tri(c, prev, cur, col);
-    prev = cur;
-  }
+  if (!(r > 0)) return;
+  // Below a pixel across, a cone whose volume follows the disc's area.
+  const double ho = r + 0.5, hi = std::max(0.0, r - 0.5);
+  const float cover = r >= 0.5 ? 1.f : float(std::min(1.0, 4 * r * r / (ho * ho)));
+  fan(c, 0, 2 * std::numbers::pi, hi, ho, cover, paint(col));
 }
 
 namespace {
@@ -113,8 +279,7 @@ bool finite(Vec2 p) {
 void Canvas::stroke(const std::vector<Vec2>& points, const Stroke& s, bool closed) {
   if (points.size() < 2 || !(s.width > 0)) return;
   std::vector<Vec2> pts = points;
-  // Closing through the second point again gives the first corner its join too.
-  if (closed) pts.push_back(points.front()), pts.push_back(points[1]);
+  if (closed) pts.push_back(points.front());
   const double margin = s.width + 8;
   const Rect bound{clip_rect_.x0 - margin, clip_rect_.y0 - margin, clip_rect_.x1 + margin,
                    clip_rect_.y1 + margin};
@@ -125,11 +290,17 @@ void Canvas::stroke(const std::vector<Vec2>& points, const Stroke& s, bool close
     if (piece.size() >= 2) pieces.push_back(piece);
     piece.clear();
   };
+  bool cut = false;
   for (size_t i = 0; i + 1 < pts.size(); ++i) {
     Vec2 a = pts[i], b = pts[i + 1];
-    if (!finite(a) || !finite(b) || !clip_segment(a, b, bound)) {
-      flush();
-      continue;
+    // Inside, the points are kept exactly: clipping would round them, and a loop is
+    // recognised by its first point coming back.
+    if (!(bound.contains(a) && bound.contains(b))) {
+      cut = true;
+      if (!finite(a) || !finite(b) || !clip_segment(a, b, bound)) {
+        flush();
+        continue;
+      }
     }
     if (piece.empty() || std::hypot(piece.back().x - a.x, piece.back().y - a.y) > 1e-9) {
       flush();
@@ -138,11 +309,20 @@ void Canvas::stroke(const std::vector<Vec2>& points, const Stroke& s, bool close
     piece.push_back(b);
   }
   flush();
+  // A whole loop is one closed strip; a cut one still joins where it closes.
+  const bool loop = closed && !cut && pieces.size() == 1;
+  if (closed && cut && pieces.size() >= 2 && s.dash == Dash::kSolid) {
+    const Vec2 p0 = points.front(), e = pieces.back().back(), b = pieces.front().front();
+    if (e.x == p0.x && e.y == p0.y && b.x == p0.x && b.y == p0.y) {
+      pieces.back().insert(pieces.back().end(), pieces.front().begin() + 1, pieces.front().end());
+      pieces.erase(pieces.begin());
+    }
+  }
 
   const double w = s.width;
   for (const auto& pc : pieces) {
     if (s.dash == Dash::kSolid) {
-      stroke_piece(pc, s);
+      stroke_piece(pc, s, loop);
       continue;
     }
     if (s.dash == Dash::kDotted) {
@@ -179,7 +359,7 @@ void Canvas::stroke(const std::vector<Vec2>& points, const Stroke& s, bool close
           dash.push_back(m);
           Stroke solid = s;
           solid.dash = Dash::kSolid;
-          stroke_piece(dash, solid);
+          stroke_piece(dash, solid, false);
         }
         dash.assign(1, m);
         len -= left;
@@ -194,38 +374,129 @@ void Canvas::stroke(const std::vector<Vec2>& points, const Stroke& s, bool close
     if (on && dash.size() >= 2) {
       Stroke solid = s;
       solid.dash = Dash::kSolid;
-      stroke_piece(dash, solid);
+      stroke_piece(dash, solid, false);
     }
   }
 }
 
-void Canvas::stroke_piece(const std::vector<Vec2>& pts, const Stroke& s) {
-  const double hw = s.width / 2;
+void Canvas::stroke_piece(const std::vector<Vec2>& pts, const Stroke& s, bool closed) {
   std::vector<Vec2> p;
   for (const Vec2& q : pts)
-    if (p.empty() || std::hypot(q.x - p.back().x, q.y - p.back().y) > 1e-6) p.push_back(q);
+    if (p.empty() || length(q - p.back()) > 1e-6) p.push_back(q);
+  if (closed)
+    while (p.size() > 1 && length(p.back() - p.front()) <= 1e-6) p.pop_back();
+  if (closed && p.size() < 3) {
+    closed = false;
+    if (p.size() == 2) p.push_back(p.front());
+  }
   if (p.size() < 2) return;
-  // Quads per segment with round joins: robust for every turn angle, and overlaps are
-  // invisible for opaque strokes.
-  for (size_t i = 0; i + 1 < p.size(); ++i) {
-    const double dx = p[i + 1].x - p[i].x, dy = p[i + 1].y - p[i].y;
-    const double len = std::hypot(dx, dy);
-    const double nx = -dy / len * hw, ny = dx / len * hw;
-    const Vec2 a{p[i].x + nx, p[i].y + ny}, b{p[i + 1].x + nx, p[i + 1].y + ny};
-    const Vec2 c{p[i + 1].x - nx, p[i + 1].y - ny}, d{p[i].x - nx, p[i].y - ny};
-    tri(a, b, c, s.color);
-    tri(a, c, d, s.color);
-    if (i > 0) {
-      const double px = p[i].x - p[i - 1].x, py = p[i].y - p[i - 1].y;
-      const double cross = (px * dy - py * dx) / (std::hypot(px, py) * len);
-      const double dot = px * dx + py * dy;
-      if (std::abs(cross) > 0.035 || dot < 0) disc(p[i], hw, s.color);
+  // Across the line, alpha is the box-filtered coverage of a line of width w: full over
+  // |w - 1| / 2 around the centre (only min(w, 1) for a thin line), falling to 0 at
+  // (w + 1) / 2.
+  const double w = s.width, hi = std::abs(w - 1) / 2, ho = (w + 1) / 2;
+  const float cover = float(std::min(w, 1.0));
+  const Paint k = paint(s.color);
+  const size_t n = p.size(), segs = closed ? n : n - 1;
+  std::vector<Vec2> dir(segs), nrm(segs);
+  for (size_t i = 0; i < segs; ++i) {
+    const Vec2 d = p[(i + 1) % n] - p[i];
+    dir[i] = d * (1 / length(d));
+    nrm[i] = normal(dir[i]);
+  }
+  auto sharp = [&](size_t in, size_t out) {
+    return (1 + dot(nrm[in], nrm[out])) * kMiterLimit * kMiterLimit < 2;
+  };
+  auto section = [&](Vec2 c, Vec2 v, float cv) {
+    return Section{{c + v * ho, c + v * hi, c - v * hi, c - v * ho}, cv};
+  };
+  auto angle = [](Vec2 v) { return std::atan2(v.y, v.x); };
+  // Round wedge on the outer side of a sharp turn.
+  auto wedge = [&](Vec2 c, size_t in, size_t out) {
+    const Vec2 bis = dir[in] - dir[out];
+    const Vec2 u0 = dot(nrm[in], bis) < 0 ? nrm[in] * -1 : nrm[in];
+    const Vec2 u1 = dot(nrm[out], bis) < 0 ? nrm[out] * -1 : nrm[out];
+    double sweep = std::atan2(cross(u0, u1), dot(u0, u1));
+    // Turning straight back, the wedge is the cap around the tip.
+    if (dot(u0, u1) < -0.999) sweep = cross(u0, dir[in]) > 0 ? std::numbers::pi : -std::numbers::pi;
+    fan(c, angle(u0), sweep, hi, ho, cover, k);
+  };
+
+  // The vertices in drawing order: a loop starts at a sharp corner if it has one, so that
+  // its strips end there.
+  std::vector<size_t> order;
+  size_t start = 0;
+  bool wraps = false;
+  if (closed) {
+    start = n;
+    for (size_t i = 0; i < n && start == n; ++i)
+      if (sharp((i + n - 1) % n, i)) start = i;
+    wraps = start == n;
+    if (wraps) start = 0;
+    for (size_t j = 0; j <= n; ++j) order.push_back((start + j) % n);
+  } else {
+    for (size_t i = 0; i < n; ++i) order.push_back(i);
+  }
+
+  std::vector<Section> run;
+  const size_t m = order.size();
+  for (size_t j = 0; j < m; ++j) {
+    const size_t i = order[j];
+    const Vec2 c = p[i];
+    // Segment indices: seg j-1 of the order runs from order[j-1] to order[j].
+    const bool has_in = j > 0, has_out = j + 1 < m;
+    const size_t in = has_in ? order[j - 1] : 0, out = i;
+    if (closed && wraps) {
+      const size_t a = (i + n - 1) % n;
+      run.push_back(section(c, miter(nrm[a], nrm[i], kMiterLimit), cover));
+      continue;
+    }
+    if (has_in && has_out) {
+      if (!sharp(in, out)) {
+        run.push_back(section(c, miter(nrm[in], nrm[out], kMiterLimit), cover));
+        continue;
+      }
+      run.push_back(section(c, nrm[in], cover));
+      ribbon(run, k);
+      run.clear();
+      wedge(c, in, out);
+      run.push_back(section(c, nrm[out], cover));
+      continue;
+    }
+    if (closed) {
+      // A loop's ends meet at its first sharp corner.
+      if (has_out) {
+        run.push_back(section(c, nrm[out], cover));
+      } else {
+        run.push_back(section(c, nrm[in], cover));
+        wedge(c, in, i);
+      }
+      continue;
+    }
+    const Vec2 d = has_out ? dir[out] : dir[in] * -1;  // into the line
+    const Vec2 v = has_out ? nrm[out] : nrm[in];
+    const double len = length(p[has_out ? order[j + 1] : in] - c);
+    if (s.round_caps) {
+      if (has_out) {
+        fan(c, angle(v), std::numbers::pi, hi, ho, cover, k);
+        run.push_back(section(c, v, cover));
+      } else {
+        run.push_back(section(c, v, cover));
+        fan(c, angle(v * -1), std::numbers::pi, hi, ho, cover, k);
+      }
+      continue;
+    }
+    // A butt end fades over the pixel centred on it.
+    const Section outside = section(c - d * 0.5, v, 0);
+    const Section inside = section(c + d * std::min(0.5, len / 2), v, cover);
+    if (has_out) {
+      run.push_back(outside);
+      run.push_back(inside);
+    } else {
+      run.push_back(inside);
+      run.push_back(outside);
     }
   }
-  if (s.round_caps) {
-    disc(p.front(), hw, s.color);
-    disc(p.back(), hw, s.color);
-  }
+  ribbon(run, k);
 }
 
 void Canvas::marker(Vec2 c, MarkerShape shape, double size, Color col, bool filled,
@@ -268,13 +539,15 @@ void Canvas::marker(Vec2 c, MarkerShape shape, double size, Color col, bool fill
       return;
     }
   }
-  if (filled) fill_convex(poly, col);
   // The edge is drawn inside the outline so open and filled markers have the same size.
   std::vector<Vec2> inner = poly;
   for (Vec2& q : inner) {
     const double dx = q.x - c.x, dy = q.y - c.y, d = std::hypot(dx, dy);
     if (d > 0) q = {c.x + dx * (d - edge_width / 2) / d, c.y + dy * (d - edge_width / 2) / d};
   }
+  // Under an edge the fill stops at the edge's centre line: its fringe on the outline
+  // would add to the edge's and thicken it.
+  if (filled) fill_convex(edge_width > 0 ? inner : poly, col);
   if (!filled || edge_width > 0) {
     Stroke ring = edge;
     ring.width = std::max(edge_width, 0.5);
@@ -314,7 +587,7 @@ Rect Canvas::text(Vec2 pos, std::string_view markup, const TextStyle& style) {
   const TextLayout layout = layout_text(markup, style.family, style.pixel_size);
   const auto [dx, dy] = anchor_offset(layout, style);
   const int px = int(std::lround(pos.x)), py = int(std::lround(pos.y));
-  Item& item = current_item(true);
+  Item& item = current_item(true, false);
   for (const PlacedGlyph& g : layout.glyphs) {
     const int tx = dx + g.x, ty = dy + g.y;
     if (style.rotation == 90)
@@ -483,6 +756,7 @@ Image Canvas::rasterize() const {
   all.reserve(verts_.size() + glyphs_.size() * 6);
   struct Draw {
     int clip[4];
+    bool opaque;
     GLint first;
     GLsizei count;
   };
@@ -525,11 +799,14 @@ Image Canvas::rasterize() const {
     const size_t count = all.size() - first;
     if (count == 0) continue;
     if (!draws.empty() && std::equal(item.clip, item.clip + 4, draws.back().clip) &&
+        draws.back().opaque == item.opaque &&
         size_t(draws.back().first + draws.back().count) == first) {
       draws.back().count += GLsizei(count);
     } else {
-      draws.push_back(
-          {{item.clip[0], item.clip[1], item.clip[2], item.clip[3]}, GLint(first), GLsizei(count)});
+      draws.push_back({{item.clip[0], item.clip[1], item.clip[2], item.clip[3]},
+                       item.opaque,
+                       GLint(first),
+                       GLsizei(count)});
     }
   }
 
@@ -552,10 +829,12 @@ Image Canvas::rasterize() const {
   gl.glDisable(GL_SCISSOR_TEST);
   gl.glClearColor(background_.r, background_.g, background_.b, background_.a);
   gl.glClear(GL_COLOR_BUFFER_BIT);
-  gl.glEnable(GL_BLEND);
   gl.glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  gl.glEnable(GL_MULTISAMPLE);
   for (const Draw& d : draws) {
+    if (d.opaque)
+      gl.glDisable(GL_BLEND);
+    else
+      gl.glEnable(GL_BLEND);
     if (d.clip[2] >= 0) {
       gl.glEnable(GL_SCISSOR_TEST);
       gl.glScissor(d.clip[0], d.clip[1], d.clip[2], d.clip[3]);

@@ -2,6 +2,11 @@
 
 // Drawing primitives in pixel coordinates (origin top left, y down, pixel centres at .5),
 // recorded on the CPU as triangles and glyph quads and rasterised in one GL pass.
+// Edges are anti-aliased in the geometry, not by multisampling: every edge gets a fringe one
+// pixel wide, centred on it, whose alpha falls from the shape's to 0, so a pixel centre
+// sampled in it sees the pixel's coverage by the edge. Fringes are translucent, so shapes
+// that meet must share their fringe vertices (one strip per polyline, one per band) or
+// meet on whole pixels without fringes (cells): overlapping fringes would add up.
 
 #include <cstdint>
 #include <string_view>
@@ -65,7 +70,13 @@ class Canvas {
   void reset_clip();
 
   void fill_rect(const Rect& r, Color c);
+  // A tile of a mosaic (heatmap cell, colour bar step): edges rounded to whole pixels and
+  // no fringe, so neighbours sharing an edge meet without a seam or an overlap.
+  void fill_cell(const Rect& r, Color c);
   void fill_convex(const std::vector<Vec2>& polygon, Color c);
+  // The area between two polylines, upper[k] paired with lower[k] (same size): one strip,
+  // so its intervals meet without seams. The polylines may cross.
+  void fill_band(const std::vector<Vec2>& upper, const std::vector<Vec2>& lower, Color c);
   // Non-finite points split the line; segments far outside the canvas are clipped first
   // so that huge coordinates cannot lose float precision.
   void stroke(const std::vector<Vec2>& points, const Stroke& s, bool closed = false);
@@ -93,18 +104,36 @@ class Canvas {
   struct Item {
     int clip[4];  // x, y, w, h in pixels; w < 0 for none
     bool text;
+    bool opaque;  // drawn without blending
     size_t begin, end;
   };
 
  private:
-  void tri(Vec2 a, Vec2 b, Vec2 c, Color col);
+  // A colour with its alpha kept unquantised, to be scaled by coverage per vertex.
+  struct Paint {
+    std::uint8_t r, g, b;
+    float a;
+  };
+  // Cross-section of a strip: outer, inner, inner, outer; alpha 0 outside, cover inside.
+  struct Section {
+    Vec2 p[4];
+    float cover;
+  };
+  static Paint paint(Color c);
+  void tri(Vec2 a, float ca, Vec2 b, float cb, Vec2 c, float cc, const Paint& k);
+  void quad(Vec2 a, float ca, Vec2 b, float cb, Vec2 c, float cc, Vec2 d, float cd, const Paint& k);
+  void ribbon(const std::vector<Section>& sections, const Paint& k);
+  // A pie slice around c from direction (cos a0, sin a0) through sweep radians: full cover
+  // inside radius hi, falling to 0 at radius ho.
+  void fan(Vec2 c, double a0, double sweep, double hi, double ho, float cover, const Paint& k);
   void disc(Vec2 c, double r, Color col);
-  void stroke_piece(const std::vector<Vec2>& pts, const Stroke& s);
-  Item& current_item(bool text);
+  void stroke_piece(const std::vector<Vec2>& pts, const Stroke& s, bool closed);
+  Item& current_item(bool text, bool opaque);
 
   int width_, height_;
   Color background_;
   int clip_[4] = {0, 0, -1, -1};
+  bool opaque_ = false;
   Rect clip_rect_;
   std::vector<Vertex> verts_;
   std::vector<Glyph> glyphs_;

@@ -393,18 +393,21 @@ void Figure::draw_panel(Canvas& c, Panel& p) {
           if (k >= s.colors.size()) break;
           const double x0 = X(s.x[ix]), x1 = X(s.x[ix + 1]), y0 = Y(s.y[iy + 1]), y1 = Y(s.y[iy]);
           if (!std::isfinite(x0 + x1 + y0 + y1)) continue;
-          c.fill_rect({std::min(x0, x1), std::min(y0, y1), std::max(x0, x1), std::max(y0, y1)},
+          c.fill_cell({std::min(x0, x1), std::min(y0, y1), std::max(x0, x1), std::max(y0, y1)},
                       s.colors[k]);
         }
     } else if (s.kind == K::kBand) {
-      // One quad per interval keeps concave bands correct without triangulating.
-      for (size_t k = 0; k + 1 < s.ok.size(); ++k) {
-        if (!s.ok[k] || !s.ok[k + 1]) continue;
-        c.fill_convex({{X(s.x[k]), Y(s.a[k])},
-                       {X(s.x[k + 1]), Y(s.a[k + 1])},
-                       {X(s.x[k + 1]), Y(s.b[k + 1])},
-                       {X(s.x[k]), Y(s.b[k])}},
-                      s.fill);
+      // One strip per run of valid points: concave bands need no triangulation, and the
+      // intervals share their fringes (separate quads would show a seam at each point).
+      std::vector<Vec2> upper, lower;
+      for (size_t k = 0; k <= s.ok.size(); ++k) {
+        if (k < s.ok.size() && s.ok[k]) {
+          upper.push_back({X(s.x[k]), Y(s.a[k])});
+          lower.push_back({X(s.x[k]), Y(s.b[k])});
+          continue;
+        }
+        c.fill_band(upper, lower, s.fill);
+        upper.clear(), lower.clear();
       }
     }
   }
@@ -479,8 +482,7 @@ void Figure::draw_panel(Canvas& c, Panel& p) {
       ylabel_left = std::min(ylabel_left, box.x0);
     }
   }
-  const double half = frame.width / 2;
-  c.stroke({{a.x0, a.y0}, {a.x1, a.y0}, {a.x1, a.y1}, {a.x0, a.y1}, {a.x0, a.y0 - half}}, frame);
+  c.stroke({{a.x0, a.y0}, {a.x1, a.y0}, {a.x1, a.y1}, {a.x0, a.y1}}, frame, true);
 
   if (!p.x_.label.empty()) {
     double below = a.y1 + tick_pad;
@@ -617,8 +619,11 @@ void Figure::draw_colorbar(Canvas& c, Panel& p) {
   const int n = std::max(2, int(bar.height()));
   for (int i = 0; i < n; ++i) {
     const double t0 = double(i) / n, t1 = double(i + 1) / n;
-    c.fill_rect({bar.x0, bar.y1 - t1 * bar.height(), bar.x1, bar.y1 - t0 * bar.height()},
-                colormap(p.bar_.map, (t0 + t1) / 2));
+    // The outline is centred on the bar's edges (half pixels): the steps fill the whole
+    // pixels inside it.
+    c.fill_cell(
+        {bar.x0 + 0.5, bar.y1 - t1 * bar.height(), bar.x1 - 0.5, bar.y1 - t0 * bar.height()},
+        colormap(p.bar_.map, (t0 + t1) / 2));
   }
   const Stroke frame{colors::black, px(style_.frame_pt * 0.8)};
   double right = bar.x1;

@@ -326,9 +326,9 @@ Image spring_mass_sketch(const FigureSize& size) {
     const double x = w * (0.05 + 0.9 * i / 200.0);
     road.push_back({x, base - amp * std::sin(2 * std::numbers::pi * i / 100.0)});
   }
-  for (size_t i = 0; i + 1 < road.size(); ++i)
-    c.fill_convex({road[i], road[i + 1], {road[i + 1].x, h * 0.92}, {road[i].x, h * 0.92}},
-                  Color::rgb(0xE6D3B3));
+  std::vector<Vec2> ground;
+  for (const Vec2& q : road) ground.push_back({q.x, h * 0.92});
+  c.fill_band(road, ground, Color::rgb(0xE6D3B3));
   c.stroke(road, {Color::rgb(0x6B4F2A), 2.2 * s});
   // Wheel contact at the crest under the mass.
   const double cx = w * 0.45;

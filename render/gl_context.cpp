@@ -183,56 +183,38 @@ OffscreenTarget::~OffscreenTarget() {
 }
 
 void OffscreenTarget::release() {
-  if (msaa_fbo_) gl_.glDeleteFramebuffers(1, &msaa_fbo_);
-  if (resolve_fbo_) gl_.glDeleteFramebuffers(1, &resolve_fbo_);
-  if (msaa_rb_) gl_.glDeleteRenderbuffers(1, &msaa_rb_);
-  if (resolve_rb_) gl_.glDeleteRenderbuffers(1, &resolve_rb_);
-  msaa_fbo_ = resolve_fbo_ = msaa_rb_ = resolve_rb_ = 0;
+  if (fbo_) gl_.glDeleteFramebuffers(1, &fbo_);
+  if (rb_) gl_.glDeleteRenderbuffers(1, &rb_);
+  fbo_ = rb_ = 0;
   width_ = height_ = 0;
 }
 
 void OffscreenTarget::bind(int width, int height) {
   if (width != width_ || height != height_) {
     release();
-    GLint max_size = 0, max_samples = 0;
+    GLint max_size = 0;
     gl_.glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
-    gl_.glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     if (width > max_size || height > max_size)
       throw RenderError("figure " + std::to_string(width) + "x" + std::to_string(height) +
                         " exceeds the GL limit of " + std::to_string(max_size) + " pixels a side");
-    samples_ = max_samples >= 4 ? 4 : 0;
-    auto make = [&](GLuint& fbo, GLuint& rb, int samples) {
-      gl_.glGenFramebuffers(1, &fbo);
-      gl_.glGenRenderbuffers(1, &rb);
-      gl_.glBindRenderbuffer(GL_RENDERBUFFER, rb);
-      if (samples > 0)
-        gl_.glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-      else
-        gl_.glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-      gl_.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-      gl_.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
-      if (gl_.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw RenderError("incomplete framebuffer " + std::to_string(width) + "x" +
-                          std::to_string(height));
-    };
-    make(resolve_fbo_, resolve_rb_, 0);
-    if (samples_ > 0) make(msaa_fbo_, msaa_rb_, samples_);
+    gl_.glGenFramebuffers(1, &fbo_);
+    gl_.glGenRenderbuffers(1, &rb_);
+    gl_.glBindRenderbuffer(GL_RENDERBUFFER, rb_);
+    gl_.glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    gl_.glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    gl_.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb_);
+    if (gl_.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw RenderError("incomplete framebuffer " + std::to_string(width) + "x" +
+                        std::to_string(height));
     width_ = width;
     height_ = height;
   }
-  gl_.glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 0 ? msaa_fbo_ : resolve_fbo_);
+  gl_.glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   gl_.glViewport(0, 0, width, height);
 }
 
 void OffscreenTarget::read(std::vector<std::uint8_t>& rgba) {
-  if (samples_ > 0) {
-    gl_.glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-    gl_.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    gl_.glDisable(GL_SCISSOR_TEST);
-    gl_.glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
-  }
-  gl_.glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  gl_.glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   gl_.glPixelStorei(GL_PACK_ALIGNMENT, 1);
   rgba.resize(static_cast<size_t>(width_) * height_ * 4);
   gl_.glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());

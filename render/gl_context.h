@@ -18,59 +18,57 @@ namespace washboard::render {
 
 // Every GL entry point the renderer calls, fetched through the backend's proc-address
 // lookup: the library we link need not export core-profile symbols.
-#define WASHBOARD_GL_FUNCTIONS(X)     \
-  X(glGetString)                      \
-  X(glGetIntegerv)                    \
-  X(glGetError)                       \
-  X(glViewport)                       \
-  X(glClearColor)                     \
-  X(glClear)                          \
-  X(glEnable)                         \
-  X(glDisable)                        \
-  X(glScissor)                        \
-  X(glBlendFuncSeparate)              \
-  X(glDrawArrays)                     \
-  X(glReadPixels)                     \
-  X(glPixelStorei)                    \
-  X(glFinish)                         \
-  X(glGenTextures)                    \
-  X(glBindTexture)                    \
-  X(glTexImage2D)                     \
-  X(glTexSubImage2D)                  \
-  X(glTexParameteri)                  \
-  X(glActiveTexture)                  \
-  X(glGenFramebuffers)                \
-  X(glDeleteFramebuffers)             \
-  X(glBindFramebuffer)                \
-  X(glFramebufferRenderbuffer)        \
-  X(glCheckFramebufferStatus)         \
-  X(glBlitFramebuffer)                \
-  X(glGenRenderbuffers)               \
-  X(glDeleteRenderbuffers)            \
-  X(glBindRenderbuffer)               \
-  X(glRenderbufferStorage)            \
-  X(glRenderbufferStorageMultisample) \
-  X(glCreateShader)                   \
-  X(glShaderSource)                   \
-  X(glCompileShader)                  \
-  X(glGetShaderiv)                    \
-  X(glGetShaderInfoLog)               \
-  X(glCreateProgram)                  \
-  X(glAttachShader)                   \
-  X(glBindAttribLocation)             \
-  X(glLinkProgram)                    \
-  X(glGetProgramiv)                   \
-  X(glGetProgramInfoLog)              \
-  X(glUseProgram)                     \
-  X(glGetUniformLocation)             \
-  X(glUniform1i)                      \
-  X(glUniform2f)                      \
-  X(glGenVertexArrays)                \
-  X(glBindVertexArray)                \
-  X(glGenBuffers)                     \
-  X(glBindBuffer)                     \
-  X(glBufferData)                     \
-  X(glVertexAttribPointer)            \
+#define WASHBOARD_GL_FUNCTIONS(X) \
+  X(glGetString)                  \
+  X(glGetIntegerv)                \
+  X(glGetError)                   \
+  X(glViewport)                   \
+  X(glClearColor)                 \
+  X(glClear)                      \
+  X(glEnable)                     \
+  X(glDisable)                    \
+  X(glScissor)                    \
+  X(glBlendFuncSeparate)          \
+  X(glDrawArrays)                 \
+  X(glReadPixels)                 \
+  X(glPixelStorei)                \
+  X(glFinish)                     \
+  X(glGenTextures)                \
+  X(glBindTexture)                \
+  X(glTexImage2D)                 \
+  X(glTexSubImage2D)              \
+  X(glTexParameteri)              \
+  X(glActiveTexture)              \
+  X(glGenFramebuffers)            \
+  X(glDeleteFramebuffers)         \
+  X(glBindFramebuffer)            \
+  X(glFramebufferRenderbuffer)    \
+  X(glCheckFramebufferStatus)     \
+  X(glGenRenderbuffers)           \
+  X(glDeleteRenderbuffers)        \
+  X(glBindRenderbuffer)           \
+  X(glRenderbufferStorage)        \
+  X(glCreateShader)               \
+  X(glShaderSource)               \
+  X(glCompileShader)              \
+  X(glGetShaderiv)                \
+  X(glGetShaderInfoLog)           \
+  X(glCreateProgram)              \
+  X(glAttachShader)               \
+  X(glBindAttribLocation)         \
+  X(glLinkProgram)                \
+  X(glGetProgramiv)               \
+  X(glGetProgramInfoLog)          \
+  X(glUseProgram)                 \
+  X(glGetUniformLocation)         \
+  X(glUniform1i)                  \
+  X(glUniform2f)                  \
+  X(glGenVertexArrays)            \
+  X(glBindVertexArray)            \
+  X(glGenBuffers)                 \
+  X(glBindBuffer)                 \
+  X(glBufferData)                 \
+  X(glVertexAttribPointer)        \
   X(glEnableVertexAttribArray)
 
 struct GlFunctions {
@@ -155,9 +153,8 @@ std::unique_ptr<GlContext> create_osmesa_context();  // only where WASHBOARD_HAV
 std::unique_ptr<GlContext> create_egl_context();     // only where WASHBOARD_HAVE_EGL
 }  // namespace detail
 
-// A 4x multisampled colour target resolved into a single-sample one. Multisampling is
-// done by the rasteriser with fixed sample positions, so it is as deterministic as the
-// rest of llvmpipe, and far cheaper than supersampling at 1600x1200.
+// A single-sample colour target. Edges are anti-aliased in the geometry (render/canvas.h):
+// llvmpipe's multisampling cost three quarters of a figure's time at 1600x1200.
 class OffscreenTarget {
  public:
   explicit OffscreenTarget(const GlFunctions& gl) : gl_(gl) {}
@@ -167,15 +164,14 @@ class OffscreenTarget {
 
   // Makes (or keeps) a target of this size and binds it for drawing.
   void bind(int width, int height);
-  // Resolves the samples and reads RGBA rows in GL order (row 0 = window y 0).
+  // Reads RGBA rows in GL order (row 0 = window y 0).
   void read(std::vector<std::uint8_t>& rgba);
-  int samples() const { return samples_; }
 
  private:
   void release();
   const GlFunctions& gl_;
-  int width_ = 0, height_ = 0, samples_ = 0;
-  GLuint msaa_fbo_ = 0, msaa_rb_ = 0, resolve_fbo_ = 0, resolve_rb_ = 0;
+  int width_ = 0, height_ = 0;
+  GLuint fbo_ = 0, rb_ = 0;
 };
 
 }  // namespace washboard::render
