@@ -22,6 +22,14 @@ void BM_Figure(benchmark::State& state, std::string name) {
   state.SetLabel(name);
 }
 
+// The measure: one figure drawn, read back and encoded as PNG (no file).
+void BM_FigurePng(benchmark::State& state, std::string name) {
+  shared_gl_context();
+  render_sample(name, kSize);
+  for (auto _ : state) benchmark::DoNotOptimize(render_sample(name, kSize).png_bytes("bench"));
+  state.SetLabel(name);
+}
+
 // Every sample figure drawn and encoded as PNG, shared among `threads` threads, each in its
 // own GL context (render::GlLease): the report's "figures and page" stage in miniature.
 void BM_AllFigures(benchmark::State& state) {
@@ -50,6 +58,9 @@ void BM_WritePng(benchmark::State& state) {
 const bool registered = [] {
   for (const std::string& name : sample_names())
     benchmark::RegisterBenchmark(("BM_Figure/" + name).c_str(), BM_Figure, name)
+        ->Unit(benchmark::kMillisecond);
+  for (const std::string& name : sample_names())
+    benchmark::RegisterBenchmark(("BM_FigurePng/" + name).c_str(), BM_FigurePng, name)
         ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_WritePng/1600x1200", BM_WritePng)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_AllFigures", BM_AllFigures)

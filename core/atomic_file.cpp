@@ -64,18 +64,20 @@ void remove_stale_temporaries(const fs::path& dir, const std::string& filename) 
   }
 }
 
-// Writes `content` to a new temporary file beside `path`, flushed to disk; returns its name.
-std::string write_temporary(const std::string& path, std::string_view content) {
+// Writes `content` to a new temporary file beside `path`, flushed to disk unless not
+// `durable`; returns its name.
+std::string write_temporary(const std::string& path, std::string_view content,
+                            bool durable = true) {
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  remove_stale_temporaries(dir, target.filename().string());
+  if (durable) remove_stale_temporaries(dir, target.filename().string());
   const std::string tmp =
       (dir / ("." + target.filename().string() + ".tmp-" + unique_suffix())).string();
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw OutputError(path + ": cannot write: " + errno_text());
   try {
     write_all(fd, content, path);
-    if (::fsync(fd) != 0) throw OutputError(path + ": cannot write: " + errno_text());
+    if (durable && ::fsync(fd) != 0) throw OutputError(path + ": cannot write: " + errno_text());
   } catch (...) {
     ::close(fd);
     ::unlink(tmp.c_str());
@@ -132,6 +134,30 @@ void write_through(const std::string& path, std::string_view content) {
 
 void write_file_atomic(const std::string& path, std::string_view content) {
   write_files_atomic({{path, std::string(content)}});
+}
+
+void write_cache_entry_atomic(const std::string& path, std::string_view content) {
+  const std::string tmp = write_temporary(path, content, false);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = errno_text();
+    ::unlink(tmp.c_str());
+    throw OutputError(path + ": cannot write: " + why);
+  }
+}
+
+void remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    for (const char* kind : {".tmp-", ".old-"}) {
+      const std::size_t at = name.rfind(kind);
+      if (name.empty() || name[0] != '.' || at == std::string::npos) continue;
+      const pid_t pid = static_cast<pid_t>(std::atol(name.c_str() + at + 5));
+      if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) {
+        fs::remove_all(entry.path(), ec);
+      }
+    }
+  }
 }
 
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {

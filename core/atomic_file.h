@@ -24,6 +24,15 @@ class OutputError : public std::runtime_error {
 // a link to nothing is refused with OutputError.
 void write_file_atomic(const std::string& path, std::string_view content);
 
+// The same for an entry of a cache (core::FileCache), where a torn entry is only a miss:
+// no fsync, and no scan of the directory for a killed writer's temporaries (with tens of
+// thousands of entries that scan, once per write, cost a cold report 73 s of system time;
+// the cache sweeps its directory once per process instead, remove_stale_temporaries).
+void write_cache_entry_atomic(const std::string& path, std::string_view content);
+
+// Removes every temporary file in `dir` whose writer (the pid in its name) is gone.
+void remove_stale_temporaries(const std::filesystem::path& dir);
+
 // Writes several files so that each is whole: all are written and flushed to temporary
 // names first, then renamed one after the other (a reader may see the new one of a pair
 // beside the old other only within that moment). Non-regular paths as write_file_atomic.

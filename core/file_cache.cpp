@@ -7,6 +7,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <set>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -16,8 +18,10 @@ namespace washboard::core {
 namespace fs = std::filesystem;
 
 namespace {
-const char* const kMagic = "washboard-stage-cache 1\n";
-}
+// Format 2 holds the value's SHA-256: entries are written without fsync (a cache need not
+// survive a power loss), and one torn so must read as a miss, not as a wrong value.
+const char* const kMagic = "washboard-stage-cache 2\n";
+}  // namespace
 
 std::string usable_cache_directory(const std::string& dir, bool warn) {
   if (dir.empty()) return dir;
@@ -47,6 +51,19 @@ std::string default_cache_dir(const std::string& out_dir) {
 
 FileCache::FileCache(std::string dir) : dir_(std::move(dir)) {}
 
+namespace {
+
+// A killed writer's temporaries are removed once per process and directory: the scan
+// reads every entry of the cache.
+void sweep_once(const std::string& dir) {
+  static std::mutex mutex;
+  static std::set<std::string> swept;
+  std::lock_guard lock(mutex);
+  if (swept.insert(dir).second) remove_stale_temporaries(dir);
+}
+
+}  // namespace
+
 std::string FileCache::path_of(const std::string& key) const {
   return (fs::path(dir_) / (sha256_hex(key) + ".entry")).string();
 }
@@ -58,25 +75,31 @@ std::optional<std::string> FileCache::get(const std::string& key) const {
   std::ostringstream text;
   text << in.rdbuf();
   const std::string all = text.str();
-  // Layout: magic, "KEYLENGTH VALUELENGTH\n", key, value: a torn or foreign file is a miss.
+  // Layout: magic, "KEYLENGTH VALUELENGTH SHA256\n", key, value: a torn or foreign file is
+  // a miss.
   const std::string magic(kMagic);
   if (all.compare(0, magic.size(), magic) != 0) return std::nullopt;
   const std::size_t eol = all.find('\n', magic.size());
   if (eol == std::string::npos) return std::nullopt;
   std::size_t key_length = 0, value_length = 0;
+  std::string sha;
   std::istringstream lengths(all.substr(magic.size(), eol - magic.size()));
-  if (!(lengths >> key_length >> value_length)) return std::nullopt;
+  if (!(lengths >> key_length >> value_length >> sha)) return std::nullopt;
   if (all.size() != eol + 1 + key_length + value_length) return std::nullopt;
   if (all.compare(eol + 1, key_length, key) != 0) return std::nullopt;
-  return all.substr(eol + 1 + key_length);
+  std::string value = all.substr(eol + 1 + key_length);
+  if (sha256_hex(value) != sha) return std::nullopt;
+  return value;
 }
 
 void FileCache::put(const std::string& key, const std::string& value) const {
   if (dir_.empty()) return;
   try {
     ensure_directory(dir_);
-    write_file_atomic(path_of(key), kMagic + std::to_string(key.size()) + " " +
-                                        std::to_string(value.size()) + "\n" + key + value);
+    sweep_once(dir_);
+    write_cache_entry_atomic(path_of(key), kMagic + std::to_string(key.size()) + " " +
+                                               std::to_string(value.size()) + " " +
+                                               sha256_hex(value) + "\n" + key + value);
   } catch (const OutputError&) {
     // Said once at the start when the cache cannot be written at all (usable_cache_directory);
     // a disk that fills up meanwhile fails the run's own writes, which say so.

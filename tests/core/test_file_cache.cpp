@@ -20,7 +20,33 @@ TEST_CASE("file cache: a value comes back exactly under its whole key, a torn en
   cache.put("key one", value);
   CHECK(cache.get("key one") == value);
   CHECK_FALSE(cache.get("key two").has_value());
+  // Entries are not fsynced: a power loss may leave one whole in length but not in bytes,
+  // which the value's SHA-256 turns into a miss.
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::fstream f(entry.path(), std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(-3, std::ios::end);
+    f.put('\0');
+  }
+  CHECK_FALSE(cache.get("key one").has_value());
+  cache.put("key one", value);
+  CHECK(cache.get("key one") == value);
   for (const auto& entry : fs::directory_iterator(dir)) fs::resize_file(entry.path(), 30);
   CHECK_FALSE(cache.get("key one").has_value());
   CHECK_FALSE(wc::FileCache("").get("key one").has_value());
+}
+
+TEST_CASE("file cache: a killed writer's temporaries are removed at the first put", "[core]") {
+  const fs::path dir = fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "core-file-cache-stale";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // pid_max is at most 2^22 on Linux: no process has this pid.
+  const fs::path stale = dir / ".0123.entry.tmp-9999999-42";
+  std::ofstream(stale) << "half an entry";
+  const fs::path other = dir / "notes.txt";
+  std::ofstream(other) << "not a temporary";
+  const wc::FileCache cache(dir.string());
+  cache.put("k", "v");
+  CHECK_FALSE(fs::exists(stale));
+  CHECK(fs::exists(other));
+  CHECK(cache.get("k") == "v");
 }
