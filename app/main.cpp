@@ -21,6 +21,7 @@
 #include "app/synth_command.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
+#include "core/memory_tuning.h"
 #include "core/version.h"
 #include "fit/fit.h"
 #include "render/error.h"
@@ -367,6 +368,7 @@ struct CompareCommand {
 }  // namespace
 
 int main(int argc, char** argv) {
+  wc::keep_freed_memory();
 #ifdef WASHBOARD_HAVE_MPI
   // Before anything else reads argv (MPI_Init may take its own arguments out of it), and
   // alive until main returns, so every exit path below finalises MPI.

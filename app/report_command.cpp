@@ -353,8 +353,12 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   data.provenance = report::collect_provenance();
   const std::string staging = core::make_staging_directory(target);
   try {
-    report::write_report_files(data, {options.single_file, render::drawing_threads(jobs)}, staging,
-                               seconds_since(start));
+    // Figures are drawn on every job, each thread in a GL context of its own, on llvmpipe too:
+    // it threads each figure across the cores itself, but a figure's serial parts (layout,
+    // read-back, PNG encoding) overlap. bench_render BM_AllFigures, 12 figures on 2 cores:
+    // 230 ms on one thread, 162 ms on two, 159 ms on three (with 4x multisampling, before,
+    // 320 ms on one and 396 ms on two: one thread was drawn on then).
+    report::write_report_files(data, {options.single_file, jobs}, staging, seconds_since(start));
     write_report_marker(staging);
     stages.end(data);
     core::throw_if_interrupted();  // the last moment the previous report can still be kept

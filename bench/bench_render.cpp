@@ -6,6 +6,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/memory_tuning.h"
 #include "render/gl_context.h"
 #include "render_samples/render_samples.h"
 
@@ -56,6 +57,7 @@ void BM_WritePng(benchmark::State& state) {
 }
 
 const bool registered = [] {
+  washboard::core::keep_freed_memory();  // as the program's main does
   for (const std::string& name : sample_names())
     benchmark::RegisterBenchmark(("BM_Figure/" + name).c_str(), BM_Figure, name)
         ->Unit(benchmark::kMillisecond);

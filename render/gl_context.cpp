@@ -146,13 +146,6 @@ const GlContext& shared_gl_context() {
   return *p.contexts.front();
 }
 
-int drawing_threads(int jobs) {
-  const std::string renderer = shared_gl_context().renderer();
-  const bool software = renderer.find("llvmpipe") != std::string::npos ||
-                        renderer.find("softpipe") != std::string::npos;
-  return software ? 1 : jobs;
-}
-
 std::size_t gl_context_count() {
   Pool& p = pool();
   std::lock_guard lock(p.mutex);

@@ -134,14 +134,6 @@ class GlLease {
 // GlLease.
 const GlContext& shared_gl_context();
 
-// How many threads should draw at once, given `jobs` the caller may use (0: all cores). A
-// software rasteriser (llvmpipe) threads every figure across all cores itself, and a second
-// context then only competes with the first: 1. A GPU's contexts draw side by side: `jobs`.
-// Measured on 2 cores with llvmpipe (bench_render BM_AllFigures, 12 figures drawn and
-// encoded): 320 ms on one thread, 396 ms on two with 4x multisampling; with the geometry's
-// anti-aliasing 260-350 ms on one, 245-275 ms on two (shared machine, noisy).
-int drawing_threads(int jobs);
-
 // How many contexts the process has made so far.
 std::size_t gl_context_count();
 

@@ -201,12 +201,6 @@ TEST_CASE("figures drawn on several threads at once give the serial pixels",
   for (int t = 0; t < 3; ++t) CHECK(parallel[std::size_t(t)] == serial);
 }
 
-TEST_CASE("a software rasteriser draws on one thread, a GPU on every job", "[render][threads]") {
-  const bool software = shared_gl_context().renderer().find("llvmpipe") != std::string::npos;
-  CHECK(drawing_threads(4) == (software ? 1 : 4));
-  CHECK(drawing_threads(1) == 1);
-}
-
 TEST_CASE("a context serves one lease at a time and is kept for the next", "[render][threads]") {
   {
     const GlLease a;
