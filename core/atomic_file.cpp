@@ -48,15 +48,19 @@ std::string unique_suffix() {
 }
 
 // Temporary files of writers that were killed (SIGKILL, power loss) are removed by the next
-// writer of the same file: their names hold the pid that made them.
+// writer of the same file (`filename`; empty: of any file): their names, "." + filename +
+// ".tmp-" or ".old-" + pid + ..., hold the pid that made them.
 void remove_stale_temporaries(const fs::path& dir, const std::string& filename) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    for (const char* kind : {".tmp-", ".old-"}) {
-      const std::string prefix = "." + filename + kind;
-      if (name.rfind(prefix, 0) != 0) continue;
-      const pid_t pid = static_cast<pid_t>(std::atol(name.c_str() + prefix.size()));
+    for (const std::string kind : {".tmp-", ".old-"}) {
+      const std::size_t at = filename.empty() ? name.rfind(kind) : 1 + filename.size();
+      if (name.empty() || name[0] != '.' || at == std::string::npos ||
+          name.compare(1, filename.size(), filename) != 0 ||
+          name.compare(at, kind.size(), kind) != 0)
+        continue;
+      const pid_t pid = static_cast<pid_t>(std::atol(name.c_str() + at + kind.size()));
       if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) {
         fs::remove_all(entry.path(), ec);
       }
@@ -146,18 +150,7 @@ void write_cache_entry_atomic(const std::string& path, std::string_view content)
 }
 
 void remove_stale_temporaries(const fs::path& dir) {
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    for (const char* kind : {".tmp-", ".old-"}) {
-      const std::size_t at = name.rfind(kind);
-      if (name.empty() || name[0] != '.' || at == std::string::npos) continue;
-      const pid_t pid = static_cast<pid_t>(std::atol(name.c_str() + at + 5));
-      if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) {
-        fs::remove_all(entry.path(), ec);
-      }
-    }
-  }
+  remove_stale_temporaries(dir, std::string());
 }
 
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
