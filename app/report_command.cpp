@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <future>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -31,6 +32,7 @@
 #include "core/sha256.h"
 #include "core/task_pool.h"
 #include "core/version.h"
+#include "render/canvas.h"
 #include "render/gl_context.h"
 #include "report/findings.h"
 #include "report/page.h"
@@ -318,6 +320,11 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   const core::NewDirectoryGuard new_parent(target), new_cache(cache_dir, true);
   const core::FileCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
 
+  // The figures' GL contexts are made, and llvmpipe's shaders built, while the fit runs: a
+  // core's 0.1-0.2 s that the figures would otherwise wait for. Its error, if any, is the
+  // figures' (get() below).
+  const std::size_t contexts = std::size_t(std::min(jobs, core::available_cpus()));
+  std::future<void> drawing = std::async(std::launch::async, render::prepare_drawing, contexts);
   Facts data;
   data.settings = {config.vehicle,        config.road,        config.solver,
                    config.sweep.method,   config.fit.options, config.source_file,
@@ -350,6 +357,7 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   stages.end(data);
 
   stages.begin("figures and page");
+  drawing.get();
   data.provenance = report::collect_provenance();
   const std::string staging = core::make_staging_directory(target);
   try {

@@ -739,6 +739,25 @@ void main() {
 
 Image Canvas::rasterize() const {
   const GlLease lease;
+  return rasterize(lease);
+}
+
+void prepare_drawing(std::size_t contexts) {
+  // Opaque and blended triangles, a scissor and a glyph: each state a figure draws with.
+  Canvas canvas(16, 16);
+  canvas.fill_cell({0, 0, 8, 8}, colors::black);
+  canvas.set_clip({1, 1, 15, 15});
+  canvas.line({0, 0}, {16, 16}, {});
+  canvas.text({2, 12}, "0", {});
+  // Leased all at once, so that each is a context of its own.
+  std::vector<std::unique_ptr<GlLease>> leases;
+  for (std::size_t i = 0; i < contexts; ++i) {
+    leases.push_back(std::make_unique<GlLease>());
+    (void)canvas.rasterize(*leases.back());
+  }
+}
+
+Image Canvas::rasterize(const GlLease& lease) const {
   GlState& st = gl_state(lease);
   const GlFunctions& gl = *st.gl;
 

@@ -18,6 +18,8 @@
 
 namespace washboard::render {
 
+class GlLease;  // render/gl_context.h
+
 struct Vec2 {
   double x = 0, y = 0;
 };
@@ -89,7 +91,9 @@ class Canvas {
   // The box text would occupy, without drawing.
   static Rect text_box(Vec2 pos, const TextLayout& layout, const TextStyle& style);
 
+  // Draws in a context leased for the call, or in the one given (current in this thread).
   Image rasterize() const;
+  Image rasterize(const GlLease& lease) const;
   size_t vertex_count() const { return verts_.size(); }
 
   struct Vertex {
@@ -139,5 +143,11 @@ class Canvas {
   std::vector<Glyph> glyphs_;
   std::vector<Item> items_;
 };
+
+// Makes `contexts` GL contexts ready to draw, each holding its program and glyph atlas and
+// having drawn one small canvas, so that llvmpipe has built its shaders for them: a fresh
+// context's first figure costs 40-70 ms more than its next ones. A caller with a core to
+// spare (the report, while it fits) pays that in advance. Throws RenderError as GlLease does.
+void prepare_drawing(std::size_t contexts);
 
 }  // namespace washboard::render

@@ -201,6 +201,22 @@ TEST_CASE("figures drawn on several threads at once give the serial pixels",
   for (int t = 0; t < 3; ++t) CHECK(parallel[std::size_t(t)] == serial);
 }
 
+TEST_CASE("prepare_drawing readies contexts that draw as a fresh one", "[render][threads]") {
+  Canvas canvas(64, 48);
+  canvas.fill_cell({0, 0, 20, 20}, colors::grey);
+  canvas.line({3, 40}, {60, 7}, {colors::black, 1.5});
+  canvas.marker({30, 30}, MarkerShape::kCircle, 9, colors::black, false, 1.2);
+  canvas.text({5, 44}, "t = 1 h", {});
+  const std::string expected = canvas.rasterize().pixel_sha256();
+  prepare_drawing(3);
+  REQUIRE(gl_context_count() >= 3);
+  const GlLease a, b, c;  // three contexts at once, each made and drawn in by prepare_drawing
+  for (const GlLease* lease : {&a, &b, &c}) {
+    lease->context().make_current();
+    CHECK(canvas.rasterize(*lease).pixel_sha256() == expected);
+  }
+}
+
 TEST_CASE("a context serves one lease at a time and is kept for the next", "[render][threads]") {
   {
     const GlLease a;
