@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -20,6 +22,7 @@
 #include "app/sweep_command.h"
 #include "app/synth_command.h"
 #include "core/atomic_file.h"
+#include "core/file_cache.h"
 #include "core/interrupt.h"
 #include "core/memory_tuning.h"
 #include "core/version.h"
@@ -77,6 +80,27 @@ int error(int status, const std::string& message) {
 
 // --jobs: a bound a user can read (CLI::NonNegativeNumber prints DBL_MAX in full).
 const CLI::Range kJobsRange(0, 4096);
+
+// --cache-limit-mb for the commands that keep a cache (core::trim_cache).
+void add_cache_limit(CLI::App& command, std::uintmax_t& limit_bytes) {
+  command
+      .add_option_function<std::uint64_t>(
+          "--cache-limit-mb", [&limit_bytes](std::uint64_t mb) { limit_bytes = mb * 1'000'000; },
+          "Before computing, the least recently used cache entries are removed until the cache "
+          "takes at most this many MB (default: " +
+              std::to_string(washboard::core::kDefaultCacheLimitBytes / 1'000'000) + ")")
+      ->type_name("MB")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            std::uint64_t mb = 0;
+            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), mb);
+            if (ec == std::errc() && end == text.data() + text.size() && mb >= 1 &&
+                mb <= 1'000'000'000)
+              return std::string();
+            return "must be a whole number of MB from 1 to 1000000000 (got '" + text + "')";
+          },
+          ""));
+}
 
 std::string shortest(double v) {
   char text[32];
@@ -176,6 +200,7 @@ struct SweepCommand {
     cmd->add_flag("--no-cache", no_cache, "Do not reuse or keep finished cells");
     cmd->add_option("--cache-dir", options.cache_dir,
                     "Cell cache (default: .washboard-cache beside --out)");
+    add_cache_limit(*cmd, options.cache_limit_bytes);
     cmd->add_flag("--progress", progress,
                   "Show the progress line even when stderr is not a terminal");
     cmd->callback([this] { run(); });
@@ -259,6 +284,7 @@ struct ReportCommand {
     cmd->add_flag("--no-cache", no_cache, "Recompute every stage");
     cmd->add_option("--cache-dir", options.cache_dir,
                     "Stage cache (default: .washboard-cache beside --out)");
+    add_cache_limit(*cmd, options.cache_limit_bytes);
     cmd->add_option("--gl-backend", gl_backend,
                     "GL backend for the figures: auto, osmesa or egl (default: render.backend)")
         ->check(CLI::IsMember({"auto", "osmesa", "egl"}));

@@ -317,6 +317,7 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   inputs.insert(inputs.end(), config.profiles.files.begin(), config.profiles.files.end());
   const std::string target = check_report_target(options.out_dir, inputs, wanted_cache);
   const std::string cache_dir = core::usable_cache_directory(wanted_cache);
+  core::trim_cache(cache_dir, options.cache_limit_bytes, !options.quiet);
   const core::NewDirectoryGuard new_parent(target), new_cache(cache_dir, true);
   const core::FileCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/config.h"
+#include "core/file_cache.h"
 #include "report/facts.h"
 
 namespace washboard::app {
@@ -26,6 +27,7 @@ struct ReportOptions {
   bool single_file = false;  // index.html with the figures embedded as data URIs
   bool use_cache = true;
   std::string cache_dir;  // default: .washboard-cache beside out_dir
+  std::uintmax_t cache_limit_bytes = core::kDefaultCacheLimitBytes;  // core::trim_cache
 };
 
 // What a report run did: the directory written, and the runs and checks of its own that

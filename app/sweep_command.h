@@ -7,6 +7,7 @@
 
 #include "app/config.h"
 #include "app/softness.h"
+#include "core/file_cache.h"
 #include "sim/sweep.h"
 
 namespace washboard::app {
@@ -14,8 +15,9 @@ namespace washboard::app {
 struct SweepRunOptions {
   int jobs = 0;  // 0: all cores
   bool use_cache = true;
-  std::string cache_dir;    // empty: .washboard-cache beside the output directory
-  bool progress = false;    // a progress line on stderr
+  std::string cache_dir;  // empty: .washboard-cache beside the output directory
+  std::uintmax_t cache_limit_bytes = core::kDefaultCacheLimitBytes;  // core::trim_cache
+  bool progress = false;                                             // a progress line on stderr
   int rank = 0, ranks = 1;  // MPI: this process computes cells i % ranks == rank
 };
 

@@ -1,7 +1,10 @@
 #include "core/file_cache.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,8 +13,10 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "core/atomic_file.h"
+#include "core/interrupt.h"
 #include "core/sha256.h"
 
 namespace washboard::core {
@@ -21,7 +26,90 @@ namespace {
 // Format 2 holds the value's SHA-256: entries are written without fsync (a cache need not
 // survive a power loss), and one torn so must read as a miss, not as a wrong value.
 const char* const kMagic = "washboard-stage-cache 2\n";
+// What every format of entry begins with.
+const std::string_view kMagicStem = "washboard-stage-cache ";
+const std::string_view kEntrySuffix = ".entry";
+
+bool is_entry_name(const std::string& name) {
+  if (name.size() != 64 + kEntrySuffix.size() ||
+      name.compare(64, kEntrySuffix.size(), kEntrySuffix))
+    return false;
+  return std::all_of(name.begin(), name.begin() + 64,
+                     [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+}
+
+bool begins_as_entry(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(kMagicStem.size(), '\0');
+  return in.read(head.data(), static_cast<std::streamsize>(head.size())) && head == kMagicStem;
+}
+
+struct Used {
+  fs::path file;
+  std::uintmax_t bytes;
+  std::int64_t last_used_ns;  // its modification time: its writing, or the last hit
+};
+
+std::int64_t nanoseconds(const timespec& t) {
+  return std::int64_t(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+}
+
+// The entries directly in `dir` (regular files of an entry's name; their contents are
+// looked at only before removal).
+void list_entries(const fs::path& dir, std::vector<Used>& out) {
+  std::error_code ec;
+  std::size_t seen = 0;
+  for (const auto& item : fs::directory_iterator(dir, ec)) {
+    if (++seen % 4096 == 0) throw_if_interrupted();
+    if (!is_entry_name(item.path().filename().string())) continue;
+    struct stat st {};
+    if (::lstat(item.path().c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;
+    out.push_back({item.path(), static_cast<std::uintmax_t>(st.st_size), nanoseconds(st.st_mtim)});
+  }
+}
+
 }  // namespace
+
+CacheTrim trim_cache(const std::string& dir, std::uintmax_t limit_bytes, bool say) {
+  std::vector<Used> entries;
+  std::error_code ec;
+  if (dir.empty() || !fs::is_directory(fs::symlink_status(dir, ec))) return {};
+  list_entries(dir, entries);
+  for (const auto& item : fs::directory_iterator(dir, ec)) {
+    if (item.is_directory(ec) && !item.is_symlink(ec)) list_entries(item.path(), entries);
+  }
+  CacheTrim trim;
+  trim.entries = entries.size();
+  for (const Used& e : entries) trim.bytes += e.bytes;
+  std::sort(entries.begin(), entries.end(),
+            [](const Used& a, const Used& b) { return a.last_used_ns < b.last_used_ns; });
+  std::uintmax_t kept = trim.bytes;
+  for (const Used& e : entries) {
+    if (kept <= limit_bytes) break;
+    throw_if_interrupted();
+    if (!begins_as_entry(e.file)) {  // named like one, but not ours: not counted either
+      kept -= e.bytes;
+      --trim.entries;
+      trim.bytes -= e.bytes;
+      continue;
+    }
+    if (::unlink(e.file.c_str()) != 0) {
+      if (errno == ENOENT) kept -= e.bytes;  // removed meanwhile by another run's trim
+      continue;
+    }
+    kept -= e.bytes;
+    ++trim.removed;
+    trim.removed_bytes += e.bytes;
+  }
+  if (say && trim.removed > 0) {
+    std::fprintf(stderr,
+                 "washboard: cache %s: removed the %zu least recently used of its %zu entries "
+                 "(%.1f of %.1f MB), to keep it under %.1f MB (--cache-limit-mb)\n",
+                 dir.c_str(), trim.removed, trim.entries, 1e-6 * double(trim.removed_bytes),
+                 1e-6 * double(trim.bytes), 1e-6 * double(limit_bytes));
+  }
+  return trim;
+}
 
 std::string usable_cache_directory(const std::string& dir, bool warn) {
   if (dir.empty()) return dir;
@@ -70,7 +158,8 @@ std::string FileCache::path_of(const std::string& key) const {
 
 std::optional<std::string> FileCache::get(const std::string& key) const {
   if (dir_.empty()) return std::nullopt;
-  std::ifstream in(path_of(key), std::ios::binary);
+  const std::string path = path_of(key);
+  std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   std::ostringstream text;
   text << in.rdbuf();
@@ -89,6 +178,10 @@ std::optional<std::string> FileCache::get(const std::string& key) const {
   if (all.compare(eol + 1, key_length, key) != 0) return std::nullopt;
   std::string value = all.substr(eol + 1 + key_length);
   if (sha256_hex(value) != sha) return std::nullopt;
+  // Used now: its modification time, which trim_cache reads (an access time is also set by
+  // any reader, a backup or a grep, on most mounts). A cache we may read but not write
+  // keeps the time of its writing.
+  (void)::utimensat(AT_FDCWD, path.c_str(), nullptr, 0);
   return value;
 }
 

@@ -4,8 +4,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "run_washboard.h"
@@ -113,4 +117,39 @@ TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to th
       run_washboard("sweep --no-cache --jobs 2 --out " + (dir / "fresh").string() + big);
   REQUIRE(fresh.status == 0);
   CHECK(slurp(dir / "run" / "phase.csv") == slurp(dir / "fresh" / "phase.csv"));
+}
+
+TEST_CASE("sweep cli: --cache-limit-mb removes the least recently used entries, only entries",
+          "[sweep][cli]") {
+  const fs::path dir = fresh_dir("sweep-cache-limit");
+  const fs::path cache = dir / "cache";
+  const std::string sweep = "sweep --jobs 2 --cache-dir " + cache.string() + " --out ";
+  REQUIRE(run_washboard(sweep + (dir / "first").string() + kSmall).status == 0);
+  std::size_t cells = 0;
+  for (const auto& e : fs::directory_iterator(cache)) cells += e.path().extension() == ".entry";
+  CHECK(cells == 12);
+  // An entry of an earlier program, 1.5 MB, last used in 2001; a foreign file of 2 MB.
+  const fs::path old = cache / (std::string(64, 'a') + ".entry");
+  std::ofstream(old) << "washboard-stage-cache 2\n" << std::string(1'500'000, 'x');
+  const timespec t[2] = {{1'000'000'000, 0}, {1'000'000'000, 0}};
+  REQUIRE(::utimensat(AT_FDCWD, old.c_str(), t, 0) == 0);
+  const fs::path notes = cache / "notes.bin";
+  std::ofstream(notes) << std::string(2'000'000, 'n');
+
+  const auto second =
+      run_washboard(sweep + (dir / "second").string() + kSmall + " --cache-limit-mb 1");
+  REQUIRE(second.status == 0);
+  CHECK(second.err.find("removed the 1 least recently used of its 13 entries") !=
+        std::string::npos);
+  CHECK_FALSE(fs::exists(old));
+  CHECK(fs::file_size(notes) == 2'000'000);
+  cells = 0;
+  for (const auto& e : fs::directory_iterator(cache)) cells += e.path().extension() == ".entry";
+  CHECK(cells == 12);  // this program's cells, all kept and reused
+  CHECK(slurp(dir / "first" / "phase.csv") == slurp(dir / "second" / "phase.csv"));
+
+  const auto zero =
+      run_washboard(sweep + (dir / "third").string() + kSmall + " --cache-limit-mb 0");
+  CHECK(zero.status == 2);
+  CHECK_FALSE(fs::exists(dir / "third"));
 }

@@ -1,11 +1,15 @@
 // core::FileCache: exact keys, atomic entries, a damaged entry is a miss.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "core/file_cache.h"
+#include "core/sha256.h"
 
 namespace wc = washboard::core;
 namespace fs = std::filesystem;
@@ -49,4 +53,69 @@ TEST_CASE("file cache: a killed writer's temporaries are removed at the first pu
   CHECK_FALSE(fs::exists(stale));
   CHECK(fs::exists(other));
   CHECK(cache.get("k") == "v");
+}
+
+namespace {
+
+// Sets a file's access and modification times to `seconds` after the epoch.
+void set_times(const fs::path& file, long seconds) {
+  const timespec t[2] = {{seconds, 0}, {seconds, 0}};
+  REQUIRE(::utimensat(AT_FDCWD, file.c_str(), t, 0) == 0);
+}
+
+fs::path entry_file(const fs::path& dir, const std::string& key) {
+  return dir / (wc::sha256_hex(key) + ".entry");
+}
+
+}  // namespace
+
+TEST_CASE("file cache: trim_cache removes the least recently used entries, and only entries",
+          "[core]") {
+  const fs::path root = fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "core-file-cache-trim";
+  fs::remove_all(root);
+  const wc::FileCache stages((root / "stages").string()), cells(root.string());
+  const std::string value(1000, 'v');
+  // Written at t = 100, 200, ... 500 s: a, b and c in a subdirectory, d and e at the top.
+  const std::vector<std::pair<const wc::FileCache*, std::string>> entries = {
+      {&stages, "a"}, {&stages, "b"}, {&stages, "c"}, {&cells, "d"}, {&cells, "e"}};
+  long t = 100;
+  std::uintmax_t one = 0;
+  for (const auto& [cache, key] : entries) {
+    cache->put(key, value);
+    const fs::path file = entry_file(cache == &stages ? root / "stages" : root, key);
+    one = fs::file_size(file);
+    set_times(file, t);
+    t += 100;
+  }
+  REQUIRE(stages.get("a") == value);  // a is used now: the newest
+
+  // What is not provably an entry is neither counted nor removed, however old.
+  const fs::path notes = root / "notes.txt", foreign = root / (std::string(64, 'f') + ".entry");
+  const fs::path link = root / (std::string(64, 'e') + ".entry");
+  std::ofstream(notes) << std::string(5000, 'n');
+  std::ofstream(foreign) << "not a washboard entry" << std::string(5000, 'x');
+  fs::create_symlink(entry_file(root, "d"), link);
+  for (const fs::path& f : {notes, foreign}) set_times(f, 1);
+
+  const wc::CacheTrim none = wc::trim_cache(root.string(), 5 * one, false);
+  CHECK(none.entries == 5);
+  CHECK(none.bytes == 5 * one);
+  CHECK(none.removed == 0);
+
+  // Room for two and a half: b, c and d go (the least recently used), e and a stay.
+  const wc::CacheTrim trim = wc::trim_cache(root.string(), 5 * one / 2, false);
+  CHECK(trim.entries == 5);
+  CHECK(trim.removed == 3);
+  CHECK(trim.removed_bytes == 3 * one);
+  CHECK(stages.get("a") == value);
+  CHECK(cells.get("e") == value);
+  CHECK_FALSE(stages.get("b").has_value());
+  CHECK_FALSE(stages.get("c").has_value());
+  CHECK_FALSE(cells.get("d").has_value());
+  CHECK(fs::file_size(notes) == 5000);
+  CHECK(fs::exists(foreign));
+  CHECK(fs::is_symlink(fs::symlink_status(link)));
+
+  CHECK(wc::trim_cache((root / "absent").string(), 1, false).entries == 0);
+  CHECK(wc::trim_cache("", 1, false).entries == 0);
 }
