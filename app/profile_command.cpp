@@ -28,57 +28,55 @@ bool parse_number(std::string_view s, double& out) {
   return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
 }
 
-// The profile drawn at most this many points across: every column of the figure shows the
-// lowest and the highest height among the samples it covers, so no bump is lost.
+// A curve drawn at most this many points across: every column of the figure shows the lowest
+// and the highest of the samples it covers, so no bump is lost.
 constexpr std::size_t kDrawnColumns = 2000;
 
-render::XYSeries drawn_profile(const profile::ProfileData& data) {
+// Samples 0 … n-1 at (x(i), y(i)), in columns column(i) that do not decrease with i: each
+// column's lowest and highest sample, in their order.
+template <class X, class Y, class Column>
+render::XYSeries lowest_and_highest(std::size_t n, X x, Y y, Column column) {
   render::XYSeries s;
-  const std::size_t n = data.height_m.size();
-  const std::size_t per = std::max<std::size_t>(1, n / kDrawnColumns);
-  for (std::size_t b = 0; b < n; b += per) {
-    const std::size_t e = std::min(n, b + per);
-    std::size_t lo = b, hi = b;
-    for (std::size_t i = b; i < e; ++i) {
-      if (data.height_m[i] < data.height_m[lo]) lo = i;
-      if (data.height_m[i] > data.height_m[hi]) hi = i;
-    }
-    for (const std::size_t i : {std::min(lo, hi), std::max(lo, hi)}) {
-      s.x.push_back(data.start_m + static_cast<double>(i) * data.spacing_m);
-      s.y.push_back(1e3 * data.height_m[i]);
-      if (lo == hi) break;
-    }
-  }
-  return s;
-}
-
-// The PSD drawn at most kDrawnColumns points across on its logarithmic axis, the lowest and
-// the highest bin of each column: a long profile's 262 144 bins took 4 s to draw, and a
-// figure cannot show more (its bins are even in n, so most fall in the top decade).
-render::XYSeries drawn_psd(const profile::Spectrum& psd) {
-  render::XYSeries s;
-  const std::vector<double>& n = psd.n_cycles_per_m;
-  const std::vector<double>& g = psd.gd_m3;
-  const double lo = std::log(n.front()), span = std::log(n.back()) - lo;
-  auto column = [&](std::size_t i) {
-    return span > 0 ? static_cast<long>((std::log(n[i]) - lo) / span * kDrawnColumns) : 0L;
-  };
-  for (std::size_t b = 0; b < n.size();) {
+  for (std::size_t b = 0; b < n;) {
     std::size_t e = b + 1;
-    while (e < n.size() && column(e) == column(b)) ++e;
+    const auto here = column(b);
+    while (e < n && column(e) == here) ++e;
     std::size_t low = b, high = b;
     for (std::size_t i = b; i < e; ++i) {
-      if (g[i] < g[low]) low = i;
-      if (g[i] > g[high]) high = i;
+      if (y(i) < y(low)) low = i;
+      if (y(i) > y(high)) high = i;
     }
     for (const std::size_t i : {std::min(low, high), std::max(low, high)}) {
-      s.x.push_back(n[i]);
-      s.y.push_back(g[i]);
+      s.x.push_back(x(i));
+      s.y.push_back(y(i));
       if (low == high) break;
     }
     b = e;
   }
   return s;
+}
+
+// The profile in mm, in columns even in x.
+render::XYSeries drawn_profile(const profile::ProfileData& data) {
+  const std::size_t n = data.height_m.size();
+  const std::size_t per = std::max<std::size_t>(1, n / kDrawnColumns);
+  return lowest_and_highest(
+      n, [&](std::size_t i) { return data.start_m + static_cast<double>(i) * data.spacing_m; },
+      [&](std::size_t i) { return 1e3 * data.height_m[i]; },
+      [per](std::size_t i) { return i / per; });
+}
+
+// The PSD in columns even on its logarithmic axis: a long profile's 262 144 bins took 4 s to
+// draw, and a figure cannot show more (its bins are even in n, so most fall in the top decade).
+render::XYSeries drawn_psd(const profile::Spectrum& psd) {
+  const std::vector<double>& n = psd.n_cycles_per_m;
+  const std::vector<double>& g = psd.gd_m3;
+  const double lo = std::log(n.front()), span = std::log(n.back()) - lo;
+  return lowest_and_highest(
+      n.size(), [&](std::size_t i) { return n[i]; }, [&](std::size_t i) { return g[i]; },
+      [&](std::size_t i) {
+        return span > 0 ? static_cast<long>((std::log(n[i]) - lo) / span * kDrawnColumns) : 0L;
+      });
 }
 
 render::Figure psd_figure(const profile::ProfileAnalysis& a) {

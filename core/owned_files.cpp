@@ -121,8 +121,12 @@ fs::path absolute_file(const std::string& path) {
   return ec ? p : dir / p.filename();
 }
 
-void refuse_unless_ours(const std::string& path, const fs::path& file, std::uintmax_t size) {
-  if (is_ours(file, size)) return;
+// Whether a target's existing file is checked against the ledger, or only where it goes.
+enum class Ownership { kChecked, kNotYet };
+
+void refuse_unless_ours(const std::string& path, const fs::path& file, std::uintmax_t size,
+                        Ownership ownership) {
+  if (ownership == Ownership::kNotYet || is_ours(file, size)) return;
   refuse(path, "exists and washboard did not write it, or it changed since (no entry of " +
                    ledger_path(file.parent_path()) +
                    " matches it); move it away or choose another --out");
@@ -138,7 +142,7 @@ Target absent_target(const std::string& path) {
   return {file.string()};
 }
 
-Target linked_target(const std::string& path, OutputKind kind) {
+Target linked_target(const std::string& path, OutputKind kind, Ownership ownership) {
   if (kind == OutputKind::kChosenName) {
     refuse(path,
            "is a symbolic link; washboard writes its outputs into --out as files of its "
@@ -153,20 +157,20 @@ Target linked_target(const std::string& path, OutputKind kind) {
   if (S_ISDIR(st.st_mode)) refuse(path, "is a link to a directory; name a file");
   if (!S_ISREG(st.st_mode)) return {path, true};
   const fs::path file = fs::canonical(path);
-  refuse_unless_ours(path, file, static_cast<std::uintmax_t>(st.st_size));
+  refuse_unless_ours(path, file, static_cast<std::uintmax_t>(st.st_size), ownership);
   return {file.string()};
 }
 
-Target target_of(const std::string& path, OutputKind kind) {
+Target target_of(const std::string& path, OutputKind kind, Ownership ownership) {
   if (fs::path(path).filename() == kLedgerName) {
     refuse(path, "is the name of washboard's list of the files it wrote; choose another name");
   }
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) return absent_target(path);
-  if (S_ISLNK(st.st_mode)) return linked_target(path, kind);
+  if (S_ISLNK(st.st_mode)) return linked_target(path, kind, ownership);
   if (S_ISREG(st.st_mode)) {
     const fs::path file = absolute_file(path);
-    refuse_unless_ours(path, file, static_cast<std::uintmax_t>(st.st_size));
+    refuse_unless_ours(path, file, static_cast<std::uintmax_t>(st.st_size), ownership);
     return {file.string()};
   }
   if (S_ISDIR(st.st_mode)) refuse(path, "is a directory; washboard does not replace it");
@@ -178,9 +182,10 @@ Target target_of(const std::string& path, OutputKind kind) {
   return {path, true, is_standard_output(path)};
 }
 
-std::vector<Target> targets_of(const std::vector<std::string>& paths, OutputKind kind) {
+std::vector<Target> targets_of(const std::vector<std::string>& paths, OutputKind kind,
+                               Ownership ownership = Ownership::kChecked) {
   std::vector<Target> targets;
-  for (const std::string& path : paths) targets.push_back(target_of(path, kind));
+  for (const std::string& path : paths) targets.push_back(target_of(path, kind, ownership));
   return targets;
 }
 
@@ -214,8 +219,9 @@ void check_outputs(const std::vector<std::string>& paths, OutputKind kind) {
 void write_outputs(const std::vector<std::pair<std::string, std::string>>& files, OutputKind kind) {
   std::vector<std::string> paths;
   for (const auto& [path, content] : files) paths.push_back(path);
+  // Which directories to lock; whose files are ours is decided under the locks.
   std::set<std::string> dirs;
-  for (const Target& t : targets_of(paths, kind)) {
+  for (const Target& t : targets_of(paths, kind, Ownership::kNotYet)) {
     if (!t.through) dirs.insert(fs::path(t.file).parent_path().string());
   }
   for (const std::string& dir : dirs) ensure_directory(dir);
