@@ -12,8 +12,8 @@
 // rate mu, so an explicit step is held to 3.3 / (largest rate) however slowly G changes (the
 // paper's 1 h case, 128 cells: 950 of 1142 DP5 attempts). Once DP5 detects that (DOPRI5's
 // stiffness test), the linearly implicit Rosenbrock-W method ROS34PW2 takes over
-// (integrate_rosenbrock): L-stable, its steps are bounded by its error only and grow to the
-// output spacing. When a stiff softness law collapses even that step size (WorkBudget), the
+// (integrate_rosenbrock): L-stable, its steps are bounded by its error only, the outputs they
+// pass interpolated. When a stiff softness law collapses even that step size (WorkBudget), the
 // rest of the run is stepped by backward Euler (integrate_implicit).
 #include <fftw3.h>
 
@@ -625,9 +625,41 @@ struct WorkArrays {
         k6(n),
         k7(n),
         diag(n),
-        coupling(static_cast<std::size_t>(terms) * n) {}
+        coupling(static_cast<std::size_t>(terms) * n),
+        f1(n),
+        dense(n) {}
   std::vector<double> Hn, tmp, k1, k2, k3, k4, k5, k6, k7, diag, coupling;
+  std::vector<double> f1, dense;  // Rosenbrock: dH/dt at a step's end; H between its ends
 };
+
+// An accepted step from t of length `step`: H and dH/dt at its two ends.
+struct StepEnds {
+  double t, step;
+  const std::vector<double>*H0, *f0, *H1, *f1;
+};
+
+// The events a step passes (not the run's end, which cuts it), recorded from the cubic
+// Hermite interpolant of its ends, of the Rosenbrock method's order (3): cutting its steps
+// at the outputs, as the explicit integrator does, held the paper's 1 h case (128 cells) to
+// a fifth of the step its error allows: 96 attempts instead of 64, 1.89 ms instead of 1.53.
+void record_passed_events(const Model& model, Recorder& recorder, SteadyResponse& response,
+                          const StepEnds& s, long long steps, std::vector<double>& dense,
+                          std::size_t& e) {
+  const std::vector<double>& events = recorder.event_times();
+  const std::vector<double>&H0 = *s.H0, &f0 = *s.f0, &H1 = *s.H1, &f1 = *s.f1;
+  while (e + 1 < events.size() && events[e] < s.t + s.step) {
+    const double x = (events[e] - s.t) / s.step, x2 = x * x, x3 = x2 * x;
+    const double a0 = 2 * x3 - 3 * x2 + 1, b0 = s.step * (x3 - 2 * x2 + x);
+    const double a1 = 3 * x2 - 2 * x3, b1 = s.step * (x3 - x2);
+    for (int j = 0; j < model.cells; ++j)
+      dense[j] = a0 * H0[j] + b0 * f0[j] + a1 * H1[j] + b1 * f1[j];
+    if (!(max_abs(dense) <= kAbsurd)) {
+      throw_unstable("quasi-static", events[e], steps, model, "non-finite or absurd heights");
+    }
+    recorder.record(e, dense.data(), response(dense.data()));
+    ++e;
+  }
+}
 
 // The rest of a run whose explicit steps have become bound by stability, from time t with
 // the heights H, next event e and proposed step h, by the Rosenbrock-W method ROS34PW2 (Rang
@@ -675,6 +707,8 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
   std::vector<double>& weak = work.k7;  // 1 / W_jj in the weak rows
   std::vector<double>& diag = work.diag;
   std::vector<double>& coupling = work.coupling;
+  std::vector<double>& f1 = work.f1;
+  std::vector<double>& dense = work.dense;
   std::vector<int> stiff(n), pivots(kMaxDenseRows);
   std::vector<double> block(static_cast<std::size_t>(kMaxDenseRows) * kMaxDenseRows),
       rhs_block(kMaxDenseRows);
@@ -706,8 +740,9 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
                            steps)) {
       return;
     }
-    const bool clipped = t + h >= events[e] * (1 - 1e-14);
-    const double step = clipped ? events[e] - t : h;
+    // Only the run's end cuts a step: the outputs it passes are interpolated.
+    const bool clipped = t + h >= events.back() * (1 - 1e-14);
+    const double step = clipped ? events.back() - t : h;
     const double inv = 1.0 / (gamma * step), per = 1.0 / step;
     // W for this step; a positive diagonal (a softness law falling with height) is left out
     // of the weak rows, so that their 1 / (h gamma) - W never vanishes.
@@ -760,9 +795,12 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
     err /= rtol * std::max({max_abs(H), max_abs(Hn), 1e-300});
     if (err <= 1.0) {
       const double grow = err > 0 ? 0.9 / std::cbrt(err) : 5.0;
+      rates.linearised(Hn.data(), f1.data(), diag.data(), coupling.data());
+      record_passed_events(model, recorder, response, {t, step, &H, &f0, &Hn, &f1}, steps, dense,
+                           e);
       accept_step(model, recorder, response,
                   {step, grow, clipped, "step size underflow (Rosenbrock)"}, H, Hn, t, h, e, steps);
-      if (e < events.size()) rates.linearised(H.data(), f0.data(), diag.data(), coupling.data());
+      f0.swap(f1);
     } else {
       h = step * (std::isfinite(err) ? std::max(0.2, 0.9 / std::cbrt(err)) : 0.2);
       if (h < 1e-12 * std::max(1.0, t)) {

@@ -41,7 +41,11 @@ TEST_CASE("a sine on a road of n wavelengths gives the one-wavelength run's G(t)
     for (std::size_t k = 0; k < a.amplitude_m.size(); ++k) {
       worst = std::max(worst, std::fabs(b.amplitude_m[k] / a.amplitude_m[k] - 1));
     }
-    CHECK(worst < 1e-9);  // rounding only: the same cells
+    // MacCormack: rounding only, the same cells and steps. Quasi-static: its adaptive steps
+    // follow the rounding (below), and its outputs are interpolated between them, so the two
+    // runs differ by the integrator's error between two step sequences: 3e-9 measured, far
+    // below its tolerance (rtol 1e-6); 1e-9 while its steps were cut at every output.
+    CHECK(worst < (method == ws::Method::kMacCormack ? 1e-9 : 1e-8));
     if (method == ws::Method::kMacCormack) CHECK(b.amplitude_m == a.amplitude_m);
     CHECK(b.phase == a.phase);
     if (method == ws::Method::kMacCormack) {
@@ -49,8 +53,9 @@ TEST_CASE("a sine on a road of n wavelengths gives the one-wavelength run's G(t)
     } else {
       // Three times the cells a step. The adaptive steps follow the rounding through the
       // start-up transient, whose rejections at the kink of max(0, F) amplify it: measured
-      // 163 and 166 steps (DP5 alone, before the Rosenbrock handover: 930 on one wavelength
-      // and on 3, but 931 on 2 and 926 on 5).
+      // 155 and 158 steps (163 and 166 while the Rosenbrock steps were cut at the outputs;
+      // DP5 alone, before the Rosenbrock handover: 930 on one wavelength and on 3, but 931
+      // on 2 and 926 on 5).
       CHECK(b.stats.cell_updates == 3 * b.stats.steps * (a.stats.cell_updates / a.stats.steps));
       CHECK(std::abs(b.stats.steps - a.stats.steps) <= a.stats.steps / 20);
     }

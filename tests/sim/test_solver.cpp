@@ -187,6 +187,34 @@ TEST_CASE("the paper's outcomes at lambda = 1 m over 1 h", "[sim][paper]") {
   CHECK(settlement.growth_ratio > 1);
 }
 
+TEST_CASE("quasi-static: the outputs do not cut its stiff steps, and are interpolated to rtol",
+          "[sim][outputs]") {
+  // The paper's 1 h case, stiff after its first minutes (the Rosenbrock handover).
+  Setup s;
+  s.options.method = ws::Method::kQuasiStatic;
+  s.options.cells = 128;
+  s.c = {"fig9", 1.0, 2e4, {}};
+  s.options.outputs = 6;
+  const ws::CaseResult few = s.run();
+  s.options.outputs = 120;
+  const ws::CaseResult many = s.run();
+  // 20 times the outputs, the same steps but for the transient's few (each output the
+  // explicit start-up passes still ends a step): cut at every output, the stiff part alone
+  // would take at least 100 more.
+  CHECK(many.stats.steps >= few.stats.steps);
+  CHECK(many.stats.steps <= few.stats.steps + 10);
+  // G at the common times, one run's interpolated where the other's steps end: within a tenth
+  // of the tolerance (rtol 1e-6 relative to max |H|; measured at most 7e-9).
+  REQUIRE(few.t_s.size() == 7);
+  for (std::size_t k = 1; k < few.t_s.size(); ++k) {
+    const std::size_t m = 20 * k;
+    REQUIRE(many.t_s[m] == Approx(few.t_s[k]));
+    INFO("t = " << few.t_s[k] << " s");
+    CHECK(std::fabs(many.amplitude_m[m] / few.amplitude_m[k] - 1) < 1e-7);
+  }
+  CHECK(many.growth_ratio == Approx(few.growth_ratio).epsilon(1e-6));
+}
+
 TEST_CASE("heun-central blows up and says where", "[sim][heun]") {
   Setup s;
   s.options.method = ws::Method::kHeunCentral;
