@@ -73,7 +73,7 @@ void list_entries(const fs::path& dir, std::vector<Used>& out) {
 CacheTrim trim_cache(const std::string& dir, std::uintmax_t limit_bytes, bool say) {
   std::vector<Used> entries;
   std::error_code ec;
-  if (dir.empty() || !fs::is_directory(fs::symlink_status(dir, ec))) return {};
+  if (dir.empty() || !fs::is_directory(dir, ec)) return {};  // a link the user named is followed
   list_entries(dir, entries);
   for (const auto& item : fs::directory_iterator(dir, ec)) {
     if (item.is_directory(ec) && !item.is_symlink(ec)) list_entries(item.path(), entries);
@@ -94,8 +94,16 @@ CacheTrim trim_cache(const std::string& dir, std::uintmax_t limit_bytes, bool sa
       continue;
     }
     if (::unlink(e.file.c_str()) != 0) {
-      if (errno == ENOENT) kept -= e.bytes;  // removed meanwhile by another run's trim
-      continue;
+      if (errno == ENOENT) {  // removed meanwhile by another run's trim
+        kept -= e.bytes;
+        continue;
+      }
+      // A cache we may read but not change: the others would fail alike.
+      if (say) {
+        std::fprintf(stderr, "washboard: warning: cache %s: cannot remove %s (%s); not trimmed\n",
+                     dir.c_str(), e.file.c_str(), std::strerror(errno));
+      }
+      break;
     }
     kept -= e.bytes;
     ++trim.removed;

@@ -36,7 +36,8 @@ struct CacheTrim {
 // <SHA-256>.entry whose first bytes are a cache entry's; anything else is left alone, and
 // not counted once looked at.
 // A directory that does not exist holds nothing. When it removed any, one line on stderr
-// (when `say`). Throws core::Interrupted when stopped.
+// (when `say`); when an entry cannot be removed (a read-only cache), one warning line, and
+// the trim stops there. Throws core::Interrupted when stopped.
 CacheTrim trim_cache(const std::string& dir, std::uintmax_t limit_bytes, bool say = true);
 
 class FileCache {

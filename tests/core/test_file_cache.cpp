@@ -116,6 +116,12 @@ TEST_CASE("file cache: trim_cache removes the least recently used entries, and o
   CHECK(fs::exists(foreign));
   CHECK(fs::is_symlink(fs::symlink_status(link)));
 
+  // A cache named through a link is the linked directory's (a link inside is not followed).
+  const fs::path named = root.string() + "-link";
+  fs::remove(named);
+  fs::create_directory_symlink(root, named);
+  // a, e, and the file only named like an entry: nothing had to go, so it was not looked at.
+  CHECK(wc::trim_cache(named.string(), 1'000'000, false).entries == 3);
   CHECK(wc::trim_cache((root / "absent").string(), 1, false).entries == 0);
   CHECK(wc::trim_cache("", 1, false).entries == 0);
 }
