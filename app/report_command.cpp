@@ -307,10 +307,8 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   }
   std::vector<report::MeasuredProfile> measured = measured_profiles(config);
   report::build_epoch_s();
-  const std::string wanted_cache = !options.use_cache ? ""
-                                   : options.cache_dir.empty()
-                                       ? core::default_cache_dir(options.out_dir)
-                                       : options.cache_dir;
+  const std::string wanted_cache =
+      options.use_cache ? core::cache_dir_for(options.cache_dir, options.out_dir) : "";
   // Before any work: a directory of anyone else's files is refused, never emptied.
   std::vector<std::string> inputs = {config.source_file, config.fit.data_file,
                                      config.softness.fit_file, config.fit.synth_recipe_file};

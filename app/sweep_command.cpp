@@ -76,11 +76,6 @@ sim::SweepInputs sweep_inputs(const Config& config, std::vector<ClassSoftness>& 
   return inputs;
 }
 
-// Where the cells' cache is kept.
-std::string cache_directory(const SweepRunOptions& options, const std::string& out_dir) {
-  return options.cache_dir.empty() ? core::default_cache_dir(out_dir) : options.cache_dir;
-}
-
 // One sweep in this process or, under MPI, over every rank (a collective call); `what`
 // names it on the progress line. Throws core::Interrupted if stopped early.
 sim::SweepResult run_inputs(const sim::SweepInputs& inputs, const SweepRunOptions& options,
@@ -91,8 +86,8 @@ sim::SweepResult run_inputs(const sim::SweepInputs& inputs, const SweepRunOption
   sweep.ranks = options.ranks;
   sweep.cache_salt = core::cache_identity();
   if (options.use_cache) {
-    sweep.cache_dir =
-        core::usable_cache_directory(cache_directory(options, out_dir), options.rank == 0);
+    sweep.cache_dir = core::usable_cache_directory(core::cache_dir_for(options.cache_dir, out_dir),
+                                                   options.rank == 0);
   }
   sweep.stop = &core::interrupt_flag();
   sweep.budget = run_control(nullptr);
@@ -252,7 +247,7 @@ std::vector<std::string> run_sweep_command(const Config& config, const SweepRunO
   }
   core::check_outputs(paths, core::OutputKind::kChosenName);  // before any cell runs
   if (options.use_cache && options.rank == 0)
-    core::trim_cache(cache_directory(options, out_dir), options.cache_limit_bytes);
+    core::trim_cache(core::cache_dir_for(options.cache_dir, out_dir), options.cache_limit_bytes);
   const std::vector<sim::SoftnessLaw> laws =
       config.uncertainty.enabled ? sweep_laws(config) : std::vector<sim::SoftnessLaw>{};
   const SweepOutcome sweep = compute_sweep(config, options, out_dir);

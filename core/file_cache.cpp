@@ -54,13 +54,18 @@ std::int64_t nanoseconds(const timespec& t) {
   return std::int64_t(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
 }
 
-// The entries directly in `dir` (regular files of an entry's name; their contents are
-// looked at only before removal).
-void list_entries(const fs::path& dir, std::vector<Used>& out) {
+// The entries in `dir` and, when `descend`, in its subdirectories, not through links
+// (regular files of an entry's name; their contents are looked at only before removal).
+void list_entries(const fs::path& dir, bool descend, std::vector<Used>& out) {
   std::error_code ec;
   std::size_t seen = 0;
   for (const auto& item : fs::directory_iterator(dir, ec)) {
     if (++seen % 4096 == 0) throw_if_interrupted();
+    // The type the directory listing gives (no stat): only entries are looked up.
+    if (descend && item.is_directory(ec) && !item.is_symlink(ec)) {
+      list_entries(item.path(), false, out);
+      continue;
+    }
     if (!is_entry_name(item.path().filename().string())) continue;
     struct stat st {};
     if (::lstat(item.path().c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;
@@ -74,10 +79,7 @@ CacheTrim trim_cache(const std::string& dir, std::uintmax_t limit_bytes, bool sa
   std::vector<Used> entries;
   std::error_code ec;
   if (dir.empty() || !fs::is_directory(dir, ec)) return {};  // a link the user named is followed
-  list_entries(dir, entries);
-  for (const auto& item : fs::directory_iterator(dir, ec)) {
-    if (item.is_directory(ec) && !item.is_symlink(ec)) list_entries(item.path(), entries);
-  }
+  list_entries(dir, true, entries);
   CacheTrim trim;
   trim.entries = entries.size();
   for (const Used& e : entries) trim.bytes += e.bytes;
@@ -139,7 +141,8 @@ std::string usable_cache_directory(const std::string& dir, bool warn) {
   return "";
 }
 
-std::string default_cache_dir(const std::string& out_dir) {
+std::string cache_dir_for(const std::string& chosen, const std::string& out_dir) {
+  if (!chosen.empty()) return chosen;
   fs::path out = fs::absolute(out_dir).lexically_normal();
   if (out.filename().empty()) out = out.parent_path();
   return (out.parent_path() / ".washboard-cache").string();

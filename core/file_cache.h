@@ -13,9 +13,9 @@ namespace washboard::core {
 // be written costs time, not the run. Creates nothing.
 std::string usable_cache_directory(const std::string& dir, bool warn = true);
 
-// Where the cache of a command writing to `out_dir` is kept by default: beside it,
-// DIR/../.washboard-cache, so that the same command finds it again.
-std::string default_cache_dir(const std::string& out_dir);
+// Where the cache of a command writing to `out_dir` is kept: `chosen` (--cache-dir), or by
+// default beside it, DIR/../.washboard-cache, so that the same command finds it again.
+std::string cache_dir_for(const std::string& chosen, const std::string& out_dir);
 
 // A cache keyed by the executable grows by a report's entries (about 66 MB for the default
 // report) each time the program changes: every nightly build after a pull. It is kept under
