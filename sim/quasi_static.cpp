@@ -30,7 +30,9 @@
 #include <string>
 
 #include "core/fftw_planner.h"
+#include "sim/detail/avx2_clone.h"
 #include "sim/detail/contact_kernel.h"
+#include "sim/detail/dense_lu.h"
 #include "sim/detail/model.h"
 
 namespace washboard::sim::detail {
@@ -205,7 +207,7 @@ class SteadyResponse {
   SteadyResponse& operator=(const SteadyResponse&) = delete;
 
   // Z of H; the returned buffer is overwritten by the next call.
-  const double* operator()(const double* H) {
+  WASHBOARD_AVX2_CLONE const double* operator()(const double* H) {
     std::copy(H, H + n_, in_);
     fftw_execute(forward_);
     // By hand: std::complex's operator* checks for inf/NaN and calls __muldc3.
@@ -219,7 +221,7 @@ class SteadyResponse {
   }
 
   // Z of every class of the mixture into Z[c] (fftw_alloc'ed): one forward transform.
-  void all(const double* H, double* const* Z) {
+  WASHBOARD_AVX2_CLONE void all(const double* H, double* const* Z) {
     std::copy(H, H + n_, in_);
     fftw_execute(forward_);
     for (std::size_t c = 0; c < class_tr_.size(); ++c) {
@@ -342,20 +344,8 @@ class Rates {
   void linearised(const double* H, double* dH, double* diag, double* coupling) {
     const double* shift = m_.softness_shift.data();
     if (classes_ == 0) {
-      const Softness soft = m_.softness;
-      const double z0 = kernel_[0];
-      const double* __restrict Z = response_(H);
-      for (int j = 0; j < n_; ++j) {
-        const double a = H[j] - shift[j];
-        const double F = 1.0 + H[j] - Z[j];
-        const double mu = soft.mu(a);
-        const double pressed = F > 0.0 ? F : 0.0;
-        const double slope = a > soft.a_cross ? soft.slope_a : soft.slope_b;
-        const double touching = F > 0.0 ? mu : 0.0;
-        dH[j] = -mu * pressed;
-        coupling[j] = touching;
-        diag[j] = -(slope * mu * pressed + touching * (1.0 - z0));
-      }
+      kernels_.vehicle_linearised(n_, H, response_(H), shift, m_.softness, kernel_[0], dH, diag,
+                                  coupling);
       return;
     }
     response_.all(H, Z_.data());
@@ -363,19 +353,8 @@ class Rates {
     std::fill(diag, diag + n_, 0.0);
     for (std::size_t c = 0; c < classes_; ++c) {
       const ClassTerms& k = m_.mixture[c];
-      const double z0 = kernel_[c * n_];
-      const double* __restrict Z = Z_[c];
-      for (int j = 0; j < n_; ++j) {
-        const double a = H[j] - shift[j];
-        const double F = 1.0 + k.r2 * (H[j] - Z[j]);
-        const double mu = k.softness.mu(a);
-        const double pressed = F > 0.0 ? F : 0.0;
-        const double slope = a > k.softness.a_cross ? k.softness.slope_a : k.softness.slope_b;
-        const double touching = F > 0.0 ? mu * k.r2 : 0.0;
-        dH[j] -= mu * pressed;
-        coupling[c * n_ + j] = touching;
-        diag[j] -= slope * mu * pressed + touching * (1.0 - z0);
-      }
+      kernels_.add_class_linearised(n_, H, Z_[c], shift, k.softness, k.r2, kernel_[c * n_], dH,
+                                    diag, coupling + c * n_);
     }
   }
 
@@ -544,43 +523,6 @@ bool handed_to_implicit(const Model& model, const SolverOptions& options, const 
   return false;
 }
 
-// In-place LU factorisation with partial pivoting of the row-major m x m matrix a (row swaps
-// in piv, applied to whole rows as LAPACK's getrf does), and the solve with it.
-void lu_factor(double* a, int m, int* piv) {
-  for (int k = 0; k < m; ++k) {
-    int p = k;
-    double largest = std::fabs(a[k * m + k]);
-    for (int i = k + 1; i < m; ++i) {
-      if (std::fabs(a[i * m + k]) > largest) {
-        largest = std::fabs(a[i * m + k]);
-        p = i;
-      }
-    }
-    piv[k] = p;
-    if (p != k) std::swap_ranges(a + k * m, a + k * m + m, a + p * m);
-    // A zero pivot gives infinities, then a NaN error estimate: the step is rejected.
-    const double inverse = 1.0 / a[k * m + k];
-    for (int i = k + 1; i < m; ++i) {
-      const double l = a[i * m + k] *= inverse;
-      for (int q = k + 1; q < m; ++q) a[i * m + q] -= l * a[k * m + q];
-    }
-  }
-}
-
-void lu_solve(const double* a, int m, const int* piv, double* b) {
-  for (int k = 0; k < m; ++k) std::swap(b[k], b[piv[k]]);
-  for (int i = 1; i < m; ++i) {
-    double sum = b[i];
-    for (int q = 0; q < i; ++q) sum -= a[i * m + q] * b[q];
-    b[i] = sum;
-  }
-  for (int i = m - 1; i >= 0; --i) {
-    double sum = b[i];
-    for (int q = i + 1; q < m; ++q) sum -= a[i * m + q] * b[q];
-    b[i] = sum / a[i * m + i];
-  }
-}
-
 // The diagonal of ROS34PW2's stage matrix (below), gamma: W is 1 / (h gamma) - J.
 constexpr double kRosenbrockGamma = 4.3586652150845900e-01;
 // Rows of the Rosenbrock matrix kept whole (the stiff cells, below): their dense LU costs
@@ -642,9 +584,10 @@ struct StepEnds {
 // Hermite interpolant of its ends, of the Rosenbrock method's order (3): cutting its steps
 // at the outputs, as the explicit integrator does, held the paper's 1 h case (128 cells) to
 // a fifth of the step its error allows: 96 attempts instead of 64, 1.89 ms instead of 1.53.
-void record_passed_events(const Model& model, Recorder& recorder, SteadyResponse& response,
-                          const StepEnds& s, long long steps, std::vector<double>& dense,
-                          std::size_t& e) {
+WASHBOARD_AVX2_CLONE void record_passed_events(const Model& model, Recorder& recorder,
+                                               SteadyResponse& response, const StepEnds& s,
+                                               long long steps, std::vector<double>& dense,
+                                               std::size_t& e) {
   const std::vector<double>& events = recorder.event_times();
   const std::vector<double>&H0 = *s.H0, &f0 = *s.f0, &H1 = *s.H1, &f1 = *s.f1;
   while (e + 1 < events.size() && events[e] < s.t + s.step) {
@@ -677,11 +620,12 @@ void record_passed_events(const Model& model, Recorder& recorder, SteadyResponse
 // ROS34PW2 run throughout took 1896 steps with the diagonal alone and 1664 with a circulant W
 // (the coefficients frozen at their means; mu varies 1000x along the road) against 473 with
 // the whole Jacobian. An attempt costs four evaluations of dH/dt plus the LU.
-void integrate_rosenbrock(const Model& model, const SolverOptions& options,
-                          const RunControl& control, Recorder& recorder, SteadyResponse& response,
-                          Rates& rates, WorkBudget& budget, WorkArrays& work,
-                          std::vector<double>& H, double t, double h, std::size_t e,
-                          long long& steps) {
+WASHBOARD_AVX2_CLONE void integrate_rosenbrock(const Model& model, const SolverOptions& options,
+                                               const RunControl& control, Recorder& recorder,
+                                               SteadyResponse& response, Rates& rates,
+                                               WorkBudget& budget, WorkArrays& work,
+                                               std::vector<double>& H, double t, double h,
+                                               std::size_t e, long long& steps) {
   constexpr double gamma = kRosenbrockGamma;
   constexpr double a21 = 2.0;
   constexpr double a31 = 1.4192173174557647, a32 = -0.2592322116729697;
@@ -735,6 +679,7 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
 
   rates.linearised(H.data(), f0.data(), diag.data(), coupling.data());
   budget.restart(4.0 * n * terms, t);
+  double H_max = max_abs(H);  // max |H|, carried from step to step
   while (e < events.size()) {
     if (handed_to_implicit(model, options, control, recorder, response, rates, budget, H, t, h, e,
                            steps)) {
@@ -759,17 +704,17 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
     }
     for (int p = 0; p < m; ++p) {
       const int j = stiff[p];
-      for (int q = 0; q < m; ++q) {
-        const int i = stiff[q];
-        double w = 0;
-        if (i != j) {
-          const int lag = j >= i ? j - i : j - i + n;
-          for (int c = 0; c < terms; ++c) w -= coupling[c * n + j] * rates.kernel(c)[lag];
-        } else {
-          w = inv - diag[j];
+      double* row = block.data() + static_cast<std::size_t>(p) * m;
+      std::fill(row, row + m, 0.0);
+      for (int c = 0; c < terms; ++c) {
+        const double strength = coupling[c * n + j];
+        const double* kernel = rates.kernel(c);
+        for (int q = 0; q < m; ++q) {
+          const int i = stiff[q];
+          row[q] -= strength * kernel[j >= i ? j - i : j - i + n];
         }
-        block[p * m + q] = w;
       }
+      row[p] = inv - diag[j];
     }
     lu_factor(block.data(), m, pivots.data());
     budget.charge(std::pow(static_cast<double>(m), 3) / 100.0);
@@ -786,13 +731,14 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
     rates(Y.data(), r.data());
     for (int j = 0; j < n; ++j) r[j] += per * (c41 * U1[j] + c42 * U2[j] + c43 * U3[j]);
     solve(r.data(), U4.data());
-    double err = 0;
+    double err = 0, Hn_max = 0;
     for (int j = 0; j < n; ++j) {
       Hn[j] = Y[j] + U4[j];
+      Hn_max = std::max(Hn_max, std::fabs(Hn[j]));
       const double a = std::fabs(e1 * U1[j] + e2 * U2[j] + e3 * U3[j] + e4 * U4[j]);
       err = a > err || a != a ? a : err;  // a NaN must reject the step, not vanish in max
     }
-    err /= rtol * std::max({max_abs(H), max_abs(Hn), 1e-300});
+    err /= rtol * std::max({H_max, Hn_max, 1e-300});
     if (err <= 1.0) {
       const double grow = err > 0 ? 0.9 / std::cbrt(err) : 5.0;
       rates.linearised(Hn.data(), f1.data(), diag.data(), coupling.data());
@@ -801,6 +747,7 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
       accept_step(model, recorder, response,
                   {step, grow, clipped, "step size underflow (Rosenbrock)"}, H, Hn, t, h, e, steps);
       f0.swap(f1);
+      H_max = Hn_max;
     } else {
       h = step * (std::isfinite(err) ? std::max(0.2, 0.9 / std::cbrt(err)) : 0.2);
       if (h < 1e-12 * std::max(1.0, t)) {
@@ -814,8 +761,9 @@ void integrate_rosenbrock(const Model& model, const SolverOptions& options,
 
 }  // namespace
 
-void run_quasi_static(const Model& model, const SolverOptions& options, const RunControl& control,
-                      Recorder& recorder, RunStats& stats, bool implicit_from_start) {
+WASHBOARD_AVX2_CLONE void run_quasi_static(const Model& model, const SolverOptions& options,
+                                           const RunControl& control, Recorder& recorder,
+                                           RunStats& stats, bool implicit_from_start) {
   const int n = model.cells;
   SteadyResponse response(model);
   Rates rates(model, response);
@@ -832,6 +780,8 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
                    b6 = 11.0 / 84;
   constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                    e6 = 22.0 / 525, e7 = -1.0 / 40;
+  // The step size controller's exponents (Hairer & Wanner, II.4; DOPRI5's defaults).
+  constexpr double kPiBeta = 0.04, kPiExponent = 0.2 - 0.75 * kPiBeta;
 
   WorkArrays work(n, rates.terms());
   std::vector<double> H(model.H0);
@@ -872,6 +822,9 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
   // It does so only where the cells it must couple exactly, at the longest step the events
   // allow, fit its dense block; on a longer road (more contact patches) DP5 goes on.
   int stiff_steps = 0, nonstiff_steps = 0;
+  double H_max = max_abs(H);  // max |H|, carried from step to step
+  double err_old = 1e-4;      // the last accepted error (DOPRI5's floor)
+  bool rejected_last = false;
   double longest_gap = events[0];
   for (std::size_t k = 1; k < events.size(); ++k) {
     longest_gap = std::max(longest_gap, events[k] - events[k - 1]);
@@ -906,16 +859,24 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
       Hn[j] = H[j] + step * (b1 * k1[j] + b3 * k3[j] + b4 * k4[j] + b5 * k5[j] + b6 * k6[j]);
     }
     rates(Hn.data(), k7.data());
-    double err = 0;
+    double err = 0, Hn_max = 0;
     for (int j = 0; j < n; ++j) {
       const double d =
           step * (e1 * k1[j] + e3 * k3[j] + e4 * k4[j] + e5 * k5[j] + e6 * k6[j] + e7 * k7[j]);
       const double a = std::fabs(d);
       err = a > err || a != a ? a : err;  // a NaN must reject the step, not vanish in max
+      Hn_max = std::max(Hn_max, std::fabs(Hn[j]));
     }
-    err /= rtol * std::max({max_abs(H), max_abs(Hn), 1e-300});
+    err /= rtol * std::max({H_max, Hn_max, 1e-300});
     if (err <= 1.0) {
-      const double grow = err > 0 ? 0.9 * std::pow(err, -0.2) : 5.0;
+      // Gustafsson's PI controller, as DOPRI5 has it: the last accepted error damps the
+      // next step's growth, and no step grows right after a rejection. On the transient's
+      // kinks the plain controller (err^-0.2) grew into rejection again and again: 66 of
+      // 184 attempts rejected on the paper's 1 h case, 34 of 159 with this one.
+      double grow = err > 0 ? 0.9 * std::pow(err, -kPiExponent) * std::pow(err_old, kPiBeta) : 5.0;
+      if (rejected_last) grow = std::min(grow, 1.0);
+      err_old = std::max(err, 1e-4);
+      rejected_last = false;
       double rate = 0, distance = 0;
       for (int j = 0; j < n; ++j) {
         rate = std::max(rate, std::fabs(k7[j] - k6[j]));
@@ -924,6 +885,7 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
       accept_step(model, recorder, response, {step, grow, clipped, "step size underflow"}, H, Hn, t,
                   h, e, steps);
       k1.swap(k7);  // first same as last
+      H_max = Hn_max;
       if (!clipped) {
         if (step * rate > 3.25 * distance) {
           ++stiff_steps;
@@ -942,6 +904,7 @@ void run_quasi_static(const Model& model, const SolverOptions& options, const Ru
         }
       }
     } else {
+      rejected_last = true;
       const double shrink = std::isfinite(err) ? std::max(0.2, 0.9 * std::pow(err, -0.2)) : 0.2;
       h = step * shrink;
       if (h < 1e-12 * std::max(1.0, t)) {

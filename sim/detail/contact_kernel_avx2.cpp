@@ -16,4 +16,18 @@ void contact_class_rates_avx2(int n, const double* __restrict H, const double* _
   class_rates(n, H, Z, shift, s, r2, dH);
 }
 
+void contact_linearised_avx2(int n, const double* __restrict H, const double* __restrict Z,
+                             const double* __restrict shift, Softness s, double z0,
+                             double* __restrict dH, double* __restrict diag,
+                             double* __restrict coupling) {
+  vehicle_linearised(n, H, Z, shift, s, z0, dH, diag, coupling);
+}
+
+void contact_class_linearised_avx2(int n, const double* __restrict H, const double* __restrict Z,
+                                   const double* __restrict shift, Softness s, double r2, double z0,
+                                   double* __restrict dH, double* __restrict diag,
+                                   double* __restrict coupling) {
+  class_linearised(n, H, Z, shift, s, r2, z0, dH, diag, coupling);
+}
+
 }  // namespace washboard::sim::detail

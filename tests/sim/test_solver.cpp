@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "sim/case_json.h"
+#include "sim/detail/contact_kernel.h"
+#include "sim/detail/dense_lu.h"
 #include "sim/detail/maccormack_kernel.h"
 #include "sim/detail/model.h"
 #include "sim/linear_theory.h"
@@ -329,6 +331,79 @@ TEST_CASE("the AVX2 and baseline kernels give the same bits", "[sim][kernel]") {
     return storage.v;
   };
   CHECK(advance(&d::maccormack_steps_avx2) == advance(&d::maccormack_steps_baseline));
+}
+
+TEST_CASE("the quasi-static contact kernels' AVX2 and baseline builds give the same bits",
+          "[sim][kernel]") {
+  namespace d = ws::detail;
+  if (d::contact_kernels().vehicle == &d::contact_rates_baseline) {
+    SUCCEED("no AVX2 on this CPU: only the baseline kernels run");
+    return;
+  }
+  Setup s;
+  s.c = {"bits", 1.0, 2e4, {}};
+  const d::Model m = d::make_model(s.vehicle, s.road, s.law, s.options, s.c);
+  const int n = m.cells;
+  // Z around H + 1, so that F = 1 + H - Z takes both signs: the kink and both softness lines.
+  std::vector<double> Z(n);
+  for (int j = 0; j < n; ++j) Z[j] = 1.0 + m.H0[j] + 0.3 * std::sin(0.7 * j);
+  const double* H = m.H0.data();
+  const double* shift = m.softness_shift.data();
+  using Out = std::vector<double>;
+  auto rates = [&](d::ContactRates f) {
+    Out dH(n);
+    f(n, H, Z.data(), shift, m.softness, dH.data());
+    return dH;
+  };
+  auto class_rates = [&](d::ContactClassRates f) {
+    Out dH(n, 0.25);
+    f(n, H, Z.data(), shift, m.softness, 1.7, dH.data());
+    return dH;
+  };
+  auto linearised = [&](d::ContactLinearised f) {
+    Out dH(n), diag(n), coupling(n);
+    f(n, H, Z.data(), shift, m.softness, 0.4, dH.data(), diag.data(), coupling.data());
+    return std::vector<Out>{dH, diag, coupling};
+  };
+  auto class_linearised = [&](d::ContactClassLinearised f) {
+    Out dH(n, 0.25), diag(n, -0.5), coupling(n);
+    f(n, H, Z.data(), shift, m.softness, 1.7, 0.4, dH.data(), diag.data(), coupling.data());
+    return std::vector<Out>{dH, diag, coupling};
+  };
+  const Out pressed = rates(&d::contact_rates_baseline);
+  CHECK(std::count(pressed.begin(), pressed.end(), 0.0) > 0);  // cells out of contact
+  CHECK(std::count(pressed.begin(), pressed.end(), 0.0) < n);
+  CHECK(rates(&d::contact_rates_avx2) == pressed);
+  CHECK(class_rates(&d::contact_class_rates_avx2) == class_rates(&d::contact_class_rates_baseline));
+  const std::vector<Out> jacobian = linearised(&d::contact_linearised_baseline);
+  CHECK(jacobian[0] == pressed);  // the same dH/dt as the rates
+  CHECK(linearised(&d::contact_linearised_avx2) == jacobian);
+  CHECK(class_linearised(&d::contact_class_linearised_avx2) ==
+        class_linearised(&d::contact_class_linearised_baseline));
+}
+
+TEST_CASE("the stiff block's dense LU solves with partial pivoting", "[sim][kernel]") {
+  namespace d = ws::detail;
+  // 29 rows, as on the paper's grid, the first pivot zero: pivoting must swap rows.
+  const int m = 29;
+  std::vector<double> a(m * m);
+  for (int i = 0; i < m; ++i) {
+    for (int q = 0; q < m; ++q) a[i * m + q] = std::sin(1.3 * i + 0.7 * q * q) + (i == q ? 3 : 0);
+  }
+  a[0] = 0.0;
+  std::vector<double> x(m), b(m, 0.0);
+  for (int q = 0; q < m; ++q) x[q] = std::cos(0.9 * q);
+  for (int i = 0; i < m; ++i) {
+    for (int q = 0; q < m; ++q) b[i] += a[i * m + q] * x[q];
+  }
+  std::vector<double> lu = a;
+  std::vector<int> piv(m);
+  d::lu_factor(lu.data(), m, piv.data());
+  CHECK(piv[0] != 0);
+  d::lu_solve(lu.data(), m, piv.data(), b.data());
+  double worst = 0;
+  for (int q = 0; q < m; ++q) worst = std::max(worst, std::fabs(b[q] - x[q]));
+  CHECK(worst < 1e-10);  // without the row swap the zero pivot gives NaN
 }
 
 TEST_CASE("fast_exp matches std::exp", "[sim][kernel]") {
