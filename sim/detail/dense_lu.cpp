@@ -48,13 +48,26 @@ WASHBOARD_AVX2_CLONE void lu_factor(double* a, int m, int* piv) {
       const double l = row[k] *= inverse;
       for (int q = k + 1; q < m; ++q) row[q] -= l * pivot_row[q];
     }
+    a[k * m + k] = inverse;  // the solves multiply by it (dense_lu.h)
   }
 }
 
+// Each row's terms in the unknowns found before the last come first, the last one's after:
+// only that term, a multiplication by U's reciprocal diagonal and two subtractions wait for
+// the row before, so the processor overlaps the rows' dot products. (Dot products that ended
+// on it, and a division, made the solves a chain of the rows' whole latencies.)
 WASHBOARD_AVX2_CLONE void lu_solve(const double* a, int m, const int* piv, double* b) {
+  if (m == 0) return;
   for (int k = 0; k < m; ++k) std::swap(b[k], b[piv[k]]);
-  for (int i = 1; i < m; ++i) b[i] -= dot(a + i * m, b, 0, i);
-  for (int i = m - 1; i >= 0; --i) b[i] = (b[i] - dot(a + i * m, b, i + 1, m)) / a[i * m + i];
+  for (int i = 1; i < m; ++i) {
+    const double* row = a + i * m;
+    b[i] = (b[i] - dot(row, b, 0, i - 1)) - row[i - 1] * b[i - 1];
+  }
+  b[m - 1] *= a[(m - 1) * m + m - 1];
+  for (int i = m - 2; i >= 0; --i) {
+    const double* row = a + i * m;
+    b[i] = ((b[i] - dot(row, b, i + 2, m)) - row[i + 1] * b[i + 1]) * row[i];
+  }
 }
 
 }  // namespace washboard::sim::detail

@@ -6,8 +6,9 @@
 
 namespace washboard::sim::detail {
 
-// In place: a becomes L (unit diagonal, below) and U; the row swaps go to piv, applied to
-// whole rows as LAPACK's getrf does. A zero pivot is not an error here: it gives infinities,
+// In place: a becomes L (unit diagonal, below) and U (above), with U's diagonal stored as
+// its reciprocal, for lu_solve; the row swaps go to piv, applied to whole rows as LAPACK's
+// getrf does. A zero pivot is not an error here: it gives infinities,
 // and the integrator's NaN error estimate then rejects the step.
 void lu_factor(double* a, int m, int* piv);
 

@@ -404,6 +404,17 @@ TEST_CASE("the stiff block's dense LU solves with partial pivoting", "[sim][kern
   double worst = 0;
   for (int q = 0; q < m; ++q) worst = std::max(worst, std::fabs(b[q] - x[q]));
   CHECK(worst < 1e-10);  // without the row swap the zero pivot gives NaN
+  // One row (a block of one stiff cell), and two.
+  double one[1] = {4.0}, rhs[1] = {2.0};
+  d::lu_factor(one, 1, piv.data());
+  d::lu_solve(one, 1, piv.data(), rhs);
+  CHECK(rhs[0] == 0.5);
+  double two[4] = {1.0, 2.0, 3.0, 4.0}, rhs2[2] = {5.0, 6.0};  // x = (-4, 4.5)
+  d::lu_factor(two, 2, piv.data());
+  CHECK(piv[0] == 1);
+  d::lu_solve(two, 2, piv.data(), rhs2);
+  CHECK(std::fabs(rhs2[0] + 4.0) < 1e-14);
+  CHECK(std::fabs(rhs2[1] - 4.5) < 1e-14);
 }
 
 TEST_CASE("fast_exp matches std::exp", "[sim][kernel]") {
