@@ -363,7 +363,8 @@ bool valid_case_name(const std::string& name);
 // speeds (sim/traffic.h), each with its weight of the class's share.
 std::vector<TrafficClass> expand_speed_distribution(const toml::node& node,
                                                     const std::string& prefix,
-                                                    const TrafficClass& base) {
+                                                    const TrafficClass& base,
+                                                    std::vector<std::string>& warnings) {
   const toml::table& t = *node.as_table();
   TableReader r(t, prefix + "speed_m_s.", kSpeedDistributionKeys);
   for (const char* key : {"mean", "sd"}) {
@@ -374,6 +375,20 @@ std::vector<TrafficClass> expand_speed_distribution(const toml::node& node,
   const int count = static_cast<int>(r.integer("classes", 5, 1, 64));
   r.finish();
   const sim::SpeedClasses speeds = sim::gauss_hermite_speeds(mean, sd, count);
+  if (speeds.dropped > 0) {
+    // Left out as documented, but not silently: the classes' mean speed is no longer the
+    // normal's.
+    double mean_kept = 0;
+    for (const sim::SpeedNode& n : speeds.nodes) mean_kept += n.weight * n.speed_m_s;
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "%sspeed_m_s: %d of its %d Gauss-Hermite nodes lie at or below 0 m/s and are "
+                  "left out (%.1f %% of the normal's weight); the classes' mean speed is %.3g "
+                  "m/s, not %.3g (sd %.3g m/s is large for that mean)",
+                  prefix.c_str(), speeds.dropped, count, 100 * speeds.dropped_weight, mean_kept,
+                  mean, sd);
+    warnings.push_back(where(node.source()) + text);
+  }
   std::vector<TrafficClass> out;
   for (std::size_t k = 0; k < speeds.nodes.size(); ++k) {
     TrafficClass cls = base;
@@ -388,14 +403,15 @@ std::vector<TrafficClass> expand_speed_distribution(const toml::node& node,
 // One class from a [vehicle] table or a [[vehicle]] entry: the paper's car where a key is
 // not given.
 std::vector<TrafficClass> read_vehicle_class(const toml::table& t, TableReader& r,
-                                             const std::string& prefix, TrafficClass cls) {
+                                             const std::string& prefix, TrafficClass cls,
+                                             std::vector<std::string>& warnings) {
   cls.vehicle.mass_kg = r.positive("mass_kg", cls.vehicle.mass_kg);
   cls.vehicle.contact_area_m2 = r.positive("contact_area_m2", cls.vehicle.contact_area_m2);
   cls.vehicle.omega0_rad_s = r.positive("omega0_rad_s", cls.vehicle.omega0_rad_s);
   const toml::node* speed = t.get("speed_m_s");
   if (speed && speed->is_table()) {
     r.get("speed_m_s");
-    return expand_speed_distribution(*speed, prefix, cls);
+    return expand_speed_distribution(*speed, prefix, cls, warnings);
   }
   cls.vehicle.speed_m_s = r.positive("speed_m_s", cls.vehicle.speed_m_s);
   return {cls};
@@ -431,7 +447,7 @@ void read_traffic(const toml::array& array, Config& c) {
                                  format_number(cls.share) + ")");
     }
     total += cls.share;
-    for (TrafficClass& k : read_vehicle_class(*t, r, "vehicle.", cls)) {
+    for (TrafficClass& k : read_vehicle_class(*t, r, "vehicle.", cls, c.warnings)) {
       c.traffic.push_back(std::move(k));
     }
     r.finish();
@@ -456,7 +472,7 @@ void read_vehicle(const toml::table& root, Config& c) {
   TrafficClass cls;
   cls.name = "vehicle";
   cls.vehicle = c.vehicle;
-  std::vector<TrafficClass> classes = read_vehicle_class(*t, r, "vehicle.", cls);
+  std::vector<TrafficClass> classes = read_vehicle_class(*t, r, "vehicle.", cls, c.warnings);
   r.finish();
   c.vehicle = classes.front().vehicle;
   // A speed distribution makes the one [vehicle] a traffic of classes; a plain [vehicle]

@@ -148,6 +148,11 @@ struct Config {
   std::vector<TrafficClass> traffic;
   bool has_mixed_traffic() const { return traffic.size() > 1; }
 
+  // What loading did that the user must hear of though it is no error: one line each
+  // ("FILE:LINE: ..."), which the commands print as warnings. A speed distribution's nodes at
+  // or below 0 m/s, left out (docs/model.md §2.9), are one.
+  std::vector<std::string> warnings;
+
   // Provenance: the file it came from ("" for built-in defaults), its text, the --set
   // arguments applied, and a SHA-256 over the effective configuration.
   std::string source_file;

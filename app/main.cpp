@@ -108,6 +108,17 @@ std::string shortest(double v) {
   return text;
 }
 
+// A configuration, the warnings its loading gave printed (by rank 0, as errors are).
+wa::Config load_config(const std::string& file, const std::vector<std::string>& overrides) {
+  wa::Config c = wa::load_config(file, overrides);
+  if (g_rank == 0) {
+    for (const std::string& w : c.warnings) {
+      std::fprintf(stderr, "washboard: warning: %s\n", printable(w).c_str());
+    }
+  }
+  return c;
+}
+
 // Options every subcommand that reads a configuration takes.
 struct ConfigOptions {
   std::string config_file;
@@ -124,7 +135,7 @@ struct ConfigOptions {
         ->take_all();
   }
 
-  wa::Config load() const { return wa::load_config(config_file, overrides); }
+  wa::Config load() const { return load_config(config_file, overrides); }
 };
 
 struct SimCommand {
@@ -176,7 +187,7 @@ struct SimCommand {
       overrides.push_back(text);
       names = {"adhoc"};
     }
-    const wa::Config c = wa::load_config(config.config_file, overrides);
+    const wa::Config c = load_config(config.config_file, overrides);
     for (const auto& path : wa::run_sim(c, names, out_dir, jobs)) std::printf("%s\n", path.c_str());
   }
 };

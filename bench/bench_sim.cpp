@@ -78,6 +78,23 @@ void BM_QuasiStatic1h(benchmark::State& state) {
 }
 BENCHMARK(BM_QuasiStatic1h)->Arg(128)->Unit(benchmark::kMillisecond);
 
+// One cell of the report's phase maps: 1 h on the default grid rule (64 cells per wavelength
+// and per resonance wavelength: 104, 136 and 200 cells), b = 2e4 kg/s, the wavelength in cm.
+// The long wavelengths cost most: their start-up transient, where the contact patches' edges
+// cross cells again and again, keeps DP5 for the whole run.
+void BM_QuasiStatic1hMapCell(benchmark::State& state) {
+  ws::SolverOptions o;
+  o.method = ws::Method::kQuasiStatic;
+  o.duration_s = 3600.0;
+  const double wavelength_m = static_cast<double>(state.range(0)) / 100.0;
+  for (auto _ : state) {
+    const ws::CaseResult r = ws::run_case({}, {}, {}, o, {"bench", wavelength_m, 2e4, {}});
+    benchmark::DoNotOptimize(r.amplitude_m.back());
+    state.counters["steps"] = static_cast<double>(r.stats.steps);
+  }
+}
+BENCHMARK(BM_QuasiStatic1hMapCell)->Arg(100)->Arg(130)->Arg(190)->Unit(benchmark::kMillisecond);
+
 // The paper's Fig. 9 case with the reference solver, 1 h: the full cost of one case.
 void BM_MacCormack1h(benchmark::State& state) {
   for (auto _ : state) {

@@ -22,6 +22,7 @@ SpeedClasses gauss_hermite_speeds(double mean_m_s, double sd_m_s, int count) {
     const double first = eigen.eigenvectors()(0, k);
     if (!(v > 0)) {
       ++out.dropped;
+      out.dropped_weight += first * first;
       continue;
     }
     out.nodes.push_back({v, first * first});  // w_k / sqrt(pi)

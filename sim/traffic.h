@@ -15,10 +15,12 @@ struct SpeedNode {
 // v_k = mean + sqrt(2) sd x_k with weights w_k / sqrt(pi) (Golub-Welsch), which integrate a
 // polynomial in v of degree 2 count - 1 against the normal exactly. Truncated at zero: nodes
 // at v <= 0 (a vehicle does not drive backwards) are left out and the others' weights
-// rescaled to sum to 1; `dropped` says how many. Requires mean > 0, sd > 0, 1 <= count <= 64.
+// rescaled to sum to 1; `dropped` says how many, `dropped_weight` what share of the normal
+// they carried. Requires mean > 0, sd > 0, 1 <= count <= 64.
 struct SpeedClasses {
   std::vector<SpeedNode> nodes;  // increasing speed
   int dropped = 0;
+  double dropped_weight = 0;
 };
 SpeedClasses gauss_hermite_speeds(double mean_m_s, double sd_m_s, int count);
 

@@ -113,6 +113,41 @@ speed_m_s = { mean = 8.0, sd = 1.5, classes = 3 }
   CHECK(classes[0]["gamma_a"] == fit_json["methods"]["global-ode"]["vehicle"]["gamma_a"]["value"]);
 }
 
+TEST_CASE("traffic cli: speed nodes at or below 0 m/s are left out with a warning",
+          "[cli][traffic]") {
+  const fs::path dir = fresh_dir("traffic-negative-speeds");
+  // N(10, 20^2) as 5 classes: nodes 10 + sqrt(2) 20 {0, +-0.959, +-2.020} m/s, two of them
+  // negative, with 0.2221 + 0.0113 = 23.3 % of the weight.
+  const std::string config = write(dir, "wide.toml", R"([vehicle]
+speed_m_s = { mean = 10.0, sd = 20.0, classes = 5 }
+)");
+  const auto r =
+      run_washboard("sim --config " + config + " --out " + (dir / "out").string() + kShort);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err ==
+        "washboard: warning: " + config +
+            ":2: vehicle.speed_m_s: 2 of its 5 Gauss-Hermite nodes lie at or below 0 m/s and "
+            "are left out (23.3 % of the normal's weight); the classes' mean speed is 18.7 m/s, "
+            "not 10 (sd 20 m/s is large for that mean)\n");
+  const json classes = json::parse(slurp(dir / "out" / "fig9.json"))["parameters"]["traffic"];
+  REQUIRE(classes.size() == 3);
+  double mean = 0;
+  for (const json& k : classes) {
+    CHECK(k["speed_m_s"].get<double>() > 0);
+    mean += k["share"].get<double>() * k["speed_m_s"].get<double>();
+  }
+  CHECK(mean == Approx(18.7).margin(0.05));
+  // Every node above 0 m/s: no warning.
+  const std::string narrow = write(dir, "narrow.toml", R"([vehicle]
+speed_m_s = { mean = 10.0, sd = 2.0, classes = 5 }
+)");
+  const auto quiet =
+      run_washboard("sim --config " + narrow + " --out " + (dir / "quiet").string() + kShort);
+  CHECK(quiet.status == 0);
+  CHECK(quiet.err.empty());
+}
+
 TEST_CASE("traffic cli: bad traffic is refused", "[cli][traffic]") {
   const fs::path dir = fresh_dir("traffic-refused");
   struct Bad {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -380,6 +382,59 @@ TEST_CASE("the quasi-static contact kernels' AVX2 and baseline builds give the s
   CHECK(linearised(&d::contact_linearised_avx2) == jacobian);
   CHECK(class_linearised(&d::contact_class_linearised_avx2) ==
         class_linearised(&d::contact_class_linearised_baseline));
+}
+
+TEST_CASE("the quasi-static rates skip the blocks out of contact with the plain loop's bits",
+          "[sim][kernel]") {
+  namespace d = ws::detail;
+  Setup s;
+  s.c = {"gap", 1.0, 2e4, {}};
+  const d::Model m = d::make_model(s.vehicle, s.road, s.law, s.options, s.c);
+  const int n = m.cells;  // 104: 13 blocks of 8
+  // As on the road: F <= 0 over a contiguous stretch (40 % of it, whole blocks and parts of
+  // two), F > 0 elsewhere; a touching cell alone in a block of untouched ones.
+  std::vector<double> Z(n);
+  for (int j = 0; j < n; ++j) {
+    const bool gap = j >= 21 && j < 21 + 2 * n / 5;
+    Z[j] = 1.0 + m.H0[j] + (gap ? 0.2 : -0.2) * (1.0 + 0.5 * std::sin(0.7 * j));
+  }
+  Z[45] = m.H0[45];  // F = 1 inside the gap
+  const double* H = m.H0.data();
+  const double* shift = m.softness_shift.data();
+  // Bit for bit, -0.0 apart from +0.0.
+  auto bits = [](const std::vector<double>& v) {
+    std::vector<std::uint64_t> b(v.size());
+    std::memcpy(b.data(), v.data(), v.size() * sizeof(double));
+    return b;
+  };
+  const d::ContactKernels kernels[] = {
+      d::contact_kernels(),
+      {&d::contact_rates_baseline, &d::contact_class_rates_baseline,
+       &d::contact_linearised_baseline, &d::contact_class_linearised_baseline}};
+  for (const d::ContactKernels& k : kernels) {
+    std::vector<double> dH(n), lin_dH(n), diag(n), coupling(n);
+    k.vehicle(n, H, Z.data(), shift, m.softness, dH.data());
+    k.vehicle_linearised(n, H, Z.data(), shift, m.softness, 0.4, lin_dH.data(), diag.data(),
+                         coupling.data());
+    CHECK(std::count(dH.begin(), dH.end(), 0.0) == 2 * n / 5 - 1);
+    CHECK(std::signbit(dH[30]));      // -(mu * 0)
+    CHECK(bits(dH) == bits(lin_dH));  // the linearisation's loop has no blocks
+    std::vector<double> class_dH(n, 0.25), class_lin(n, 0.25);
+    class_dH[30] = -0.0;
+    class_lin[30] = -0.0;
+    k.add_class(n, H, Z.data(), shift, m.softness, 1.0, class_dH.data());
+    k.add_class_linearised(n, H, Z.data(), shift, m.softness, 1.0, 0.4, class_lin.data(),
+                           diag.data(), coupling.data());
+    CHECK(class_dH[30] == 0.0);
+    CHECK(std::signbit(class_dH[30]));  // left as it was
+    CHECK(bits(class_dH) == bits(class_lin));
+    // A NaN height in a block out of contact: dH is NaN there, as in the plain loop.
+    std::vector<double> H_nan(m.H0);
+    H_nan[33] = std::nan("");
+    k.vehicle(n, H_nan.data(), Z.data(), shift, m.softness, dH.data());
+    CHECK(std::isnan(dH[33]));
+    CHECK(std::signbit(dH[34]));
+  }
 }
 
 TEST_CASE("the stiff block's dense LU solves with partial pivoting", "[sim][kernel]") {

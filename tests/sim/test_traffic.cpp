@@ -141,6 +141,10 @@ TEST_CASE("a speed distribution as Gauss-Hermite classes", "[sim][traffic]") {
   // sd as large as the mean: nodes at or below zero are dropped, the rest renormalised.
   const ws::SpeedClasses wide = ws::gauss_hermite_speeds(10.0, 10.0, 5);
   CHECK(wide.dropped == 2);
+  // What they carried: the two lowest nodes' weights of five (0.0113 + 0.2221 = 0.2333).
+  CHECK(five.dropped_weight == 0.0);
+  CHECK(wide.dropped_weight == Approx(five.nodes[0].weight + five.nodes[1].weight).epsilon(1e-13));
+  CHECK(wide.dropped_weight == Approx(0.2333).margin(5e-5));
   REQUIRE(wide.nodes.size() == 3);
   double sum = 0;
   for (const ws::SpeedNode& n : wide.nodes) {
