@@ -24,6 +24,13 @@ std::string joined(const std::vector<std::string>& parts, const char* separator 
   return out;
 }
 
+// "0.9991 to 0.9985" as printed, or "0.9991 throughout" when both ends print alike: "0.9991
+// to 0.9991" would claim a spread that the printed digits do not show.
+std::string printed_range(double from, double to) {
+  const std::string a = table_number(from), b = table_number(to);
+  return a == b ? a + " throughout" : a + " to " + b;
+}
+
 const CaseRun* find_run(const std::vector<CaseRun>& runs, const std::string& name) {
   for (const CaseRun& r : runs) {
     if (r.name == name) return &r;
@@ -299,7 +306,8 @@ std::string uncertain_case_sentence(const UncertainCase& c) {
   if (ran > 1) {
     std::vector<double> g = c.growth_ratios;
     std::sort(g.begin(), g.end());
-    text += ", G(T)/G(0) from " + table_number(g.front()) + " to " + table_number(g.back());
+    const std::string lo = table_number(g.front()), hi = table_number(g.back());
+    text += lo == hi ? ", G(T)/G(0) " + lo + " in each" : ", G(T)/G(0) from " + lo + " to " + hi;
   }
   if (c.failed > 0) {
     text += " (" + std::to_string(c.failed) + " more failed: " + c.first_failure + ")";
@@ -350,8 +358,8 @@ void uncertainty_finding(const Facts& d, const std::vector<FigureSpec>& figures,
                                                 "errors in data/phase_uncertainty.csv.)"});
 }
 
-// "corrugated at 0–0.2 (G(T)/G(0) 1.02 to 1.01), flattened at 0.3–0.5 (0.41 to 0.02)": the
-// runs of one phase along the shares.
+// "corrugated at 0–0.2 (G(T)/G(0) 1.02 to 1.01), flattened at 0.3–0.5 (G(T)/G(0) 0.41 to
+// 0.02)": the runs of one phase along the shares.
 std::string traffic_case_sentence(const std::vector<TrafficRun>& runs) {
   std::vector<std::string> parts;
   for (std::size_t a = 0; a < runs.size();) {
@@ -364,8 +372,10 @@ std::string traffic_case_sentence(const std::vector<TrafficRun>& runs) {
     const std::string at = fmt("%g", runs[a].share) + (b > a ? "–" + fmt("%g", runs[b].share) : "");
     parts.push_back(failed ? "failed at " + at + " (" + runs[a].outcome.message + ")"
                            : std::string(sim::to_string(runs[a].phase)) + " at " + at +
-                                 " (G(T)/G(0) " + table_number(runs[a].growth_ratio) +
-                                 (b > a ? " to " + table_number(runs[b].growth_ratio) : "") + ")");
+                                 " (G(T)/G(0) " +
+                                 (b > a ? printed_range(runs[a].growth_ratio, runs[b].growth_ratio)
+                                        : table_number(runs[a].growth_ratio)) +
+                                 ")");
     a = b + 1;
   }
   return joined(parts, ", ");

@@ -382,3 +382,42 @@ TEST_CASE("findings: a softness law under which no reading reproduces the paper 
   REQUIRE(summary["softness_readings"].size() == 4);
   for (const auto& r : summary["softness_readings"]) CHECK(r["softness"] == "custom");
 }
+
+TEST_CASE("findings: a range of G(T)/G(0) whose ends print alike is one number", "[report]") {
+  wr::Facts d = facts();
+  // The uncertainty of one fit method, one case: its samples' G(T)/G(0).
+  wr::UncertaintyMethod m;
+  m.method = "paper";
+  m.samples = 3;
+  wr::UncertainCase c;
+  c.name = "fig9";
+  c.wavelength_m = 1.0;
+  c.damping_kg_s = 2e4;
+  c.counts = {3, 0, 0};
+  c.growth_ratios = {1.01902, 1.01898, 1.01904};
+  m.cases = {c};
+  d.uncertainty.ran = true;
+  d.uncertainty.axis_values = {{1.0}, {2e4}};
+  d.uncertainty.methods = {m};
+  const std::string heading = "How sure the phases are";
+  CHECK(has(finding(d, heading), "of 3 sampled vehicle laws, G(T)/G(0) 1.019 in each"));
+  d.uncertainty.methods[0].cases[0].growth_ratios[0] = 1.0312;
+  CHECK(has(finding(d, heading), "of 3 sampled vehicle laws, G(T)/G(0) from 1.019 to 1.031"));
+
+  // Mixed traffic: one phase over three shares.
+  wr::TrafficMethod t;
+  t.method = "paper";
+  t.cases = {{{0.0, {}, sim::Phase::kMarginal, 1.0},
+              {0.1, {}, sim::Phase::kFlattened, 0.99912},
+              {0.2, {}, sim::Phase::kFlattened, 0.99908}}};
+  d.traffic.ran = true;
+  d.traffic.heavy_name = "van";
+  d.traffic.case_names = {"fig9"};
+  d.traffic.shares = {0.0, 0.1, 0.2};
+  d.traffic.methods = {t};
+  CHECK(has(finding(d, "Mixed traffic"),
+            "\"fig9\" marginal at 0 (G(T)/G(0) 1), flattened at 0.1–0.2 (G(T)/G(0) 0.9991 "
+            "throughout)"));
+  d.traffic.methods[0].cases[0][2].growth_ratio = 0.9985;
+  CHECK(has(finding(d, "Mixed traffic"), "flattened at 0.1–0.2 (G(T)/G(0) 0.9991 to 0.9985)"));
+}
