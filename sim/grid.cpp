@@ -34,12 +34,44 @@ Vehicle envelope_vehicle(const std::vector<VehicleClass>& traffic) {
   return envelope;
 }
 
+namespace {
+
+// No prime factor above 13: FFTW has codelets for those factors, and for a larger prime p
+// takes an O(p^2) generic DFT or Rader's algorithm. Measured (an r2c and c2r pair, FFTW 3.3.10,
+// FFTW_ESTIMATE): 655 ns on 136 = 8 x 17 cells against 190 on 128 and 220 on 144, 1033 ns on
+// 184 = 8 x 23 against 324 on 192; 66 us on 5128 = 8 x 641 (a 20.03 m road) against 11 on 5120.
+bool fft_friendly(double n) {
+  for (const double p : {2.0, 3.0, 5.0, 7.0, 11.0, 13.0}) {
+    while (std::fmod(n, p) == 0) n /= p;
+  }
+  return n == 1;
+}
+
+// The smallest multiple of 8 at or above `wanted` that is FFT-friendly (so that G(0) = 2 h0
+// on the grid, and the steady response's transforms run at FFTW's speed), capped at `cap`
+// so that no count wraps an int (the budget refuses far less). Such sizes are dense: at most
+// 5.9 % more cells than the next multiple of 8 (136 -> 144), 1.6 % above 10^4 cells.
+double fft_friendly_cells(double wanted, double cap) {
+  double n = std::ceil(wanted / 8.0) * 8.0;
+  if (!(n <= cap)) return n == n ? cap : n;  // a NaN stays NaN
+  while (!fft_friendly(n) && n + 8 <= cap) n += 8;
+  return n;
+}
+
+// A profile road's cells: up to an FFT-friendly multiple of 8.
+int cells_of(double wanted) {
+  const double capped = fft_friendly_cells(wanted, 2.0e9);
+  return std::isfinite(capped) ? std::max(8, static_cast<int>(capped)) : 2000000000;
+}
+
+}  // namespace
+
 int grid_cells(const Vehicle& vehicle, const SolverOptions& options, double wavelength_m) {
   if (options.grid == Grid::kPerWavelength) return options.cells;
   const double wanted = options.resonance_cells * wavelength_m / resonance_wavelength_m(vehicle);
   // The configuration bounds both counts; the rule cannot overflow an int for the wavelengths
   // and speeds it accepts, but a NaN or a huge ratio must not wrap either.
-  const double capped = std::min(std::ceil(wanted / 8.0) * 8.0, 1.0e9);
+  const double capped = fft_friendly_cells(wanted, 1.0e9);
   return std::max(options.cells, std::isfinite(capped) ? static_cast<int>(capped) : options.cells);
 }
 
@@ -50,16 +82,6 @@ int road_wavelengths(const Road& road, double wavelength_m) {
   if (!(whole >= 1 && whole <= 1e6 && std::fabs(n - whole) <= 1e-9 * whole)) return 0;
   return static_cast<int>(whole);
 }
-
-namespace {
-
-// Up to a multiple of 8, capped so that no count wraps an int (the budget refuses far less).
-int cells_of(double wanted) {
-  const double capped = std::min(std::ceil(wanted / 8.0) * 8.0, 2.0e9);
-  return std::isfinite(capped) ? std::max(8, static_cast<int>(capped)) : 2000000000;
-}
-
-}  // namespace
 
 HarmonicRange band_harmonics(double length_m, double n_min_cycles_per_m,
                              double n_max_cycles_per_m) {

@@ -26,7 +26,8 @@ Vehicle envelope_vehicle(const std::vector<VehicleClass>& traffic);
 // The number of cells over one wavelength of the case: with Grid::kPerWavelength
 // `options.cells`; with Grid::kResonance the larger of `options.cells` and
 // `options.resonance_cells` x wavelength / resonance wavelength, rounded up to a multiple of
-// 8 (so that G(0) = 2 h0 on the grid, and FFT sizes stay composite).
+// 8 with no prime factor above 13 (so that G(0) = 2 h0 on the grid, and the FFTs of the
+// steady response run at FFTW's speed: 8 x 17 cells took 3x as long as 8 x 18).
 int grid_cells(const Vehicle& vehicle, const SolverOptions& options, double wavelength_m);
 
 // How many wavelengths of the case the road holds: 1 for road.length_m = 0, else
@@ -52,7 +53,7 @@ std::string band_refusal(const Road& road);
 //                 run's (the case's wavelength is the shortest one resolved)
 //   random, file  solver.cells per the band's shortest wavelength 1 / road.n_max_cycles_per_m,
 //                 and with Grid::kResonance at least solver.resonance_cells per resonance
-//                 wavelength, over road.length_m; rounded up to a multiple of 8
+//                 wavelength, over road.length_m; rounded up as grid_cells rounds
 // cells is 0 when the road is not a whole number of the sine's wavelengths (refused).
 struct RoadGrid {
   int cells = 0;

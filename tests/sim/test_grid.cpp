@@ -35,6 +35,17 @@ ws::CaseResult run(const ws::SolverOptions& options, ws::SoftnessArgument argume
   return ws::run_case({}, road, {}, options, {"grid", wavelength_m, damping_kg_s, {}});
 }
 
+int largest_prime_factor(int n) {
+  int largest = 1;
+  for (int p = 2; p * p <= n; ++p) {
+    while (n % p == 0) {
+      largest = p;
+      n /= p;
+    }
+  }
+  return n > 1 ? n : largest;
+}
+
 const char* name(ws::SoftnessArgument argument) {
   return argument == ws::SoftnessArgument::kHeight ? "height" : "settlement";
 }
@@ -59,10 +70,14 @@ TEST_CASE("grid_cells: the resonance rule resolves 2 pi v / omega0", "[sim][grid
   CHECK(resonance_m == Approx(0.6283).epsilon(1e-4));
   const ws::SolverOptions resonance = rule(ws::Grid::kResonance);
 
-  // 64 x 1 / 0.628 = 101.9 and 64 x 2 / 0.628 = 203.7, rounded up to multiples of 8.
+  // 64 x 1 / 0.628 = 101.9 and 64 x 2 / 0.628 = 203.7, rounded up to multiples of 8
+  // (104 = 8 x 13, 208 = 16 x 13: FFTW has a codelet for 13).
   CHECK(ws::grid_cells(car, resonance, 1.0) == 104);
   CHECK(ws::grid_cells(car, resonance, 2.0) == 208);
-  CHECK(ws::grid_cells(car, resonance, 1.771) == 184);
+  // 180.4 and 135.4: not 184 = 8 x 23 and 136 = 8 x 17, whose FFTs FFTW does by a generic
+  // O(p^2) DFT, but the next multiples of 8 with no prime factor above 13.
+  CHECK(ws::grid_cells(car, resonance, 1.771) == 192);
+  CHECK(ws::grid_cells(car, resonance, 1.329) == 144);
   // No longer than the resonance wavelength: the road's own 64 cells are the finer grid.
   CHECK(ws::grid_cells(car, resonance, 0.4) == 64);
   CHECK(ws::grid_cells(car, resonance, 0.6) == 64);
@@ -76,7 +91,11 @@ TEST_CASE("grid_cells: the resonance rule resolves 2 pi v / omega0", "[sim][grid
     CHECK(n >= wanted);
     if (n > 64) {
       CHECK(n % 8 == 0);
-      CHECK(n - 8 < wanted);  // the smallest multiple of 8 that is enough
+      CHECK(largest_prime_factor(n) <= 13);
+      // The smallest such multiple of 8 that is enough.
+      for (int smaller = n - 8; smaller >= wanted; smaller -= 8) {
+        CHECK(largest_prime_factor(smaller) > 13);
+      }
     }
   }
 
@@ -163,8 +182,9 @@ TEST_CASE("the grid rule converges at the map's corners with maccormack",
 TEST_CASE("at lambda = 1.771 m, b = 1.4345e4 kg/s the two solvers agree under the default rule",
           "[sim][grid][agreement][slow]") {
   // On the paper's grid (64 cells per wavelength) maccormack called this cell flattened,
-  // G(T)/G(0) = 0.029, and quasi-static marginal, 0.873. Under the default rule (184 cells)
-  // measured: maccormack 0.86543, quasi-static 0.88062 (-1.7 %), both marginal.
+  // G(T)/G(0) = 0.029, and quasi-static marginal, 0.873. Under the default rule (192 cells;
+  // 184 before it avoided prime factors above 13) measured: maccormack 0.86628, quasi-static
+  // 0.88132 (-1.7 %; on 184 cells 0.86543 and 0.88062), both marginal.
   ws::SolverOptions options;
   options.method = ws::Method::kMacCormack;
   const ws::CaseResult full = run(options, ws::SoftnessArgument::kHeight, 1.771, 1.4345e4);
@@ -173,7 +193,7 @@ TEST_CASE("at lambda = 1.771 m, b = 1.4345e4 kg/s the two solvers agree under th
   INFO("G(T)/G(0): maccormack " << full.growth_ratio << " (" << ws::to_string(full.phase)
                                 << "), quasi-static " << fast.growth_ratio << " ("
                                 << ws::to_string(fast.phase) << ")");
-  CHECK(ws::grid_cells({}, options, 1.771) == 184);
+  CHECK(ws::grid_cells({}, options, 1.771) == 192);
   CHECK(full.phase == fast.phase);
   CHECK(ws::agreed_phase(full.phase, fast.phase) != ws::Phase::kUndetermined);
   CHECK(std::fabs(full.growth_ratio / fast.growth_ratio - 1) < 0.02);

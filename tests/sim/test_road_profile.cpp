@@ -63,7 +63,12 @@ TEST_CASE("road_grid: cells per the band's shortest wavelength, at least the res
   CHECK(ws::road_grid({}, road, options, 0).length_m == 20.0);
   // A band of long waves only: the resonance wavelength (0.628 m) sets the grid.
   const ws::Road smooth = random_road(20.0, 0, 0.5);
-  CHECK(ws::road_grid({}, smooth, options, 0).cells == 2040);  // 64 x 20 / 0.628, up to 8
+  // 64 x 20 / 0.628 = 2037, up to a multiple of 8 with no prime factor above 13 (not
+  // 2040 = 8 x 3 x 5 x 17, whose FFTs FFTW does by a generic DFT).
+  CHECK(ws::road_grid({}, smooth, options, 0).cells == 2048);
+  // 20.03 m: 64 x 20.03 x 4 = 5127.7; 5128 = 8 x 641 and the next six multiples of 8 have a
+  // prime factor above 13 too, 5184 = 2^6 x 3^4 has none.
+  CHECK(ws::road_grid({}, random_road(20.03, 0, 4.0), options, 0).cells == 5184);
   options.grid = ws::Grid::kPerWavelength;
   CHECK(ws::road_grid({}, smooth, options, 0).cells == 64 * 10);
 }
