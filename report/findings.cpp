@@ -24,11 +24,11 @@ std::string joined(const std::vector<std::string>& parts, const char* separator 
   return out;
 }
 
-// "0.9991 to 0.9985" as printed, or "0.9991 throughout" when both ends print alike: "0.9991
-// to 0.9991" would claim a spread that the printed digits do not show.
-std::string printed_range(double from, double to) {
+// "<lead>0.9991 to 0.9985" as printed, or "0.9991<alike>" (" throughout", " in each") when both
+// ends print alike: "0.9991 to 0.9991" would claim a spread that the printed digits do not show.
+std::string printed_range(double from, double to, const char* alike, const char* lead = "") {
   const std::string a = table_number(from), b = table_number(to);
-  return a == b ? a + " throughout" : a + " to " + b;
+  return a == b ? a + alike : lead + a + " to " + b;
 }
 
 const CaseRun* find_run(const std::vector<CaseRun>& runs, const std::string& name) {
@@ -306,8 +306,7 @@ std::string uncertain_case_sentence(const UncertainCase& c) {
   if (ran > 1) {
     std::vector<double> g = c.growth_ratios;
     std::sort(g.begin(), g.end());
-    const std::string lo = table_number(g.front()), hi = table_number(g.back());
-    text += lo == hi ? ", G(T)/G(0) " + lo + " in each" : ", G(T)/G(0) from " + lo + " to " + hi;
+    text += ", G(T)/G(0) " + printed_range(g.front(), g.back(), " in each", "from ");
   }
   if (c.failed > 0) {
     text += " (" + std::to_string(c.failed) + " more failed: " + c.first_failure + ")";
@@ -370,12 +369,13 @@ std::string traffic_case_sentence(const std::vector<TrafficRun>& runs) {
       ++b;
     }
     const std::string at = fmt("%g", runs[a].share) + (b > a ? "–" + fmt("%g", runs[b].share) : "");
-    parts.push_back(failed ? "failed at " + at + " (" + runs[a].outcome.message + ")"
-                           : std::string(sim::to_string(runs[a].phase)) + " at " + at +
-                                 " (G(T)/G(0) " +
-                                 (b > a ? printed_range(runs[a].growth_ratio, runs[b].growth_ratio)
-                                        : table_number(runs[a].growth_ratio)) +
-                                 ")");
+    parts.push_back(
+        failed
+            ? "failed at " + at + " (" + runs[a].outcome.message + ")"
+            : std::string(sim::to_string(runs[a].phase)) + " at " + at + " (G(T)/G(0) " +
+                  (b > a ? printed_range(runs[a].growth_ratio, runs[b].growth_ratio, " throughout")
+                         : table_number(runs[a].growth_ratio)) +
+                  ")");
     a = b + 1;
   }
   return joined(parts, ", ");
