@@ -109,7 +109,9 @@ sim::SweepResult run_inputs(const sim::SweepInputs& inputs, const SweepRunOption
     throw core::Interrupted(
         "interrupted after " + std::to_string(done) + " of " + std::to_string(result.done.size()) +
         " cells" + (what == "sweep" ? "" : " (" + what + ")") +
-        "; the finished cells are cached: run the same command again to resume");
+        (sweep.cache_dir.empty()
+             ? "; no cache was kept (--no-cache, or none usable), so running again starts over"
+             : "; the finished cells are cached: run the same command again to resume"));
   }
   return result;
 }

@@ -117,6 +117,30 @@ TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to th
       run_washboard("sweep --no-cache --jobs 2 --out " + (dir / "fresh").string() + big);
   REQUIRE(fresh.status == 0);
   CHECK(slurp(dir / "run" / "phase.csv") == slurp(dir / "fresh" / "phase.csv"));
+
+  // Without a cache the message promises no resume.
+  const pid_t uncached = fork();
+  REQUIRE(uncached >= 0);
+  if (uncached == 0) {
+    const std::string command = "exec " WASHBOARD_BINARY " sweep --no-cache --jobs 2 --out " +
+                                (dir / "uncached").string() + big + " >/dev/null 2>" +
+                                (dir / "err2").string();
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(uncached, SIGINT);
+  waitpid(uncached, &raw, 0);
+  if (WIFEXITED(raw) && WEXITSTATUS(raw) == 0) {
+    WARN("the uncached sweep finished before the interrupt arrived; its message not exercised");
+  } else {
+    const std::string err = slurp(dir / "err2");
+    INFO(err);
+    CHECK(WEXITSTATUS(raw) == 130);
+    CHECK(err.find("no cache was kept") != std::string::npos);
+    CHECK(err.find("are cached") == std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "uncached" / "phase.csv"));
+  }
 }
 
 TEST_CASE("sweep cli: --cache-limit-mb removes the least recently used entries, only entries",
