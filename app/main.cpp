@@ -119,6 +119,20 @@ wa::Config load_config(const std::string& file, const std::vector<std::string>& 
   return c;
 }
 
+// A backend this build does not have is bad usage (exit 2), said before any work.
+void check_backend_compiled(washboard::render::GlBackend backend, const std::string& where) {
+  namespace rd = washboard::render;
+  const auto compiled = rd::compiled_gl_backends();
+  if (backend == rd::GlBackend::kAuto ||
+      std::find(compiled.begin(), compiled.end(), backend) != compiled.end())
+    return;
+  std::string list;
+  for (rd::GlBackend b : compiled) list += (list.empty() ? "" : ", ") + rd::gl_backend_name(b);
+  throw wa::ConfigError(where + ": GL backend " + rd::gl_backend_name(backend) +
+                        " is not in this build (it has: " + (list.empty() ? "none" : list) +
+                        "); choose auto or one of those");
+}
+
 // Options every subcommand that reads a configuration takes.
 struct ConfigOptions {
   std::string config_file;
@@ -308,8 +322,10 @@ struct ReportCommand {
     const wa::Config c = config.load();
     options.use_cache = !no_cache;
     options.progress = options.progress || (!options.quiet && ::isatty(2));
-    washboard::render::select_gl_backend(
-        *washboard::render::parse_gl_backend(gl_backend.empty() ? c.render.backend : gl_backend));
+    const auto backend =
+        *washboard::render::parse_gl_backend(gl_backend.empty() ? c.render.backend : gl_backend);
+    check_backend_compiled(backend, gl_backend.empty() ? "render.backend" : "--gl-backend");
+    washboard::render::select_gl_backend(backend);
     const wa::ReportOutcome r = wa::build_report(c, options);
     std::printf("%s\n", r.out_dir.c_str());
     if (r.failures.empty()) return;

@@ -20,7 +20,6 @@
 #include "app/fit_command.h"
 #include "app/map_checks.h"
 #include "app/mixed_traffic.h"
-#include "app/report_target.h"
 #include "app/sim_command.h"
 #include "app/softness.h"
 #include "app/sweep_command.h"
@@ -29,10 +28,12 @@
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"
+#include "core/replaced_directory.h"
 #include "core/sha256.h"
 #include "core/task_pool.h"
 #include "core/version.h"
 #include "render/canvas.h"
+#include "render/error.h"
 #include "render/gl_context.h"
 #include "report/findings.h"
 #include "report/page.h"
@@ -313,12 +314,21 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   std::vector<std::string> inputs = {config.source_file, config.fit.data_file,
                                      config.softness.fit_file, config.fit.synth_recipe_file};
   inputs.insert(inputs.end(), config.profiles.files.begin(), config.profiles.files.end());
-  const std::string target = check_report_target(options.out_dir, inputs, wanted_cache);
+  const std::string target =
+      core::check_directory_target(options.out_dir, core::kReportDirectory, inputs, wanted_cache);
   const std::string cache_dir = core::usable_cache_directory(wanted_cache);
   core::trim_cache(cache_dir, options.cache_limit_bytes, !options.quiet);
   const core::NewDirectoryGuard new_parent(target), new_cache(cache_dir, true);
   const core::FileCache cache(cache_dir.empty() ? "" : (fs::path(cache_dir) / "stages").string());
 
+  // The GL backend is tried before any computing: a report that cannot draw its figures
+  // says so now, not after its runs. The process's first context is kept for the figures.
+  try {
+    render::shared_gl_context();
+  } catch (const render::RenderError& e) {
+    throw render::RenderError(std::string("the figures' GL backend, tried before computing: ") +
+                              e.what());
+  }
   // The figures' GL contexts are made, and llvmpipe's shaders built, while the fit runs: a
   // core's 0.1-0.2 s that the figures would otherwise wait for. Its error, if any, is the
   // figures' (get() below).
@@ -366,10 +376,11 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
     // 230 ms on one thread, 162 ms on two, 159 ms on three (with 4x multisampling, before,
     // 320 ms on one and 396 ms on two: one thread was drawn on then).
     report::write_report_files(data, {options.single_file, jobs}, staging, seconds_since(start));
-    write_report_marker(staging);
+    core::write_directory_marker(staging, core::kReportDirectory);
     stages.end(data);
     core::throw_if_interrupted();  // the last moment the previous report can still be kept
-    check_report_target(options.out_dir, inputs, cache_dir);  // files put there meanwhile
+    // Files put there meanwhile.
+    core::check_directory_target(options.out_dir, core::kReportDirectory, inputs, cache_dir);
     core::replace_directory(staging, target);
   } catch (...) {
     std::error_code ec;

@@ -5,9 +5,9 @@
 // The report is built in a staging directory beside the target and renamed into place only
 // when complete: a failure at any stage leaves the previous report as it was. Only a new or
 // empty directory, or a report this program wrote (its .washboard-report marker lists every
-// file, see app/report_target.h), is ever replaced; anything else is refused first. Stages whose
-// inputs did not change come from a cache (.washboard-cache beside the target), so that an
-// unchanged nightly rebuild takes seconds.
+// file with its SHA-256, see core/replaced_directory.h), is ever replaced; anything else is refused
+// first. Stages whose inputs did not change come from a cache (.washboard-cache beside the target),
+// so that an unchanged nightly rebuild takes seconds.
 #pragma once
 
 #include <string>

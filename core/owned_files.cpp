@@ -83,17 +83,6 @@ std::string ledger_text(const Ledger& ledger) {
   return text;
 }
 
-std::string file_sha256(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  Sha256 digest;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    digest.update(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
-  }
-  if (in.bad()) throw OutputError(path + ": cannot read: " + std::strerror(errno));
-  return digest.hex_digest();
-}
-
 // Whether the regular file `file` (absolute, its links followed) is one washboard wrote.
 bool is_ours(const fs::path& file, std::uintmax_t size) {
   const Ledger ledger = read_ledger(file.parent_path());
@@ -101,7 +90,7 @@ bool is_ours(const fs::path& file, std::uintmax_t size) {
   std::string sha;  // read only when a size matches
   for (auto it = first; it != last; ++it) {
     if (it->second.size != size) continue;
-    if (sha.empty()) sha = file_sha256(file.string());
+    if (sha.empty()) sha = sha256_of_file(file.string());
     if (it->second.sha256 == sha) return true;
   }
   return false;

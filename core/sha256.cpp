@@ -2,7 +2,12 @@
 
 #include <openssl/evp.h>
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <stdexcept>
+
+#include "core/atomic_file.h"
 
 namespace washboard::core {
 
@@ -44,6 +49,18 @@ std::string sha256_hex(std::string_view data) {
   Sha256 sha;
   sha.update(data);
   return sha.hex_digest();
+}
+
+std::string sha256_of_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw OutputError(path + ": cannot read: " + std::strerror(errno));
+  Sha256 digest;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    digest.update(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
+  }
+  if (in.bad()) throw OutputError(path + ": cannot read: " + std::strerror(errno));
+  return digest.hex_digest();
 }
 
 }  // namespace washboard::core

@@ -9,6 +9,10 @@ namespace washboard::core {
 // SHA-256 of `data` as 64 lowercase hex digits.
 std::string sha256_hex(std::string_view data);
 
+// SHA-256 of the file at `path`, read in 64 KiB pieces; OutputError when it cannot be read
+// (it serves the checks of which outputs are ours).
+std::string sha256_of_file(const std::string& path);
+
 // The same digest of data given in pieces (e.g. a header, then pixels, without copying
 // them into one string).
 class Sha256 {

@@ -1,5 +1,6 @@
 #include "render/gl_context.h"
 
+#include <cstdlib>
 #include <mutex>
 
 #include "render/error.h"
@@ -55,13 +56,27 @@ std::unique_ptr<GlContext> create_one(GlBackend backend) {
 #endif
   throw RenderError("GL backend " + gl_backend_name(backend) +
                     " is not in this build (compiled with: " + compiled_list() +
-                    "; choose it with -DWASHBOARD_GL when configuring)");
+                    "); choose one of those, or rebuild where its development package is "
+                    "installed (-DWASHBOARD_GL=auto takes every backend found)");
 }
 
 }  // namespace
 
 std::unique_ptr<GlContext> create_gl_context(GlBackend backend) {
   if (backend != GlBackend::kAuto) return create_one(backend);
+  // A user who names an EGL device asked for EGL: its failure is not passed over for
+  // another backend's pixels.
+  const char* device = std::getenv("WASHBOARD_EGL_DEVICE");
+  if (device && *device) {
+#ifdef WASHBOARD_HAVE_EGL
+    return create_one(GlBackend::kEgl);
+#else
+    throw RenderError(
+        "WASHBOARD_EGL_DEVICE is set, but this build has no EGL backend "
+        "(compiled with: " +
+        compiled_list() + "); unset it");
+#endif
+  }
   std::string why;
   for (GlBackend b : compiled_gl_backends()) {
     try {

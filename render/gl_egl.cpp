@@ -14,9 +14,18 @@
 namespace washboard::render::detail {
 namespace {
 
+// What to do when the EGL library or Mesa's driver is missing. The other backend is named
+// only where this build has it.
 constexpr const char* kInstall =
     "; install libegl1 and libegl-mesa0 with libgl1-mesa-dri (Debian/Ubuntu) or mesa-libEGL "
-    "(Fedora), or use the OSMesa backend";
+    "(Fedora)"
+#ifdef WASHBOARD_HAVE_OSMESA
+    ", or use the OSMesa backend (--gl-backend osmesa)"
+#endif
+    ;
+// What to do when the device WASHBOARD_EGL_DEVICE names is not there: no package helps.
+constexpr const char* kDeviceHint =
+    "; unset WASHBOARD_EGL_DEVICE to draw on Mesa's surfaceless display";
 
 std::string egl_error_name(EGLint code) {
   switch (code) {
@@ -38,8 +47,8 @@ std::string egl_error_name(EGLint code) {
   return "EGL error " + std::to_string(code);
 }
 
-[[noreturn]] void fail(const std::string& what) {
-  throw RenderError("GL backend egl: " + what + kInstall);
+[[noreturn]] void fail(const std::string& what, const char* hint = kInstall) {
+  throw RenderError("GL backend egl: " + what + hint);
 }
 [[noreturn]] void fail_egl(const std::string& call) {
   fail(call + " failed (" + egl_error_name(eglGetError()) + ")");
@@ -63,9 +72,10 @@ EGLDisplay open_display() {
     const long index = std::strtol(device, &end, 10);
     if (*end != '\0' || index < 0)
       fail("WASHBOARD_EGL_DEVICE must be a device number 0, 1, ... (got \"" + std::string(device) +
-           "\")");
+               "\")",
+           kDeviceHint);
     if (!has_extension(client, "EGL_EXT_platform_device"))
-      fail("WASHBOARD_EGL_DEVICE is set but EGL has no EGL_EXT_platform_device");
+      fail("WASHBOARD_EGL_DEVICE is set but EGL has no EGL_EXT_platform_device", kDeviceHint);
     auto query =
         reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
     EGLDeviceEXT devices[16];
@@ -73,7 +83,8 @@ EGLDisplay open_display() {
     if (!query || !query(16, devices, &count)) fail_egl("eglQueryDevicesEXT");
     if (index >= count)
       fail("WASHBOARD_EGL_DEVICE=" + std::string(device) + " but EGL has " + std::to_string(count) +
-           " device(s), numbered from 0");
+               " device(s), numbered from 0",
+           kDeviceHint);
     EGLDisplay d = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[index], nullptr);
     if (d == EGL_NO_DISPLAY) fail_egl("eglGetPlatformDisplay(device " + std::string(device) + ")");
     return d;

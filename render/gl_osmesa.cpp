@@ -34,7 +34,11 @@ class OsMesaContext final : public GlContext {
     if (!ctx_)
       throw RenderError(
           "GL backend osmesa: OSMesa could not create a GL 3.3 context; install libosmesa6 "
-          "and libgl1-mesa-dri (Debian/Ubuntu), or use the EGL backend");
+          "and libgl1-mesa-dri (Debian/Ubuntu; Mesa 25.1 and later have no OSMesa)"
+#ifdef WASHBOARD_HAVE_EGL
+          ", or use the EGL backend (--gl-backend egl)"
+#endif
+      );
     // The default framebuffer is never drawn to (we draw into an FBO); it only has to exist.
     buffer_.assign(kBufferSize * kBufferSize, 0);
     make_current();
@@ -42,17 +46,29 @@ class OsMesaContext final : public GlContext {
         "GL backend osmesa", [](const char* name) { return (void*)OSMesaGetProcAddress(name); },
         gl_, renderer_, version_);
   }
-  ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
+  ~OsMesaContext() override {
+    OSMesaDestroyContext(ctx_);
+  }
 
   void make_current() override {
     if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSize, kBufferSize))
       throw RenderError("OSMesaMakeCurrent failed");
   }
-  void release_current() override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
-  const GlFunctions& gl() const override { return gl_; }
-  std::string renderer() const override { return renderer_; }
-  std::string version() const override { return version_; }
-  std::string backend() const override { return "osmesa"; }
+  void release_current() override {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  }
+  const GlFunctions& gl() const override {
+    return gl_;
+  }
+  std::string renderer() const override {
+    return renderer_;
+  }
+  std::string version() const override {
+    return version_;
+  }
+  std::string backend() const override {
+    return "osmesa";
+  }
 
  private:
   static constexpr int kBufferSize = 16;

@@ -161,6 +161,32 @@ Image read_png(const std::string& path) {
   return out;
 }
 
+Image decode_png(std::string_view bytes, const std::string& name, long long max_pixels) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&img, bytes.data(), bytes.size()))
+    throw RenderError("cannot read PNG " + name + ": " + img.message);
+  // libpng's simplified API frees its state in finish_read, or here when we give up.
+  struct Release {
+    png_image* img;
+    bool done = false;
+    ~Release() {
+      if (!done) png_image_free(img);
+    }
+  } release{&img};
+  const long long pixels = static_cast<long long>(img.width) * img.height;
+  if (pixels > max_pixels)
+    throw RenderError("PNG " + name + " is " + std::to_string(img.width) + " x " +
+                      std::to_string(img.height) + " pixels, more than the limit of " +
+                      std::to_string(max_pixels) + " pixels");
+  img.format = PNG_FORMAT_RGBA;
+  Image out(static_cast<int>(img.width), static_cast<int>(img.height));
+  release.done = true;  // finish_read frees the state, whether it succeeds or not
+  if (!png_image_finish_read(&img, nullptr, out.rgba.data(), 0, nullptr))
+    throw RenderError("cannot decode PNG " + name + ": " + img.message);
+  return out;
+}
+
 namespace {
 
 bool opaque(const Image& im) {
@@ -202,10 +228,46 @@ double rms_difference(const Image& a, const Image& b) {
   return pixel_difference(a, b).rms;
 }
 
+namespace {
+
+// Whether each pixel lies within `radius` pixels (a square) of a set one: a box dilation,
+// one running count along the rows and one down the columns, so that its cost does not
+// grow with how many pixels are set (a halo painted per changed pixel took 13 s on a
+// 4900 x 4900 figure whose every pixel changed).
+std::vector<std::uint8_t> dilated(const std::vector<std::uint8_t>& mask, int w, int h, int radius) {
+  std::vector<std::uint8_t> rows(mask.size()), out(mask.size());
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* m = &mask[static_cast<std::size_t>(y) * w];
+    std::uint8_t* r = &rows[static_cast<std::size_t>(y) * w];
+    int count = 0;
+    for (int x = 0; x < std::min(radius, w); ++x) count += m[x];
+    for (int x = 0; x < w; ++x) {
+      if (x + radius < w) count += m[x + radius];
+      if (x - radius - 1 >= 0) count -= m[x - radius - 1];
+      r[x] = count > 0;
+    }
+  }
+  std::vector<int> counts(static_cast<std::size_t>(w), 0);
+  auto row = [&](int y) { return &rows[static_cast<std::size_t>(y) * w]; };
+  for (int y = 0; y < std::min(radius, h); ++y)
+    for (int x = 0; x < w; ++x) counts[x] += row(y)[x];
+  for (int y = 0; y < h; ++y) {
+    if (y + radius < h)
+      for (int x = 0; x < w; ++x) counts[x] += row(y + radius)[x];
+    if (y - radius - 1 >= 0)
+      for (int x = 0; x < w; ++x) counts[x] -= row(y - radius - 1)[x];
+    std::uint8_t* o = &out[static_cast<std::size_t>(y) * w];
+    for (int x = 0; x < w; ++x) o[x] = counts[x] > 0;
+  }
+  return out;
+}
+
+}  // namespace
+
 Image difference_image(const Image& a, const Image& b) {
   const int w = std::max(a.width, b.width), h = std::max(a.height, b.height);
   Image out(std::max(w, 1), std::max(h, 1));
-  std::vector<std::pair<int, int>> changed;
+  std::vector<std::uint8_t> changed(static_cast<std::size_t>(w) * h, 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       std::uint8_t* o = out.pixel(x, y);
@@ -218,22 +280,23 @@ Image difference_image(const Image& a, const Image& b) {
       int diff = 0;
       for (int c = 0; c < 4; ++c) diff = std::max(diff, std::abs(int(p[c]) - int(q[c])));
       o[0] = o[1] = o[2] = static_cast<std::uint8_t>(191 + (p[0] + p[1] + p[2]) / 12);
-      if (diff > 0) changed.emplace_back(x, y);
+      changed[static_cast<std::size_t>(y) * w + x] = diff > 0;
     }
-  // Amplified: a pale halo of kHalo pixels first, so that one changed pixel shows on a
-  // page that shows the figure at a third of its size; then the pixels themselves in red.
+  // Amplified: a pale halo of kHalo pixels around the changed ones (not over the magenta
+  // outside either image), so that one changed pixel shows on a page that shows the figure
+  // at a third of its size; the changed pixels themselves in red.
   constexpr int kHalo = 4;
-  for (const auto& [x, y] : changed)
-    for (int v = std::max(0, y - kHalo); v <= std::min(h - 1, y + kHalo); ++v)
-      for (int u = std::max(0, x - kHalo); u <= std::min(w - 1, x + kHalo); ++u) {
-        std::uint8_t* o = out.pixel(u, v);
-        if (o[0] != o[1] || o[1] != o[2]) continue;  // red or magenta already
+  const std::vector<std::uint8_t> halo = dilated(changed, w, h, kHalo);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      std::uint8_t* o = out.pixel(x, y);
+      if (changed[i]) {
+        o[0] = 220, o[1] = o[2] = 0;
+      } else if (halo[i] && o[0] == o[1] && o[1] == o[2]) {
         o[0] = 255, o[1] = o[2] = 190;
       }
-  for (const auto& [x, y] : changed) {
-    std::uint8_t* o = out.pixel(x, y);
-    o[0] = 220, o[1] = o[2] = 0;
-  }
+    }
   return out;
 }
 

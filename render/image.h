@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace washboard::render {
@@ -34,6 +35,11 @@ struct Image {
 
 // Reads an 8-bit PNG written by write_png (or any 8-bit RGB/RGBA PNG). Throws RenderError.
 Image read_png(const std::string& path);
+
+// Decodes a PNG held in memory (`name` for messages). One of more than `max_pixels` pixels
+// is refused from its header, before any pixel memory is taken: a PNG of a few megabytes
+// can declare 40000 x 40000 pixels (6.4 GB decoded). Throws RenderError.
+Image decode_png(std::string_view bytes, const std::string& name, long long max_pixels);
 
 // Root-mean-square difference on the 0..255 scale as matplotlib's calculate_rms (and so
 // pytest-mpl) computes it: over R, G and B when both images are opaque (matplotlib drops

@@ -1,4 +1,5 @@
-file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/detail/*.cpp)
 
 # The git commit and dirty flag, refreshed at every build (provenance in the report).
 set(git_header ${CMAKE_CURRENT_BINARY_DIR}/generated/report/git_version.h)

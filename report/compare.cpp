@@ -1,21 +1,27 @@
 #include "report/compare.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include <toml++/toml.h>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/interrupt.h"
+#include "core/replaced_directory.h"
 #include "core/task_pool.h"
 #include "core/version.h"
 #include "render/error.h"
 #include "render/image.h"
+#include "report/detail/report_reader.h"
 
 namespace washboard::report {
 
@@ -24,6 +30,7 @@ using core::OutputError;
 using core::program_version;
 using core::replace_directory;
 using core::write_files_atomic;
+using detail::ReportReader;
 namespace {
 
 namespace fs = std::filesystem;
@@ -32,31 +39,23 @@ using nlohmann::json;
 constexpr const char* kTool = "washboard compare";
 
 struct Report {
-  std::string label;  // "baseline" or "new"
-  fs::path dir;       // where figures/ and data/ are
+  std::string label;   // "baseline" or "new"
+  ReportReader files;  // the report's directory: where summary.json, figures/ and data/ are
   json summary;
 };
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 Report load_report(const std::string& path, const std::string& label) {
-  Report r;
-  r.label = label;
   std::error_code ec;
   fs::path summary = path;
   if (fs::is_directory(summary, ec)) summary /= "summary.json";
-  r.dir = summary.parent_path();
-  if (!fs::is_regular_file(summary, ec))
+  if (!fs::exists(summary, ec))
     throw CompareInputError(summary.string() + ": no summary.json (" + label +
                             " must be a report directory or its summary.json)");
+  const std::string text = detail::read_named_file(summary, detail::kReportJsonLimitBytes);
+  fs::path dir = summary.parent_path();
+  Report r{label, ReportReader(dir.empty() ? fs::path(".") : dir), {}};
   try {
-    r.summary = json::parse(read_file(summary));
+    r.summary = json::parse(text);
   } catch (const json::exception& e) {
     throw CompareInputError(summary.string() + ": malformed JSON (" + e.what() + ")");
   }
@@ -67,6 +66,27 @@ Report load_report(const std::string& path, const std::string& label) {
     if (!f.is_object() || !f.contains("file") || !f["file"].is_string())
       throw CompareInputError(summary.string() + ": a figure without a \"file\" name");
   return r;
+}
+
+// Inputs a report should have and does not, or that cannot be read: they make the verdict
+// "bad input" (exit 2), and the page says which.
+struct Problems {
+  std::vector<std::string> lines;
+  void add(const std::string& line) { lines.push_back(line); }
+};
+
+// A data file of one report: its text, or nullopt with the reason in `problems` (missing is
+// a problem only when `required`).
+std::optional<std::string> data_file(const Report& r, const std::string& name, bool required,
+                                     Problems& problems) {
+  try {
+    std::optional<std::string> text = r.files.read("data/" + name, detail::kReportDataLimitBytes);
+    if (!text && required) problems.add(r.label + " data/" + name + " is missing");
+    return text;
+  } catch (const CompareInputError& e) {
+    problems.add(r.label + " " + e.what());
+    return std::nullopt;
+  }
 }
 
 // ---- configuration and versions --------------------------------------------------------
@@ -92,17 +112,17 @@ void flatten(const toml::node& node, const std::string& key,
   out[key] = s.str();
 }
 
-std::map<std::string, std::string> config_keys(const Report& r, bool& found) {
-  const fs::path path = r.dir / "data" / "config.toml";
+std::map<std::string, std::string> config_keys(const Report& r, bool& found, Problems& problems) {
   std::map<std::string, std::string> out;
-  std::error_code ec;
-  found = fs::is_regular_file(path, ec);
+  const std::optional<std::string> text = data_file(r, "config.toml", true, problems);
+  found = text.has_value();
   if (!found) return out;
+  const std::string name = (r.files.root() / "data" / "config.toml").string();
   try {
-    flatten(toml::parse(read_file(path), path.string()), "", out);
+    flatten(toml::parse(*text, name), "", out);
   } catch (const toml::parse_error& e) {
-    throw CompareInputError(path.string() + ": malformed TOML (" + std::string(e.description()) +
-                            ")");
+    problems.add(r.label + " " + name + ": malformed TOML (" + std::string(e.description()) + ")");
+    found = false;
   }
   return out;
 }
@@ -117,7 +137,7 @@ std::string text_of(const json& j) {
   return j.dump();
 }
 
-json compare_config(const Report& a, const Report& b) {
+json compare_config(const Report& a, const Report& b, Problems& problems) {
   json out;
   const json sa = value_or_null(a.summary, "config_sha256"),
              sb = value_or_null(b.summary, "config_sha256");
@@ -125,7 +145,7 @@ json compare_config(const Report& a, const Report& b) {
   out["new_sha256"] = sb;
   json diffs = json::array();
   bool found_a = false, found_b = false;
-  const auto ka = config_keys(a, found_a), kb = config_keys(b, found_b);
+  const auto ka = config_keys(a, found_a, problems), kb = config_keys(b, found_b, problems);
   if (found_a && found_b) {
     std::map<std::string, int> keys;
     for (const auto& [k, v] : ka) keys[k];
@@ -140,7 +160,9 @@ json compare_config(const Report& a, const Report& b) {
     diffs.push_back({{"key", "config_sha256"}, {"baseline", sa}, {"new", sb}});
   }
   out["differences"] = diffs;
-  out["same"] = diffs.empty() && sa == sb;
+  // Not read is not the same: without both files only the checksums were compared.
+  out["compared_keys"] = found_a && found_b;
+  out["same"] = diffs.empty() && sa == sb && found_a && found_b;
   return out;
 }
 
@@ -163,12 +185,49 @@ json compare_versions(const Report& a, const Report& b) {
 
 struct FigureJob {
   std::string file;  // as summary.json names it, e.g. figures/fig03_consolidation.png
+  std::string stem;  // the name its images get in the page's figures/: safe and unique
   bool in_a = false, in_b = false;
   json result;
 };
 
-std::string stem_of(const std::string& file) {
-  return fs::path(file).stem().string();
+// A figure's name in the compare page's figures/: the file's stem with anything but
+// letters, digits, '.', '-' and '_' replaced, made unique (two reports may name
+// figures/a.png and other/a.png, or a crafted one "../../a.png").
+std::string safe_stem(const std::string& file, std::map<std::string, int>& taken) {
+  std::string stem = fs::path(file).stem().string();
+  for (char& ch : stem)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-' && ch != '_')
+      ch = '_';
+  if (stem.empty() || stem[0] == '.') stem = "figure" + stem;
+  const int n = taken[stem]++;
+  return n == 0 ? stem : stem + "-" + std::to_string(n + 1);
+}
+
+// One report's figure: its bytes and pixels, or the reason it cannot be compared.
+struct ReadFigure {
+  std::optional<std::string> bytes;
+  render::Image image;
+  std::string error;
+};
+
+ReadFigure read_figure(const Report& r, const std::string& file) {
+  ReadFigure f;
+  try {
+    f.bytes = r.files.read(file, detail::kFigureLimitBytes);
+    if (!f.bytes) {
+      f.error = r.label + ": " + (r.files.root() / file).string() + ": no such file";
+      return f;
+    }
+    core::throw_if_interrupted();
+    f.image =
+        render::decode_png(*f.bytes, (r.files.root() / file).string(), detail::kFigureLimitPixels);
+  } catch (const CompareInputError& e) {
+    f.error = r.label + ": " + e.what();
+  } catch (const render::RenderError& e) {
+    f.error = r.label + ": " + e.what();
+  }
+  core::throw_if_interrupted();
+  return f;
 }
 
 void compare_figure(const Report& a, const Report& b, const CompareOptions& o,
@@ -176,31 +235,25 @@ void compare_figure(const Report& a, const Report& b, const CompareOptions& o,
   json& r = job.result;
   r["file"] = job.file;
   if (!job.in_a || !job.in_b) {
-    r["status"] = job.in_a ? "removed" : "added";
+    // Read all the same: a figure only one report names must be a file of that report.
+    const ReadFigure f = read_figure(job.in_a ? a : b, job.file);
+    r["status"] = f.error.empty() ? (job.in_a ? "removed" : "added") : "error";
+    if (!f.error.empty()) r["error"] = f.error;
     r["exceeds"] = true;
     return;
   }
-  const fs::path pa = a.dir / job.file, pb = b.dir / job.file;
-  const std::string stem = stem_of(job.file);
   const fs::path out = staging / "figures";
-  auto keep = [&](const fs::path& from, const std::string& suffix) {
-    std::error_code ec;
-    if (!fs::is_regular_file(from, ec)) return json();
-    fs::copy_file(from, out / (stem + suffix), ec);
-    return ec ? json() : json("figures/" + stem + suffix);
+  auto keep = [&](const ReadFigure& f, const std::string& suffix) {
+    if (!f.bytes) return json();
+    core::write_file_atomic((out / (job.stem + suffix)).string(), *f.bytes);
+    return json("figures/" + job.stem + suffix);
   };
-  render::Image ia, ib;
-  std::string error;
-  try {
-    ia = render::read_png(pa.string());
-  } catch (const render::RenderError& e) {
-    error = "baseline: " + std::string(e.what());
-  }
-  try {
-    ib = render::read_png(pb.string());
-  } catch (const render::RenderError& e) {
-    error += (error.empty() ? "" : "; ") + std::string("new: ") + e.what();
-  }
+  core::throw_if_interrupted();
+  const ReadFigure fa = read_figure(a, job.file);
+  const ReadFigure fb = read_figure(b, job.file);
+  std::string error = fa.error;
+  if (!fb.error.empty()) error += (error.empty() ? "" : "; ") + fb.error;
+  const render::Image &ia = fa.image, &ib = fb.image;
   if (error.empty() && (ia.width != ib.width || ia.height != ib.height))
     error = "images of different sizes: baseline " + std::to_string(ia.width) + "x" +
             std::to_string(ia.height) + ", new " + std::to_string(ib.width) + "x" +
@@ -209,8 +262,9 @@ void compare_figure(const Report& a, const Report& b, const CompareOptions& o,
     r["status"] = "error";
     r["error"] = error;
     r["exceeds"] = true;
-    r["baseline_image"] = keep(pa, ".baseline.png");
-    r["new_image"] = keep(pb, ".new.png");
+    // Only images that decoded are put on the page (a crafted file is not republished).
+    r["baseline_image"] = fa.error.empty() ? keep(fa, ".baseline.png") : json();
+    r["new_image"] = fb.error.empty() ? keep(fb, ".new.png") : json();
     return;
   }
   r["width"] = ia.width;
@@ -231,38 +285,36 @@ void compare_figure(const Report& a, const Report& b, const CompareOptions& o,
   r["max_channel_difference"] = d.max_channel_difference;
   r["differing_pixels"] = d.differing_pixels;
   r["exceeds"] = d.rms > o.figure_rms;
-  r["baseline_image"] = keep(pa, ".baseline.png");
-  r["new_image"] = keep(pb, ".new.png");
-  render::difference_image(ia, ib).write_png((out / (stem + ".diff.png")).string(),
-                                             "washboard compare: difference " + stem);
-  r["diff_image"] = "figures/" + stem + ".diff.png";
+  r["baseline_image"] = keep(fa, ".baseline.png");
+  r["new_image"] = keep(fb, ".new.png");
+  core::throw_if_interrupted();
+  render::difference_image(ia, ib).write_png((out / (job.stem + ".diff.png")).string(),
+                                             "washboard compare: difference " + job.stem);
+  r["diff_image"] = "figures/" + job.stem + ".diff.png";
 }
 
 json compare_figures(const Report& a, const Report& b, const CompareOptions& o,
                      const fs::path& staging) {
   std::vector<FigureJob> jobs;
   std::map<std::string, std::size_t> index;
+  std::map<std::string, int> stems;
   for (const Report* r : {&a, &b})
     for (const json& f : r->summary["figures"]) {
       const std::string file = f["file"];
       auto [it, fresh] = index.emplace(file, jobs.size());
-      if (fresh) jobs.push_back({file});
+      if (fresh) jobs.push_back({file, safe_stem(file, stems)});
       (r == &a ? jobs[it->second].in_a : jobs[it->second].in_b) = true;
     }
   fs::create_directories(staging / "figures");
-  // Decoding, hashing and diffing are independent per figure: one task each.
-  std::vector<std::string> failures(jobs.size());
-  core::run_tasks(jobs.size(),
-                  [&](std::size_t i) {
-                    try {
-                      compare_figure(a, b, o, staging, jobs[i]);
-                    } catch (const std::exception& e) {
-                      failures[i] = e.what();
-                    }
-                  },
-                  {});
-  for (const std::string& f : failures)
-    if (!f.empty()) throw OutputError("compare: " + f);
+  // Decoding, hashing and diffing are independent per figure: one task each. A stop
+  // request starts no further figure, and each figure looks at it between its steps.
+  core::TaskPoolOptions pool;
+  pool.stop = &core::interrupt_flag();
+  pool.stop_on_error = true;
+  const bool finished = core::run_tasks(
+      jobs.size(), [&](std::size_t i) { compare_figure(a, b, o, staging, jobs[i]); }, pool);
+  core::throw_if_interrupted();
+  if (!finished) throw OutputError("compare: the figures were not all compared");
   json out = json::array();
   for (FigureJob& j : jobs) out.push_back(std::move(j.result));
   return out;
@@ -309,10 +361,9 @@ json compare_cases(const Report& a, const Report& b, const CompareOptions& o) {
 }
 
 // phase.csv: the axis columns, then "phase". Cell key: the axis values as written.
-bool read_phase_csv(const fs::path& path, std::vector<std::string>& axes,
-                    std::map<std::string, std::string>& cells) {
-  std::ifstream in(path);
-  if (!in) return false;
+bool parse_phase_csv(const std::string& text, std::vector<std::string>& axes,
+                     std::map<std::string, std::string>& cells) {
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) return false;
   std::vector<std::string> header;
@@ -335,17 +386,26 @@ bool read_phase_csv(const fs::path& path, std::vector<std::string>& axes,
 }
 
 json compare_phase_map(const Report& a, const Report& b, const std::string& name,
-                       const std::string& file, std::string& bad) {
+                       const std::string& file, Problems& problems) {
   json out{{"map", name}, {"file", "data/" + file}};
+  Problems unreadable;  // a file there that cannot be read is a problem even if the other lacks it
+  const std::optional<std::string> ta = data_file(a, file, false, unreadable);
+  const std::optional<std::string> tb = data_file(b, file, false, unreadable);
+  for (const std::string& line : unreadable.lines) problems.add(line);
+  if (!ta && !tb && unreadable.lines.empty()) return json();  // neither report has this map
   std::vector<std::string> axes_a, axes_b;
   std::map<std::string, std::string> ca, cb;
-  const bool ok_a = read_phase_csv(a.dir / "data" / file, axes_a, ca);
-  const bool ok_b = read_phase_csv(b.dir / "data" / file, axes_b, cb);
-  if (!ok_a && !ok_b) return json();  // neither report has this map
+  const bool ok_a = ta && parse_phase_csv(*ta, axes_a, ca);
+  const bool ok_b = tb && parse_phase_csv(*tb, axes_b, cb);
   if (!ok_a || !ok_b) {
-    const std::string why =
-        std::string(ok_a ? "new" : "baseline") + " data/" + file + " is missing or malformed";
-    bad += (bad.empty() ? "" : "; ") + why;
+    std::string why;
+    for (const auto& [ok, text, label] :
+         {std::tuple{ok_a, ta.has_value(), a.label}, std::tuple{ok_b, tb.has_value(), b.label}}) {
+      if (ok) continue;
+      why += (why.empty() ? "" : "; ") + label + " data/" + file +
+             (text ? " is malformed (no \"phase\" column, or a row without one)" : " is missing");
+    }
+    if (unreadable.lines.empty()) problems.add(why);
     out["error"] = why;
     out["exceeds"] = true;
     return out;
@@ -394,7 +454,21 @@ json estimate_row(const std::string& method, const std::string& scope, const std
 
 const std::vector<std::string> kEstimates = {"alpha", "beta", "dHc_mm", "gamma_a", "gamma_b"};
 
-json compare_fits(const Report& a, const Report& b, const CompareOptions& o) {
+// data/fit.json's "methods" of one report, or null with the reason in `problems`.
+json fit_methods(const Report& r, Problems& problems) {
+  const std::optional<std::string> text = data_file(r, "fit.json", true, problems);
+  if (!text) return json();
+  try {
+    const json methods = value_or_null(json::parse(*text), "methods");
+    if (methods.is_object()) return methods;
+    problems.add(r.label + " data/fit.json has no \"methods\" object");
+  } catch (const json::exception& e) {
+    problems.add(r.label + " data/fit.json: malformed JSON (" + e.what() + ")");
+  }
+  return json();
+}
+
+json compare_fits(const Report& a, const Report& b, const CompareOptions& o, Problems& problems) {
   json out = json::array();
   const json ma = value_or_null(value_or_null(a.summary, "vehicle"), "methods");
   const json mb = value_or_null(value_or_null(b.summary, "vehicle"), "methods");
@@ -404,16 +478,10 @@ json compare_fits(const Report& a, const Report& b, const CompareOptions& o) {
         if (ea.contains(p))
           out.push_back(estimate_row(method, "vehicle", p, ea[p],
                                      value_or_null(value_or_null(mb, method), p), o));
-  // Each load's estimates, from data/fit.json where both reports have it.
-  json fa, fb;
-  try {
-    fa = json::parse(read_file(a.dir / "data" / "fit.json"));
-    fb = json::parse(read_file(b.dir / "data" / "fit.json"));
-  } catch (const json::exception&) {
-    return out;
-  }
-  const json la = value_or_null(fa, "methods"), lb = value_or_null(fb, "methods");
-  if (!la.is_object()) return out;
+  // Each load's estimates, from data/fit.json: a report without a readable one cannot be
+  // compared on them, and says so (bad input), rather than counting nothing as "same".
+  const json la = fit_methods(a, problems), lb = fit_methods(b, problems);
+  if (la.is_null() || lb.is_null()) return out;
   for (const auto& [method, m] : la.items()) {
     const json loads_a = value_or_null(m, "loads");
     const json loads_b = value_or_null(value_or_null(lb, method), "loads");
@@ -487,11 +555,19 @@ std::string page(const json& c) {
     << num(c["thresholds"]["sigma"]) << " &sigma;, G(T)/G(0) relative change &gt; "
     << num(c["thresholds"]["growth_rel"]) << ".</p>\n";
 
+  if (!c["problems"].empty()) {
+    h << "<h2>Could not be compared</h2>\n<ul class=\"x\">\n";
+    for (const json& p : c["problems"]) h << "<li>" << esc(p.get<std::string>()) << "</li>\n";
+    h << "</ul>\n";
+  }
   h << "<h2>Configuration and versions</h2>\n";
   const json& cfg = c["config"];
   if (cfg["same"]) {
     h << "<p class=\"ok\">Same configuration (SHA-256 " << esc(text_of(cfg["new_sha256"]))
       << ").</p>\n";
+  } else if (cfg["differences"].empty()) {
+    h << "<p class=\"x\">The configurations were not compared key by key (a data/config.toml "
+         "is missing or malformed: see above).</p>\n";
   } else {
     h << "<table><tr><th>configuration key</th><th>baseline</th><th>new</th></tr>\n";
     for (const json& d : cfg["differences"])
@@ -584,31 +660,43 @@ std::string page(const json& c) {
   return h.str();
 }
 
-// ---- the output directory --------------------------------------------------------------
-
-// DIR is replaced only when it is missing, empty or an earlier compare's output.
-void check_out_dir(const std::string& dir) {
-  std::error_code ec;
-  const fs::path p = dir;
-  const auto st = fs::symlink_status(p, ec);
-  if (ec || st.type() == fs::file_type::not_found) return;
-  if (st.type() != fs::file_type::directory)
-    throw CompareInputError(dir + ": --out exists and is not a directory; not replaced");
-  if (fs::is_empty(p, ec)) return;
-  try {
-    const json j = json::parse(read_file(p / "compare.json"));
-    if (j.value("tool", "") == kTool) return;
-  } catch (const json::exception&) {
-  }
-  throw CompareInputError(dir +
-                          ": --out is a directory that washboard compare did not write (no "
-                          "compare.json of ours); not replaced");
-}
+// ---- the verdict -----------------------------------------------------------------------
 
 long long count_if_exceeds(const json& list) {
   long long n = 0;
   for (const json& j : list) n += j.value("exceeds", false);
   return n;
+}
+
+// The one line for stdout. With bad input it leads with what could not be compared, and
+// counts the figures beyond RMS among those that were compared, not among all.
+std::string summary_line(const json& c, const CompareOptions& o, int status,
+                         const std::vector<std::string>& problems) {
+  long long figures_changed = 0, figures_bad = 0, cells_changed = 0;
+  for (const json& f : c["figures"]) {
+    figures_bad += f["status"] == "error";
+    figures_changed += f["exceeds"] && f["status"] != "error";
+  }
+  for (const json& m : c["phase_maps"]) cells_changed += m.value("changed", 0LL);
+  const long long compared = static_cast<long long>(c["figures"].size()) - figures_bad;
+  std::ostringstream s;
+  s << "compare: " << verdict_text(status) << ": ";
+  if (status == 2) {
+    s << problems.size() << (problems.size() == 1 ? " input" : " inputs")
+      << " could not be compared (" << figures_bad << " of " << c["figures"].size()
+      << " figures); of the rest, ";
+  }
+  s << figures_changed << " of " << compared << " figures beyond RMS " << o.figure_rms << ", "
+    << count_if_exceeds(c["cases"]) << " of " << c["cases"].size() << " cases, " << cells_changed
+    << " phase-map cells, " << count_if_exceeds(c["fits"]) << " fit estimates beyond " << o.sigma
+    << " sigma; configuration ";
+  if (!c["config"]["compared_keys"])
+    s << "not compared key by key";
+  else if (c["config"]["same"])
+    s << "same";
+  else
+    s << "differs (" << c["config"]["differences"].size() << " keys)";
+  return s.str();
 }
 
 }  // namespace
@@ -619,7 +707,14 @@ CompareResult run_compare(const CompareOptions& o) {
       throw CompareInputError("compare: thresholds must be finite and >= 0");
   const Report a = load_report(o.baseline, "baseline");
   const Report b = load_report(o.candidate, "new");
-  check_out_dir(o.out_dir);
+  if (a.files.root() == b.files.root())
+    throw CompareInputError(o.candidate + ": is the same report as the baseline " + o.baseline +
+                            " (" + a.files.root().string() + "); nothing to compare");
+  // Before any work: --out is replaced whole, so it must be a compare page of ours, and
+  // neither report nor anything inside one.
+  const std::string target = core::check_directory_target(
+      o.out_dir, core::kCompareDirectory, {a.files.root().string(), b.files.root().string()}, "");
+  const core::NewDirectoryGuard new_parent(target);
 
   json c;
   c["tool"] = kTool;
@@ -628,56 +723,46 @@ CompareResult run_compare(const CompareOptions& o) {
   c["new"] = o.candidate;
   c["thresholds"] = {
       {"figure_rms", o.figure_rms}, {"sigma", o.sigma}, {"growth_rel", o.growth_rel}};
-  c["config"] = compare_config(a, b);
+  Problems problems;
+  c["config"] = compare_config(a, b, problems);
   c["versions"] = compare_versions(a, b);
 
-  const std::string staging = make_staging_directory(o.out_dir);
+  const std::string staging = make_staging_directory(target);
   try {
     c["figures"] = compare_figures(a, b, o, staging);
     c["cases"] = compare_cases(a, b, o);
-    std::string bad_maps;
     json maps = json::array();
     for (const auto& [name, file] : {std::pair<std::string, std::string>{"height", "phase.csv"},
                                      {"settlement", "phase_settlement.csv"}}) {
-      json m = compare_phase_map(a, b, name, file, bad_maps);
+      json m = compare_phase_map(a, b, name, file, problems);
       if (!m.is_null()) maps.push_back(m);
     }
     c["phase_maps"] = maps;
-    c["fits"] = compare_fits(a, b, o);
+    c["fits"] = compare_fits(a, b, o, problems);
 
-    std::string bad;
-    long long figures_changed = 0, cells_changed = 0;
-    for (const json& f : c["figures"]) {
+    for (const json& f : c["figures"])
       if (f["status"] == "error")
-        bad += (bad.empty() ? "" : "; ") + f["file"].get<std::string>() + ": " +
-               f["error"].get<std::string>();
-      figures_changed += f["exceeds"] && f["status"] != "error";
-    }
-    if (!bad_maps.empty()) bad += (bad.empty() ? "" : "; ") + bad_maps;
-    for (const json& m : maps) cells_changed += m.value("changed", 0LL);
-    const long long cases_changed = count_if_exceeds(c["cases"]);
-    const long long fits_beyond = count_if_exceeds(c["fits"]);
-    const bool config_differs = !c["config"]["same"];
-    const bool exceeds =
-        config_differs || figures_changed || cases_changed || count_if_exceeds(maps) || fits_beyond;
+        problems.add(f["file"].get<std::string>() + ": " + f["error"].get<std::string>());
+    const bool exceeds = !c["config"]["same"] || count_if_exceeds(c["figures"]) ||
+                         count_if_exceeds(c["cases"]) || count_if_exceeds(maps) ||
+                         count_if_exceeds(c["fits"]);
     CompareResult result;
-    result.status = !bad.empty() ? 2 : exceeds ? 1 : 0;
-    std::ostringstream s;
-    s << "compare: " << verdict_text(result.status) << ": " << figures_changed << " of "
-      << c["figures"].size() << " figures beyond RMS " << o.figure_rms << ", " << cases_changed
-      << " of " << c["cases"].size() << " cases, " << cells_changed << " phase-map cells, "
-      << fits_beyond << " fit estimates beyond " << o.sigma << " sigma; configuration "
-      << (config_differs
-              ? "differs (" + std::to_string(c["config"]["differences"].size()) + " keys)"
-              : std::string("same"));
-    result.summary = s.str();
+    result.status = !problems.lines.empty() ? 2 : exceeds ? 1 : 0;
+    result.summary = summary_line(c, o, result.status, problems.lines);
+    std::string bad;
+    for (const std::string& p : problems.lines) bad += (bad.empty() ? "" : "; ") + p;
     if (!bad.empty()) result.bad_input = "compare: cannot compare " + bad;
     c["verdict"] = verdict_text(result.status);
     c["exit_status"] = result.status;
     c["summary"] = result.summary;
+    c["problems"] = problems.lines;
     write_files_atomic({{(fs::path(staging) / "compare.json").string(), c.dump(1) + "\n"},
                         {(fs::path(staging) / "index.html").string(), page(c)}});
-    replace_directory(staging, o.out_dir);
+    core::write_directory_marker(staging, core::kCompareDirectory);
+    core::throw_if_interrupted();  // the last moment the previous page can still be kept
+    core::check_directory_target(o.out_dir, core::kCompareDirectory,
+                                 {a.files.root().string(), b.files.root().string()}, "");
+    replace_directory(staging, target);
     result.index_html = (fs::path(o.out_dir) / "index.html").string();
     return result;
   } catch (...) {

@@ -635,6 +635,36 @@ std::vector<std::string> report_failures(const Facts& d) {
     }
   }
   if (d.heun.outcome.failed) out.push_back("heun-central check: " + d.heun.outcome.message);
+  for (const auto& [reading, map] :
+       {std::pair{"height", &d.sweep_height}, std::pair{"settlement", &d.sweep_settlement}}) {
+    for (const MapCheck* check : {&map->refined, &map->solvers}) {
+      if (check->outcome.failed) {
+        out.push_back(std::string("the ") + reading + " map's check with " + check->what + ": " +
+                      check->outcome.message);
+      }
+    }
+    if (map->paper_grid_outcome.failed) {
+      out.push_back(std::string("the ") + reading +
+                    " map on the paper's grid: " + map->paper_grid_outcome.message);
+    }
+  }
+  for (const UncertaintyMethod& m : d.uncertainty.methods) {
+    if (m.outcome.failed) out.push_back("uncertainty (" + m.method + "): " + m.outcome.message);
+  }
+  for (const TrafficMethod& m : d.traffic.methods) {
+    if (m.outcome.failed) {
+      out.push_back("mixed traffic (" + m.method + "): " + m.outcome.message);
+      continue;
+    }
+    for (std::size_t c = 0; c < m.cases.size(); ++c) {
+      for (const TrafficRun& r : m.cases[c]) {
+        if (!r.outcome.failed) continue;
+        const std::string name = c < d.traffic.case_names.size() ? d.traffic.case_names[c] : "?";
+        out.push_back("mixed traffic (" + m.method + ") on case \"" + name + "\" at a share of " +
+                      fmt("%g", r.share) + ": " + r.outcome.message);
+      }
+    }
+  }
   const WavelengthSelection& w = d.wavelength;
   std::vector<const WavelengthRun*> rough = {&w.at_speed};
   for (const WavelengthRun& r : w.speeds)

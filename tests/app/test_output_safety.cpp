@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/sha256.h"
 #include "reduced_report.h"
 #include "run_washboard.h"
 
@@ -135,13 +136,25 @@ TEST_CASE("output safety: report replaces only its own report, through a symboli
   const fs::path out = root / "report";
   REQUIRE(run(with(small_report(kPaper), {"--out", out.string()})).status == 0);
   const std::string marker = slurp(out / ".washboard-report");
-  CHECK(marker.rfind("washboard report directory, format 1\n", 0) == 0);
-  CHECK(marker.find("\nindex.html\n") != std::string::npos);
-  CHECK(marker.find("\ndata/config.toml\n") != std::string::npos);
+  CHECK(marker.rfind("washboard report directory, format 2\n", 0) == 0);
+  const std::string index_sha = washboard::core::sha256_hex(slurp(out / "index.html"));
+  CHECK(marker.find("\n" + index_sha + " " + std::to_string(fs::file_size(out / "index.html")) +
+                    " index.html\n") != std::string::npos);
+  CHECK(marker.find(" data/config.toml\n") != std::string::npos);
   // Our own report is replaced.
-  std::ofstream(out / "index.html") << "stale\n";
   REQUIRE(run(with(small_report(kPaper), {"--out", out.string()})).status == 0);
   CHECK(slurp(out / "index.html").find("</html>") != std::string::npos);
+
+  // A file of the report edited since is not ours any more: refused, kept.
+  std::ofstream(out / "index.html") << "my edits\n";
+  const auto edited = snapshot(out);
+  const Outcome e = run(with(small_report(kPaper), {"--out", out.string()}));
+  CHECK(e.status == 2);
+  check_one_error_line(e);
+  CHECK(e.err.find("index.html, which changed since") != std::string::npos);
+  CHECK(snapshot(out) == edited);
+  fs::remove_all(out);
+  REQUIRE(run(with(small_report(kPaper), {"--out", out.string()})).status == 0);
 
   // A file put into the report afterwards makes it someone else's: refused, kept.
   std::ofstream(out / "figures" / "mine.png") << "my figure\n";
@@ -152,14 +165,27 @@ TEST_CASE("output safety: report replaces only its own report, through a symboli
   CHECK(o.err.find("figures/mine.png") != std::string::npos);
   CHECK(snapshot(out) == before);
 
-  // A marker is not enough: a forged first line with other contents is refused too.
+  // A marker is not enough: a forged one, an older washboard's that lists only names, or one
+  // copied from a report beside other files are refused, the files kept.
   const fs::path forged = root / "forged";
   fs::create_directories(forged);
-  std::ofstream(forged / ".washboard-report") << "something else\nnotes.txt\n";
   std::ofstream(forged / "notes.txt") << "mine\n";
-  const auto forged_before = snapshot(forged);
-  CHECK(run(with(small_report(kPaper), {"--out", forged.string()})).status == 2);
-  CHECK(snapshot(forged) == forged_before);
+  const std::string copied =
+      slurp(out / ".washboard-report") + std::string(64, '0') + " 5 notes.txt\n";
+  for (const std::string& marker :
+       {std::string("something else\nnotes.txt\n"),
+        std::string("washboard report directory, format 1\nnotes.txt\n"),
+        std::string("washboard report directory, format 2\n") + std::string(64, 'a') +
+            " 5 notes.txt\n",
+        copied}) {
+    INFO(marker.substr(0, 60));
+    std::ofstream(forged / ".washboard-report") << marker;
+    const auto forged_before = snapshot(forged);
+    const Outcome f = run(with(small_report(kPaper), {"--out", forged.string()}));
+    CHECK(f.status == 2);
+    check_one_error_line(f);
+    CHECK(snapshot(forged) == forged_before);
+  }
 
   // A symbolic link: followed, the link kept, its target replaced; staging beside the target.
   const fs::path target = root / "elsewhere" / "target";

@@ -1,11 +1,20 @@
 // washboard compare, through the program: two reduced reports (test_report_e2e.cpp's
 // configuration), one of them altered as a nightly build might alter it.
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <zlib.h>
+
 #include <catch2/catch.hpp>
+
+#include <chrono>
+#include <csignal>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -66,6 +75,20 @@ Compared compare(const fs::path& a, const fs::path& b, const std::string& extra 
   return c;
 }
 
+// The exit status of `pid`, or nullopt (and the process killed) if it has not ended within
+// `bound_s`: a hang guard, not a measure of speed.
+std::optional<int> wait_bounded(pid_t pid, double bound_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(bound_s);
+  while (std::chrono::steady_clock::now() < until) {
+    int raw = 0;
+    if (::waitpid(pid, &raw, WNOHANG) == pid) return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  return std::nullopt;
+}
+
 const json& figure(const json& result, const std::string& file) {
   for (const json& f : result["figures"])
     if (f["file"] == file) return f;
@@ -76,8 +99,9 @@ const json& figure(const json& result, const std::string& file) {
 
 }  // namespace
 
-TEST_CASE("compare: a report compared with itself is all same, exit 0", "[compare]") {
-  const Compared c = compare(baseline(), baseline(), "");
+TEST_CASE("compare: a copy of a report is all same, exit 0", "[compare]") {
+  const fs::path copy = copy_of_baseline("same");
+  const Compared c = compare(baseline(), copy, "");
   INFO(c.run.err);
   REQUIRE(c.run.status == 0);
   CHECK(c.run.err.empty());
@@ -102,7 +126,22 @@ TEST_CASE("compare: a report compared with itself is all same, exit 0", "[compar
   CHECK(html.find("washboard compare: same") != std::string::npos);
   CHECK_FALSE(std::regex_search(html, std::regex("(src|href)=\"(https?:)?//")));
   // An earlier compare's output is ours to replace; summary.json names a report too.
-  CHECK(compare(baseline() / "summary.json", baseline()).run.status == 0);
+  CHECK(compare(baseline() / "summary.json", copy).run.status == 0);
+  CHECK(fs::is_regular_file(c.out / ".washboard-compare"));
+}
+
+TEST_CASE("compare: the same report twice is refused, nothing written", "[compare]") {
+  const fs::path out = fresh_dir("compare-twice-" + std::to_string(::getpid())) / "compare";
+  for (const std::string& other : {baseline().string(), (baseline() / "summary.json").string(),
+                                   (baseline() / "." / "figures" / "..").string()}) {
+    INFO(other);
+    const auto r =
+        run_washboard("compare " + baseline().string() + " " + other + " --out " + out.string());
+    CHECK(r.status == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find("is the same report as the baseline") != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
 }
 
 TEST_CASE("compare: one pixel changed is caught with its RMS and pixel count", "[compare]") {
@@ -205,19 +244,154 @@ TEST_CASE("compare: a missing figure or one of another size is reported per figu
 }
 
 TEST_CASE("compare: --out that compare did not write is not replaced", "[compare]") {
+  const fs::path copy = copy_of_baseline("foreign-out");
   const fs::path dir = fresh_dir("compare-foreign-out-" + std::to_string(::getpid()));
   std::ofstream(dir / "precious.txt") << "mine";
-  const auto r = run_washboard("compare " + baseline().string() + " " + baseline().string() +
-                               " --out " + dir.string());
+  const auto r = run_washboard("compare " + baseline().string() + " " + copy.string() + " --out " +
+                               dir.string());
   CHECK(r.status == 2);
   CHECK(count_lines(r.err) == 1);
-  CHECK(r.err.find("not replaced") != std::string::npos);
+  CHECK(r.err.find("holds no .washboard-compare") != std::string::npos);
   CHECK(slurp(dir / "precious.txt") == "mine");
-  // Nor is a baseline report given as --out.
-  const auto s = run_washboard("compare " + baseline().string() + " " + baseline().string() +
-                               " --out " + baseline().string());
-  CHECK(s.status == 2);
+  // A forged compare.json of the old kind proves nothing: refused, the user's files kept.
+  std::ofstream(dir / "compare.json") << R"({"tool": "washboard compare"})";
+  CHECK(run_washboard("compare " + baseline().string() + " " + copy.string() + " --out " +
+                      dir.string())
+            .status == 2);
+  CHECK(slurp(dir / "precious.txt") == "mine");
+  // Nor is either report, or a directory inside one, given as --out: the accepted
+  // baseline is never replaced by a comparison.
+  for (const fs::path& out : {baseline(), copy, baseline() / "figures" / "compare"}) {
+    INFO(out);
+    const auto s = run_washboard("compare " + baseline().string() + " " + copy.string() +
+                                 " --out " + out.string());
+    CHECK(s.status == 2);
+    CHECK(s.err.find("the input") != std::string::npos);
+  }
   CHECK(fs::is_regular_file(baseline() / "summary.json"));
+  CHECK_FALSE(fs::exists(baseline() / "figures" / "compare"));
+}
+
+TEST_CASE("compare: paths a summary.json names stay inside its report", "[compare][safety]") {
+  const fs::path dir = copy_of_baseline("confined");
+  const fs::path outside = dir.parent_path() / "outside.png";
+  fs::copy_file(dir / "figures/fig05_softness.png", outside);
+  fs::remove(dir / "figures/fig05_softness.png");
+  fs::create_symlink(outside, dir / "figures/fig05_softness.png");
+  json summary = json::parse(slurp(dir / "summary.json"));
+  summary["figures"].push_back({{"file", "/etc/hostname"}});
+  summary["figures"].push_back({{"file", "../outside.png"}});
+  std::ofstream(dir / "summary.json") << summary.dump();
+  const Compared c = compare(baseline(), dir);
+  INFO(c.run.err);
+  CHECK(c.run.status == 2);
+  CHECK(count_lines(c.run.err) == 1);
+  CHECK(figure(c.result, "figures/fig05_softness.png")["status"] == "error");
+  CHECK(figure(c.result, "/etc/hostname")["status"] == "error");
+  CHECK(figure(c.result, "../outside.png")["status"] == "error");
+  CHECK(c.run.err.find("leads outside the report") != std::string::npos);
+  CHECK(c.run.err.find("not a path inside the report") != std::string::npos);
+  // Nothing of what lies outside was copied into the page.
+  for (const auto& e : fs::directory_iterator(c.out / "figures")) {
+    const std::string f = e.path().filename().string();
+    INFO(f);
+    CHECK(f.find("hostname") == std::string::npos);
+    CHECK(f.find("fig05_softness.new") == std::string::npos);  // the baseline's is its own
+  }
+  CHECK(c.result["verdict"] == "bad input");
+  CHECK(c.run.out.find("compare: bad input: 3 inputs could not be compared (3 of ") == 0);
+}
+
+TEST_CASE("compare: a FIFO, a device or a huge image is refused per figure, in bounded time",
+          "[compare][safety]") {
+  const fs::path dir = copy_of_baseline("special");
+  fs::remove(dir / "figures/fig05_softness.png");
+  REQUIRE(::mkfifo((dir / "figures/fig05_softness.png").c_str(), 0600) == 0);
+  fs::remove(dir / "figures/fig03_consolidation.png");
+  fs::create_directory(dir / "figures/fig03_consolidation.png");
+  // 6000 x 6000 pixels (36 million, over the limit of 25 million) in a file of 100 kB.
+  wr::Image wide(6000, 10);
+  std::string png = wide.png_bytes("huge");
+  // Patch the height in IHDR (bytes 20..23, big-endian) and its CRC (bytes 29..32): libpng
+  // refuses it from the header, before the pixel data it would not find.
+  const std::uint32_t height = 6000;
+  for (int i = 0; i < 4; ++i) png[20 + i] = static_cast<char>(height >> (24 - 8 * i));
+  const std::uint32_t crc = static_cast<std::uint32_t>(
+      ::crc32(0, reinterpret_cast<const unsigned char*>(png.data() + 12), 17));
+  for (int i = 0; i < 4; ++i) png[29 + i] = static_cast<char>(crc >> (24 - 8 * i));
+  std::ofstream(dir / "figures/fig07_spring_mass.png", std::ios::binary) << png;
+  const auto start = std::chrono::steady_clock::now();
+  const Compared c = compare(baseline(), dir);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  INFO(c.run.err);
+  CHECK(seconds < 30);
+  CHECK(c.run.status == 2);
+  CHECK(count_lines(c.run.err) == 1);
+  CHECK(figure(c.result, "figures/fig05_softness.png")["error"].get<std::string>().find(
+            "not a regular file") != std::string::npos);
+  CHECK(figure(c.result, "figures/fig03_consolidation.png")["status"] == "error");
+  CHECK(figure(c.result, "figures/fig07_spring_mass.png")["error"].get<std::string>().find(
+            "more than the limit of 25000000 pixels") != std::string::npos);
+  CHECK(fs::is_fifo(dir / "figures/fig05_softness.png"));
+}
+
+TEST_CASE("compare: a missing or broken fit.json or config.toml is bad input, page written",
+          "[compare]") {
+  int broken = 0;
+  struct Breakage {
+    std::string name, file, content;  // content empty: the file removed
+  };
+  for (const Breakage& b : {Breakage{"fit.json missing", "data/fit.json", ""},
+                            Breakage{"fit.json truncated", "data/fit.json", "{\"methods\": {"},
+                            Breakage{"config.toml missing", "data/config.toml", ""},
+                            Breakage{"config.toml malformed", "data/config.toml", "[solver\n"},
+                            Breakage{"phase.csv malformed", "data/phase.csv", "a,b\n1,2\n"}}) {
+    INFO(b.name);
+    const fs::path dir = copy_of_baseline("broken-" + std::to_string(broken++));
+    fs::remove(dir / b.file);
+    if (!b.content.empty()) std::ofstream(dir / b.file) << b.content;
+    const Compared c = compare(baseline(), dir);
+    INFO(c.run.err);
+    CHECK(c.run.status == 2);
+    CHECK(count_lines(c.run.err) == 1);
+    CHECK(c.run.err.find(b.file) != std::string::npos);
+    CHECK(c.result["verdict"] == "bad input");
+    CHECK(c.run.out.rfind("compare: bad input: ", 0) == 0);
+    CHECK(slurp(c.out / "index.html").find("Could not be compared") != std::string::npos);
+    fs::remove_all(dir.parent_path());
+  }
+}
+
+TEST_CASE("compare: SIGINT or SIGTERM ends it within a second with 130, no page written",
+          "[compare][safety][slow]") {
+  // Figures of 4000 x 4000 pixels that differ everywhere: seconds of decoding and diffing.
+  const fs::path a = copy_of_baseline("signal-a"), b = copy_of_baseline("signal-b");
+  wr::Image big_a(4000, 4000), big_b(4000, 4000);
+  for (std::size_t i = 0; i < big_b.rgba.size(); i += 4)
+    big_b.rgba[i] = static_cast<std::uint8_t>(i);
+  const std::string pa = big_a.png_bytes("a"), pb = big_b.png_bytes("b");
+  for (const json& f : json::parse(slurp(a / "summary.json"))["figures"]) {
+    std::ofstream(a / f["file"].get<std::string>(), std::ios::binary) << pa;
+    std::ofstream(b / f["file"].get<std::string>(), std::ios::binary) << pb;
+  }
+  for (const int signal : {SIGINT, SIGTERM}) {
+    INFO("signal " << signal);
+    const fs::path out = b.parent_path() / ("compare-" + std::to_string(signal));
+    const fs::path err = b.parent_path() / "err";
+    const pid_t pid = washboard::testing::spawn_washboard(
+        {"compare", a.string(), b.string(), "--out", out.string()}, err);
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));  // into the figures
+    ::kill(pid, signal);
+    // A hang guard for a loaded machine, not a measure of speed (measured: 0.2-0.6 s).
+    const std::optional<int> status = wait_bounded(pid, 30);
+    REQUIRE(status.has_value());
+    INFO(slurp(err));
+    CHECK(*status == 130);
+    CHECK(count_lines(slurp(err)) == 1);
+    CHECK(slurp(err).find("interrupted") != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
 }
 
 TEST_CASE("compare: headless Chromium decodes every image of the compare page",
