@@ -121,7 +121,25 @@ void refuse_unless_ours(const std::string& path, const fs::path& file, std::uint
                    " matches it); move it away or choose another --out");
 }
 
+// Refuses a `path` whose deepest existing directory on the way is a symbolic link to nothing:
+// creating the directories below it would fail with "File exists" (exit 1) after the work.
+void refuse_dangling_parent(const std::string& path) {
+  std::error_code ec;
+  for (fs::path p = fs::absolute(path).lexically_normal().parent_path(); p.has_relative_path();
+       p = p.parent_path()) {
+    const fs::file_status st = fs::symlink_status(p, ec);
+    if (!fs::exists(st)) continue;
+    if (fs::is_symlink(st) && !fs::exists(fs::status(p, ec))) {
+      refuse(p.string(),
+             "is a symbolic link to nothing; make it point at a directory or "
+             "remove it");
+    }
+    return;
+  }
+}
+
 Target absent_target(const std::string& path) {
+  refuse_dangling_parent(path);
   const fs::path file = absolute_file(path);
   std::error_code ec;
   const fs::file_status dir = fs::status(file.parent_path(), ec);
@@ -153,6 +171,12 @@ Target linked_target(const std::string& path, OutputKind kind, Ownership ownersh
 Target target_of(const std::string& path, OutputKind kind, Ownership ownership) {
   if (fs::path(path).filename() == kLedgerName) {
     refuse(path, "is the name of washboard's list of the files it wrote; choose another name");
+  }
+  // The file system's root holds the system, not a command's outputs (report refuses it too).
+  if (kind == OutputKind::kChosenName && absolute_file(path).parent_path() == "/") {
+    refuse(path,
+           "would be written into /, the root of the file system; choose a directory of "
+           "its own for --out (e.g. out/sim)");
   }
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) return absent_target(path);

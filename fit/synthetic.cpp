@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/interrupt.h"
 #include "fit/detail/softness_model.h"
 #include "fit/input_error.h"
 
@@ -98,6 +99,7 @@ Dataset synthesize_truth(const SynthRecipe& r) {
   ds.specimen_height_m = r.specimen_height_m;
   ds.synthetic = true;
   for (double m : r.masses_kg) {
+    core::throw_if_interrupted();  // a recipe of many loads runs for as long as it has loads
     if (!(m > 0)) throw FitError("synthetic recipe: masses must be positive");
     Load l;
     l.mass_kg = m;
