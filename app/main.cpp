@@ -354,7 +354,9 @@ struct ProfileCommand {
         ->type_name("MIN_M,MAX_M");
     cmd->add_option("--segment-points", options.analysis.segment_points,
                     "Welch segment of an open stretch [points] (default: the longest power of "
-                    "two giving at least 8 half-overlapping segments)")
+                    "two giving at least 8 half-overlapping segments, or more to span twice "
+                    "the band's longest wavelength; a profile too short for 2 such segments "
+                    "is analysed whole, Hann-windowed)")
         ->check(CLI::Range(8, 1 << 30))
         ->excludes(periodic);
     cmd->add_option("--out", options.out_dir, "Output directory")->required();
@@ -362,7 +364,12 @@ struct ProfileCommand {
       options.read.x_unit = washboard::profile::parse_length_unit(x_unit);
       options.read.z_unit = washboard::profile::parse_length_unit(z_unit);
       if (!band.empty()) wa::parse_band(band, options.analysis);
-      for (const auto& path : wa::run_profile_command(options)) std::printf("%s\n", path.c_str());
+      options.warn = [](const std::string& w) {
+        if (g_rank == 0) std::fprintf(stderr, "washboard: warning: %s\n", printable(w).c_str());
+      };
+      const wa::ProfileOutcome r = wa::run_profile_command(options);
+      if (!r.note.empty()) std::printf("washboard: note: %s\n", printable(r.note).c_str());
+      for (const auto& path : r.paths) std::printf("%s\n", path.c_str());
     });
   }
 };

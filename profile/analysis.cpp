@@ -1,6 +1,7 @@
 #include "profile/analysis.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -33,7 +34,43 @@ void check_options(const ProfileData& data, const AnalysisOptions& o) {
     throw std::invalid_argument("--segment-points must be at least 8");
 }
 
+std::string mm_text(double v_m) {
+  char out[32];
+  std::snprintf(out, sizeof out, "%.4g", v_m * 1e3);
+  return out;
+}
+
+std::string whole_reason(const ProfileData& data, const AnalysisOptions& o) {
+  const double length_m = data.spacing_m * static_cast<double>(data.height_m.size() - 1);
+  char out[320];
+  std::snprintf(out, sizeof out,
+                "the %.4g m stretch is shorter than two half-overlapping Welch segments of "
+                "%.4g m (twice the band's longest wavelength, %.4g m): its PSD is one "
+                "Hann-windowed periodogram of the whole stretch",
+                length_m, 2 * o.band_max_m, o.band_max_m);
+  return out;
+}
+
 }  // namespace
+
+std::string loop_ends_warning(const ProfileData& data) {
+  const std::vector<double>& z = data.height_m;
+  const std::size_t n = z.size();
+  if (n < 3) return "";
+  double sum = 0;
+  for (std::size_t i = 1; i < n; ++i) sum += (z[i] - z[i - 1]) * (z[i] - z[i - 1]);
+  const double rms_step = std::sqrt(sum / static_cast<double>(n - 1));
+  const double end_step = std::abs(z.front() - z.back());
+  if (!(end_step > kLoopEndsStepRatio * rms_step)) return "";
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, end_step < 1e3 * rms_step ? "%.3g" : "%.0f",
+                end_step / rms_step);
+  return data.source + ": --periodic, but the loop's ends do not meet: the step from the last " +
+         "height back to the first is " + mm_text(end_step) + " mm, " + ratio +
+         " times the rms step between neighbours (" + mm_text(rms_step) +
+         " mm; more than 5 times is not a loop); the PSD, ISO class and IRI count that step as "
+         "part of the road (an open stretch is analysed without --periodic)";
+}
 
 ProfileAnalysis analyse_profile(const ProfileData& data, const AnalysisOptions& options) {
   check_options(data, options);
@@ -52,9 +89,16 @@ ProfileAnalysis analyse_profile(const ProfileData& data, const AnalysisOptions& 
   if (!std::isfinite(a.rms_m))
     throw InputError(data.source, 0, "heights too large to analyse (their variance overflows)");
   core::throw_if_stopped(stop, "the profile analysis");
-  a.psd = options.periodic
-              ? loop_spectrum(data.height_m, data.spacing_m)
-              : welch_spectrum(data.height_m, data.spacing_m, options.segment_points, stop);
+  if (options.periodic) {
+    a.psd = loop_spectrum(data.height_m, data.spacing_m);
+    if (std::string w = loop_ends_warning(data); !w.empty()) a.warnings.push_back(std::move(w));
+  } else {
+    const std::size_t m = options.segment_points != 0
+                              ? options.segment_points
+                              : band_segment_points(n, data.spacing_m, options.band_max_m);
+    a.psd = welch_spectrum(data.height_m, data.spacing_m, m, stop);
+    if (options.segment_points == 0 && m == n) a.whole_reason = whole_reason(data, options);
+  }
   core::throw_if_stopped(stop, "the profile analysis");
   a.dominant = dominant_wavelength(a.psd, options.band_min_m, options.band_max_m);
   if (!a.dominant.peak) {
@@ -98,11 +142,14 @@ std::string to_json_text(const ProfileAnalysis& a) {
   }
   optional("iso8608_gd_n0_m3", a.iso.gd_n0_m3, a.iso.reason);
   optional("iri_m_per_km", a.iri.iri_m_per_km, a.iri.reason);
-  j["psd"] = {{"method", a.psd.hann ? "welch" : "periodogram"},
+  j["warnings"] = a.warnings;
+  const char* method = !a.psd.hann ? "periodogram" : a.psd.segments == 1 ? "hann_whole" : "welch";
+  j["psd"] = {{"method", method},
               {"segment_points", a.psd.segment_points},
               {"segments", a.psd.segments},
               {"n_cycles_per_m", a.psd.n_cycles_per_m},
               {"gd_m3", a.psd.gd_m3}};
+  if (!a.whole_reason.empty()) j["psd"]["whole_reason"] = a.whole_reason;
   return j.dump(1) + "\n";
 }
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "profile/iri.h"
 #include "profile/iso8608.h"
@@ -23,7 +24,7 @@ struct AnalysisOptions {
   bool periodic = false;                  // a loop track: one period, analysed whole
   double band_min_m = kDefaultBandMin_m;  // wavelengths searched for the dominant one
   double band_max_m = kDefaultBandMax_m;
-  std::size_t segment_points = 0;  // Welch segment (open stretch); 0: default_segment_points
+  std::size_t segment_points = 0;           // Welch segment (open stretch); 0: band_segment_points
   const std::atomic<bool>* stop = nullptr;  // polled between stages and in their loops
 };
 
@@ -40,7 +41,17 @@ struct ProfileAnalysis {
   IsoClassResult iso;
   IriResult iri;
   double band_min_m = 0, band_max_m = 0;
+  std::string whole_reason;           // why an open stretch was analysed whole (by default)
+  std::vector<std::string> warnings;  // results that stand but may mislead (ends of a loop)
 };
+
+// A loop's ends meet when the step from its last height back to its first is at most this
+// many times the rms of the steps between neighbours inside it (a Gaussian road's step
+// exceeds 5 rms once in 1.7 million): else its periodogram and IRI see a step there.
+inline constexpr double kLoopEndsStepRatio = 5;
+
+// The warning for a loop whose ends do not meet; empty when they do.
+std::string loop_ends_warning(const ProfileData& data);
 
 // Throws std::invalid_argument for options that cannot apply to these data (a band that is
 // not 0 < min < max, a segment longer than the profile).

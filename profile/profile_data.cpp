@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "core/interrupt.h"
@@ -27,10 +28,22 @@ std::string number_text(double v) {
   return ec == std::errc() ? std::string(buf, ptr) : std::string("?");
 }
 
+// A token as the message shows it: control bytes (a NUL would end the message where
+// what() is read as a C string) written \xNN, at most 40 bytes of it.
 std::string quoted(std::string_view s) {
   constexpr std::size_t kShown = 40;
-  if (s.size() > kShown) return "'" + std::string(s.substr(0, kShown)) + "...'";
-  return "'" + std::string(s) + "'";
+  std::string out = "'";
+  for (const char ch : s.substr(0, kShown)) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u >= ' ' && u != 0x7f) {
+      out += ch;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", u);
+      out += hex;
+    }
+  }
+  return out + (s.size() > kShown ? "...'" : "'");
 }
 
 bool is_separator(char c) {

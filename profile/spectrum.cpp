@@ -101,6 +101,51 @@ double offset_bins(double alpha, bool hann) {
   return hann ? (2 * alpha - 1) / (1 + alpha) : alpha / (1 + alpha);
 }
 
+double largest_magnitude(const std::vector<double>& z) {
+  double m = 0;
+  for (double v : z) m = std::max(m, std::abs(v));
+  return m;
+}
+
+// The length of the segment (or loop) dominant_wavelength compares with twice the band.
+double segment_length_m(std::size_t m, double spacing_m) {
+  return 1 / (1.0 / (static_cast<double>(m) * spacing_m));
+}
+
+std::string too_short_reason(const Spectrum& s, double max_m) {
+  const std::string what = !s.hann           ? "loop"
+                           : s.segments == 1 ? "profile (analysed whole)"
+                                             : "Welch segment";
+  return "the " + what + " is " + length_text(1 / s.bin_cycles_per_m) +
+         " m long, shorter than twice the longest wavelength searched (" + length_text(max_m) +
+         " m): the band's bins are too coarse to place a peak" +
+         (!s.hann           ? ""
+          : s.segments == 1 ? " (a longer profile, or a narrower --band)"
+                            : " (a longer profile, more --segment-points, or a narrower --band)");
+}
+
+// The heights once detrended are only their rounding (kNoVariationFraction).
+bool without_variation(const Spectrum& s) {
+  return !(std::sqrt(spectrum_variance_m2(s)) > kNoVariationFraction * s.height_scale_m);
+}
+
+std::string no_variation_reason(const Spectrum& s) {
+  return "the heights do not vary once their mean" + std::string(s.hann ? " and line are" : " is") +
+         " removed (rms " + length_text(std::sqrt(spectrum_variance_m2(s))) +
+         " m, at most 1e-10 of the largest height, " + length_text(s.height_scale_m) +
+         " m: rounding): there is no wavelength to find";
+}
+
+// The peak of local maximum k between bins [cycles/m].
+double interpolated_peak(const Spectrum& s, std::size_t k) {
+  const auto& g = s.gd_m3;
+  const double left = k > 0 ? g[k - 1] : 0, right = k + 1 < g.size() ? g[k + 1] : 0;
+  const double side = std::max(left, right);
+  if (!(side > 0)) return s.n_cycles_per_m[k];
+  const double delta = offset_bins(std::sqrt(side / g[k]), s.hann);
+  return s.n_cycles_per_m[k] + (left > right ? -delta : delta) * s.bin_cycles_per_m;
+}
+
 }  // namespace
 
 std::vector<double> detrended(const std::vector<double>& height_m, bool periodic) {
@@ -136,6 +181,7 @@ Spectrum loop_spectrum(const std::vector<double>& height_m, double spacing_m) {
   std::copy(z.begin(), z.end(), fft.input());
   fft.run();
   Spectrum s = empty_spectrum(n, spacing_m);
+  s.height_scale_m = largest_magnitude(height_m);
   // Gd dn summed over the bins is (1/N) sum z^2 (Parseval), with dn = 1 / (N spacing).
   accumulate(fft, spacing_m / static_cast<double>(n), s);
   return s;
@@ -146,6 +192,17 @@ std::size_t default_segment_points(std::size_t n_points) {
   std::size_t m = 32;
   while (9 * (2 * m) <= 2 * n_points) m *= 2;
   return std::min(m, n_points);
+}
+
+std::size_t band_segment_points(std::size_t n_points, double spacing_m, double longest_m) {
+  const double needed = 2 * longest_m / spacing_m;
+  if (!(needed <= static_cast<double>(n_points))) return n_points;
+  auto m = static_cast<std::size_t>(std::ceil(needed));
+  m += m % 2;
+  // ceil may land a rounding short of 2 longest_m as dominant_wavelength measures it.
+  while (segment_length_m(m, spacing_m) < 2 * longest_m) m += 2;
+  m = std::max(m, default_segment_points(n_points));
+  return m + m / 2 <= n_points ? m : n_points;
 }
 
 Spectrum welch_spectrum(const std::vector<double>& height_m, double spacing_m,
@@ -170,6 +227,7 @@ Spectrum welch_spectrum(const std::vector<double>& height_m, double spacing_m,
   RealFft fft(m);
   Spectrum s = empty_spectrum(m, spacing_m);
   s.hann = true;
+  s.height_scale_m = largest_magnitude(height_m);
   const std::size_t step = std::max<std::size_t>(1, m / 2);
   std::size_t segments = 0;
   for (std::size_t start = 0; start + m <= n; start += step, ++segments) {
@@ -196,20 +254,15 @@ DominantResult dominant_wavelength(const Spectrum& s, double min_m, double max_m
   const auto& n = s.n_cycles_per_m;
   const auto& g = s.gd_m3;
   std::vector<double> band;
-  std::size_t best = n.size();
+  std::vector<std::size_t> maxima;
   for (std::size_t k = 0; k < n.size(); ++k) {
     if (n[k] < n_lo || n[k] > n_hi) continue;
     band.push_back(g[k]);
     const bool local_max = (k == 0 || g[k] >= g[k - 1]) && (k + 1 == n.size() || g[k] >= g[k + 1]);
-    if (local_max && (best == n.size() || g[k] > g[best])) best = k;
+    if (local_max && g[k] > 0) maxima.push_back(k);
   }
-  const double segment_m = 1 / s.bin_cycles_per_m;
-  if (segment_m < 2 * max_m) {
-    r.reason = "the " + std::string(s.hann ? "Welch segment" : "loop") + " is " +
-               length_text(segment_m) +
-               " m long, shorter than twice the longest wavelength searched (" +
-               length_text(max_m) + " m): the band's bins are too coarse to place a peak" +
-               (s.hann ? " (a longer profile, more --segment-points, or a narrower --band)" : "");
+  if (1 / s.bin_cycles_per_m < 2 * max_m) {
+    r.reason = too_short_reason(s, max_m);
     return r;
   }
   if (band.size() < 3) {
@@ -219,25 +272,35 @@ DominantResult dominant_wavelength(const Spectrum& s, double min_m, double max_m
                           : length_text(1 / n.back()) + " to " + length_text(1 / n.front()) + " m");
     return r;
   }
-  if (best == n.size() || !(g[best] > 0)) {
+  if (without_variation(s)) {
+    r.reason = no_variation_reason(s);
+    return r;
+  }
+  if (maxima.empty()) {
     r.reason = "no local maximum of the PSD inside the band";
     return r;
   }
-  double delta = 0;
-  const double left = best > 0 ? g[best - 1] : 0, right = best + 1 < n.size() ? g[best + 1] : 0;
-  const double side = std::max(left, right);
-  if (side > 0) {
-    delta = offset_bins(std::sqrt(side / g[best]), s.hann);
-    if (left > right) delta = -delta;
+  // Strongest first; the first whose peak lies inside the band is the dominant one.
+  std::stable_sort(maxima.begin(), maxima.end(),
+                   [&](std::size_t a, std::size_t b) { return g[a] > g[b]; });
+  for (const std::size_t k : maxima) {
+    const double peak = interpolated_peak(s, k);
+    if (peak < n_lo || peak > n_hi) continue;
+    DominantPeak p;
+    p.bin = k;
+    p.n_cycles_per_m = peak;
+    p.wavelength_m = 1 / peak;
+    p.band_bins = band.size();
+    const double median = median_of(band);
+    p.prominence = median > 0 ? g[k] / median : std::numeric_limits<double>::infinity();
+    r.peak = p;
+    return r;
   }
-  DominantPeak p;
-  p.bin = best;
-  p.n_cycles_per_m = n[best] + delta * s.bin_cycles_per_m;
-  p.wavelength_m = 1 / p.n_cycles_per_m;
-  p.band_bins = band.size();
-  const double median = median_of(band);
-  p.prominence = median > 0 ? g[best] / median : std::numeric_limits<double>::infinity();
-  r.peak = p;
+  r.reason =
+      "the PSD's local maxima in the band are the flanks of peaks outside it (the "
+      "strongest at " +
+      length_text(1 / interpolated_peak(s, maxima.front())) + " m, beyond the band's " +
+      length_text(min_m) + " to " + length_text(max_m) + " m)";
   return r;
 }
 

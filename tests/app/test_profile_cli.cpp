@@ -192,3 +192,144 @@ TEST_CASE("profile cli: the data file is never replaced by an output", "[profile
   CHECK(slurp(dir / "profile.json") == good);
   CHECK_FALSE(fs::exists(dir / "psd.png"));
 }
+
+TEST_CASE("profile cli: --periodic on an open stretch whose ends do not meet is warned of",
+          "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-ends");
+  // 200 m on a 1 % grade: the last height is 2 m above the first.
+  std::string text;
+  char line[64];
+  for (int i = 0; i < 4000; ++i) {
+    const double x = 0.05 * i;
+    std::snprintf(line, sizeof line, "%.2f %.4f\n", x,
+                  10 * x + 6 * std::sin(2 * std::numbers::pi * x / 0.62));
+    text += line;
+  }
+  std::ofstream(dir / "grade.txt") << text;
+  const auto r = run_washboard(run_args(dir / "grade.txt", dir / "out", "--periodic"));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(washboard::testing::count_lines(r.err) == 1);
+  CHECK(r.err.find("washboard: warning: " + (dir / "grade.txt").string() +
+                   ": --periodic, but the loop's ends do not meet: the step from the last "
+                   "height back to the first is ") == 0);
+  const auto j = profile_json(dir / "out");
+  REQUIRE(j["warnings"].size() == 1);
+  CHECK_THAT(j["warnings"][0].get<std::string>(), Catch::Contains("ends do not meet"));
+  // Without --periodic: no warning, and the grade is taken out as the line it is.
+  const auto open = run_washboard(run_args(dir / "grade.txt", dir / "open"));
+  REQUIRE(open.status == 0);
+  CHECK(open.err.empty());
+  CHECK(profile_json(dir / "open")["warnings"].empty());
+}
+
+TEST_CASE("profile cli: a loop that closes has no warning", "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-closed");
+  std::string text;
+  for (int i = 0; i < 3100; ++i)
+    text += std::to_string(0.01 * i) + " " +
+            std::to_string(5 * std::sin(2 * std::numbers::pi * i / 62.0)) + "\n";
+  std::ofstream(dir / "loop.txt") << text;
+  const auto r = run_washboard(run_args(dir / "loop.txt", dir / "out", "--periodic"));
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());
+  CHECK(profile_json(dir / "out")["warnings"].empty());
+}
+
+TEST_CASE("profile cli: a 4.5 m stretch sampled every 0.65 mm is analysed whole, and says so",
+          "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-short");
+  std::string text;
+  char line[64];
+  for (int i = 0; i < 6924; ++i) {
+    const double x = 0.00065 * i;
+    std::snprintf(line, sizeof line, "%.5f %.4f\n", x,
+                  4 * std::sin(2 * std::numbers::pi * x / 0.62) + 0.2 * std::cos(17.0 * i));
+    text += line;
+  }
+  std::ofstream(dir / "short.txt") << text;
+  const auto r = run_washboard(run_args(dir / "short.txt", dir / "out"));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());
+  CHECK(r.out.find("washboard: note: the 4.5 m stretch is shorter than two half-overlapping "
+                   "Welch segments of 4 m") == 0);
+  const auto j = profile_json(dir / "out");
+  CHECK(j["dominant_wavelength_m"].get<double>() == Approx(0.62).epsilon(2e-3));
+  CHECK(j["psd"]["method"] == "hann_whole");
+  CHECK(j["psd"]["segments"] == 1);
+  CHECK_THAT(j["psd"]["whole_reason"].get<std::string>(),
+             Catch::Contains("analysed whole") || Catch::Contains("whole stretch"));
+  // --band 0.1,1: segments of 2 m, three of them.
+  const auto narrow = run_washboard(run_args(dir / "short.txt", dir / "narrow", "--band 0.1,1"));
+  REQUIRE(narrow.status == 0);
+  CHECK(narrow.out.find("note") == std::string::npos);
+  const auto n = profile_json(dir / "narrow");
+  CHECK(n["dominant_wavelength_m"].get<double>() == Approx(0.62).epsilon(2e-3));
+  CHECK(n["psd"]["method"] == "welch");
+  CHECK(n["psd"]["segments"] == 3);
+  // --segment-points still decides.
+  const auto fixed =
+      run_washboard(run_args(dir / "short.txt", dir / "fixed", "--segment-points 1024"));
+  REQUIRE(fixed.status == 0);
+  CHECK(profile_json(dir / "fixed")["dominant_wavelength_m"].is_null());
+  CHECK(profile_json(dir / "fixed")["psd"]["segment_points"] == 1024);
+}
+
+TEST_CASE("profile cli: a flat road has no dominant wavelength", "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-flat");
+  std::string text;
+  for (int i = 0; i < 4000; ++i) text += std::to_string(0.05 * i) + " 3.0\n";
+  std::ofstream(dir / "flat.txt") << text;
+  const auto r = run_washboard(run_args(dir / "flat.txt", dir / "out"));
+  REQUIRE(r.status == 0);
+  const auto j = profile_json(dir / "out");
+  INFO(j.dump());
+  CHECK(j["dominant_wavelength_m"].is_null());
+  CHECK_THAT(j["dominant_wavelength_m_reason"].get<std::string>(), Catch::Contains("do not vary"));
+  CHECK(j["peak_prominence"].is_null());
+}
+
+TEST_CASE("profile cli: --out at the root or a link to nothing is refused before any work",
+          "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-target");
+  // An empty data file: were the target not refused first, the data would be (only 0 points).
+  std::ofstream(dir / "empty.txt") << "";
+  for (const std::string out : {"/", "/tmp/..", "//"}) {
+    const auto r = run_washboard(run_args(dir / "empty.txt", out));
+    INFO(out << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err == "washboard: error: " + out +
+                       ": is the root of the file system; profile writes its files into --out, "
+                       "so choose a directory of its own (e.g. out/profile)\n");
+  }
+  const std::string good = washboard_road(100, 0.05);
+  std::ofstream(dir / "good.txt") << good;
+  fs::create_symlink(dir / "nowhere", dir / "link");
+  for (const fs::path out : {dir / "link", dir / "link" / "sub"}) {
+    const auto r = run_washboard(run_args(dir / "good.txt", out));
+    INFO(out << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(washboard::testing::count_lines(r.err) == 1);
+    CHECK(r.err.find("washboard: error: " + out.string() + ": ") == 0);
+    CHECK_THAT(
+        r.err,
+        Catch::EndsWith((out == dir / "link" ? ": is" : ": " + out.parent_path().string() + " is") +
+                        std::string(" a symbolic link to nothing; make it point at a "
+                                    "directory or remove it\n")));
+    CHECK(fs::is_symlink(fs::symlink_status(dir / "link")));
+    CHECK_FALSE(fs::exists(dir / "nowhere"));
+  }
+}
+
+TEST_CASE("profile cli: a NUL in a bad token is shown as \\x00, the message whole",
+          "[profile][cli]") {
+  const fs::path dir = fresh_dir("profile-cli-nul");
+  std::ofstream(dir / "nul.txt", std::ios::binary)
+      << std::string("0 1\n0.05 1\0x\n", 13) << washboard_road(100, 0.05, 1, false);
+  const auto r = run_washboard(run_args(dir / "nul.txt", dir / "out"));
+  CHECK(r.status == 2);
+  CHECK(r.err == "washboard: error: " + (dir / "nul.txt").string() +
+                     ":2: height is not a number: '1\\x00x'\n");
+  CHECK_FALSE(fs::exists(dir / "out"));
+}

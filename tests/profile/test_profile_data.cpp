@@ -62,3 +62,19 @@ TEST_CASE("profile reader: each defect names its line", "[profile][data]") {
   CHECK(d.resampled);
   CHECK(d.height_m.size() == 70);
 }
+
+TEST_CASE("profile reader: a NUL or control byte in a bad token is shown escaped, not cut",
+          "[profile][data]") {
+  // what() is read as a C string: a raw NUL would end the message inside the quote.
+  using namespace std::string_literals;
+  const std::string message = error_of("0 1\n0.1 1\0x\n"s + even_rows(70, 0.1));
+  CHECK(message == "road.txt:2: height is not a number: '1\\x00x'");
+  CHECK(error_of("0 1\n\x01\x7f 2\n" + even_rows(70, 0.1)) ==
+        "road.txt:2: distance is not a number: '\\x01\\x7f'");
+  // A long token is cut after 40 of its bytes, escapes counted as the bytes they stand for.
+  const std::string nuls(50, '\0');
+  const std::string shown = error_of("0 1\n0.1 " + nuls + "\n" + even_rows(70, 0.1));
+  std::string expected = "road.txt:2: height is not a number: '";
+  for (int i = 0; i < 40; ++i) expected += "\\x00";
+  CHECK(shown == expected + "...'");
+}
