@@ -306,7 +306,7 @@ TEST_CASE("profile cli: --out at the root or a link to nothing is refused before
   const std::string good = washboard_road(100, 0.05);
   std::ofstream(dir / "good.txt") << good;
   fs::create_symlink(dir / "nowhere", dir / "link");
-  for (const fs::path out : {dir / "link", dir / "link" / "sub"}) {
+  for (const fs::path& out : {dir / "link", dir / "link" / "sub"}) {
     const auto r = run_washboard(run_args(dir / "good.txt", out));
     INFO(out << ": " << r.err);
     CHECK(r.status == 2);
