@@ -114,27 +114,6 @@ void refuse_overwriting_data(const std::string& data_file, const std::string& ou
 
 }  // namespace
 
-void check_profile_target(const std::string& out_dir) {
-  std::error_code ec;
-  const fs::path target = fs::absolute(out_dir, ec).lexically_normal();
-  if (ec) return;  // the writing says what is wrong
-  for (fs::path p = target; p.has_relative_path(); p = p.parent_path()) {
-    if (p.filename().empty()) continue;
-    if (fs::is_symlink(fs::symlink_status(p, ec)) && !fs::exists(fs::status(p, ec))) {
-      throw std::invalid_argument(
-          out_dir + ": " + (p == target ? std::string("is") : p.string() + " is") +
-          " a symbolic link to nothing; make it point at a directory or remove it");
-    }
-  }
-  const fs::path resolved = fs::weakly_canonical(target, ec);
-  if (!ec && resolved == resolved.root_path()) {
-    throw std::invalid_argument(out_dir +
-                                ": is the root of the file system; profile writes its files "
-                                "into --out, so choose a directory of its own (e.g. "
-                                "out/profile)");
-  }
-}
-
 void parse_band(const std::string& band, profile::AnalysisOptions& options) {
   const auto comma = band.find(',');
   double lo = 0, hi = 0;
@@ -148,7 +127,6 @@ void parse_band(const std::string& band, profile::AnalysisOptions& options) {
 }
 
 ProfileOutcome run_profile_command(ProfileCommandOptions o) {
-  check_profile_target(o.out_dir);
   const fs::path dir(o.out_dir);
   const std::vector<std::string> paths = {
       (dir / "profile.json").string(), (dir / "profile.png").string(), (dir / "psd.png").string()};

@@ -29,10 +29,6 @@ struct ProfileOutcome {
 // "MIN_M,MAX_M" as two wavelengths [m]; throws std::invalid_argument (exit 2) naming --band.
 void parse_band(const std::string& text, profile::AnalysisOptions& options);
 
-// Refuses (std::invalid_argument, exit 2) an --out that is the root of the file system (the
-// files would land among the system's) or a symbolic link to nothing (on the way to it).
-void check_profile_target(const std::string& out_dir);
-
 // Checks the target, reads and analyses the profile, draws profile.png and psd.png, and
 // writes them with profile.json into DIR, all or none. Throws profile::InputError (bad
 // data, exit 2) before anything is written; core::OutputError or render::RenderError

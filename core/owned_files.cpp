@@ -173,7 +173,8 @@ Target target_of(const std::string& path, OutputKind kind, Ownership ownership) 
     refuse(path, "is the name of washboard's list of the files it wrote; choose another name");
   }
   // The file system's root holds the system, not a command's outputs (report refuses it too).
-  if (kind == OutputKind::kChosenName && absolute_file(path).parent_path() == "/") {
+  if (kind == OutputKind::kChosenName &&
+      absolute_file(path).parent_path() == absolute_file(path).parent_path().root_path()) {
     refuse(path,
            "would be written into /, the root of the file system; choose a directory of "
            "its own for --out (e.g. out/sim)");

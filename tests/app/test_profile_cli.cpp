@@ -299,9 +299,9 @@ TEST_CASE("profile cli: --out at the root or a link to nothing is refused before
     const auto r = run_washboard(run_args(dir / "empty.txt", out));
     INFO(out << ": " << r.err);
     CHECK(r.status == 2);
-    CHECK(r.err == "washboard: error: " + out +
-                       ": is the root of the file system; profile writes its files into --out, "
-                       "so choose a directory of its own (e.g. out/profile)\n");
+    CHECK(washboard::testing::count_lines(r.err) == 1);
+    CHECK_THAT(r.err, Catch::StartsWith("washboard: error: " + out) &&
+                          Catch::Contains("the root of the file system"));
   }
   const std::string good = washboard_road(100, 0.05);
   std::ofstream(dir / "good.txt") << good;
@@ -311,12 +311,9 @@ TEST_CASE("profile cli: --out at the root or a link to nothing is refused before
     INFO(out << ": " << r.err);
     CHECK(r.status == 2);
     CHECK(washboard::testing::count_lines(r.err) == 1);
-    CHECK(r.err.find("washboard: error: " + out.string() + ": ") == 0);
-    CHECK_THAT(
-        r.err,
-        Catch::EndsWith((out == dir / "link" ? ": is" : ": " + out.parent_path().string() + " is") +
-                        std::string(" a symbolic link to nothing; make it point at a "
-                                    "directory or remove it\n")));
+    CHECK_THAT(r.err, Catch::StartsWith("washboard: error: " + (dir / "link").string() +
+                                        ": is a symbolic link to nothing; make it point at a "
+                                        "directory or remove it"));
     CHECK(fs::is_symlink(fs::symlink_status(dir / "link")));
     CHECK_FALSE(fs::exists(dir / "nowhere"));
   }
