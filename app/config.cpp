@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <set>
+#include <regex>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -993,6 +994,7 @@ void read_uncertainty(const toml::table& root, Config& c) {
   u.seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<long long>(u.seed), 0,
                                                 std::numeric_limits<std::int64_t>::max()));
   u.points = static_cast<int>(r.integer("points", u.points, 2, 1000));
+  u.points_given = t->get("points") != nullptr;
   r.finish();
 }
 
@@ -1128,12 +1130,30 @@ void merge(toml::table& into, toml::table&& from) {
   }
 }
 
+// toml++ says a number out of range "could not be interpreted" or "is not representable":
+// said in the units a user thinks in.
+std::string toml_error_text(const toml::parse_error& e) {
+  std::string text(e.description());
+  if (text.find("floating-point") != std::string::npos)
+    text += " (a number's magnitude must lie below about 1.8e308, what a double holds)";
+  else if (text.find("not representable in 64 bits") != std::string::npos)
+    text += " (an integer must lie within +-9223372036854775807)";
+  return text;
+}
+
 toml::table parse_toml(const std::string& text, const std::string& source) {
   try {
     return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
-    throw ConfigError(where(e.source()) + std::string(e.description()));
+    throw ConfigError(where(e.source()) + toml_error_text(e));
   }
+}
+
+// Whether `value` is written as a TOML number (that toml++ may still refuse as out of range):
+// then it is not taken for a bare-word string.
+bool looks_like_number(const std::string& value) {
+  static const std::regex number(R"([+-]?[0-9][0-9_]*(\.[0-9_]+)?([eE][+-]?[0-9_]+)?)");
+  return std::regex_match(value, number);
 }
 
 // Through the program's one input reader (size limit, errno text); its InputError is a
@@ -1163,6 +1183,9 @@ toml::table parse_override_value(const std::string& value, const std::string& or
   try {
     parsed = toml::parse("value = " + value, origin);
   } catch (const toml::parse_error& e) {
+    if (looks_like_number(value)) {
+      throw ConfigError(origin + ": VALUE " + value + " is out of range: " + toml_error_text(e));
+    }
     if (!bare_word(value)) {
       throw ConfigError(origin + ": VALUE is not a TOML value (" + std::string(e.description()) +
                         "; a string with spaces or quotes needs TOML quotes, e.g. "

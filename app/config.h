@@ -104,7 +104,8 @@ struct UncertaintyConfig {
   int samples = 32;                   // per fit method
   std::string source = "covariance";  // or "monte-carlo" (the fit's refits)
   std::uint64_t seed = 1;
-  int points = 16;  // per axis of the coarse map
+  int points = 16;            // per axis of the coarse map
+  bool points_given = false;  // `points` was written (a sweep, which has its own axes, refuses it)
 };
 
 // The report's mixed-traffic example (docs/model.md §2.9): the configured vehicle with a

@@ -239,6 +239,11 @@ void check_sweep_uncertainty(const Config& config) {
   if (!config.traffic.empty()) {
     throw ConfigError("[uncertainty] in a sweep samples one vehicle's law, not mixed traffic");
   }
+  if (u.points_given) {
+    throw ConfigError(
+        "uncertainty.points sets the report's coarse map; a sweep samples every cell of its own "
+        "[sweep] axes, so it would be ignored: remove it (or run washboard report)");
+  }
   uncertainty_axes(config);  // the sweep must be over wavelength_m and damping_kg_s
   double cells = 1;
   for (const sim::SweepAxis& a : config.sweep.axes) cells *= static_cast<double>(a.values.size());

@@ -104,6 +104,8 @@ TEST_CASE("sweep uncertainty: what it cannot sample is refused before any run",
       {" --set 'sweep.speed_m_s={values=[8.0,10.0]}'", "exactly those two axes"},
       {" --set uncertainty.samples=100000 --set 'sweep.wavelength_m={from=0.4,to=2.0,count=100}'",
        "beyond the sweep budget"},
+      // The report's coarse map: a sweep has its own axes, and would ignore it.
+      {" --set uncertainty.points=4", "uncertainty.points sets the report's coarse map"},
   };
   for (const auto& [extra, says] : bad) {
     INFO(extra);

@@ -423,6 +423,34 @@ TEST_CASE("report: a side run that fails is recorded and the report still writte
   CHECK(html.find("re-fits of 1 noise realisation of") != std::string::npos);
 }
 
+TEST_CASE("report: its own stages that fail are exit 1 with the one line, the report written",
+          "[report][e2e]") {
+  const fs::path root = fresh_dir("report-stage-failures");
+  struct Failing {
+    std::string what, args, said;
+  };
+  for (const Failing& f :
+       {Failing{"sampled laws from refits the fit did not make",
+                " --set fit.monte_carlo_realisations=0 --set 'uncertainty={samples=6, "
+                "points=3, source=\"monte-carlo\"}' --set mixed_traffic.enabled=false",
+                "uncertainty (paper): method paper has 0 Monte-Carlo refits"},
+        Failing{"a heavy class whose runs fail",
+                " --set uncertainty.enabled=false --set 'mixed_traffic={shares=[0.0, 0.5], "
+                "mass_kg=20000, contact_area_m2=0.01}'",
+                "mixed traffic (paper) on case \"fig9\" at a share of 0.5: "}}) {
+    INFO(f.what);
+    const fs::path out = root / "report";
+    fs::remove_all(out);
+    const auto r = run_washboard("report --out " + out.string() + reduced(root / "cache") + f.args);
+    INFO(r.err);
+    CHECK(r.status == 1);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find(out.string() + ": written, but ") != std::string::npos);
+    CHECK(r.err.find(f.said) != std::string::npos);
+    CHECK(fs::is_regular_file(out / "summary.json"));
+  }
+}
+
 TEST_CASE("report: a fit method that fails is recorded unless the softness law comes from it",
           "[report][e2e]") {
   const fs::path root = fresh_dir("report-fit-failure");
