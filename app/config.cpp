@@ -7,8 +7,8 @@
 #include <fstream>
 #include <functional>
 #include <limits>
-#include <set>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include <toml++/toml.h>

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/message_text.h"
 #include "fit/input_error.h"
 #include "fit/input_file.h"
 
@@ -42,8 +43,9 @@ bool parse_double(std::string_view s, double& out) {
   return ec == std::errc() && ptr == s.data() + s.size();
 }
 
+// A token as the message shows it: control bytes escaped, long ones cut (core/message_text.h).
 std::string quoted(std::string_view s) {
-  return "'" + std::string(s) + "'";
+  return core::quoted_token(s);
 }
 
 std::string format_number(double v) {

@@ -12,6 +12,7 @@
 #include <cstring>
 
 #include "core/interrupt.h"
+#include "core/message_text.h"
 
 namespace washboard::profile {
 
@@ -28,22 +29,9 @@ std::string number_text(double v) {
   return ec == std::errc() ? std::string(buf, ptr) : std::string("?");
 }
 
-// A token as the message shows it: control bytes (a NUL would end the message where
-// what() is read as a C string) written \xNN, at most 40 bytes of it.
+// A token as the message shows it (core/message_text.h).
 std::string quoted(std::string_view s) {
-  constexpr std::size_t kShown = 40;
-  std::string out = "'";
-  for (const char ch : s.substr(0, kShown)) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (u >= ' ' && u != 0x7f) {
-      out += ch;
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", u);
-      out += hex;
-    }
-  }
-  return out + (s.size() > kShown ? "...'" : "'");
+  return core::quoted_token(s);
 }
 
 bool is_separator(char c) {

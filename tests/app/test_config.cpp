@@ -589,16 +589,16 @@ TEST_CASE("config: a number beyond a double or an integer beyond 64 bits says so
                                  Catch::Contains("below about 1.8e308, what a double holds"));
   const std::string seed =
       write_config("seed.toml", "[road]\ninitial = \"random\"\nseed = 18446744073709551615\n");
-  CHECK_THAT(error_of(seed), Catch::StartsWith(seed + ":3: ") &&
-                                 Catch::Contains("within +-9223372036854775807"));
+  CHECK_THAT(error_of(seed),
+             Catch::StartsWith(seed + ":3: ") && Catch::Contains("within +-9223372036854775807"));
   // The same through --set: a number out of range, not "a string".
-  for (const std::string& over : {std::string("vehicle.mass_kg=1e400"),
-                                  std::string("vehicle.mass_kg=-1.5e309"),
-                                  std::string("road.seed=18446744073709551615")}) {
+  for (const std::string& over :
+       {std::string("vehicle.mass_kg=1e400"), std::string("vehicle.mass_kg=-1.5e309"),
+        std::string("road.seed=18446744073709551615")}) {
     INFO(over);
     const std::string e = error_of("", {over});
-    CHECK_THAT(e, Catch::StartsWith("--set " + over + ": VALUE ") &&
-                      Catch::Contains("is out of range"));
+    CHECK_THAT(
+        e, Catch::StartsWith("--set " + over + ": VALUE ") && Catch::Contains("is out of range"));
     CHECK(e.find("string") == std::string::npos);
   }
   // In range, with TOML's digit separators: taken.

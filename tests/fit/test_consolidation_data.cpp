@@ -234,3 +234,14 @@ TEST_CASE("consolidation CSV: mutated files either parse or throw InputError", "
   CHECK(parsed > 0);
   CHECK(rejected > 0);
 }
+
+TEST_CASE("consolidation CSV: a NUL or control byte in a bad token is escaped, the message whole",
+          "[fit][csv]") {
+  const std::string header = kMeta + "mass_kg,time_s,settlement_mm\n";
+  expect_error(header + std::string("0.4,6,0.0\0x\n", 12), 4,
+               "settlement_mm is not a number: '0.0\\x00x'");
+  expect_error(header + "0.4,6\x01,0.0\n", 4, "time_s is not a number: '6\\x01'");
+  // A runaway token is cut after 40 bytes, not echoed whole.
+  expect_error(header + "0.4,6," + std::string(5000, '9') + "z\n", 4,
+               "'" + std::string(40, '9') + "...'");
+}
