@@ -53,19 +53,8 @@ Report load_report(const std::string& path, const std::string& label) {
                             " must be a report directory or its summary.json)");
   const std::string text = detail::read_named_file(summary, detail::kReportJsonLimitBytes);
   fs::path dir = summary.parent_path();
-  Report r{label, ReportReader(dir.empty() ? fs::path(".") : dir), {}};
-  try {
-    r.summary = json::parse(text);
-  } catch (const json::exception& e) {
-    throw CompareInputError(summary.string() + ": malformed JSON (" + e.what() + ")");
-  }
-  if (!r.summary.is_object() || !r.summary.contains("figures") || !r.summary["figures"].is_array())
-    throw CompareInputError(summary.string() +
-                            ": not a washboard summary.json (no \"figures\" list)");
-  for (const json& f : r.summary["figures"])
-    if (!f.is_object() || !f.contains("file") || !f["file"].is_string())
-      throw CompareInputError(summary.string() + ": a figure without a \"file\" name");
-  return r;
+  return {label, ReportReader(dir.empty() ? fs::path(".") : dir),
+          detail::parse_summary_json(text, summary.string())};
 }
 
 // Inputs a report should have and does not, or that cannot be read: they make the verdict

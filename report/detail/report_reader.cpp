@@ -103,6 +103,21 @@ std::optional<std::string> ReportReader::read(const std::string& relative,
   return read_regular(real, limit_bytes);
 }
 
+nlohmann::json parse_summary_json(std::string_view text, const std::string& name) {
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw CompareInputError(name + ": malformed JSON (" + e.what() + ")");
+  }
+  if (!summary.is_object() || !summary.contains("figures") || !summary["figures"].is_array())
+    throw CompareInputError(name + ": not a washboard summary.json (no \"figures\" list)");
+  for (const nlohmann::json& f : summary["figures"])
+    if (!f.is_object() || !f.contains("file") || !f["file"].is_string())
+      throw CompareInputError(name + ": a figure without a \"file\" name");
+  return summary;
+}
+
 std::string read_named_file(const fs::path& path, std::size_t limit_bytes) {
   return read_regular(path, limit_bytes);
 }

@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
 
 namespace washboard::report::detail {
 
@@ -34,6 +37,10 @@ class ReportReader {
  private:
   std::filesystem::path root_;  // canonical
 };
+
+// A report's summary.json as compare needs it: an object with a "figures" list whose every
+// entry has a "file" string. Throws CompareInputError naming `name` otherwise.
+nlohmann::json parse_summary_json(std::string_view text, const std::string& name);
 
 // Reads a file the user named (a summary.json given as BASELINE or NEW) with the same rules
 // but for confinement: a regular file within `limit_bytes`. Throws CompareInputError.

@@ -7,9 +7,11 @@
 #
 # The targets compile the few sources they exercise directly instead of linking the stage
 # libraries: the fuzz build then needs neither Ceres nor OSMesa instrumented.
-set(fuzz_targets consolidation_csv config_toml set_override profile_data)
+set(fuzz_targets consolidation_csv config_toml set_override profile_data compare_summary
+  compare_png)
 set(fuzz_input_sources
-  ${WASHBOARD_SOURCE_DIR}/fit/input_error.cpp ${WASHBOARD_SOURCE_DIR}/fit/input_file.cpp)
+  ${WASHBOARD_SOURCE_DIR}/fit/input_error.cpp ${WASHBOARD_SOURCE_DIR}/fit/input_file.cpp
+  ${WASHBOARD_SOURCE_DIR}/core/message_text.cpp)
 set(fuzz_sources_consolidation_csv
   ${WASHBOARD_SOURCE_DIR}/fit/consolidation_data.cpp ${fuzz_input_sources})
 set(fuzz_config_sources
@@ -21,11 +23,26 @@ set(fuzz_config_sources
   ${fuzz_input_sources})
 set(fuzz_sources_config_toml ${fuzz_config_sources})
 set(fuzz_sources_set_override ${fuzz_config_sources})
-set(fuzz_sources_profile_data ${WASHBOARD_SOURCE_DIR}/profile/profile_data.cpp)
+set(fuzz_sources_profile_data ${WASHBOARD_SOURCE_DIR}/profile/profile_data.cpp
+  ${WASHBOARD_SOURCE_DIR}/core/message_text.cpp ${WASHBOARD_SOURCE_DIR}/core/interrupt.cpp)
+# compare's inputs: a summary.json and the paths it names; a figure PNG.
+set(fuzz_sources_compare_summary ${WASHBOARD_SOURCE_DIR}/report/detail/report_reader.cpp
+  ${WASHBOARD_SOURCE_DIR}/core/interrupt.cpp)
+set(fuzz_sources_compare_png ${WASHBOARD_SOURCE_DIR}/render/image.cpp
+  ${WASHBOARD_SOURCE_DIR}/core/atomic_file.cpp ${WASHBOARD_SOURCE_DIR}/core/sha256.cpp
+  ${WASHBOARD_SOURCE_DIR}/core/task_pool.cpp ${WASHBOARD_SOURCE_DIR}/core/interrupt.cpp)
 
 function(washboard_fuzz_executable name target)
   target_include_directories(${name} PRIVATE ${WASHBOARD_INCLUDE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE OpenSSL::Crypto)
+  if(target STREQUAL "compare_summary")
+    target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
+    return()
+  endif()
+  if(target STREQUAL "compare_png")
+    target_link_libraries(${name} PRIVATE PNG::PNG Threads::Threads)
+    return()
+  endif()
   if(NOT target STREQUAL "consolidation_csv" AND NOT target STREQUAL "profile_data")
     # The system toml++ library, as the program links it. Compiled header-only with UBSan,
     # toml++ 3.3.0 reaches __builtin_unreachable() on some non-ASCII code points
