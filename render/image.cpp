@@ -161,7 +161,56 @@ Image read_png(const std::string& path) {
   return out;
 }
 
+namespace {
+
+std::uint32_t big_endian32(std::string_view b, std::size_t at) {
+  return (std::uint32_t(std::uint8_t(b[at])) << 24) |
+         (std::uint32_t(std::uint8_t(b[at + 1])) << 16) |
+         (std::uint32_t(std::uint8_t(b[at + 2])) << 8) | std::uint32_t(std::uint8_t(b[at + 3]));
+}
+
+// The chunks of a PNG that make its pixels (IHDR, PLTE, tRNS, the colour-space chunks, IDAT,
+// IEND), checked before libpng sees them: every chunk must fit in the file, and IHDR's
+// pixels must be within `max_pixels`. Text, ICC profiles and private chunks are left out:
+// they do not change the pixels, and libpng takes a chunk's declared length on trust (a
+// 182-byte file whose tEXt claimed 1.6 GB had it allocate and clear that much; found by
+// fuzzing).
+std::string pixel_chunks(std::string_view b, const std::string& name, long long max_pixels) {
+  static constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
+  if (b.substr(0, 8) != kSignature)
+    throw RenderError("cannot read PNG " + name + ": not a PNG file");
+  static const std::string_view kKept[] = {"IHDR", "PLTE", "tRNS", "gAMA", "cHRM",
+                                           "sRGB", "sBIT", "IDAT", "IEND"};
+  std::string out(kSignature);
+  for (std::size_t at = 8; at < b.size();) {
+    if (b.size() - at < 12) throw RenderError("cannot read PNG " + name + ": truncated chunk");
+    const std::uint32_t length = big_endian32(b, at);
+    const std::string_view type = b.substr(at + 4, 4);
+    if (length > b.size() - at - 12)
+      throw RenderError("cannot read PNG " + name + ": chunk " + std::string(type) + " declares " +
+                        std::to_string(length) + " bytes, more than the file holds");
+    if (at == 8) {
+      if (type != "IHDR" || length != 13)
+        throw RenderError("cannot read PNG " + name + ": the first chunk is not IHDR");
+      const long long w = big_endian32(b, at + 8), h = big_endian32(b, at + 12);
+      if (w * h > max_pixels)
+        throw RenderError("PNG " + name + " is " + std::to_string(w) + " x " + std::to_string(h) +
+                          " pixels, more than the limit of " + std::to_string(max_pixels) +
+                          " pixels");
+    }
+    if (std::find(std::begin(kKept), std::end(kKept), type) != std::end(kKept))
+      out.append(b.substr(at, 12 + length));
+    at += 12 + length;
+    if (type == "IEND") break;
+  }
+  return out;
+}
+
+}  // namespace
+
 Image decode_png(std::string_view bytes, const std::string& name, long long max_pixels) {
+  const std::string checked = pixel_chunks(bytes, name, max_pixels);
+  bytes = checked;
   png_image img{};
   img.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&img, bytes.data(), bytes.size()))

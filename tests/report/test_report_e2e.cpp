@@ -9,6 +9,7 @@
 #include <fstream>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -311,6 +312,19 @@ TEST_CASE("report: the same inputs give the same files but for measured times", 
       CHECK(without_timings(json::parse(a)) == without_timings(json::parse(b)));
     } else if (rel.extension() == ".html") {
       CHECK(without_volatile(a) == without_volatile(b));
+    } else if (rel == ".washboard-report") {
+      // The marker's checksums: equal but for the files that hold measured times.
+      auto stable = [](const std::string& marker) {
+        std::string out;
+        std::istringstream lines(marker);
+        for (std::string line; std::getline(lines, line);) {
+          const bool volatile_file =
+              line.size() > 5 && (line.ends_with(".json") || line.ends_with(".html"));
+          out += (volatile_file ? line.substr(line.rfind(' ')) : line) + "\n";
+        }
+        return out;
+      };
+      CHECK(stable(a) == stable(b));
     } else {
       CHECK(a == b);  // PNG, CSV, TOML: byte for byte
     }
