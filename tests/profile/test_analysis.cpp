@@ -96,7 +96,7 @@ TEST_CASE("a flat road and a pure ramp have no dominant wavelength, and say why"
   }
 }
 
-TEST_CASE("a loop whose ends do not meet is warned of; one that closes is not",
+TEST_CASE("a loop whose ends do not meet is warned of, and one that closes is not",
           "[profile][analysis]") {
   // A 40 m loop of 0.62 m waves (64.5 of them: a half wave, whose ends meet as well).
   wp::ProfileData d = flat_profile(4000, 0.01, 0);

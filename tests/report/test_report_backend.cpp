@@ -66,18 +66,30 @@ TEST_CASE("report: a GL context that cannot be made is one line naming backend a
     return;
   }
   const fs::path out = fresh_dir("report-backend-fail") / "report";
-  // No such device; and no EGL vendor library at all (glvnd finds no driver).
-  for (const std::string env :
-       {"WASHBOARD_EGL_DEVICE=999", "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json"}) {
-    const auto r = run_washboard(
-        "report --out " + out.string() + reduced(cache_dir()) + " --gl-backend egl", env);
-    INFO(env << " -> " << r.err);
-    CHECK(r.status == 1);
-    CHECK(count_lines(r.err) == 1);
-    CHECK(r.err.rfind("washboard: error: ", 0) == 0);
-    CHECK(r.err.find("GL backend egl") != std::string::npos);
-    CHECK(r.err.find("install libegl1") != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
+  // No such device (no package helps: the hint says so); and no EGL vendor library at all
+  // (glvnd finds no driver). Either is found before any computing (no stage line).
+  struct Failing {
+    std::string env, hint;
+  };
+  for (const Failing& f :
+       {Failing{"WASHBOARD_EGL_DEVICE=999", "unset WASHBOARD_EGL_DEVICE"},
+        Failing{"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json", "install libegl1"}}) {
+    for (const std::string backend : {"egl", "auto"}) {
+      if (backend == "auto" && f.env.rfind("WASHBOARD_EGL_DEVICE", 0) != 0) continue;
+      const std::string args = "report --out " + out.string() + reduced(cache_dir());
+      const auto r =
+          run_washboard(args.substr(0, args.find(" --quiet")) +
+                            args.substr(args.find(" --quiet") + 8) + " --gl-backend " + backend,
+                        f.env);
+      INFO(f.env << ", " << backend << " -> " << r.err);
+      CHECK(r.status == 1);
+      CHECK(count_lines(r.err) == 1);  // no "washboard: fit ..." stage line: nothing computed
+      CHECK(r.err.rfind("washboard: error: ", 0) == 0);
+      CHECK(r.err.find("tried before computing") != std::string::npos);
+      CHECK(r.err.find("GL backend egl") != std::string::npos);
+      CHECK(r.err.find(f.hint) != std::string::npos);
+      CHECK_FALSE(fs::exists(out));
+    }
   }
 }
 
@@ -93,15 +105,16 @@ TEST_CASE("report: an unknown GL backend is refused as bad input", "[report][bac
   }
 }
 
-TEST_CASE("report: auto falls back to the next backend; one not built in is named",
+TEST_CASE("report: auto falls back to the next backend, and one not built in is named",
           "[report][backend]") {
   const auto compiled = wr::compiled_gl_backends();
   const fs::path root = fresh_dir("report-backend-auto");
   if (compiled.size() == 2) {
-    // EGL cannot make a context: auto draws with OSMesa and says so.
+    // EGL finds no driver: auto draws with OSMesa and says so. (A WASHBOARD_EGL_DEVICE that
+    // is not there is no reason to fall back: the user asked for EGL; see above.)
     const auto r = run_washboard(
         "report --out " + (root / "report").string() + reduced(cache_dir()) + " --gl-backend auto",
-        "WASHBOARD_EGL_DEVICE=999");
+        "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json");
     INFO(r.err);
     REQUIRE(r.status == 0);
     CHECK(json::parse(slurp(root / "report/summary.json"))["versions"]["gl_backend"] == "osmesa");
@@ -112,7 +125,7 @@ TEST_CASE("report: auto falls back to the next backend; one not built in is name
     const auto r = run_washboard("report --out " + (root / name).string() + reduced(cache_dir()) +
                                  " --gl-backend " + name);
     INFO(r.err);
-    CHECK(r.status == 1);
+    CHECK(r.status == 2);  // bad usage, said before any work
     CHECK(count_lines(r.err) == 1);
     CHECK(r.err.find("GL backend " + name + " is not in this build") != std::string::npos);
     CHECK_FALSE(fs::exists(root / name));
