@@ -193,7 +193,8 @@ std::string pixel_chunks(std::string_view b, const std::string& name, long long 
       if (type != "IHDR" || length != 13)
         throw RenderError("cannot read PNG " + name + ": the first chunk is not IHDR");
       const long long w = big_endian32(b, at + 8), h = big_endian32(b, at + 12);
-      if (w * h > max_pixels)
+      // Each side first: the product of two 32-bit sides can overflow 64 bits.
+      if (w > max_pixels || h > max_pixels || w * h > max_pixels)
         throw RenderError("PNG " + name + " is " + std::to_string(w) + " x " + std::to_string(h) +
                           " pixels, more than the limit of " + std::to_string(max_pixels) +
                           " pixels");
