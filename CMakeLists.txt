@@ -81,7 +81,12 @@ if(BUILD_TESTING OR WASHBOARD_BENCH)
   add_subdirectory(tests/render_samples)
 endif()
 if(BUILD_TESTING)
-  find_package(Catch2 2.13 REQUIRED)
+  # Catch2 2.13 (Debian 12) or 3 (Debian 13 and newer): tests/catch.h includes whichever is
+  # installed. No version in find_package: each major version's package refuses the other's.
+  find_package(Catch2 REQUIRED)
+  if(Catch2_VERSION VERSION_LESS 2.13)
+    message(FATAL_ERROR "The tests need Catch2 2.13 or 3 (found ${Catch2_VERSION})")
+  endif()
   add_subdirectory(tests)
 endif()
 if(WASHBOARD_BENCH)

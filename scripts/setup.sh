@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Set up washboard on Debian 12 and run it: installs the Debian packages the build needs
-# (only the missing ones; `apt-get update` at most once), configures and builds Release in
-# build/, then does what the first argument says:
+# Set up washboard on Debian (12, 13, testing) and run it: installs the Debian packages the
+# build needs (only the missing ones; `apt-get update` at most once, and only when one is
+# missing), configures and builds Release in build/, then does what the first argument says:
 #
-#   scripts/setup.sh          set up and build only
+#   scripts/setup.sh          set up and build the program only
 #   scripts/setup.sh run      ... then run the main job (washboard report → out/report/)
-#   scripts/setup.sh test     ... then run the whole test suite (also installs test tools)
+#   scripts/setup.sh test     ... also the tests and benchmarks, then run the whole test suite
 #
 # Idempotent: a second run installs nothing and rebuilds only what changed.
 set -euo pipefail
@@ -13,33 +13,57 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 what=${1:-build}
+case $what in
+  build | run | test) ;;
+esac
 jobs=$(nproc 2>/dev/null || echo 2)
 
+# What the program needs, on every system under the same names.
 build_packages=(
   build-essential cmake pkg-config git
   libceres-dev libeigen3-dev
-  libosmesa6-dev libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri
+  libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri
   libpng-dev libfreetype-dev fonts-dejavu-core
   libfftw3-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libkainjow-mustache-dev
-  libssl-dev libbenchmark-dev catch2
+  libssl-dev
   libopenmpi-dev openmpi-bin
 )
-# Tools the tests use beyond the build: a headless browser for the report's page test, and
-# ccache, so that the EGL-only build below compiles only what differs (render/).
-test_packages=(chromium ccache)
+# Installed where the system has them: OSMesa is gone from Mesa 25.1 (Debian testing); without
+# it the build (-DWASHBOARD_GL=auto) is EGL-only by itself.
+optional_packages=(libosmesa6-dev)
+# What the tests and benchmarks need beyond the program: the test framework (Catch2 2 or 3,
+# tests/catch.h takes either), Google Benchmark, a headless browser for the report's page
+# test, and ccache, so that the EGL-only build below compiles only what differs (render/).
+test_packages=(catch2 libbenchmark-dev chromium ccache)
+
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q '^install ok installed$'; }
+available() { apt-cache show --no-all-versions "$1" >/dev/null 2>&1; }
 
 packages=("${build_packages[@]}")
 [[ $what == test ]] && packages+=("${test_packages[@]}")
 
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q '^install ok installed$' || missing+=("$p")
+  installed "$p" || missing+=("$p")
+done
+sudo=()
+[[ $(id -u) -ne 0 ]] && sudo=(sudo)
+if ((${#missing[@]})); then
+  "${sudo[@]}" apt-get update -qq
+fi
+# An optional package is looked up in the package lists as they are (updated above if
+# anything was missing): a system without it asks nothing on the next run.
+for p in "${optional_packages[@]}"; do
+  if ! installed "$p"; then
+    if available "$p"; then
+      missing+=("$p")
+    else
+      echo "setup: $p is not in this system's packages; building without it" >&2
+    fi
+  fi
 done
 if ((${#missing[@]})); then
-  sudo=()
-  [[ $(id -u) -ne 0 ]] && sudo=(sudo)
   echo "setup: installing ${missing[*]}" >&2
-  "${sudo[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
@@ -52,7 +76,12 @@ fi
 
 # The MPI build: started without an MPI launcher it is the ordinary program (it does not
 # start MPI), so `run` and `test` share one build, and the tests cover `mpirun` too.
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DWASHBOARD_MPI=ON "${launcher[@]}" >/dev/null
+# `build` and `run` configure the program alone; `test` adds the tests and benchmarks to the
+# same build (the program's objects are shared, so switching rebuilds nothing of it).
+with_tests=OFF
+[[ $what == test ]] && with_tests=ON
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DWASHBOARD_MPI=ON \
+  -DBUILD_TESTING=$with_tests -DWASHBOARD_BENCH=$with_tests "${launcher[@]}" >/dev/null
 cmake --build build -j "$jobs"
 
 # The fast tests again under AddressSanitizer + UndefinedBehaviorSanitizer (labels: every
@@ -79,7 +108,8 @@ sanitized_tests() {
 }
 
 # The build without OSMesa (gone from Mesa 25.1): EGL only, the OSMesa package not even
-# looked up, in build-egl. It builds the program and the render tests only (the other
+# looked up, in build-egl (where the main build has OSMesa; where it has not, the main build
+# is that build already, and its render tests ran above). It builds the program and the render tests only (the other
 # stages' tests do not depend on the GL backend), runs the render tests (golden pixels
 # included), and draws the report tests' reduced report, which `washboard compare` then
 # holds against the same report drawn by the main build with OSMesa: same figures, same
@@ -111,7 +141,10 @@ case $what in
   run) ./build/washboard report ;;
   test)
     ctest --test-dir build --output-on-failure -j "$jobs"
-    egl_only_tests
+    if grep -q 'WASHBOARD_HAVE_OSMESA' build/compile_commands.json; then
+      egl_only_tests
+    else
+      echo "setup: the main build is EGL-only (no OSMesa here): no second build to compare" >&2
+    fi
     sanitized_tests ;;
-  *) echo "usage: scripts/setup.sh [build|run|test]" >&2; exit 2 ;;
 esac

@@ -3,8 +3,17 @@
 # sanitizer job can leave them out (ctest -LE slow).
 include(Catch)
 
+# Catch2 3 is a compiled library (Catch2::Catch2, its main() in tests/catch_main.cpp);
+# Catch2 2 is headers only.
 add_library(washboard_catch_main OBJECT catch_main.cpp)
 target_link_libraries(washboard_catch_main PUBLIC Catch2::Catch2)
+# How the executable lists test names alone: Catch2 3 dropped --list-test-names-only.
+if(Catch2_VERSION VERSION_LESS 3)
+  set(list_names_only --list-test-names-only)
+else()
+  set(list_names_only --list-tests --verbosity quiet)
+endif()
+string(REPLACE ";" "\" \"" list_names_only "${list_names_only}")
 
 foreach(stage core fit sim profile render report app)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)
@@ -32,12 +41,13 @@ foreach(stage core fit sim profile render report app)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     TEST_PREFIX "${stage}:"
     PROPERTIES LABELS ${stage})
-  # Catch2 2.13 does not turn tags into labels: tests tagged [slow] get the label "slow" from
+  # Catch2 2.13 does not turn tags into labels (nor does Catch2 3 without ADD_TAGS_AS_LABELS,
+  # which would label every tag): tests tagged [slow] get the label "slow" from
   # a CTest include that asks the executable for them (after discovery, so the tests exist).
   # Not a second catch_discover_tests: that warns "contains no tests" while none is slow.
   file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/test_${stage}_slow_labels.cmake"
     CONTENT "execute_process(COMMAND \"$<TARGET_FILE:test_${stage}>\" \"[slow]~[.]\"
-  --list-test-names-only OUTPUT_VARIABLE names ERROR_QUIET)
+  \"${list_names_only}\" OUTPUT_VARIABLE names ERROR_QUIET)
 string(REPLACE \"\\n\" \";\" names \"\${names}\")
 foreach(name IN LISTS names)
   if(name)

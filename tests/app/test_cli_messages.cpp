@@ -1,6 +1,6 @@
 // The command line's messages: each names what the user typed, on one line, and nothing the
 // user gave is silently dropped.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <filesystem>
 #include <fstream>

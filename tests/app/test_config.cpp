@@ -1,7 +1,7 @@
 #include "app/budget.h"
 #include "app/config.h"
 
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <algorithm>
 #include <filesystem>

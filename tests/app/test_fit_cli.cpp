@@ -1,5 +1,5 @@
 // washboard synth and washboard fit as a user runs them: exit codes, messages, files.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <signal.h>
 #include <sys/wait.h>

@@ -1,5 +1,5 @@
 // road.length_m through the binary: a loop of whole wavelengths for `sim` and `report`.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <filesystem>
 #include <string>

@@ -1,5 +1,5 @@
 // washboard profile as a user runs it: files written, null-with-reason, bad files refused.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <filesystem>

@@ -1,6 +1,6 @@
 // road.initial = "random" | "file" through the binary: the road's spectrum in the case JSON,
 // every refusal one line with exit 2 and nothing written.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <filesystem>

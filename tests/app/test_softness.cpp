@@ -1,6 +1,6 @@
 // app::fit_extrapolation: how far a class's pressure lies outside the fitted loads, and when
 // that is beyond the paper's own extrapolation.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include "app/softness.h"
 

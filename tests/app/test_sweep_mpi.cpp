@@ -3,7 +3,7 @@
 // WASHBOARD_MPIEXEC (tests/CMakeLists.txt).
 #ifdef WASHBOARD_MPIEXEC
 
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <filesystem>
 #include <string>

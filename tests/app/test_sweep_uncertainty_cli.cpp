@@ -1,7 +1,7 @@
 // `washboard sweep` with [uncertainty] (app/uncertainty.h sweep_uncertainty): the fit's
 // sampled vehicle laws over every cell of the sweep, phase_uncertainty.csv/.json beside
 // phase.csv; refusals one line, exit 2, nothing written.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <filesystem>

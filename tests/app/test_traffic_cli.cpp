@@ -1,7 +1,7 @@
 // Mixed traffic through the binary ([[vehicle]], speed distributions, each class's softness
 // law at its pressure): what the case JSON says, and every refusal one line, exit 2, nothing
 // written.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <filesystem>

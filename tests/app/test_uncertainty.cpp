@@ -1,5 +1,5 @@
 // The report's doubt (app/uncertainty.h): sampled vehicle laws counted over cases and cells.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <filesystem>

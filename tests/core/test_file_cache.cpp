@@ -1,5 +1,5 @@
 // core::FileCache: exact keys, atomic entries, a damaged entry is a miss.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

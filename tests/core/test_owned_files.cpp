@@ -1,6 +1,6 @@
 // core::write_outputs and its ledger: a file is replaced only while its size and SHA-256
 // match what washboard wrote; a crash between the ledger and the renames leaves a match.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <filesystem>
 #include <fstream>

@@ -1,5 +1,5 @@
 // core::Sha256: the incremental digest and sha256_hex.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <string>
 

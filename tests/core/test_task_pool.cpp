@@ -1,5 +1,5 @@
 // core::run_parallel and core::run_tasks: every task once, stop flags, the order of errors.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <atomic>
 #include <functional>

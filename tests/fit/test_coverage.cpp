@@ -1,7 +1,7 @@
 // The uncertainties the report trusts, bounded from both sides: over repeated synthetic
 // realisations the truth lies within one delta-method sigma of the global-ode estimate about
 // 68 % of the time. Too small a sigma (overconfident) or too large (useless) both fail.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 

@@ -3,7 +3,7 @@
 #include "fit/detail/fit_internal.h"
 #undef CHECK
 
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <atomic>
 #include <cmath>

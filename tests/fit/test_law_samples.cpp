@@ -1,5 +1,5 @@
 // Vehicle laws drawn from a fit's uncertainty (fit/law_samples.h).
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // The whole analysis and its profile.json.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <atomic>
 #include <cmath>

@@ -1,5 +1,5 @@
 // The IRI against the golden car's steady-state response to a sinusoid, in closed form.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <complex>

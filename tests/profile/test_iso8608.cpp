@@ -1,5 +1,5 @@
 // ISO 8608 classes from a displacement PSD.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <numbers>

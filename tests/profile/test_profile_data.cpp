@@ -1,5 +1,5 @@
 // The strict profile reader.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <string>
 

@@ -1,5 +1,5 @@
 // The displacement PSD: normalisation (Parseval) and the dominant wavelength.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <numbers>

@@ -9,7 +9,7 @@
 // which rewrites this key's lines and reference images. On a mismatch the test writes the
 // new image, a difference image and the RMS difference to WASHBOARD_TEST_OUTPUT_DIR/render.
 
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <unistd.h>
 

@@ -1,6 +1,6 @@
 // washboard compare, through the program: two reduced reports (test_report_e2e.cpp's
 // configuration), one of them altered as a nightly build might alter it.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <filesystem>

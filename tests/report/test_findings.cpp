@@ -2,7 +2,7 @@
 // builds facts (report/facts.h), changes one of them, and checks that the sentence changes
 // with it. The findings and figure captions are pure functions of the facts, so no run is
 // needed.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <filesystem>

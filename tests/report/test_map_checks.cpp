@@ -2,7 +2,7 @@
 // binary on the reduced configuration: a 4 x 3 map, 10 minutes of road time. The end-to-end
 // test is [slow] (its MacCormack runs on the grid rule cost a minute under the sanitizers);
 // every report test runs the checks' code, on the paper's grid.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <filesystem>
 #include <regex>

@@ -1,6 +1,6 @@
 #include "report/number_format.h"
 
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 using washboard::report::round_to_uncertainty;
 using washboard::report::uncertainty;

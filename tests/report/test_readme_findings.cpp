@@ -1,6 +1,6 @@
 // The README's "What it finds" is held against a fresh default report: every number it
 // quotes is what `washboard report` (no arguments) computes today.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // The default job needs no file: started from any directory without --config, the report
 // fits the built-in synthetic data (the bytes of samples/consolidation_synthetic.csv).
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <filesystem>
 

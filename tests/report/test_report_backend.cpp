@@ -1,6 +1,6 @@
 // The GL backend of `washboard report`: chosen by render.backend or --gl-backend, named in
 // the provenance, and a context that cannot be made is one line and status 1.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <algorithm>
 #include <filesystem>

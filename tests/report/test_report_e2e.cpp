@@ -1,5 +1,5 @@
 // washboard report, end to end, on a reduced configuration (small sweep, short runs).
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <algorithm>
 

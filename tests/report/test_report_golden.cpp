@@ -11,7 +11,7 @@
 //   WASHBOARD_UPDATE_GOLDEN=1 build/tests/test_report "[golden]"
 // which rewrites this key's lines and the reference images. On a mismatch the new image, a
 // difference image and the RMS are left in WASHBOARD_TEST_OUTPUT_DIR/report-golden.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cstdlib>
 #include <filesystem>

@@ -1,6 +1,6 @@
 // The phase rule of docs/model.md §2.4 d: what G did after t_1, with changes smaller than
 // the tolerance (3e-4 x G(t_1)) not counted, and undetermined where two runs disagree.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <string>
 #include <vector>

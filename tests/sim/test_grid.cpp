@@ -1,7 +1,7 @@
 // The grid rule (sim/grid.h, docs/model.md §2.4 f): how many cells a run gets, and that the
 // default rule's results do not move when the grid is refined by 2, at the corners of the
 // report's phase map and at the cell where the paper's grid made the two solvers disagree.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <numbers>

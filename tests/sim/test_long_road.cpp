@@ -1,6 +1,6 @@
 // A road of several wavelengths (Road::length_m, sim/grid.h road_wavelengths): the paper's
 // one-wavelength loop repeated, with the same cell size.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Roads that are not the paper's sine (sim/road_profile.h): random roughness and measured
 // profiles, put on the grid as the loop's harmonics, and what the solvers make of them.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <algorithm>
 #include <cmath>

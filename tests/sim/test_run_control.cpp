@@ -1,7 +1,7 @@
 // sim::RunControl: a stop request ends every solver, and a run's work stays within its
 // budget (refused before the first step where the steps are known, stopped with the time
 // reached and the cause where they are not).
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <atomic>
 #include <string>

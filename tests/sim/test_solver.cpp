@@ -1,6 +1,6 @@
 // The road model against linear theory, itself (grid convergence), the other solvers, and
 // the paper's stated outcomes (docs/model.md §2.4 and §2.6).
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <algorithm>
 #include <cmath>

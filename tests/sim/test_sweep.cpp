@@ -1,6 +1,6 @@
 #include "sim/sweep.h"
 
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <filesystem>

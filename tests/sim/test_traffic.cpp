@@ -1,6 +1,6 @@
 // Mixed traffic (sim::run_traffic, docs/model.md §2.9): classes of vehicles, each with its
 // own speed, damping, softness and share, settling one road.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,0 +1,25 @@
+// The tests' one Catch2 header: Catch2 3 (Debian 13 and newer) or Catch2 2.13 (Debian 12),
+// whichever is installed. The tests are written against Catch2 2's names; under Catch2 3
+// the few that moved are brought back here, so that a test reads the same on both.
+#pragma once
+
+#if __has_include(<catch2/catch_all.hpp>)
+#include <catch2/catch_all.hpp>
+
+#include <string>
+
+// Catch2 2 had Approx at global scope.
+using Catch::Approx;
+
+namespace Catch {
+// Catch2 2's string matchers, by their Catch2 2 names (Catch2 3 renamed Contains to
+// ContainsSubstring, Contains being its range matcher now).
+inline Matchers::StringContainsMatcher Contains(const std::string& text,
+                                                CaseSensitive cs = CaseSensitive::Yes) {
+  return Matchers::ContainsSubstring(text, cs);
+}
+using Matchers::StartsWith;
+}  // namespace Catch
+#else
+#include "catch.h"
+#endif
