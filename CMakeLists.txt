@@ -50,7 +50,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 find_package(Ceres 2.1 REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# No version in find_package: Eigen 3.4's package (Debian 12, 13) accepts 3.x requests only,
+# Eigen 5's (Debian testing) a "3.3" request from 3.3.x only.
+find_package(Eigen3 REQUIRED NO_MODULE)
+if(Eigen3_VERSION VERSION_LESS 3.3)
+  message(FATAL_ERROR "washboard needs Eigen 3.3 or newer (found ${Eigen3_VERSION})")
+endif()
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)

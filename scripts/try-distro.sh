@@ -18,6 +18,8 @@
 #   MIRROR     Debian mirror; default the one apt uses, http://deb.debian.org/debian
 #   STEPS      which README commands to run, in order; default "run test"
 #   REFERENCE  a report directory to compare the try's report with (optional)
+#   APT_ALLOW_EXPIRED=1  let the try's apt accept a Release file past its Valid-Until (a
+#              mirror snapshot older than a week: testing's and sid's expire after one)
 #
 # Needs root (debootstrap, chroot, mounts) and debootstrap. Too slow for .ci/run (a cold
 # build is 15+ minutes on 2 cores, the whole test suite longer): a nightly job runs it, e.g.
@@ -95,6 +97,11 @@ bind /dev/pts /dev/pts
 # Downloaded packages are kept across tries (apt fetches each .deb once).
 bind "$archives" /var/cache/apt/archives
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# The chroot shares this machine's host name; sudo looks it up.
+echo "127.0.1.1 $(hostname)" >>"$root/etc/hosts"
+if [[ ${APT_ALLOW_EXPIRED:-0} == 1 ]]; then
+  echo 'Acquire::Check-Valid-Until "false";' >"$root/etc/apt/apt.conf.d/99try-distro"
+fi
 
 inside() { chroot "$root" /usr/bin/env -i PATH=/usr/local/bin:/usr/bin:/bin:/usr/sbin:/sbin \
   LANG=C.UTF-8 "$@"; }
