@@ -85,7 +85,9 @@ class MixtureState {
   // contact loop the quasi-static solver uses (its AVX2 build where the CPU has it).
   void settling(const Model& m, const double* h, bool starred) {
     double* f = f_.data();
-    std::fill(f + 1, f + n_ + 1, 0.0);
+    // The interior by the vector's own ends (f + n_ + 1 with the int n_ made g++ 14 warn,
+    // -Wstringop-overflow, of a fill of negative length).
+    std::fill(f_.begin() + 1, f_.end() - 1, 0.0);
     for (std::size_t c = 0; c < classes_; ++c) {
       const ClassTerms& k = m.mixture[c];
       const double* z = starred ? Zs(c) : Z(c);
