@@ -18,7 +18,8 @@ case $what in
 esac
 jobs=$(nproc 2>/dev/null || echo 2)
 
-# What the program needs, on every system under the same names.
+# What the program needs, on every system under the same names; ccache (build/.ccache) so
+# that `test` after `run`, and the EGL-only build below, compile only what differs.
 build_packages=(
   build-essential cmake pkg-config git
   libceres-dev libeigen3-dev
@@ -27,14 +28,15 @@ build_packages=(
   libfftw3-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libkainjow-mustache-dev
   libssl-dev
   libopenmpi-dev openmpi-bin
+  ccache
 )
 # Installed where the system has them: OSMesa is gone from Mesa 25.1 (Debian testing); without
 # it the build (-DWASHBOARD_GL=auto) is EGL-only by itself.
 optional_packages=(libosmesa6-dev)
 # What the tests and benchmarks need beyond the program: the test framework (Catch2 2 or 3,
-# tests/catch.h takes either), Google Benchmark, a headless browser for the report's page
-# test, and ccache, so that the EGL-only build below compiles only what differs (render/).
-test_packages=(catch2 libbenchmark-dev chromium ccache)
+# tests/catch.h takes either), Google Benchmark and a headless browser for the report's page
+# test.
+test_packages=(catch2 libbenchmark-dev chromium)
 
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q '^install ok installed$'; }
 available() { apt-cache show --no-all-versions "$1" >/dev/null 2>&1; }

@@ -18,6 +18,8 @@
 #   MIRROR     Debian mirror; default the one apt uses, http://deb.debian.org/debian
 #   STEPS      which README commands to run, in order; default "run test"
 #   REFERENCE  a report directory to compare the try's report with (optional)
+#   KEEP_CCACHE=0  give each try an empty compiler cache (default 1: the suite's cache in
+#              WORKDIR serves the next try; ccache replays warnings, so none is hidden)
 #   APT_ALLOW_EXPIRED=1  let the try's apt accept a Release file past its Valid-Until (a
 #              mirror snapshot older than a week: testing's and sid's expire after one)
 #
@@ -53,6 +55,7 @@ mkdir -p "$workdir"
 base=$workdir/$suite-base
 root=$workdir/$suite-root
 archives=$workdir/$suite-archives
+ccache_dir=$workdir/$suite-ccache
 logs=$workdir/$suite-logs
 
 # The base system, once per suite. A suite this debootstrap has no script for (testing under
@@ -106,6 +109,13 @@ fi
 inside() { chroot "$root" /usr/bin/env -i PATH=/usr/local/bin:/usr/bin:/bin:/usr/sbin:/sbin \
   LANG=C.UTF-8 "$@"; }
 inside useradd -m -s /bin/bash "$user"
+user_env=()
+if [[ ${KEEP_CCACHE:-1} == 1 ]]; then
+  mkdir -p "$ccache_dir"
+  bind "$ccache_dir" /var/cache/washboard-ccache
+  inside chown "$user:$user" /var/cache/washboard-ccache
+  user_env=(CCACHE_DIR=/var/cache/washboard-ccache)
+fi
 echo "$user ALL=(ALL) NOPASSWD:ALL" >"$root/etc/sudoers.d/$user"
 chmod 0440 "$root/etc/sudoers.d/$user"
 
@@ -116,7 +126,7 @@ git -C "$src" -c advice.detachedHead=false checkout --quiet "$commit"
 inside chown -R "$user:$user" "/home/$user/washboard"
 
 as_user() { chroot --userspec="$user:$user" "$root" /usr/bin/env -i HOME="/home/$user" \
-  USER="$user" PATH=/usr/local/bin:/usr/bin:/bin:/usr/sbin:/sbin LANG=C.UTF-8 \
+  USER="$user" PATH=/usr/local/bin:/usr/bin:/bin:/usr/sbin:/sbin LANG=C.UTF-8 "${user_env[@]}" \
   bash -c "cd ~/washboard && $1"; }
 
 summary=()
