@@ -3,11 +3,12 @@
 # program; running it makes the report into the mounted out/.
 #
 #   podman build -t washboard -f Containerfile .      (or docker build)
-#   podman run --rm -v "$PWD/out:/washboard/out" washboard
+#   mkdir -p out && podman run --rm -v "$PWD/out:/washboard/out" washboard
 #
-# A test image: `podman run --rm washboard bash scripts/setup.sh test` (installs the test
-# packages first). scripts/try-distro.sh trixie runs the same steps in a Debian 13 root file
-# system made with debootstrap, where no container engine runs.
+# The test suite in it: `podman run --rm --privileged washboard bash scripts/setup.sh test`
+# (installs the test packages first; some tests make mount namespaces and device nodes).
+# Where no container engine runs, scripts/try-distro.sh trixie checks the same steps in a
+# Debian 13 root file system made with debootstrap (this recipe itself has not been built).
 FROM debian:trixie
 
 WORKDIR /washboard
