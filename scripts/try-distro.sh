@@ -155,13 +155,21 @@ if [[ -n $reference && -f $src/out/report/summary.json ]]; then
   status=0
   as_user "./build/washboard compare /tmp/reference out/report --out /tmp/compare" \
     >"$logs/compare.log" 2>&1 || status=$?
-  rms=$(python3 - "$root/tmp/compare/compare.json" <<'EOF' 2>/dev/null || echo "unknown"
+  rms=$(python3 - "$root/tmp/compare/compare.json" <<'EOF' 2>/dev/null || echo "compare.json unreadable"
 import json, sys
-data = json.load(open(sys.argv[1]))
-figures = data.get("figures", [])
-values = [f.get("rms", 0.0) or 0.0 for f in figures]
-changed = sum(1 for f in figures if f.get("status") != "same")
-print(f"{len(figures)} figures, {changed} not pixel-identical, largest RMS {max(values, default=0.0):g}")
+c = json.load(open(sys.argv[1]))
+figures = c.get("figures", [])
+rms = max((f.get("rms") or 0.0 for f in figures), default=0.0)
+moved = sum(1 for f in figures if f.get("status") != "same")
+cases = c.get("cases", [])
+differ = sum(1 for k in cases if k.get("exceeds"))
+phases = sum(1 for k in cases if k.get("phase_changed"))
+cells = sum(m.get("changed", 0) for m in c.get("phase_maps", []))
+fits = c.get("fits", [])
+fits_moved = sum(1 for e in fits if e.get("baseline") != e.get("new"))
+print(f"{len(figures)} figures, {moved} not pixel-identical, largest RMS {rms:g}; "
+      f"{differ} of {len(cases)} cases differ ({phases} in phase); {cells} phase-map cells "
+      f"changed; {fits_moved} of {len(fits)} fit estimates differ")
 EOF
   )
   summary+=("washboard compare (status $status): $rms (page: $root/tmp/compare/index.html)")
