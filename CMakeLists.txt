@@ -50,7 +50,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 find_package(Ceres 2.1 REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# No version in find_package: Eigen 3.4's package (Debian 12, 13) accepts 3.x requests only,
+# Eigen 5's (Debian testing) a "3.3" request from 3.3.x only.
+find_package(Eigen3 REQUIRED NO_MODULE)
+if(Eigen3_VERSION VERSION_LESS 3.3)
+  message(FATAL_ERROR "washboard needs Eigen 3.3 or newer (found ${Eigen3_VERSION})")
+endif()
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -81,7 +86,12 @@ if(BUILD_TESTING OR WASHBOARD_BENCH)
   add_subdirectory(tests/render_samples)
 endif()
 if(BUILD_TESTING)
-  find_package(Catch2 2.13 REQUIRED)
+  # Catch2 2.13 (Debian 12) or 3 (Debian 13 and newer): tests/catch.h includes whichever is
+  # installed. No version in find_package: each major version's package refuses the other's.
+  find_package(Catch2 REQUIRED)
+  if(Catch2_VERSION VERSION_LESS 2.13)
+    message(FATAL_ERROR "The tests need Catch2 2.13 or 3 (found ${Catch2_VERSION})")
+  endif()
   add_subdirectory(tests)
 endif()
 if(WASHBOARD_BENCH)

@@ -1,6 +1,6 @@
 // scripts/nightly.sh, the README's nightly job, run as cron would run it: its exit status is
 // the job's verdict, and a run that compare could not finish keeps the last compare page.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <chrono>
 #include <cstdlib>

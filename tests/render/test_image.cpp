@@ -1,5 +1,5 @@
 // render/image: the difference image and the PNG limits compare relies on.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cstdint>
 #include <random>

@@ -4,7 +4,7 @@
 #include <sys/wait.h>
 #include <zlib.h>
 
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <chrono>
 #include <csignal>
