@@ -289,4 +289,62 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
   }
 }
 
+namespace {
+
+// The fastest settlement the model describes, in static deflections g / omega0^2 per response
+// time 1 / omega0 (docs/model.md §2.8): beyond it the road sinks faster than the vehicle's
+// spring can follow it.
+constexpr double kMaxSettlement = 1.0;
+
+void check_roughness(const std::string& what, const sim::QuasiStaticStart& start) {
+  // The road's relief enters the contact force F = 1 + H - Z, which is about 1: a relief
+  // below this many vertical units is lost in F's rounding to more than 1e-6 of itself.
+  const double floor_m = kMinRoughness_height_units * start.height_unit_m;
+  if (start.rms_m > 0 && start.rms_m < floor_m) {
+    throw ConfigError(what + ": the road's initial rms height " + sci(start.rms_m) +
+                      " m is below " + sci(floor_m) +
+                      " m, what double precision carries through the contact force (F = 1 + "
+                      "H - Z, about 1, rounds to 2.2e-16: a relief under 2.2e-10 g / omega0^2 "
+                      "keeps fewer than 6 digits); give a rougher road or a flat one (0)");
+  }
+}
+
+void check_settlement(const std::string& what, const sim::QuasiStaticStart& start) {
+  const double per_response = start.settlement_rate_m_s * start.time_unit_s / start.height_unit_m;
+  if (per_response <= kMaxSettlement) return;
+  throw ConfigError(
+      what + ": the road is too rough for the model: at its heights (up to " +
+      sci(1e3 * start.max_height_m) + " mm, slopes up to " + sci(start.max_slope) +
+      ") the softness law makes it sink at up to " + sci(start.settlement_rate_m_s) + " m/s, " +
+      sci(per_response) +
+      " static deflections g / omega0^2 per response time 1 / omega0, faster than the vehicle "
+      "can follow (the limit is 1, docs/model.md §2.8); give a smoother road (road.iso_class, "
+      "road.gd_n0_m3), leave out its longest waves (a higher road.n_min_cycles_per_m) or use "
+      "road.softness_argument = \"settlement\"");
+}
+
+}  // namespace
+
+void check_road_start(const std::string& what, const sim::QuasiStaticStart& start,
+                      const sim::Road& road, const sim::SolverOptions& solver,
+                      std::size_t snapshots, std::size_t classes, const BudgetLimits& limits) {
+  check_roughness(what, start);
+  if (road.initial != sim::RoadInitial::kSine) check_settlement(what, start);
+  if (solver.method != sim::Method::kQuasiStatic) return;
+  const sim::QuasiStaticWork w = sim::quasi_static_work(start, solver, snapshots, classes);
+  if (w.cell_evaluations <= limits.max_cell_evaluations) return;
+  const std::string why = w.stiffness_bound
+                              ? "; its stiffest cell relaxes at " + sci(start.stiffness_per_s) +
+                                    " /s, which holds Dormand-Prince's step below " +
+                                    sci(3.3 / start.stiffness_per_s) + " s on " +
+                                    std::to_string(start.cells) +
+                                    " cells, too many for the implicit integrator"
+                              : "";
+  refuse(what,
+         sci(w.steps) + " steps (" + sci(w.cell_evaluations) + " cell evaluations of dH/dt" + why +
+             ")",
+         sci(limits.max_cell_evaluations) + " cell evaluations",
+         "lower solver.duration_s, or shorten the road or narrow its band (fewer cells)");
+}
+
 }  // namespace washboard::app

@@ -33,6 +33,11 @@ struct BudgetLimits {
   double max_cell_evaluations = 2e10;
 };
 
+// The smallest rms height of a road's initial relief the model carries, in vertical units
+// g / omega0^2: 1e-6 / 2.2e-16 (double precision's rounding of the contact force F, about 1,
+// is 2.2e-16; the relief must keep six digits through it).
+inline constexpr double kMinRoughness_height_units = 2.2e-10;
+
 // The limits a solver itself keeps to (sim::RunControl), with `stop` as its stop request:
 // for runs the configuration does not describe whole (the report's checks, fitted laws) and
 // for the quasi-static solver, whose work is known only as it goes.
@@ -44,6 +49,16 @@ sim::RunControl run_control(const std::atomic<bool>* stop, const BudgetLimits& l
 // case's stability limit.
 void check_sim_budget(const Config& config, const std::vector<std::string>& case_names,
                       const BudgetLimits& limits = {});
+
+// The road at t = 0 (sim::quasi_static_start) held to the model and the quasi-static budget,
+// before any work: ConfigError when its heights vary less than double precision carries
+// through the contact force (kMinRoughness_height_units), when the road sinks faster than
+// the vehicle can follow (the settlement-rate domain, docs/model.md §2.8), or, for the
+// quasi-static solver, when its estimated cell evaluations (sim::quasi_static_work) exceed
+// max_cell_evaluations. `what` names the case.
+void check_road_start(const std::string& what, const sim::QuasiStaticStart& start,
+                      const sim::Road& road, const sim::SolverOptions& solver,
+                      std::size_t snapshots, std::size_t classes, const BudgetLimits& limits = {});
 
 // The same for the configured sweep: grid size, each grid point, and the sum over the grid.
 void check_sweep_budget(const Config& config, const BudgetLimits& limits = {});

@@ -359,6 +359,38 @@ sim::Method method_of(const std::string& name) {
 
 bool valid_case_name(const std::string& name);
 
+// What a speed distribution left out (sim/traffic.h): nodes at or below 0 m/s, negligible
+// ones, and what that did to the mean, printed with the digits that tell the two apart.
+std::string left_out_speeds(const sim::SpeedClasses& speeds, int count, double mean, double sd) {
+  double mean_kept = 0;
+  for (const sim::SpeedNode& n : speeds.nodes) mean_kept += n.weight * n.speed_m_s;
+  const auto text = [](const char* format, auto... values) {
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, format, values...);
+    return std::string(buffer);
+  };
+  std::string out;
+  if (speeds.dropped > 0) {
+    out += text(
+        "%d of its %d Gauss-Hermite nodes lie at or below 0 m/s and are left out (%.1f %% "
+        "of the normal's weight)",
+        speeds.dropped, count, 100 * speeds.dropped_weight);
+  }
+  if (speeds.negligible > 0) {
+    out += out.empty() ? text("%d of its %d Gauss-Hermite nodes", speeds.negligible, count)
+                       : text("; %d more", speeds.negligible);
+    out += text(" carry less than %.0e of the normal's weight each (%.2g in all) and are left out",
+                sim::kNegligibleSpeedWeight, speeds.negligible_weight);
+  }
+  int digits = 3;
+  while (digits < 17 && text("%.*g", digits, mean_kept) == text("%.*g", digits, mean)) ++digits;
+  if (digits == 17) return out + "; the classes' mean speed stays " + text("%.3g", mean) + " m/s";
+  out += "; the classes' mean speed is " + text("%.*g", digits, mean_kept) + " m/s, not " +
+         text("%.*g", digits, mean) + " m/s";
+  if (speeds.dropped > 0) out += text(" (sd %.3g m/s is large for that mean)", sd);
+  return out;
+}
+
 // speed_m_s = {mean, sd, classes}: the class as `classes` classes at the Gauss-Hermite
 // speeds (sim/traffic.h), each with its weight of the class's share.
 std::vector<TrafficClass> expand_speed_distribution(const toml::node& node,
@@ -375,19 +407,9 @@ std::vector<TrafficClass> expand_speed_distribution(const toml::node& node,
   const int count = static_cast<int>(r.integer("classes", 5, 1, 64));
   r.finish();
   const sim::SpeedClasses speeds = sim::gauss_hermite_speeds(mean, sd, count);
-  if (speeds.dropped > 0) {
-    // Left out as documented, but not silently: the classes' mean speed is no longer the
-    // normal's.
-    double mean_kept = 0;
-    for (const sim::SpeedNode& n : speeds.nodes) mean_kept += n.weight * n.speed_m_s;
-    char text[320];
-    std::snprintf(text, sizeof text,
-                  "%sspeed_m_s: %d of its %d Gauss-Hermite nodes lie at or below 0 m/s and are "
-                  "left out (%.1f %% of the normal's weight); the classes' mean speed is %.3g "
-                  "m/s, not %.3g (sd %.3g m/s is large for that mean)",
-                  prefix.c_str(), speeds.dropped, count, 100 * speeds.dropped_weight, mean_kept,
-                  mean, sd);
-    warnings.push_back(where(node.source()) + text);
+  if (speeds.dropped + speeds.negligible > 0) {
+    warnings.push_back(where(node.source()) + prefix +
+                       "speed_m_s: " + left_out_speeds(speeds, count, mean, sd));
   }
   std::vector<TrafficClass> out;
   for (std::size_t k = 0; k < speeds.nodes.size(); ++k) {

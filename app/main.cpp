@@ -145,6 +145,7 @@ struct SimCommand {
   int jobs = 0;
   double wavelength_m = 0;
   double damping_kg_s = 0;
+  bool progress = false;
   CLI::Option* wavelength = nullptr;
 
   void add_to(CLI::App& app) {
@@ -154,6 +155,8 @@ struct SimCommand {
     cmd->add_option("--case", cases, "Run only this case (repeatable)");
     cmd->add_option("--out", out_dir, "Output directory")->required();
     cmd->add_option("--jobs", jobs, "Cases run at once (default: all cores)")->check(kJobsRange);
+    cmd->add_flag("--progress", progress,
+                  "Show the road time reached even when stderr is not a terminal");
     wavelength =
         cmd->add_option("--wavelength", wavelength_m, "Ad-hoc case 'adhoc': wavelength [m]");
     auto* d = cmd->add_option("--damping", damping_kg_s, "Ad-hoc case 'adhoc': damping [kg/s]");
@@ -188,7 +191,9 @@ struct SimCommand {
       names = {"adhoc"};
     }
     const wa::Config c = load_config(config.config_file, overrides);
-    for (const auto& path : wa::run_sim(c, names, out_dir, jobs)) std::printf("%s\n", path.c_str());
+    const bool show = (progress || ::isatty(2)) && g_rank == 0;
+    for (const auto& path : wa::run_sim(c, names, out_dir, jobs, show))
+      std::printf("%s\n", path.c_str());
   }
 };
 

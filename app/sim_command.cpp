@@ -9,12 +9,14 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
+#include "app/run_progress.h"
 #include "app/softness.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
 #include "core/owned_files.h"
 #include "core/task_pool.h"
 #include "sim/case_json.h"
+#include "sim/cost.h"
 #include "sim/solver.h"
 
 namespace washboard::app {
@@ -40,6 +42,34 @@ std::string extrapolation_note(const Config& config, const std::vector<ClassSoft
             "extrapolated " + factor + " times beyond the fitted loads' pressures";
   }
   return note;
+}
+
+// A fitted law evaluated beyond this many times outside the fitted loads' pressures (a
+// decade: the P-laws are straight lines in log P through the loads, with no data there) is
+// said on stderr, not only in the case files; the run goes on (its numbers are what that law
+// gives), as the paper's own 2.76 does silently.
+constexpr double kFarExtrapolation = 10;
+
+// One warning line per distinct extrapolation: the classes of one speed distribution share
+// their pressure, so they share one line.
+void warn_far_extrapolations(const Config& config, const std::vector<ClassSoftness>& softness) {
+  std::vector<std::pair<double, std::string>> lines;  // factor, class names
+  for (std::size_t i = 0; i < softness.size(); ++i) {
+    if (!softness[i].from_fit || !(softness[i].outside_factor > kFarExtrapolation)) continue;
+    const std::string name = "\"" + config.traffic[i].name + "\"";
+    if (!lines.empty() && lines.back().first == softness[i].outside_factor) {
+      lines.back().second += ", " + name;
+    } else {
+      lines.push_back({softness[i].outside_factor, name});
+    }
+  }
+  for (const auto& [factor, names] : lines) {
+    std::fprintf(stderr,
+                 "washboard: warning: vehicle %s: its softness law is the fit's P-laws %.3g times "
+                 "beyond the fitted loads' pressures (more than %.0f times: an extrapolation the "
+                 "data do not support; the paper's own vehicle is at %.3g)\n",
+                 names.c_str(), factor, kFarExtrapolation, paper_extrapolation_factor());
+  }
 }
 
 // Where each class's law came from, and how far its pressure lies outside the fitted loads.
@@ -87,7 +117,7 @@ std::string case_output_path(const std::string& out_dir, const sim::Case& c) {
 }  // namespace
 
 std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
-                                 const std::string& out_dir, int jobs) {
+                                 const std::string& out_dir, int jobs, bool progress) {
   std::vector<const sim::Case*> cases;
   if (case_names.empty()) {
     for (const auto& c : config.cases) cases.push_back(&c);
@@ -110,9 +140,21 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
   const sim::SoftnessLaw law = traffic ? sim::SoftnessLaw{} : vehicle_softness(config);
   const std::vector<ClassSoftness> softness =
       traffic ? traffic_softness(config) : std::vector<ClassSoftness>{};
+  warn_far_extrapolations(config, softness);
+  for (const sim::Case* c : cases) {
+    const std::vector<sim::VehicleClass> classes =
+        traffic ? case_traffic(config, softness, *c)
+                : std::vector<sim::VehicleClass>{{"", config.vehicle, c->damping_kg_s, 1.0, law}};
+    check_road_start("case \"" + c->name + "\" (" + sim::to_string(config.solver.method) + ")",
+                     sim::quasi_static_start(classes, config.road, config.solver, *c), config.road,
+                     config.solver, c->snapshots_s.size(), classes.size());
+  }
 
   // Cases are independent: one per thread; every file is written only once all succeeded.
   std::vector<std::pair<std::string, std::string>> outputs(cases.size());
+  std::vector<std::string> names;
+  for (const sim::Case* c : cases) names.push_back(c->name);
+  RunProgress shown(names, config.solver.duration_s, progress);
   std::vector<std::function<void()>> tasks;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     tasks.push_back([&, i] {
@@ -120,11 +162,13 @@ std::vector<std::string> run_sim(const Config& config, const std::vector<std::st
       sim::CaseResult result;
       const std::vector<sim::VehicleClass> classes =
           traffic ? case_traffic(config, softness, c) : std::vector<sim::VehicleClass>{};
+      sim::RunControl control = run_control(&core::interrupt_flag());
+      control.road_time_s = shown.road_time(i);
       try {
-        result = traffic ? sim::run_traffic(classes, config.road, config.solver, c,
-                                            run_control(&core::interrupt_flag()))
-                         : sim::run_case(config.vehicle, config.road, law, config.solver, c,
-                                         run_control(&core::interrupt_flag()));
+        result = traffic
+                     ? sim::run_traffic(classes, config.road, config.solver, c, control)
+                     : sim::run_case(config.vehicle, config.road, law, config.solver, c, control);
+        shown.finished(i);
       } catch (const sim::SolverError& e) {
         throw sim::SolverError("case \"" + c.name + "\" (" + sim::to_string(config.solver.method) +
                                "): " + e.what() + extrapolation_note(config, softness));

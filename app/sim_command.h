@@ -15,8 +15,9 @@ namespace washboard::app {
 void check_snapshot_times(const Config& config, const sim::Case& c);
 
 // `washboard sim`: runs `case_names` (all cases when empty) on up to `jobs` threads (0: all
-// cores) and writes DIR/<case>.json. Returns the files written.
+// cores) and writes DIR/<case>.json. Returns the files written. With `progress`, the road
+// time each case has reached goes to stderr every few seconds (app/run_progress.h).
 std::vector<std::string> run_sim(const Config& config, const std::vector<std::string>& case_names,
-                                 const std::string& out_dir, int jobs = 0);
+                                 const std::string& out_dir, int jobs = 0, bool progress = false);
 
 }  // namespace washboard::app

@@ -30,6 +30,7 @@
 #include <string>
 
 #include "core/fftw_planner.h"
+#include "sim/cost.h"
 #include "sim/detail/avx2_clone.h"
 #include "sim/detail/contact_kernel.h"
 #include "sim/detail/dense_lu.h"
@@ -918,3 +919,57 @@ WASHBOARD_AVX2_CLONE void run_quasi_static(const Model& model, const SolverOptio
 }
 
 }  // namespace washboard::sim::detail
+
+namespace washboard::sim {
+
+QuasiStaticStart quasi_static_start(const std::vector<VehicleClass>& traffic, const Road& road,
+                                    const SolverOptions& options, const Case& c) {
+  using namespace detail;
+  const Model model = make_model(traffic, road, options, c);
+  SteadyResponse response(model);
+  Rates rates(model, response);
+  const int n = model.cells;
+  const int terms = rates.terms();
+  std::vector<double> dH(n), diag(n), coupling(static_cast<std::size_t>(terms) * n);
+  rates.linearised(model.H0.data(), dH.data(), diag.data(), coupling.data());
+  QuasiStaticStart s;
+  s.cells = n;
+  s.time_unit_s = model.time_unit_s;
+  s.height_unit_m = model.height_unit_m;
+  s.implicit_available = n <= kMaxImplicitCells;
+  // The cells the Rosenbrock integrator would couple exactly at the longest step the events
+  // allow (as run_quasi_static decides the handover): few enough, and a stiff run is
+  // handed over to it.
+  Recorder recorder(model, options, c);
+  const std::vector<double>& events = recorder.event_times();
+  double longest_gap = events[0];
+  for (std::size_t k = 1; k < events.size(); ++k) {
+    longest_gap = std::max(longest_gap, events[k] - events[k - 1]);
+  }
+  s.rosenbrock_available = stiff_cells(coupling.data(), n, terms, longest_gap) <= kMaxDenseRows;
+  const double cell_m = model.road_length_m / n;
+  for (int j = 0; j < n; ++j) {
+    // The row's own rate, as the implicit integrator scales it (integrate_implicit): the
+    // softness terms and the contact force's coupling of the cell to itself.
+    double rate = -diag[j];
+    for (int k = 0; k < terms; ++k) rate += coupling[k * n + j] * rates.kernel(k)[0];
+    s.stiffness_per_s = std::max(s.stiffness_per_s, std::fabs(rate) / model.time_unit_s);
+    s.settlement_rate_m_s =
+        std::max(s.settlement_rate_m_s, std::fabs(dH[j]) * model.height_unit_m / model.time_unit_s);
+    s.max_height_m = std::max(s.max_height_m, std::fabs(model.H0[j]) * model.height_unit_m);
+    const double rise = model.H0[(j + 1) % n] - model.H0[j];
+    s.max_slope = std::max(s.max_slope, std::fabs(rise) * model.height_unit_m / cell_m);
+  }
+  // In units of the largest height: a relief of 1e-300 m must not underflow to a flat road.
+  const double top = s.max_height_m / model.height_unit_m;
+  double sum = 0, squares = 0;
+  for (double h : model.H0) sum += top > 0 ? h / top : 0;
+  for (double h : model.H0) {
+    const double d = top > 0 ? h / top - sum / n : 0;
+    squares += d * d;
+  }
+  s.rms_m = std::sqrt(squares / n) * s.max_height_m;
+  return s;
+}
+
+}  // namespace washboard::sim

@@ -77,6 +77,9 @@ struct RunControl {
   double max_steps = 0;                     // explicit: steps; quasi-static: attempted steps
   double max_cell_updates = 0;              // explicit schemes: cells x steps
   double max_cell_evaluations = 0;          // quasi-static: cells x evaluations of dH/dt
+  // When set, the road time reached [s], stored as the run goes (as often as stop is
+  // polled), for a progress line: written only, never read by the solver.
+  std::atomic<double>* road_time_s = nullptr;
 };
 
 // Runs one case. Throws SolverError on a blow-up or when the run would exceed `control`'s
@@ -97,5 +100,10 @@ CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw&
 // its Rosenbrock and implicit integrators as it does one vehicle.
 CaseResult run_traffic(const std::vector<VehicleClass>& traffic, const Road& road,
                        const SolverOptions& options, const Case& c, const RunControl& control = {});
+
+// The road and its loading at t = 0 (sim/cost.h QuasiStaticStart), for the budget.
+struct QuasiStaticStart;
+QuasiStaticStart quasi_static_start(const std::vector<VehicleClass>& traffic, const Road& road,
+                                    const SolverOptions& options, const Case& c);
 
 }  // namespace washboard::sim

@@ -25,6 +25,11 @@ SpeedClasses gauss_hermite_speeds(double mean_m_s, double sd_m_s, int count) {
       out.dropped_weight += first * first;
       continue;
     }
+    if (first * first < kNegligibleSpeedWeight) {
+      ++out.negligible;
+      out.negligible_weight += first * first;
+      continue;
+    }
     out.nodes.push_back({v, first * first});  // w_k / sqrt(pi)
     total += first * first;
   }

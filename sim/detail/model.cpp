@@ -262,6 +262,9 @@ namespace washboard::sim::detail {
 
 void check_stop(const RunControl& control, const char* scheme, double t_dimensionless,
                 const Model& model) {
+  if (control.road_time_s) {
+    control.road_time_s->store(t_dimensionless * model.time_unit_s, std::memory_order_relaxed);
+  }
   if (control.stop && control.stop->load(std::memory_order_relaxed)) {
     std::ostringstream msg;
     msg.precision(6);

@@ -62,3 +62,59 @@ TEST_CASE("long road cli: a road that is not whole wavelengths is refused, a rep
   const std::string page = slurp(dir / "report" / "index.html");
   CHECK(page.find("over the road of 3 wavelengths λ = 1 m") != std::string::npos);
 }
+
+namespace {
+
+const std::string kLongRough =
+    " --case fig9 --set 'road.initial=\"random\"' --set 'road.iso_class=\"B\"'"
+    " --set 'solver.method=\"quasi-static\"' --set solver.outputs=4"
+    " --set 'case.fig9.snapshots_s=[]'";
+
+// The case JSON without its wall-clock time.
+std::string without_wall_time(const std::string& text) {
+  json j = json::parse(text);
+  j["stats"].erase("wall_s");
+  return j.dump();
+}
+
+}  // namespace
+
+TEST_CASE(
+    "long road cli: a quasi-static run beyond the budget is refused up front, with the "
+    "estimate",
+    "[cli][long_road][budget]") {
+  const fs::path dir = fresh_dir("long-road-budget");
+  // 4 km of class B from 0.5 cycles/m (1.02e6 cells, inside the model): 20 s of road time
+  // took 273 steps; an hour would need thousands, 6 cell evaluations each per cell.
+  const auto r = run_washboard("sim --out " + (dir / "out").string() + kLongRough +
+                               " --set road.length_m=4000.0 --set road.n_min_cycles_per_m=0.5"
+                               " --set solver.duration_s=3600");
+  INFO(r.err);
+  CHECK(r.status == 2);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.err.find("case \"fig9\" (quasi-static) would take an estimated ") != std::string::npos);
+  CHECK(r.err.find(" cell evaluations of dH/dt") != std::string::npos);
+  CHECK(r.err.find("(limit 2e+10 cell evaluations): refused before starting") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("long road cli: --progress shows the road time reached and changes no output",
+          "[cli][long_road]") {
+  const fs::path dir = fresh_dir("long-road-progress");
+  const std::string run = kLongRough + " --set road.length_m=20.0 --set solver.duration_s=3600";
+  const auto quiet = run_washboard("sim --out " + (dir / "quiet").string() + run);
+  const auto shown = run_washboard("sim --progress --out " + (dir / "shown").string() + run);
+  INFO(quiet.err << shown.err);
+  REQUIRE(quiet.status == 0);
+  REQUIRE(shown.status == 0);
+  CHECK(quiet.err.empty());  // not a terminal, no --progress
+  CHECK(without_wall_time(slurp(dir / "quiet" / "fig9.json")) ==
+        without_wall_time(slurp(dir / "shown" / "fig9.json")));
+  // The first line comes after 2 s: only a run that long shows one.
+  const double wall_s = json::parse(slurp(dir / "shown" / "fig9.json"))["stats"]["wall_s"];
+  if (wall_s > 2.5) {
+    CHECK(shown.err.find("\rwashboard: sim: fig9 at t = ") != std::string::npos);
+    CHECK(shown.err.find(" of 3.6e+03 s (") != std::string::npos);
+    CHECK(shown.err.back() == '\n');
+  }
+}

@@ -153,6 +153,47 @@ TEST_CASE("rough road cli: bad roughness is one line, exit 2, nothing written",
   }
 }
 
+TEST_CASE("rough road cli: a road the model cannot carry is refused before any run, saying why",
+          "[cli][rough_road]") {
+  const fs::path dir = fresh_dir("rough-road-domain");
+  const std::string loop =
+      " --case fig9 --set 'road.initial=\"random\"' --set road.length_m=20.0"
+      " --set 'solver.method=\"quasi-static\"' --set solver.duration_s=20"
+      " --set solver.outputs=4 --set 'case.fig9.snapshots_s=[]'";
+  // Classes F-H on a 20 m loop stopped at t = 0 with "step size underflow"; the seed-3 road
+  // of 4 km (1.02e6 cells) "went unstable at t = 1.1e-14 s (step 1)". Their heights give
+  // the softness law settlement rates far beyond the vehicle's response.
+  std::vector<Bad> bad;
+  for (const char* iso : {"F", "G", "H"}) {
+    bad.push_back({loop + " --set 'road.iso_class=\"" + iso + "\"'", "too rough for the model"});
+  }
+  bad.push_back(
+      {" --case fig9 --set 'road.initial=\"random\"' --set road.length_m=4000.0"
+       " --set 'road.iso_class=\"B\"' --set road.seed=3"
+       " --set 'solver.method=\"quasi-static\"' --set solver.duration_s=20"
+       " --set solver.outputs=4 --set 'case.fig9.snapshots_s=[]'",
+       "too rough for the model"});
+  // A relief of 1e-300 m ran to growth 0, "marginal": it is lost in the contact force's
+  // rounding.
+  bad.push_back({loop + " --set road.rms_m=1e-300",
+                 "is below 2.16e-13 m, what double precision carries through the contact force"});
+  bad.push_back({loop + " --set road.rms_m=1e-300 --set 'solver.method=\"maccormack\"'",
+                 "what double precision carries"});
+  check_refused("sim", dir, bad);
+  // What the refusal says: the heights, the slopes, the rate, against its limit.
+  const auto r =
+      run_washboard("sim --out " + (dir / "out").string() + loop + " --set 'road.iso_class=\"F\"'");
+  CHECK(r.err.find("case \"fig9\" (quasi-static): the road is too rough for the model: at its "
+                   "heights (up to ") != std::string::npos);
+  CHECK(r.err.find(" static deflections g / omega0^2 per response time 1 / omega0") !=
+        std::string::npos);
+  // Class E on that loop is inside the model, and runs.
+  const auto e = run_washboard("sim --out " + (dir / "e").string() + loop +
+                               " --set solver.duration_s=1 --set 'road.iso_class=\"D\"'");
+  INFO(e.err);
+  CHECK(e.status == 0);
+}
+
 TEST_CASE("rough road cli: a bad wavelength selection is one line, exit 2, nothing written",
           "[cli][rough_road]") {
   const fs::path dir = fresh_dir("wavelength-selection-refused");

@@ -129,7 +129,7 @@ speed_m_s = { mean = 10.0, sd = 20.0, classes = 5 }
         "washboard: warning: " + config +
             ":2: vehicle.speed_m_s: 2 of its 5 Gauss-Hermite nodes lie at or below 0 m/s and "
             "are left out (23.3 % of the normal's weight); the classes' mean speed is 18.7 m/s, "
-            "not 10 (sd 20 m/s is large for that mean)\n");
+            "not 10 m/s (sd 20 m/s is large for that mean)\n");
   const json classes = json::parse(slurp(dir / "out" / "fig9.json"))["parameters"]["traffic"];
   REQUIRE(classes.size() == 3);
   double mean = 0;
@@ -146,6 +146,44 @@ speed_m_s = { mean = 10.0, sd = 2.0, classes = 5 }
       run_washboard("sim --config " + narrow + " --out " + (dir / "quiet").string() + kShort);
   CHECK(quiet.status == 0);
   CHECK(quiet.err.empty());
+}
+
+TEST_CASE("traffic cli: negligible speed nodes are left out and do not set the grid",
+          "[cli][traffic]") {
+  const fs::path dir = fresh_dir("traffic-negligible-speeds");
+  // N(10, 2^2) as 64 classes: 19 nodes at or below 0 m/s, and in the tails nodes of weight
+  // down to 7.1e-7 at 0.06 m/s, whose resonance wavelength set the grid: 17160 cells.
+  const std::string config = write(dir, "many.toml", R"([vehicle]
+speed_m_s = { mean = 10.0, sd = 2.0, classes = 64 }
+)");
+  const auto r = run_washboard("sim --config " + config + " --out " + (dir / "out").string() +
+                               " --case fig9 --set 'solver.method=\"quasi-static\"'"
+                               " --set solver.duration_s=1 --set solver.outputs=2"
+                               " --set 'case.fig9.snapshots_s=[]'");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(count_lines(r.err) == 1);
+  const std::string prefix = "washboard: warning: " + config +
+                             ":2: vehicle.speed_m_s: 19 of its 64 Gauss-Hermite nodes lie at or "
+                             "below 0 m/s and are left out (0.0 % of the normal's weight); ";
+  CHECK(r.err.substr(0, prefix.size()) == prefix);
+  CHECK(r.err.find(" more carry less than 1e-06 of the normal's weight each (") !=
+        std::string::npos);
+  // The mean, with the digits that tell it from 10 m/s, and its unit.
+  const std::size_t at = r.err.find("the classes' mean speed is 10.0000");
+  CHECK(at != std::string::npos);
+  CHECK(r.err.find(" m/s, not 10 m/s (sd 2 m/s is large for that mean)\n", at) !=
+        std::string::npos);
+  const json p = json::parse(slurp(dir / "out" / "fig9.json"))["parameters"];
+  double slowest = 1e9, total = 0;
+  for (const json& k : p["traffic"]) {
+    slowest = std::min(slowest, k["speed_m_s"].get<double>());
+    total += k["share"].get<double>();
+  }
+  CHECK(total == Approx(1.0).epsilon(1e-12));
+  CHECK(slowest > 0.3);  // 1e-6 of N(10, 2^2) lies below 0.5 m/s
+  CHECK(p["cells"].get<int>() < 17160 / 5);
+  CHECK(p["cells"].get<int>() > 104);
 }
 
 TEST_CASE("traffic cli: bad traffic is refused", "[cli][traffic]") {

@@ -158,6 +158,46 @@ TEST_CASE("a speed distribution as Gauss-Hermite classes", "[sim][traffic]") {
   CHECK(one.nodes[0].weight == 1.0);
 }
 
+TEST_CASE("a speed distribution leaves out its negligible nodes, which set the grid",
+          "[sim][traffic]") {
+  // 64 nodes of N(10, 2^2): 19 at or below 0 m/s, and the slowest above it at 0.0598 m/s
+  // with a weight of 7.1e-7, whose resonance wavelength (2 pi 0.06 / 100 = 3.8 mm) set the
+  // grid of the whole traffic: 17160 cells per metre of road.
+  const ws::SpeedClasses many = ws::gauss_hermite_speeds(10.0, 2.0, 64);
+  CHECK(many.dropped == 19);
+  CHECK(many.negligible > 0);
+  CHECK(many.negligible_weight > 0);
+  CHECK(many.negligible_weight < many.negligible * ws::kNegligibleSpeedWeight);
+  REQUIRE(many.nodes.size() == 64u - many.dropped - many.negligible);
+  double sum = 0, mean = 0;
+  for (const ws::SpeedNode& n : many.nodes) {
+    CHECK(n.weight * (1 - many.negligible_weight - many.dropped_weight) >=
+          ws::kNegligibleSpeedWeight);
+    sum += n.weight;
+    mean += n.weight * n.speed_m_s;
+  }
+  CHECK(sum == Approx(1.0).epsilon(1e-14));
+  // Leaving out less than 64e-6 of the weight moves the mean by less than that times the
+  // nodes' spread (within 11 sd of the mean).
+  CHECK(mean == Approx(10.0).margin(64e-6 * 22));
+  // The slowest class kept: N(10, 2^2) has 1e-6 of its weight below 0.5 m/s.
+  CHECK(many.nodes.front().speed_m_s > 0.3);
+  CHECK(many.nodes.front().speed_m_s < 1.5);
+  std::vector<ws::VehicleClass> traffic;
+  for (const ws::SpeedNode& n : many.nodes) {
+    ws::VehicleClass k;
+    k.vehicle.speed_m_s = n.speed_m_s;
+    k.share = n.weight;
+    traffic.push_back(k);
+  }
+  ws::SolverOptions options;
+  const int cells = ws::grid_cells(ws::envelope_vehicle(traffic), options, 1.0);
+  CHECK(cells < 17160 / 5);
+  CHECK(cells > 104);  // one vehicle at 10 m/s: 104
+  // Five nodes carry at least 1 % each: none is negligible.
+  CHECK(ws::gauss_hermite_speeds(10.0, 2.0, 5).negligible == 0);
+}
+
 TEST_CASE("a quasi-static mixture runs on any cell count", "[sim][traffic]") {
   // 9 cells: FFT buffers of sizes that are no multiple of the SIMD width (maccormack's own
   // stability limit refuses so coarse a grid; the budget says so before a run).
