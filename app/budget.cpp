@@ -296,11 +296,15 @@ namespace {
 // spring can follow it.
 constexpr double kMaxSettlement = 1.0;
 
-void check_roughness(const std::string& what, const sim::QuasiStaticStart& start) {
+void check_roughness(const std::string& what, const sim::QuasiStaticStart& start,
+                     const sim::Road& road) {
   // The road's relief enters the contact force F = 1 + H - Z, which is about 1: a relief
-  // below this many vertical units is lost in F's rounding to more than 1e-6 of itself.
+  // below this many vertical units is lost in F's rounding to more than 1e-6 of itself. Only
+  // the sine may be flat (h0 = 0); a random or measured road of no relief is one whose
+  // heights underflowed (road.rms_m = 1e-300).
   const double floor_m = kMinRoughness_height_units * start.height_unit_m;
-  if (start.rms_m > 0 && start.rms_m < floor_m) {
+  const bool may_be_flat = road.initial == sim::RoadInitial::kSine;
+  if ((start.rms_m > 0 || !may_be_flat) && !(start.rms_m >= floor_m)) {
     throw ConfigError(what + ": the road's initial rms height " + sci(start.rms_m) +
                       " m is below " + sci(floor_m) +
                       " m, what double precision carries through the contact force (F = 1 + "
@@ -328,18 +332,18 @@ void check_settlement(const std::string& what, const sim::QuasiStaticStart& star
 void check_road_start(const std::string& what, const sim::QuasiStaticStart& start,
                       const sim::Road& road, const sim::SolverOptions& solver,
                       std::size_t snapshots, std::size_t classes, const BudgetLimits& limits) {
-  check_roughness(what, start);
+  check_roughness(what, start, road);
   if (road.initial != sim::RoadInitial::kSine) check_settlement(what, start);
   if (solver.method != sim::Method::kQuasiStatic) return;
   const sim::QuasiStaticWork w = sim::quasi_static_work(start, solver, snapshots, classes);
   if (w.cell_evaluations <= limits.max_cell_evaluations) return;
-  const std::string why = w.stiffness_bound
-                              ? "; its stiffest cell relaxes at " + sci(start.stiffness_per_s) +
-                                    " /s, which holds Dormand-Prince's step below " +
-                                    sci(3.3 / start.stiffness_per_s) + " s on " +
-                                    std::to_string(start.cells) +
-                                    " cells, too many for the implicit integrator"
-                              : "";
+  const std::string why =
+      w.stiffness_bound
+          ? "; its stiffest cell relaxes at " + sci(start.stiffness_per_s) +
+                " /s, which holds Dormand-Prince's step below " + sci(3.3 / start.stiffness_per_s) +
+                " s on " + std::to_string(start.cells) +
+                " cells, more stiff cells than the Rosenbrock or implicit integrator takes over"
+          : "";
   refuse(what,
          sci(w.steps) + " steps (" + sci(w.cell_evaluations) + " cell evaluations of dH/dt" + why +
              ")",

@@ -2,9 +2,9 @@
 // or memory (sim/cost.h), or that is above MacCormack's stability limit (sim/stability.h),
 // is refused before it starts, with the estimate in the message, instead of running for
 // days or being killed by the kernel's OOM killer halfway through a night. The quasi-static
-// solver's work is known only as it goes: for it the grid, the outputs, the road time and
-// the memory are bounded up front, and its work while it runs (run_control: attempted
-// steps, cell evaluations of dH/dt).
+// solver's work is adaptive: `washboard sim` estimates it from the road at t = 0
+// (check_road_start, sim/cost.h quasi_static_work), and every run is also held to it while
+// it runs (run_control: attempted steps, cell evaluations of dH/dt).
 #pragma once
 
 #include <atomic>
@@ -26,7 +26,8 @@ struct BudgetLimits {
   double max_sweep_cells = 1e6;               // grid points of a sweep [977x the 32x32 default]
   double max_sweep_cell_updates = 1e13;       // explicit, summed over a sweep
   double max_duration_s = 1e7;                // road time per run, every method [2778x]
-  // Quasi-static, while it runs: cells x evaluations of dH/dt. One costs about 20 ns (64
+  // Quasi-static, estimated up front (check_road_start) and while it runs: cells x
+  // evaluations of dH/dt. One costs about 20 ns (64
   // cells), so this is minutes of work, as max_cell_updates is for the explicit schemes; the
   // paper's cases take 9e4 [2e5x], at the largest grid (2^20 cells) about 6e9. A stiff law
   // is stopped long before, when its step size collapses (sim/quasi_static.cpp).

@@ -68,8 +68,9 @@ QuasiStaticWork quasi_static_work(const QuasiStaticStart& start, const SolverOpt
                            ? 0
                            : solver.duration_s * start.stiffness_per_s / kStabilityBoundary;
   // A flat road (nothing settles differently) has no transient to speak of.
-  const double tau_s =
-      start.settlement_rate_m_s > 0 ? start.max_height_m / start.settlement_rate_m_s : HUGE_VAL;
+  const double tau_s = start.settlement_rate_m_s > 0 && start.max_height_m > 0
+                           ? start.max_height_m / start.settlement_rate_m_s
+                           : HUGE_VAL;
   const double transient = kQuasiStaticStepsPerEFold * std::log1p(solver.duration_s / tau_s);
   // A NaN rate (the law overflowing at the road's heights) is a run without end.
   w.steps = std::isnan(start.stiffness_per_s) || std::isnan(tau_s) ? HUGE_VAL

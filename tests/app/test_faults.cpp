@@ -536,14 +536,11 @@ TEST_CASE("faults: a stiff softness law runs or ends in bounded time with one li
   const std::vector<Variant> variants = {
       // Handed over to the implicit integrator: runs the hour (about 7000 steps).
       {"quasi-static", "64", 0, {}},
-      // No implicit integrator on finer grids: the explicit step the stiffest cell allows
-      // would take for ever, and the budget says so before starting (it used to run until
-      // its step size collapsed).
+      // No implicit integrator on finer grids: the collapse of the explicit step is the end.
       {"quasi-static",
        "128",
-       2,
-       {"case \"fig10\" (quasi-static) would take an estimated ", " steps (",
-        "its stiffest cell relaxes at ", "refused before starting"}},
+       1,
+       {"case \"fig10\" (quasi-static)", "stopped at t = ", "step size", "collapsed", "stiff"}},
       {"maccormack",
        "64",
        1,

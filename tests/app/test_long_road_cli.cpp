@@ -85,14 +85,17 @@ TEST_CASE(
     "[cli][long_road][budget]") {
   const fs::path dir = fresh_dir("long-road-budget");
   // 4 km of class B from 0.5 cycles/m (1.02e6 cells, inside the model): 20 s of road time
-  // took 273 steps; an hour would need thousands, 6 cell evaluations each per cell.
+  // took 273 steps (estimated 411); 10 h would need an estimated 8.5e3, 6 cell evaluations
+  // each per cell: 5.2e10.
   const auto r = run_washboard("sim --out " + (dir / "out").string() + kLongRough +
                                " --set road.length_m=4000.0 --set road.n_min_cycles_per_m=0.5"
-                               " --set solver.duration_s=3600");
+                               " --set solver.duration_s=36000");
   INFO(r.err);
   CHECK(r.status == 2);
   CHECK(count_lines(r.err) == 1);
-  CHECK(r.err.find("case \"fig9\" (quasi-static) would take an estimated ") != std::string::npos);
+  CHECK(r.err.find(
+            "case \"fig9\" (quasi-static) would take an estimated 8.46e+03 steps (5.2e+10 cell "
+            "evaluations of dH/dt; its stiffest cell relaxes at 0.604 /s") != std::string::npos);
   CHECK(r.err.find(" cell evaluations of dH/dt") != std::string::npos);
   CHECK(r.err.find("(limit 2e+10 cell evaluations): refused before starting") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out"));

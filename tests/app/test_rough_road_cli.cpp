@@ -164,7 +164,7 @@ TEST_CASE("rough road cli: a road the model cannot carry is refused before any r
   // of 4 km (1.02e6 cells) "went unstable at t = 1.1e-14 s (step 1)". Their heights give
   // the softness law settlement rates far beyond the vehicle's response.
   std::vector<Bad> bad;
-  for (const char* iso : {"F", "G", "H"}) {
+  for (const char* iso : {"D", "F", "G", "H"}) {
     bad.push_back({loop + " --set 'road.iso_class=\"" + iso + "\"'", "too rough for the model"});
   }
   bad.push_back(
@@ -187,9 +187,9 @@ TEST_CASE("rough road cli: a road the model cannot carry is refused before any r
                    "heights (up to ") != std::string::npos);
   CHECK(r.err.find(" static deflections g / omega0^2 per response time 1 / omega0") !=
         std::string::npos);
-  // Class E on that loop is inside the model, and runs.
+  // Class C on that loop is inside the model (0.048 m/s), and runs; D is not (4.85 m/s).
   const auto e = run_washboard("sim --out " + (dir / "e").string() + loop +
-                               " --set solver.duration_s=1 --set 'road.iso_class=\"D\"'");
+                               " --set solver.duration_s=1 --set 'road.iso_class=\"C\"'");
   INFO(e.err);
   CHECK(e.status == 0);
 }

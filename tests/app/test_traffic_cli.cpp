@@ -113,6 +113,43 @@ speed_m_s = { mean = 8.0, sd = 1.5, classes = 3 }
   CHECK(classes[0]["gamma_a"] == fit_json["methods"]["global-ode"]["vehicle"]["gamma_a"]["value"]);
 }
 
+TEST_CASE("traffic cli: a law extrapolated far beyond the fitted loads is said on stderr",
+          "[cli][traffic]") {
+  const fs::path dir = fresh_dir("traffic-far-extrapolation");
+  washboard::testing::sample_fit_json(dir);
+  const std::string head = R"([softness]
+source = "fit"
+fit_file = "fit/fit.json"
+fit_method = "global-ode"
+
+[[vehicle]]
+name = "car"
+share = 0.9
+
+[[vehicle]]
+name = "heavy"
+share = 0.1
+)";
+  // 4000 kg on 0.16 m^2: 245 kPa, 11.0 times the largest fitted load (22.2 kPa).
+  const std::string far = write(dir, "far.toml", head + "mass_kg = 4000.0\n");
+  const auto r = run_washboard("sim --config " + far + " --out " + (dir / "far").string() + kShort +
+                               " --set solver.duration_s=1");
+  INFO(r.err);
+  const std::string line =
+      "washboard: warning: vehicle \"heavy\": its softness law is the fit's P-laws 11 times "
+      "beyond the fitted loads' pressures (more than 10 times: an extrapolation the data do not "
+      "support; the paper's own vehicle is at 2.76)\n";
+  CHECK(r.err.substr(0, line.size()) == line);
+  // The van of the paper's mixed traffic (3.21 times) is flagged in the JSON only.
+  const std::string near =
+      write(dir, "near.toml", head + "mass_kg = 1600.0\ncontact_area_m2 = 0.22\n");
+  const auto quiet = run_washboard("sim --config " + near + " --out " + (dir / "near").string() +
+                                   kShort + " --set solver.duration_s=1");
+  INFO(quiet.err);
+  CHECK(quiet.status == 0);
+  CHECK(quiet.err.empty());
+}
+
 TEST_CASE("traffic cli: speed nodes at or below 0 m/s are left out with a warning",
           "[cli][traffic]") {
   const fs::path dir = fresh_dir("traffic-negative-speeds");
@@ -169,10 +206,8 @@ speed_m_s = { mean = 10.0, sd = 2.0, classes = 64 }
   CHECK(r.err.substr(0, prefix.size()) == prefix);
   CHECK(r.err.find(" more carry less than 1e-06 of the normal's weight each (") !=
         std::string::npos);
-  // The mean, with the digits that tell it from 10 m/s, and its unit.
-  const std::size_t at = r.err.find("the classes' mean speed is 10.0000");
-  CHECK(at != std::string::npos);
-  CHECK(r.err.find(" m/s, not 10 m/s (sd 2 m/s is large for that mean)\n", at) !=
+  // The tails go about evenly on both sides: the mean is 10 m/s to every digit printed.
+  CHECK(r.err.find("(1.5e-06 in all) and are left out; the classes' mean speed stays 10 m/s\n") !=
         std::string::npos);
   const json p = json::parse(slurp(dir / "out" / "fig9.json"))["parameters"];
   double slowest = 1e9, total = 0;

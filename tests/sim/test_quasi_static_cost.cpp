@@ -55,7 +55,7 @@ TEST_CASE("quasi-static cost: the estimate from the road at t = 0 bounds the ste
     const ws::QuasiStaticWork w = ws::quasi_static_work(start, options, 0, 1);
     const ws::CaseResult result = ws::run_case({}, r.road, {}, options, c);
     const double measured = static_cast<double>(result.stats.steps);
-    WARN(r.name << ": " << start.cells << " cells, stiffness " << start.stiffness_per_s
+    INFO(r.name << ": " << start.cells << " cells, stiffness " << start.stiffness_per_s
                 << " /s, settlement " << start.settlement_rate_m_s << " m/s, max height "
                 << start.max_height_m << " m, slope " << start.max_slope << ", rosenbrock "
                 << start.rosenbrock_available << ": estimated " << w.steps << " steps, measured "
