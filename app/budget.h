@@ -2,9 +2,9 @@
 // or memory (sim/cost.h), or that is above MacCormack's stability limit (sim/stability.h),
 // is refused before it starts, with the estimate in the message, instead of running for
 // days or being killed by the kernel's OOM killer halfway through a night. The quasi-static
-// solver's work is known only as it goes: for it the grid, the outputs, the road time and
-// the memory are bounded up front, and its work while it runs (run_control: attempted
-// steps, cell evaluations of dH/dt).
+// solver's work is adaptive: `washboard sim` estimates it from the road at t = 0
+// (check_road_start, sim/cost.h quasi_static_work), and every run is also held to it while
+// it runs (run_control: attempted steps, cell evaluations of dH/dt).
 #pragma once
 
 #include <atomic>
@@ -26,12 +26,18 @@ struct BudgetLimits {
   double max_sweep_cells = 1e6;               // grid points of a sweep [977x the 32x32 default]
   double max_sweep_cell_updates = 1e13;       // explicit, summed over a sweep
   double max_duration_s = 1e7;                // road time per run, every method [2778x]
-  // Quasi-static, while it runs: cells x evaluations of dH/dt. One costs about 20 ns (64
+  // Quasi-static, estimated up front (check_road_start) and while it runs: cells x
+  // evaluations of dH/dt. One costs about 20 ns (64
   // cells), so this is minutes of work, as max_cell_updates is for the explicit schemes; the
   // paper's cases take 9e4 [2e5x], at the largest grid (2^20 cells) about 6e9. A stiff law
   // is stopped long before, when its step size collapses (sim/quasi_static.cpp).
   double max_cell_evaluations = 2e10;
 };
+
+// The smallest rms height of a road's initial relief the model carries, in vertical units
+// g / omega0^2: 1e-6 / 2.2e-16 (double precision's rounding of the contact force F, about 1,
+// is 2.2e-16; the relief must keep six digits through it).
+inline constexpr double kMinRoughness_height_units = 2.2e-10;
 
 // The limits a solver itself keeps to (sim::RunControl), with `stop` as its stop request:
 // for runs the configuration does not describe whole (the report's checks, fitted laws) and
@@ -44,6 +50,16 @@ sim::RunControl run_control(const std::atomic<bool>* stop, const BudgetLimits& l
 // case's stability limit.
 void check_sim_budget(const Config& config, const std::vector<std::string>& case_names,
                       const BudgetLimits& limits = {});
+
+// The road at t = 0 (sim::quasi_static_start) held to the model and the quasi-static budget,
+// before any work: ConfigError when its heights vary less than double precision carries
+// through the contact force (kMinRoughness_height_units), when the road sinks faster than
+// the vehicle can follow (the settlement-rate domain, docs/model.md §2.8), or, for the
+// quasi-static solver, when its estimated cell evaluations (sim::quasi_static_work) exceed
+// max_cell_evaluations. `what` names the case.
+void check_road_start(const std::string& what, const sim::QuasiStaticStart& start,
+                      const sim::Road& road, const sim::SolverOptions& solver,
+                      std::size_t snapshots, std::size_t classes, const BudgetLimits& limits = {});
 
 // The same for the configured sweep: grid size, each grid point, and the sum over the grid.
 void check_sweep_budget(const Config& config, const BudgetLimits& limits = {});
