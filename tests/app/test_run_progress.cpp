@@ -1,5 +1,5 @@
 // app::RunProgress: `washboard sim`'s progress line, from its own thread, on stderr.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <fcntl.h>
 #include <unistd.h>

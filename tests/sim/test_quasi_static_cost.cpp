@@ -1,6 +1,6 @@
 // The quasi-static solver's work estimated from the road at t = 0 (sim/cost.h
 // quasi_static_work, sim/solver.h quasi_static_start) against the steps it takes.
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <string>
