@@ -298,8 +298,8 @@ const std::vector<std::string> kMixedTrafficKeys = {
     "contact_area_m2", "omega0_rad_s", "damping_kg_s", "shares"};
 const std::vector<std::string> kUncertaintyKeys = {"enabled", "samples", "source", "seed",
                                                    "points"};
-const std::vector<std::string> kProfilesKeys = {"files", "speeds_m_s", "x_unit", "z_unit",
-                                                "periodic"};
+const std::vector<std::string> kProfilesKeys = {"files",  "speeds_m_s", "x_unit",
+                                                "z_unit", "periodic",   "resample"};
 const std::vector<std::string> kRenderKeys = {"backend"};
 const std::vector<std::string> kWavelengthKeys = {
     "enabled", "length_m",   "iso_class", "n_min_cycles_per_m", "n_max_cycles_per_m",
@@ -324,12 +324,13 @@ const std::vector<std::string> kRoadKeys = {"initial_amplitude_m",
                                             "profile_file",
                                             "profile_x_unit",
                                             "profile_z_unit",
-                                            "profile_periodic"};
+                                            "profile_periodic",
+                                            "profile_resample"};
 // The keys of each initial profile but the sine's.
 const std::vector<std::string> kRandomRoadKeys = {"seed", "iso_class", "gd_n0_m3", "waviness",
                                                   "rms_m"};
 const std::vector<std::string> kFileRoadKeys = {"profile_file", "profile_x_unit", "profile_z_unit",
-                                                "profile_periodic"};
+                                                "profile_periodic", "profile_resample"};
 const std::vector<std::string> kBandKeys = {"n_min_cycles_per_m", "n_max_cycles_per_m"};
 const std::vector<std::string> kSoftnessKeys = {"source",  "alpha_per_mm", "beta_per_mm", "gamma_a",
                                                 "gamma_b", "fit_file",     "fit_method"};
@@ -572,6 +573,8 @@ void read_measured_road(const toml::table& t, TableReader& r, sim::Road& road) {
   };
   options.x_unit = unit("profile_x_unit", "m");
   options.z_unit = unit("profile_z_unit", "mm");
+  options.resample = r.boolean("profile_resample", false);
+  options.resample_hint = "road.profile_resample = true interpolates onto an even grid";
   const profile::ProfileData data = profile::read_profile(r.path("profile_file", ""), options);
   road.measured_height_m = data.height_m;
   road.measured_spacing_m = data.spacing_m;
@@ -1126,6 +1129,7 @@ void read_profiles(const toml::table& root, Config& c) {
   p.x_unit = r.choice("x_unit", p.x_unit, {"m", "mm"});
   p.z_unit = r.choice("z_unit", p.z_unit, {"m", "mm"});
   p.periodic = r.boolean("periodic", p.periodic);
+  p.resample = r.boolean("resample", p.resample);
   r.finish();
 }
 

@@ -92,6 +92,7 @@ struct ProfilesConfig {
   std::vector<double> speeds_m_s;  // one per file
   std::string x_unit = "m", z_unit = "mm";
   bool periodic = false;  // loop tracks (analysed whole) or open stretches (Welch)
+  bool resample = false;  // unevenly spaced files interpolated onto an even grid
 };
 
 // The report's doubt (docs/model.md §3.2): `samples` vehicle laws drawn from each fit

@@ -79,7 +79,20 @@ int error(int status, const std::string& message) {
 }
 
 // --jobs: a bound a user can read (CLI::NonNegativeNumber prints DBL_MAX in full).
-const CLI::Range kJobsRange(0, 4096);
+// Our own words, not CLI11's: CLI11 2.1 says "in range [0 - 4096]" and 2.4 "[0 - 4096]".
+CLI::Validator whole_number_range(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](const std::string& text) {
+        long long v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec == std::errc() && end == text.data() + text.size() && v >= lo && v <= hi)
+          return std::string();
+        return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+               " (got '" + text + "')";
+      },
+      "INT in " + std::to_string(lo) + " to " + std::to_string(hi));
+}
+const CLI::Validator kJobsRange = whole_number_range(0, 4096);
 
 // --cache-limit-mb for the commands that keep a cache (core::trim_cache).
 void add_cache_limit(CLI::App& command, std::uintmax_t& limit_bytes) {
@@ -378,7 +391,7 @@ struct ProfileCommand {
                     "two giving at least 8 half-overlapping segments, or more to span twice "
                     "the band's longest wavelength; a profile too short for 2 such segments "
                     "is analysed whole, Hann-windowed)")
-        ->check(CLI::Range(8, 1 << 30))
+        ->check(whole_number_range(8, 1 << 30))
         ->excludes(periodic);
     cmd->add_option("--out", options.out_dir, "Output directory")->required();
     cmd->callback([this] {

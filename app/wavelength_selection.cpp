@@ -44,6 +44,8 @@ std::vector<report::MeasuredProfile> measured_profiles(const Config& config) {
   profile::ProfileReadOptions read;
   read.x_unit = profile::parse_length_unit(p.x_unit);
   read.z_unit = profile::parse_length_unit(p.z_unit);
+  read.resample = p.resample;
+  read.resample_hint = "profiles.resample = true interpolates onto an even grid";
   profile::AnalysisOptions analysis;
   analysis.periodic = p.periodic;
   std::vector<report::MeasuredProfile> out;

@@ -32,7 +32,8 @@ void BM_MacCormack(benchmark::State& state) {
     const ws::CaseResult r =
         run(ws::Method::kMacCormack, static_cast<int>(state.range(0)), 60.0, 2e4);
     updates += r.stats.cell_updates;
-    benchmark::DoNotOptimize(r.amplitude_m.back());
+    double last = r.amplitude_m.back();  // a mutable copy: DoNotOptimize(const&) is deprecated
+    benchmark::DoNotOptimize(last);
   }
   state.counters["cell_updates_per_s"] =
       benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
@@ -72,7 +73,8 @@ void BM_QuasiStatic1h(benchmark::State& state) {
   for (auto _ : state) {
     const ws::CaseResult r =
         run(ws::Method::kQuasiStatic, static_cast<int>(state.range(0)), 3600.0, 2e4);
-    benchmark::DoNotOptimize(r.amplitude_m.back());
+    double last = r.amplitude_m.back();  // a mutable copy: DoNotOptimize(const&) is deprecated
+    benchmark::DoNotOptimize(last);
     state.counters["steps"] = static_cast<double>(r.stats.steps);
   }
 }
@@ -89,7 +91,8 @@ void BM_QuasiStatic1hMapCell(benchmark::State& state) {
   const double wavelength_m = static_cast<double>(state.range(0)) / 100.0;
   for (auto _ : state) {
     const ws::CaseResult r = ws::run_case({}, {}, {}, o, {"bench", wavelength_m, 2e4, {}});
-    benchmark::DoNotOptimize(r.amplitude_m.back());
+    double last = r.amplitude_m.back();  // a mutable copy: DoNotOptimize(const&) is deprecated
+    benchmark::DoNotOptimize(last);
     state.counters["steps"] = static_cast<double>(r.stats.steps);
   }
 }
@@ -99,7 +102,8 @@ BENCHMARK(BM_QuasiStatic1hMapCell)->Arg(100)->Arg(130)->Arg(190)->Unit(benchmark
 void BM_MacCormack1h(benchmark::State& state) {
   for (auto _ : state) {
     const ws::CaseResult r = run(ws::Method::kMacCormack, 64, 3600.0, 2e4);
-    benchmark::DoNotOptimize(r.amplitude_m.back());
+    double last = r.amplitude_m.back();  // a mutable copy: DoNotOptimize(const&) is deprecated
+    benchmark::DoNotOptimize(last);
     state.counters["cell_updates_per_s"] = r.stats.cell_updates / r.stats.wall_s;
   }
 }
@@ -124,7 +128,8 @@ void BM_RoughRoadQuasiStatic1h(benchmark::State& state) {
   o.method = ws::Method::kQuasiStatic;
   for (auto _ : state) {
     const ws::CaseResult r = ws::run_case({}, rough_road(), {}, o, {"rough", 0.0, 2e4, {}});
-    benchmark::DoNotOptimize(r.amplitude_m.back());
+    double last = r.amplitude_m.back();  // a mutable copy: DoNotOptimize(const&) is deprecated
+    benchmark::DoNotOptimize(last);
     state.counters["cells"] = static_cast<double>(r.spectra.n_cycles_per_m.size() * 2);
     state.counters["steps"] = static_cast<double>(r.stats.steps);
   }
@@ -138,7 +143,8 @@ void BM_RoughRoadMacCormack(benchmark::State& state) {
   for (auto _ : state) {
     const ws::CaseResult r = ws::run_case({}, rough_road(), {}, o, {"rough", 0.0, 2e4, {}});
     updates += r.stats.cell_updates;
-    benchmark::DoNotOptimize(r.amplitude_m.back());
+    double last = r.amplitude_m.back();  // a mutable copy: DoNotOptimize(const&) is deprecated
+    benchmark::DoNotOptimize(last);
   }
   state.counters["cell_updates_per_s"] =
       benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
@@ -166,7 +172,8 @@ void BM_TrafficMacCormack(benchmark::State& state) {
     const ws::CaseResult r =
         run_traffic(ws::Method::kMacCormack, static_cast<int>(state.range(0)), 60.0);
     updates += r.stats.cell_updates;
-    benchmark::DoNotOptimize(r.amplitude_m.back());
+    double last = r.amplitude_m.back();  // a mutable copy: DoNotOptimize(const&) is deprecated
+    benchmark::DoNotOptimize(last);
   }
   state.counters["class_cell_updates_per_s"] =
       benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
@@ -177,7 +184,8 @@ void BM_TrafficQuasiStatic1h(benchmark::State& state) {
   for (auto _ : state) {
     const ws::CaseResult r =
         run_traffic(ws::Method::kQuasiStatic, static_cast<int>(state.range(0)), 3600.0);
-    benchmark::DoNotOptimize(r.amplitude_m.back());
+    double last = r.amplitude_m.back();  // a mutable copy: DoNotOptimize(const&) is deprecated
+    benchmark::DoNotOptimize(last);
     state.counters["steps"] = static_cast<double>(r.stats.steps);
   }
 }

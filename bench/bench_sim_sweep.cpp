@@ -58,7 +58,8 @@ void run(benchmark::State& state, const ws::SweepInputs& in) {
     const ws::SweepResult r = ws::run_sweep(in, options);
     cpu_s += process_cpu_s() - cpu0;
     for (const auto& c : r.cells) updates += c.cell_updates;
-    benchmark::DoNotOptimize(r.cells.back().growth_ratio);
+    double last = r.cells.back().growth_ratio;  // a mutable copy: DoNotOptimize(const&) is deprecated
+    benchmark::DoNotOptimize(last);
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["cpu_s"] = cpu_s / n;

@@ -127,7 +127,7 @@ class Reader {
       const double step = x_[uneven] - x_[uneven - 1];
       fail(lines_[uneven], "uneven spacing: step " + number_text(step) +
                                " m differs from the median step " + number_text(typical_m) +
-                               " m by more than 1 % (--resample interpolates onto an even grid)");
+                               " m by more than 1 % (" + options_.resample_hint + ")");
     }
     d.height_m = resampled(d.spacing_m);
     d.resampled = true;

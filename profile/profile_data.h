@@ -38,6 +38,9 @@ struct ProfileReadOptions {
   LengthUnit x_unit = LengthUnit::kMetre;       // distance column
   LengthUnit z_unit = LengthUnit::kMillimetre;  // height column, as profilometers write it
   bool resample = false;  // uneven spacing: interpolate linearly instead of refusing
+  // How the caller's user asks for `resample`, for the refusal of uneven spacing: each
+  // command has its own option or key.
+  std::string resample_hint = "--resample interpolates onto an even grid";
   // Polled every 64 KiB read (a 512 MiB file takes the better part of a minute): when set,
   // core::Interrupted.
   const std::atomic<bool>* stop = nullptr;

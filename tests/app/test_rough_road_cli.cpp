@@ -121,6 +121,35 @@ TEST_CASE("rough road cli: a measured profile is the road, its length the profil
   CHECK(j["snapshots"][0]["H_m"][0].get<double>() == Approx(0).margin(1e-12));
 }
 
+TEST_CASE("rough road cli: an unevenly spaced profile names the key that resamples it",
+          "[cli][rough_road]") {
+  const fs::path dir = fresh_dir("rough-road-uneven");
+  {
+    std::ofstream out(dir / "uneven.csv");
+    out.precision(17);
+    for (int i = 0; i < 1000; ++i) {
+      const double x = 0.01 * i + (i % 2 ? 0.002 : 0.0);  // steps of 12 and 8 mm
+      out << x << ',' << 2.0 * std::sin(2 * std::numbers::pi * x / 0.5) << '\n';
+    }
+  }
+  const std::string args =
+      " --case fig9 --set 'road.initial=\"file\"' --set 'road.profile_file=\"" +
+      (dir / "uneven.csv").string() +
+      "\"' --set 'solver.method=\"quasi-static\"' --set solver.duration_s=60"
+      " --set solver.outputs=2 --set 'case.fig9.snapshots_s=[0.0]'";
+  const auto refused = run_washboard("sim --out " + (dir / "out").string() + args);
+  INFO(refused.err);
+  CHECK(refused.status == 2);
+  CHECK(count_lines(refused.err) == 1);
+  CHECK(refused.err.find("road.profile_resample = true interpolates") != std::string::npos);
+  CHECK(refused.err.find("--resample") == std::string::npos);  // sim has no such option
+  CHECK_FALSE(fs::exists(dir / "out"));
+  const auto resampled = run_washboard("sim --out " + (dir / "out").string() + args +
+                                       " --set road.profile_resample=true");
+  INFO(resampled.err);
+  CHECK(resampled.status == 0);
+}
+
 TEST_CASE("rough road cli: bad roughness is one line, exit 2, nothing written",
           "[cli][rough_road]") {
   const fs::path dir = fresh_dir("rough-road-refused");
