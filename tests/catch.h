@@ -21,5 +21,5 @@ inline Matchers::StringContainsMatcher Contains(const std::string& text,
 using Matchers::StartsWith;
 }  // namespace Catch
 #else
-#include "catch.h"
+#include <catch2/catch.hpp>
 #endif
