@@ -1,7 +1,7 @@
 # The GL backends (WASHBOARD_GL, set in the top CMakeLists.txt): "auto" compiles every one
 # whose development files are found, "osmesa" or "egl" exactly that one, and the other's
 # package is then not even looked up, so that a system without it builds.
-set(render_sources canvas.cpp color.cpp figure.cpp figures.cpp gl_context.cpp image.cpp
+set(render_sources canvas.cpp color.cpp figure.cpp figures.cpp gl_context.cpp image.cpp layout_boxes.cpp
   text.cpp ticks.cpp)
 set(render_gl_targets)
 set(render_gl_definitions)

@@ -48,10 +48,12 @@ void Panel::cells(std::vector<double> x_edges, std::vector<double> y_edges,
   s.colors = std::move(colors);
   series_.push_back(std::move(s));
 }
-void Panel::text(double x, double y, std::string markup, HAlign h, VAlign v, Color c) {
+void Panel::text(double x, double y, std::string markup, HAlign h, VAlign v, Color c,
+                 Vec2 offset_pt) {
   Series s{Kind::kText, {x}, {y}, {}, {}, {}, c, std::move(markup)};
   s.h = h;
   s.v = v;
+  s.offset_pt = offset_pt;
   series_.push_back(std::move(s));
 }
 void Panel::legend_entry(std::string label, Style s) {
@@ -221,6 +223,16 @@ Rect Figure::legend_size(const Panel& p) const {
 }
 
 void Figure::layout() {
+  for (Panel& p : panels_) p.legend_outside_ = p.legend_ == LegendPlace::kOutside;
+  // A legend moved outside narrows its column, which moves the data of the panels in it:
+  // place them again (a legend once outside stays there, so this ends).
+  for (size_t pass = 0; pass <= panels_.size(); ++pass) {
+    place_areas();
+    if (!place_legends()) break;
+  }
+}
+
+void Figure::place_areas() {
   stats_ = {};
   const double tick_fs = px(style_.tick_pt), label_fs = px(style_.label_pt);
   const double pad = px(4), tick_pad = px(3.5);
@@ -291,7 +303,7 @@ void Figure::layout() {
       mm.r =
           pad + px(10) + px(10) + tick_pad + w + (p.bar_.label.empty() ? 0 : pad + label_fs * 1.25);
     }
-    if (p.legend_ == LegendPlace::kOutside) mm.r += legend_size(p).width() + px(8);
+    if (p.legend_outside_) mm.r += legend_size(p).width() + px(8);
   }
   // Frames line up along rows and columns.
   for (int r = 0; r < rows_; ++r)
@@ -318,10 +330,10 @@ void Figure::layout() {
 
 void Figure::draw(Canvas& canvas) {
   layout();
+  boxes_ = {};
   if (!title_.empty())
-    canvas.text(
-        {width_ / 2.0, px(4)}, title_,
-        {style_.font, px(style_.label_pt * 1.1), colors::black, HAlign::kCenter, VAlign::kTop});
+    text(canvas, {width_ / 2.0, px(4)}, title_,
+         {style_.font, px(style_.label_pt * 1.1), colors::black, HAlign::kCenter, VAlign::kTop});
   for (Panel& p : panels_) draw_panel(canvas, p);
 }
 
@@ -448,9 +460,11 @@ void Figure::draw_panel(Canvas& c, Panel& p) {
   }
   for (const auto& s : p.series_) {
     if (s.kind != K::kText || s.ok.empty() || !s.ok[0]) continue;
-    c.text({X(s.x[0]), Y(s.y[0])}, s.label, {style_.font, px(style_.legend_pt), s.fill, s.h, s.v});
+    text(c, {X(s.x[0]) + px(s.offset_pt.x), Y(s.y[0]) + px(s.offset_pt.y)}, s.label,
+         {style_.font, px(style_.legend_pt), s.fill, s.h, s.v});
   }
   c.reset_clip();
+  for (const MarkBox& m : panel_marks(p)) boxes_.marks.push_back(m);
 
   // Frame and inward ticks on all four sides.
   const Stroke frame{colors::black, px(style_.frame_pt), Dash::kSolid, false};
@@ -465,7 +479,7 @@ void Figure::draw_panel(Canvas& c, Panel& p) {
     const Stroke& st = t.major ? tick_major : tick_minor;
     c.line({x, a.y1}, {x, a.y1 - len}, st);
     c.line({x, a.y0}, {x, a.y0 + len}, st);
-    if (t.major && p.x_.tick_labels) c.text({x, a.y1 + tick_pad}, t.label, tick_text);
+    if (t.major && p.x_.tick_labels) text(c, {x, a.y1 + tick_pad}, t.label, tick_text);
   }
   tick_text.h = HAlign::kRight;
   tick_text.v = VAlign::kCenter;
@@ -478,7 +492,7 @@ void Figure::draw_panel(Canvas& c, Panel& p) {
     c.line({a.x0, y}, {a.x0 + len, y}, st);
     c.line({a.x1, y}, {a.x1 - len, y}, st);
     if (t.major && p.y_.tick_labels) {
-      const Rect box = c.text({a.x0 - tick_pad, y}, t.label, tick_text);
+      const Rect box = text(c, {a.x0 - tick_pad, y}, t.label, tick_text);
       ylabel_left = std::min(ylabel_left, box.x0);
     }
   }
@@ -490,91 +504,171 @@ void Figure::draw_panel(Canvas& c, Panel& p) {
       if (t.major && p.x_.tick_labels)
         below =
             std::max(below, a.y1 + tick_pad + layout_text(t.label, style_.font, tick_fs).height());
-    c.text({(a.x0 + a.x1) / 2, below + pad}, p.x_.label,
-           {style_.font, label_fs, colors::black, HAlign::kCenter, VAlign::kTop});
+    text(c, {(a.x0 + a.x1) / 2, below + pad}, p.x_.label,
+         {style_.font, label_fs, colors::black, HAlign::kCenter, VAlign::kTop});
   }
   if (!p.y_.label.empty())
-    c.text({ylabel_left - pad, (a.y0 + a.y1) / 2}, p.y_.label,
-           {style_.font, label_fs, colors::black, HAlign::kCenter, VAlign::kBottom, 90});
+    text(c, {ylabel_left - pad, (a.y0 + a.y1) / 2}, p.y_.label,
+         {style_.font, label_fs, colors::black, HAlign::kCenter, VAlign::kBottom, 90});
   if (!p.tag_.empty())
-    c.text({a.x0, a.y0 - pad}, p.tag_,
-           {style_.font, label_fs, colors::black, HAlign::kLeft, VAlign::kBottom});
+    text(c, {a.x0, a.y0 - pad}, p.tag_,
+         {style_.font, label_fs, colors::black, HAlign::kLeft, VAlign::kBottom});
   if (!p.title_.empty())
-    c.text({(a.x0 + a.x1) / 2, a.y0 - pad}, p.title_,
-           {style_.font, label_fs, colors::black, HAlign::kCenter, VAlign::kBottom});
+    text(c, {(a.x0 + a.x1) / 2, a.y0 - pad}, p.title_,
+         {style_.font, label_fs, colors::black, HAlign::kCenter, VAlign::kBottom});
   draw_legend(c, p);
   if (p.bar_.on) draw_colorbar(c, p);
 }
 
-void Figure::draw_legend(Canvas& c, Panel& p) {
+Rect Figure::text(Canvas& c, Vec2 pos, const std::string& markup, const TextStyle& style) {
+  const Rect box = c.text(pos, markup, style);
+  boxes_.labels.push_back(box);
+  return box;
+}
+
+// Every line, marker, error bar and reference line as drawn (clipped to the plot area);
+// fills and cells are backgrounds, not marks.
+std::vector<MarkBox> Figure::panel_marks(const Panel& p) const {
   using K = Panel::Kind;
-  p.legend_box_ = {};
-  if (p.legend_ == LegendPlace::kNone) return;
-  const Rect size = legend_size(p);
-  if (size.width() <= 0) return;
+  std::vector<MarkBox> out;
   const Rect a = p.area_;
-  const double inset = px(5), w = size.width(), h = size.height();
-  auto at = [&](double fx, double fy) {
-    const double x0 = a.x0 + inset + fx * (a.width() - 2 * inset - w);
-    const double y0 = a.y0 + inset + fy * (a.height() - 2 * inset - h);
-    return Rect{x0, y0, x0 + w, y0 + h};
+  auto segment = [&](Vec2 u, Vec2 v, double half) {
+    if (clip_segment(u, v, a)) out.push_back({u, v, half, a});
   };
-  Rect box;
-  if (p.legend_ == LegendPlace::kOutside) {
-    box = {a.x1 + px(8), a.y0, a.x1 + px(8) + w, a.y0 + h};
-  } else if (p.legend_ != LegendPlace::kBest) {
-    const double fx =
-        (p.legend_ == LegendPlace::kUpperRight || p.legend_ == LegendPlace::kLowerRight) ? 1 : 0;
-    const double fy =
-        (p.legend_ == LegendPlace::kLowerLeft || p.legend_ == LegendPlace::kLowerRight) ? 1 : 0;
-    box = at(fx, fy);
-  } else {
-    // Where it covers least: count data points and points along lines under each candidate.
-    std::vector<Vec2> samples;
-    for (const auto& s : p.series_) {
-      if (s.kind == K::kText) continue;
-      Vec2 prev{};
-      bool have = false;
+  auto at = [&](const Panel::Series& s, size_t k) -> Vec2 {
+    return {p.x_to_px(s.x[k]), p.y_to_px(s.y[k])};
+  };
+  for (const auto& s : p.series_) {
+    const double line_half = 0.5 * px(s.style.line_width) + 0.5;
+    const double bar_half = 0.5 * px(std::max(0.8, s.style.line_width * 0.7)) + 0.5;
+    if (s.kind == K::kLine && s.style.line != LineStyle::kNone) {
+      for (size_t k = 1; k < s.ok.size(); ++k)
+        if (s.ok[k - 1] && s.ok[k]) segment(at(s, k - 1), at(s, k), line_half);
+    } else if (s.kind == K::kHLine && !s.ok.empty() && s.ok[0]) {
+      segment({a.x0, p.y_to_px(s.y[0])}, {a.x1, p.y_to_px(s.y[0])}, line_half);
+    } else if (s.kind == K::kVLine && !s.ok.empty() && s.ok[0]) {
+      segment({p.x_to_px(s.x[0]), a.y0}, {p.x_to_px(s.x[0]), a.y1}, line_half);
+    } else if (s.kind == K::kErrorBars) {
+      const double cap = px(s.style.marker_size) * 0.55;
       for (size_t k = 0; k < s.ok.size(); ++k) {
-        if (!s.ok[k]) {
-          have = false;
-          continue;
-        }
-        Vec2 q;
-        if (s.kind == K::kHLine)
-          q = {a.x0, p.y_to_px(s.y[k])};
-        else if (s.kind == K::kVLine)
-          q = {p.x_to_px(s.x[k]), a.y0};
-        else if (s.kind == K::kBand)
-          q = {p.x_to_px(s.x[k]), p.y_to_px(s.a[k])};
-        else
-          q = {p.x_to_px(s.x[k]), p.y_to_px(s.y[k])};
-        samples.push_back(q);
-        if (s.kind == K::kHLine || s.kind == K::kVLine) {
-          const Vec2 e = s.kind == K::kHLine ? Vec2{a.x1, q.y} : Vec2{q.x, a.y1};
-          for (int j = 1; j <= 64; ++j)
-            samples.push_back({q.x + (e.x - q.x) * j / 64, q.y + (e.y - q.y) * j / 64});
-        } else if (have && (s.kind == K::kLine || s.kind == K::kBand)) {
-          const int n = std::min(64, int(std::hypot(q.x - prev.x, q.y - prev.y) / px(3)));
-          for (int j = 1; j < n; ++j)
-            samples.push_back({prev.x + (q.x - prev.x) * j / n, prev.y + (q.y - prev.y) * j / n});
-        }
-        prev = q;
-        have = true;
+        if (!s.ok[k]) continue;
+        const double x = p.x_to_px(s.x[k]), lo = s.y[k] - s.a[k];
+        const double ylo = (p.y_.scale == AxisScale::kLog10 && lo <= 0) ? a.y1 : p.y_to_px(lo);
+        const double yhi = p.y_to_px(s.y[k] + s.b[k]);
+        segment({x, ylo}, {x, yhi}, bar_half);
+        segment({x - cap, yhi}, {x + cap, yhi}, bar_half);
+        segment({x - cap, ylo}, {x + cap, ylo}, bar_half);
       }
     }
-    const double cand[][2] = {{1, 0},   {0, 0},   {0, 1},   {1, 1},    {1, 0.5},
-                              {0, 0.5}, {0.5, 1}, {0.5, 0}, {0.5, 0.5}};
-    long best = -1;
-    for (const auto& f : cand) {
-      const Rect r = at(f[0], f[1]);
-      const Rect grown = r.inset(-px(3));
-      long n = 0;
-      for (const Vec2& q : samples) n += grown.contains(q);
-      if (best < 0 || n < best) best = n, box = r;
+    if ((s.kind == K::kLine || s.kind == K::kScatter || s.kind == K::kErrorBars) &&
+        s.style.marker != Marker::kNone) {
+      // Diamonds and triangles reach 1.3 radii out (Canvas::marker), plus the edge line.
+      const double half =
+          0.65 * px(s.style.marker_size) + 0.5 * px(std::max(0.8, s.style.line_width * 0.7)) + 0.5;
+      for (size_t k = 0; k < s.ok.size(); ++k) {
+        if (!s.ok[k]) continue;
+        const Vec2 q = at(s, k);
+        if (a.inset(-half).contains(q)) out.push_back({q, q, half, a});
+      }
     }
   }
-  p.legend_box_ = box;
+  return out;
+}
+
+// The boxes of the text the panel places at data points, as draw_panel sets it.
+std::vector<Rect> Figure::panel_text_boxes(const Panel& p) const {
+  std::vector<Rect> out;
+  for (const auto& s : p.series_) {
+    if (s.kind != Panel::Kind::kText || s.ok.empty() || !s.ok[0]) continue;
+    const TextStyle st{style_.font, px(style_.legend_pt), s.fill, s.h, s.v};
+    out.push_back(Canvas::text_box(
+        {p.x_to_px(s.x[0]) + px(s.offset_pt.x), p.y_to_px(s.y[0]) + px(s.offset_pt.y)},
+        layout_text(s.label, st.family, st.pixel_size), st));
+  }
+  return out;
+}
+
+namespace {
+
+// How much a candidate legend box covers: marks and labels first, then band edges (a
+// legend over a translucent band hides less than one over a line).
+struct Cover {
+  long hard = 0, soft = 0;
+  bool operator<(const Cover& o) const { return hard != o.hard ? hard < o.hard : soft < o.soft; }
+};
+
+}  // namespace
+
+// Fixes every panel's legend box. True when a kBest legend found no free place inside
+// and moved outside, so that the areas must be laid out again.
+bool Figure::place_legends() {
+  bool moved = false;
+  for (Panel& p : panels_) {
+    p.legend_box_ = {};
+    if (p.legend_ == LegendPlace::kNone) continue;
+    const Rect size = legend_size(p);
+    if (size.width() <= 0) continue;
+    const Rect a = p.area_;
+    const double inset = px(5), w = size.width(), h = size.height();
+    auto at = [&](double fx, double fy) {
+      const double x0 = a.x0 + inset + fx * (a.width() - 2 * inset - w);
+      const double y0 = a.y0 + inset + fy * (a.height() - 2 * inset - h);
+      return Rect{x0, y0, x0 + w, y0 + h};
+    };
+    if (p.legend_outside_) {
+      p.legend_box_ = {a.x1 + px(8), a.y0, a.x1 + px(8) + w, a.y0 + h};
+      continue;
+    }
+    if (p.legend_ != LegendPlace::kBest) {
+      const bool right =
+          p.legend_ == LegendPlace::kUpperRight || p.legend_ == LegendPlace::kLowerRight;
+      const bool lower =
+          p.legend_ == LegendPlace::kLowerLeft || p.legend_ == LegendPlace::kLowerRight;
+      p.legend_box_ = at(right ? 1 : 0, lower ? 1 : 0);
+      continue;
+    }
+    const std::vector<MarkBox> marks = panel_marks(p);
+    const std::vector<Rect> texts = panel_text_boxes(p);
+    std::vector<MarkBox> band_edges;
+    for (const auto& s : p.series_) {
+      if (s.kind != Panel::Kind::kBand) continue;
+      for (size_t k = 1; k < s.ok.size(); ++k) {
+        if (!s.ok[k - 1] || !s.ok[k]) continue;
+        for (const auto* edge : {&s.a, &s.b})
+          band_edges.push_back({{p.x_to_px(s.x[k - 1]), p.y_to_px((*edge)[k - 1])},
+                                {p.x_to_px(s.x[k]), p.y_to_px((*edge)[k])},
+                                0.5,
+                                a});
+      }
+    }
+    // Matplotlib's order: upper right, upper left, lower left, lower right, right, centre
+    // left, lower centre, upper centre, centre; the first of the least covered wins.
+    const double cand[][2] = {{1, 0},   {0, 0},   {0, 1},   {1, 1},    {1, 0.5},
+                              {0, 0.5}, {0.5, 1}, {0.5, 0}, {0.5, 0.5}};
+    Cover best{-1, 0};
+    for (const auto& f : cand) {
+      const Rect r = at(f[0], f[1]);
+      const Rect grown = r.inset(-px(2));
+      Cover n;
+      for (const MarkBox& m : marks) n.hard += m.overlaps(grown);
+      for (const Rect& t : texts) n.hard += t.intersects(grown);
+      for (const MarkBox& m : band_edges) n.soft += m.overlaps(r);
+      if (best.hard < 0 || n < best) best = n, p.legend_box_ = r;
+    }
+    if (best.hard > 0) {
+      p.legend_outside_ = true;
+      moved = true;
+    }
+  }
+  return moved;
+}
+
+void Figure::draw_legend(Canvas& c, Panel& p) {
+  using K = Panel::Kind;
+  if (p.legend_ == LegendPlace::kNone) return;
+  const Rect box = p.legend_box_;
+  if (box.width() <= 0) return;
+  boxes_.legends.push_back(box);
   const double fs = px(style_.legend_pt), pad = 0.5 * fs, sample = 2.4 * fs;
   c.fill_rect(box, Color{1, 1, 1, 0.9f});
   c.stroke({{box.x0, box.y0}, {box.x1, box.y0}, {box.x1, box.y1}, {box.x0, box.y1}},
@@ -612,9 +706,7 @@ void Figure::draw_colorbar(Canvas& c, Panel& p) {
   const Rect a = p.area_;
   const double tick_fs = px(style_.tick_pt), label_fs = px(style_.label_pt);
   const double x0 =
-      std::round(a.x1 + px(10) +
-                 (p.legend_ == LegendPlace::kOutside ? legend_size(p).width() + px(8) : 0)) +
-      0.5;
+      std::round(a.x1 + px(10) + (p.legend_outside_ ? legend_size(p).width() + px(8) : 0)) + 0.5;
   const Rect bar{x0, a.y0, x0 + std::round(px(10)), a.y1};
   const int n = std::max(2, int(bar.height()));
   for (int i = 0; i < n; ++i) {
@@ -633,15 +725,15 @@ void Figure::draw_colorbar(Canvas& c, Panel& p) {
     const double y = std::round(bar.y1 - (t.value - p.bar_.min) / span * bar.height() - 0.5) + 0.5;
     c.line({bar.x1 - (t.major ? px(3) : px(1.5)), y}, {bar.x1, y}, frame);
     if (t.major) {
-      const Rect r = c.text({bar.x1 + px(3.5), y}, t.label,
-                            {style_.font, tick_fs, colors::black, HAlign::kLeft, VAlign::kCenter});
+      const Rect r = text(c, {bar.x1 + px(3.5), y}, t.label,
+                          {style_.font, tick_fs, colors::black, HAlign::kLeft, VAlign::kCenter});
       right = std::max(right, r.x1);
     }
   }
   c.stroke({{bar.x0, bar.y0}, {bar.x1, bar.y0}, {bar.x1, bar.y1}, {bar.x0, bar.y1}}, frame, true);
   if (!p.bar_.label.empty())
-    c.text({right + px(4), (bar.y0 + bar.y1) / 2}, p.bar_.label,
-           {style_.font, label_fs, colors::black, HAlign::kCenter, VAlign::kTop, 90});
+    text(c, {right + px(4), (bar.y0 + bar.y1) / 2}, p.bar_.label,
+         {style_.font, label_fs, colors::black, HAlign::kCenter, VAlign::kTop, 90});
 }
 
 }  // namespace washboard::render

@@ -18,6 +18,7 @@
 #include "render/canvas.h"
 #include "render/color.h"
 #include "render/image.h"
+#include "render/layout_boxes.h"
 #include "render/ticks.h"
 
 namespace washboard::render {
@@ -42,6 +43,8 @@ struct Style {
   bool filled = true;
 };
 
+// kBest: the inside position (of matplotlib's nine) that covers the fewest data marks and
+// text labels, or right of the axes (the panel made narrower) when every one covers some.
 enum class LegendPlace { kBest, kNone, kUpperRight, kUpperLeft, kLowerLeft, kLowerRight, kOutside };
 
 // What was left out while drawing, so that callers can report it.
@@ -89,9 +92,9 @@ class Panel {
   // Rectangular cells: nx + 1 x edges, ny + 1 y edges, colours row by row from the lowest y
   // (index iy * nx + ix).
   void cells(std::vector<double> x_edges, std::vector<double> y_edges, std::vector<Color> colors);
-  // Text at a data point, clipped to the plot area.
+  // Text at a data point, moved by offset_pt (points, y down), clipped to the plot area.
   void text(double x, double y, std::string markup, HAlign h = HAlign::kLeft,
-            VAlign v = VAlign::kCenter, Color c = colors::black);
+            VAlign v = VAlign::kCenter, Color c = colors::black, Vec2 offset_pt = {});
   // Legend-only entries.
   void legend_entry(std::string label, Style s);
   void legend_patch(std::string label, Color fill);
@@ -108,6 +111,7 @@ class Panel {
   double y_min() const { return yr_[0]; }
   double y_max() const { return yr_[1]; }
   Rect legend_box() const { return legend_box_; }
+  bool legend_outside() const { return legend_outside_; }
 
  private:
   friend class Figure;
@@ -143,6 +147,7 @@ class Panel {
     std::vector<Color> colors;
     HAlign h = HAlign::kLeft;
     VAlign v = VAlign::kCenter;
+    Vec2 offset_pt;
     std::vector<bool> ok;  // per point, after validation
   };
   struct Bar {
@@ -162,6 +167,7 @@ class Panel {
   double xr_[2] = {0, 1}, yr_[2] = {0, 1};
   std::vector<Tick> xticks_, yticks_, bar_ticks_;
   Rect legend_box_;
+  bool legend_outside_ = false;
 };
 
 struct FigureStyle {
@@ -193,9 +199,16 @@ class Figure {
   void draw(Canvas& canvas);  // layout() + drawing
   Image render();             // draw() + rasterise
   const RenderStats& stats() const { return stats_; }
+  // What the last draw() put where (data marks, text, legends), for overlap checks.
+  const LayoutBoxes& boxes() const { return boxes_; }
 
  private:
   void validate(Panel& p);
+  void place_areas();
+  bool place_legends();
+  std::vector<MarkBox> panel_marks(const Panel& p) const;
+  std::vector<Rect> panel_text_boxes(const Panel& p) const;
+  Rect text(Canvas& c, Vec2 pos, const std::string& markup, const TextStyle& style);
   void draw_panel(Canvas& c, Panel& p);
   void draw_legend(Canvas& c, Panel& p);
   void draw_colorbar(Canvas& c, Panel& p);
@@ -208,6 +221,7 @@ class Figure {
   FigureStyle style_;
   std::vector<Panel> panels_;
   RenderStats stats_;
+  LayoutBoxes boxes_;
 };
 
 }  // namespace washboard::render

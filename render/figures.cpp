@@ -9,13 +9,26 @@
 namespace washboard::render {
 namespace {
 
-const Marker kMarkers[] = {Marker::kCircle, Marker::kSquare, Marker::kTriangle, Marker::kDiamond};
+// Series are told apart without colour too (grey print, colour-blind readers): the i-th
+// has the i-th marker shape and dash, so (shape, dash) differs for the first 12 and the
+// shape alone for the first 6.
+const Marker kMarkers[] = {Marker::kCircle,  Marker::kSquare, Marker::kTriangle,
+                           Marker::kDiamond, Marker::kPlus,   Marker::kCross};
+const LineStyle kDashes[] = {LineStyle::kSolid, LineStyle::kDashed, LineStyle::kDashDot,
+                             LineStyle::kDotted};
+
+Marker marker_of(int i) {
+  return kMarkers[i % 6];
+}
+LineStyle dash_of(int i) {
+  return kDashes[i % 4];
+}
 
 Style series_style(int i, bool line, bool markers) {
   Style s;
   s.color = categorical(i);
-  s.line = line ? LineStyle::kSolid : LineStyle::kNone;
-  s.marker = markers ? kMarkers[i % 4] : Marker::kNone;
+  s.line = line ? dash_of(i) : LineStyle::kNone;
+  s.marker = markers ? marker_of(i) : Marker::kNone;
   s.marker_size = 5;
   return s;
 }
@@ -176,12 +189,14 @@ Figure phase_figure(const PhaseData& d, const FigureSize& size) {
   for (const PhaseLine& l : d.lines) {
     if (ye.empty() || xe.empty() || l.y < ye.front() || l.y > ye.back()) continue;
     p.line({xe.front(), xe.back()}, {l.y, l.y}, {colors::black, LineStyle::kDashed, 1.2});
-    p.text(xe.back(), l.y, l.label + " ", HAlign::kRight, VAlign::kBottom);
+    // Clear of the line under it and of the frame.
+    p.text(xe.back(), l.y, l.label, HAlign::kRight, VAlign::kBottom, colors::black, {-4, -1.5});
   }
   for (const PhaseMark& m : d.marks) {
     p.scatter({m.x}, {m.y}, {colors::white, LineStyle::kNone, 1, Marker::kCircle, 9});
     p.scatter({m.x}, {m.y}, {colors::black, LineStyle::kNone, 1.4, Marker::kCircle, 9, false});
-    p.text(m.x, m.y, "  " + m.label, HAlign::kLeft, VAlign::kCenter);
+    // Beside the marker (9 pt across, 1.4 pt edge), not over it.
+    p.text(m.x, m.y, m.label, HAlign::kLeft, VAlign::kCenter, colors::black, {7.5, 0});
   }
   return fig;
 }
@@ -220,11 +235,8 @@ Figure amplitude_figure(const AmplitudeData& d, const FigureSize& size) {
   Figure fig(size.width, size.height, 1, 1, size.scale);
   Panel& p = fig.panel();
   p.x_axis({d.x_label}).y_axis({d.y_label, d.log_y ? AxisScale::kLog10 : AxisScale::kLinear});
-  const LineStyle dashes[] = {LineStyle::kSolid, LineStyle::kDashed, LineStyle::kDashDot,
-                              LineStyle::kDotted};
   for (size_t i = 0; i < d.series.size(); ++i) {
     Style s = series_style(int(i), true, false);
-    s.line = dashes[i % 4];
     s.line_width = 1.8;
     p.line(d.series[i].x, d.series[i].y, s, d.series[i].label);
   }
@@ -308,7 +320,7 @@ Figure loglog_bands_figure(const LogLogBandsData& d, const FigureSize& size) {
   if (!d.bands_label.empty() && !d.bands.empty()) p.legend_patch(d.bands_label, shades[0]);
   // Marks under the curve, so that a peak they mark stays visible.
   for (size_t i = 0; i < d.marks.size(); ++i)
-    p.vline(d.marks[i].x, {categorical(int(i) + 1), LineStyle::kDashed, 1.5}, d.marks[i].label);
+    p.vline(d.marks[i].x, {categorical(int(i) + 1), dash_of(int(i) + 1), 1.5}, d.marks[i].label);
   p.line(d.line.x, d.line.y, {colors::black, LineStyle::kSolid, 1.2}, d.line.label);
   return fig;
 }
@@ -432,12 +444,16 @@ Figure panels_figure(const std::vector<LinesPanel>& panels, const FigureSize& si
       if (lo < hi)
         p.band({lo, hi}, {b.lo, b.lo}, {b.hi, b.hi}, colors::grey.lighter(0.6f), b.label);
     }
-    int colour = 0;
-    for (const XYSeries& s : d.lines)
-      p.line(s.x, s.y, {categorical(colour++), LineStyle::kSolid, 1.8}, s.label);
-    for (const XYSeries& s : d.points)
-      p.scatter(s.x, s.y, {categorical(colour++), LineStyle::kNone, 1.4, Marker::kCircle, 8, false},
+    int index = 0;
+    for (const XYSeries& s : d.lines) {
+      p.line(s.x, s.y, {categorical(index), dash_of(index), 1.8}, s.label);
+      ++index;
+    }
+    for (const XYSeries& s : d.points) {
+      p.scatter(s.x, s.y, {categorical(index), LineStyle::kNone, 1.4, marker_of(index), 8, false},
                 s.label);
+      ++index;
+    }
     for (const VerticalMark& m : d.marks)
       p.vline(m.x, {colors::black, LineStyle::kDashed, 1.2}, m.label);
   }

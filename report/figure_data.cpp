@@ -36,12 +36,12 @@ std::function<render::Image()> drawn_by(Builder builder, Data data, render::Figu
 void consolidation_figures(const Facts& d, std::vector<FigureSpec>& out) {
   const fit::MethodResult& paper = paper_method(d);
   render::ConsolidationData curves;
-  curves.x_label = "Elapsed time t [s]";
+  curves.x_label = "Elapsed time t [min]";  // minutes, as the road figures' times
   curves.y_label = "Settlement \\delta H [mm]";
   for (const fit::LoadResult& load : paper.loads) {
     render::XYSeries s{mass_label(load.mass_kg), {}, {}};
     for (const fit::Reading& r : load.readings) {
-      s.x.push_back(r.time_s);
+      s.x.push_back(r.time_s / 60);
       s.y.push_back(r.settlement_mm);
     }
     curves.loads.push_back(std::move(s));
@@ -50,7 +50,7 @@ void consolidation_figures(const Facts& d, std::vector<FigureSpec>& out) {
       {"3", "fig3", "figures/fig03_consolidation.png",
        "Consolidation curves: settlement δH [mm] of the " +
            fmt("%g", 1e3 * d.fit.specimen_height_m) +
-           " mm specimen against elapsed time t [s] (log scale), one curve per load on the " +
+           " mm specimen against elapsed time t [min] (log scale), one curve per load on the " +
            fmt("%g", 1e3 * d.fit.specimen_diameter_m) + " mm specimen (" + d.data_name +
            "). As paper Fig. 3.",
        "Settlement against log time for each load", "consolidation",
@@ -586,19 +586,23 @@ void solver_comparison_figure(const Facts& d, std::vector<FigureSpec>& out, int&
   const CaseRun& a = d.cases.front();
   const CaseRun& b = d.cases_quasi.front();
   render::SolverComparisonData cmp;
-  cmp.difference_label = "(b \xE2\x88\x92 a) / max|a|";
+  // The difference axis names its two solutions; the legend says which solver is which.
+  cmp.difference_label = "(G_b \xE2\x88\x92 G_a) / max G_a";
   cmp.x = a.result.t_s;
   for (double g : a.result.amplitude_m) cmp.a.push_back(g * 1e3);
   for (double g : b.result.amplitude_m) cmp.b.push_back(g * 1e3);
-  cmp.a_label = sim::to_string(a.solver.method);
-  cmp.b_label = sim::to_string(b.solver.method);
+  const std::string a_name = sim::to_string(a.solver.method);
+  const std::string b_name = sim::to_string(b.solver.method);
+  cmp.a_label = "G_a: " + a_name;
+  cmp.b_label = "G_b: " + b_name;
   cmp.x_label = "t [s]";
   cmp.y_label = "G(t) [mm]";
   const std::string n = std::to_string(next_number++);
   const std::string caption =
       "Solver comparison on case \"" + a.name + "\" (λ = " + fmt("%g", a.c.wavelength_m) +
-      " m, b = " + fmt("%g", a.c.damping_kg_s) + " kg/s): G(t) [mm] from " + cmp.a_label + " and " +
-      cmp.b_label + ", and their difference relative to the largest G.";
+      " m, b = " + fmt("%g", a.c.damping_kg_s) + " kg/s): G(t) [mm] from " + a_name +
+      " (G_a) and " + b_name +
+      " (G_b), and their difference (G_b − G_a) / max G_a relative to the largest G_a.";
   out.push_back({n, "fig" + n, "figures/fig" + n + "_solver_comparison.png", caption,
                  "Amplitude from two solvers and their relative difference", "checks",
                  drawn_by(render::solver_comparison_figure, std::move(cmp), {1200, 1000})});
