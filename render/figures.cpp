@@ -87,7 +87,10 @@ Figure softness_figure(const SoftnessData& d, const FigureSize& size) {
   return fig;
 }
 
-Figure plaw_figure(const PLawData& d, const FigureSize& size) {
+namespace {
+
+// The figure with the shared legend's entries in panel `legend_panel` only.
+Figure plaw_figure_with_legend(const PLawData& d, const FigureSize& size, size_t legend_panel) {
   const int n = std::max<int>(1, int(d.panels.size()));
   const int cols = n == 1 ? 1 : 2, rows = (n + cols - 1) / cols;
   Figure fig(size.width, size.height, rows, cols, size.scale);
@@ -97,12 +100,13 @@ Figure plaw_figure(const PLawData& d, const FigureSize& size) {
     Panel& p = fig.panel(int(i) / cols, int(i) % cols);
     p.x_axis({d.x_label}).y_axis({in.y_label});
     p.tag("(" + std::string(1, char('a' + i)) + ")");
+    p.legend(i == legend_panel ? LegendPlace::kBest : LegendPlace::kNone);
     if (!in.fit_lo.empty() && in.fit_lo.size() == in.fit_hi.size())
       p.band(in.fit_p, in.fit_lo, in.fit_hi, fit_colour.with_alpha(0.2f),
-             i == 0 ? "fit \\pm 1\\sigma" : "");
+             i == legend_panel ? "fit \\pm 1\\sigma" : "");
     if (!in.fit_p.empty())
       p.line(in.fit_p, in.fit_value, {fit_colour, LineStyle::kSolid, 1.5},
-             i == 0 ? "quadratic fit" : "");
+             i == legend_panel ? "quadratic fit" : "");
     std::vector<double> px[2], py[2], ps[2];
     for (size_t k = 0; k < in.p.size() && k < in.value.size(); ++k) {
       const int ex = k < in.excluded.size() && in.excluded[k] ? 1 : 0;
@@ -112,17 +116,36 @@ Figure plaw_figure(const PLawData& d, const FigureSize& size) {
     }
     p.error_bars(px[0], py[0], ps[0], ps[0],
                  {colors::black, LineStyle::kNone, 1.2, Marker::kCircle, 6},
-                 i == 0 ? "per load" : "");
+                 i == legend_panel ? "per load" : "");
     if (!px[1].empty())
       p.error_bars(px[1], py[1], ps[1], ps[1],
                    {colors::grey, LineStyle::kNone, 1.2, Marker::kCircle, 6, false},
-                   i == 0 ? "excluded" : "");
+                   i == legend_panel ? "excluded" : "");
     if (std::isfinite(in.vehicle_p) && std::isfinite(in.vehicle_value))
       p.error_bars({in.vehicle_p}, {in.vehicle_value}, {in.vehicle_sigma}, {in.vehicle_sigma},
                    {categorical(1), LineStyle::kNone, 1.2, Marker::kDiamond, 7},
-                   i == 0 ? d.vehicle_label : "");
+                   i == legend_panel ? d.vehicle_label : "");
   }
   return fig;
+}
+
+}  // namespace
+
+// One legend serves all panels: in the first panel with room for it inside (and as many
+// entries as the first panel's), else right of the first panel.
+Figure plaw_figure(const PLawData& d, const FigureSize& size) {
+  Figure first = plaw_figure_with_legend(d, size, 0);
+  first.layout();
+  if (!first.panel().legend_outside()) return first;
+  const int cols = d.panels.size() <= 1 ? 1 : 2;
+  const double rows_of_first = first.panel().legend_box().height();
+  for (size_t k = 1; k < d.panels.size(); ++k) {
+    Figure fig = plaw_figure_with_legend(d, size, k);
+    fig.layout();
+    const Panel& p = fig.panel(int(k) / cols, int(k) % cols);
+    if (!p.legend_outside() && p.legend_box().height() == rows_of_first) return fig;
+  }
+  return first;
 }
 
 Figure phase_figure(const PhaseData& d, const FigureSize& size) {
