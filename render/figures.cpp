@@ -9,13 +9,26 @@
 namespace washboard::render {
 namespace {
 
-const Marker kMarkers[] = {Marker::kCircle, Marker::kSquare, Marker::kTriangle, Marker::kDiamond};
+// Series are told apart without colour too (grey print, colour-blind readers): the i-th
+// has the i-th marker shape and dash, so (shape, dash) differs for the first 12 and the
+// shape alone for the first 6.
+const Marker kMarkers[] = {Marker::kCircle,  Marker::kSquare, Marker::kTriangle,
+                           Marker::kDiamond, Marker::kPlus,   Marker::kCross};
+const LineStyle kDashes[] = {LineStyle::kSolid, LineStyle::kDashed, LineStyle::kDashDot,
+                             LineStyle::kDotted};
+
+Marker marker_of(int i) {
+  return kMarkers[i % 6];
+}
+LineStyle dash_of(int i) {
+  return kDashes[i % 4];
+}
 
 Style series_style(int i, bool line, bool markers) {
   Style s;
   s.color = categorical(i);
-  s.line = line ? LineStyle::kSolid : LineStyle::kNone;
-  s.marker = markers ? kMarkers[i % 4] : Marker::kNone;
+  s.line = line ? dash_of(i) : LineStyle::kNone;
+  s.marker = markers ? marker_of(i) : Marker::kNone;
   s.marker_size = 5;
   return s;
 }
@@ -74,7 +87,10 @@ Figure softness_figure(const SoftnessData& d, const FigureSize& size) {
   return fig;
 }
 
-Figure plaw_figure(const PLawData& d, const FigureSize& size) {
+namespace {
+
+// The figure with the shared legend's entries in panel `legend_panel` only.
+Figure plaw_figure_with_legend(const PLawData& d, const FigureSize& size, size_t legend_panel) {
   const int n = std::max<int>(1, int(d.panels.size()));
   const int cols = n == 1 ? 1 : 2, rows = (n + cols - 1) / cols;
   Figure fig(size.width, size.height, rows, cols, size.scale);
@@ -84,12 +100,13 @@ Figure plaw_figure(const PLawData& d, const FigureSize& size) {
     Panel& p = fig.panel(int(i) / cols, int(i) % cols);
     p.x_axis({d.x_label}).y_axis({in.y_label});
     p.tag("(" + std::string(1, char('a' + i)) + ")");
+    p.legend(i == legend_panel ? LegendPlace::kBest : LegendPlace::kNone);
     if (!in.fit_lo.empty() && in.fit_lo.size() == in.fit_hi.size())
       p.band(in.fit_p, in.fit_lo, in.fit_hi, fit_colour.with_alpha(0.2f),
-             i == 0 ? "fit \\pm 1\\sigma" : "");
+             i == legend_panel ? "fit \\pm 1\\sigma" : "");
     if (!in.fit_p.empty())
       p.line(in.fit_p, in.fit_value, {fit_colour, LineStyle::kSolid, 1.5},
-             i == 0 ? "quadratic fit" : "");
+             i == legend_panel ? "quadratic fit" : "");
     std::vector<double> px[2], py[2], ps[2];
     for (size_t k = 0; k < in.p.size() && k < in.value.size(); ++k) {
       const int ex = k < in.excluded.size() && in.excluded[k] ? 1 : 0;
@@ -99,17 +116,36 @@ Figure plaw_figure(const PLawData& d, const FigureSize& size) {
     }
     p.error_bars(px[0], py[0], ps[0], ps[0],
                  {colors::black, LineStyle::kNone, 1.2, Marker::kCircle, 6},
-                 i == 0 ? "per load" : "");
+                 i == legend_panel ? "per load" : "");
     if (!px[1].empty())
       p.error_bars(px[1], py[1], ps[1], ps[1],
                    {colors::grey, LineStyle::kNone, 1.2, Marker::kCircle, 6, false},
-                   i == 0 ? "excluded" : "");
+                   i == legend_panel ? "excluded" : "");
     if (std::isfinite(in.vehicle_p) && std::isfinite(in.vehicle_value))
       p.error_bars({in.vehicle_p}, {in.vehicle_value}, {in.vehicle_sigma}, {in.vehicle_sigma},
                    {categorical(1), LineStyle::kNone, 1.2, Marker::kDiamond, 7},
-                   i == 0 ? d.vehicle_label : "");
+                   i == legend_panel ? d.vehicle_label : "");
   }
   return fig;
+}
+
+}  // namespace
+
+// One legend serves all panels: in the first panel with room for it inside (and as many
+// entries as the first panel's), else right of the first panel.
+Figure plaw_figure(const PLawData& d, const FigureSize& size) {
+  Figure first = plaw_figure_with_legend(d, size, 0);
+  first.layout();
+  if (!first.panel().legend_outside()) return first;
+  const int cols = d.panels.size() <= 1 ? 1 : 2;
+  const double rows_of_first = first.panel().legend_box().height();
+  for (size_t k = 1; k < d.panels.size(); ++k) {
+    Figure fig = plaw_figure_with_legend(d, size, k);
+    fig.layout();
+    const Panel& p = fig.panel(int(k) / cols, int(k) % cols);
+    if (!p.legend_outside() && p.legend_box().height() == rows_of_first) return fig;
+  }
+  return first;
 }
 
 Figure phase_figure(const PhaseData& d, const FigureSize& size) {
@@ -176,12 +212,14 @@ Figure phase_figure(const PhaseData& d, const FigureSize& size) {
   for (const PhaseLine& l : d.lines) {
     if (ye.empty() || xe.empty() || l.y < ye.front() || l.y > ye.back()) continue;
     p.line({xe.front(), xe.back()}, {l.y, l.y}, {colors::black, LineStyle::kDashed, 1.2});
-    p.text(xe.back(), l.y, l.label + " ", HAlign::kRight, VAlign::kBottom);
+    // Clear of the line under it and of the frame.
+    p.text(xe.back(), l.y, l.label, HAlign::kRight, VAlign::kBottom, colors::black, {-4, -1.5});
   }
   for (const PhaseMark& m : d.marks) {
     p.scatter({m.x}, {m.y}, {colors::white, LineStyle::kNone, 1, Marker::kCircle, 9});
     p.scatter({m.x}, {m.y}, {colors::black, LineStyle::kNone, 1.4, Marker::kCircle, 9, false});
-    p.text(m.x, m.y, "  " + m.label, HAlign::kLeft, VAlign::kCenter);
+    // Beside the marker (9 pt across, 1.4 pt edge), not over it.
+    p.text(m.x, m.y, m.label, HAlign::kLeft, VAlign::kCenter, colors::black, {7.5, 0});
   }
   return fig;
 }
@@ -220,11 +258,8 @@ Figure amplitude_figure(const AmplitudeData& d, const FigureSize& size) {
   Figure fig(size.width, size.height, 1, 1, size.scale);
   Panel& p = fig.panel();
   p.x_axis({d.x_label}).y_axis({d.y_label, d.log_y ? AxisScale::kLog10 : AxisScale::kLinear});
-  const LineStyle dashes[] = {LineStyle::kSolid, LineStyle::kDashed, LineStyle::kDashDot,
-                              LineStyle::kDotted};
   for (size_t i = 0; i < d.series.size(); ++i) {
     Style s = series_style(int(i), true, false);
-    s.line = dashes[i % 4];
     s.line_width = 1.8;
     p.line(d.series[i].x, d.series[i].y, s, d.series[i].label);
   }
@@ -308,7 +343,7 @@ Figure loglog_bands_figure(const LogLogBandsData& d, const FigureSize& size) {
   if (!d.bands_label.empty() && !d.bands.empty()) p.legend_patch(d.bands_label, shades[0]);
   // Marks under the curve, so that a peak they mark stays visible.
   for (size_t i = 0; i < d.marks.size(); ++i)
-    p.vline(d.marks[i].x, {categorical(int(i) + 1), LineStyle::kDashed, 1.5}, d.marks[i].label);
+    p.vline(d.marks[i].x, {categorical(int(i) + 1), dash_of(int(i) + 1), 1.5}, d.marks[i].label);
   p.line(d.line.x, d.line.y, {colors::black, LineStyle::kSolid, 1.2}, d.line.label);
   return fig;
 }
@@ -432,12 +467,16 @@ Figure panels_figure(const std::vector<LinesPanel>& panels, const FigureSize& si
       if (lo < hi)
         p.band({lo, hi}, {b.lo, b.lo}, {b.hi, b.hi}, colors::grey.lighter(0.6f), b.label);
     }
-    int colour = 0;
-    for (const XYSeries& s : d.lines)
-      p.line(s.x, s.y, {categorical(colour++), LineStyle::kSolid, 1.8}, s.label);
-    for (const XYSeries& s : d.points)
-      p.scatter(s.x, s.y, {categorical(colour++), LineStyle::kNone, 1.4, Marker::kCircle, 8, false},
+    int index = 0;
+    for (const XYSeries& s : d.lines) {
+      p.line(s.x, s.y, {categorical(index), dash_of(index), 1.8}, s.label);
+      ++index;
+    }
+    for (const XYSeries& s : d.points) {
+      p.scatter(s.x, s.y, {categorical(index), LineStyle::kNone, 1.4, marker_of(index), 8, false},
                 s.label);
+      ++index;
+    }
     for (const VerticalMark& m : d.marks)
       p.vline(m.x, {colors::black, LineStyle::kDashed, 1.2}, m.label);
   }
