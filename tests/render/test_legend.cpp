@@ -2,7 +2,7 @@
 // label, goes outside the axes when every inside place would, and a pinned one stays put;
 // across every sample figure no legend or text label overlaps a data mark or another label.
 
-#include <catch2/catch.hpp>
+#include "catch.h"
 
 #include <cmath>
 #include <sstream>

@@ -310,20 +310,24 @@ TEST_CASE("every compiled GL backend draws the golden pixels", "[render][golden]
   CHECK(compared == int(sample_names().size()));
 }
 
-TEST_CASE("a GL context that cannot be made names the backend and what to install",
+TEST_CASE("a GL context that cannot be made names the backend and what to do",
           "[render][backend]") {
   for (GlBackend b : compiled_gl_backends()) {
     if (b != GlBackend::kEgl) continue;
-    // A device number EGL does not have: the context is refused, not crashed on.
+    // A device number EGL does not have: the context is refused, not crashed on, with the
+    // one thing that helps (no package does), by auto as by egl: the user asked for EGL.
     setenv("WASHBOARD_EGL_DEVICE", "999", 1);
-    try {
-      create_gl_context(GlBackend::kEgl);
-      FAIL("made an EGL context on device 999");
-    } catch (const RenderError& e) {
-      const std::string what = e.what();
-      CHECK(what.find("GL backend egl") != std::string::npos);
-      CHECK(what.find("install") != std::string::npos);
-      CHECK(what.find('\n') == std::string::npos);
+    for (GlBackend asked : {GlBackend::kEgl, GlBackend::kAuto}) {
+      try {
+        create_gl_context(asked);
+        FAIL("made a context with WASHBOARD_EGL_DEVICE=999");
+      } catch (const RenderError& e) {
+        const std::string what = e.what();
+        CHECK(what.find("GL backend egl") != std::string::npos);
+        CHECK(what.find("unset WASHBOARD_EGL_DEVICE") != std::string::npos);
+        CHECK(what.find("install") == std::string::npos);
+        CHECK(what.find('\n') == std::string::npos);
+      }
     }
     unsetenv("WASHBOARD_EGL_DEVICE");
   }
