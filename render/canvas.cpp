@@ -9,6 +9,7 @@
 
 #include "render/error.h"
 #include "render/gl_context.h"
+#include "render/layout_boxes.h"  // clip_segment
 
 namespace washboard::render {
 
@@ -245,30 +246,6 @@ void Canvas::disc(Vec2 c, double r, Color col) {
 }
 
 namespace {
-
-// Liang-Barsky: clips segment a-b to r; false when nothing is left.
-bool clip_segment(Vec2& a, Vec2& b, const Rect& r) {
-  double t0 = 0, t1 = 1;
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {a.x - r.x0, r.x1 - a.x, a.y - r.y0, r.y1 - a.y};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0) {
-      if (q[i] < 0) return false;
-      continue;
-    }
-    const double t = q[i] / p[i];
-    if (p[i] < 0)
-      t0 = std::max(t0, t);
-    else
-      t1 = std::min(t1, t);
-    if (t0 > t1) return false;
-  }
-  const Vec2 a0 = a;
-  a = {a0.x + t0 * dx, a0.y + t0 * dy};
-  b = {a0.x + t1 * dx, a0.y + t1 * dy};
-  return true;
-}
 
 bool finite(Vec2 p) {
   return std::isfinite(p.x) && std::isfinite(p.y);

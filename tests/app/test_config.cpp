@@ -282,6 +282,12 @@ std::map<std::string, KeyProbe> key_probes() {
     std::ofstream out(profile);
     for (int i = 0; i < 100; ++i) out << 0.01 * i << ' ' << (i % 7) << '\n';
   }
+  const std::string uneven =
+      (fs::path(WASHBOARD_TEST_OUTPUT_DIR) / "probe_uneven.txt").lexically_normal().string();
+  {
+    std::ofstream out(uneven);
+    for (int i = 0; i < 100; ++i) out << 0.01 * i + (i % 2 ? 0.002 : 0.0) << ' ' << (i % 7) << '\n';
+  }
   const std::vector<std::string> random{"road.initial=random", "road.length_m=5.0",
                                         "road.rms_m=1e-3"};
   const auto with_random = [=](std::vector<std::string> more) {
@@ -334,6 +340,10 @@ std::map<std::string, KeyProbe> key_probes() {
         }}},
       {"road.profile_periodic",
        {with_file({"road.profile_periodic=true"}), [](C c) { return c.road.measured_periodic; }}},
+      // Refused without it: the file's steps alternate 12 and 8 mm.
+      {"road.profile_resample",
+       {{"road.initial=file", "road.profile_file=\"" + uneven + "\"", "road.profile_resample=true"},
+        [](C c) { return c.road.measured_height_m.size() >= 64; }}},
       {"vehicle.mass_kg",
        {{"vehicle.mass_kg=1500"}, [](C c) { return c.vehicle.mass_kg == 1500; }}},
       {"vehicle.speed_m_s",
@@ -512,6 +522,8 @@ std::map<std::string, KeyProbe> key_probes() {
        {{"profiles.files=[]", "profiles.z_unit=m"}, [](C c) { return c.profiles.z_unit == "m"; }}},
       {"profiles.periodic",
        {{"profiles.files=[]", "profiles.periodic=true"}, [](C c) { return c.profiles.periodic; }}},
+      {"profiles.resample",
+       {{"profiles.files=[]", "profiles.resample=true"}, [](C c) { return c.profiles.resample; }}},
       {"wavelength_selection.enabled",
        {{"wavelength_selection.enabled=false"},
         [](C c) { return !c.wavelength_selection.enabled; }}},

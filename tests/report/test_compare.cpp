@@ -371,7 +371,11 @@ TEST_CASE("compare: SIGINT or SIGTERM ends it within a second with 130, no page 
   for (std::size_t i = 0; i < big_b.rgba.size(); i += 4)
     big_b.rgba[i] = static_cast<std::uint8_t>(i);
   const std::string pa = big_a.png_bytes("a"), pb = big_b.png_bytes("b");
-  for (const json& f : json::parse(slurp(a / "summary.json"))["figures"]) {
+  // The summary kept in a variable: a range-for over a member of a temporary would iterate
+  // over a destroyed object (before C++23), leaving the figures as they were.
+  const json summary = json::parse(slurp(a / "summary.json"));
+  REQUIRE(summary["figures"].size() >= 11);
+  for (const json& f : summary["figures"]) {
     std::ofstream(a / f["file"].get<std::string>(), std::ios::binary) << pa;
     std::ofstream(b / f["file"].get<std::string>(), std::ios::binary) << pb;
   }
