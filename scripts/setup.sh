@@ -103,7 +103,7 @@ sanitized_tests() {
     "${launcher[@]}" >/dev/null
   cmake --build build-asan -j "$jobs" --target washboard test_core test_fit test_sim test_profile test_app \
     fuzz_replay_consolidation_csv fuzz_replay_config_toml fuzz_replay_set_override \
-    fuzz_replay_profile_data
+    fuzz_replay_profile_data fuzz_replay_compare_summary fuzz_replay_compare_png
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

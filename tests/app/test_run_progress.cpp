@@ -23,7 +23,9 @@ namespace {
 // What `body` writes to stderr (fd 2, redirected to a file meanwhile).
 template <class Body>
 std::string captured_stderr(Body body) {
-  const fs::path file = fs::temp_directory_path() / "washboard-run-progress-stderr";
+  // One file per process: CTest runs this file's test cases in parallel processes.
+  const fs::path file = fs::temp_directory_path() /
+                        ("washboard-run-progress-stderr-" + std::to_string(::getpid()));
   std::fflush(stderr);
   const int saved = ::dup(2);
   const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
