@@ -25,16 +25,6 @@ struct Listed {
 };
 using Listing = std::map<std::string, Listed>;  // relative path -> what was written
 
-// Whether `inner` is `outer` or lies inside it (both absolute and normal).
-bool within(const fs::path& inner, const fs::path& outer) {
-  auto i = inner.begin();
-  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
-    if (o->empty()) continue;  // a trailing separator
-    if (i == inner.end() || *i != *o) return false;
-  }
-  return true;
-}
-
 // An absolute, normal path with its existing symbolic links followed and no trailing "/".
 fs::path resolved(const std::string& path) {
   std::error_code ec;
@@ -145,21 +135,21 @@ std::string check_directory_target(const std::string& out_dir, const DirectoryKi
     refuse(out_dir, std::string("exists and is not a directory; --out names the directory ") +
                         kind.command + " writes");
   }
-  if (within(resolved("."), target)) {
+  if (path_within(resolved("."), target)) {
     refuse(out_dir, "is the current directory or holds it; " + choose_another(kind) +
                         "choose a directory of its own (e.g. out/report)");
   }
   for (const std::string& input : inputs) {
     if (input.empty()) continue;
     const fs::path p = resolved(input);
-    if (within(p, target) || within(target, p)) {
-      const char* where = p == target         ? "is the input "
-                          : within(p, target) ? "holds the input "
-                                              : "lies inside the input ";
+    if (path_within(p, target) || path_within(target, p)) {
+      const char* where = p == target              ? "is the input "
+                          : path_within(p, target) ? "holds the input "
+                                                   : "lies inside the input ";
       refuse(out_dir, where + input + "; " + choose_another(kind) + "choose another directory");
     }
   }
-  if (!cache_dir.empty() && within(resolved(cache_dir), target)) {
+  if (!cache_dir.empty() && path_within(resolved(cache_dir), target)) {
     refuse(out_dir, "holds the cache directory " + cache_dir + "; " + choose_another(kind) +
                         "put --cache-dir elsewhere");
   }

@@ -6,6 +6,7 @@
 // `sweep`, `fit`, `profile`) are the other kind of output: core/owned_files.h.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,18 @@ inline constexpr DirectoryKind kReportDirectory{"washboard report", ".washboard-
                                                 "washboard report directory, format 2"};
 inline constexpr DirectoryKind kCompareDirectory{"washboard compare", ".washboard-compare",
                                                  "washboard compare directory, format 1"};
+
+// Whether `inner` is `outer` or lies inside it, component by component (both absolute and
+// normal; a trailing separator of `outer` is ignored). Inline: compare's reader, built alone
+// into a fuzz target, uses it too.
+inline bool path_within(const std::filesystem::path& inner, const std::filesystem::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+    if (o->empty()) continue;
+    if (i == inner.end() || *i != *o) return false;
+  }
+  return true;
+}
 
 // Writes the marker into a finished tree `dir` (the staging directory, before it is renamed
 // into place): its first line is kind.marker_line, then "<sha256> <size> <path>" for every

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/interrupt.h"
+#include "core/replaced_directory.h"
 #include "report/compare.h"
 
 namespace washboard::report::detail {
@@ -18,16 +19,6 @@ namespace {
 
 [[noreturn]] void refuse(const fs::path& path, const std::string& why) {
   throw CompareInputError(path.string() + ": " + why);
-}
-
-// Whether `inner` is `outer` or lies inside it (both canonical).
-bool within(const fs::path& inner, const fs::path& outer) {
-  auto i = inner.begin();
-  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
-    if (o->empty()) continue;
-    if (i == inner.end() || *i != *o) return false;
-  }
-  return true;
 }
 
 struct Descriptor {
@@ -96,7 +87,7 @@ std::optional<std::string> ReportReader::read(const std::string& relative,
   std::error_code ec;
   const fs::path real = fs::canonical(path, ec);
   if (ec) refuse(path, "is a symbolic link to nothing (" + ec.message() + ")");
-  if (!within(real, root_)) {
+  if (!core::path_within(real, root_)) {
     refuse(path, "leads outside the report (to " + real.string() +
                      "); compare reads only the report's own files");
   }
