@@ -432,7 +432,9 @@ TEST_CASE("every command: SIGINT or SIGTERM gives 130, the previous output intac
       const auto before = snapshot(watched);
       const std::vector<std::string> slow = c.slow(out, work);
       const pid_t pid = washboard::testing::spawn_washboard(slow, work / "err");
-      std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // well into the run
+      // Early, so that the fastest of them (profile reads and analyses 3 million points in
+      // about a second on an idle machine) is still running; handlers are installed at once.
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
       ::kill(pid, signal_number);
       // A hang guard for a loaded machine, not a measure of speed.
       const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
