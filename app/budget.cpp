@@ -117,6 +117,27 @@ void check_run(const std::string& what, const sim::SolverOptions& solver, const 
 
 }  // namespace
 
+double cpu_seconds(const sim::RunEstimate& explicit_run) {
+  return explicit_run.cell_updates * kCellUpdate_s;
+}
+
+double cpu_seconds(const sim::QuasiStaticWork& quasi_static_run) {
+  return quasi_static_run.fft_work * kFftWork_s;
+}
+
+std::string duration_text(double seconds) {
+  char buffer[48];
+  if (!std::isfinite(seconds)) return "without end";
+  if (seconds < 90) {
+    std::snprintf(buffer, sizeof buffer, "about %.2g s", seconds);
+  } else if (seconds < 5400) {
+    std::snprintf(buffer, sizeof buffer, "about %.2g min", seconds / 60);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "about %.2g h", seconds / 3600);
+  }
+  return buffer;
+}
+
 sim::RunControl run_control(const std::atomic<bool>* stop, const BudgetLimits& limits) {
   sim::RunControl control;
   control.stop = stop;
@@ -155,8 +176,10 @@ std::vector<double> class_dampings(const Config& config, const sim::Case& c) {
 
 }  // namespace
 
-void check_sim_budget(const Config& config, const std::vector<std::string>& case_names,
-                      const BudgetLimits& limits) {
+std::map<std::string, double> check_sim_budget(const Config& config,
+                                               const std::vector<std::string>& case_names,
+                                               const BudgetLimits& limits) {
+  std::map<std::string, double> cpu_s;
   for (const sim::Case& c : config.cases) {
     if (!case_names.empty() &&
         std::find(case_names.begin(), case_names.end(), c.name) == case_names.end()) {
@@ -178,7 +201,9 @@ void check_sim_budget(const Config& config, const std::vector<std::string>& case
     // The size first: a Courant limit computed on an absurd grid means nothing.
     check_run(what, config.solver, e, limits, limit);
     check_courant(what, config.solver, limit, *std::min_element(dampings.begin(), dampings.end()));
+    if (e.steps_known) cpu_s[c.name] = cpu_seconds(e);
   }
+  return cpu_s;
 }
 
 void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
@@ -357,14 +382,16 @@ void check_settlement(const std::string& what, const sim::QuasiStaticStart& star
 
 }  // namespace
 
-void check_road_start(const std::string& what, const sim::QuasiStaticStart& start,
-                      const sim::Road& road, const sim::SolverOptions& solver,
-                      std::size_t snapshots, std::size_t classes, const BudgetLimits& limits) {
+double check_road_start(const std::string& what, const sim::QuasiStaticStart& start,
+                        const sim::Road& road, const sim::SolverOptions& solver,
+                        std::size_t snapshots, std::size_t classes, const BudgetLimits& limits) {
   check_roughness(what, start, road);
   if (road.initial != sim::RoadInitial::kSine) check_settlement(what, start);
-  if (solver.method != sim::Method::kQuasiStatic) return;
+  if (solver.method != sim::Method::kQuasiStatic) return 0;
   const sim::QuasiStaticWork w = sim::quasi_static_work(start, solver, snapshots, classes);
-  if (w.cell_evaluations <= limits.max_cell_evaluations) return;
+  const double cpu_s = cpu_seconds(w);
+  if (w.cell_evaluations <= limits.max_cell_evaluations && cpu_s <= limits.max_quasi_static_cpu_s)
+    return cpu_s;
   const std::string why =
       w.stiffness_bound
           ? "; its stiffest cell relaxes at " + sci(start.stiffness_per_s) +
@@ -372,10 +399,14 @@ void check_road_start(const std::string& what, const sim::QuasiStaticStart& star
                 " s on " + std::to_string(start.cells) +
                 " cells, more stiff cells than the Rosenbrock or implicit integrator takes over"
           : "";
+  // The time first: on a long road it binds long before the evaluations do.
+  const bool too_long = !(cpu_s <= limits.max_quasi_static_cpu_s);
   refuse(what,
-         sci(w.steps) + " steps (" + sci(w.cell_evaluations) + " cell evaluations of dH/dt" + why +
+         sci(w.steps) + " steps (" + sci(w.cell_evaluations) + " cell evaluations of dH/dt on " +
+             std::to_string(start.cells) + " cells, " + duration_text(cpu_s) + " of CPU" + why +
              ")",
-         sci(limits.max_cell_evaluations) + " cell evaluations",
+         too_long ? sci(limits.max_quasi_static_cpu_s) + " s of CPU"
+                  : sci(limits.max_cell_evaluations) + " cell evaluations",
          "lower solver.duration_s, or shorten the road or narrow its band (fewer cells)");
 }
 

@@ -219,7 +219,7 @@ struct SimCommand {
     }
     const wa::Config c = load_config(config.config_file, overrides);
     const bool show = (progress || ::isatty(2)) && g_rank == 0;
-    for (const auto& written : wa::run_sim(c, names, out_dir, jobs, show))
+    for (const auto& written : wa::run_sim(c, names, out_dir, jobs, show, g_rank == 0))
       std::printf("%s\n%s\n", written.path.c_str(), written.summary.c_str());
   }
 };

@@ -1,8 +1,10 @@
 #include "app/sim_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <utility>
 
@@ -142,7 +144,7 @@ std::string summary_line(const sim::Case& c, const sim::CaseResult& result,
 }  // namespace
 
 std::vector<SimOutput> run_sim(const Config& config, const std::vector<std::string>& case_names,
-                               const std::string& out_dir, int jobs, bool progress) {
+                               const std::string& out_dir, int jobs, bool progress, bool notes) {
   std::vector<const sim::Case*> cases;
   if (case_names.empty()) {
     for (const auto& c : config.cases) cases.push_back(&c);
@@ -155,7 +157,7 @@ std::vector<SimOutput> run_sim(const Config& config, const std::vector<std::stri
   }
   if (cases.empty()) throw ConfigError("the configuration has no [[case]] to run");
   for (const sim::Case* c : cases) check_snapshot_times(config, *c);
-  check_sim_budget(config, case_names);
+  std::map<std::string, double> cpu_s = check_sim_budget(config, case_names);
   std::vector<std::string> paths;
   for (const sim::Case* c : cases) paths.push_back(case_output_path(out_dir, *c));
   core::check_outputs(paths, core::OutputKind::kChosenName);  // before hours of work
@@ -176,9 +178,22 @@ std::vector<SimOutput> run_sim(const Config& config, const std::vector<std::stri
   };
   for (const sim::Case* c : cases) {
     const std::vector<sim::VehicleClass> classes = case_classes(*c);
-    check_road_start("case \"" + c->name + "\" (" + sim::to_string(config.solver.method) + ")",
-                     sim::quasi_static_start(classes, config.road, config.solver, *c), config.road,
-                     config.solver, c->snapshots_s.size(), classes.size());
+    const double quasi_static_s =
+        check_road_start("case \"" + c->name + "\" (" + sim::to_string(config.solver.method) + ")",
+                         sim::quasi_static_start(classes, config.road, config.solver, *c),
+                         config.road, config.solver, c->snapshots_s.size(), classes.size());
+    cpu_s[c->name] = std::max(cpu_s[c->name], quasi_static_s);
+  }
+  // A long run says so once, up front, so that a log shows why nothing follows for minutes
+  // (the progress line itself, rewritten in place, is for terminals and --progress).
+  const BudgetLimits limits;
+  for (const sim::Case* c : cases) {
+    if (progress || !notes || !(cpu_s[c->name] > limits.note_cpu_s)) continue;
+    std::fprintf(stderr,
+                 "washboard: note: case \"%s\" (%s) is estimated to take %s of CPU; --progress "
+                 "shows the road time it has reached\n",
+                 c->name.c_str(), sim::to_string(config.solver.method),
+                 duration_text(cpu_s[c->name]).c_str());
   }
 
   // Cases are independent: one per thread; every file is written only once all succeeded.

@@ -23,8 +23,11 @@ struct SimOutput {
 
 // `washboard sim`: runs `case_names` (all cases when empty) on up to `jobs` threads (0: all
 // cores) and writes DIR/<case>.json. Returns the files written. With `progress`, the road
-// time each case has reached goes to stderr every few seconds (app/run_progress.h).
+// time each case has reached goes to stderr every few seconds (app/run_progress.h); without
+// it, and with `notes`, a case estimated to take more than BudgetLimits::note_cpu_s says so
+// in one line on stderr before it starts.
 std::vector<SimOutput> run_sim(const Config& config, const std::vector<std::string>& case_names,
-                                 const std::string& out_dir, int jobs = 0, bool progress = false);
+                               const std::string& out_dir, int jobs = 0, bool progress = false,
+                               bool notes = true);
 
 }  // namespace washboard::app

@@ -78,6 +78,7 @@ QuasiStaticWork quasi_static_work(const QuasiStaticStart& start, const SolverOpt
   w.stiffness_bound = stiff > events + transient;
   w.cell_evaluations =
       6.0 * w.steps * start.cells * static_cast<double>(std::max<std::size_t>(1, classes));
+  w.fft_work = w.cell_evaluations * std::log2(std::max(start.cells, 2));
   return w;
 }
 

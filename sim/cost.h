@@ -53,9 +53,13 @@ RunEstimate estimate_run(const Vehicle& vehicle, const Road& road, const SolverO
 // cells) or the implicit one (a small grid). An evaluation of dH/dt costs one per cell and
 // class; a DP5 step six.
 inline constexpr double kQuasiStaticStepsPerEFold = 200;
+// An evaluation's FFTs (the steady response Z of H, forward and back) cost N log2 N, its
+// contact loop N: fft_work weighs each cell evaluation by log2 N, the measure the budget's
+// time estimate is calibrated on (app/budget.h, docs/model.md §5).
 struct QuasiStaticWork {
   double steps = 0;
   double cell_evaluations = 0;
+  double fft_work = 0;           // cell_evaluations x log2(max(cells, 2))
   bool stiffness_bound = false;  // the stiffness term is the larger
 };
 QuasiStaticWork quasi_static_work(const QuasiStaticStart& start, const SolverOptions& solver,

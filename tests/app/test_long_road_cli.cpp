@@ -1,8 +1,12 @@
 // road.length_m through the binary: a loop of whole wavelengths for `sim` and `report`.
 #include "catch.h"
 
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
+
+#include <signal.h>
 
 #include <nlohmann/json.hpp>
 
@@ -86,19 +90,88 @@ TEST_CASE(
   const fs::path dir = fresh_dir("long-road-budget");
   // 4 km of class B from 0.5 cycles/m (1.02e6 cells, inside the model): 20 s of road time
   // took 273 steps (estimated 411); 10 h would need an estimated 8.5e3, 6 cell evaluations
-  // each per cell: 5.2e10.
+  // each per cell: 5.2e10, 35 min of CPU (2 ns per evaluation and log2 of the cells).
+  const auto start = std::chrono::steady_clock::now();
   const auto r = run_washboard("sim --out " + (dir / "out").string() + kLongRough +
                                " --set road.length_m=4000.0 --set road.n_min_cycles_per_m=0.5"
                                " --set solver.duration_s=36000");
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   INFO(r.err);
   CHECK(r.status == 2);
   CHECK(count_lines(r.err) == 1);
-  CHECK(r.err.find(
-            "case \"fig9\" (quasi-static) would take an estimated 8.46e+03 steps (5.2e+10 cell "
-            "evaluations of dH/dt; its stiffest cell relaxes at 0.604 /s") != std::string::npos);
-  CHECK(r.err.find(" cell evaluations of dH/dt") != std::string::npos);
-  CHECK(r.err.find("(limit 2e+10 cell evaluations): refused before starting") != std::string::npos);
+  CHECK(r.err.find("case \"fig9\" (quasi-static) would take an estimated 8.46e+03 steps (5.2e+10 "
+                   "cell evaluations of dH/dt on 1024000 cells, about 35 min of CPU; its stiffest "
+                   "cell relaxes at 0.604 /s") != std::string::npos);
+  CHECK(r.err.find("(limit 300 s of CPU): refused before starting; lower solver.duration_s") !=
+        std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out"));
+  CHECK(wall_s < 20);  // up front: about a second (the road at t = 0), not the run's minutes
+}
+
+TEST_CASE(
+    "long road cli: 4 km of sine over 10 h quasi-static is refused up front by its estimated "
+    "CPU time",
+    "[cli][long_road][budget]") {
+  const fs::path dir = fresh_dir("long-road-budget-sine");
+  // 416 000 cells: its 1.64e10 cell evaluations pass the evaluation limit (2e10) but not the
+  // time limit (5 min): 1.64e10 x log2(416 000) x 2 ns = 612 s. It ran about 10 min of CPU
+  // (t = 1679 s in 19 CPU-s at 6.6 s a step, the stability bound of 7.09 s).
+  const std::string sine =
+      " --case fig9 --set 'solver.method=\"quasi-static\"' --set road.length_m=4000.0"
+      " --set 'case.fig9.snapshots_s=[]'";
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = run_washboard("sim --out " + (dir / "out").string() + sine +
+                               " --set solver.duration_s=36000");
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  INFO(r.err);
+  CHECK(r.status == 2);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.err.find("case \"fig9\" (quasi-static) would take an estimated 6.56e+03 steps (1.64e+10 "
+                   "cell evaluations of dH/dt on 416000 cells, about 10 min of CPU;") !=
+        std::string::npos);
+  CHECK(r.err.find("(limit 300 s of CPU): refused before starting; lower solver.duration_s, or "
+                   "shorten the road") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out"));
+  CHECK(wall_s < 20);
+}
+
+TEST_CASE("long road cli: a run estimated beyond 10 s says so in one line before it starts",
+          "[cli][long_road][budget]") {
+  const fs::path dir = fresh_dir("long-road-note");
+  // 4 km of sine over 600 s: about 70 s of CPU estimated (an upper bound: it takes about 20).
+  // The note comes before the first step; the run is then interrupted.
+  const pid_t pid = washboard::testing::spawn_washboard(
+      {"sim", "--out", (dir / "out").string(), "--case", "fig9", "--set",
+       "solver.method=\"quasi-static\"", "--set", "road.length_m=4000.0", "--set",
+       "case.fig9.snapshots_s=[]", "--set", "solver.duration_s=600"},
+      dir / "err");
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  std::string err;
+  while (err.find('\n') == std::string::npos && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    err = slurp(dir / "err");
+  }
+  ::kill(pid, SIGINT);
+  const int status = washboard::testing::wait_exit_status(pid);
+  err = slurp(dir / "err");
+  INFO(err);
+  CHECK(status == 130);
+  CHECK(count_lines(err) == 2);
+  CHECK(
+      err.rfind("washboard: note: case \"fig9\" (quasi-static) is estimated to take about 70 s of "
+                "CPU; --progress shows the road time it has reached\n",
+                0) == 0);
+  CHECK(err.find("washboard: error: interrupted") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out" / "fig9.json"));
+  // A short run says nothing.
+  const auto quick = run_washboard("sim --out " + (dir / "quick").string() +
+                                   " --case fig9 --set "
+                                   "solver.duration_s=60 --set 'case.fig9.snapshots_s=[]'");
+  INFO(quick.err);
+  CHECK(quick.status == 0);
+  CHECK(quick.err.empty());
 }
 
 TEST_CASE("long road cli: --progress shows the road time reached and changes no output",
