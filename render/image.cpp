@@ -3,6 +3,8 @@
 #include <png.h>
 #include <zlib.h>
 
+#include <stdio.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +14,7 @@
 #include <string_view>
 
 #include "core/atomic_file.h"
+#include "core/interrupt.h"
 #include "core/sha256.h"
 #include "core/task_pool.h"
 #include "render/error.h"
@@ -29,7 +32,13 @@ std::string Image::pixel_sha256() const {
   }
   core::Sha256 sha;
   sha.update({header, sizeof header});
-  sha.update({reinterpret_cast<const char*>(rgba.data()), rgba.size()});
+  // In pieces, so that a stop request is seen within a few milliseconds on any image.
+  constexpr std::size_t kPiece = std::size_t(1) << 22;
+  for (std::size_t at = 0; at < rgba.size(); at += kPiece) {
+    core::throw_if_interrupted();
+    sha.update(
+        {reinterpret_cast<const char*>(rgba.data()) + at, std::min(kPiece, rgba.size() - at)});
+  }
   return sha.hex_digest();
 }
 
@@ -63,11 +72,26 @@ std::string deflate_strip(const std::uint8_t* data, size_t size, bool last) {
   if (deflateInit2(&z, kZlibLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
     throw RenderError("zlib: cannot initialise deflate");
   std::string out(deflateBound(&z, size) + 16, '\0');
-  z.next_in = const_cast<Bytef*>(data);
-  z.avail_in = static_cast<uInt>(size);
   z.next_out = reinterpret_cast<Bytef*>(out.data());
   z.avail_out = static_cast<uInt>(out.size());
-  const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+  // The input in pieces, each a look at the stop flag; deflate without a flush decides its
+  // output by its window alone, so the bytes do not depend on the pieces.
+  constexpr size_t kPiece = size_t(1) << 20;
+  int rc = Z_OK;
+  for (size_t at = 0; rc == Z_OK;) {
+    if (core::interrupt_flag().load(std::memory_order_relaxed)) {
+      deflateEnd(&z);
+      core::throw_if_interrupted();
+    }
+    const size_t n = std::min(kPiece, size - at);
+    z.next_in = const_cast<Bytef*>(data + at);
+    z.avail_in = static_cast<uInt>(n);
+    at += n;
+    const bool end = at == size;
+    rc = deflate(&z, end ? (last ? Z_FINISH : Z_SYNC_FLUSH) : Z_NO_FLUSH);
+    if (end) break;
+    if (rc == Z_OK && z.avail_in != 0) rc = Z_BUF_ERROR;
+  }
   const bool ok = last ? rc == Z_STREAM_END : rc == Z_OK && z.avail_in == 0;
   out.resize(z.total_out);
   deflateEnd(&z);
@@ -82,6 +106,7 @@ std::vector<std::uint8_t> filtered_rows(const Image& im, int channels) {
   std::vector<std::uint8_t> out((row + 1) * im.height);
   std::vector<std::uint8_t> prev(row, 0), cur(row);
   for (int y = 0; y < im.height; ++y) {
+    if (y % 64 == 0) core::throw_if_interrupted();
     const std::uint8_t* src = im.pixel(0, y);
     if (channels == 4) {
       std::copy(src, src + row, cur.begin());
@@ -163,6 +188,22 @@ Image read_png(const std::string& path) {
 
 namespace {
 
+// The PNG's bytes as a stdio stream for libpng, read a buffer (8 KiB) at a time: a stop
+// request fails the next read, so that a decode of 25 Mpx ends within milliseconds.
+struct MemorySource {
+  std::string_view bytes;
+  std::size_t at = 0;
+};
+
+ssize_t read_memory(void* cookie, char* buffer, std::size_t size) {
+  auto* m = static_cast<MemorySource*>(cookie);
+  if (core::interrupt_flag().load(std::memory_order_relaxed)) return -1;
+  const std::size_t n = std::min(size, m->bytes.size() - m->at);
+  std::memcpy(buffer, m->bytes.data() + m->at, n);
+  m->at += n;
+  return static_cast<ssize_t>(n);
+}
+
 std::uint32_t big_endian32(std::string_view b, std::size_t at) {
   return (std::uint32_t(std::uint8_t(b[at])) << 24) |
          (std::uint32_t(std::uint8_t(b[at + 1])) << 16) |
@@ -212,10 +253,17 @@ std::string pixel_chunks(std::string_view b, const std::string& name, long long 
 Image decode_png(std::string_view bytes, const std::string& name, long long max_pixels) {
   const std::string checked = pixel_chunks(bytes, name, max_pixels);
   bytes = checked;
+  MemorySource source{bytes};
+  cookie_io_functions_t io{};
+  io.read = read_memory;
+  std::unique_ptr<FILE, int (*)(FILE*)> stream(::fopencookie(&source, "r", io), &std::fclose);
+  if (!stream) throw RenderError("cannot read PNG " + name + ": no stream for it");
   png_image img{};
   img.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&img, bytes.data(), bytes.size()))
+  if (!png_image_begin_read_from_stdio(&img, stream.get())) {
+    core::throw_if_interrupted();
     throw RenderError("cannot read PNG " + name + ": " + img.message);
+  }
   // libpng's simplified API frees its state in finish_read, or here when we give up.
   struct Release {
     png_image* img;
@@ -232,8 +280,10 @@ Image decode_png(std::string_view bytes, const std::string& name, long long max_
   img.format = PNG_FORMAT_RGBA;
   Image out(static_cast<int>(img.width), static_cast<int>(img.height));
   release.done = true;  // finish_read frees the state, whether it succeeds or not
-  if (!png_image_finish_read(&img, nullptr, out.rgba.data(), 0, nullptr))
+  if (!png_image_finish_read(&img, nullptr, out.rgba.data(), 0, nullptr)) {
+    core::throw_if_interrupted();  // the read that failed was the stop request's
     throw RenderError("cannot decode PNG " + name + ": " + img.message);
+  }
   return out;
 }
 
@@ -259,6 +309,7 @@ PixelDifference pixel_difference(const Image& a, const Image& b) {
   std::uint64_t sum = 0;
   const std::uint8_t *p = a.rgba.data(), *q = b.rgba.data();
   for (size_t px = 0, n = a.rgba.size() / 4; px < n; ++px, p += 4, q += 4) {
+    if (px % (size_t(1) << 20) == 0) core::throw_if_interrupted();
     int worst = 0;
     for (int c = 0; c < 4; ++c) {
       const int d = std::abs(int(p[c]) - int(q[c]));
@@ -287,6 +338,7 @@ namespace {
 std::vector<std::uint8_t> dilated(const std::vector<std::uint8_t>& mask, int w, int h, int radius) {
   std::vector<std::uint8_t> rows(mask.size()), out(mask.size());
   for (int y = 0; y < h; ++y) {
+    if (y % 64 == 0) core::throw_if_interrupted();
     const std::uint8_t* m = &mask[static_cast<std::size_t>(y) * w];
     std::uint8_t* r = &rows[static_cast<std::size_t>(y) * w];
     int count = 0;
@@ -302,6 +354,7 @@ std::vector<std::uint8_t> dilated(const std::vector<std::uint8_t>& mask, int w, 
   for (int y = 0; y < std::min(radius, h); ++y)
     for (int x = 0; x < w; ++x) counts[x] += row(y)[x];
   for (int y = 0; y < h; ++y) {
+    if (y % 64 == 0) core::throw_if_interrupted();
     if (y + radius < h)
       for (int x = 0; x < w; ++x) counts[x] += row(y + radius)[x];
     if (y - radius - 1 >= 0)
@@ -318,7 +371,8 @@ Image difference_image(const Image& a, const Image& b) {
   const int w = std::max(a.width, b.width), h = std::max(a.height, b.height);
   Image out(std::max(w, 1), std::max(h, 1));
   std::vector<std::uint8_t> changed(static_cast<std::size_t>(w) * h, 0);
-  for (int y = 0; y < h; ++y)
+  for (int y = 0; y < h; ++y) {
+    if (y % 64 == 0) core::throw_if_interrupted();
     for (int x = 0; x < w; ++x) {
       std::uint8_t* o = out.pixel(x, y);
       const bool in_a = x < a.width && y < a.height, in_b = x < b.width && y < b.height;
@@ -332,6 +386,7 @@ Image difference_image(const Image& a, const Image& b) {
       o[0] = o[1] = o[2] = static_cast<std::uint8_t>(191 + (p[0] + p[1] + p[2]) / 12);
       changed[static_cast<std::size_t>(y) * w + x] = diff > 0;
     }
+  }
   // Amplified: a pale halo of kHalo pixels around the changed ones (not over the magenta
   // outside either image), so that one changed pixel shows on a page that shows the figure
   // at a third of its size; the changed pixels themselves in red.
