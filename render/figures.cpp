@@ -555,15 +555,9 @@ Figure panels_figure(const std::vector<LinesPanel>& panels, const FigureSize& si
     Panel& p = fig.panel(r, 0);
     p.x_axis({d.x_label, d.log_x ? AxisScale::kLog10 : AxisScale::kLinear})
         .y_axis({d.y_label, d.log_y ? AxisScale::kLog10 : AxisScale::kLinear});
-    for (const HorizontalBand& b : d.bands) {
-      // Across the data's x range: a band has no x extent of its own.
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (const auto* group : {&d.lines, &d.points})
-        for (const XYSeries& s : *group)
-          for (double x : s.x)
-            if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
-      if (lo < hi)
-        p.band({lo, hi}, {b.lo, b.lo}, {b.hi, b.hi}, colors::grey.lighter(0.6f), b.label);
+    for (size_t i = 0; i < d.bands.size(); ++i) {
+      const ShadedBand& b = d.bands[i];
+      p.band(b.x, b.lo, b.hi, colors::grey.lighter(0.6f + 0.15f * float(i)), b.label);
     }
     int index = 0;
     for (const XYSeries& s : d.lines) {

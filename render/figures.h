@@ -189,15 +189,13 @@ struct HeatmapData {
 };
 Figure heatmap_figure(const HeatmapData& d, const FigureSize& size = {});
 
-// Panels stacked top to bottom, each with lines (solid, one colour each), points (open
-// markers), an optional shaded horizontal band and dashed vertical marks, all in the legend.
-struct HorizontalBand {
-  double lo = 0, hi = 0;
-  std::string label;
-};
+// Panels stacked top to bottom, each with lines (one colour and dash each), points (open
+// markers), shaded regions and dashed vertical marks, all in the legend. A region spans only
+// the x of its points, between lo(x) and hi(x) joined by straight lines (a rectangle: two
+// points), drawn under the data in light grey, each one lighter than the one before.
 struct LinesPanel {
   std::vector<XYSeries> lines, points;
-  std::vector<HorizontalBand> bands;
+  std::vector<ShadedBand> bands;
   std::vector<VerticalMark> marks;
   bool log_x = false, log_y = false;
   std::string x_label, y_label;

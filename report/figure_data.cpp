@@ -581,7 +581,12 @@ std::vector<render::LinesPanel> speed_panels(const WavelengthSelection& w) {
   top.lines = {star};
   top.points = {selected};
   if (!measured.x.empty()) top.points.push_back(measured);
-  top.bands = {{w.field_min_m, w.field_max_m, "field washboards"}};
+  // The paper's field observations (§5) where they were made: lambda over its speeds, and
+  // the same in v / lambda (from v / lambda_max to v / lambda_min, straight in v).
+  const double v0 = w.paper_speed_min_m_s, v1 = w.paper_speed_max_m_s;
+  const double l0 = w.paper_field_min_m, l1 = w.paper_field_max_m;
+  const std::string field = "field observations (paper §5)";
+  top.bands = {{field, {v0, v1}, {l0, l0}, {l1, l1}}};
   top.x_label = "v [m/s]";
   top.y_label = "\\lambda [m]";
   bottom.lines = {star_f};
@@ -589,6 +594,7 @@ std::vector<render::LinesPanel> speed_panels(const WavelengthSelection& w) {
   if (!measured_f.x.empty()) bottom.points.push_back(measured_f);
   bottom.x_label = "v [m/s]";
   bottom.y_label = "v / \\lambda [Hz]";
+  bottom.bands = {{field, {v0, v1}, {v0 / l1, v1 / l1}, {v0 / l0, v1 / l0}}};
   return {top, bottom};
 }
 
@@ -627,11 +633,18 @@ void wavelength_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_
   const std::string n = std::to_string(next_number++);
   out.push_back(
       {n, "fig" + n, "figures/fig" + n + "_wavelength_speed.png",
-       "The rough road's dominant wavelength against vehicle speed (the one that decays least where the rms falls): after " +
+       "The rough road's dominant wavelength against vehicle speed (the one that decays least "
+       "where the rms falls): after " +
            fmt("%g", d.settings.solver.duration_s / 60) + " min (points) on the " + road +
            run_text +
-           ", beside the linear theory's λ*(v) (line) and field washboards' 0.3–0.9 m (shaded; "
-           "Mays & Faybishenko 2000)" +
+           ", beside the linear theory's λ*(v) (line) and the field observations the paper's "
+           "§5 takes, λ = " +
+           fmt("%g", w.paper_field_min_m) + "–" + fmt("%g", w.paper_field_max_m) + " m at v = " +
+           fmt("%g", w.paper_speed_min_m_s) + "–" + fmt("%g", w.paper_speed_max_m_s) +
+           " m/s (shaded, only at those speeds; the finding's other field range, Mays & "
+           "Faybishenko 2000's " +
+           fmt("%g", w.field_min_m) + "–" + fmt("%g", w.field_max_m) +
+           " m, for which the report has no speeds, is not drawn)" +
            (w.measured.empty() ? std::string()
                                : " and the dominant wavelength of each measured profile at its "
                                  "traffic's speed") +

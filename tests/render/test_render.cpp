@@ -466,6 +466,34 @@ TEST_CASE("nothing is drawn outside the plot area", "[render][geometry]") {
   CHECK(reddish_outside == 0);
 }
 
+TEST_CASE("a lines panel's shaded region covers its own x only", "[render][geometry]") {
+  // A box over x = 4..6 beside a line over 0..10: its grey lies between the two x, not
+  // across the panel (a band that spanned the data's x would fill 0..10).
+  LinesPanel d;
+  d.lines.push_back({"", {0, 10}, {0, 10}});
+  d.bands.push_back({"", {4, 6}, {2, 2}, {8, 8}});
+  d.x_label = "x";
+  d.y_label = "y";
+  Figure fig = panels_figure({d}, {800, 600});
+  const Image im = fig.render();
+  const Panel& p = fig.panel();
+  const double left = p.x_to_px(4), right = p.x_to_px(6);
+  const double top = p.y_to_px(8), bottom = p.y_to_px(2);
+  const Rect a = p.plot_area();
+  int inside = 0, outside = 0;
+  for (int y = int(a.y0) + 2; y < int(a.y1) - 2; ++y)
+    for (int x = int(a.x0) + 2; x < int(a.x1) - 2; ++x) {
+      const std::uint8_t* px = im.pixel(x, y);
+      const bool grey = px[0] == px[1] && px[1] == px[2] && px[0] > 180 && px[0] < 230;
+      if (!grey) continue;
+      const bool in_box =
+          x + 0.5 > left - 1 && x + 0.5 < right + 1 && y + 0.5 > top - 1 && y + 0.5 < bottom + 1;
+      (in_box ? inside : outside)++;
+    }
+  CHECK(inside > 0.8 * (right - left) * (bottom - top));
+  CHECK(outside == 0);
+}
+
 TEST_CASE("bad input is counted, not drawn, and never crashes", "[render][bad]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();

@@ -1,5 +1,8 @@
 // The README's "What it finds" is held against a fresh default report: every number it
-// quotes is what `washboard report` (no arguments) computes today.
+// quotes is what `washboard report` (no arguments) computes today. The same run (the only
+// full default report of the suite: about a minute) also holds every figure it draws to the
+// layout rule that the e2e tests hold the reduced report's to: no legend or text label over
+// a data mark or another label.
 #include "catch.h"
 
 #include <algorithm>
@@ -47,12 +50,22 @@ const json& find_case(const json& summary, const std::string& name, const std::s
 
 }  // namespace
 
-TEST_CASE("readme: the findings quote the default report's numbers", "[report][slow]") {
+TEST_CASE("readme: the findings quote the default report's numbers and its figures overlap nothing",
+          "[report][slow]") {
   const fs::path dir = fresh_dir("readme-findings");
   const auto r = run_washboard("report --quiet --out report", "cd " + dir.string() + " &&");
   INFO(r.err);
   REQUIRE(r.status == 0);
   const json summary = json::parse(slurp(dir / "report" / "summary.json"));
+
+  // Every figure of the default report: the renderer's own layout boxes, as summary.json
+  // lists them (render::overlaps), empty; and every figure listed has them.
+  REQUIRE(summary["figures"].size() >= 17);
+  for (const json& f : summary["figures"]) {
+    INFO(f["file"].get<std::string>() << ":\n" << f["layout_overlaps"].dump(1));
+    REQUIRE(f["layout_overlaps"].is_array());
+    CHECK(f["layout_overlaps"].empty());
+  }
   // Collapse the README's line breaks so a number split over two lines still matches.
   const std::string text = std::regex_replace(findings_section(), std::regex("\\s+"), " ");
   INFO(text);
