@@ -253,6 +253,13 @@ void Figure::place_areas() {
     double l, r, t, b;
   };
   std::vector<Margins> m(panels_.size());
+  // A legend outside stands right of its axes. When the cell to the right is a grid's spare
+  // one (hidden) with room for it, it takes that space and its column keeps its width, so
+  // that the panels above and below keep theirs.
+  const auto spare_right = [&](size_t i, double w) {
+    const size_t c = i % size_t(cols_);
+    return c + 1 < size_t(cols_) && panels_[i + 1].hidden_ && w + px(12) <= cell_w;
+  };
   for (size_t i = 0; i < panels_.size(); ++i) {
     Panel& p = panels_[i];
     validate(p);
@@ -313,7 +320,8 @@ void Figure::place_areas() {
       mm.r =
           pad + px(10) + px(10) + tick_pad + w + (p.bar_.label.empty() ? 0 : pad + label_fs * 1.25);
     }
-    if (p.legend_outside_) mm.r += legend_size(p).width() + px(8);
+    if (p.legend_outside_ && (p.bar_.on || !spare_right(i, legend_size(p).width() + px(8))))
+      mm.r += legend_size(p).width() + px(8);
   }
   // Frames line up along rows and columns.
   for (int r = 0; r < rows_; ++r)

@@ -44,7 +44,8 @@ struct Style {
 };
 
 // kBest: the inside position (of matplotlib's nine) that covers the fewest data marks and
-// text labels, or right of the axes (the panel made narrower) when every one covers some.
+// text labels, or right of the axes when every one covers some: into the grid's spare cell
+// to the right when there is one with room, else the panel's column made narrower.
 enum class LegendPlace { kBest, kNone, kUpperRight, kUpperLeft, kLowerLeft, kLowerRight, kOutside };
 
 // What was left out while drawing, so that callers can report it.

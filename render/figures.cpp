@@ -560,10 +560,16 @@ Figure panels_figure(const std::vector<LinesPanel>& panels, const FigureSize& si
       p.band(b.x, b.lo, b.hi, colors::grey.lighter(0.6f + 0.15f * float(i)), b.label);
     }
     int index = 0;
+    const bool marked = d.lines.size() > std::size(kDashes);
     for (const XYSeries& s : d.lines) {
-      p.line(s.x, s.y, {categorical(index), dash_of(index), 1.8}, s.label);
+      p.line(s.x, s.y,
+             {categorical(index), dash_of(index), 1.8, marked ? marker_of(index) : Marker::kNone, 6,
+              true},
+             s.label);
       ++index;
     }
+    for (const XYSeries& s : d.references)
+      p.line(s.x, s.y, {colors::black, LineStyle::kDotted, 1.2}, s.label);
     for (const XYSeries& s : d.points) {
       p.scatter(s.x, s.y, {categorical(index), LineStyle::kNone, 1.4, marker_of(index), 8, false},
                 s.label);

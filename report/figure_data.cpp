@@ -598,6 +598,41 @@ std::vector<render::LinesPanel> speed_panels(const WavelengthSelection& w) {
   return {top, bottom};
 }
 
+// How far the spectra after t = 0 that the spectra figure draws (T/2, T) lie from the one
+// at T/4: the largest sum |G_d(n) - G_d,T/4(n)| / sum G_d,T/4(n) over the band's bins (a
+// share of its power; a bin-wise ratio would be ruled by the deep troughs); NaN when there
+// are no such spectra.
+double later_spectra_spread(const WavelengthSelection& w, const WavelengthRun& r) {
+  const sim::RoadSpectra& s = r.run.result.spectra;
+  const std::size_t K = s.gd_m3.size() - 1;
+  if (K / 4 == 0) return std::nan("");
+  double spread = 0;
+  for (std::size_t k : {K / 2, K}) {
+    double change = 0, power = 0;
+    for (std::size_t i = 0; i < s.n_cycles_per_m.size(); ++i) {
+      const double n = s.n_cycles_per_m[i];
+      if (n < w.road.n_min_cycles_per_m || n > w.road.n_max_cycles_per_m) continue;
+      change += std::abs(s.gd_m3[k][i] - s.gd_m3[K / 4][i]);
+      power += s.gd_m3[K / 4][i];
+    }
+    if (!(power > 0)) return std::nan("");
+    spread = std::max(spread, change / power);
+  }
+  return spread;
+}
+
+// "; the spectra at t = 15 min, t = 30 min and t = 1 h differ by at most 0.12 % of the
+// band's power", as Σ|ΔG_d| / ΣG_d.
+std::string later_spectra_text(const WavelengthSelection& w, const WavelengthRun& r) {
+  const double spread = later_spectra_spread(w, r);
+  if (!std::isfinite(spread)) return "";
+  const std::vector<double>& t = r.run.result.t_s;
+  const std::size_t K = t.size() - 1;
+  return "; the spectra at " + minutes_label(t[K / 4]) + ", " + minutes_label(t[K / 2]) + " and " +
+         minutes_label(t[K]) + " differ by at most " + fmt("%.2g", 100 * spread) +
+         " % of the band's power (Σ|ΔG_d| / ΣG_d against the first of them)";
+}
+
 void wavelength_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_number) {
   const WavelengthSelection& w = d.wavelength;
   if (!w.ran) return;
@@ -625,7 +660,8 @@ void wavelength_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_
         {m, "fig" + m, "figures/fig" + m + "_wavelength_spectra.png",
          "The road's displacement PSD G_d(n) [m³] (ISO 8608 units) at four times, on the " + road +
              " at v = " + fmt("%g", r.speed_m_s) + " m/s" + run_text +
-             "; dashed: 1/λ* of the linear theory, λ* = " + table_number(r.lambda_star_m) + " m.",
+             "; dashed: 1/λ* of the linear theory, λ* = " + table_number(r.lambda_star_m) + " m" +
+             later_spectra_text(w, r) + ".",
          "Road spectra at four times with the linear theory's wavelength", "wavelength",
          drawn_by(render::panels_figure, std::vector<render::LinesPanel>{spectra_panel(w, r)},
                   {1200, 900})});
@@ -668,7 +704,7 @@ render::LinesPanel roughness_panel(const RoughnessScan& s) {
       if (!line.x.empty()) p.lines.push_back(std::move(line));
     }
   }
-  p.lines.push_back(
+  p.references.push_back(
       {"rms(T) = rms(0)", {s.rms_levels_m.front() * 1e3, s.rms_levels_m.back() * 1e3}, {1.0, 1.0}});
   p.log_x = p.log_y = true;
   p.x_label = "rms(0) [mm]";
@@ -690,7 +726,7 @@ void roughness_figure(const Facts& d, std::vector<FigureSpec>& out, int& next_nu
            "the spectrum scaled to each rms), b = " +
            fmt("%g", w.at_speed.run.c.damping_kg_s) +
            " kg/s, quasi-static; one line per speed and reading (a level the model refuses at "
-           "t = 0 is left out); above the line rms(T) = rms(0) the road grows.",
+           "t = 0 is left out); above the dotted line rms(T) = rms(0) the road grows.",
        "Rough road's rms ratio against initial roughness", "wavelength",
        drawn_by(render::panels_figure, std::vector<render::LinesPanel>{roughness_panel(s)},
                 {1200, 900})});

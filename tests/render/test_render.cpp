@@ -14,6 +14,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -467,25 +469,27 @@ TEST_CASE("nothing is drawn outside the plot area", "[render][geometry]") {
 }
 
 TEST_CASE("a lines panel's shaded region covers its own x only", "[render][geometry]") {
-  // A box over x = 4..6 beside a line over 0..10: its grey lies between the two x, not
-  // across the panel (a band that spanned the data's x would fill 0..10).
+  // A box over x = 4..6 beside a line over 0..10: the pixels it changes lie between the two
+  // x (and its two y), not across the panel (a band that spanned the data's x would fill
+  // 0..10).
   LinesPanel d;
   d.lines.push_back({"", {0, 10}, {0, 10}});
-  d.bands.push_back({"", {4, 6}, {2, 2}, {8, 8}});
   d.x_label = "x";
   d.y_label = "y";
+  Figure plain = panels_figure({d}, {800, 600});
+  const Image without = plain.render();
+  d.bands.push_back({"", {4, 6}, {2, 2}, {8, 8}});
   Figure fig = panels_figure({d}, {800, 600});
-  const Image im = fig.render();
+  const Image with = fig.render();
   const Panel& p = fig.panel();
+  CHECK(p.x_min() == plain.panel().x_min());
+  CHECK(p.y_max() == plain.panel().y_max());
   const double left = p.x_to_px(4), right = p.x_to_px(6);
   const double top = p.y_to_px(8), bottom = p.y_to_px(2);
-  const Rect a = p.plot_area();
-  int inside = 0, outside = 0;
-  for (int y = int(a.y0) + 2; y < int(a.y1) - 2; ++y)
-    for (int x = int(a.x0) + 2; x < int(a.x1) - 2; ++x) {
-      const std::uint8_t* px = im.pixel(x, y);
-      const bool grey = px[0] == px[1] && px[1] == px[2] && px[0] > 180 && px[0] < 230;
-      if (!grey) continue;
+  long inside = 0, outside = 0;
+  for (int y = 0; y < with.height; ++y)
+    for (int x = 0; x < with.width; ++x) {
+      if (std::equal(with.pixel(x, y), with.pixel(x, y) + 4, without.pixel(x, y))) continue;
       const bool in_box =
           x + 0.5 > left - 1 && x + 0.5 < right + 1 && y + 0.5 > top - 1 && y + 0.5 < bottom + 1;
       (in_box ? inside : outside)++;
