@@ -153,6 +153,35 @@ TEST_CASE("legend: goes right of the axes, the panel narrower, when every inside
   CHECK(fig.panel().plot_area().x1 == a.x1);
 }
 
+TEST_CASE("legend: outside it takes the grid's spare cell to its right and keeps its column",
+          "[render][legend]") {
+  // Two rows by two columns, the last cell spare: the lower left panel's data fill it, so its
+  // legend goes outside, into the spare cell, and the panel above keeps its width.
+  Figure fig(1000, 700, 2, 2);
+  for (int r = 0; r < 2; ++r) {
+    Panel& p = fig.panel(r, 0);
+    p.x_axis({"x", AxisScale::kLinear, 0, 1}).y_axis({"y", AxisScale::kLinear, -0.1, 1});
+  }
+  fig.panel(0, 0).line({0, 0.3}, {0, 0.2}, {categorical(0)}, "short");
+  std::vector<double> x, y;
+  for (int i = 0; i <= 30; ++i)
+    for (int j = 0; j <= 30; ++j) x.push_back(i / 30.0), y.push_back(j / 30.0);
+  fig.panel(1, 0).scatter(x, y, {categorical(1), LineStyle::kNone, 1, Marker::kCircle, 3}, "grid");
+  fig.panel(0, 1).line({0, 1}, {0, 1}, {categorical(2)}, "diagonal");
+  fig.panel(1, 1).hide();
+  const LayoutBoxes b = boxes_of(fig);
+  const Panel& low = fig.panel(1, 0);
+  const Rect box = low.legend_box(), a = low.plot_area();
+  CHECK(low.legend_outside());
+  CHECK_FALSE(fig.panel(0, 0).legend_outside());
+  CHECK(box.x0 > a.x1);
+  CHECK(box.x0 > fig.width() / 2.0 - 60);  // in the spare cell's half, or at its edge
+  CHECK(box.x1 <= fig.width());
+  CHECK(a.x1 == fig.panel(0, 0).plot_area().x1);  // the column keeps its width
+  CHECK(a.x1 > fig.width() / 2.0 - 40);
+  CHECK(overlap_text(b) == "");
+}
+
 TEST_CASE("legend: a line crossing a candidate counts though none of its points is in it",
           "[render][legend]") {
   Figure fig(800, 600);
