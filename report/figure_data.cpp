@@ -494,6 +494,39 @@ std::string rms_change(const std::vector<sim::Snapshot>& snaps) {
          mm(last) + " at " + minutes_label(snaps.back().t_s) + change;
 }
 
+// The correlation over x of two snapshots' H less their means (1: the same pattern, whatever
+// the two rms); NaN when either is flat.
+double pattern_correlation(const sim::Snapshot& a, const sim::Snapshot& b) {
+  const std::size_t n = a.H_m.size();
+  if (n == 0 || b.H_m.size() != n) return std::nan("");
+  double ma = 0, mb = 0;
+  for (std::size_t i = 0; i < n; ++i) ma += a.H_m[i], mb += b.H_m[i];
+  ma /= static_cast<double>(n), mb /= static_cast<double>(n);
+  double ab = 0, aa = 0, bb = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double da = a.H_m[i] - ma, db = b.H_m[i] - mb;
+    ab += da * db, aa += da * da, bb += db * db;
+  }
+  return aa > 0 && bb > 0 ? ab / std::sqrt(aa * bb) : std::nan("");
+}
+
+// "; from t = 2 min on every row's pattern correlates with the last one's at 0.99 or more":
+// when the space-time figure stops changing, since a linear t axis gives the first minutes
+// little room. Empty with fewer than three snapshots or when it changes to the end.
+std::string pattern_settles(const std::vector<sim::Snapshot>& snaps) {
+  if (snaps.size() < 3) return "";
+  const double limit = 0.99;
+  std::size_t first = snaps.size() - 1;
+  while (first > 0 && pattern_correlation(snaps[first - 1], snaps.back()) >= limit) --first;
+  const std::string at = fmt("%g", limit) + " or more";
+  if (first == 0) return "; every row's pattern correlates with the last one's at " + at;
+  if (first + 2 >= snaps.size()) return "";
+  return "; from " + minutes_label(snaps[first].t_s) +
+         " on, every row's pattern correlates with the last one's at " + at + " (at " +
+         minutes_label(snaps[first - 1].t_s) + ": " +
+         fmt("%.2f", pattern_correlation(snaps[first - 1], snaps.back())) + ")";
+}
+
 // (H - its mean over x) / its rms, over x and t: the road's undulation as it forms, each time
 // on its own scale (a road that flattens loses two orders of magnitude of rms, and one colour
 // scale would show only its first minutes). Columns are averaged in blocks so that the figure
@@ -652,7 +685,8 @@ void wavelength_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_
                        rms_change(r.run.result.snapshots) + " (Fig. " +
                        std::to_string(next_number) + " has the spectra), along a " + road +
                        " (x) and in time (t, upwards) at v = " + fmt("%g", r.speed_m_s) + " m/s" +
-                       run_text + "; the colour scale ends at ±3 rms.",
+                       run_text + "; the colour scale ends at ±3 rms" +
+                       pattern_settles(r.run.result.snapshots) + ".",
                    "Road height over distance and time from random roughness", "wavelength",
                    drawn_by(render::heatmap_figure, space_time(w, r.run), {1400, 1000})});
     const std::string m = std::to_string(next_number++);
