@@ -184,13 +184,14 @@ std::vector<SimOutput> run_sim(const Config& config, const std::vector<std::stri
                          config.road, config.solver, c->snapshots_s.size(), classes.size());
     cpu_s[c->name] = std::max(cpu_s[c->name], quasi_static_s);
   }
-  // A long run says so once, up front, so that a log shows why nothing follows for minutes
-  // (the progress line itself, rewritten in place, is for terminals and --progress).
+  // A long run says so once, up front (the estimate, an upper bound), so that a log shows
+  // why nothing follows for minutes (the progress line, rewritten in place, is for terminals
+  // and --progress).
   const BudgetLimits limits;
   for (const sim::Case* c : cases) {
     if (progress || !notes || !(cpu_s[c->name] > limits.note_cpu_s)) continue;
     std::fprintf(stderr,
-                 "washboard: note: case \"%s\" (%s) is estimated to take %s of CPU; --progress "
+                 "washboard: note: case \"%s\" (%s) may take up to %s of CPU; --progress "
                  "shows the road time it has reached\n",
                  c->name.c_str(), sim::to_string(config.solver.method),
                  duration_text(cpu_s[c->name]).c_str());

@@ -137,6 +137,14 @@ inline std::vector<std::string> with(std::vector<std::string> args,
 }
 
 // The one-line error contract: "washboard: error: ...\n", nothing else on stderr.
+// stderr without its leading "washboard: note: " lines (a sim run estimated beyond 10 s of
+// CPU says so before it starts, app/sim_command.h).
+inline std::string without_notes(std::string err) {
+  while (err.rfind("washboard: note: ", 0) == 0 && err.find('\n') != std::string::npos)
+    err.erase(0, err.find('\n') + 1);
+  return err;
+}
+
 inline void check_one_error_line(const ArgvResult& o) {
   INFO(o.err);
   CHECK(count_lines(o.err) == 1);

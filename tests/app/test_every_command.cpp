@@ -454,11 +454,9 @@ TEST_CASE("every command: SIGINT or SIGTERM gives 130, the previous output intac
       CHECK(WIFEXITED(raw));
       CHECK(WEXITSTATUS(raw) == 130);
       // Before the error, sim's slow run has its one-line note of its estimated time.
-      const std::string note = "washboard: note: case \"fig9\" (maccormack) is estimated";
-      const bool noted = c.name == "sim" && err.rfind(note, 0) == 0;
-      CHECK(noted == (c.name == "sim"));
-      washboard::testing::check_one_error_line(
-          {130, "", noted ? err.substr(err.find('\n') + 1) : err, 0});
+      const std::string error = washboard::testing::without_notes(err);
+      CHECK((error != err) == (c.name == "sim"));
+      washboard::testing::check_one_error_line({130, "", error, 0});
       CHECK(err.find("interrupted") != std::string::npos);
       CHECK(snapshot(watched) == before);
     }

@@ -461,7 +461,8 @@ TEST_CASE("faults: SIGTERM or SIGINT stops sim and sweep with 130, the old outpu
     std::string what;
     std::vector<std::string> args;
   };
-  // Each would run for minutes.
+  // Each would run for a minute or more (the quasi-static one an estimated 77 s: its 3600 s
+  // on 2^20 cells, about 11 min, is refused up front); the sims say so in a note line first.
   const std::vector<Long> runs = {
       {"maccormack", {"sim", "--case", "fig9", "--set", "solver.duration_s=36000"}},
       {"heun-central",
@@ -470,7 +471,8 @@ TEST_CASE("faults: SIGTERM or SIGINT stops sim and sweep with 130, the old outpu
         "case.fig9.snapshots_s=[0.0]"}},
       {"quasi-static",
        {"sim", "--case", "fig9", "--set", "solver.method=\"quasi-static\"", "--set",
-        "solver.cells=1048576"}},
+        "solver.cells=1048576", "--set", "solver.duration_s=60", "--set",
+        "case.fig9.snapshots_s=[]"}},
       {"sweep", with(kSweepArgs, {"--set", "solver.cells=8192"})},
   };
   REQUIRE(run({"sim", "--case", "fig9", "--set", "solver.duration_s=10", "--set",
@@ -487,8 +489,10 @@ TEST_CASE("faults: SIGTERM or SIGINT stops sim and sweep with 130, the old outpu
     const std::optional<int> status = wait_bounded(pid, kStopBound_s);
     REQUIRE(status.has_value());  // no hang
     CHECK(*status == 130);
-    check_one_error_line({*status, "", slurp(err), 0});
-    CHECK(slurp(err).find("interrupted") != std::string::npos);
+    const std::string error = washboard::testing::without_notes(slurp(err));
+    CHECK((error != slurp(err)) == (r.what != "sweep"));
+    check_one_error_line({*status, "", error, 0});
+    CHECK(error.find("interrupted") != std::string::npos);
     CHECK(tree(out) == before);
     signal_number = signal_number == SIGTERM ? SIGINT : SIGTERM;
   }

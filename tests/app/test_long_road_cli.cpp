@@ -160,7 +160,7 @@ TEST_CASE("long road cli: a run estimated beyond 10 s says so in one line before
   CHECK(status == 130);
   CHECK(count_lines(err) == 2);
   CHECK(
-      err.rfind("washboard: note: case \"fig9\" (quasi-static) is estimated to take about 70 s of "
+      err.rfind("washboard: note: case \"fig9\" (quasi-static) may take up to about 70 s of "
                 "CPU; --progress shows the road time it has reached\n",
                 0) == 0);
   CHECK(err.find("washboard: error: interrupted") != std::string::npos);
