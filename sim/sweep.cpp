@@ -1,5 +1,6 @@
 #include "sim/sweep.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -192,8 +193,12 @@ std::vector<VehicleClass> cell_traffic(const SweepInputs& inputs, const std::vec
 }
 
 // MacCormack cells that differ only in damping share a grid (dx, dt, steps, event times):
-// batches of them run side by side in one vectorised kernel (sim/detail/maccormack_batch.h).
-// Every other cell is a unit of its own. Units are in the order of their first cell.
+// batches of them run side by side in one vectorised kernel (sim/detail/maccormack_batch.h),
+// but only full ones, 8 or 4 wide. The kernel is 4 or 8 lanes wide whatever the batch, so a
+// batch of 2 costs what 4 cells cost and holds one thread where 2 could run: measured with
+// `washboard sweep --jobs 1`, 360 s of maccormack at λ = 1.277 m, 2 dampings took 2.5 CPU-s
+// as a batch, 0.7 CPU-s each alone. A grid's cells left over from full batches, and every
+// other cell, are units of their own. Units are in the order of their first cell.
 std::vector<std::vector<std::size_t>> schedule_units(const SweepInputs& inputs,
                                                      const std::vector<std::size_t>& mine) {
   std::vector<std::vector<std::size_t>> units;
@@ -201,20 +206,29 @@ std::vector<std::vector<std::size_t>> schedule_units(const SweepInputs& inputs,
     for (const std::size_t index : mine) units.push_back({index});
     return units;
   }
-  std::map<std::string, std::size_t> open;  // grid key -> the unit still taking cells
+  std::map<std::string, std::size_t> group_of;   // grid key -> its group
+  std::vector<std::vector<std::size_t>> groups;  // cells sharing a grid, in order
   CellInputs cell;
   for (const std::size_t index : mine) {
     cell_inputs(inputs, index, cell);
     cell.c.damping_kg_s = 0;
     const std::string grid = cell_key(cell.vehicle, cell.road, cell.law, inputs.solver, cell.c, "");
-    const auto it = open.find(grid);
-    if (it != open.end() && units[it->second].size() < detail::kMaxBatch) {
-      units[it->second].push_back(index);
-    } else {
-      open[grid] = units.size();
-      units.push_back({index});
-    }
+    const auto [it, added] = group_of.try_emplace(grid, groups.size());
+    if (added) groups.emplace_back();
+    groups[it->second].push_back(index);
   }
+  constexpr std::size_t kNarrowBatch = 4;
+  static_assert(detail::kMaxBatch == 8, "the batch kernel's widths are 4 and 8");
+  for (const std::vector<std::size_t>& group : groups) {
+    std::size_t next = 0;
+    for (const std::size_t width : {std::size_t{detail::kMaxBatch}, kNarrowBatch}) {
+      for (; group.size() - next >= width; next += width)
+        units.emplace_back(group.begin() + next, group.begin() + next + width);
+    }
+    for (; next < group.size(); ++next) units.push_back({group[next]});
+  }
+  std::sort(units.begin(), units.end(),
+            [](const auto& a, const auto& b) { return a.front() < b.front(); });
   return units;
 }
 

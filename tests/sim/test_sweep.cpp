@@ -2,6 +2,8 @@
 
 #include "catch.h"
 
+#include "sim/detail/maccormack_batch.h"
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -169,17 +171,17 @@ TEST_CASE("sweep: the half-amplitude time does not depend on the output spacing"
   }
 }
 
-// MacCormack cells that share a grid (one wavelength, several dampings) run as one batch,
-// interleaved; each must still be bit for bit its own run_case. 6 and 3 dampings: the
-// 8- and 4-wide batches, both with lanes left over.
+// MacCormack cells that share a grid (one wavelength, several dampings) run as full batches
+// of 8 or 4, interleaved, and the rest alone; each must still be bit for bit its own
+// run_case. 8, 7 and 3 dampings: one batch of 8; a batch of 4 and 3 alone; 3 alone.
 TEST_CASE("sweep: batched maccormack cells equal single runs bit for bit", "[sweep]") {
-  for (const std::size_t dampings : {6u, 3u}) {
+  for (const std::size_t dampings : {8u, 7u, 3u}) {
     SweepInputs in;
     in.solver.method = Method::kMacCormack;
     in.solver.duration_s = 6;
     in.solver.outputs = 12;
     std::vector<double> b;
-    for (std::size_t i = 0; i < dampings; ++i) b.push_back(5e3 * std::pow(3.0, i));
+    for (std::size_t i = 0; i < dampings; ++i) b.push_back(5e3 * std::pow(2.2, i));
     in.axes = {{"wavelength_m", {0.4, 1.3}}, {"damping_kg_s", b}};
     SweepOptions options;
     options.jobs = 2;
@@ -207,13 +209,40 @@ TEST_CASE("sweep: batched maccormack cells equal single runs bit for bit", "[swe
   }
 }
 
+// The batch kernel itself with lanes left over (6 of 8, 3 of 4), which the sweep no longer
+// schedules: still each case's run_case, bit for bit.
+TEST_CASE("sweep: a maccormack batch with lanes left over equals single runs", "[sweep]") {
+  for (const std::size_t count : {6u, 3u}) {
+    SolverOptions solver;
+    solver.method = Method::kMacCormack;
+    solver.duration_s = 6;
+    solver.outputs = 12;
+    std::vector<Case> cases;
+    for (std::size_t i = 0; i < count; ++i)
+      cases.push_back({"cell", 1.3, 5e3 * std::pow(3.0, i), {}});
+    std::size_t failed = 0;
+    const std::vector<CaseResult> batch =
+        detail::run_maccormack_batch({}, {}, {}, solver, cases, failed);
+    REQUIRE(batch.size() == count);
+    for (std::size_t i = 0; i < count; ++i) {
+      INFO("count " << count << " case " << i);
+      const CaseResult single = run_case({}, {}, {}, solver, cases[i]);
+      CHECK(batch[i].phase == single.phase);
+      CHECK(batch[i].amplitude_m == single.amplitude_m);
+      CHECK(batch[i].half_amplitude_time_s == single.half_amplitude_time_s);
+      CHECK(batch[i].stats.cell_updates == single.stats.cell_updates);
+    }
+  }
+}
+
 TEST_CASE("sweep: a blow-up in a maccormack batch names its cell, as run_case does", "[sweep]") {
   SweepInputs in;
   in.solver.method = Method::kMacCormack;
   in.solver.courant = 1.6;  // beyond the stability limit: every cell blows up
   in.solver.duration_s = 20;
   in.solver.outputs = 4;
-  in.axes = {{"wavelength_m", {1.0}}, {"damping_kg_s", {5e3, 2e4, 1e5}}};
+  // 4 dampings: one full batch.
+  in.axes = {{"wavelength_m", {1.0}}, {"damping_kg_s", {5e3, 2e4, 1e5, 2e5}}};
   SweepOptions options;
   options.jobs = 1;
   std::string message;
@@ -224,7 +253,7 @@ TEST_CASE("sweep: a blow-up in a maccormack batch names its cell, as run_case do
   }
   REQUIRE_FALSE(message.empty());
   bool matched = false;
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < 4; ++i) {
     CellInputs cell;
     cell_inputs(in, i, cell);
     const Vehicle& v = cell.vehicle;
