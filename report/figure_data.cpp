@@ -188,7 +188,7 @@ std::vector<int> label_categories(const PhaseMap& s) {
   return out;
 }
 
-// The percentile of |log10 G(T)/G(t_1)| the trend maps' colour scale ends at: the scale
+// The percentile of |log10| of the trend maps' ratio the colour scale ends at: the scale
 // follows the map's own values (a flattening of two decades and a growth of 2 % need
 // different scales), and the few most extreme cells do not set it alone.
 constexpr double kTrendPercentile = 98;
@@ -253,10 +253,13 @@ void phase_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec
        drawn_by(render::phase_figure, std::move(phase), {1000, 900})});
 }
 
-// The continuous companion: log10 G(T)/G(t_1) over the map, the labels' boundaries over it,
-// and the resonance harmonics lambda = n 2 pi v / omega0.
+// The continuous companion: log10 of the change the phase rule looks at, G(T)/G(0) under the
+// paper's rule (from t = 0) and G(T)/G(t_1) under after_first_minute, over the map; the
+// labels' boundaries over it, and the resonance harmonics lambda = n 2 pi v / omega0.
 void trend_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec>& out) {
   const PhaseMap& s = *diagram.sweep;
+  const bool from_zero = d.settings.solver.phase_rule.start == sim::PhaseStart::kPaper;
+  const std::string ratio = from_zero ? "G(T)/G(0)" : "G(T)/G(t_1)";
   render::PhaseData trend;
   trend.x_label = "Damping b [kg s^{-1}]";
   trend.y_label = "Wavelength \\lambda [m]";
@@ -264,10 +267,10 @@ void trend_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec
   trend.x_centres = s.axis_values[1];
   trend.category = label_categories(s);
   for (const sim::SweepCell& cell : s.result.cells) {
-    trend.shade.push_back(cell.trend_ratio > 0 ? std::log10(cell.trend_ratio)
-                                               : std::numeric_limits<double>::quiet_NaN());
+    const double r = from_zero ? cell.growth_ratio : cell.trend_ratio;
+    trend.shade.push_back(r > 0 ? std::log10(r) : std::numeric_limits<double>::quiet_NaN());
   }
-  trend.shade_label = "log_{10} G(T)/G(t_1)";
+  trend.shade_label = "log_{10} " + ratio;
   trend.shade_limit = trend_limit(trend.shade);
   std::size_t beyond = 0, finite = 0;
   for (double v : trend.shade) {
@@ -285,18 +288,20 @@ void trend_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec
   out.push_back(
       {diagram.trend_number, diagram.trend_id, diagram.trend_file,
        std::string("The phase diagram with c's argument read as the ") + diagram.reading +
-           ", as a continuous quantity: log10 of G(T)/G(t_1), the change the phase rule "
-           "looks at (blue: the road flattened, red: it grew, white: no change), the phase "
+           ", as a continuous quantity: log10 of " + ratio + ", the change the " +
+           (from_zero ? "paper's phase rule (from t = 0)" : "after_first_minute phase rule") +
+           " looks at, as the labels do (blue: the road flattened, red: it grew, white: no "
+           "change), the phase "
            "boundaries of Fig. " +
            diagram.number + " drawn over it. The colour scale spans ±" + limit + " (a factor " +
            fmt("%.3g", std::pow(10.0, trend.shade_limit)) + "): the " +
-           fmt("%g", kTrendPercentile) +
-           "th percentile of the cells' |log10 G(T)/G(t_1)| rounded up to a round number; " +
-           std::to_string(beyond) + " of " + std::to_string(finite) +
+           fmt("%g", kTrendPercentile) + "th percentile of the cells' |log10 " + ratio +
+           "| rounded up to a round number; " + std::to_string(beyond) + " of " +
+           std::to_string(finite) +
            " cells lie beyond it and take the end colours. Dashed: the resonance harmonics "
            "λ = n·2πv/ω0 (n = 1, 2, 3; 2πv/ω0 = " +
            fmt("%.3g", resonance) + " m), where the road's n-th harmonic meets the resonance.",
-       std::string("Growth G(T)/G(t_1) over the phase diagram, ") + diagram.reading, "trend",
+       "Growth " + ratio + " over the phase diagram, " + diagram.reading, "trend",
        drawn_by(render::phase_figure, std::move(trend), {1000, 900})});
 }
 
@@ -627,7 +632,8 @@ void wavelength_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_
   const std::string n = std::to_string(next_number++);
   out.push_back(
       {n, "fig" + n, "figures/fig" + n + "_wavelength_speed.png",
-       "The rough road's dominant wavelength against vehicle speed (the one that decays least where the rms falls): after " +
+       "The rough road's dominant wavelength against vehicle speed (the one that decays least "
+       "where the rms falls): after " +
            fmt("%g", d.settings.solver.duration_s / 60) + " min (points) on the " + road +
            run_text +
            ", beside the linear theory's λ*(v) (line) and field washboards' 0.3–0.9 m (shaded; "

@@ -786,3 +786,26 @@ TEST_CASE("findings: the checked phase map leads with its undetermined rates", "
   d.sweep_height.quasi_static_min_gamma = 0;
   CHECK_FALSE(has(details(d, heading), "Height map: outside"));
 }
+
+TEST_CASE("figures: the trend maps show the ratio the phase rule looks at", "[report]") {
+  wr::Facts d = facts();
+  // G(T)/G(0) = 100 and G(T)/G(t_1) = 1.5 in every cell: the scale follows the one shown.
+  for (wr::PhaseMap* map : {&d.sweep_height, &d.sweep_settlement}) {
+    for (sim::SweepCell& cell : map->result.cells) cell.growth_ratio = 100, cell.trend_ratio = 1.5;
+  }
+  REQUIRE(d.settings.solver.phase_rule.start == sim::PhaseStart::kPaper);
+  for (const char* number : {"8c", "8d"}) {
+    const std::string paper = caption(d, number);
+    CHECK(
+        has(paper, "log10 of G(T)/G(0), the change the paper's phase rule (from t = 0) looks at"));
+    CHECK(has(paper, "The colour scale spans ±2 (a factor 100)"));
+    CHECK_FALSE(has(paper, "G(t_1)"));
+  }
+  d.settings.solver.phase_rule = sim::phase_rule(sim::PhaseStart::kAfterFirstMinute);
+  for (const char* number : {"8c", "8d"}) {
+    const std::string minute = caption(d, number);
+    CHECK(
+        has(minute, "log10 of G(T)/G(t_1), the change the after_first_minute phase rule looks at"));
+    CHECK(has(minute, "The colour scale spans ±0.2 (a factor 1.58)"));
+  }
+}
