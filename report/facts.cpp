@@ -111,6 +111,12 @@ std::vector<std::size_t> outside_quasi_static_domain(const PhaseMap& s,
   return out;
 }
 
+std::size_t checked_among(const MapCheck& check, const std::vector<std::size_t>& cells) {
+  std::size_t n = 0;
+  for (std::size_t c : check.cells) n += std::find(cells.begin(), cells.end(), c) != cells.end();
+  return n;
+}
+
 MapCheckSummary summarize(const MapCheck& check, const sim::SweepResult& map) {
   MapCheckSummary out;
   for (std::size_t i = 0; i < check.runs.size() && i < check.cells.size(); ++i) {

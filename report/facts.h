@@ -337,5 +337,7 @@ std::size_t rule_changes(const PhaseMap& s);
 // when the map has no damping axis or no such bound.
 std::vector<std::size_t> outside_quasi_static_domain(const PhaseMap& s,
                                                      const sim::Vehicle& vehicle);
+// How many of `cells` the check ran.
+std::size_t checked_among(const MapCheck& check, const std::vector<std::size_t>& cells);
 
 }  // namespace washboard::report

@@ -284,9 +284,7 @@ std::string domain_item(const Facts& d, const PhaseMap& s) {
   const double below =
       s.quasi_static_min_gamma * 2 * d.settings.vehicle.mass_kg * d.settings.vehicle.omega0_rad_s;
   const std::vector<std::size_t> outside = outside_quasi_static_domain(s, d.settings.vehicle);
-  std::size_t checked = 0;
-  for (std::size_t c : s.solvers.cells)
-    checked += std::find(outside.begin(), outside.end(), c) != outside.end();
+  const std::size_t checked = checked_among(s.solvers, outside);
   return "outside the quasi-static solver's domain (b < " + prose_number(below, "%.2g") +
          " kg/s, Γ < " + fmt("%.2g", s.quasi_static_min_gamma) +
          "): " + rate(outside.size(), s.result.cells.size(), "cells") + "; " +

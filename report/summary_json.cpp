@@ -64,6 +64,20 @@ json map_checks_json(const Settings& settings, const PhaseMap& s) {
               {"labels", phase_counts(s)},
               {"refined", check_json(s, s.refined)},
               {"solvers", check_json(s, s.solvers)}};
+  // The labels the other phase rule gives otherwise (docs/model.md §2.4 d).
+  out["other_rule"] = sim::to_string(sim::other_phase_rule(settings.solver.phase_rule).start);
+  out["other_rule_changes"] = rule_changes(s);
+  // A quasi-static map's cells below its damping domain (§2.4 c), and how many of them the
+  // other solver checked.
+  if (s.quasi_static_min_gamma > 0) {
+    const std::vector<std::size_t> outside = outside_quasi_static_domain(s, settings.vehicle);
+    out["quasi_static_domain"] = {
+        {"min_gamma", s.quasi_static_min_gamma},
+        {"min_damping_kg_s",
+         s.quasi_static_min_gamma * 2 * settings.vehicle.mass_kg * settings.vehicle.omega0_rad_s},
+        {"cells_outside", outside.size()},
+        {"outside_checked", checked_among(s.solvers, outside)}};
+  }
   const long long paper = paper_grid_changes(s);
   out["paper_grid_changes"] = paper >= 0 ? json(paper) : json(nullptr);
   if (s.paper_grid_outcome.failed) out["paper_grid_message"] = s.paper_grid_outcome.message;

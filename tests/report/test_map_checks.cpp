@@ -107,6 +107,39 @@ TEST_CASE(
     CHECK((n.count("undetermined") ? n.at("undetermined") : 0) ==
           static_cast<int>(undetermined.size()));
     CHECK(summary["phase_diagrams"][reading] == m["labels"]);
+    // The other phase rule's changes and the cells outside the quasi-static domain, typed:
+    // as the page states them, and as the map's own phase data count them.
+    CHECK(m["other_rule"] == "after_first_minute");
+    REQUIRE(m["other_rule_changes"].is_number_integer());
+    const long long rule = m["other_rule_changes"];
+    CHECK(rule >= 0);
+    CHECK(rule <= 12);
+    CHECK(page.find("the after_first_minute rule labels " + std::to_string(rule) +
+                    " of 12 cells") != std::string::npos);
+    const json& domain = m["quasi_static_domain"];
+    REQUIRE(domain.is_object());
+    const double below = domain["min_damping_kg_s"];
+    CHECK(domain["min_gamma"] == washboard::app::kQuasiStaticMinGamma);
+    CHECK(below == Approx(domain["min_gamma"].get<double>() * 2 * 1000.0 * 100.0));  // paper.toml
+    const std::string csv =
+        slurp(root / "report" / "data" /
+              (std::string(reading) == "height" ? "phase.csv" : "phase_settlement.csv"));
+    long long outside = 0, rows = 0;
+    const std::regex row("\n[0-9.e+-]+,([0-9.e+-]+),");
+    for (auto it = std::sregex_iterator(csv.begin(), csv.end(), row); it != std::sregex_iterator();
+         ++it) {
+      ++rows, outside += std::stod((*it)[1]) < below;
+    }
+    CHECK(rows == 12);
+    CHECK(outside > 0);  // 1e4 kg/s of 1e4 .. 1e5: not vacuous
+    CHECK(outside < 12);
+    CHECK(domain["cells_outside"] == outside);
+    long long checked_outside = 0;
+    for (const json& c : m["solvers"]["cells"])
+      checked_outside += c["at"]["damping_kg_s"].get<double>() < below;
+    CHECK(domain["outside_checked"] == checked_outside);
+    CHECK(page.find("Γ &lt; 0.1): " + std::to_string(outside) + " of 12 cells") !=
+          std::string::npos);
     // The paper's grid was run over the whole map and compared.
     CHECK(m["paper_grid_changes"].is_number_integer());
     CHECK(m["paper_grid_changes"].get<long long>() >= 0);
