@@ -19,6 +19,7 @@
 #include "profile/iso8608.h"
 #include "profile/profile_data.h"
 #include "sim/grid.h"
+#include "sim/solver.h"
 #include "sim/traffic.h"
 
 namespace washboard::app {
@@ -313,7 +314,7 @@ const std::vector<std::string> kWavelengthKeys = {
     "enabled", "length_m",   "iso_class", "n_min_cycles_per_m", "n_max_cycles_per_m",
     "seed",    "speeds_m_s", "snapshots"};
 const std::vector<std::string> kVehicleKeys = {"mass_kg", "speed_m_s", "contact_area_m2",
-                                               "omega0_rad_s"};
+                                               "omega0_rad_s", "contact"};
 // A [[vehicle]] class's: the vehicle's, and its own damping (else the case's) and share.
 const std::vector<std::string> kVehicleClassKeys = {
     "name", "mass_kg", "speed_m_s", "contact_area_m2", "omega0_rad_s", "damping_kg_s", "share"};
@@ -507,6 +508,17 @@ void read_vehicle(const toml::table& root, Config& c) {
   cls.name = "vehicle";
   cls.vehicle = c.vehicle;
   std::vector<TrafficClass> classes = read_vehicle_class(*t, r, "vehicle.", cls, c.warnings);
+  const sim::Contact contact =
+      r.choice("contact", "bilateral", {"bilateral", "unilateral"}) == "unilateral"
+          ? sim::Contact::kUnilateral
+          : sim::Contact::kBilateral;
+  if (contact == sim::Contact::kUnilateral && classes.size() > 1) {
+    fail(*t->get("contact"),
+         "vehicle.contact = \"unilateral\" runs one vehicle, not a speed "
+         "distribution (" +
+             std::to_string(classes.size()) + " classes)");
+  }
+  for (TrafficClass& k : classes) k.vehicle.contact = contact;
   r.finish();
   c.vehicle = classes.front().vehicle;
   // A speed distribution makes the one [vehicle] a traffic of classes; a plain [vehicle]
@@ -659,6 +671,20 @@ void check_traffic_against_softness(const toml::table& root, const Config& c) {
   }
 }
 
+// Unilateral contact is MacCormack's (docs/model.md §2.11): the quasi-static steady response
+// and heun-central keep the tyre on the road.
+void check_contact_against_solver(const toml::table& root, const Config& c) {
+  if (c.vehicle.contact != sim::Contact::kUnilateral ||
+      c.solver.method == sim::Method::kMacCormack) {
+    return;
+  }
+  const toml::node* method = root.at_path("solver.method").node();
+  fail(method ? *method : *root.at_path("vehicle.contact").node(),
+       std::string("vehicle.contact = \"unilateral\" runs with solver.method = \"maccormack\" "
+                   "only, not \"") +
+           sim::to_string(c.solver.method) + "\" (its vehicle never leaves the road)");
+}
+
 // heun-central (the appendix as printed, kept to show its instability) runs one vehicle.
 void check_traffic_against_solver(const toml::table& root, const Config& c) {
   if (!c.has_mixed_traffic() || c.solver.method != sim::Method::kHeunCentral) return;
@@ -680,6 +706,24 @@ void require_one_vehicle(const Config& config, const std::string& what) {
                     std::to_string(config.traffic.size()) +
                     " classes ([[vehicle]] or a speed distribution): mixed traffic runs with "
                     "`washboard sim`");
+}
+
+void require_bilateral_contact(const Config& config, const std::string& what) {
+  if (config.vehicle.contact == sim::Contact::kBilateral) return;
+  throw ConfigError(what +
+                    " runs the paper's bilateral contact (its unilateral runs are its "
+                    "section \"Tyres that leave the road\"); vehicle.contact = "
+                    "\"unilateral\" runs with `washboard sim` and `washboard sweep`");
+}
+
+void require_sweep_contact(const Config& config) {
+  if (config.vehicle.contact == sim::Contact::kBilateral ||
+      config.sweep.method == sim::Method::kMacCormack) {
+    return;
+  }
+  throw ConfigError(std::string("vehicle.contact = \"unilateral\" sweeps with sweep.method = "
+                                "\"maccormack\" only, not \"") +
+                    sim::to_string(config.sweep.method) + "\" (its vehicle never leaves the road)");
 }
 
 void require_sine_road(const Config& config, const std::string& what) {
@@ -1550,6 +1594,7 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_softness(root, c);
   read_solver(root, c);
   check_traffic_against_solver(root, c);
+  check_contact_against_solver(root, c);
   check_traffic_against_softness(root, c);
   read_cases(root, c);
   read_sweep(root, c);

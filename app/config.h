@@ -227,6 +227,12 @@ void require_sine_road(const Config& config, const std::string& what);
 // sweep) runs one vehicle; mixed traffic runs with `washboard sim`.
 void require_one_vehicle(const Config& config, const std::string& what);
 
+// Throws ConfigError for vehicle.contact = "unilateral": `what` (the report) runs the paper's
+// bilateral contact, and shows unilateral runs in a section of its own.
+void require_bilateral_contact(const Config& config, const std::string& what);
+// Throws ConfigError for a unilateral sweep whose sweep.method is not maccormack.
+void require_sweep_contact(const Config& config);
+
 // The synthetic data set's recipe (docs/model.md §4) from a TOML file with one [synth]
 // table (samples/synthetic.toml); empty path: the built-in recipe. Throws ConfigError.
 fit::SynthRecipe load_synth_recipe(const std::string& path);

@@ -20,8 +20,8 @@
 #include "app/fit_command.h"
 #include "app/map_checks.h"
 #include "app/mixed_traffic.h"
-#include "app/sensitivity.h"
 #include "app/roughness_scan.h"
+#include "app/sensitivity.h"
 #include "app/sim_command.h"
 #include "app/softness.h"
 #include "app/stripes.h"
@@ -301,6 +301,7 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   if (config.sweep.axes.empty()) throw ConfigError("the report needs [sweep] axes");
   require_sine_road(config, "the report");
   require_one_vehicle(config, "the report");
+  require_bilateral_contact(config, "the report");
   for (const sim::Case& c : config.cases) check_snapshot_times(config, c);
   // Absurd sizes, a bad SOURCE_DATE_EPOCH: bad input, refused before any work.
   check_sim_budget(config, {});

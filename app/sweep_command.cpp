@@ -162,6 +162,7 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
                            const std::string& out_dir) {
   if (config.sweep.axes.empty()) throw ConfigError("the configuration has no [sweep] axes");
   require_sine_road(config, "a sweep");
+  require_sweep_contact(config);
   check_sweep_budget(config);
   if (options.rank == 0) warn_far_extrapolations(config);  // once, not once per cell
   SweepOutcome outcome;

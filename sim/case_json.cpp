@@ -129,6 +129,8 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
       {"rtol", options.rtol},
   };
   if (road.initial != RoadInitial::kSine) add_road_parameters(road, parameters);
+  // Only where it is not the paper's: bilateral case files stay as they were.
+  if (vehicle.contact == Contact::kUnilateral) parameters["contact"] = to_string(vehicle.contact);
   for (const auto& [key, value] : parameters.items()) {
     if (value.is_number()) require_finite(value.get<double>(), "parameter " + key);
   }
@@ -161,6 +163,9 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
         {"wall_s", result.stats.wall_s}}},
   };
   if (!result.spectra.empty()) out["spectrum"] = spectra_json(result.spectra);
+  if (vehicle.contact == Contact::kUnilateral) {
+    out["airborne_fraction"] = finite_array(result.lifted_fraction, "airborne_fraction");
+  }
   return out;
 }
 
@@ -226,6 +231,9 @@ CaseResult case_from_json(const nlohmann::json& json) {
   const std::vector<double>& G = r.amplitude_m;
   r.trend_ratio = G.size() > 1 && G[1] > 0 ? G.back() / G[1] : 0.0;
   r.half_amplitude_time_s = json.value("half_amplitude_time_s", -1.0);
+  if (json.contains("airborne_fraction")) {
+    r.lifted_fraction = json.at("airborne_fraction").get<std::vector<double>>();
+  }
   for (const auto& s : json.at("snapshots")) {
     r.snapshots.push_back({s.at("t_s").get<double>(), s.at("x_m").get<std::vector<double>>(),
                            s.at("H_m").get<std::vector<double>>(),

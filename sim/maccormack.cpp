@@ -163,7 +163,7 @@ class VehicleState {
         shift_(n_ + 2),
         arrays_{n_,         H_.data(),  Z_.data(),  Y_.data(),
                 Hs_.data(), Zs_.data(), Ys_.data(), shift_.data()},
-        kernel_(maccormack_kernel()) {
+        kernel_(m.unilateral ? maccormack_unilateral_kernel() : maccormack_kernel()) {
     for (int j = 0; j < n_; ++j) {
       H_[j + 1] = Z_[j + 1] = m.H0[j];
       shift_[j + 1] = m.softness_shift[j];

@@ -13,12 +13,23 @@
 
 namespace washboard::sim {
 
+// How the tyre holds the road (docs/model.md §2.11): the paper's spring and damper act at
+// every point, pulling the vehicle down even where the contact force 1 + H - Z is tensile
+// (bilateral); or they act only where that force is compressive, and elsewhere the vehicle
+// flies under gravity until it lands (unilateral; MacCormack only).
+enum class Contact { kBilateral, kUnilateral };
+// "bilateral" | "unilateral", as vehicle.contact spells them.
+inline const char* to_string(Contact contact) {
+  return contact == Contact::kUnilateral ? "unilateral" : "bilateral";
+}
+
 // The vehicle as the paper's effective spring (section III.A).
 struct Vehicle {
   double mass_kg = 1000.0;
   double speed_m_s = 10.0;
   double contact_area_m2 = 0.16;  // four 20 cm x 20 cm tyre patches
   double omega0_rad_s = 100.0;
+  Contact contact = Contact::kBilateral;
 };
 
 // The static pressure a vehicle puts on the road, M g / S [Pa]: the one expression for the

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "sim/detail/model.h"
 
@@ -31,6 +32,11 @@ CaseResult run_traffic(const std::vector<VehicleClass>& traffic, const Road& roa
   if (traffic.empty()) throw std::invalid_argument("a traffic needs at least one vehicle class");
   if (traffic.size() > 1 && options.method == Method::kHeunCentral) {
     throw std::invalid_argument("heun-central runs one vehicle class, not a mixed traffic");
+  }
+  if (traffic.front().vehicle.contact == Contact::kUnilateral &&
+      options.method != Method::kMacCormack) {
+    throw std::invalid_argument(std::string("unilateral contact runs with maccormack, not ") +
+                                to_string(options.method));
   }
   const auto start = std::chrono::steady_clock::now();
   const detail::Model model = detail::make_model(traffic, road, options, c);

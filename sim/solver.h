@@ -58,8 +58,12 @@ struct CaseResult {
   double trend_ratio = 0;             // G(T) / G(t_1): the change the phase rule looks at
   double final_amplitude_m = 0;       // G(T)
   double half_amplitude_time_s = -1;  // first time G < G(0)/2 (solver steps), -1 if never
-  std::vector<Snapshot> snapshots;    // in the order of Case::snapshots_s
-  RoadSpectra spectra;                // empty for the paper's one-wavelength sine
+  // At t = 0 and each output: the fraction of the cells where 1 + H - Z <= 0, the tyre off
+  // the road under unilateral contact (docs/model.md §2.11), pulled down by the bilateral
+  // spring otherwise. Case files hold it for unilateral runs only.
+  std::vector<double> lifted_fraction;
+  std::vector<Snapshot> snapshots;  // in the order of Case::snapshots_s
+  RoadSpectra spectra;              // empty for the paper's one-wavelength sine
   RunStats stats;
 };
 

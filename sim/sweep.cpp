@@ -197,7 +197,8 @@ std::vector<VehicleClass> cell_traffic(const SweepInputs& inputs, const std::vec
 std::vector<std::vector<std::size_t>> schedule_units(const SweepInputs& inputs,
                                                      const std::vector<std::size_t>& mine) {
   std::vector<std::vector<std::size_t>> units;
-  if (inputs.solver.method != Method::kMacCormack || !inputs.traffic.empty()) {
+  if (inputs.solver.method != Method::kMacCormack || !inputs.traffic.empty() ||
+      inputs.vehicle.contact == Contact::kUnilateral) {
     for (const std::size_t index : mine) units.push_back({index});
     return units;
   }
@@ -265,6 +266,7 @@ std::string cell_key(const Vehicle& vehicle, const Road& road, const SoftnessLaw
       << ";rtol=" << exact(solver.rtol) << ";phase=" << to_string(solver.phase_rule.start) << ","
       << exact(solver.phase_rule.ripple) << ";lambda=" << exact(c.wavelength_m)
       << ";b=" << exact(c.damping_kg_s);
+  if (vehicle.contact == Contact::kUnilateral) key << ";contact=unilateral";
   if (road.initial == RoadInitial::kRandom) {
     const Roughness& r = road.roughness;
     key << ";random=" << r.seed << "," << exact(r.gd_n0_m3) << "," << exact(r.waviness) << ","

@@ -26,6 +26,9 @@ std::vector<CaseResult> run_maccormack_batch(const Vehicle& vehicle, const Road&
   const auto start = std::chrono::steady_clock::now();
   const int m = static_cast<int>(cases.size());
   if (m < 1 || m > kMaxBatch) throw std::logic_error("maccormack batch: 1 to 8 cases");
+  if (vehicle.contact == Contact::kUnilateral) {
+    throw std::logic_error("maccormack batch: bilateral contact only (unilateral runs run_case)");
+  }
   std::vector<Model> models;
   std::vector<Recorder> recorders;
   models.reserve(m);  // the recorders keep references to the models

@@ -44,8 +44,16 @@ void maccormack_steps_baseline(const MacCormackArrays& a, const MacCormackConsta
 void maccormack_steps_avx2(const MacCormackArrays& a, const MacCormackConstants& k,
                            long long count);
 
+// Unilateral contact (docs/model.md §2.11): the same loops, with gravity alone where
+// 1 + H - Z <= 0; where the tyre presses, the bilateral kernel's bits.
+void maccormack_unilateral_steps_baseline(const MacCormackArrays& a, const MacCormackConstants& k,
+                                          long long count);
+void maccormack_unilateral_steps_avx2(const MacCormackArrays& a, const MacCormackConstants& k,
+                                      long long count);
+
 // The kernel for this CPU (AVX2 if it has it).
 using MacCormackKernel = void (*)(const MacCormackArrays&, const MacCormackConstants&, long long);
 MacCormackKernel maccormack_kernel();
+MacCormackKernel maccormack_unilateral_kernel();
 
 }  // namespace washboard::sim::detail

@@ -13,50 +13,67 @@ inline double max0(double v) {
 }
 
 // restrict on parameters (GCC honours it there, not on locals) lets both loops vectorise.
+// Unilateral (docs/model.md §2.11): where 1 + H - Z <= 0 the spring and damper exert nothing
+// and Y_t = -Y_x - 1 (gravity); where it is compressive, the bilateral expressions operation
+// for operation, so that a run that never leaves the road gives the bilateral bits. The
+// bilateral loops are instantiated without the select: their code is as it was.
+template <bool Unilateral>
 [[gnu::noinline]] void predictor(int n, const double* __restrict H, const double* __restrict Z,
                                  const double* __restrict Y, double* __restrict Hs,
                                  double* __restrict Zs, double* __restrict Ys,
                                  const double* __restrict sh, double dt, double r, double g2,
                                  double g2r, Softness s) {
   for (int j = 1; j <= n; ++j) {
-    const double fH = -s.mu(H[j] - sh[j]) * max0(1.0 + H[j] - Z[j]);
+    const double F = 1.0 + H[j] - Z[j];
+    const double fH = -s.mu(H[j] - sh[j]) * max0(F);
     Hs[j] = H[j] + dt * fH;
     Zs[j] = Z[j] - r * (Z[j + 1] - Z[j]) + dt * Y[j];
-    Ys[j] = Y[j] - r * (Y[j + 1] - Y[j]) + g2r * (H[j + 1] - H[j]) +
-            dt * (g2 * (fH - Y[j]) - (Z[j] - H[j]));
+    const double advected = Y[j] - r * (Y[j + 1] - Y[j]);
+    const double held = advected + g2r * (H[j + 1] - H[j]) + dt * (g2 * (fH - Y[j]) - (Z[j] - H[j]));
+    if constexpr (Unilateral) {
+      Ys[j] = F > 0.0 ? held : advected - dt;
+    } else {
+      Ys[j] = held;
+    }
   }
 }
 
+template <bool Unilateral>
 [[gnu::noinline]] void corrector(int n, double* __restrict H, double* __restrict Z,
                                  double* __restrict Y, const double* __restrict Hs,
                                  const double* __restrict Zs, const double* __restrict Ys,
                                  const double* __restrict sh, double dt, double r, double g2,
                                  double g2r, Softness s) {
   for (int j = 1; j <= n; ++j) {
-    const double fH = -s.mu(Hs[j] - sh[j]) * max0(1.0 + Hs[j] - Zs[j]);
+    const double F = 1.0 + Hs[j] - Zs[j];
+    const double fH = -s.mu(Hs[j] - sh[j]) * max0(F);
     const double h = Hs[j] + dt * fH;
     const double z = Zs[j] - r * (Zs[j] - Zs[j - 1]) + dt * Ys[j];
-    const double y = Ys[j] - r * (Ys[j] - Ys[j - 1]) + g2r * (Hs[j] - Hs[j - 1]) +
-                     dt * (g2 * (fH - Ys[j]) - (Zs[j] - Hs[j]));
+    const double advected = Ys[j] - r * (Ys[j] - Ys[j - 1]);
+    const double held =
+        advected + g2r * (Hs[j] - Hs[j - 1]) + dt * (g2 * (fH - Ys[j]) - (Zs[j] - Hs[j]));
+    double y = held;
+    if constexpr (Unilateral) y = F > 0.0 ? held : advected - dt;
     H[j] = 0.5 * (H[j] + h);
     Z[j] = 0.5 * (Z[j] + z);
     Y[j] = 0.5 * (Y[j] + y);
   }
 }
 
+template <bool Unilateral>
 void steps(const MacCormackArrays& a, const MacCormackConstants& k, long long count) {
   const int n = a.n;
   for (long long step = 0; step < count; ++step) {
     a.H[n + 1] = a.H[1];
     a.Z[n + 1] = a.Z[1];
     a.Y[n + 1] = a.Y[1];
-    predictor(n, a.H, a.Z, a.Y, a.Hs, a.Zs, a.Ys, a.shift, k.dt, k.r, k.two_gamma, k.two_gamma_r,
-              k.softness);
+    predictor<Unilateral>(n, a.H, a.Z, a.Y, a.Hs, a.Zs, a.Ys, a.shift, k.dt, k.r, k.two_gamma,
+                          k.two_gamma_r, k.softness);
     a.Hs[0] = a.Hs[n];
     a.Zs[0] = a.Zs[n];
     a.Ys[0] = a.Ys[n];
-    corrector(n, a.H, a.Z, a.Y, a.Hs, a.Zs, a.Ys, a.shift, k.dt, k.r, k.two_gamma, k.two_gamma_r,
-              k.softness);
+    corrector<Unilateral>(n, a.H, a.Z, a.Y, a.Hs, a.Zs, a.Ys, a.shift, k.dt, k.r, k.two_gamma,
+                          k.two_gamma_r, k.softness);
   }
 }
 

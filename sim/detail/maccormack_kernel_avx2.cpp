@@ -8,7 +8,12 @@ namespace washboard::sim::detail {
 
 void maccormack_steps_avx2(const MacCormackArrays& a, const MacCormackConstants& k,
                            long long count) {
-  steps(a, k, count);
+  steps<false>(a, k, count);
+}
+
+void maccormack_unilateral_steps_avx2(const MacCormackArrays& a, const MacCormackConstants& k,
+                                      long long count) {
+  steps<true>(a, k, count);
 }
 
 void maccormack_batch_steps_avx2(const MacCormackBatchArrays& a, const MacCormackBatchConstants& k,

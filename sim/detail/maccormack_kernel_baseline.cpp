@@ -7,7 +7,12 @@ namespace washboard::sim::detail {
 
 void maccormack_steps_baseline(const MacCormackArrays& a, const MacCormackConstants& k,
                                long long count) {
-  steps(a, k, count);
+  steps<false>(a, k, count);
+}
+
+void maccormack_unilateral_steps_baseline(const MacCormackArrays& a, const MacCormackConstants& k,
+                                          long long count) {
+  steps<true>(a, k, count);
 }
 
 void maccormack_batch_steps_baseline(const MacCormackBatchArrays& a,
@@ -20,6 +25,13 @@ MacCormackKernel maccormack_kernel() {
   if (__builtin_cpu_supports("avx2")) return &maccormack_steps_avx2;
 #endif
   return &maccormack_steps_baseline;
+}
+
+MacCormackKernel maccormack_unilateral_kernel() {
+#if defined(__x86_64__) || defined(__i386__)
+  if (__builtin_cpu_supports("avx2")) return &maccormack_unilateral_steps_avx2;
+#endif
+  return &maccormack_unilateral_steps_baseline;
 }
 
 MacCormackBatchKernel maccormack_batch_kernel() {

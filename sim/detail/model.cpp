@@ -88,7 +88,13 @@ Model make_model(const std::vector<VehicleClass>& traffic, const Road& road,
   const double unit_mm = m.height_unit_m * 1e3;
   m.gamma = traffic.front().damping_kg_s / (2.0 * vehicle.mass_kg * w0);
   m.softness = softness_in_units(traffic.front().law, vehicle, w0, unit_mm, 0.0);
+  m.unilateral = vehicle.contact == Contact::kUnilateral;
   if (traffic.size() > 1) {
+    for (const VehicleClass& k : traffic) {
+      if (k.vehicle.contact == Contact::kUnilateral) {
+        throw std::invalid_argument("unilateral contact runs one vehicle, not a mixed traffic");
+      }
+    }
     for (const VehicleClass& k : traffic) {
       const double ratio = k.vehicle.omega0_rad_s / w0;
       m.mixture.push_back({k.vehicle.speed_m_s / vehicle.speed_m_s, ratio * ratio,
@@ -158,6 +164,7 @@ Recorder::Recorder(const Model& model, const SolverOptions& options, const Case&
   result_.t_s.resize(K + 1);
   result_.amplitude_m.resize(K + 1);
   result_.mean_height_m.resize(K + 1);
+  result_.lifted_fraction.resize(K + 1);
   for (int k = 0; k <= K; ++k) result_.t_s[k] = T * k / K;
   if (model.keep_spectra) {
     RoadSpectra& sp = result_.spectra;
@@ -183,6 +190,14 @@ void Recorder::sample(int k, const double* H) {
   result_.amplitude_m[k] = (hi - lo) * model_.height_unit_m;
   result_.mean_height_m[k] = sum / model_.cells * model_.height_unit_m;
   if (model_.keep_spectra) sample_spectrum(k, H);
+}
+
+// The fraction of the cells where the contact force 1 + H - Z is not compressive: where a
+// unilateral tyre is off the road, and where the paper's bilateral spring pulls it down.
+void Recorder::sample_lifted(int k, const double* H, const double* Z) {
+  int lifted = 0;
+  for (int j = 0; j < model_.cells; ++j) lifted += !(1.0 + H[j] - Z[j] > 0.0);
+  result_.lifted_fraction[k] = static_cast<double>(lifted) / model_.cells;
 }
 
 void Recorder::sample_spectrum(int k, const double* H) {
@@ -235,6 +250,7 @@ void Recorder::watch(double t, const double* H) {
 
 void Recorder::record_initial(const double* H, const double* Z) {
   sample(0, H);
+  sample_lifted(0, H, Z);
   result_.half_amplitude_time_s = -1;
   watched_t_s_ = 0;
   watched_G_m_ = result_.amplitude_m[0];
@@ -242,7 +258,10 @@ void Recorder::record_initial(const double* H, const double* Z) {
 }
 
 void Recorder::record(std::size_t event_index, const double* H, const double* Z) {
-  if (event_output_[event_index] > 0) sample(event_output_[event_index], H);
+  if (const int k = event_output_[event_index]; k > 0) {
+    sample(k, H);
+    sample_lifted(k, H, Z);
+  }
   for (int s : event_snapshots_[event_index]) snapshot(s, H, Z);
   watch(events_[event_index], H);
 }

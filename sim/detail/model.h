@@ -86,6 +86,9 @@ struct Model {
   double dx = 0;
   double gamma = 0;  // Gamma = b / (2 M w0)
   Softness softness;
+  // Contact::kUnilateral (docs/model.md §2.11): spring and damper act only where
+  // 1 + H - Z > 0; elsewhere the vehicle's only force is gravity. One vehicle, MacCormack.
+  bool unilateral = false;
   // Mixed traffic (two classes or more): every class, the first included; empty for one
   // vehicle, whose terms are gamma and softness above (the solvers' one-vehicle loops are
   // kept as they were, so that one class gives the paper model's numbers bit for bit).
@@ -142,6 +145,7 @@ class Recorder {
   double watched_t_s_ = 0, watched_G_m_ = 0;  // the last state watched
 
   void sample(int k, const double* H);
+  void sample_lifted(int k, const double* H, const double* Z);
   void sample_spectrum(int k, const double* H);
   void snapshot(int s, const double* H, const double* Z);
 };

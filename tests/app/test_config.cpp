@@ -196,6 +196,40 @@ TEST_CASE("config: wrong types and out-of-range values are refused, not clamped"
             .rfind(write_config("syntax.toml", "[solver\n") + ":1:", 0) == 0);
 }
 
+TEST_CASE("config: vehicle.contact is bilateral or unilateral, and unilateral runs maccormack",
+          "[config]") {
+  CHECK(wr::load_config("", {}).vehicle.contact == washboard::sim::Contact::kBilateral);
+  CHECK(error_of("", {"vehicle.contact=sticky"}) ==
+        "--set vehicle.contact=sticky: vehicle.contact must be one of \"bilateral\", "
+        "\"unilateral\" (got \"sticky\")");
+  const std::string quasi =
+      write_config("contact_qs.toml",
+                   "[vehicle]\ncontact = \"unilateral\"\n[solver]\nmethod = \"quasi-static\"\n");
+  CHECK(error_of(quasi) == quasi +
+                               ":4: vehicle.contact = \"unilateral\" runs with solver.method = "
+                               "\"maccormack\" only, not \"quasi-static\" (its vehicle never "
+                               "leaves the road)");
+  CHECK(error_of("", {"vehicle.contact=unilateral", "solver.method=heun-central"})
+            .find("runs with solver.method = \"maccormack\" only") != std::string::npos);
+  CHECK(error_of("", {"vehicle.contact=unilateral", "vehicle.speed_m_s={mean=10, sd=2, classes=3}"})
+            .find("vehicle.contact = \"unilateral\" runs one vehicle, not a speed distribution") !=
+        std::string::npos);
+  CHECK(error_of(write_config("contact_classes.toml",
+                              "[[vehicle]]\nname = \"car\"\ncontact = \"unilateral\"\n"))
+            .find("unknown key 'vehicle.contact'") != std::string::npos);
+  // The default sweep is quasi-static: a unilateral sweep must say maccormack, the report
+  // keeps the paper's contact.
+  const wr::Config uni = wr::load_config("", {"vehicle.contact=unilateral"});
+  CHECK_THROWS_WITH(wr::require_sweep_contact(uni),
+                    "vehicle.contact = \"unilateral\" sweeps with sweep.method = \"maccormack\" "
+                    "only, not \"quasi-static\" (its vehicle never leaves the road)");
+  CHECK_NOTHROW(wr::require_sweep_contact(
+      wr::load_config("", {"vehicle.contact=unilateral", "sweep.method=maccormack"})));
+  CHECK_THROWS_WITH(wr::require_bilateral_contact(uni, "the report"),
+                    Catch::StartsWith("the report runs the paper's bilateral contact"));
+  CHECK_NOTHROW(wr::require_bilateral_contact(wr::load_config("", {}), "the report"));
+}
+
 TEST_CASE("config: the stripes' and the sensitivity runs' designs are refused where absurd",
           "[config]") {
   const std::string step = write_config("stripes_step.toml", "[stripes]\nstep = 0.7\n");
@@ -368,6 +402,9 @@ std::map<std::string, KeyProbe> key_probes() {
        {{"vehicle.contact_area_m2=0.2"}, [](C c) { return c.vehicle.contact_area_m2 == 0.2; }}},
       {"vehicle.omega0_rad_s",
        {{"vehicle.omega0_rad_s=80"}, [](C c) { return c.vehicle.omega0_rad_s == 80; }}},
+      {"vehicle.contact",
+       {{"vehicle.contact=unilateral"},
+        [](C c) { return c.vehicle.contact == sim::Contact::kUnilateral; }}},
       {"uncertainty.enabled",
        {{"uncertainty.enabled=true"}, [](C c) { return c.uncertainty.enabled; }}},
       {"uncertainty.samples",

@@ -257,7 +257,8 @@ SweepInputs traffic_sweep() {
   in.base.wavelength_m = 1.0;
   in.base.damping_kg_s = 2e4;
   VehicleClass car{"car", Vehicle{}, 0, 0.8, SoftnessLaw{}};
-  VehicleClass van{"van", Vehicle{1600.0, 8.0, 0.22, 80.0}, 3e4, 0.2, SoftnessLaw{}};
+  VehicleClass van{"van", Vehicle{1600.0, 8.0, 0.22, 80.0, Contact::kBilateral}, 3e4, 0.2,
+                   SoftnessLaw{}};
   van.law.alpha_per_mm *= 1.5;  // a law of its own, so that leaving the class out shows
   in.traffic = {{car, false}, {van, true}};
   return in;
