@@ -1544,6 +1544,7 @@ const std::vector<std::string>& valid_keys() {
       for (const auto& n : names) out.push_back(section + "." + n);
     };
     add("vehicle", kVehicleClassKeys);
+    out.push_back("vehicle.contact");  // the one [vehicle]'s, not a [[vehicle]] class's
     for (const auto& k : kSpeedDistributionKeys) out.push_back("vehicle.speed_m_s." + k);
     add("road", kRoadKeys);
     add("softness", kSoftnessKeys);

@@ -333,6 +333,11 @@ TEST_CASE("the AVX2 and baseline kernels give the same bits", "[sim][kernel]") {
     return storage.v;
   };
   CHECK(advance(&d::maccormack_steps_avx2) == advance(&d::maccormack_steps_baseline));
+  // Unilateral contact (docs/model.md §2.11): fig9's tyre leaves the road within these steps,
+  // so both branches of the select run.
+  const std::vector<double> avx2 = advance(&d::maccormack_unilateral_steps_avx2);
+  CHECK(avx2 == advance(&d::maccormack_unilateral_steps_baseline));
+  CHECK(avx2 != advance(&d::maccormack_steps_avx2));
 }
 
 TEST_CASE("the quasi-static contact kernels' AVX2 and baseline builds give the same bits",

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/case_json.h"
 #include "sim/detail/maccormack_kernel.h"
 #include "sim/detail/model.h"
 #include "sim/solver.h"
@@ -155,6 +156,14 @@ TEST_CASE("unilateral contact: the paper's fig9 leaves the road, and parts from 
   int flying = 0;
   for (std::size_t j = 0; j < s.H_m.size(); ++j) flying += s.Z_m[j] - s.H_m[j] >= unit_m;
   CHECK(flying > 0);
+  // The case file says so for unilateral runs only: a bilateral file is as it was.
+  const nlohmann::json u = ws::case_to_json(vehicle, {}, ws::SoftnessLaw{}, options, c, unilateral);
+  CHECK(u.at("parameters").at("contact") == "unilateral");
+  CHECK(ws::case_from_json(u).lifted_fraction == unilateral.lifted_fraction);
+  vehicle.contact = ws::Contact::kBilateral;
+  const nlohmann::json b = ws::case_to_json(vehicle, {}, ws::SoftnessLaw{}, options, c, bilateral);
+  CHECK_FALSE(b.at("parameters").contains("contact"));
+  CHECK_FALSE(b.contains("airborne_fraction"));
 }
 
 TEST_CASE("unilateral contact: quasi-static and heun-central refuse it, naming maccormack",
