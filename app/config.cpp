@@ -711,9 +711,8 @@ void require_one_vehicle(const Config& config, const std::string& what) {
 void require_bilateral_contact(const Config& config, const std::string& what) {
   if (config.vehicle.contact == sim::Contact::kBilateral) return;
   throw ConfigError(what +
-                    " runs the paper's bilateral contact (its unilateral runs are its "
-                    "section \"Tyres that leave the road\"); vehicle.contact = "
-                    "\"unilateral\" runs with `washboard sim` and `washboard sweep`");
+                    " runs the paper's bilateral contact; vehicle.contact = \"unilateral\" "
+                    "runs with `washboard sim` and `washboard sweep`");
 }
 
 void require_sweep_contact(const Config& config) {

@@ -228,7 +228,7 @@ void require_sine_road(const Config& config, const std::string& what);
 void require_one_vehicle(const Config& config, const std::string& what);
 
 // Throws ConfigError for vehicle.contact = "unilateral": `what` (the report) runs the paper's
-// bilateral contact, and shows unilateral runs in a section of its own.
+// bilateral contact (docs/model.md §2.11: its unilateral section is not done).
 void require_bilateral_contact(const Config& config, const std::string& what);
 // Throws ConfigError for a unilateral sweep whose sweep.method is not maccormack.
 void require_sweep_contact(const Config& config);

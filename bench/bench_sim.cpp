@@ -68,6 +68,12 @@ void BM_KernelDispatched(benchmark::State& state) {
 }
 BENCHMARK(BM_KernelBaseline)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KernelDispatched)->Unit(benchmark::kMicrosecond);
+// Unilateral contact (docs/model.md §2.11): the same loops with a compare and a select a cell
+// and stage, on fig9's state (the tyre leaves the road within the first steps).
+void BM_KernelUnilateral(benchmark::State& state) {
+  kernel_bench(state, ws::detail::maccormack_unilateral_kernel());
+}
+BENCHMARK(BM_KernelUnilateral)->Unit(benchmark::kMicrosecond);
 
 void BM_QuasiStatic1h(benchmark::State& state) {
   for (auto _ : state) {

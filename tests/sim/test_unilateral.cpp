@@ -168,12 +168,11 @@ TEST_CASE("unilateral contact: the paper's fig9 leaves the road, and parts from 
 
 TEST_CASE("unilateral contact: quasi-static and heun-central refuse it, naming maccormack",
           "[sim][unilateral]") {
-  ws::Vehicle vehicle;
-  vehicle.contact = ws::Contact::kUnilateral;
-  ws::SolverOptions options;
-  options.duration_s = 1;
+  const ws::Vehicle vehicle{1000.0, 10.0, 0.16, 100.0, ws::Contact::kUnilateral};
   for (ws::Method m : {ws::Method::kQuasiStatic, ws::Method::kHeunCentral}) {
+    ws::SolverOptions options;
     options.method = m;
+    options.duration_s = 1;
     CHECK_THROWS_WITH(ws::run_case(vehicle, {}, ws::SoftnessLaw{}, options, {"a", 1.0, 2e4, {}}),
                       Catch::StartsWith("unilateral contact runs with maccormack, not"));
   }
