@@ -5,6 +5,8 @@
 // loop itself is in maccormack_kernel.inc.
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <sstream>
 
 #include "sim/detail/contact_kernel.h"
 #include "sim/detail/explicit_march.h"
@@ -148,6 +150,76 @@ void run_maccormack_mixture(const Model& model, const SolverOptions& options,
   stats.cell_updates = stats.steps * per_step;
 }
 
+// The unilateral run's check of the model's energy bound (docs/model.md §2.11, "The guard"):
+// in flight a vehicle's energy E = Y^2/2 + Z is constant along its characteristic, and it
+// took off from the road at F = 0, where E is the contact energy E = Y^2/2 + Z + F^2/2 of
+// that moment; so no airborne vehicle can hold more energy than the most any vehicle has
+// held on the road. Checked every kEvery steps: between two checks a vehicle in contact can
+// gain at most dtau (F |DH| + Gamma DH^2/2) (dE/dtau = F DH + 2 Gamma s (DH - s), s = DH - Y),
+// taken twice over with the largest F and road slope of the check, and a switch errs by
+// dt 2 Gamma |Y - DH| |Y| / 2 (the first-order error of §2.11's numerics), taken twice.
+// A vehicle above that bound has energy the road did not give it: the run stops (exit 1).
+class UnilateralGuard {
+ public:
+  static constexpr long long kEvery = 8;
+
+  UnilateralGuard(const Model& m, const double* H, const double* Z, const double* Y, int n)
+      : m_(m) {
+    see(H, Z, Y, n, 0.0, 0.0);
+  }
+
+  // H, Z, Y: the n cells after `steps` steps, t the dimensionless time, dtau the time since
+  // the last check.
+  void check(const double* H, const double* Z, const double* Y, int n, double t, long long steps,
+             double dt, double dtau) {
+    int worst = -1;
+    double excess = 0;
+    for (int j = 0; j < n; ++j) {
+      const double F = 1.0 + H[j] - Z[j];
+      const double e = 0.5 * Y[j] * Y[j] + Z[j];
+      if (!(F > 0.0) && e - allowed_ > excess) {
+        excess = e - allowed_;
+        worst = j;
+      }
+    }
+    if (worst >= 0) fail(H, Z, Y, worst, t, steps);
+    see(H, Z, Y, n, dt, dtau);
+  }
+
+ private:
+  void see(const double* H, const double* Z, const double* Y, int n, double dt, double dtau) {
+    double contact = -HUGE_VAL, f_max = 0, slope = 0, y_max = 0;
+    for (int j = 0; j < n; ++j) {
+      const double F = 1.0 + H[j] - Z[j];
+      const double fp = F > 0.0 ? F : 0.0;
+      if (F > 0.0) contact = std::max(contact, 0.5 * Y[j] * Y[j] + Z[j] + 0.5 * fp * fp);
+      f_max = std::max(f_max, fp);
+      slope = std::max(slope, std::fabs(H[j == n - 1 ? 0 : j + 1] - H[j]) / m_.dx);
+      y_max = std::max(y_max, std::fabs(Y[j]));
+    }
+    const double gap = 2.0 * dtau * (f_max * slope + 0.5 * m_.gamma * slope * slope);
+    const double switch_error = 2.0 * dt * m_.gamma * (y_max + slope) * y_max;
+    allowed_ = std::max(allowed_, contact + gap + switch_error);
+  }
+
+  [[noreturn]] void fail(const double* H, const double* Z, const double* Y, int j, double t,
+                         long long steps) const {
+    const double unit_m = m_.height_unit_m;
+    std::ostringstream msg;
+    msg.precision(4);
+    msg << "unilateral contact: at t = " << t * m_.time_unit_s << " s (step " << steps
+        << "), x = " << j * m_.dx * m_.length_unit_m << " m, the vehicle rose to "
+        << (Z[j] - H[j]) * unit_m << " m above the road where the exact model allows at most "
+        << (allowed_ - 0.5 * Y[j] * Y[j] - H[j]) * unit_m
+        << " m (its energy exceeds the most any vehicle held on the road: the field scheme "
+           "cannot follow vehicles that hop at neighbouring phases; docs/model.md §2.11)";
+    throw SolverError(msg.str());
+  }
+
+  const Model& m_;
+  double allowed_ = -HUGE_VAL;  // the most energy an airborne vehicle may hold
+};
+
 // The one-vehicle state and its kernel (maccormack_kernel.inc, AVX2 where the CPU has it).
 class VehicleState {
  public:
@@ -168,6 +240,7 @@ class VehicleState {
       H_[j + 1] = Z_[j + 1] = m.H0[j];
       shift_[j + 1] = m.softness_shift[j];
     }
+    if (m.unilateral) guard_.emplace(m, &H_[1], &Z_[1], &Y_[1], n_);
   }
   const double* H() const { return &H_[1]; }
   const double* Z() const { return &Z_[1]; }
@@ -183,7 +256,20 @@ class VehicleState {
       dt_ = dt;
       k_ = {dt, dt / m_.dx, 2.0 * m_.gamma, 2.0 * m_.gamma * dt / m_.dx, m_.softness};
     }
-    kernel_(arrays_, k_, count);
+    if (!guard_) {
+      kernel_(arrays_, k_, count);
+      return;
+    }
+    // Unilateral: the same steps in chunks of the guard's, each followed by its check (the
+    // kernel's steps do not depend on the chunks, so the bits do not either).
+    for (long long done = 0; done < count;) {
+      const long long chunk = std::min(UnilateralGuard::kEvery, count - done);
+      kernel_(arrays_, k_, chunk);
+      done += chunk;
+      steps_ += chunk;
+      t_ += chunk * dt;
+      guard_->check(&H_[1], &Z_[1], &Y_[1], n_, t_, steps_, dt, chunk * dt);
+    }
   }
 
  private:
@@ -194,6 +280,9 @@ class VehicleState {
   MacCormackKernel kernel_;
   double dt_ = -1;
   MacCormackConstants k_{};
+  std::optional<UnilateralGuard> guard_;
+  double t_ = 0;  // the unilateral guard's clock and step count, for its message
+  long long steps_ = 0;
 };
 
 }  // namespace

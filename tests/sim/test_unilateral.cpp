@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sim/case_json.h"
@@ -137,10 +138,14 @@ TEST_CASE("unilateral contact: the paper's fig9 leaves the road, and parts from 
   ws::SolverOptions options;
   options.duration_s = 10;
   options.outputs = 10;
-  const ws::Case c{"fig9", 1.0, 2e4, {10.0}};
+  const ws::Case c{"fig9", 1.0, 2e4, {0.5}};
   const ws::CaseResult bilateral = ws::run_case(vehicle, {}, ws::SoftnessLaw{}, options, c);
+  // Unilateral over its first half second only: later its field leaves the model (the
+  // guard's test below).
+  ws::SolverOptions early = options;
+  early.duration_s = 0.5;
   vehicle.contact = ws::Contact::kUnilateral;
-  const ws::CaseResult unilateral = ws::run_case(vehicle, {}, ws::SoftnessLaw{}, options, c);
+  const ws::CaseResult unilateral = ws::run_case(vehicle, {}, ws::SoftnessLaw{}, early, c);
   // At t = 0 both start on the road (H = Z); after it the paper's spring pulls over a
   // large part of the wavelength (the issue: 43 %), and the unilateral tyre is off it.
   CHECK(bilateral.lifted_fraction.front() == 0.0);
@@ -148,7 +153,9 @@ TEST_CASE("unilateral contact: the paper's fig9 leaves the road, and parts from 
   CHECK(bilateral.lifted_fraction.back() < 0.6);
   CHECK(unilateral.lifted_fraction.back() > 0.05);
   CHECK(unilateral.lifted_fraction.back() < 1.0);
-  CHECK(!same_bits(unilateral.amplitude_m, bilateral.amplitude_m));
+  const ws::CaseResult bilateral_early =
+      ws::run_case(ws::Vehicle{}, {}, ws::SoftnessLaw{}, early, c);
+  CHECK(!same_bits(unilateral.amplitude_m, bilateral_early.amplitude_m));
   // The vehicle never sinks through its spring: where it flies it is above the road by more
   // than the spring's static compression, and the road under it does not settle.
   const ws::Snapshot& s = unilateral.snapshots.front();
@@ -157,13 +164,48 @@ TEST_CASE("unilateral contact: the paper's fig9 leaves the road, and parts from 
   for (std::size_t j = 0; j < s.H_m.size(); ++j) flying += s.Z_m[j] - s.H_m[j] >= unit_m;
   CHECK(flying > 0);
   // The case file says so for unilateral runs only: a bilateral file is as it was.
-  const nlohmann::json u = ws::case_to_json(vehicle, {}, ws::SoftnessLaw{}, options, c, unilateral);
+  const nlohmann::json u = ws::case_to_json(vehicle, {}, ws::SoftnessLaw{}, early, c, unilateral);
   CHECK(u.at("parameters").at("contact") == "unilateral");
   CHECK(ws::case_from_json(u).lifted_fraction == unilateral.lifted_fraction);
   vehicle.contact = ws::Contact::kBilateral;
   const nlohmann::json b = ws::case_to_json(vehicle, {}, ws::SoftnessLaw{}, options, c, bilateral);
   CHECK_FALSE(b.at("parameters").contains("contact"));
   CHECK_FALSE(b.contains("airborne_fraction"));
+}
+
+TEST_CASE("unilateral contact: fig9's field gains energy the road cannot give, and the run stops",
+          "[sim][unilateral]") {
+  // docs/model.md §2.11, the guard: unchecked, this run's max Z reaches 4.45 m at 5 s and it
+  // blows up only at 36.95 s. The guard stops it at the first airborne vehicle holding more
+  // energy than any vehicle held on the road (measured: 0.75 s).
+  ws::Vehicle vehicle;
+  vehicle.contact = ws::Contact::kUnilateral;
+  ws::SolverOptions options;
+  options.duration_s = 10;
+  options.outputs = 10;
+  std::string what;
+  try {
+    ws::run_case(vehicle, {}, ws::SoftnessLaw{}, options, {"fig9", 1.0, 2e4, {}});
+  } catch (const ws::SolverError& e) {
+    what = e.what();
+  }
+  INFO(what);
+  const std::string head = "unilateral contact: at t = ";
+  REQUIRE(what.rfind(head, 0) == 0);
+  CHECK(what.find("above the road where the exact model allows at most") != std::string::npos);
+  CHECK(what.find("docs/model.md") != std::string::npos);
+  const double t_s = std::stod(what.substr(head.size()));
+  CHECK(t_s > 0.1);  // the first flights are resolved: the field follows the road's push
+  CHECK(t_s < 2.0);  // and long before the blow-up (36.95 s) or the 4.45 m of 5 s
+  // The height it reports is beyond the bound it reports.
+  const std::size_t rose = what.find("rose to ");
+  const std::size_t most = what.find("at most ");
+  REQUIRE(rose != std::string::npos);
+  REQUIRE(most != std::string::npos);
+  const double height_m = std::stod(what.substr(rose + 8));
+  const double bound_m = std::stod(what.substr(most + 8));
+  CHECK(height_m > bound_m);
+  CHECK(bound_m > 0.0);
 }
 
 TEST_CASE("unilateral contact: quasi-static and heun-central refuse it, naming maccormack",
