@@ -178,13 +178,12 @@ TEST_CASE("unilateral contact: fig9's field gains energy the road cannot give, a
   // docs/model.md §2.11, the guard: unchecked, this run's max Z reaches 4.45 m at 5 s and it
   // blows up only at 36.95 s. The guard stops it at the first airborne vehicle holding more
   // energy than any vehicle held on the road (measured: 0.75 s).
-  ws::Vehicle vehicle;
-  vehicle.contact = ws::Contact::kUnilateral;
+  std::string what;
   ws::SolverOptions options;
   options.duration_s = 10;
-  options.outputs = 10;
-  std::string what;
   try {
+    ws::Vehicle vehicle;
+    vehicle.contact = ws::Contact::kUnilateral;
     ws::run_case(vehicle, {}, ws::SoftnessLaw{}, options, {"fig9", 1.0, 2e4, {}});
   } catch (const ws::SolverError& e) {
     what = e.what();
