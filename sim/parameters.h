@@ -103,6 +103,7 @@ struct SoftnessLaw {
 };
 
 enum class Method { kMacCormack, kHeunCentral, kQuasiStatic };
+const char* to_string(Method method);  // "maccormack" | "heun-central" | "quasi-static"
 
 // How the grid over one wavelength is chosen (docs/model.md §2.4 f; sim/grid.h):
 //   kResonance     at least `cells` per road wavelength and `resonance_cells` per resonance

@@ -9,18 +9,6 @@
 
 namespace washboard::sim {
 
-const char* to_string(Method method) {
-  switch (method) {
-    case Method::kMacCormack:
-      return "maccormack";
-    case Method::kHeunCentral:
-      return "heun-central";
-    case Method::kQuasiStatic:
-      return "quasi-static";
-  }
-  return "maccormack";
-}
-
 CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
                     const SolverOptions& options, const Case& c, const RunControl& control) {
   return run_traffic({VehicleClass{"", vehicle, c.damping_kg_s, 1.0, law}}, road, options, c,

@@ -19,7 +19,6 @@
 
 namespace washboard::sim {
 
-const char* to_string(Method method);  // "maccormack" | "heun-central" | "quasi-static"
 
 // H and Z over one wavelength at one time; x_m[j] = j * wavelength / cells.
 struct Snapshot {

@@ -1,0 +1,17 @@
+#include "sim/parameters.h"
+
+namespace washboard::sim {
+
+const char* to_string(Method method) {
+  switch (method) {
+    case Method::kMacCormack:
+      return "maccormack";
+    case Method::kHeunCentral:
+      return "heun-central";
+    case Method::kQuasiStatic:
+      return "quasi-static";
+  }
+  return "maccormack";
+}
+
+}  // namespace washboard::sim
