@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/number_text.h"
 #include "sim/cost.h"
 #include "sim/grid.h"
 #include "sim/stability.h"
@@ -13,19 +14,11 @@ namespace washboard::app {
 namespace {
 
 std::string sci(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
+  return core::formatted("%.3g", v);
 }
 
 std::string bytes(double v) {
-  char buffer[32];
-  if (v >= 1e9) {
-    std::snprintf(buffer, sizeof buffer, "%.3g GB", v / 1e9);
-  } else {
-    std::snprintf(buffer, sizeof buffer, "%.3g MB", v / 1e6);
-  }
-  return buffer;
+  return v >= 1e9 ? core::formatted("%.3g GB", v / 1e9) : core::formatted("%.3g MB", v / 1e6);
 }
 
 // Not sim::to_string: the configuration fuzzer links this file without the solvers.
@@ -42,9 +35,7 @@ const char* method_name(sim::Method method) {
 }
 
 std::string courant_text(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f", std::floor(v * 1000) / 1000);
-  return buffer;
+  return core::formatted("%.3f", std::floor(v * 1000) / 1000);
 }
 
 // What the step-count hint may say about the Courant number: only a raise that still runs.

@@ -15,7 +15,7 @@
 
 #include "core/sha256.h"
 #include "fit/input_error.h"
-#include "fit/input_file.h"
+#include "core/input_file.h"
 #include "profile/iso8608.h"
 #include "profile/profile_data.h"
 #include "sim/grid.h"
@@ -1253,7 +1253,7 @@ bool looks_like_number(const std::string& value) {
 // ConfigError here, as every other fault of a configuration file.
 std::string read_text(const std::string& path, const std::string& what) {
   try {
-    return fit::read_input_file(path, fit::kTomlLimitBytes, what);
+    return core::read_input_file(path, core::kTomlLimitBytes, what);
   } catch (const fit::InputError& e) {
     throw ConfigError(e.what());
   }

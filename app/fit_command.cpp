@@ -7,14 +7,14 @@
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
 #include "core/owned_files.h"
-#include "fit/input_file.h"
+#include "core/input_file.h"
 
 namespace washboard::app {
 namespace fs = std::filesystem;
 
 std::string consolidation_text(const std::string& data_file) {
   if (data_file.empty()) return fit::synthesize_csv(fit::SynthRecipe{});
-  return fit::read_input_file(data_file, fit::kCsvLimitBytes, "the consolidation data");
+  return core::read_input_file(data_file, core::kCsvLimitBytes, "the consolidation data");
 }
 
 fit::Dataset parse_consolidation_data(const std::string& text, const std::string& data_file) {

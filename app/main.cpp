@@ -23,6 +23,7 @@
 #include "app/synth_command.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
+#include "core/input_error.h"
 #include "core/interrupt.h"
 #include "core/memory_tuning.h"
 #include "core/version.h"
@@ -501,7 +502,7 @@ int main(int argc, char** argv) {
     return error(kBadInput, std::string(e.what()) + " (see washboard --help)");
   } catch (const wa::ConfigError& e) {
     return error(kBadInput, e.what());
-  } catch (const washboard::fit::InputError& e) {
+  } catch (const wc::InputError& e) {
     return error(kBadInput, e.what());
   } catch (const std::invalid_argument& e) {
     return error(kBadInput, e.what());

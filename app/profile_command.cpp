@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
+#include "core/number_text.h"
 #include "core/owned_files.h"
 #include "render/figures.h"
 
@@ -16,16 +17,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string text(double v, const char* format = "%.3g") {
-  char out[40];
-  std::snprintf(out, sizeof out, format, v);
-  return out;
-}
-
 bool parse_number(std::string_view s, double& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
+  return core::parse_double(s, out) == core::ParseStatus::kOk;
 }
 
 // A curve drawn at most this many points across: every column of the figure shows the lowest
@@ -100,8 +93,9 @@ render::Figure psd_figure(const profile::ProfileAnalysis& a) {
                        {at(hi, n_lo), at(hi, n_hi)}});
   }
   if (a.dominant.peak)
-    d.marks.push_back({a.dominant.peak->n_cycles_per_m,
-                       "dominant \\lambda = " + text(a.dominant.peak->wavelength_m) + " m"});
+    d.marks.push_back(
+        {a.dominant.peak->n_cycles_per_m,
+         "dominant \\lambda = " + core::formatted("%.3g", a.dominant.peak->wavelength_m) + " m"});
   return render::loglog_bands_figure(d);
 }
 

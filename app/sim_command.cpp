@@ -13,6 +13,7 @@
 #include "app/softness.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
+#include "core/number_text.h"
 #include "core/owned_files.h"
 #include "core/task_pool.h"
 #include "sim/case_json.h"
@@ -36,8 +37,7 @@ std::string extrapolation_note(const Config& config, const std::vector<ClassSoft
   std::string note;
   for (std::size_t i = 0; i < softness.size(); ++i) {
     if (!softness[i].extrapolated) continue;
-    char factor[32];
-    std::snprintf(factor, sizeof factor, "%.3g", softness[i].outside_factor);
+    const std::string factor = core::formatted("%.3g", softness[i].outside_factor);
     note += "; vehicle \"" + config.traffic[i].name + "\" has its softness law from the fit " +
             "extrapolated " + factor + " times beyond the fitted loads' pressures";
   }
@@ -100,41 +100,37 @@ std::string case_output_path(const std::string& out_dir, const sim::Case& c) {
   return (fs::path(out_dir) / (c.name + ".json")).string();
 }
 
-std::string printed(const char* format, double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
-
 // "25 mm depth after 12.3 days (2.1e+05 tyre passes)", or "… not within the run (G(T) =
 // 20.2 mm, +0.12 % over the last tenth)".
 std::string trigger_text(const nlohmann::json& t) {
-  const std::string what = t["name"] == "depth"
-                               ? printed("%.3g", 1e3 * t["amplitude_m"].get<double>()) + " mm depth"
-                               : "2 G(0)";
+  const std::string what =
+      t["name"] == "depth"
+          ? core::formatted("%.3g", 1e3 * t["amplitude_m"].get<double>()) + " mm depth"
+          : "2 G(0)";
   if (t["reached"].get<bool>()) {
-    return what + " after " + printed("%.3g", t["days"].get<double>()) + " days (" +
-           printed("%.2g", t["passes"].get<double>()) + " tyre passes)";
+    return what + " after " + core::formatted("%.3g", t["days"].get<double>()) + " days (" +
+           core::formatted("%.2g", t["passes"].get<double>()) + " tyre passes)";
   }
   const double change = t["last_tenth_change"].get<double>();
   return what + " not within the run (G(T) = " +
-         printed("%.3g", 1e3 * t["final_amplitude_m"].get<double>()) + " mm, " +
+         core::formatted("%.3g", 1e3 * t["final_amplitude_m"].get<double>()) + " mm, " +
          (t["saturated"].get<bool>() ? "saturated: "
           : change > 0               ? "growing: "
                                      : "falling: ") +
-         printed("%+.2g", 100 * change) + " % over the last tenth)";
+         core::formatted("%+.2g", 100 * change) + " % over the last tenth)";
 }
 
 // The summary line `washboard sim` prints for a case, read off its JSON.
 std::string summary_line(const sim::Case& c, const sim::CaseResult& result,
                          const nlohmann::json& calendar) {
-  std::string line = c.name + ": " + sim::to_string(result.phase) +
-                     ", G(T)/G(0) = " + printed("%.5g", result.growth_ratio) + "; " +
-                     printed("%.4g", result.t_s.back()) +
-                     " s of loading = " + printed("%.2g", calendar["passes"].back().get<double>()) +
-                     " tyre passes = " + printed("%.3g", calendar["days"].back().get<double>()) +
-                     " days at " + printed("%.4g", calendar["vehicles_per_day"].get<double>()) +
-                     " vehicles a day";
+  std::string line =
+      c.name + ": " + sim::to_string(result.phase) +
+      ", G(T)/G(0) = " + core::formatted("%.5g", result.growth_ratio) + "; " +
+      core::formatted("%.4g", result.t_s.back()) +
+      " s of loading = " + core::formatted("%.2g", calendar["passes"].back().get<double>()) +
+      " tyre passes = " + core::formatted("%.3g", calendar["days"].back().get<double>()) +
+      " days at " + core::formatted("%.4g", calendar["vehicles_per_day"].get<double>()) +
+      " vehicles a day";
   for (const nlohmann::json& t : calendar["triggers"]) line += "; " + trigger_text(t);
   return line;
 }

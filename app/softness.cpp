@@ -11,7 +11,7 @@
 #include "fit/consolidation_data.h"
 #include "fit/fit.h"
 #include "fit/input_error.h"
-#include "fit/input_file.h"
+#include "core/input_file.h"
 
 namespace washboard::app {
 
@@ -20,7 +20,7 @@ namespace {
 nlohmann::json read_json_file(const std::string& path, const std::string& what) {
   std::string text;
   try {
-    text = fit::read_input_file(path, fit::kJsonLimitBytes, what);
+    text = core::read_input_file(path, core::kJsonLimitBytes, what);
   } catch (const fit::InputError& e) {
     throw ConfigError(e.what());
   }

@@ -17,6 +17,7 @@
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"
+#include "core/number_text.h"
 #include "core/owned_files.h"
 #ifdef WASHBOARD_HAVE_MPI
 #include "sim/mpi_sweep.h"
@@ -28,9 +29,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string number(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
+  return core::formatted("%.10g", v);
 }
 
 // The configured traffic as a sweep sweeps it: each class with its law at its pressure, its

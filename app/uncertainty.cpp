@@ -12,6 +12,7 @@
 #include "app/code_identity.h"
 #include "app/softness.h"
 #include "core/interrupt.h"
+#include "core/number_text.h"
 #include "core/task_pool.h"
 #include "fit/law_samples.h"
 #include "sim/sweep.h"
@@ -71,15 +72,11 @@ report::Uncertainty uncertainty_of(const Config& config, const std::vector<sim::
 }
 
 std::string sci(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
+  return core::formatted("%.10g", v);
 }
 
 std::string g3(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
+  return core::formatted("%.3g", v);
 }
 
 // Refuses `runs` sampled runs beyond the sweep budget (before any of them), saying how they

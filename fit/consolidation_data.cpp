@@ -4,9 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/input_file.h"
 #include "core/message_text.h"
+#include "core/number_text.h"
 #include "fit/input_error.h"
-#include "fit/input_file.h"
 
 namespace washboard::fit {
 
@@ -35,29 +36,20 @@ std::vector<std::string_view> split_commas(std::string_view s) {
   return out;
 }
 
-// from_chars accepts "nan" and "inf"; those are rejected separately so the message can say so.
-bool parse_double(std::string_view s, double& out) {
-  if (s.empty()) return false;
-  if (s.front() == '+') s.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && ptr == s.data() + s.size();
-}
-
 // A token as the message shows it: control bytes escaped, long ones cut (core/message_text.h).
 std::string quoted(std::string_view s) {
   return core::quoted_token(s);
 }
 
+// The shortest text that reads back as the same number (core/number_text.h).
 std::string format_number(double v) {
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : std::string("?");
+  return core::shortest(v);
 }
 
 double positive_metadata(const std::string& name, int line, const std::string& key,
                          std::string_view value) {
   double v = 0;
-  if (!parse_double(value, v) || !std::isfinite(v) || v <= 0)
+  if (core::parse_double(value, v) != core::ParseStatus::kOk || !std::isfinite(v) || v <= 0)
     throw InputError(name, line,
                      "metadata " + key + " must be a positive number, got " + quoted(value));
   return v;
@@ -158,9 +150,10 @@ Dataset parse_consolidation_csv(std::string_view text, const std::string& name) 
                            std::to_string(cols.size()));
     double v[3];
     for (int i = 0; i < 3; ++i) {
-      if (!parse_double(cols[i], v[i]))
+      // from_chars takes "nan" and "inf": refused next, so that the message can say so.
+      if (const auto status = core::parse_double(cols[i], v[i]); status != core::ParseStatus::kOk)
         throw InputError(name, line_no,
-                         std::string(kColumns[i]) + " is not a number: " + quoted(cols[i]));
+                         std::string(kColumns[i]) + " " + core::number_refusal(status, cols[i]));
       if (!std::isfinite(v[i]))
         throw InputError(name, line_no,
                          std::string(kColumns[i]) + " must be finite, got " + quoted(cols[i]));
@@ -214,8 +207,8 @@ Dataset parse_consolidation_csv(std::string_view text, const std::string& name) 
 }
 
 Dataset read_consolidation_csv(const std::string& path) {
-  return parse_consolidation_csv(read_input_file(path, kCsvLimitBytes, "the consolidation data"),
-                                 path);
+  return parse_consolidation_csv(
+      core::read_input_file(path, core::kCsvLimitBytes, "the consolidation data"), path);
 }
 
 }  // namespace washboard::fit

@@ -10,6 +10,7 @@
 #include <glog/logging.h>
 
 #include "core/interrupt.h"
+#include "core/number_text.h"
 #include "fit/detail/fit_internal.h"
 
 namespace washboard::fit {
@@ -245,9 +246,7 @@ std::vector<PressureLaw> laws_to_plaws(const LawSet& laws, const std::vector<dou
 }
 
 std::string kg(double mass_kg) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g kg", mass_kg);
-  return buffer;
+  return core::formatted("%g kg", mass_kg);
 }
 
 bool is_excluded(double mass_kg, const FitOptions& options) {

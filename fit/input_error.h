@@ -4,26 +4,16 @@
 #include <string>
 #include <string_view>
 
+#include "core/input_error.h"
+
 namespace washboard::fit {
 
 // "1 load", "2 loads": a count with its noun in the right number (plural: singular + "s"
 // unless given).
 std::string count_noun(long n, std::string_view singular, std::string_view plural = {});
 
-// Bad input data. The program prints "washboard: error: <what()>" and exits with status 2;
-// what() is "FILE:LINE: msg", or "FILE: msg" when no single line is to blame (line 0).
-class InputError : public std::runtime_error {
- public:
-  InputError(std::string file, int line, std::string msg);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  const std::string& message() const { return msg_; }
-
- private:
-  std::string file_;
-  int line_;
-  std::string msg_;
-};
+// Bad input data: the program's one input error (core/input_error.h), exit status 2.
+using InputError = core::InputError;
 
 // A computation that failed on valid input (non-convergence, a non-finite truth, ...):
 // exit status 1, the message says what, where and why.

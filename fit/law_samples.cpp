@@ -1,17 +1,13 @@
 #include "fit/law_samples.h"
 
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <stdexcept>
 
+#include "core/normal_deviates.h"
+
 namespace washboard::fit {
 namespace {
-
-// Uniform in (0, 1) from the generator's 53 high bits: never 0, so log is finite.
-double uniform_open(std::mt19937_64& g) {
-  return (static_cast<double>(g() >> 11) + 0.5) * 0x1.0p-53;
-}
 
 // Lower Cholesky factor of a 4 x 4 covariance; a zero variance (a fixed parameter) gives a
 // zero column. Throws when the matrix is not positive semi-definite to rounding.
@@ -63,15 +59,10 @@ std::vector<LawValues> sample_vehicle_laws(const MethodResult& method, int count
   }
   const auto L = cholesky(*v.covariance, method.name);
   const LawValues mean = {v.alpha.value, v.beta.value, v.gamma_a.value, v.gamma_b.value};
-  std::mt19937_64 generator(seed);
+  core::NormalDeviates<std::mt19937_64> deviates(seed, core::UniformOffset::kHalf);
   for (int n = 0; n < count; ++n) {
     std::array<double, 4> z;
-    for (int i = 0; i < 4; i += 2) {  // Box-Muller: two normals per pair of uniforms
-      const double r = std::sqrt(-2.0 * std::log(uniform_open(generator)));
-      const double phi = 2.0 * std::numbers::pi * uniform_open(generator);
-      z[i] = r * std::cos(phi);
-      z[i + 1] = r * std::sin(phi);
-    }
+    for (int i = 0; i < 4; i += 2) deviates.pair(z[i], z[i + 1]);
     LawValues law = mean;
     for (int i = 0; i < 4; ++i) {
       for (int k = 0; k <= i; ++k) law[i] += L[i][k] * z[k];

@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "core/interrupt.h"
+#include "core/normal_deviates.h"
+#include "core/number_text.h"
 #include "fit/detail/softness_model.h"
 #include "fit/input_error.h"
 
@@ -12,26 +14,8 @@ namespace washboard::fit {
 
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+using core::shortest;  // the same on every machine
 
-std::uint64_t rotl(std::uint64_t x, int k) {
-  return (x << k) | (x >> (64 - k));
-}
-
-// Shortest round-trip decimal: defined by the standard, so identical everywhere.
-std::string shortest(double v) {
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, ptr);
-}
-
-// A count of resolution steps printed as a fixed-point decimal without going through the
-// C library's printf, and without ever printing "-0.000".
 std::string fixed_from_steps(long long steps, int decimals) {
   const bool neg = steps < 0;
   unsigned long long a = neg ? static_cast<unsigned long long>(-steps) : steps;
@@ -112,12 +96,12 @@ Dataset synthesize_truth(const SynthRecipe& r) {
 }
 
 Dataset synthesize_noisy(const SynthRecipe& r, const Dataset& truth, std::uint64_t seed) {
-  Xoshiro256ss rng(seed);
+  core::NormalDeviates<core::Xoshiro256ss> rng(seed, core::UniformOffset::kHalf);
   Dataset ds = truth;
   ds.source = "<synthetic seed " + std::to_string(seed) + ">";
   for (Load& l : ds.loads)
     for (Reading& rd : l.readings) {
-      const double noisy = rd.settlement_mm + r.noise_sigma_mm * rng.normal();
+      const double noisy = rd.settlement_mm + r.noise_sigma_mm * rng.one();
       const double steps = std::round(noisy / r.resolution_mm);
       rd.settlement_mm = steps * r.resolution_mm;
       if (steps > 0)
@@ -132,7 +116,7 @@ Dataset synthesize_noisy(const SynthRecipe& r, const Dataset& truth, std::uint64
 
 std::string synthesize_csv(const SynthRecipe& r) {
   const Dataset truth = synthesize_truth(r);
-  Xoshiro256ss rng(r.seed);
+  core::NormalDeviates<core::Xoshiro256ss> rng(r.seed, core::UniformOffset::kHalf);
   const int dec = decimals_of(r.resolution_mm);
   std::string out;
   out += "# synthetic: true\n";
@@ -153,7 +137,7 @@ std::string synthesize_csv(const SynthRecipe& r) {
   out += "mass_kg,time_s,settlement_mm\n";
   for (const Load& l : truth.loads)
     for (const Reading& rd : l.readings) {
-      const double noisy = rd.settlement_mm + r.noise_sigma_mm * rng.normal();
+      const double noisy = rd.settlement_mm + r.noise_sigma_mm * rng.one();
       const long long steps = std::llround(noisy / r.resolution_mm);
       if (steps > 0)
         throw FitError("synthetic recipe gives a positive settlement reading at " +
@@ -163,33 +147,6 @@ std::string synthesize_csv(const SynthRecipe& r) {
              "\n";
     }
   return out;
-}
-
-Xoshiro256ss::Xoshiro256ss(std::uint64_t seed) {
-  std::uint64_t x = seed;
-  for (auto& s : s_) s = splitmix64(x);
-}
-
-std::uint64_t Xoshiro256ss::next() {
-  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return result;
-}
-
-double Xoshiro256ss::uniform01() {
-  // (k + 0.5) / 2^53: never 0, so log() in Box–Muller is always finite.
-  return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53;
-}
-
-double Xoshiro256ss::normal() {
-  const double u1 = uniform01(), u2 = uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
 }  // namespace washboard::fit

@@ -49,7 +49,8 @@ std::vector<double> truth_settlement_mm(const SynthRecipe& r, double mass_kg);
 // The truth readings as a Dataset (source "<synthetic truth>", readings unrounded).
 Dataset synthesize_truth(const SynthRecipe& r);
 
-// Truth + Gaussian noise (portable generator: xoshiro256** seeded by splitmix64, Box–Muller)
+// Truth + Gaussian noise (portable generator: xoshiro256** seeded by splitmix64, Box–Muller;
+// core/normal_deviates.h)
 // rounded to r.resolution_mm; `seed` overrides r.seed (for Monte Carlo). Throws FitError if a
 // noisy reading would be positive (it cannot be with the default recipe: the smallest true
 // settlement, 0.4 kg at 6 s, is about 26 sigma below zero).
@@ -57,17 +58,5 @@ Dataset synthesize_noisy(const SynthRecipe& r, const Dataset& truth, std::uint64
 
 // The whole CSV file, byte-for-byte the same on every machine for the same recipe.
 std::string synthesize_csv(const SynthRecipe& r);
-
-// The portable generator, exposed for tests.
-class Xoshiro256ss {
- public:
-  explicit Xoshiro256ss(std::uint64_t seed);
-  std::uint64_t next();
-  double uniform01();  // in (0, 1), 53 random bits
-  double normal();     // Box–Muller, one value per call (the pair partner is discarded)
-
- private:
-  std::uint64_t s_[4];
-};
 
 }  // namespace washboard::fit

@@ -4,5 +4,5 @@
 file(GLOB profile_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(washboard_profile STATIC ${profile_sources})
 target_include_directories(washboard_profile PUBLIC ${WASHBOARD_INCLUDE_ROOT})
-target_link_libraries(washboard_profile PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE washboard_core Eigen3::Eigen PkgConfig::FFTW)
+target_link_libraries(washboard_profile PUBLIC washboard_core nlohmann_json::nlohmann_json
+  PRIVATE Eigen3::Eigen PkgConfig::FFTW)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/interrupt.h"
+#include "core/number_text.h"
 
 namespace washboard::profile {
 
@@ -35,9 +36,7 @@ void check_options(const ProfileData& data, const AnalysisOptions& o) {
 }
 
 std::string mm_text(double v_m) {
-  char out[32];
-  std::snprintf(out, sizeof out, "%.4g", v_m * 1e3);
-  return out;
+  return core::formatted("%.4g", v_m * 1e3);
 }
 
 std::string whole_reason(const ProfileData& data, const AnalysisOptions& o) {
@@ -62,9 +61,8 @@ std::string loop_ends_warning(const ProfileData& data) {
   const double rms_step = std::sqrt(sum / static_cast<double>(n - 1));
   const double end_step = std::abs(z.front() - z.back());
   if (!(end_step > kLoopEndsStepRatio * rms_step)) return "";
-  char ratio[32];
-  std::snprintf(ratio, sizeof ratio, end_step < 1e3 * rms_step ? "%.3g" : "%.0f",
-                end_step / rms_step);
+  const std::string ratio =
+      core::formatted(end_step < 1e3 * rms_step ? "%.3g" : "%.0f", end_step / rms_step);
   return data.source + ": --periodic, but the loop's ends do not meet: the step from the last " +
          "height back to the first is " + mm_text(end_step) + " mm, " + ratio +
          " times the rms step between neighbours (" + mm_text(rms_step) +

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "core/interrupt.h"
+#include "core/number_text.h"
 
 namespace washboard::profile {
 
@@ -17,9 +18,7 @@ using Matrix4 = Eigen::Matrix4d;
 using Vector4 = Eigen::Vector4d;
 
 std::string text(double v) {
-  char out[32];
-  std::snprintf(out, sizeof out, "%.4g", v);
-  return out;
+  return core::formatted("%.4g", v);
 }
 
 // The car over one step dt: z' = A z + B y. With the input replaced by the profile's slope

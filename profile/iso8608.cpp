@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/number_text.h"
+
 namespace washboard::profile {
 
 namespace {
@@ -10,9 +12,7 @@ namespace {
 constexpr int kClasses = 8;
 
 std::string text(double v) {
-  char out[32];
-  std::snprintf(out, sizeof out, "%.4g", v);
-  return out;
+  return core::formatted("%.4g", v);
 }
 
 }  // namespace

@@ -1,9 +1,5 @@
 #include "profile/profile_data.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -13,20 +9,14 @@
 
 #include "core/interrupt.h"
 #include "core/message_text.h"
+#include "core/number_text.h"
 
 namespace washboard::profile {
 
 namespace {
 
-std::string compose(const std::string& file, int line, const std::string& msg) {
-  if (line > 0) return file + ":" + std::to_string(line) + ": " + msg;
-  return file + ": " + msg;
-}
-
 std::string number_text(double v) {
-  char buf[32];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : std::string("?");
+  return core::shortest(v);
 }
 
 // A token as the message shows it (core/message_text.h).
@@ -62,14 +52,6 @@ Fields fields_of(std::string_view line) {
   return out;
 }
 
-// from_chars accepts "nan" and "inf"; the caller rejects those with its own message.
-bool parse_double(std::string_view s, double& out) {
-  if (s.empty()) return false;
-  if (s.front() == '+') s.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && ptr == s.data() + s.size();
-}
-
 // The lines of one file, fed one at a time; finish() checks the whole and grids it.
 class Reader {
  public:
@@ -83,7 +65,7 @@ class Reader {
     const auto fields = fields_of(raw.substr(0, hash));
     if (fields.empty()) return;
     double v[2] = {0, 0};
-    const bool first_is_number = parse_double(fields[0], v[0]);
+    const bool first_is_number = core::parse_double(fields[0], v[0]) == core::ParseStatus::kOk;
     if (!first_is_number && x_.empty() && !seen_header_) {
       seen_header_ = true;  // a header of any text, before the first point
       return;
@@ -93,8 +75,9 @@ class Reader {
            "expected 2 columns (distance, height), found " + std::to_string(fields.size()));
     static constexpr const char* kNames[2] = {"distance", "height"};
     for (int i = 0; i < 2; ++i) {
-      if (!parse_double(fields[i], v[i]))
-        fail(line_no_, std::string(kNames[i]) + " is not a number: " + quoted(fields[i]));
+      // from_chars takes "nan" and "inf": refused next, so that the message can say so.
+      if (const auto status = core::parse_double(fields[i], v[i]); status != core::ParseStatus::kOk)
+        fail(line_no_, std::string(kNames[i]) + " " + core::number_refusal(status, fields[i]));
       if (!std::isfinite(v[i]))
         fail(line_no_, std::string(kNames[i]) + " must be finite, got " + quoted(fields[i]));
     }
@@ -178,18 +161,7 @@ class Reader {
   std::vector<int> lines_;  // source line of each point
 };
 
-// Closes on every path out of read_profile, errors included.
-struct Descriptor {
-  int fd;
-  ~Descriptor() {
-    if (fd >= 0) ::close(fd);
-  }
-};
-
 }  // namespace
-
-InputError::InputError(const std::string& file, int line, const std::string& msg)
-    : std::invalid_argument(compose(file, line, msg)), line_(line) {}
 
 double metres_per(LengthUnit unit) {
   return unit == LengthUnit::kMetre ? 1.0 : 1e-3;
@@ -219,11 +191,6 @@ ProfileData parse_profile(std::string_view text, const std::string& name,
 }
 
 ProfileData read_profile(const std::string& path, const ProfileReadOptions& options) {
-  const Descriptor in{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
-  if (in.fd < 0) throw InputError(path, 0, std::string("cannot read: ") + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(in.fd, &st) == 0 && S_ISDIR(st.st_mode))
-    throw InputError(path, 0, "is a directory, not a profile");
   Reader reader(path, options);
   auto too_long = [&] {
     reader.fail(reader.line_no() + 1,
@@ -232,36 +199,27 @@ ProfileData read_profile(const std::string& path, const ProfileReadOptions& opti
   // Lines are taken as they arrive: a runaway line is refused at its limit, whatever the
   // size of the file, and memory holds the points, never the text.
   std::string pending;
-  std::vector<char> chunk(std::size_t{1} << 16);
-  std::size_t total = 0;
-  while (true) {
-    const ssize_t n = ::read(in.fd, chunk.data(), chunk.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw InputError(path, 0, std::string("cannot read: ") + std::strerror(errno));
-    if (n == 0) break;
-    core::throw_if_stopped(options.stop, "reading the profile");
-    total += static_cast<std::size_t>(n);
-    if (total > kMaxFileBytes)
-      reader.fail(0, "larger than the " + std::to_string(kMaxFileBytes >> 20) + " MiB limit");
-    std::string_view data(chunk.data(), static_cast<std::size_t>(n));
-    while (!data.empty()) {
-      const auto nl = data.find('\n');
-      const auto piece = data.substr(0, nl);
-      if (pending.size() + piece.size() > kMaxLineBytes) too_long();
-      if (nl == std::string_view::npos) {
-        pending.append(piece);
-        break;
-      }
-      if (pending.empty()) {
-        reader.line(piece);
-      } else {
-        pending.append(piece);
-        reader.line(pending);
-        pending.clear();
-      }
-      data.remove_prefix(nl + 1);
-    }
-  }
+  core::read_input_chunks(path, kMaxFileBytes, "the profile", std::size_t{1} << 16,
+                          [&](std::string_view data) {
+                            core::throw_if_stopped(options.stop, "reading the profile");
+                            while (!data.empty()) {
+                              const auto nl = data.find('\n');
+                              const auto piece = data.substr(0, nl);
+                              if (pending.size() + piece.size() > kMaxLineBytes) too_long();
+                              if (nl == std::string_view::npos) {
+                                pending.append(piece);
+                                break;
+                              }
+                              if (pending.empty()) {
+                                reader.line(piece);
+                              } else {
+                                pending.append(piece);
+                                reader.line(pending);
+                                pending.clear();
+                              }
+                              data.remove_prefix(nl + 1);
+                            }
+                          });
   if (!pending.empty()) reader.line(pending);
   return reader.finish();
 }

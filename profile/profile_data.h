@@ -14,19 +14,14 @@
 #include <string_view>
 #include <vector>
 
+#include "core/input_error.h"
+#include "core/input_file.h"
+
 namespace washboard::profile {
 
-// Bad profile data: the program prints "washboard: error: <what()>" and exits with status
-// 2 (it is a std::invalid_argument, as every bad-input error main() maps to 2). what() is
-// "FILE:LINE: msg", or "FILE: msg" when no single line is to blame (line 0).
-class InputError : public std::invalid_argument {
- public:
-  InputError(const std::string& file, int line, const std::string& msg);
-  int line() const { return line_; }
-
- private:
-  int line_;
-};
+// Bad profile data: the program's one input error (core/input_error.h), exit status 2;
+// what() is "FILE:LINE: msg", or "FILE: msg" when no single line is to blame (line 0).
+using InputError = core::InputError;
 
 // Units of the two columns as the file gives them.
 enum class LengthUnit { kMetre, kMillimetre };
@@ -50,7 +45,7 @@ struct ProfileReadOptions {
 // without reading the rest (a 1 GB line, /dev/zero), a file larger than kMaxFileBytes at its
 // size; fewer than kMinPoints points cannot give a spectrum.
 inline constexpr std::size_t kMaxLineBytes = 4096;
-inline constexpr std::size_t kMaxFileBytes = std::size_t{512} << 20;
+inline constexpr std::size_t kMaxFileBytes = core::kProfileLimitBytes;
 inline constexpr std::size_t kMinPoints = 64;
 // The largest deviation of a step from the median step that counts as evenly spaced (the
 // grid is then the mean spacing, from the first point to the last).
@@ -65,7 +60,8 @@ struct ProfileData {
   bool resampled = false;        // the file was unevenly spaced and was interpolated
 };
 
-// Reads `path` in chunks (files, pipes, FIFOs). Throws InputError naming the file and line.
+// Reads `path` in chunks through core::read_input_chunks (files, pipes, FIFOs). Throws
+// InputError naming the file and line.
 ProfileData read_profile(const std::string& path, const ProfileReadOptions& options = {});
 // The same for text already in memory, named `name` in messages.
 ProfileData parse_profile(std::string_view text, const std::string& name,

@@ -13,6 +13,7 @@
 
 #include "core/fftw_planner.h"
 #include "core/interrupt.h"
+#include "core/number_text.h"
 
 namespace washboard::profile {
 
@@ -81,9 +82,7 @@ void accumulate(const RealFft& fft, double scale, Spectrum& s) {
 }
 
 std::string length_text(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", v);
-  return text;
+  return core::formatted("%.4g", v);
 }
 
 double median_of(std::vector<double> v) {

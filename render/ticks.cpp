@@ -4,19 +4,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/number_text.h"
+
 namespace washboard::render {
 namespace {
 
 const char* kMinus = "\xE2\x88\x92";
 
+// core::fixed with a typographic minus.
 std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s = buf;
-  if (s == "-0" || s.rfind("-0.", 0) == 0) {
-    bool zero = s.find_first_not_of("-0.") == std::string::npos;
-    if (zero) s.erase(0, 1);
-  }
+  std::string s = core::fixed(v, decimals);
   if (!s.empty() && s[0] == '-') s = kMinus + s.substr(1);
   return s;
 }

@@ -16,6 +16,7 @@
 
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
+#include "core/number_text.h"
 #include "core/replaced_directory.h"
 #include "core/task_pool.h"
 #include "core/version.h"
@@ -517,9 +518,7 @@ std::string esc(const std::string& s) {
 
 std::string num(const json& j) {
   if (!j.is_number()) return j.is_null() ? "&mdash;" : esc(text_of(j));
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", j.get<double>());
-  return b;
+  return core::formatted("%.6g", j.get<double>());
 }
 
 std::string verdict_text(int status) {

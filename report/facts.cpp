@@ -56,8 +56,7 @@ std::string phase_counts(const PhaseMap& s) {
 std::string grid_description(const Settings& settings) {
   const sim::SolverOptions& s = settings.solver;
   if (s.grid == sim::Grid::kPerWavelength) return std::to_string(s.cells) + " cells per wavelength";
-  char resonance[32];
-  std::snprintf(resonance, sizeof resonance, "%.3g", sim::resonance_wavelength_m(settings.vehicle));
+  const std::string resonance = formatted("%.3g", sim::resonance_wavelength_m(settings.vehicle));
   return "at least " + std::to_string(s.cells) + " cells per wavelength and " +
          std::to_string(s.resonance_cells) + " per resonance wavelength 2πv/ω0 (" + resonance +
          " m for the configured vehicle)";

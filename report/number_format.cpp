@@ -1,7 +1,6 @@
 #include "report/number_format.h"
 
 #include <cmath>
-#include <cstdio>
 
 namespace washboard::report {
 namespace {
@@ -10,18 +9,7 @@ namespace {
 constexpr int kMostDecimals = 6;
 constexpr double kLargest = 1e6;
 
-std::string fixed(double v, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals < 0 ? 0 : decimals, v);
-  std::string s = text;
-  if (s == "-0" || s.rfind("-0.", 0) == 0) {
-    // A value that rounds to zero has no sign worth printing.
-    bool zero = true;
-    for (char c : s) zero = zero && (c == '-' || c == '0' || c == '.');
-    if (zero) s.erase(0, 1);
-  }
-  return s;
-}
+using core::fixed;
 
 // Decimal places that leave `sigma` two significant digits, after its own rounding (9.96
 // rounds to 10: two digits at one place fewer).
@@ -54,9 +42,7 @@ std::string times_ten_to(int exponent) {
 RoundedPair round_to_uncertainty(double value, double sigma) {
   if (!std::isfinite(value)) return {"n/a", "n/a", 0};
   if (!(std::isfinite(sigma) && sigma > 0)) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.4g", value);
-    return {text, "n/a", 0};
+    return {formatted("%.4g", value), "n/a", 0};
   }
   const double magnitude = std::max(std::fabs(value), sigma);
   int d = decimals_for(sigma);
@@ -86,12 +72,6 @@ std::string uncertainty(double sigma) {
 std::string table_number(double value) {
   if (!std::isfinite(value)) return "n/a";
   return formatted("%.4g", value);
-}
-
-std::string formatted(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
 }
 
 std::string prose_number(double value, const char* mantissa_format) {

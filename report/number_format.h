@@ -1,10 +1,13 @@
 // Numbers as a scientist writes them in prose and tables: an uncertainty with two significant
 // digits, its value rounded to the same decimal place (0.1607 ± 0.0013, not 0.1607 ±
-// 0.001312). Files (JSON, CSV) keep full precision; only the page uses these.
+// 0.001312). Files (JSON, CSV) keep full precision; only the page uses these. The report's
+// policy only: parsing and plain formatting are core/number_text.h.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "core/number_text.h"
 
 namespace washboard::report {
 
@@ -27,8 +30,8 @@ std::string uncertainty(double sigma);
 // can compare a table cell with the value in a JSON file.
 std::string table_number(double value);
 
-// One number through a printf format ("%g", "%.2f").
-std::string formatted(const char* format, double value);
+// One number through a printf format ("%g", "%.2f"): core/number_text.h's.
+using core::formatted;
 
 // A number in prose with its power of ten written out: 2·10⁻³, 1.5·10⁴, 0.7 (the mantissa
 // through `mantissa_format`; no power of ten between 0.1 and 1000).

@@ -11,8 +11,8 @@
 #include <string>
 #include <thread>
 
+#include "core/input_error.h"
 #include "core/version.h"
-#include "fit/input_error.h"
 #include "render/gl_context.h"
 #include "render/text.h"
 #include "report/git_version.h"
@@ -47,8 +47,8 @@ long long build_epoch_s() {
     const std::string text(env);
     for (char c : text) {
       if (!std::isdigit(static_cast<unsigned char>(c))) {
-        throw fit::InputError("SOURCE_DATE_EPOCH", 0,
-                              "must be a number of seconds (got \"" + text + "\")");
+        throw core::InputError("SOURCE_DATE_EPOCH", 0,
+                               "must be a number of seconds (got \"" + text + "\")");
       }
     }
     return std::stoll(text);

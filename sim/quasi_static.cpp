@@ -30,6 +30,7 @@
 #include <string>
 
 #include "core/fftw_planner.h"
+#include "core/number_text.h"
 #include "sim/cost.h"
 #include "sim/detail/avx2_clone.h"
 #include "sim/detail/contact_kernel.h"
@@ -120,11 +121,7 @@ class WorkBudget {
   // would need 100x more has collapsed all the same.
   static constexpr double kUnbudgeted = 1e7;
 
-  static std::string sci(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.3g", v);
-    return buffer;
-  }
+  static std::string sci(double v) { return core::formatted("%.3g", v); }
 
   [[noreturn]] void fail(double t, double h, const double* H, const std::string& why) const {
     double mu_max = 0;

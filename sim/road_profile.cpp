@@ -12,26 +12,13 @@
 #include <stdexcept>
 
 #include "core/fftw_planner.h"
+#include "core/normal_deviates.h"
 
 namespace washboard::sim {
 
 namespace {
 
 constexpr double kIsoN0_cycles_per_m = 0.1;
-
-// Uniform on (0, 1] from the generator's raw 64 bits: the standard fixes mt19937_64's
-// output, not the distributions', so the road is made from the raw stream alone.
-double uniform_open(std::mt19937_64& g) {
-  return (static_cast<double>(g() >> 11) + 1.0) * 0x1p-53;
-}
-
-// A pair of independent standard normals (Box-Muller).
-void normal_pair(std::mt19937_64& g, double& a, double& b) {
-  const double r = std::sqrt(-2.0 * std::log(uniform_open(g)));
-  const double theta = 2.0 * std::numbers::pi * uniform_open(g);
-  a = r * std::cos(theta);
-  b = r * std::sin(theta);
-}
 
 double psd_m3(const Roughness& r, double n, double white_level) {
   if (r.spectrum == Roughness::Spectrum::kWhite) return white_level;
@@ -66,7 +53,8 @@ RoadModes random_road_modes(const Road& road) {
   const double dn = 1.0 / road.length_m;
   const double band = (h.last - h.first + 1) * dn;
   const double white = r.rms_m * r.rms_m / band;
-  std::mt19937_64 generator(r.seed);
+  // The raw stream alone makes the road (core/normal_deviates.h): uniforms in (0, 1].
+  core::NormalDeviates<std::mt19937_64> deviates(r.seed, core::UniformOffset::kOne);
   RoadModes modes;
   modes.length_m = road.length_m;
   modes.first = h.first;
@@ -74,7 +62,7 @@ RoadModes random_road_modes(const Road& road) {
   for (int m = h.first; m <= h.last; ++m) {
     const double sd = std::sqrt(psd_m3(r, m * dn, white) * dn);
     double a = 0, b = 0;
-    normal_pair(generator, a, b);
+    deviates.pair(a, b);
     modes.cos_m.push_back(sd * a);
     modes.sin_m.push_back(sd * b);
     variance += 0.5 * (sd * a * sd * a + sd * b * sd * b);

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/normal_deviates.h"
 #include "fit/consolidation_data.h"
 #include "fit/fit.h"
 #include "fit/input_error.h"
@@ -196,7 +197,7 @@ TEST_CASE("consolidation CSV: mutated files either parse or throw InputError", "
   // never crash the reader or escape as anything but InputError.
   const std::string base = five_loads();
   const std::string alphabet = "0123456789.,-+e#:\n\r \tnaifx";
-  Xoshiro256ss rng(99);
+  washboard::core::Xoshiro256ss rng(99);
   int parsed = 0, rejected = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     std::string s = base;
@@ -241,6 +242,8 @@ TEST_CASE("consolidation CSV: a NUL or control byte in a bad token is escaped, t
   expect_error(header + std::string("0.4,6,0.0\0x\n", 12), 4,
                "settlement_mm is not a number: '0.0\\x00x'");
   expect_error(header + "0.4,6\x01,0.0\n", 4, "time_s is not a number: '6\\x01'");
+  // A number beyond a double is out of range, not "not a number" (core::parse_double).
+  expect_error(header + "0.4,1e400,-0.1\n", 4, "time_s is out of range of a double: '1e400'");
   // A runaway token is cut after 40 bytes, not echoed whole.
   expect_error(header + "0.4,6," + std::string(5000, '9') + "z\n", 4,
                "'" + std::string(40, '9') + "...'");

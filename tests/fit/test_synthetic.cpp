@@ -187,25 +187,6 @@ TEST_CASE("synthetic: the first reading grows with load where log10 P + gamma_a 
   }
 }
 
-TEST_CASE("synthetic: the generator is portable and seeded", "[fit][synth]") {
-  Xoshiro256ss a(20240501), b(20240501), c(20240502);
-  const auto x = a.next();
-  CHECK(x == b.next());
-  CHECK(x != c.next());
-  // Known first output of splitmix64-seeded xoshiro256** for seed 0: pins the algorithm.
-  Xoshiro256ss z(0);
-  CHECK(z.next() == 0x99EC5F36CB75F2B4ull);
-  double s1 = 0, s2 = 0;
-  const int n = 20000;
-  for (int i = 0; i < n; ++i) {
-    const double g = a.normal();
-    s1 += g;
-    s2 += g * g;
-  }
-  CHECK(std::abs(s1 / n) < 0.03);
-  CHECK(std::sqrt(s2 / n) == Approx(1.0).margin(0.02));
-}
-
 TEST_CASE("synthetic: header, validity and byte-determinism", "[fit][synth]") {
   const SynthRecipe r;
   const std::string csv = synthesize_csv(r);

@@ -9,9 +9,10 @@
 # libraries: the fuzz build then needs neither Ceres nor OSMesa instrumented.
 set(fuzz_targets consolidation_csv config_toml set_override profile_data compare_summary
   compare_png)
-set(fuzz_input_sources
-  ${WASHBOARD_SOURCE_DIR}/fit/input_error.cpp ${WASHBOARD_SOURCE_DIR}/fit/input_file.cpp
-  ${WASHBOARD_SOURCE_DIR}/core/message_text.cpp)
+set(fuzz_core_input_sources
+  ${WASHBOARD_SOURCE_DIR}/core/input_error.cpp ${WASHBOARD_SOURCE_DIR}/core/input_file.cpp
+  ${WASHBOARD_SOURCE_DIR}/core/number_text.cpp ${WASHBOARD_SOURCE_DIR}/core/message_text.cpp)
+set(fuzz_input_sources ${WASHBOARD_SOURCE_DIR}/fit/input_error.cpp ${fuzz_core_input_sources})
 set(fuzz_sources_consolidation_csv
   ${WASHBOARD_SOURCE_DIR}/fit/consolidation_data.cpp ${fuzz_input_sources})
 set(fuzz_config_sources
@@ -25,7 +26,7 @@ set(fuzz_config_sources
 set(fuzz_sources_config_toml ${fuzz_config_sources})
 set(fuzz_sources_set_override ${fuzz_config_sources})
 set(fuzz_sources_profile_data ${WASHBOARD_SOURCE_DIR}/profile/profile_data.cpp
-  ${WASHBOARD_SOURCE_DIR}/core/message_text.cpp ${WASHBOARD_SOURCE_DIR}/core/interrupt.cpp)
+  ${fuzz_core_input_sources} ${WASHBOARD_SOURCE_DIR}/core/interrupt.cpp)
 # compare's inputs: a summary.json and the paths it names; a figure PNG.
 set(fuzz_sources_compare_summary ${WASHBOARD_SOURCE_DIR}/report/detail/report_reader.cpp
   ${WASHBOARD_SOURCE_DIR}/core/interrupt.cpp)

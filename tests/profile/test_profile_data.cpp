@@ -71,6 +71,8 @@ TEST_CASE("profile reader: a NUL or control byte in a bad token is shown escaped
   CHECK(message == "road.txt:2: height is not a number: '1\\x00x'");
   CHECK(error_of("0 1\n\x01\x7f 2\n" + even_rows(70, 0.1)) ==
         "road.txt:2: distance is not a number: '\\x01\\x7f'");
+  CHECK(error_of("0 1\n0.1 1e400\n" + even_rows(70, 0.1)) ==
+        "road.txt:2: height is out of range of a double: '1e400'");
   // A long token is cut after 40 of its bytes, escapes counted as the bytes they stand for.
   const std::string nuls(50, '\0');
   const std::string shown = error_of("0 1\n0.1 " + nuls + "\n" + even_rows(70, 0.1));
