@@ -74,6 +74,7 @@ set(WASHBOARD_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 set(WASHBOARD_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(core)
+add_subdirectory(law)
 add_subdirectory(fit)
 add_subdirectory(sim)
 add_subdirectory(profile)

@@ -12,6 +12,7 @@
 #include "core/interrupt.h"
 #include "core/number_text.h"
 #include "fit/detail/fit_internal.h"
+#include "law/softness_law.h"
 
 namespace washboard::fit {
 
@@ -202,17 +203,18 @@ void evaluate_laws(const LawSet& laws, double P, Estimate out[4], Estimate& dHc,
   v = G * laws.theta;
   for (int q = 0; q < 4; ++q) out[q] = Estimate{v[q], std::nullopt};
   const double a = v[kAlpha], b = v[kBeta], ga = v[kGammaA], gb = v[kGammaB];
-  dHc = Estimate{(gb - ga) / (a - b), std::nullopt};
+  dHc = Estimate{law::crossover_mm(a, b, ga, gb), std::nullopt};
   if (cov4) cov4->reset();
   if (!laws.covariance) return;
   const Eigen::Matrix4d C = G * (*laws.covariance) * G.transpose();
   for (int q = 0; q < 4; ++q)
     if (C(q, q) > 0 && std::isfinite(C(q, q))) out[q].sigma = std::sqrt(C(q, q));
+  const law::CrossoverGradient g = law::crossover_gradient(a, b, dHc.value);
   Eigen::Vector4d grad;
-  grad[kAlpha] = -dHc.value / (a - b);
-  grad[kBeta] = dHc.value / (a - b);
-  grad[kGammaA] = -1 / (a - b);
-  grad[kGammaB] = 1 / (a - b);
+  grad[kAlpha] = g.alpha;
+  grad[kBeta] = g.beta;
+  grad[kGammaA] = g.gamma_a;
+  grad[kGammaB] = g.gamma_b;
   const double var = grad.dot(C * grad);
   if (var > 0 && std::isfinite(var)) dHc.sigma = std::sqrt(var);
   if (cov4) *cov4 = to_matrix(C);
@@ -354,7 +356,7 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
     lr.gamma_b.value = lr.left.intercept;
     const double a = lr.alpha.value, b = lr.beta.value, ga = lr.gamma_a.value,
                  gb = lr.gamma_b.value;
-    lr.dHc_mm.value = (gb - ga) / (a - b);
+    lr.dHc_mm.value = law::crossover_mm(a, b, ga, gb);
     if (lr.right.covariance) {
       lr.alpha.sigma = std::sqrt((*lr.right.covariance)[0]);
       lr.gamma_a.sigma = std::sqrt((*lr.right.covariance)[3]);
@@ -367,8 +369,8 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
       // The two lines use disjoint points: block-diagonal covariance.
       const auto& R = *lr.right.covariance;
       const auto& L = *lr.left.covariance;
-      const double d = lr.dHc_mm.value, den = a - b;
-      const double g_a = -d / den, g_b = d / den, g_ga = -1 / den, g_gb = 1 / den;
+      const law::CrossoverGradient g = law::crossover_gradient(a, b, lr.dHc_mm.value);
+      const double g_a = g.alpha, g_b = g.beta, g_ga = g.gamma_a, g_gb = g.gamma_b;
       const double var = g_a * g_a * R[0] + 2 * g_a * g_ga * R[1] + g_ga * g_ga * R[3] +
                          g_b * g_b * L[0] + 2 * g_b * g_gb * L[1] + g_gb * g_gb * L[3];
       if (var > 0 && std::isfinite(var)) lr.dHc_mm.sigma = std::sqrt(var);

@@ -15,6 +15,7 @@
 #include "fit/consolidation_data.h"
 #include "fit/input_error.h"
 #include "fit/synthetic.h"
+#include "law/softness_law.h"
 
 namespace washboard::fit {
 
@@ -35,8 +36,9 @@ struct FitOptions {
   // residual degree of freedom), and a load needs right_points + left_points points.
   int right_points = 10, left_points = 6;
   // The pressure at which the P-laws are evaluated for the road model [Pa]: vehicle mass g /
-  // contact area. Default: the paper's vehicle, 1000 kg on 0.16 m2. Must be > 0.
-  double vehicle_pressure_Pa = 61291.6;
+  // contact area (law::contact_pressure_Pa; the program sets it from [vehicle]). Default: the
+  // paper's vehicle, 1000 kg on 0.16 m2, 61291.5625 Pa. Must be > 0.
+  double vehicle_pressure_Pa = law::paper_vehicle_pressure_Pa();
   // Monte-Carlo re-fits of noise realisations of the synthetic recipe (only when the truth
   // is known). Default 200; 0 skips the Monte Carlo; must be >= 0.
   int monte_carlo_realisations = 200;

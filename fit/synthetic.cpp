@@ -9,6 +9,7 @@
 #include "core/number_text.h"
 #include "fit/detail/softness_model.h"
 #include "fit/input_error.h"
+#include "law/softness_law.h"
 
 namespace washboard::fit {
 
@@ -48,7 +49,7 @@ TruthParameters truth_at(const SynthRecipe& r, double P) {
   t.beta_per_mm = eval_quadratic(r.beta_per_mm, p);
   t.gamma_a = eval_quadratic(r.gamma_a, p);
   t.gamma_b = eval_quadratic(r.gamma_b, p);
-  t.dHc_mm = (t.gamma_b - t.gamma_a) / (t.alpha_per_mm - t.beta_per_mm);
+  t.dHc_mm = law::crossover_mm(t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b);
   return t;
 }
 

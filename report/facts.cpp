@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "law/softness_law.h"
 #include "report/number_format.h"
 
 namespace washboard::report {
@@ -33,7 +34,7 @@ double truth_of(const fit::TruthParameters& t, int k) {
 double table1(int k) {
   const sim::SoftnessLaw t;
   const double values[5] = {t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b,
-                            (t.gamma_b - t.gamma_a) / (t.alpha_per_mm - t.beta_per_mm)};
+                            law::crossover_mm(t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b)};
   return values[k];
 }
 

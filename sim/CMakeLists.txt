@@ -7,7 +7,7 @@ target_include_directories(washboard_sim PUBLIC ${WASHBOARD_INCLUDE_ROOT})
 # Eigen (the implicit integrator's LU, sim/quasi_static.cpp), FFTW and threads (the sweep's
 # workers) are used inside the library only: no sim header includes them. No OpenMP: sim has
 # no parallel region, and -fopenmp would only let Eigen thread its products.
-target_link_libraries(washboard_sim PUBLIC washboard_core nlohmann_json::nlohmann_json
+target_link_libraries(washboard_sim PUBLIC washboard_core washboard_law nlohmann_json::nlohmann_json
                       PRIVATE washboard_profile Eigen3::Eigen PkgConfig::FFTW Threads::Threads)
 # The hot loops select between computed values (softness line, clamps, max(0, F)); under
 # the default -ftrapping-math GCC will not if-convert them and the loops stay scalar. No

@@ -8,24 +8,23 @@
 #include <string>
 #include <vector>
 
-#include "core/physical_constants.h"
+#include "law/softness_law.h"
 #include "sim/phase.h"
 
 namespace washboard::sim {
 
 // The vehicle as the paper's effective spring (section III.A).
 struct Vehicle {
-  double mass_kg = 1000.0;
+  double mass_kg = law::kPaperVehicleMass_kg;
   double speed_m_s = 10.0;
-  double contact_area_m2 = 0.16;  // four 20 cm x 20 cm tyre patches
+  double contact_area_m2 = law::kPaperContactArea_m2;  // four 20 cm x 20 cm tyre patches
   double omega0_rad_s = 100.0;
 };
 
-// The static pressure a vehicle puts on the road, M g / S [Pa]: the one expression for the
-// fit's vehicle pressure, each traffic class's and the case files', so that a class at the
-// fit's own vehicle pressure compares equal to it bit for bit (fit::PressureLaws::at).
+// The static pressure a vehicle puts on the road, M g / S [Pa] (law/softness_law.h: the
+// fit's vehicle pressure, each traffic class's and the case files' are this one expression).
 inline double contact_pressure_Pa(const Vehicle& v) {
-  return v.mass_kg * core::kStandardGravity_m_s2 / v.contact_area_m2;
+  return law::contact_pressure_Pa(v.mass_kg, v.contact_area_m2);
 }
 
 // What c's first argument means in the road model (docs/model.md §2.4 a): the height H
@@ -83,7 +82,7 @@ struct Road {
 
 // The vehicle-pressure softness law, paper eq. (2): log10 c [m/(Pa s)] against dH [mm],
 //   alpha dH + gamma_a  for dH > dHc,   beta dH + gamma_b  for dH < dHc,
-// dHc = (gamma_b - gamma_a) / (alpha - beta). Table 1 by default.
+// dHc = (gamma_b - gamma_a) / (alpha - beta) (law::crossover_mm). Table 1 by default.
 struct SoftnessLaw {
   double alpha_per_mm = 0.0900;
   double beta_per_mm = 3.92;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/physical_constants.h"
+#include "law/softness_law.h"
 #include "profile/spectrum.h"
 #include "sim/grid.h"
 #include "sim/road_profile.h"
@@ -55,7 +56,8 @@ Softness softness_in_units(const SoftnessLaw& law, const Vehicle& vehicle, doubl
   // Parallel lines (e.g. constant softness, alpha = beta = 0) never cross: the primary
   // line then holds everywhere.
   if (law.alpha_per_mm != law.beta_per_mm) {
-    const double cross_mm = (law.gamma_b - law.gamma_a) / (law.alpha_per_mm - law.beta_per_mm);
+    const double cross_mm =
+        law::crossover_mm(law.alpha_per_mm, law.beta_per_mm, law.gamma_a, law.gamma_b);
     soft.a_cross = cross_mm / unit_mm;
   }
   return soft;
