@@ -11,7 +11,7 @@ add_custom_target(washboard_git_version
 
 # HTML templates compiled in.
 set(template_sources)
-foreach(name index_html)
+foreach(name index_html compare_html)
   set(input ${CMAKE_CURRENT_SOURCE_DIR}/templates/${name}.mustache)
   set(output ${CMAKE_CURRENT_BINARY_DIR}/generated/template_${name}.cpp)
   add_custom_command(OUTPUT ${output}

@@ -5,13 +5,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
 #include <toml++/toml.h>
+#include <kainjow/mustache.hpp>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
@@ -25,6 +28,10 @@
 #include "report/detail/report_reader.h"
 
 namespace washboard::report {
+
+namespace templates {
+extern const char* const compare_html;
+}
 
 using core::make_staging_directory;
 using core::OutputError;
@@ -492,32 +499,15 @@ json compare_fits(const Report& a, const Report& b, const CompareOptions& o, Pro
 }
 
 // ---- the page --------------------------------------------------------------------------
+//
+// compare.json (c) as the view of templates/compare_html.mustache: the same engine, and the
+// same escaping, as the report's page.
 
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+using kainjow::mustache::data;
 
+// A number as the page prints it: 6 significant digits; an em dash for none.
 std::string num(const json& j) {
-  if (!j.is_number()) return j.is_null() ? "&mdash;" : esc(text_of(j));
+  if (!j.is_number()) return j.is_null() ? "\u2014" : text_of(j);
   return core::formatted("%.6g", j.get<double>());
 }
 
@@ -525,127 +515,145 @@ std::string verdict_text(int status) {
   return status == 0 ? "same" : status == 1 ? "changed" : "bad input";
 }
 
-std::string page(const json& c) {
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>washboard compare: "
-    << esc(c["verdict"])
-    << "</title><style>"
-       "body{font-family:sans-serif;margin:1.5em;max-width:110em}"
-       "table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #bbb;padding:.2em .5em;"
-       "text-align:left;vertical-align:top}.x{background:#fdd}.ok{background:#dfd}"
-       ".row{display:flex;gap:.5em}.row figure{margin:0;flex:1}.row img{width:100%;border:1px "
-       "solid #ccc}"
-       "code{font-size:90%}</style></head><body>\n";
-  h << "<h1>washboard compare: " << esc(c["verdict"]) << "</h1>\n<p>Baseline <code>"
-    << esc(c["baseline"]) << "</code>, new <code>" << esc(c["new"]) << "</code>. "
-    << esc(c["summary"]) << "</p>\n<p>Thresholds: figure RMS &gt; "
-    << num(c["thresholds"]["figure_rms"]) << ", fit estimates &gt; "
-    << num(c["thresholds"]["sigma"]) << " &sigma;, G(T)/G(0) relative change &gt; "
-    << num(c["thresholds"]["growth_rel"]) << ".</p>\n";
+std::string row_class(const json& j) {
+  return j.value("exceeds", false) ? "x" : "ok";
+}
 
-  if (!c["problems"].empty()) {
-    h << "<h2>Could not be compared</h2>\n<ul class=\"x\">\n";
-    for (const json& p : c["problems"]) h << "<li>" << esc(p.get<std::string>()) << "</li>\n";
-    h << "</ul>\n";
-  }
-  h << "<h2>Configuration and versions</h2>\n";
-  const json& cfg = c["config"];
-  if (cfg["same"]) {
-    h << "<p class=\"ok\">Same configuration (SHA-256 " << esc(text_of(cfg["new_sha256"]))
-      << ").</p>\n";
-  } else if (cfg["differences"].empty()) {
-    h << "<p class=\"x\">The configurations were not compared key by key (a data/config.toml "
-         "is missing or malformed: see above).</p>\n";
-  } else {
-    h << "<table><tr><th>configuration key</th><th>baseline</th><th>new</th></tr>\n";
-    for (const json& d : cfg["differences"])
-      h << "<tr class=\"x\"><td><code>" << esc(d["key"]) << "</code></td><td>"
-        << esc(text_of(d["baseline"])) << "</td><td>" << esc(text_of(d["new"])) << "</td></tr>\n";
-    h << "</table>\n";
-  }
-  if (c["versions"].empty()) {
-    h << "<p>Same versions.</p>\n";
-  } else {
-    h << "<table><tr><th>version</th><th>baseline</th><th>new</th></tr>\n";
-    for (const json& d : c["versions"])
-      h << "<tr><td>" << esc(d["key"]) << "</td><td>" << esc(text_of(d["baseline"])) << "</td><td>"
-        << esc(text_of(d["new"])) << "</td></tr>\n";
-    h << "</table>\n";
-  }
+// A table row of `j`: its class, the texts and the numbers of the keys named (absent ones
+// as "(absent)" and an em dash).
+data row_of(const json& j, std::initializer_list<const char*> texts,
+            std::initializer_list<const char*> numbers) {
+  data row;
+  row.set("row_class", row_class(j));
+  for (const char* k : texts) row.set(k, text_of(value_or_null(j, k)));
+  for (const char* k : numbers) row.set(k, num(value_or_null(j, k)));
+  return row;
+}
 
-  h << "<h2>Figures</h2>\n<table><tr><th>figure</th><th>status</th><th>RMS (0&ndash;255)</th>"
-       "<th>largest channel difference</th><th>differing pixels</th></tr>\n";
-  for (const json& f : c["figures"])
-    h << "<tr class=\"" << (f["exceeds"] ? "x" : "ok") << "\"><td>" << esc(f["file"]) << "</td><td>"
-      << esc(f["status"]) << (f.contains("error") ? ": " + esc(f["error"]) : "") << "</td><td>"
-      << num(value_or_null(f, "rms")) << "</td><td>"
-      << num(value_or_null(f, "max_channel_difference")) << "</td><td>"
-      << num(value_or_null(f, "differing_pixels")) << "</td></tr>\n";
-  h << "</table>\n";
-  for (const json& f : c["figures"]) {
+template <class Row>
+data list_of(const json& items, Row row) {
+  data list{data::type::list};
+  for (const json& item : items) list.push_back(row(item));
+  return list;
+}
+
+data key_rows(const json& differences) {
+  return list_of(differences, [](const json& d) {
+    data row;
+    row.set("key", text_of(d["key"]));
+    row.set("baseline", text_of(d["baseline"]));
+    row.set("new", text_of(d["new"]));
+    return row;
+  });
+}
+
+data figure_images(const json& figures) {
+  data list{data::type::list};
+  for (const json& f : figures) {
     if (f["status"] == "same" || !f.contains("baseline_image")) continue;
-    h << "<h3>" << esc(f["file"]) << "</h3><div class=\"row\">";
+    data images{data::type::list};
     for (const char* k : {"baseline_image", "new_image", "diff_image"}) {
       if (!f.contains(k) || f[k].is_null()) continue;
       const std::string label = k == std::string("diff_image")
                                     ? "difference (red: changed pixels)"
                                     : std::string(k).substr(0, std::string(k).find('_'));
-      h << "<figure><img src=\"" << esc(f[k]) << "\" alt=\"" << label << "\"><figcaption>" << label
-        << "</figcaption></figure>";
+      data image;
+      image.set("src", text_of(f[k]));
+      image.set("label", label);
+      images.push_back(image);
     }
-    h << "</div>\n";
+    data item;
+    item.set("file", text_of(f["file"]));
+    item.set("images", images);
+    list.push_back(item);
   }
+  return list;
+}
 
-  h << "<h2>Cases</h2>\n<table><tr><th>case | solver | softness</th><th>phase</th>"
-       "<th>G(T)/G(0) baseline</th><th>new</th><th>relative change</th></tr>\n";
-  for (const json& k : c["cases"])
-    h << "<tr class=\"" << (k["exceeds"] ? "x" : "ok") << "\"><td>" << esc(k["case"]) << "</td><td>"
-      << esc(text_of(k["baseline_phase"]))
-      << (k["phase_changed"] ? " &rarr; " + esc(text_of(k["new_phase"])) : "") << "</td><td>"
-      << num(k["baseline_growth_ratio"]) << "</td><td>" << num(k["new_growth_ratio"]) << "</td><td>"
-      << num(k["relative_change"]) << "</td></tr>\n";
-  h << "</table>\n<h2>Phase maps</h2>\n";
-  for (const json& m : c["phase_maps"]) {
-    if (m.contains("error")) {
-      h << "<p class=\"x\">" << esc(m["map"]) << ": " << esc(m["error"]) << "</p>\n";
-      continue;
-    }
-    h << "<p class=\"" << (m["exceeds"] ? "x" : "ok") << "\">" << esc(m["map"]) << ": "
-      << m["changed"].get<long long>() << " of " << m["cells"].get<long long>()
-      << " cells changed phase";
-    if (m["cells_only_in_baseline"] != 0 || m["cells_only_in_new"] != 0)
-      h << "; the grids differ (" << m["cells_only_in_baseline"].get<long long>()
-        << " cells only in the baseline, " << m["cells_only_in_new"].get<long long>()
-        << " only in the new)";
-    h << ".</p>\n";
-    if (m["changed"] == 0) continue;
-    h << "<table><tr><th>cell</th><th>baseline</th><th>new</th></tr>\n";
-    for (const json& cell : m["cells_changed"]) {
-      std::string at;
-      for (const auto& [axis, v] : cell["at"].items())
-        at += (at.empty() ? "" : ", ") + axis + " = " + text_of(v);
-      h << "<tr><td>" << esc(at) << "</td><td>" << esc(cell["baseline"]) << "</td><td>"
-        << esc(cell["new"]) << "</td></tr>\n";
-    }
-    h << "</table>\n";
+data phase_map_item(const json& m) {
+  data item;
+  item.set("map", text_of(m["map"]));
+  if (m.contains("error")) {
+    item.set("error", text_of(m["error"]));
+    return item;
   }
+  item.set("row_class", row_class(m));
+  item.set("changed", std::to_string(m["changed"].get<long long>()));
+  item.set("cells", std::to_string(m["cells"].get<long long>()));
+  if (m["cells_only_in_baseline"] != 0 || m["cells_only_in_new"] != 0) {
+    item.set("grids_differ", true);
+    item.set("only_in_baseline", std::to_string(m["cells_only_in_baseline"].get<long long>()));
+    item.set("only_in_new", std::to_string(m["cells_only_in_new"].get<long long>()));
+  }
+  item.set("has_changed_cells", m["changed"] != 0);
+  item.set("cells_changed", list_of(m["cells_changed"], [](const json& cell) {
+             std::string at;
+             for (const auto& [axis, v] : cell["at"].items())
+               at += (at.empty() ? "" : ", ") + axis + " = " + text_of(v);
+             data row;
+             row.set("at", at);
+             row.set("baseline", text_of(cell["baseline"]));
+             row.set("new", text_of(cell["new"]));
+             return row;
+           }));
+  return item;
+}
+
+std::string page(const json& c) {
+  data view;
+  view.set("verdict", text_of(c["verdict"]));
+  view.set("baseline", text_of(c["baseline"]));
+  view.set("new", text_of(c["new"]));
+  view.set("summary", text_of(c["summary"]));
+  for (const char* t : {"figure_rms", "sigma", "growth_rel"}) view.set(t, num(c["thresholds"][t]));
+
+  view.set("has_problems", !c["problems"].empty());
+  view.set("problems", list_of(c["problems"], [](const json& p) { return data(text_of(p)); }));
+
+  const json& cfg = c["config"];
+  const bool same = cfg["same"].get<bool>();
+  view.set("config_same", same);
+  view.set("config_sha256", text_of(cfg["new_sha256"]));
+  view.set("config_not_compared", !same && cfg["differences"].empty());
+  view.set("has_config_differences", !same && !cfg["differences"].empty());
+  view.set("config_differences", key_rows(cfg["differences"]));
+  view.set("has_versions", !c["versions"].empty());
+  view.set("versions", key_rows(c["versions"]));
+
+  view.set("figures", list_of(c["figures"], [](const json& f) {
+             data row = row_of(f, {"file", "status"},
+                               {"rms", "max_channel_difference", "differing_pixels"});
+             if (f.contains("error")) row.set("error", text_of(f["error"]));
+             return row;
+           }));
+  view.set("figure_images", figure_images(c["figures"]));
+
+  view.set("cases", list_of(c["cases"], [](const json& k) {
+             data row = row_of(k, {"case", "baseline_phase"},
+                               {"baseline_growth_ratio", "new_growth_ratio", "relative_change"});
+             if (k["phase_changed"].get<bool>()) row.set("new_phase", text_of(k["new_phase"]));
+             return row;
+           }));
+  view.set("phase_maps", list_of(c["phase_maps"], phase_map_item));
+
   long long fits_changed = 0;
-  for (const json& e : c["fits"]) fits_changed += e["baseline"] != e["new"];
-  h << "<h2>Fits</h2>\n<p>" << c["fits"].size() << " estimates, " << fits_changed
-    << " changed; the change in units of the baseline estimate's &sigma;.</p>\n";
-  if (fits_changed)
-    h << "<table><tr><th>method</th><th>estimate</th><th>baseline</th><th>new</th>"
-         "<th>&sigma;</th><th>|change| / &sigma;</th></tr>\n";
+  data fits{data::type::list};
   for (const json& e : c["fits"]) {
     if (e["baseline"] == e["new"]) continue;
-    h << "<tr class=\"" << (e["exceeds"] ? "x" : "ok") << "\"><td>" << esc(e["method"])
-      << "</td><td>" << esc(e["scope"]) << ": " << esc(e["parameter"]) << "</td><td>"
-      << num(e["baseline"]) << "</td><td>" << num(e["new"]) << "</td><td>" << num(e["sigma"])
-      << "</td><td>" << num(e["change_sigma"]) << "</td></tr>\n";
+    ++fits_changed;
+    fits.push_back(
+        row_of(e, {"method", "scope", "parameter"}, {"baseline", "new", "sigma", "change_sigma"}));
   }
-  if (fits_changed) h << "</table>\n";
-  h << "</body></html>\n";
-  return h.str();
+  view.set("fit_estimates", std::to_string(c["fits"].size()));
+  view.set("fits_changed", std::to_string(fits_changed));
+  view.set("has_fits_changed", fits_changed > 0);
+  view.set("fits", fits);
+
+  kainjow::mustache::mustache page{std::string(templates::compare_html)};
+  if (!page.is_valid()) throw std::logic_error("compare template: " + page.error_message());
+  const std::string html = page.render(view);
+  if (!page.is_valid()) throw std::logic_error("compare template: " + page.error_message());
+  return html;
 }
 
 // ---- the verdict -----------------------------------------------------------------------
