@@ -194,7 +194,8 @@ TEST_CASE("fit: fit.json has the contract's shape and feeds vehicle_law_from_jso
     }
     for (const char* k : {"points", "parameters", "chi2", "reduced_chi2", "aic", "bic"})
       CHECK(m.at("statistics").contains(k));
-    CHECK(m.at("vehicle").at("pressure_Pa") == 61291.6);
+    // The paper's vehicle, M g / S = 1000 kg x 9.80665 m/s2 / 0.16 m2 (law/softness_law.h).
+    CHECK(m.at("vehicle").at("pressure_Pa") == 1000 * 9.80665 / 0.16);
     const VehicleLaw law = vehicle_law_from_json(j, name);
     CHECK(law.beta_per_mm == m.at("vehicle").at("beta").at("value").get<double>());
   }
