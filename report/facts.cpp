@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "law/softness_law.h"
 #include "report/number_format.h"
 
 namespace washboard::report {
@@ -33,7 +34,7 @@ double truth_of(const fit::TruthParameters& t, int k) {
 double table1(int k) {
   const sim::SoftnessLaw t;
   const double values[5] = {t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b,
-                            (t.gamma_b - t.gamma_a) / (t.alpha_per_mm - t.beta_per_mm)};
+                            law::crossover_mm(t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b)};
   return values[k];
 }
 
@@ -56,8 +57,7 @@ std::string phase_counts(const PhaseMap& s) {
 std::string grid_description(const Settings& settings) {
   const sim::SolverOptions& s = settings.solver;
   if (s.grid == sim::Grid::kPerWavelength) return std::to_string(s.cells) + " cells per wavelength";
-  char resonance[32];
-  std::snprintf(resonance, sizeof resonance, "%.3g", sim::resonance_wavelength_m(settings.vehicle));
+  const std::string resonance = formatted("%.3g", sim::resonance_wavelength_m(settings.vehicle));
   return "at least " + std::to_string(s.cells) + " cells per wavelength and " +
          std::to_string(s.resonance_cells) + " per resonance wavelength 2πv/ω0 (" + resonance +
          " m for the configured vehicle)";
