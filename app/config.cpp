@@ -315,8 +315,10 @@ const std::vector<std::string> kWavelengthKeys = {
 const std::vector<std::string> kVehicleKeys = {"mass_kg", "speed_m_s", "contact_area_m2",
                                                "omega0_rad_s"};
 // A [[vehicle]] class's: the vehicle's, and its own damping (else the case's) and share.
+// Its volume instead of its share: vehicles_per_day (docs/model.md §2.10).
 const std::vector<std::string> kVehicleClassKeys = {
-    "name", "mass_kg", "speed_m_s", "contact_area_m2", "omega0_rad_s", "damping_kg_s", "share"};
+    "name",         "mass_kg",      "speed_m_s", "contact_area_m2",
+    "omega0_rad_s", "damping_kg_s", "share",     "vehicles_per_day"};
 const std::vector<std::string> kSpeedDistributionKeys = {"mean", "sd", "classes"};
 const std::vector<std::string> kRoadKeys = {"initial_amplitude_m",
                                             "softness_argument",
@@ -429,6 +431,8 @@ std::vector<TrafficClass> expand_speed_distribution(const toml::node& node,
     cls.group = base.name;
     cls.vehicle.speed_m_s = speeds.nodes[k].speed_m_s;
     cls.share = base.share * speeds.nodes[k].weight;
+    if (base.vehicles_per_day)
+      cls.vehicles_per_day = *base.vehicles_per_day * speeds.nodes[k].weight;
     out.push_back(cls);
   }
   return out;
@@ -451,10 +455,19 @@ std::vector<TrafficClass> read_vehicle_class(const toml::table& t, TableReader& 
   return {cls};
 }
 
-// [[vehicle]]: each entry a class with a unique name, shares > 0 that sum to 1.
+double positive_at_most(TableReader& r, const toml::table& t, const std::string& key,
+                        double fallback, double limit);
+
+// [[vehicle]]: each entry a class with a unique name, and either shares > 0 that sum to 1
+// or every class's own vehicles_per_day (the shares derived once [traffic] is read,
+// derive_volume_shares).
 void read_traffic(const toml::array& array, Config& c) {
   std::set<std::string> names;
   double total = 0;
+  const auto has_volume = [&](std::size_t i) {
+    return array.get(i)->is_table() && array.get(i)->as_table()->get("vehicles_per_day");
+  };
+  const bool volumes = !array.empty() && has_volume(0);
   for (std::size_t i = 0; i < array.size(); ++i) {
     const toml::node& item = *array.get(i);
     const toml::table* t = item.as_table();
@@ -471,6 +484,25 @@ void read_traffic(const toml::array& array, Config& c) {
       fail(*t->get("name"), "duplicate vehicle name \"" + cls.name + "\"");
     }
     if (t->get("damping_kg_s")) cls.damping_kg_s = r.non_negative("damping_kg_s", 0);
+    if (has_volume(i) != volumes) {
+      fail(has_volume(i) ? *t->get("vehicles_per_day") : item,
+           "vehicle \"" + cls.name + "\"" + (volumes ? " needs" : " has") +
+               " vehicles_per_day: every [[vehicle]] gives its own volume, or none does and "
+               "each gives its share");
+    }
+    if (volumes) {
+      if (t->get("share")) {
+        fail(*t->get("share"), "vehicle \"" + cls.name +
+                                   "\" gives share and vehicles_per_day: give one (with volumes "
+                                   "the shares follow from them)");
+      }
+      cls.vehicles_per_day = positive_at_most(r, *t, "vehicles_per_day", 0, 1e6);
+      for (TrafficClass& k : read_vehicle_class(*t, r, "vehicle.", cls, c.warnings)) {
+        c.traffic.push_back(std::move(k));
+      }
+      r.finish();
+      continue;
+    }
     if (!t->get("share") && array.size() > 1) {
       fail(item, "vehicle \"" + cls.name + "\" needs a share (the fraction of the road's " +
                      "loading time; the shares of [[vehicle]] sum to 1)");
@@ -487,7 +519,7 @@ void read_traffic(const toml::array& array, Config& c) {
     r.finish();
   }
   if (array.empty()) fail(array, "[[vehicle]] needs at least one vehicle class");
-  if (std::fabs(total - 1.0) > 1e-9) {
+  if (!volumes && std::fabs(total - 1.0) > 1e-9) {
     fail(*array.get(0), "the shares of [[vehicle]] sum to " + format_number(total) +
                             ", not 1 (each is the fraction of the road's loading time)");
   }
@@ -1102,6 +1134,41 @@ void read_traffic_clock(const toml::table& root, Config& c) {
   r.finish();
 }
 
+// [[vehicle]] by volumes: each class's share of the loading time from the volumes
+// (sim::shares_from_volumes, with [traffic]'s axles and patch), and [traffic]
+// vehicles_per_day their sum; a [traffic] vehicles_per_day that says otherwise is refused.
+void derive_volume_shares(const toml::table& root, Config& c) {
+  if (c.traffic.empty() || !c.traffic.front().vehicles_per_day) return;
+  std::vector<sim::VehicleClass> classes;
+  std::vector<double> volumes;
+  double total = 0;
+  for (const TrafficClass& k : c.traffic) {
+    sim::VehicleClass v;
+    v.vehicle = k.vehicle;
+    classes.push_back(v);
+    volumes.push_back(*k.vehicles_per_day);
+    total += *k.vehicles_per_day;
+  }
+  const toml::node* vehicles = root.get("vehicle");
+  if (total > 1e6) {
+    fail(*vehicles, "the [[vehicle]] classes' vehicles_per_day sum to " + format_number(total) +
+                        ", above the 1000000 a day [traffic] allows");
+  }
+  const toml::table* t = root.get("traffic") ? root.get("traffic")->as_table() : nullptr;
+  const toml::node* given = t ? t->get("vehicles_per_day") : nullptr;
+  if (user_set(given) &&
+      std::fabs(c.traffic_clock.traffic.vehicles_per_day - total) > 1e-9 * total) {
+    fail(*given,
+         "traffic.vehicles_per_day = " + format_number(c.traffic_clock.traffic.vehicles_per_day) +
+             " contradicts the [[vehicle]] classes' own vehicles_per_day, which sum to " +
+             format_number(total) + ": give one");
+  }
+  c.traffic_clock.traffic.vehicles_per_day = total;
+  const std::vector<double> shares =
+      sim::shares_from_volumes(c.traffic_clock.traffic, classes, volumes);
+  for (std::size_t i = 0; i < c.traffic.size(); ++i) c.traffic[i].share = shares[i];
+}
+
 void read_wavelength_selection(const toml::table& root, Config& c) {
   const toml::table* t = section(root, "wavelength_selection");
   if (!t) return;
@@ -1546,6 +1613,9 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
     }
   }
   read_vehicle(root, c);
+  // Before anything that reads the shares (the sweep's share axes): volumes set them.
+  read_traffic_clock(root, c);
+  derive_volume_shares(root, c);
   read_road(root, c);
   read_softness(root, c);
   read_solver(root, c);
@@ -1561,7 +1631,6 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_profiles(root, c);
   read_uncertainty(root, c);
   read_mixed_traffic(root, c);
-  read_traffic_clock(root, c);
   read_stripes(root, c);
   read_sensitivity(root, c);
 

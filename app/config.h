@@ -165,6 +165,11 @@ struct TrafficClass {
   sim::Vehicle vehicle;
   std::optional<double> damping_kg_s;
   double share = 1.0;
+  // Its own volume, vehicles a day ([[vehicle]] vehicles_per_day; docs/model.md §2.10): given
+  // by every class or by none. Given, the shares follow from the volumes
+  // (sim::shares_from_volumes) and [traffic] vehicles_per_day is their sum; a speed
+  // distribution's node has its weight of its class's volume (the vehicles at that speed).
+  std::optional<double> vehicles_per_day;
   int entry = -1;  // the [[vehicle]] entry it came from (0-based); -1: the [vehicle] table
   // A node of a speed distribution: the name its class was given ("van" for "van-2"), which
   // a sweep axis names to set the whole class (sim::SweptClass::group); empty otherwise.

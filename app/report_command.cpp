@@ -18,10 +18,11 @@
 #include "app/budget.h"
 #include "app/case_cache.h"
 #include "app/fit_command.h"
+#include "app/grading.h"
 #include "app/map_checks.h"
 #include "app/mixed_traffic.h"
-#include "app/sensitivity.h"
 #include "app/roughness_scan.h"
+#include "app/sensitivity.h"
 #include "app/sim_command.h"
 #include "app/softness.h"
 #include "app/stripes.h"
@@ -312,6 +313,7 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   }
   check_stripes_budget(config);
   check_sensitivity_budget(config);
+  check_grading_budget(config);
   std::vector<report::MeasuredProfile> measured = measured_profiles(config);
   report::build_epoch_s();
   const std::string wanted_cache =
@@ -384,6 +386,10 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
     stage_sensitivity(data, config, cache, jobs);
     stages.end(data);
   }
+  // After the cases (their readings' runs) and the uncertainty stage (its P(corrugated)).
+  stages.begin("grading");
+  stage_grading(data, config, cache, jobs);
+  stages.end(data);
   stages.begin("roughness scan");
   stage_roughness_scan(data, config, cache, jobs);
   stages.end(data);

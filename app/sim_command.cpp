@@ -108,34 +108,33 @@ std::string printed(const char* format, double v) {
 
 // "25 mm depth after 12.3 days (2.1e+05 tyre passes)", or "… not within the run (G(T) =
 // 20.2 mm, +0.12 % over the last tenth)".
-std::string trigger_text(const nlohmann::json& t) {
-  const std::string what = t["name"] == "depth"
-                               ? printed("%.3g", 1e3 * t["amplitude_m"].get<double>()) + " mm depth"
-                               : "2 G(0)";
-  if (t["reached"].get<bool>()) {
-    return what + " after " + printed("%.3g", t["days"].get<double>()) + " days (" +
-           printed("%.2g", t["passes"].get<double>()) + " tyre passes)";
+std::string trigger_text(const sim::NamedTrigger& n) {
+  const sim::TriggerTime& t = n.time;
+  const std::string what =
+      n.name == "depth" ? printed("%.3g", 1e3 * t.trigger_m) + " mm depth" : "2 G(0)";
+  if (t.reached) {
+    return what + " after " + printed("%.3g", n.at.days) + " days (" +
+           printed("%.2g", n.at.passes) + " tyre passes)";
   }
-  const double change = t["last_tenth_change"].get<double>();
-  return what + " not within the run (G(T) = " +
-         printed("%.3g", 1e3 * t["final_amplitude_m"].get<double>()) + " mm, " +
-         (t["saturated"].get<bool>() ? "saturated: "
-          : change > 0               ? "growing: "
-                                     : "falling: ") +
-         printed("%+.2g", 100 * change) + " % over the last tenth)";
+  return what + " not within the run (G(T) = " + printed("%.3g", 1e3 * t.final_amplitude_m) +
+         " mm, " +
+         (t.saturated               ? "saturated: "
+          : t.last_tenth_change > 0 ? "growing: "
+                                    : "falling: ") +
+         printed("%+.2g", 100 * t.last_tenth_change) + " % over the last tenth)";
 }
 
-// The summary line `washboard sim` prints for a case, read off its JSON.
+// The summary line `washboard sim` prints for a case, from the clock's typed reading.
 std::string summary_line(const sim::Case& c, const sim::CaseResult& result,
-                         const nlohmann::json& calendar) {
+                         const sim::CaseCalendar& calendar) {
   std::string line = c.name + ": " + sim::to_string(result.phase) +
                      ", G(T)/G(0) = " + printed("%.5g", result.growth_ratio) + "; " +
                      printed("%.4g", result.t_s.back()) +
-                     " s of loading = " + printed("%.2g", calendar["passes"].back().get<double>()) +
-                     " tyre passes = " + printed("%.3g", calendar["days"].back().get<double>()) +
-                     " days at " + printed("%.4g", calendar["vehicles_per_day"].get<double>()) +
+                     " s of loading = " + printed("%.2g", calendar.outputs.back().passes) +
+                     " tyre passes = " + printed("%.3g", calendar.outputs.back().days) +
+                     " days at " + printed("%.4g", calendar.traffic.vehicles_per_day) +
                      " vehicles a day";
-  for (const nlohmann::json& t : calendar["triggers"]) line += "; " + trigger_text(t);
+  for (const sim::NamedTrigger& t : calendar.triggers) line += "; " + trigger_text(t);
   return line;
 }
 
@@ -208,10 +207,11 @@ std::vector<SimOutput> run_sim(const Config& config, const std::vector<std::stri
           traffic ? sim::case_to_json(classes, config.road, config.solver, c, result)
                   : sim::case_to_json(config.vehicle, config.road, law, config.solver, c, result);
       if (config.has_mixed_traffic()) add_class_softness(config, softness, json);
-      json["calendar"] = sim::calendar_to_json(
-          config.traffic_clock.traffic, classes, result,
+      const sim::CaseCalendar calendar = sim::case_calendar(
+          config.traffic_clock.traffic, classes, result.t_s, result.amplitude_m,
           sim::grading_triggers(config.traffic_clock.trigger_depth_m, result.amplitude_m.front()));
-      summaries[i] = summary_line(c, result, json["calendar"]);
+      json["calendar"] = sim::calendar_to_json(calendar);
+      summaries[i] = summary_line(c, result, calendar);
       outputs[i] = {paths[i], json.dump(1) + "\n"};
     });
   }

@@ -273,6 +273,30 @@ struct Sensitivity {
   std::vector<SensitivityCell> cells;  // reading slowest, then amplitude, case, time
 };
 
+// When the road needs grading (docs/model.md §2.10): the paper's cases in both readings at a
+// few speeds, their G(t) read by the traffic clock at a few volumes. The configured speed's
+// G(t) is the readings' run's (Facts::readings); the other speeds are quasi-static runs of
+// their own on the paper's grid, made as those are.
+struct GradingRun {
+  sim::SoftnessArgument reading = sim::SoftnessArgument::kHeight;
+  std::string name;  // the paper's case
+  double wavelength_m = 0, damping_kg_s = 0;
+  sim::Phase stated = sim::Phase::kCorrugated;
+  double speed_m_s = 0;
+  bool reused = false;  // G(t) from the readings' run; false: a run of this section's
+  Outcome outcome;      // failed: its run failed (then t_s is empty)
+  std::vector<double> t_s, amplitude_m;  // G(t)
+  sim::Phase phase = sim::Phase::kMarginal;
+};
+struct Grading {
+  bool ran = false;
+  std::vector<double> volumes;         // vehicles a day, the table's columns
+  std::vector<double> figure_volumes;  // the figure's two
+  std::vector<double> speeds_m_s;      // increasing; holds the configured speed
+  std::vector<GradingRun> runs;        // reading slowest, then case, then speed
+  int added_runs = 0;                  // the runs this section made (the others reused)
+};
+
 struct Settings {
   sim::Vehicle vehicle;
   sim::Road road;
@@ -308,6 +332,7 @@ struct Facts {
   MixedTraffic traffic;
   Stripes stripes;
   Sensitivity sensitivity;
+  Grading grading;
   std::vector<std::pair<std::string, double>> timings;  // stage → seconds
 };
 

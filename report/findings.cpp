@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "report/figure_data.h"
+#include "report/grading.h"
 #include "report/number_format.h"
 #include "report/roughness_finding.h"
 #include "report/stripes.h"
@@ -1209,6 +1210,7 @@ std::vector<Finding> report_findings(const Facts& d) {
   roughness_finding(d, figures, out);
   uncertainty_finding(d, figures, out);
   traffic_finding(d, figures, out);
+  grading_finding(d, figures, out);
   heun_finding(d, out);
   fast_solver_finding(d, out);
   linear_finding(d, figures, out);

@@ -12,6 +12,7 @@
 #include "core/task_pool.h"
 #include "report/figure_data.h"
 #include "report/findings.h"
+#include "report/grading.h"
 #include "report/number_format.h"
 #include "report/stripes.h"
 #include "report/summary_json.h"
@@ -598,6 +599,48 @@ void set_sensitivity_table(const Facts& d, data& view) {
   view.set("sensitivity_rows", rows);
 }
 
+// "When the road needs grading" (report/grading.h): a row per reading, case, speed and
+// trigger; days per volume, or "not within the run" with G(T) across the days' columns.
+void set_grading_table(const Facts& d, const FigureWriter& figures, data& view) {
+  const Grading& g = d.grading;
+  view.set("has_grading", g.ran);
+  if (!g.ran) return;
+  view.set("grading_intro", grading_intro(d));
+  view.set("figures_grading", figures.group("grading"));
+  data volumes{data::type::list};
+  for (double n : g.volumes) {
+    data v;
+    v.set("volume", fmt("%g", n));
+    volumes << v;
+  }
+  view.set("grading_volumes", volumes);
+  view.set("grading_span", std::to_string(g.volumes.size() + 1));  // passes and days
+  view.set("has_grading_p", d.uncertainty.ran);
+  data rows{data::type::list};
+  for (const GradingRow& r : grading_rows(d)) {
+    data row;
+    row.set("reading", reading_name(r.run->reading));
+    row.set("name", r.run->name);
+    row.set("damping", fmt("%g", r.run->damping_kg_s));
+    row.set("speed", fmt("%g", r.run->speed_m_s));
+    row.set("trigger", trigger_label(r));
+    row.set("reached", r.time.reached);
+    row.set("loading", r.time.reached ? table_number(r.time.loading_s) : "not within the run");
+    row.set("passes", r.time.reached ? fmt("%.3g", r.passes) : "");
+    row.set("final", not_reached_text(r.time));
+    data days{data::type::list};
+    for (double v : r.days) {
+      data cell;
+      cell.set("value", fmt("%.3g", v));
+      days << cell;
+    }
+    row.set("days", days);
+    row.set("p", r.p_corrugated.empty() ? "—" : r.p_corrugated);
+    rows << row;
+  }
+  view.set("grading_rows", rows);
+}
+
 void set_provenance(const Facts& d, data& view) {
   const Provenance& p = d.provenance;
   view.set(
@@ -630,6 +673,7 @@ std::string index_html(const Facts& d, const FigureWriter& figures) {
   set_stripes_table(d, view);
   set_sensitivity_table(d, view);
   set_traffic_table(d, view);
+  set_grading_table(d, figures, view);
   set_provenance(d, view);
   kainjow::mustache::mustache page{std::string(templates::index_html)};
   if (!page.is_valid()) throw std::logic_error("report template: " + page.error_message());
@@ -645,10 +689,10 @@ void write_data_files(const Facts& d, const fs::path& data_dir) {
   for (const CaseRun& run : d.cases) {
     nlohmann::json json = sim::case_to_json(d.settings.vehicle, d.settings.road, run.softness,
                                             run.solver, run.c, run.result);
-    json["calendar"] = sim::calendar_to_json(
+    json["calendar"] = sim::calendar_to_json(sim::case_calendar(
         d.settings.traffic, {{"", d.settings.vehicle, run.c.damping_kg_s, 1.0, run.softness}},
-        run.result,
-        sim::grading_triggers(d.settings.trigger_depth_m, run.result.amplitude_m.front()));
+        run.result.t_s, run.result.amplitude_m,
+        sim::grading_triggers(d.settings.trigger_depth_m, run.result.amplitude_m.front())));
     core::write_file_atomic((data_dir / "cases" / (run.name + ".json")).string(),
                             json.dump(1) + "\n");
   }
@@ -659,6 +703,7 @@ void write_data_files(const Facts& d, const fs::path& data_dir) {
     core::write_file_atomic((data_dir / "phase_uncertainty.csv").string(), d.uncertainty.csv);
     core::write_file_atomic((data_dir / "phase_uncertainty.json").string(), d.uncertainty.json);
   }
+  if (d.grading.ran) core::write_file_atomic((data_dir / "grading.json").string(), grading_json(d));
   core::write_file_atomic((data_dir / "config.toml").string(), d.settings.effective_toml + "\n");
 }
 

@@ -63,42 +63,39 @@ nlohmann::json spectra_json(const RoadSpectra& s) {
 
 }  // namespace
 
-nlohmann::json calendar_to_json(const Traffic& traffic, const std::vector<VehicleClass>& classes,
-                                const CaseResult& result,
-                                const std::vector<std::pair<std::string, double>>& triggers_m) {
+nlohmann::json calendar_to_json(const CaseCalendar& k) {
   using nlohmann::json;
-  json patches = json::array();
-  for (const VehicleClass& c : classes) patches.push_back(patch_length_m(traffic, c.vehicle));
   json passes = json::array(), days = json::array();
-  for (double t : result.t_s) {
-    const CalendarTime k = calendar_time(t, traffic, classes);
-    passes.push_back(k.passes);
-    days.push_back(k.days);
+  for (const CalendarTime& t : k.outputs) {
+    passes.push_back(t.passes);
+    days.push_back(t.days);
   }
   json triggers = json::array();
-  for (const auto& [name, amplitude_m] : triggers_m) {
-    const TriggerTime r = time_to_amplitude(result.t_s, result.amplitude_m, amplitude_m);
-    json entry = {{"name", name},
-                  {"amplitude_m", amplitude_m},
+  for (const NamedTrigger& n : k.triggers) {
+    const TriggerTime& r = n.time;
+    json entry = {{"name", n.name},
+                  {"amplitude_m", r.trigger_m},
                   {"reached", r.reached},
                   {"final_amplitude_m", r.final_amplitude_m},
                   {"last_tenth_change", r.last_tenth_change},
                   {"saturated", r.saturated}};
     if (r.reached) {
-      const CalendarTime k = calendar_time(r.loading_s, traffic, classes);
-      entry["loading_s"] = k.loading_s, entry["passes"] = k.passes, entry["days"] = k.days;
+      entry["loading_s"] = n.at.loading_s, entry["passes"] = n.at.passes, entry["days"] = n.at.days;
     } else {
       entry["loading_s"] = entry["passes"] = entry["days"] = -1;  // as half_amplitude_time_s
     }
     triggers.push_back(entry);
   }
-  return {{"vehicles_per_day", traffic.vehicles_per_day},
-          {"axles_per_vehicle", traffic.axles_per_vehicle},
-          {"patch_length_m", patches},
-          {"loading_s_per_day", loading_s_per_day(traffic, classes)},
-          {"passes", passes},
-          {"days", days},
-          {"triggers", triggers}};
+  json out = {{"vehicles_per_day", k.traffic.vehicles_per_day},
+              {"axles_per_vehicle", k.traffic.axles_per_vehicle},
+              {"patch_length_m", k.patch_length_m},
+              {"loading_s_per_day", k.loading_s_per_day},
+              {"passes", passes},
+              {"days", days},
+              {"triggers", triggers}};
+  // Mixed traffic: each class's vehicles a day (one class's is vehicles_per_day itself).
+  if (k.class_volumes.size() > 1) out["class_vehicles_per_day"] = k.class_volumes;
+  return out;
 }
 
 nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,

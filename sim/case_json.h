@@ -30,10 +30,9 @@ nlohmann::json case_to_json(const std::vector<VehicleClass>& traffic, const Road
 // The traffic clock's reading of a result (the case JSON's `calendar`; docs/model.md §2.10):
 // the clock's inputs, L_day, every output's tyre passes and days (beside t_s), and for each
 // trigger amplitude (name, metres) when G first reached it, in loading seconds, passes and
-// days, or −1 for each (not reached) with G(T) and the trend over the last tenth of the run.
-nlohmann::json calendar_to_json(const Traffic& traffic, const std::vector<VehicleClass>& classes,
-                                const CaseResult& result,
-                                const std::vector<std::pair<std::string, double>>& triggers_m);
+// days, or −1 for each (not reached) with G(T) and the trend over the last tenth of the run;
+// with mixed traffic each class's vehicles a day (`class_vehicles_per_day`).
+nlohmann::json calendar_to_json(const CaseCalendar& calendar);
 
 // The inverse of case_to_json, for results kept in a cache: exact, since nlohmann::json
 // writes doubles so that they read back bit for bit. Throws std::runtime_error if malformed.

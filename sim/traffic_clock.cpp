@@ -98,4 +98,48 @@ TriggerTime time_to_amplitude(const std::vector<double>& t_s, const std::vector<
   return r;
 }
 
+std::vector<double> shares_from_volumes(const Traffic& traffic,
+                                        const std::vector<VehicleClass>& classes,
+                                        const std::vector<double>& vehicles_per_day) {
+  assert(classes.size() == vehicles_per_day.size() && !classes.empty());
+  std::vector<double> loading(classes.size());
+  double total = 0;
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    loading[i] = vehicles_per_day[i] * patch_length_m(traffic, classes[i].vehicle) /
+                 classes[i].vehicle.speed_m_s;
+    total += loading[i];
+  }
+  for (double& s : loading) s /= total;
+  return loading;
+}
+
+std::vector<double> class_volumes(const Traffic& traffic,
+                                  const std::vector<VehicleClass>& classes) {
+  const double per_day = loading_s_per_day(traffic, classes);
+  std::vector<double> out;
+  for (const VehicleClass& c : classes) {
+    out.push_back(c.share * per_day * c.vehicle.speed_m_s /
+                  (traffic.axles_per_vehicle * patch_length_m(traffic, c.vehicle)));
+  }
+  return out;
+}
+
+CaseCalendar case_calendar(const Traffic& traffic, const std::vector<VehicleClass>& classes,
+                           const std::vector<double>& t_s, const std::vector<double>& g_m,
+                           const std::vector<std::pair<std::string, double>>& triggers) {
+  CaseCalendar k;
+  k.traffic = traffic;
+  for (const VehicleClass& c : classes)
+    k.patch_length_m.push_back(patch_length_m(traffic, c.vehicle));
+  k.class_volumes = class_volumes(traffic, classes);
+  k.loading_s_per_day = loading_s_per_day(traffic, classes);
+  for (double t : t_s) k.outputs.push_back(calendar_time(t, traffic, classes));
+  for (const auto& [name, amplitude_m] : triggers) {
+    NamedTrigger n{name, time_to_amplitude(t_s, g_m, amplitude_m), {}};
+    if (n.time.reached) n.at = calendar_time(n.time.loading_s, traffic, classes);
+    k.triggers.push_back(n);
+  }
+  return k;
+}
+
 }  // namespace washboard::sim

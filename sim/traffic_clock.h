@@ -83,4 +83,41 @@ std::vector<std::pair<std::string, double>> grading_triggers(double depth_m,
 TriggerTime time_to_amplitude(const std::vector<double>& t_s, const std::vector<double>& g_m,
                               double trigger_m);
 
+// Mixed traffic given by volumes ([[vehicle]] vehicles_per_day; docs/model.md §2.10): class
+// i's n_i vehicles a day load a point for n_i a ℓ_i / v_i seconds, so its share of the
+// loading time is s_i = (n_i ℓ_i / v_i) / Σ_j (n_j ℓ_j / v_j) (a cancels) and N = Σ n_i:
+// with these shares the clock's L_day = N a / Σ s_i v_i / ℓ_i is Σ n_i a ℓ_i / v_i, each
+// class's own volume. `vehicles_per_day` holds n_i, one per class; `classes` their vehicles.
+std::vector<double> shares_from_volumes(const Traffic& traffic,
+                                        const std::vector<VehicleClass>& classes,
+                                        const std::vector<double>& vehicles_per_day);
+
+// The volume each class's share implies at the traffic's N: n_i = s_i L_day v_i / (a ℓ_i),
+// which sums to N; the inverse of shares_from_volumes.
+std::vector<double> class_volumes(const Traffic& traffic, const std::vector<VehicleClass>& classes);
+
+// One trigger of a run (grading_triggers' names), and when it was reached in calendar time
+// (meaningful only when time.reached).
+struct NamedTrigger {
+  std::string name;
+  TriggerTime time;
+  CalendarTime at;
+};
+
+// A run read by the clock whole: what a case file's `calendar` holds and `washboard sim`'s
+// summary line says (sim/case_json.h calendar_to_json).
+struct CaseCalendar {
+  Traffic traffic;
+  std::vector<double> patch_length_m;  // per class
+  std::vector<double> class_volumes;   // per class, vehicles a day (class_volumes())
+  double loading_s_per_day = 0;        // L_day
+  std::vector<CalendarTime> outputs;   // one per t_s
+  std::vector<NamedTrigger> triggers;  // in the order asked
+};
+
+// t_s and g_m as time_to_amplitude's; `triggers` as grading_triggers gives them.
+CaseCalendar case_calendar(const Traffic& traffic, const std::vector<VehicleClass>& classes,
+                           const std::vector<double>& t_s, const std::vector<double>& g_m,
+                           const std::vector<std::pair<std::string, double>>& triggers);
+
 }  // namespace washboard::sim
