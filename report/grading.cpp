@@ -36,14 +36,27 @@ std::string p_corrugated(const Facts& d, const GradingRun& run) {
 }
 
 std::string days_text(double days) {
-  return fmt(days < 10 ? "%.2g" : "%.3g", days);
+  return fmt(days < 10 ? "%.2g" : days < 1000 ? "%.3g" : "%.0f", days);
 }
 
-// "3.2–64 days" over the table's volumes (largest volume first: fewest days).
+// "3.2–64 days" from the fewest to the most.
+std::string days_range(double lo, double hi) {
+  if (lo == hi) return days_text(lo) + " days";
+  return days_text(lo) + "–" + days_text(hi) + " days";
+}
+
+// A row's days over the table's volumes.
 std::string days_range(const GradingRow& row) {
   const auto [lo, hi] = std::minmax_element(row.days.begin(), row.days.end());
-  if (*lo == *hi) return days_text(*lo) + " days";
-  return days_text(*lo) + "–" + days_text(*hi) + " days";
+  return days_range(*lo, *hi);
+}
+
+// The days of the run's first output over the table's volumes: the bound of a trigger
+// crossed before it.
+std::string first_output_days(const Facts& d, const GradingRow& row) {
+  const double t1 = row.run->t_s[1], v = row.run->speed_m_s;
+  return days_range(grading_time(d, t1, v, d.grading.volumes.back()).days,
+                    grading_time(d, t1, v, d.grading.volumes.front()).days);
 }
 
 std::string volumes_range(const Grading& g) {
@@ -51,6 +64,10 @@ std::string volumes_range(const Grading& g) {
 }
 
 }  // namespace
+
+bool early(const GradingRow& row) {
+  return row.time.reached && row.time.loading_s <= row.run->t_s[1];
+}
 
 sim::CalendarTime grading_time(const Facts& d, double loading_s, double speed_m_s,
                                double vehicles_per_day) {
@@ -245,7 +262,7 @@ void grading_finding(const Facts& d, const std::vector<FigureSpec>& figures,
     const int i = r.run->reading == sim::SoftnessArgument::kHeight ? 0 : 1;
     if (r.run->stated == sim::Phase::kCorrugated) lead_rows[i] = &r;
     if (r.run->stated == sim::Phase::kFlattened && r.time.reached)
-      flattened_reaches.push_back(std::string("the ") + reading_name(r.run->reading) + " reading");
+      flattened_reaches.push_back(std::string(reading_name(r.run->reading)) + " reading");
   }
   std::vector<std::string> reached, not_reached;
   for (int i = 0; i < 2; ++i) {
@@ -253,7 +270,10 @@ void grading_finding(const Facts& d, const std::vector<FigureSpec>& figures,
     const std::string with =
         std::string("with the ") + (i == 0 ? "height" : "settlement") + " reading";
     if (lead_rows[i]->time.reached) {
-      reached.push_back(days_range(*lead_rows[i]) + " " + with);
+      // Crossed before the first output: the time is known only to that output's bound.
+      reached.push_back(early(*lead_rows[i])
+                            ? "by " + first_output_days(d, *lead_rows[i]) + " " + with
+                            : "after " + days_range(*lead_rows[i]) + " " + with);
     } else {
       not_reached.push_back(with);
     }
@@ -265,13 +285,13 @@ void grading_finding(const Facts& d, const std::vector<FigureSpec>& figures,
     lead += "does not reach the " + depth + " grading depth within the run " +
             joined(not_reached, " or ");
   } else {
-    lead += "needs grading (" + depth + ") after " + joined(reached, " and ") + ", at " +
-            volumes_range(g);
+    lead +=
+        "needs grading (" + depth + ") " + joined(reached, " and ") + ", at " + volumes_range(g);
     if (!not_reached.empty()) lead += ", not within the run " + joined(not_reached, " or ");
   }
   lead += flattened_reaches.empty()
               ? "; the flattened case does not."
-              : "; so does the flattened case with " + joined(flattened_reaches, " and ") + ".";
+              : "; so does the flattened case (" + joined(flattened_reaches, ", ") + ").";
 
   std::vector<std::string> details;
   const sim::Traffic& t = d.settings.traffic;
@@ -289,7 +309,7 @@ void grading_finding(const Facts& d, const std::vector<FigureSpec>& figures,
                     " s of loading a day, and the run's " + duration_text(run_s) + " is " +
                     days_text(grading_time(d, run_s, v0, g.volumes.back()).days) + "–" +
                     days_text(grading_time(d, run_s, v0, g.volumes.front()).days) + " days (" +
-                    fmt("%.2g", grading_time(d, run_s, v0, 1).passes) + " tyre passes).");
+                    prose_number(grading_time(d, run_s, v0, 1).passes, "%.2g") + " tyre passes).");
   for (sim::SoftnessArgument reading :
        {sim::SoftnessArgument::kHeight, sim::SoftnessArgument::kSettlement}) {
     for (const PaperCase& p : paper_cases()) {
@@ -300,9 +320,11 @@ void grading_finding(const Facts& d, const std::vector<FigureSpec>& figures,
           if (r.run->reading != reading || r.run->name != p.name || r.trigger != trigger) continue;
           label = trigger_label(r);
           parts.push_back(fmt("%g", r.run->speed_m_s) + " m/s: " +
-                          (r.time.reached ? "after " + days_range(r) + " (" +
-                                                fmt("%.2g", r.passes) + " tyre passes)"
-                                          : "not within the run, " + not_reached_text(r.time)));
+                          (!r.time.reached ? "not within the run, " + not_reached_text(r.time)
+                           : early(r)
+                               ? "by " + first_output_days(d, r) + " (before the first output)"
+                               : "after " + days_range(r) + " (" + prose_number(r.passes, "%.2g") +
+                                     " tyre passes)"));
         }
         if (parts.empty()) continue;
         details.push_back(std::string(reading_name(reading)) + " reading, \"" + p.name +
@@ -320,16 +342,16 @@ void grading_finding(const Facts& d, const std::vector<FigureSpec>& figures,
   }
   // A trigger crossed before the first output is interpolated across that interval: its time
   // is known only to lie in (0, t_1].
-  std::size_t early = 0, reached_rows = 0;
+  std::size_t early_rows = 0, reached_rows = 0;
   double first_output_s = 0;
   for (const GradingRow& r : rows) {
     if (!r.time.reached) continue;
     ++reached_rows;
     first_output_s = r.run->t_s[1];
-    early += r.time.loading_s <= r.run->t_s[1];
+    early_rows += early(r);
   }
-  if (early > 0) {
-    details.push_back(std::to_string(early) + " of the " + std::to_string(reached_rows) +
+  if (early_rows > 0) {
+    details.push_back(std::to_string(early_rows) + " of the " + std::to_string(reached_rows) +
                       " triggers reached are crossed before the first output, at t = " +
                       fmt("%g", first_output_s) +
                       " s of loading: the time is the line between the two outputs, known only "

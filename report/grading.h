@@ -25,6 +25,10 @@ struct GradingRow {
   std::string p_corrugated;
 };
 
+// The trigger was crossed before the run's first output (t_1): its time, the line between
+// G(0) and G(t_1), is known only to lie in (0, t_1].
+bool early(const GradingRow& row);
+
 // Every row, in the order of Grading::runs, depth then doubling; none for a failed run.
 std::vector<GradingRow> grading_rows(const Facts& d);
 

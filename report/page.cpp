@@ -625,7 +625,10 @@ void set_grading_table(const Facts& d, const FigureWriter& figures, data& view) 
     row.set("speed", fmt("%g", r.run->speed_m_s));
     row.set("trigger", trigger_label(r));
     row.set("reached", r.time.reached);
-    row.set("loading", r.time.reached ? table_number(r.time.loading_s) : "not within the run");
+    row.set("loading", !r.time.reached ? "not within the run"
+                       : early(r)      ? table_number(r.time.loading_s) + " (≤ " +
+                                        fmt("%g", r.run->t_s[1]) + ": before the first output)"
+                                  : table_number(r.time.loading_s));
     row.set("passes", r.time.reached ? fmt("%.3g", r.passes) : "");
     row.set("final", not_reached_text(r.time));
     data days{data::type::list};

@@ -4,6 +4,7 @@
 #include "catch.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -411,6 +412,15 @@ std::map<std::string, KeyProbe> key_probes() {
       {"vehicle.share",
        {{"vehicle=[{name = \"a\", share = 0.25}, {name = \"b\", share = 0.75}]"},
         [](C c) { return c.traffic.size() == 2 && c.traffic[1].share == 0.75; }}},
+      {"vehicle.vehicles_per_day",
+       {{"vehicle=[{name = \"a\", vehicles_per_day = 150.0}, {name = \"b\", "
+         "vehicles_per_day = 50.0, speed_m_s = 5.0}]"},
+        [](C c) {
+          // Equal patches: shares 150/10 : 50/5, and [traffic]'s total their sum.
+          return c.traffic.size() == 2 && c.traffic[1].vehicles_per_day == 50.0 &&
+                 std::fabs(c.traffic[0].share - 0.6) < 1e-12 &&
+                 c.traffic_clock.traffic.vehicles_per_day == 200;
+        }}},
       {"vehicle.speed_m_s.mean",
        {{"vehicle.speed_m_s={mean = 12.0, sd = 2.0}"},
         [](C c) { return c.traffic.size() == 5 && c.traffic[2].vehicle.speed_m_s == Approx(12); }}},

@@ -117,3 +117,54 @@ TEST_CASE("traffic clock: the grading triggers", "[sim]") {
   CHECK(triggers[0] == std::pair<std::string, double>{"depth", 0.025});
   CHECK(triggers[1] == std::pair<std::string, double>{"doubling", 0.04});
 }
+
+TEST_CASE("traffic clock: per-class volumes give the shares and each class's loading", "[sim]") {
+  Traffic t;  // 2 axles; patches from each class's contact area
+  VehicleClass car, van;
+  car.vehicle.speed_m_s = 10;                                     // 0.16 m²: 20 cm patches
+  van.vehicle.speed_m_s = 8, van.vehicle.contact_area_m2 = 0.36;  // 30 cm patches
+  std::vector<VehicleClass> mix = {car, van};
+  const std::vector<double> volumes = {150, 50};
+  const std::vector<double> shares = shares_from_volumes(t, mix, volumes);
+  REQUIRE(shares.size() == 2);
+  // By hand: a car loads a point 2 x 0.2 / 10 = 0.04 s, a van 2 x 0.3 / 8 = 0.075 s; 150 cars
+  // 6 s a day, 50 vans 3.75 s: shares 6 / 9.75 and 3.75 / 9.75.
+  CHECK(shares[0] == Approx(6 / 9.75).epsilon(1e-12));
+  CHECK(shares[1] == Approx(3.75 / 9.75).epsilon(1e-12));
+  CHECK(shares[0] + shares[1] == Approx(1).epsilon(1e-14));
+  mix[0].share = shares[0], mix[1].share = shares[1];
+  t.vehicles_per_day = 200;  // their sum, as the configuration sets it
+  // The clock's L_day is then the classes' own loading, 9.75 s a day, not 200 cars' 8 s.
+  CHECK(loading_s_per_day(t, mix) == Approx(9.75).epsilon(1e-12));
+  // And the volumes the shares imply are the ones given (the inverse).
+  const std::vector<double> back = class_volumes(t, mix);
+  REQUIRE(back.size() == 2);
+  CHECK(back[0] == Approx(150).epsilon(1e-12));
+  CHECK(back[1] == Approx(50).epsilon(1e-12));
+  // A day of traffic is a day: each class's tyres pass N_i a times.
+  const CalendarTime day = calendar_time(9.75, t, mix);
+  CHECK(day.days == Approx(1).epsilon(1e-12));
+  CHECK(day.passes == Approx(200 * 2).epsilon(1e-12));
+}
+
+TEST_CASE("traffic clock: a case's calendar is the typed reading the summary line uses", "[sim]") {
+  const Traffic t;
+  VehicleClass car;
+  const std::vector<double> t_s = {0, 600, 1200, 1800}, g_m = {0.020, 0.024, 0.026, 0.027};
+  const CaseCalendar k = case_calendar(t, {car}, t_s, g_m, grading_triggers(0.025, g_m.front()));
+  REQUIRE(k.outputs.size() == t_s.size());
+  CHECK(k.loading_s_per_day == Approx(9.6).epsilon(1e-12));
+  CHECK(k.outputs.back().days == Approx(1800 / 9.6).epsilon(1e-12));
+  REQUIRE(k.class_volumes.size() == 1);
+  CHECK(k.class_volumes[0] == Approx(240).epsilon(1e-12));
+  REQUIRE(k.triggers.size() == 2);
+  CHECK(k.triggers[0].name == "depth");
+  REQUIRE(k.triggers[0].time.reached);
+  // 25 mm halfway between 24 mm (600 s) and 26 mm (1200 s): 900 s, 93.75 days, 45000 passes.
+  CHECK(k.triggers[0].at.loading_s == Approx(900).epsilon(1e-12));
+  CHECK(k.triggers[0].at.days == Approx(93.75).epsilon(1e-12));
+  CHECK(k.triggers[0].at.passes == Approx(45000).epsilon(1e-12));
+  CHECK(k.triggers[1].name == "doubling");
+  CHECK_FALSE(k.triggers[1].time.reached);
+  CHECK(k.triggers[1].time.final_amplitude_m == 0.027);
+}
