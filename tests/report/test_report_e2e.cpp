@@ -86,6 +86,7 @@ static void check_wavelength_selection(const fs::path& dir);
 static void check_uncertainty(const fs::path& dir);
 static void check_mixed_traffic(const fs::path& dir);
 static void check_stripes_and_sensitivity(const fs::path& dir);
+static void check_grading(const fs::path& dir);
 
 TEST_CASE("report: files, figures and tables of a reduced report", "[report][e2e]") {
   const fs::path& dir = shared_report();
@@ -110,6 +111,66 @@ TEST_CASE("report: files, figures and tables of a reduced report", "[report][e2e
   SECTION("the stripes' maps and the sensitivity runs: summary, tables and findings") {
     check_stripes_and_sensitivity(dir);
   }
+  SECTION("when the road needs grading: the clock over the runs' G(t), table, figure, finding") {
+    check_grading(dir);
+  }
+}
+
+// data/grading.json's rows recomputed here from its runs' G(t): the first crossing, linear
+// between outputs, and days = t / (N a l / v) with a = 2 and l = sqrt(0.16 m² / 4) = 0.2 m.
+static void check_grading(const fs::path& dir) {
+  const json g = json::parse(slurp(dir / "data" / "grading.json"));
+  const std::string html = slurp(dir / "index.html");
+  CHECK(html.find("<h3 id=\"grading\">When the road needs grading</h3>") != std::string::npos);
+  CHECK(html.find("_grading_calendar.png") != std::string::npos);
+  CHECK(html.find("<strong>When the road needs grading.</strong> At 10 m/s the corrugated case") !=
+        std::string::npos);
+  CHECK(html.find("no recovery of the soil between passes") != std::string::npos);
+  CHECK(html.find("<th>P(corrugated)</th>") != std::string::npos);  // [uncertainty] is on
+  REQUIRE(g["runs"].size() == 16);  // 2 readings x 2 cases x 4 speeds
+  CHECK(g["added_runs"] == 12);     // 10 m/s is the readings' runs'
+  REQUIRE(g["rows"].size() == 32);
+  const std::vector<double> volumes = g["vehicles_per_day"];
+  REQUIRE(volumes == std::vector<double>{50, 100, 250, 500, 1000});
+  int reached = 0;
+  for (std::size_t i = 0; i < g["rows"].size(); ++i) {
+    const json& row = g["rows"][i];
+    const json& run = g["runs"][i / 2];
+    INFO(row.dump());
+    REQUIRE(run["status"] == "ok");
+    REQUIRE(row["case"] == run["case"]);
+    const std::vector<double> t = run["t_s"], G = run["amplitude_m"];
+    REQUIRE(t.size() == 61);  // the reduced report's 600 s, outputs every 10 s
+    const double trigger = row["trigger"] == "depth" ? 0.025 : 2 * G.front();
+    CHECK(row["trigger_m"].get<double>() == Approx(trigger).epsilon(1e-15));
+    double at = -1;
+    for (std::size_t k = 1; k < t.size() && at < 0 && G[0] < trigger; ++k) {
+      if (G[k] >= trigger)
+        at = t[k - 1] + (trigger - G[k - 1]) / (G[k] - G[k - 1]) * (t[k] - t[k - 1]);
+    }
+    CHECK(row["reached"].get<bool>() == (at >= 0));
+    CHECK(row["final_amplitude_m"].get<double>() == G.back());
+    if (at < 0) {
+      for (const json& days : row["days"]) CHECK(days.get<double>() == -1);
+      continue;
+    }
+    ++reached;
+    const double v = run["speed_m_s"];
+    CHECK(row["loading_s"].get<double>() > (1 - 1e-9) * at);
+    CHECK(row["loading_s"].get<double>() < (1 + 1e-9) * at);
+    CHECK(row["passes"].get<double>() == Approx(at * v / 0.2).epsilon(1e-9));
+    for (std::size_t n = 0; n < volumes.size(); ++n) {
+      const double days = at / (volumes[n] * 2 * 0.2 / v);
+      CHECK(row["days"][n].get<double>() > (1 - 1e-9) * days);
+      CHECK(row["days"][n].get<double>() < (1 + 1e-9) * days);
+    }
+  }
+  // The settlement reading's corrugated case passes 25 mm at 10 m/s before the first output
+  // (10 s), so the lead bounds it; the height reading's does not within the 600 s.
+  CHECK(reached >= 1);
+  CHECK(reached < 32);
+  const std::string lead = "needs grading (25 mm) by ";
+  CHECK(html.find(lead) != std::string::npos);
 }
 
 static void check_stripes_and_sensitivity(const fs::path& dir) {
