@@ -607,13 +607,17 @@ void set_grading_table(const Facts& d, const FigureWriter& figures, data& view) 
   if (!g.ran) return;
   view.set("grading_intro", grading_intro(d));
   view.set("figures_grading", figures.group("grading"));
-  data volumes{data::type::list};
-  for (double n : g.volumes) {
-    data v;
-    v.set("volume", fmt("%g", n));
-    volumes << v;
-  }
-  view.set("grading_volumes", volumes);
+  // Numbers as a list of {key: value} for the template.
+  const auto numbers = [](const std::vector<double>& values, const char* key, const char* format) {
+    data list{data::type::list};
+    for (double x : values) {
+      data item;
+      item.set(key, fmt(format, x));
+      list << item;
+    }
+    return list;
+  };
+  view.set("grading_volumes", numbers(g.volumes, "volume", "%g"));
   view.set("grading_span", std::to_string(g.volumes.size() + 1));  // passes and days
   view.set("has_grading_p", d.uncertainty.ran);
   data rows{data::type::list};
@@ -631,13 +635,7 @@ void set_grading_table(const Facts& d, const FigureWriter& figures, data& view) 
                                   : table_number(r.time.loading_s));
     row.set("passes", r.time.reached ? fmt("%.3g", r.passes) : "");
     row.set("final", not_reached_text(r.time));
-    data days{data::type::list};
-    for (double v : r.days) {
-      data cell;
-      cell.set("value", fmt("%.3g", v));
-      days << cell;
-    }
-    row.set("days", days);
+    row.set("days", numbers(r.days, "value", "%.3g"));
     row.set("p", r.p_corrugated.empty() ? "—" : r.p_corrugated);
     rows << row;
   }

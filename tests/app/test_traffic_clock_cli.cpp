@@ -23,6 +23,20 @@ const std::string kShortRun =
     "sim --case fig9 --set 'solver.method=\"quasi-static\"' --set solver.duration_s=600"
     " --set solver.outputs=6 --set 'case.fig9.snapshots_s=[]'";
 
+// Each `--set` refused: exit 2, one line saying `says`, nothing written.
+void check_refused(const fs::path& dir,
+                   const std::vector<std::pair<std::string, std::string>>& bad) {
+  for (const auto& [set, says] : bad) {
+    const auto r = run_washboard(kShortRun + " --set " + set + " --out " + (dir / "x").string());
+    INFO(set << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.rfind("washboard: error: ", 0) == 0);
+    CHECK(r.err.find(says) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(dir / "x"));
+  }
+}
+
 }  // namespace
 
 TEST_CASE("traffic clock cli: the case JSON and the summary line", "[app]") {
@@ -76,15 +90,7 @@ TEST_CASE("traffic clock cli: refusals", "[app]") {
       {"traffic.trigger_depth_m=2", "traffic.trigger_depth_m must be at most 1"},
       {"traffic.vehicles_a_day=10", "did you mean 'traffic.vehicles_per_day'"},
   };
-  for (const auto& [set, says] : bad) {
-    const auto r = run_washboard(kShortRun + " --set " + set + " --out " + (dir / "x").string());
-    INFO(set << ": " << r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err.rfind("washboard: error: ", 0) == 0);
-    CHECK(r.err.find(says) != std::string::npos);
-    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-    CHECK_FALSE(fs::exists(dir / "x"));
-  }
+  check_refused(dir, bad);
 }
 
 TEST_CASE("traffic clock cli: [[vehicle]] classes with their own volumes", "[app]") {
@@ -152,13 +158,5 @@ TEST_CASE("traffic clock cli: contradictory volumes and shares are refused", "[a
        "sum to 1200000, above the 1000000 a day [traffic] allows"},
       {"'vehicle.vehicles_per_day=100.0'", "vehicle.vehicles_per_day"},
   };
-  for (const auto& [set, says] : bad) {
-    const auto r = run_washboard(kShortRun + " --set " + set + " --out " + (dir / "x").string());
-    INFO(set << ": " << r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err.rfind("washboard: error: ", 0) == 0);
-    CHECK(r.err.find(says) != std::string::npos);
-    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-    CHECK_FALSE(fs::exists(dir / "x"));
-  }
+  check_refused(dir, bad);
 }
