@@ -535,6 +535,11 @@ void read_vehicle(const toml::table& root, Config& c) {
   }
   const toml::table* t = section(root, "vehicle");
   TableReader r(*t, "vehicle.", kVehicleKeys);
+  if (const toml::node* volume = t->get("vehicles_per_day")) {
+    fail(*volume,
+         "vehicle.vehicles_per_day is a [[vehicle]] class's volume: the one [vehicle]'s "
+         "is traffic.vehicles_per_day");
+  }
   TrafficClass cls;
   cls.name = "vehicle";
   cls.vehicle = c.vehicle;

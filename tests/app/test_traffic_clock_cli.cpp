@@ -156,7 +156,9 @@ TEST_CASE("traffic clock cli: contradictory volumes and shares are refused", "[a
        "vehicle.vehicles_per_day must be at most 1000000"},
       {"'vehicle=[{name = \"a\", vehicles_per_day = 6e5}, {name = \"b\", vehicles_per_day = 6e5}]'",
        "sum to 1200000, above the 1000000 a day [traffic] allows"},
-      {"'vehicle.vehicles_per_day=100.0'", "vehicle.vehicles_per_day"},
+      {"'vehicle.vehicles_per_day=100.0'",
+       "vehicle.vehicles_per_day is a [[vehicle]] class's volume: the one [vehicle]'s is "
+       "traffic.vehicles_per_day"},
   };
   check_refused(dir, bad);
 }
