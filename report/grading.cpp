@@ -178,7 +178,10 @@ std::string grading_intro(const Facts& d) {
          duration_text(d.settings.solver.duration_s) + "; G(t) at " +
          fmt("%g", d.settings.vehicle.speed_m_s) + " m/s is the readings' runs', the other " +
          std::to_string(g.added_runs) +
-         " runs are this section's. A trigger not reached is \"not within the run\", with G(T) "
+         " runs are this section's (fig9: b = 2·10⁴ kg/s, fig10: 10⁵ kg/s). Columns: the loading "
+         "seconds to the trigger, tyre passes over a point, and the days at N vehicles a day "
+         "(N/day); \"≤ t₁ (t)\": crossed before the first output t₁, t the line between the two "
+         "outputs. A trigger not reached is \"not within the run\", with G(T) "
          "and its trend over the run's last tenth (saturated: under 1 % of the run's change). "
          "The clock adds no recovery between passes, no weather and no hysteresis, as the "
          "paper's model has none.";

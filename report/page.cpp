@@ -625,13 +625,12 @@ void set_grading_table(const Facts& d, const FigureWriter& figures, data& view) 
     data row;
     row.set("reading", reading_name(r.run->reading));
     row.set("name", r.run->name);
-    row.set("damping", fmt("%g", r.run->damping_kg_s));
     row.set("speed", fmt("%g", r.run->speed_m_s));
     row.set("trigger", trigger_label(r));
     row.set("reached", r.time.reached);
     row.set("loading", !r.time.reached ? "not within the run"
-                       : early(r)      ? table_number(r.time.loading_s) + " (≤ " +
-                                        fmt("%g", r.run->t_s[1]) + ": before the first output)"
+                       : early(r)      ? "≤ " + fmt("%g", r.run->t_s[1]) + " (" +
+                                        table_number(r.time.loading_s) + ")"
                                   : table_number(r.time.loading_s));
     row.set("passes", r.time.reached ? fmt("%.3g", r.passes) : "");
     row.set("final", not_reached_text(r.time));
