@@ -144,7 +144,8 @@ TEST_CASE("grading: a trigger crossed before the first output is bounded by it",
         std::string::npos);
   bool bound = false;
   for (const std::string& item : out[0].details)
-    bound = bound || item.find("1 of the 2 triggers reached are crossed before the first output, "
-                               "at t = 60 s") != std::string::npos;
+    bound = bound || item.find(
+                         "1 of the 2 triggers reached are crossed before the first output, "
+                         "at t = 60 s") != std::string::npos;
   CHECK(bound);
 }
