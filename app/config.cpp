@@ -294,10 +294,13 @@ const std::vector<std::string> kTopKeys = {"vehicle",  "road",        "softness"
                                            "fit",      "render",      "wavelength_selection",
                                            "profiles", "uncertainty", "mixed_traffic",
                                            "stripes",  "sensitivity", "traffic",
-                                           "phase"};
+                                           "phase",    "onset"};
 const std::vector<std::string> kStripesKeys = {"enabled",       "speeds_m_s", "omega0s_rad_s",
                                                "dampings_kg_s", "step",       "harmonics"};
 const std::vector<std::string> kSensitivityKeys = {"enabled", "amplitudes_m", "durations_s"};
+const std::vector<std::string> kOnsetKeys = {"enabled",      "wavelength_m", "speed_from_m_s",
+                                             "speed_to_m_s", "speeds",       "dampings",
+                                             "refined_rows", "damping_ratio"};
 const std::vector<std::string> kPhaseKeys = {"rule"};
 const std::vector<std::string> kMixedTrafficKeys = {
     "enabled",         "name",         "mass_kg",      "speed_m_s",
@@ -1438,6 +1441,44 @@ void read_sensitivity(const toml::table& root, Config& c) {
   r.finish();
 }
 
+void read_onset(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "onset");
+  if (!t) return;
+  TableReader r(*t, "onset.", kOnsetKeys);
+  OnsetConfig& o = c.onset;
+  o.enabled = r.boolean("enabled", true);
+  o.wavelength_m = r.positive("wavelength_m", o.wavelength_m);
+  if (!(o.wavelength_m >= 0.01 && o.wavelength_m <= 100))
+    fail(*t->get("wavelength_m"),
+         "onset.wavelength_m must be in [0.01, 100] m (got " + format_number(o.wavelength_m) + ")");
+  o.speed_from_m_s = r.positive("speed_from_m_s", o.speed_from_m_s);
+  o.speed_to_m_s = r.positive("speed_to_m_s", o.speed_to_m_s);
+  // The key a refusal of two keys points at: the first of them the table holds (one does).
+  const auto either = [t](const char* a, const char* b) -> const toml::node& {
+    return t->get(a) ? *t->get(a) : *t->get(b);
+  };
+  if (!(o.speed_to_m_s > o.speed_from_m_s)) {
+    fail(either("speed_to_m_s", "speed_from_m_s"),
+         "onset.speed_to_m_s must be above onset.speed_from_m_s (got " +
+             format_number(o.speed_from_m_s) + " to " + format_number(o.speed_to_m_s) + " m/s)");
+  }
+  if (!(o.speed_to_m_s <= 100))
+    fail(*t->get("speed_to_m_s"),
+         "onset.speed_to_m_s must be at most 100 m/s (got " + format_number(o.speed_to_m_s) + ")");
+  o.speeds = static_cast<int>(r.integer("speeds", o.speeds, 2, 1024));
+  o.dampings = static_cast<int>(r.integer("dampings", o.dampings, 1, 1024));
+  o.refined_rows = static_cast<int>(r.integer("refined_rows", o.refined_rows, 0, 1024));
+  if (o.refined_rows > o.dampings)
+    fail(either("refined_rows", "dampings"),
+         "onset.refined_rows must be at most onset.dampings (got " +
+             std::to_string(o.refined_rows) + " of " + std::to_string(o.dampings) + ")");
+  o.damping_ratio = r.positive("damping_ratio", o.damping_ratio);
+  if (!(o.damping_ratio <= 10))
+    fail(*t->get("damping_ratio"),
+         "onset.damping_ratio must be in (0, 10] (got " + format_number(o.damping_ratio) + ")");
+  r.finish();
+}
+
 }  // namespace
 
 fit::SynthRecipe load_synth_recipe(const std::string& path) {
@@ -1516,6 +1557,7 @@ const std::vector<std::string>& valid_keys() {
     add("traffic", kTrafficClockKeys);
     add("stripes", kStripesKeys);
     add("sensitivity", kSensitivityKeys);
+    add("onset", kOnsetKeys);
     return out;
   }();
   return keys;
@@ -1564,6 +1606,7 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_traffic_clock(root, c);
   read_stripes(root, c);
   read_sensitivity(root, c);
+  read_onset(root, c);
 
   std::ostringstream effective;
   effective << root;

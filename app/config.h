@@ -110,6 +110,22 @@ struct SensitivityConfig {
   std::vector<double> durations_s = {1800, 3600, 7200};   // T, increasing
 };
 
+// The report's onset speed (docs/model.md §3.5): a quasi-static map over the vehicle speed
+// (`speeds` values, linear) and the damping (`dampings` values, log, over the range of
+// [sweep]'s damping axis, else 5·10³ … 2·10⁵ kg/s) at one sine wavelength, both readings;
+// per damping row the lowest and highest speed at which the road corrugates. `refined_rows`
+// rows (evenly spread, the lowest and the highest among them) and the row nearest
+// `damping_ratio` (the one the finding quotes) run again on the grid refined by 2. Not in the
+// built-in defaults, so that a configuration without the table keeps its SHA-256.
+struct OnsetConfig {
+  bool enabled = true;
+  double wavelength_m = 1.0;  // the paper's
+  double speed_from_m_s = 2.0, speed_to_m_s = 25.0;
+  int speeds = 32, dampings = 32;
+  int refined_rows = 3;
+  double damping_ratio = 0.1;  // ζ = b / (2 M ω0) of the row the finding quotes
+};
+
 // Measured road profiles the report sets beside the model's selected wavelength
 // ([profiles]; docs/model.md §2.8): each file read as `washboard profile` reads it, with the
 // speed of the traffic that drove it. Not in the built-in defaults.
@@ -184,6 +200,7 @@ struct Config {
   WavelengthSelectionConfig wavelength_selection;
   StripesConfig stripes;
   SensitivityConfig sensitivity;
+  OnsetConfig onset;
   ProfilesConfig profiles;
   UncertaintyConfig uncertainty;
   MixedTrafficConfig mixed_traffic;

@@ -20,8 +20,9 @@
 #include "app/fit_command.h"
 #include "app/map_checks.h"
 #include "app/mixed_traffic.h"
-#include "app/sensitivity.h"
+#include "app/onset.h"
 #include "app/roughness_scan.h"
+#include "app/sensitivity.h"
 #include "app/sim_command.h"
 #include "app/softness.h"
 #include "app/stripes.h"
@@ -312,6 +313,7 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   }
   check_stripes_budget(config);
   check_sensitivity_budget(config);
+  check_onset_budget(config);
   std::vector<report::MeasuredProfile> measured = measured_profiles(config);
   report::build_epoch_s();
   const std::string wanted_cache =
@@ -387,6 +389,11 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   stages.begin("roughness scan");
   stage_roughness_scan(data, config, cache, jobs);
   stages.end(data);
+  if (config.onset.enabled) {
+    stages.begin("onset");
+    stage_onset(data, config, report_sweep_options(options, cache_dir), options.out_dir);
+    stages.end(data);
+  }
   stages.begin("checks");
   stage_checks(data, config, cache, jobs);
   stages.end(data);

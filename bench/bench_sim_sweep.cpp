@@ -58,7 +58,8 @@ void run(benchmark::State& state, const ws::SweepInputs& in) {
     const ws::SweepResult r = ws::run_sweep(in, options);
     cpu_s += process_cpu_s() - cpu0;
     for (const auto& c : r.cells) updates += c.cell_updates;
-    double last = r.cells.back().growth_ratio;  // a mutable copy: DoNotOptimize(const&) is deprecated
+    double last =
+        r.cells.back().growth_ratio;  // a mutable copy: DoNotOptimize(const&) is deprecated
     benchmark::DoNotOptimize(last);
   }
   const double n = static_cast<double>(state.iterations());
@@ -72,6 +73,28 @@ void BM_SweepQuasiStatic32x32(benchmark::State& state) {
   run(state, fig8(ws::Method::kQuasiStatic, 32, 3600.0));
 }
 BENCHMARK(BM_SweepQuasiStatic32x32)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kSecond);
+
+// The report's onset map (docs/model.md §3.5; issue 31 target: under 2 s on 2 jobs): the
+// paper's lambda = 1 m over b = 5e3 .. 2e5 kg/s (32, log, slowest) x v = 2 .. 25 m/s (32,
+// linear), quasi-static, 1 h, the default grid rule (64 cells per wavelength and per resonance
+// wavelength 2 pi v / omega0: 512 cells at 2 m/s, 64 from 6.3 m/s up). Second argument: the
+// reading of c's argument (0 height, 1 settlement).
+void BM_OnsetMap32x32(benchmark::State& state) {
+  ws::SweepInputs in;
+  in.solver.method = ws::Method::kQuasiStatic;
+  in.solver.duration_s = 3600.0;
+  in.base.wavelength_m = 1.0;
+  in.road.softness_argument =
+      state.range(1) == 0 ? ws::SoftnessArgument::kHeight : ws::SoftnessArgument::kSettlement;
+  in.axes = {{"damping_kg_s", logarithmic(5e3, 2e5, 32)}, {"speed_m_s", linear(2.0, 25.0, 32)}};
+  run(state, in);
+}
+BENCHMARK(BM_OnsetMap32x32)
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({1, 0})
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
 
 // 8 x 8 cells of 20 s of road time: about 1.5e8 cell updates, a few seconds a job.
 void BM_SweepMacCormack8x8(benchmark::State& state) {

@@ -273,6 +273,26 @@ struct Sensitivity {
   std::vector<SensitivityCell> cells;  // reading slowest, then amplitude, case, time
 };
 
+// The onset speed (docs/model.md §3.5): per reading of c's argument a quasi-static map over
+// the damping (rows, slowest) and the vehicle speed (columns) at one sine wavelength, with the
+// labels its sweep gave (sim::classify), and a few rows again on the grid refined by 2.
+struct OnsetMap {
+  sim::SoftnessArgument reading = sim::SoftnessArgument::kHeight;
+  std::vector<sim::SweepCell> cells;      // [row * speeds + column]
+  Outcome outcome;                        // failed: why (then no cells)
+  std::vector<std::size_t> refined_rows;  // the rows run again, increasing
+  std::vector<sim::SweepCell> refined;    // [k * speeds + column], k indexing refined_rows
+  Outcome refined_outcome;
+};
+struct Onset {
+  bool ran = false;
+  double wavelength_m = 0;
+  std::vector<double> speeds_m_s, dampings_kg_s;
+  int refined_by = 2;                 // the check's grid: the map's refined by this
+  double quoted_damping_ratio = 0.1;  // the finding quotes the row nearest it
+  std::vector<OnsetMap> maps;         // height, then settlement
+};
+
 struct Settings {
   sim::Vehicle vehicle;
   sim::Road road;
@@ -308,6 +328,7 @@ struct Facts {
   MixedTraffic traffic;
   Stripes stripes;
   Sensitivity sensitivity;
+  Onset onset;
   std::vector<std::pair<std::string, double>> timings;  // stage → seconds
 };
 

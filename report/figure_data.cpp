@@ -7,6 +7,7 @@
 
 #include "render/figures.h"
 #include "report/number_format.h"
+#include "report/onset.h"
 #include "sim/linear_theory.h"
 
 namespace washboard::report {
@@ -627,7 +628,8 @@ void wavelength_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_
   const std::string n = std::to_string(next_number++);
   out.push_back(
       {n, "fig" + n, "figures/fig" + n + "_wavelength_speed.png",
-       "The rough road's dominant wavelength against vehicle speed (the one that decays least where the rms falls): after " +
+       "The rough road's dominant wavelength against vehicle speed (the one that decays least "
+       "where the rms falls): after " +
            fmt("%g", d.settings.solver.duration_s / 60) + " min (points) on the " + road +
            run_text +
            ", beside the linear theory's λ*(v) (line) and field washboards' 0.3–0.9 m (shaded; "
@@ -789,6 +791,7 @@ std::vector<FigureSpec> report_figures(const Facts& d) {
   solver_comparison_figure(d, out, next_number);
   linear_theory_figure(d, out, next_number);
   traffic_figure(d, out, next_number);
+  onset_figures(d, out, next_number);  // last: the figures before keep their numbers
   out.push_back({"7", "fig7", "figures/fig07_spring_mass.png",
                  "The effective spring model: a vehicle of mass M on a spring of eigenfrequency "
                  "ω0 with damping b, travelling at v over the road surface H(x, t); Z is the "

@@ -5,6 +5,7 @@
 
 #include "report/figure_data.h"
 #include "report/number_format.h"
+#include "report/onset.h"
 #include "report/roughness_finding.h"
 #include "report/stripes.h"
 
@@ -1166,6 +1167,13 @@ std::vector<std::string> report_failures(const Facts& d) {
                     " m/s: " + r->run.outcome.message);
     }
   }
+  for (const OnsetMap& m : d.onset.maps) {
+    const std::string what =
+        std::string("the onset map with the ") + reading_name(m.reading) + " reading";
+    if (m.outcome.failed) out.push_back(what + ": " + m.outcome.message);
+    if (m.refined_outcome.failed)
+      out.push_back(what + ", its rows on the refined grid: " + m.refined_outcome.message);
+  }
   for (const RoughnessRun& r : d.roughness.runs) {
     if (!r.run.outcome.failed) continue;
     out.push_back("the roughness scan at rms " + fmt("%g", r.rms0_m * 1e3) +
@@ -1207,6 +1215,7 @@ std::vector<Finding> report_findings(const Facts& d) {
   sensitivity_finding(d, out);
   wavelength_finding(d, figures, out);
   roughness_finding(d, figures, out);
+  onset_finding(d, figures, out);
   uncertainty_finding(d, figures, out);
   traffic_finding(d, figures, out);
   heun_finding(d, out);

@@ -13,6 +13,7 @@
 #include "report/figure_data.h"
 #include "report/findings.h"
 #include "report/number_format.h"
+#include "report/onset.h"
 #include "report/stripes.h"
 #include "report/summary_json.h"
 #include "sim/case_json.h"
@@ -618,6 +619,52 @@ void set_provenance(const Facts& d, data& view) {
   view.set("config_text", d.settings.effective_toml);
 }
 
+// The onset speed's section (docs/model.md §3.5): one row per damping, each reading's v_c.
+void set_onset_section(const Facts& d, const FigureWriter& figures, data& view) {
+  const Onset& o = d.onset;
+  view.set("has_onset", o.ran);
+  if (!o.ran) return;
+  view.set("figures_onset", figures.group("onset"));
+  std::vector<std::vector<RowOnset>> rows;
+  data readings{data::type::list};
+  for (const OnsetMap& m : o.maps) {
+    rows.push_back(map_onsets(o, m));
+    data item;
+    item.set("reading", std::string(reading_name(m.reading)));
+    readings << item;
+  }
+  view.set("onset_readings", readings);
+  data list{data::type::list};
+  for (std::size_t row = 0; row < o.dampings_kg_s.size(); ++row) {
+    data r;
+    r.set("zeta", fmt("%.3g", damping_ratio(o.dampings_kg_s[row], d.settings.vehicle)));
+    r.set("damping", table_number(o.dampings_kg_s[row]));
+    data cells{data::type::list};
+    for (const std::vector<RowOnset>& map : rows) {
+      data cell;
+      if (row >= map.size()) {
+        cell.set("value", "failed");
+      } else {
+        const RowOnset& x = map[row];
+        cell.set("value", x.corrugated ? table_number(x.onset_m_s) + " (" + x.verdict() + ")"
+                                       : std::string(x.verdict()));
+      }
+      cells << cell;
+    }
+    r.set("cells", cells);
+    list << r;
+  }
+  view.set("onset_rows", list);
+  view.set("onset_intro",
+           "The paper's λ = " + fmt("%g", o.wavelength_m) +
+               " m sine over the damping and the "
+               "speed v = " +
+               fmt("%g", o.speeds_m_s.front()) + "–" + fmt("%g", o.speeds_m_s.back()) +
+               " m/s, quasi-static, both readings: per damping the lowest speed at which the road "
+               "corrugates, v_c [m/s], and whether the label crosses once along the speed "
+               "(docs/model.md §3.5).");
+}
+
 std::string index_html(const Facts& d, const FigureWriter& figures) {
   data view;
   set_header(d, figures, view);
@@ -629,6 +676,7 @@ std::string index_html(const Facts& d, const FigureWriter& figures) {
   set_wavelength_table(d, view);
   set_stripes_table(d, view);
   set_sensitivity_table(d, view);
+  set_onset_section(d, figures, view);
   set_traffic_table(d, view);
   set_provenance(d, view);
   kainjow::mustache::mustache page{std::string(templates::index_html)};

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/onset.h"
 #include "report/stripes.h"
 
 namespace washboard::report {
@@ -404,6 +405,7 @@ std::string summary_json(const Facts& d, const std::vector<DrawnFigure>& figures
   if (d.traffic.ran) summary["mixed_traffic"] = traffic_json(d);
   if (d.stripes.ran) summary["stripes"] = stripes_json(d.stripes);
   if (d.sensitivity.ran) summary["sensitivity"] = sensitivity_json(d.sensitivity);
+  if (d.onset.ran) summary["onset"] = onset_json(d);
   return summary.dump(1) + "\n";
 }
 

@@ -212,6 +212,30 @@ TEST_CASE("config: the stripes' and the sensitivity runs' designs are refused wh
             .find("sensitivity.amplitudes_m must be positive and increasing") != std::string::npos);
 }
 
+TEST_CASE("config: the onset map's design is refused where absurd", "[config]") {
+  const std::string order =
+      write_config("onset_order.toml", "[onset]\nspeed_from_m_s = 10.0\nspeed_to_m_s = 5.0\n");
+  CHECK(error_of(order) == order +
+                               ":3: onset.speed_to_m_s must be above onset.speed_from_m_s (got 10 "
+                               "to 5 m/s)");
+  const std::string rows =
+      write_config("onset_rows.toml", "[onset]\ndampings = 4\nrefined_rows = 5\n");
+  CHECK(error_of(rows) ==
+        rows + ":3: onset.refined_rows must be at most onset.dampings (got 5 of 4)");
+  // Only the dampings given: the refusal points at the key that is there.
+  const std::string few = write_config("onset_few.toml", "[onset]\ndampings = 2\n");
+  CHECK(error_of(few) ==
+        few + ":2: onset.refined_rows must be at most onset.dampings (got 3 of 2)");
+  CHECK(error_of("", {"onset.wavelength_m=0.001"})
+            .find("onset.wavelength_m must be in [0.01, 100] m (got 0.001)") != std::string::npos);
+  CHECK(error_of("", {"onset.speeds=1"}).find("onset.speeds must be >= 2") != std::string::npos);
+  CHECK(error_of("", {"onset.damping_ratio=20.0"}).find("onset.damping_ratio must be in (0, 10]") !=
+        std::string::npos);
+  CHECK(error_of("", {"onset.speed_to_m_s=150.0"})
+            .find("onset.speed_to_m_s must be at most 100 m/s") != std::string::npos);
+  CHECK(error_of("", {"onset.speeds=16", "onset.dampings=8"}).empty());
+}
+
 TEST_CASE("config: a missing file is refused", "[config]") {
   CHECK(error_of("/nonexistent/washboard.toml") ==
         "/nonexistent/washboard.toml: cannot read the configuration file: No such file or "
@@ -608,6 +632,19 @@ std::map<std::string, KeyProbe> key_probes() {
         [](C c) {
           return c.sensitivity.durations_s == std::vector<double>{600, 1200};
         }}},
+      {"onset.enabled", {{"onset.enabled=false"}, [](C c) { return !c.onset.enabled; }}},
+      {"onset.wavelength_m",
+       {{"onset.wavelength_m=0.8"}, [](C c) { return c.onset.wavelength_m == 0.8; }}},
+      {"onset.speed_from_m_s",
+       {{"onset.speed_from_m_s=3.0"}, [](C c) { return c.onset.speed_from_m_s == 3.0; }}},
+      {"onset.speed_to_m_s",
+       {{"onset.speed_to_m_s=20.0"}, [](C c) { return c.onset.speed_to_m_s == 20.0; }}},
+      {"onset.speeds", {{"onset.speeds=16"}, [](C c) { return c.onset.speeds == 16; }}},
+      {"onset.dampings", {{"onset.dampings=8"}, [](C c) { return c.onset.dampings == 8; }}},
+      {"onset.refined_rows",
+       {{"onset.refined_rows=2"}, [](C c) { return c.onset.refined_rows == 2; }}},
+      {"onset.damping_ratio",
+       {{"onset.damping_ratio=0.2"}, [](C c) { return c.onset.damping_ratio == 0.2; }}},
   };
 }
 
