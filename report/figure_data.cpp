@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "render/figures.h"
+#include "report/detail/drawn_by.h"
 #include "report/number_format.h"
 #include "report/onset.h"
 #include "sim/linear_theory.h"
@@ -28,17 +29,7 @@ std::string mass_label(double m) {
   return "M = " + fmt("%g", m) + " kg";
 }
 
-// A figure drawn from `data` by `builder` at `size` when the page asks for it.
-template <class Data, class Builder>
-std::function<Drawing()> drawn_by(Builder builder, Data data, render::FigureSize size) {
-  return [builder, data = std::move(data), size] {
-    render::Figure figure = builder(data, size);
-    Drawing out;
-    out.image = figure.render();
-    out.boxes = figure.boxes();
-    return out;
-  };
-}
+using detail::drawn_by;
 
 void consolidation_figures(const Facts& d, std::vector<FigureSpec>& out) {
   const fit::MethodResult& paper = paper_method(d);

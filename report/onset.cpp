@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "render/figures.h"
+#include "report/detail/drawn_by.h"
 #include "report/number_format.h"
 
 namespace washboard::report {
@@ -93,18 +94,6 @@ std::string fmt(const char* format, double v) {
   return formatted(format, v);
 }
 
-// A figure drawn from `data` by `builder` at `size` when the page asks for it.
-template <class Data, class Builder>
-std::function<Drawing()> drawn_with(Builder builder, Data data, render::FigureSize size) {
-  return [builder, data = std::move(data), size] {
-    render::Figure figure = builder(data, size);
-    Drawing out;
-    out.image = figure.render();
-    out.boxes = figure.boxes();
-    return out;
-  };
-}
-
 void map_figure(const Facts& d, const OnsetMap& m, std::vector<FigureSpec>& out, int& next_number) {
   const Onset& o = d.onset;
   const sim::Vehicle& vehicle = d.settings.vehicle;
@@ -123,7 +112,8 @@ void map_figure(const Facts& d, const OnsetMap& m, std::vector<FigureSpec>& out,
     phase.category_labels.push_back("undetermined");
   const std::size_t q = quoted_row(o, vehicle);
   const RowOnset r = row_onset(row_labels(m.cells, q, nv), o.speeds_m_s);
-  if (r.corrugated > 0) phase.marks.push_back({phase.x_centres[q], r.onset_m_s, "v_c"});
+  const bool marked = r.corrugated > 0;
+  if (marked) phase.marks.push_back({phase.x_centres[q], r.onset_m_s, "v_c"});
   phase.title = std::string(reading_name(m.reading)) + " reading";
   const std::string n = std::to_string(next_number++);
   out.push_back(
@@ -136,11 +126,12 @@ void map_figure(const Facts& d, const OnsetMap& m, std::vector<FigureSpec>& out,
            fmt("%g", o.dampings_kg_s.back()) +
            " kg/s) and the speed v = " + fmt("%g", o.speeds_m_s.front()) + "–" +
            fmt("%g", o.speeds_m_s.back()) + " m/s (" + std::to_string(nv) +
-           ", linear), quasi-static, by the phase rule of docs/model.md §2.4 d. Marked: v_c, "
-           "the lowest corrugated speed at ζ = " +
-           fmt("%.2g", phase.x_centres[q]) + ".",
+           ", linear), quasi-static, by the phase rule of docs/model.md §2.4 d" +
+           (marked ? ". Marked: v_c, the lowest corrugated speed at ζ = " +
+                         fmt("%.2g", phase.x_centres[q]) + "."
+                   : "; at ζ = " + fmt("%.2g", phase.x_centres[q]) + " no speed corrugates."),
        std::string("Phase over damping ratio and speed, ") + reading_name(m.reading) + " reading",
-       "onset", drawn_with(render::phase_figure, std::move(phase), {1000, 900})});
+       "onset", detail::drawn_by(render::phase_figure, std::move(phase), {1000, 900})});
 }
 
 void rough_figure(const Facts& d, std::vector<FigureSpec>& out, int& next_number) {
@@ -172,7 +163,7 @@ void rough_figure(const Facts& d, std::vector<FigureSpec>& out, int& next_number
            fmt("%.2g", damping_ratio(w.at_speed.run.c.damping_kg_s, d.settings.vehicle)) +
            "), quasi-static; above the line rms(T) = rms(0) the road grows.",
        "Rough road's rms ratio against speed", "onset",
-       drawn_with(render::panels_figure, std::vector<render::LinesPanel>{p}, {1200, 900})});
+       detail::drawn_by(render::panels_figure, std::vector<render::LinesPanel>{p}, {1200, 900})});
 }
 
 nlohmann::json row_json(const Onset& o, std::size_t row, const RowOnset& r,
@@ -219,7 +210,12 @@ nlohmann::json onset_json(const Facts& d) {
       const RowOnset r = row_onset(row_labels(m.refined, k, nv), o.speeds_m_s);
       nlohmann::json e = row_json(o, row, r, vehicle);
       e["row"] = row;
-      if (row < rows.size()) e["same_as_map"] = same_onset(rows[row], r);
+      if (row < rows.size()) {
+        e["same_as_map"] = same_onset(rows[row], r);
+        e["same_top_as_map"] = rows[row].corrugated == r.corrugated && rows[row].corrugated == 0
+                                   ? true
+                                   : rows[row].top_m_s == r.top_m_s;
+      }
       refined_rows.push_back(e);
     }
     refined["rows"] = refined_rows;
@@ -252,15 +248,15 @@ std::string ratio(double z) {
   return fmt("%.2g", z);
 }
 
-// What the row says, in the lead's words: "does not corrugate below v_c = 8.68 m/s nor
-// above 12.4 m/s".
+// What the row says, in the lead's words: "no corrugation below v_c = 8.68 m/s nor above
+// 12.4 m/s" (the first reading), "none below 6.45 m/s nor above 16.1 m/s" (the others).
 std::string row_phrase(const RowOnset& r, const Onset& o, bool first) {
   const std::string range = speed(o.speeds_m_s.front()) + " to " + speed(o.speeds_m_s.back());
-  if (r.corrugated == 0) return "corrugates at no speed from " + range;
-  if (r.crossings == 0) return "corrugates at every speed from " + range;
-  std::string text = r.has_onset() ? std::string("does not corrugate below ") +
-                                         (first ? "v_c = " : "") + speed(r.onset_m_s)
-                                   : "corrugates from the lowest speed " + speed(r.onset_m_s);
+  if (r.corrugated == 0) return "corrugated at no speed from " + range;
+  if (r.crossings == 0) return "corrugated at every speed from " + range;
+  std::string text =
+      r.has_onset() ? (first ? "no corrugation below v_c = " : "none below ") + speed(r.onset_m_s)
+                    : "corrugated from the lowest speed " + speed(r.onset_m_s);
   if (r.top_m_s < o.speeds_m_s.back())
     text += std::string(r.has_onset() ? " nor" : " but not") + " above " + speed(r.top_m_s);
   if (r.windows > 1) text += " (" + std::to_string(r.windows) + " windows)";
@@ -272,11 +268,33 @@ std::string lead(const Onset& o, const sim::Vehicle& vehicle,
   const std::size_t q = quoted_row(o, vehicle);
   std::vector<std::string> parts;
   for (const auto& [m, rows] : maps) {
-    parts.push_back("with the " + std::string(reading_name(m->reading)) + " reading it " +
+    parts.push_back(std::string(reading_name(m->reading)) + " reading, " +
                     row_phrase(rows[q], o, parts.empty()));
   }
   return "At ζ = " + ratio(damping_ratio(o.dampings_kg_s[q], vehicle)) +
-         " the λ = " + fmt("%g", o.wavelength_m) + " m road, " + joined(parts, "; ") + ".";
+         " on the λ = " + fmt("%g", o.wavelength_m) + " m road: " + joined(parts, "; ") + ".";
+}
+
+// Of the rows that corrugate, how many have a threshold (corrugated up to the highest speed)
+// and how many a window closed above too: what the model says beside the experiments' onset.
+std::string kind_of_onset(
+    const Onset& o, const std::vector<std::pair<const OnsetMap*, std::vector<RowOnset>>>& maps) {
+  std::vector<std::string> parts;
+  for (const auto& [m, rows] : maps) {
+    std::size_t threshold = 0, window = 0, some = 0;
+    for (const RowOnset& r : rows) {
+      if (r.corrugated == 0) continue;
+      ++some;
+      if (!r.has_onset()) continue;
+      (r.top_m_s < o.speeds_m_s.back() ? window : threshold)++;
+    }
+    parts.push_back("with the " + std::string(reading_name(m->reading)) + " reading " +
+                    std::to_string(threshold) + " of the " + std::to_string(some) +
+                    " rows that corrugate have such a threshold (corrugated up to " +
+                    speed(o.speeds_m_s.back()) + ") and " + std::to_string(window) +
+                    " a lower edge v_c and an upper one");
+  }
+  return "In the model, " + joined(parts, "; ") + ".";
 }
 
 struct Span {
@@ -340,13 +358,15 @@ std::string refined_item(const Onset& o, const OnsetMap& m, const std::vector<Ro
   if (m.refined_outcome.failed)
     return what + " the rows could not be run: " + m.refined_outcome.message;
   std::size_t same = 0;
-  std::vector<std::string> moved, zetas;
+  std::vector<std::string> moved, zetas, tops;
   const std::size_t nv = o.speeds_m_s.size();
   for (std::size_t k = 0; k < m.refined_rows.size(); ++k) {
     const std::size_t row = m.refined_rows[k];
     const RowOnset fine = row_onset(row_labels(m.refined, k, nv), o.speeds_m_s);
     const std::string z = ratio(damping_ratio(o.dampings_kg_s[row], vehicle));
     zetas.push_back(z);
+    if (rows[row].corrugated > 0 && fine.corrugated > 0 && rows[row].top_m_s != fine.top_m_s)
+      tops.push_back("ζ = " + z + ": " + speed(rows[row].top_m_s) + " → " + speed(fine.top_m_s));
     if (same_onset(rows[row], fine)) {
       ++same;
     } else {
@@ -359,6 +379,8 @@ std::string refined_item(const Onset& o, const OnsetMap& m, const std::vector<Ro
                      std::to_string(m.refined_rows.size()) + " rows (ζ = " + joined(zetas, ", ") +
                      ") keep their lowest corrugated speed";
   if (!moved.empty()) text += "; it moves at " + joined(moved, ", ");
+  text += tops.empty() ? "; the highest corrugated speed stays in every row"
+                       : "; the highest corrugated speed moves at " + joined(tops, ", ");
   return text + " (the speed grid's step is " +
          speed(o.speeds_m_s.size() > 1 ? o.speeds_m_s[1] - o.speeds_m_s[0] : 0.0) + ").";
 }
@@ -425,7 +447,8 @@ void onset_finding(const Facts& d, const std::vector<FigureSpec>& figures,
       "Taberlet, Morris and McElwaine (Phys. Rev. Lett. 99, 068003, 2007) saw ripples appear only "
       "above a critical speed, in laboratory experiments with a wheel rolling on a bed of sand "
       "and in 2D soft-particle simulations; their wheel has no suspension and no tyre (the "
-      "authors' project page), so the comparison is of the kind of onset, not of its value.");
+      "authors' project page), so the comparison is of the kind of onset, not of its value. " +
+      kind_of_onset(o, maps));
   std::vector<std::string> numbers;
   for (const FigureSpec& s : figures)
     if (s.group == "onset") numbers.push_back(s.number);

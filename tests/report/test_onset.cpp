@@ -133,13 +133,17 @@ TEST_CASE("onset: the finding quotes the row nearest the damping ratio, from the
   CHECK(washboard::testing::word_count(lead) <= washboard::testing::kFirstSentenceWords);
   CHECK(lead.find("At ζ = 0.1 ") != std::string::npos);
   CHECK(lead.find("v_c = 8 m/s nor above 10 m/s") != std::string::npos);
-  CHECK(lead.find("settlement reading it does not corrugate below 4 m/s nor above 12 m/s") !=
-        std::string::npos);
+  CHECK(lead.find("settlement reading, none below 4 m/s nor above 12 m/s") != std::string::npos);
   REQUIRE(f->details.size() >= 4);
   CHECK(f->details[0].find("1 of 3 rows") != std::string::npos);
   CHECK(f->details[0].find("2 rows (ζ = 0.2–0.3) corrugate at no speed") != std::string::npos);
   CHECK(f->details[1].find("2 of 3 rows (ζ = 0.1–0.2)") != std::string::npos);
   CHECK(f->details[2].find("1 of 1 rows (ζ = 0.1) keep") != std::string::npos);
+  // Beside the experiments' threshold: the height row is a window, the settlement rows too.
+  CHECK(f->details.back().find("height reading 0 of the 1 rows that corrugate have such a "
+                               "threshold (corrugated up to 14 m/s) and 1 a lower edge") !=
+        std::string::npos);
+  CHECK(f->details.back().find("settlement reading 0 of the 2 rows") != std::string::npos);
 
   // One label moved: the lead follows it, and the refined row now differs from the map's.
   d.onset.maps[0].cells[2].phase = C;
@@ -156,7 +160,7 @@ TEST_CASE("onset: the finding quotes the row nearest the damping ratio, from the
   REQUIRE(all.size() == 1);
   f = &all[0];
   CHECK(f->text.find("At ζ = 0.2 ") != std::string::npos);
-  CHECK(f->text.find("height reading it corrugates at no speed from 2 m/s to 14 m/s") !=
+  CHECK(f->text.find("height reading, corrugated at no speed from 2 m/s to 14 m/s") !=
         std::string::npos);
 }
 

@@ -132,6 +132,36 @@ static void check_stripes_and_sensitivity(const fs::path& dir) {
   CHECK(html.find("<h3 id=\"stripes\">The flattened stripes</h3>") != std::string::npos);
   CHECK(html.find("<strong>The flattened stripes, tested.</strong>") != std::string::npos);
 
+  // The onset maps (3 dampings x 6 speeds per reading, model.md §3.5): every row has a
+  // verdict, and v_c where it has one lies on the speed grid, at or below the highest
+  // corrugated speed; the refined rows are the first, the last and the quoted one.
+  const json& onset = summary["onset"];
+  REQUIRE(onset.is_object());
+  REQUIRE(onset["maps"].size() == 2);
+  REQUIRE(onset["speeds_m_s"].size() == 6);
+  CHECK(onset["speeds_m_s"][0] == 2.0);
+  CHECK(onset["speeds_m_s"][5] == 25.0);
+  for (const json& m : onset["maps"]) {
+    INFO(m.dump());
+    REQUIRE(m["status"] == "ok");
+    REQUIRE(m["rows"].size() == 3);
+    for (const json& r : m["rows"]) {
+      const int corrugated = r["corrugated_speeds"];
+      CHECK(corrugated >= 0);
+      CHECK(corrugated <= 6);
+      CHECK(r.contains("onset_m_s") == (corrugated > 0));
+      if (corrugated == 0) continue;
+      CHECK(r["onset_m_s"].get<double>() >= 2.0);
+      CHECK(r["onset_m_s"].get<double>() <= r["top_m_s"].get<double>());
+    }
+    REQUIRE(m["refined"]["status"] == "ok");
+    CHECK(m["refined"]["rows"].size() >= 2);
+    CHECK(m["refined"]["rows"].size() <= 3);
+  }
+  CHECK(summary["timings"].contains("onset"));
+  CHECK(html.find("<h3 id=\"onset\">The onset speed</h3>") != std::string::npos);
+  CHECK(html.find("<strong>The onset speed.</strong>") != std::string::npos);
+
   const json& sens = summary["sensitivity"];
   REQUIRE(sens.is_object());
   REQUIRE(sens["cells"].size() == 2 * 3 * 2 * 2);
@@ -192,6 +222,10 @@ static void check_mixed_traffic(const fs::path& dir) {
     CHECK(fig9["runs"][1]["growth_ratio"] != none["growth_ratio"]);  // half the time a van
   }
   CHECK(fs::exists(dir / "figures" / "fig18_mixed_traffic.png"));
+  // The onset figures come after every other numbered one: none of those is renumbered.
+  CHECK(fs::exists(dir / "figures" / "fig19_onset_height.png"));
+  CHECK(fs::exists(dir / "figures" / "fig20_onset_settlement.png"));
+  CHECK(fs::exists(dir / "figures" / "fig21_onset_rough_road.png"));
 }
 
 static void check_uncertainty(const fs::path& dir) {
