@@ -7,7 +7,9 @@
 
 #include "render/figures.h"
 #include "report/grading.h"
+#include "report/detail/drawn_by.h"
 #include "report/number_format.h"
+#include "report/onset.h"
 #include "sim/linear_theory.h"
 
 namespace washboard::report {
@@ -28,17 +30,7 @@ std::string mass_label(double m) {
   return "M = " + fmt("%g", m) + " kg";
 }
 
-// A figure drawn from `data` by `builder` at `size` when the page asks for it.
-template <class Data, class Builder>
-std::function<Drawing()> drawn_by(Builder builder, Data data, render::FigureSize size) {
-  return [builder, data = std::move(data), size] {
-    render::Figure figure = builder(data, size);
-    Drawing out;
-    out.image = figure.render();
-    out.boxes = figure.boxes();
-    return out;
-  };
-}
+using detail::drawn_by;
 
 void consolidation_figures(const Facts& d, std::vector<FigureSpec>& out) {
   const fit::MethodResult& paper = paper_method(d);
@@ -879,6 +871,7 @@ std::vector<FigureSpec> report_figures(const Facts& d) {
   linear_theory_figure(d, out, next_number);
   traffic_figure(d, out, next_number);
   grading_figure(d, out, next_number);
+  onset_figures(d, out, next_number);  // last: the figures before keep their numbers
   out.push_back({"7", "fig7", "figures/fig07_spring_mass.png",
                  "The effective spring model: a vehicle of mass M on a spring of eigenfrequency "
                  "ω0 with damping b, travelling at v over the road surface H(x, t); Z is the "
