@@ -870,8 +870,8 @@ std::vector<FigureSpec> report_figures(const Facts& d) {
   solver_comparison_figure(d, out, next_number);
   linear_theory_figure(d, out, next_number);
   traffic_figure(d, out, next_number);
-  grading_figure(d, out, next_number);
-  onset_figures(d, out, next_number);  // last: the figures before keep their numbers
+  onset_figures(d, out, next_number);
+  grading_figure(d, out, next_number);  // last: the figures before keep their numbers
   out.push_back({"7", "fig7", "figures/fig07_spring_mass.png",
                  "The effective spring model: a vehicle of mass M on a spring of eigenfrequency "
                  "ω0 with damping b, travelling at v over the road surface H(x, t); Z is the "
