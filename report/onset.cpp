@@ -145,9 +145,12 @@ void rough_figure(const Facts& d, std::vector<FigureSpec>& out, int& next_number
     line.x.push_back(s.speed_m_s);
     line.y.push_back(s.rms_ratio);
   }
+  // The runs as open markers on their line; the line the road is read against as a reference
+  // (black dots), not as data.
   p.points.push_back(line);
+  p.points.back().label = "its runs, one a speed";
   p.lines.push_back(std::move(line));
-  p.lines.push_back(
+  p.references.push_back(
       {"rms(T) = rms(0)", {speeds.front().speed_m_s, speeds.back().speed_m_s}, {1.0, 1.0}});
   p.log_y = true;
   p.x_label = "v [m/s]";

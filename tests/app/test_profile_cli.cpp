@@ -150,13 +150,22 @@ TEST_CASE("profile cli: bad files exit 2 with the line, nothing written", "[prof
     CHECK(washboard::testing::count_lines(r.err) == 1);
     CHECK_FALSE(fs::exists(dir / "out"));
   }
-  // A 1 GiB line (sparse: no disk used) is refused at its line after 4 kB, not read whole.
+  // A 256 MiB line (sparse: no disk used), inside the file limit, is refused at its line
+  // after 4 kB, not read whole; a 1 GiB file, beyond the limit, by its size, before a byte.
   {
     std::ofstream(dir / "huge.txt") << "0 1\n";
-    fs::resize_file(dir / "huge.txt", std::uintmax_t{1} << 30);
+    fs::resize_file(dir / "huge.txt", std::uintmax_t{1} << 28);
     const auto r = run_washboard(run_args(dir / "huge.txt", dir / "out"));
+    INFO(r.err);
     CHECK(r.status == 2);
     CHECK(r.err.find("huge.txt:2: line longer than 4096 bytes") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out"));
+    fs::resize_file(dir / "huge.txt", std::uintmax_t{1} << 30);
+    const auto big = run_washboard(run_args(dir / "huge.txt", dir / "out"));
+    INFO(big.err);
+    CHECK(big.status == 2);
+    CHECK(big.err.find("the profile is larger than the 512 MiB limit") != std::string::npos);
+    CHECK(washboard::testing::count_lines(big.err) == 1);
     CHECK_FALSE(fs::exists(dir / "out"));
     fs::remove(dir / "huge.txt");
   }
