@@ -206,7 +206,8 @@ Figure phase_figure(const PhaseData& d, const FigureSize& size) {
     }
     // Named only where drawn: a legend entry for boundaries a map does not have would mislead.
     if (!d.boundary_label.empty() && any_edge) p.legend_entry(d.boundary_label, edge);
-    if ((!d.boundary_label.empty() && any_edge) || (!d.lines_label.empty() && !d.lines.empty()))
+    if ((!d.boundary_label.empty() && any_edge) || (!d.lines_label.empty() && !d.lines.empty()) ||
+        (!d.vlines_label.empty() && !d.vlines.empty()))
       p.legend(LegendPlace::kBest);
     else
       p.legend(LegendPlace::kNone);
@@ -236,6 +237,20 @@ Figure phase_figure(const PhaseData& d, const FigureSize& size) {
                     {xe.front(), l.y, H::kLeft, V::kTop, {4, 2.5}},
                     {mid, l.y, H::kCenter, V::kBottom, {0, -2.5}},
                     {mid, l.y, H::kCenter, V::kTop, {0, 2.5}}},
+                   l.label);
+  }
+  const Style dotted{colors::black, LineStyle::kDotted, 1.6};
+  bool first_vline = true;
+  for (const PhaseVLine& l : d.vlines) {
+    if (ye.empty() || xe.empty() || l.x < xe.front() || l.x > xe.back()) continue;
+    p.line({l.x, l.x}, {ye.front(), ye.back()}, dotted, first_vline ? d.vlines_label : "");
+    first_vline = false;
+    using H = HAlign;
+    using V = VAlign;
+    p.text_at_best({{l.x, ye.back(), H::kLeft, V::kTop, {4, 4}},
+                    {l.x, ye.back(), H::kRight, V::kTop, {-4, 4}},
+                    {l.x, ye.front(), H::kLeft, V::kBottom, {4, -4}},
+                    {l.x, ye.front(), H::kRight, V::kBottom, {-4, -4}}},
                    l.label);
   }
   for (const PhaseMark& m : d.marks) {

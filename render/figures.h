@@ -76,6 +76,12 @@ struct PhaseLine {
   double y = 0;
   std::string label;
 };
+// A vertical reference line across a phase diagram (e.g. where a solver's tested domain
+// ends), dotted, labelled at its top; named in the legend by PhaseData::vlines_label.
+struct PhaseVLine {
+  double x = 0;
+  std::string label;
+};
 struct PhaseData {
   std::vector<double> x_centres;             // nx
   std::vector<double> y_centres;             // ny
@@ -95,9 +101,11 @@ struct PhaseData {
   std::vector<PhaseMark> marks;
   std::vector<PhaseLine> lines;  // dashed, over the cells, each labelled where it covers least
   std::string x_label, y_label;
-  std::string title;           // above the panel; empty: none
-  std::string boundary_label;  // shaded maps: the legend's name of the category boundaries
-  std::string lines_label;     // the legend's name of the dashed lines; empty: none
+  std::string title;               // above the panel; empty: none
+  std::string boundary_label;      // shaded maps: the legend's name of the category boundaries
+  std::string lines_label;         // the legend's name of the dashed lines; empty: none
+  std::vector<PhaseVLine> vlines;  // dotted, top to bottom; outside the x range: not drawn
+  std::string vlines_label;        // the legend's name of the dotted lines; empty: none
 };
 Figure phase_figure(const PhaseData& d, const FigureSize& size = {});
 

@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "render/figures.h"
-#include "report/grading.h"
 #include "report/detail/drawn_by.h"
+#include "report/grading.h"
 #include "report/number_format.h"
 #include "report/onset.h"
 #include "sim/linear_theory.h"
@@ -227,6 +227,22 @@ void phase_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec
     phase.marks.push_back({run.c.damping_kg_s, run.c.wavelength_m, run.name});
   }
   phase.title = diagram.title;
+  const std::vector<std::size_t> outside = outside_quasi_static_domain(s, d.settings.vehicle);
+  const double domain_b =
+      s.quasi_static_min_gamma * 2 * d.settings.vehicle.mass_kg * d.settings.vehicle.omega0_rad_s;
+  std::string domain;
+  if (!outside.empty()) {
+    phase.vlines.push_back({domain_b, "Γ = " + fmt("%.2g", s.quasi_static_min_gamma)});
+    phase.vlines_label = "quasi-static trusted to its right";
+    domain = ". Dotted: Γ = " + fmt("%.2g", s.quasi_static_min_gamma) +
+             " (b = " + fmt("%.3g", domain_b) + " kg/s); the " + std::to_string(outside.size()) +
+             " of " + std::to_string(s.result.cells.size()) +
+             " cells left of it lie below the Γ under which the quasi-static solver and "
+             "MacCormack can part by more than the phase rule's tolerance (docs/model.md "
+             "§2.4 c), " +
+             std::to_string(checked_among(s.solvers, outside)) + " of them checked with " +
+             s.solvers.what;
+  }
   out.push_back(
       {diagram.number, diagram.id, diagram.file,
        std::string("Phase diagram in the λ–b plane with c's argument read as the ") +
@@ -240,8 +256,8 @@ void phase_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec
            (undetermined ? "; undetermined where the grid refined by 2 or the other solver "
                            "gives another label"
                          : "") +
-           "; phase.csv has each cell's growth ratio G(T)/G(0). Marked: the report's cases. As "
-           "paper Fig. 8.",
+           "; phase.csv has each cell's growth ratio G(T)/G(0). Marked: the report's cases" +
+           domain + ". As paper Fig. 8.",
        std::string("Phase diagram, wavelength against damping, ") + diagram.reading, "phase",
        drawn_by(render::phase_figure, std::move(phase), {1000, 900})});
 }
