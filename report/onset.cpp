@@ -115,6 +115,12 @@ void map_figure(const Facts& d, const OnsetMap& m, std::vector<FigureSpec>& out,
   const bool marked = r.corrugated > 0;
   if (marked) phase.marks.push_back({phase.x_centres[q], r.onset_m_s, "v_c"});
   phase.title = std::string(reading_name(m.reading)) + " reading";
+  // ζ is the Γ of the quasi-static solver's domain (docs/model.md §2.4 c): its edge drawn.
+  const double gamma = d.sweep_height.quasi_static_min_gamma;
+  if (gamma > 0) {
+    phase.vlines.push_back({gamma, "Γ = " + fmt("%.2g", gamma)});
+    phase.vlines_label = "quasi-static trusted to its right";
+  }
   const std::string n = std::to_string(next_number++);
   out.push_back(
       {n, "fig" + n, "figures/fig" + n + "_onset_" + reading_name(m.reading) + ".png",
@@ -127,6 +133,10 @@ void map_figure(const Facts& d, const OnsetMap& m, std::vector<FigureSpec>& out,
            " kg/s) and the speed v = " + fmt("%g", o.speeds_m_s.front()) + "–" +
            fmt("%g", o.speeds_m_s.back()) + " m/s (" + std::to_string(nv) +
            ", linear), quasi-static, by the phase rule of docs/model.md §2.4 d" +
+           (gamma > 0 ? "; dotted: ζ = " + fmt("%.2g", gamma) +
+                            ", left of which the quasi-static solver is not confirmed by "
+                            "MacCormack (docs/model.md §2.4 c)"
+                      : std::string()) +
            (marked ? ". Marked: v_c, the lowest corrugated speed at ζ = " +
                          fmt("%.2g", phase.x_centres[q]) + "."
                    : "; at ζ = " + fmt("%.2g", phase.x_centres[q]) + " no speed corrugates."),
