@@ -5,11 +5,12 @@
 namespace washboard::app {
 
 RunProgress::RunProgress(std::vector<std::string> names, double duration_s, bool enabled,
-                         std::chrono::milliseconds period)
+                         std::chrono::milliseconds period, bool log_lines)
     : names_(std::move(names)),
       slots_(new Slot[names_.size()]),
       duration_s_(duration_s),
-      start_(std::chrono::steady_clock::now()) {
+      start_(std::chrono::steady_clock::now()),
+      log_lines_(log_lines) {
   if (enabled) thread_ = std::thread([this, period] { loop(period); });
 }
 
@@ -21,7 +22,7 @@ RunProgress::~RunProgress() {
   }
   wake_.notify_all();
   thread_.join();
-  if (printed_) {
+  if (printed_ && !log_lines_) {
     std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }
@@ -53,7 +54,10 @@ void RunProgress::print() {
   if (running == 0) line = "every case run, writing the files";
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "\rwashboard: sim: %s; %.0f s elapsed   ", line.c_str(), elapsed);
+  if (log_lines_)
+    std::fprintf(stderr, "washboard: sim: %s; %.0f s elapsed\n", line.c_str(), elapsed);
+  else
+    std::fprintf(stderr, "\rwashboard: sim: %s; %.0f s elapsed   ", line.c_str(), elapsed);
   std::fflush(stderr);
   printed_ = true;
 }

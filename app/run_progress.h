@@ -17,9 +17,12 @@ namespace washboard::app {
 class RunProgress {
  public:
   // One slot per case (its name and road time [s]); prints only when `enabled`. The first
-  // line comes after `period`, so a run shorter than that prints nothing.
+  // line comes after `period`, so a run shorter than that prints nothing. `log_lines`: each
+  // report a line of its own (for a log, which a line rewritten in place would fill with
+  // carriage returns), instead of one line rewritten in place (for a terminal).
   RunProgress(std::vector<std::string> names, double duration_s, bool enabled,
-              std::chrono::milliseconds period = std::chrono::milliseconds(2000));
+              std::chrono::milliseconds period = std::chrono::milliseconds(2000),
+              bool log_lines = false);
   ~RunProgress();  // stops the thread; a line that was printed is ended
   RunProgress(const RunProgress&) = delete;
   RunProgress& operator=(const RunProgress&) = delete;
@@ -42,7 +45,7 @@ class RunProgress {
   std::chrono::steady_clock::time_point start_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  bool stopping_ = false, printed_ = false;
+  bool stopping_ = false, printed_ = false, log_lines_ = false;
   std::thread thread_;
 };
 

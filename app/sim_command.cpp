@@ -1,6 +1,7 @@
 #include "app/sim_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -112,7 +113,8 @@ std::string trigger_text(const sim::NamedTrigger& n) {
     return what + " after " + core::formatted("%.3g", n.at.days) + " days (" +
            core::formatted("%.2g", n.at.passes) + " tyre passes)";
   }
-  return what + " not within the run (G(T) = " + core::formatted("%.3g", 1e3 * t.final_amplitude_m) +
+  return what +
+         " not within the run (G(T) = " + core::formatted("%.3g", 1e3 * t.final_amplitude_m) +
          " mm, " +
          (t.saturated               ? "saturated: "
           : t.last_tenth_change > 0 ? "growing: "
@@ -177,15 +179,17 @@ std::vector<SimOutput> run_sim(const Config& config, const std::vector<std::stri
                          config.road, config.solver, c->snapshots_s.size(), classes.size());
     cpu_s[c->name] = std::max(cpu_s[c->name], quasi_static_s);
   }
-  // A long run says so once, up front (the estimate, an upper bound), so that a log shows
-  // why nothing follows for minutes (the progress line, rewritten in place, is for terminals
-  // and --progress).
+  // A long run says so up front (the estimate, an upper bound), and then says every minute
+  // how far it has got, a line each, so that a log shows why it takes minutes and that it
+  // moves (--progress: one line rewritten in place every 2 s, for a terminal).
   const BudgetLimits limits;
+  bool long_run = false;
   for (const sim::Case* c : cases) {
     if (progress || !notes || !(cpu_s[c->name] > limits.note_cpu_s)) continue;
+    long_run = true;
     std::fprintf(stderr,
-                 "washboard: note: case \"%s\" (%s) may take up to %s of CPU; --progress "
-                 "shows the road time it has reached\n",
+                 "washboard: note: case \"%s\" (%s) may take up to %s of CPU; a line every "
+                 "minute says the road time it has reached (--progress: every 2 s, in place)\n",
                  c->name.c_str(), sim::to_string(config.solver.method),
                  duration_text(cpu_s[c->name]).c_str());
   }
@@ -195,7 +199,8 @@ std::vector<SimOutput> run_sim(const Config& config, const std::vector<std::stri
   std::vector<std::string> summaries(cases.size());
   std::vector<std::string> names;
   for (const sim::Case* c : cases) names.push_back(c->name);
-  RunProgress shown(names, config.solver.duration_s, progress);
+  RunProgress shown(names, config.solver.duration_s, progress || long_run,
+                    std::chrono::milliseconds(progress ? 2000 : 60000), !progress);
   std::vector<std::function<void()>> tasks;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     tasks.push_back([&, i] {

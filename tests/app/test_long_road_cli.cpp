@@ -159,10 +159,11 @@ TEST_CASE("long road cli: a run estimated beyond 10 s says so in one line before
   INFO(err);
   CHECK(status == 130);
   CHECK(count_lines(err) == 2);
-  CHECK(
-      err.rfind("washboard: note: case \"fig9\" (quasi-static) may take up to about 70 s of "
-                "CPU; --progress shows the road time it has reached\n",
-                0) == 0);
+  CHECK(err.rfind(
+            "washboard: note: case \"fig9\" (quasi-static) may take up to about 70 s of "
+            "CPU; a line every minute says the road time it has reached (--progress: every 2 s, "
+            "in place)\n",
+            0) == 0);
   CHECK(err.find("washboard: error: interrupted") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out" / "fig9.json"));
   // A short run says nothing.

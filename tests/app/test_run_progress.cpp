@@ -24,8 +24,8 @@ namespace {
 template <class Body>
 std::string captured_stderr(Body body) {
   // One file per process: CTest runs this file's test cases in parallel processes.
-  const fs::path file = fs::temp_directory_path() /
-                        ("washboard-run-progress-stderr-" + std::to_string(::getpid()));
+  const fs::path file =
+      fs::temp_directory_path() / ("washboard-run-progress-stderr-" + std::to_string(::getpid()));
   std::fflush(stderr);
   const int saved = ::dup(2);
   const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -67,4 +67,24 @@ TEST_CASE("run progress: nothing when disabled or before the first period", "[ap
           std::this_thread::sleep_for(50ms);
         }).empty());
   CHECK(captured_stderr([] { RunProgress progress({"fig9"}, 20.0, true, 10s); }).empty());
+}
+
+TEST_CASE("run progress: for a log, a line of its own each report, no carriage return",
+          "[app][progress]") {
+  const std::string err = captured_stderr([] {
+    RunProgress progress({"fig9"}, 20.0, true, 20ms, true);
+    progress.road_time(0)->store(5.0);
+    std::this_thread::sleep_for(150ms);
+  });
+  INFO(err);
+  CHECK(err.find('\r') == std::string::npos);
+  CHECK(err.rfind("washboard: sim: fig9 at t = 5 of 20 s (25.0 %); ", 0) == 0);
+  // Several reports in 150 ms at 20 ms each (at least two even on a loaded machine, at most
+  // one a period), each ended by its own newline, none added at the end.
+  std::size_t lines = 0;
+  for (char c : err) lines += c == '\n';
+  CHECK(lines >= 2);
+  CHECK(lines <= 8);
+  CHECK(err.back() == '\n');
+  CHECK(err.find("\n\n") == std::string::npos);
 }
