@@ -583,8 +583,13 @@ Figure panels_figure(const std::vector<LinesPanel>& panels, const FigureSize& si
              s.label);
       ++index;
     }
-    for (const XYSeries& s : d.references)
-      p.line(s.x, s.y, {colors::black, LineStyle::kDotted, 1.2}, s.label);
+    // References are told apart by dash alone (all black: they are not data).
+    const LineStyle reference_dashes[] = {LineStyle::kDotted, LineStyle::kDashed,
+                                          LineStyle::kDashDot};
+    for (size_t i = 0; i < d.references.size(); ++i)
+      p.line(d.references[i].x, d.references[i].y,
+             {colors::black, reference_dashes[i % std::size(reference_dashes)], 1.2},
+             d.references[i].label);
     for (const XYSeries& s : d.points) {
       p.scatter(s.x, s.y, {categorical(index), LineStyle::kNone, 1.4, marker_of(index), 8, false},
                 s.label);

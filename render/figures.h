@@ -200,10 +200,10 @@ Figure heatmap_figure(const HeatmapData& d, const FigureSize& size = {});
 // Panels stacked top to bottom, each with lines (one colour and dash each; with more lines
 // than the four dashes, each line also has its series' marker shape at its points, so that no
 // two of the first six differ by colour alone), points (open markers), reference lines (thin,
-// black, dotted: what the data are read against, not data), shaded regions and dashed
-// vertical marks, all in the legend. A region spans only the x of its points, between lo(x)
-// and hi(x) joined by straight lines (a rectangle: two points), drawn under the data in light
-// grey, each one lighter than the one before.
+// black, dotted, then dashed, then dash-dotted: what the data are read against, not data), shaded
+// regions and dashed vertical marks, all in the legend. A region spans only the x of its points,
+// between lo(x) and hi(x) joined by straight lines (a rectangle: two points), drawn under the data
+// in light grey, each one lighter than the one before.
 struct LinesPanel {
   std::vector<XYSeries> lines, points, references;
   std::vector<ShadedBand> bands;

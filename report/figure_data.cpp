@@ -281,10 +281,15 @@ void trend_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec
   }
   trend.shade_label = "log_{10} " + ratio;
   trend.shade_limit = trend_limit(trend.shade);
-  std::size_t beyond = 0, finite = 0;
+  std::size_t beyond = 0, finite = 0, pale = 0;
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
   for (double v : trend.shade) {
-    finite += std::isfinite(v);
-    beyond += std::isfinite(v) && std::abs(v) > trend.shade_limit;
+    if (!std::isfinite(v)) continue;
+    ++finite;
+    beyond += std::abs(v) > trend.shade_limit;
+    pale += std::abs(v) < 0.1 * trend.shade_limit;  // within the palest tenth of each side
+    lowest = std::min(lowest, v);
+    highest = std::max(highest, v);
   }
   trend.title = diagram.title;
   trend.boundary_label = "phase boundaries (Fig. " + std::string(diagram.number) + ")";
@@ -294,6 +299,16 @@ void trend_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec
     trend.lines.push_back({n * resonance, "n = " + std::to_string(n)});
   }
   const std::string limit = fmt("%g", trend.shade_limit);
+  // What the scale hides: a growth of a per cent is white beside a flattening of decades.
+  const std::string span =
+      finite == 0
+          ? std::string()
+          : "The cells span log10 " + ratio + " = " + fmt("%.3g", lowest) + " to " +
+                fmt("%+.3g", highest) + " (" + ratio + " = " + fmt("%.3g", std::pow(10.0, lowest)) +
+                " to " + fmt("%.4g", std::pow(10.0, highest)) + "); " + std::to_string(pale) +
+                " of them change by less than a tenth of the scale (|log10| < " +
+                fmt("%g", 0.1 * trend.shade_limit) +
+                ") and are drawn near white, whatever their label. ";
   out.push_back(
       {diagram.trend_number, diagram.trend_id, diagram.trend_file,
        std::string("The phase diagram with c's argument read as the ") + diagram.reading +
@@ -306,8 +321,8 @@ void trend_figure(const Facts& d, const Diagram& diagram, std::vector<FigureSpec
            fmt("%.3g", std::pow(10.0, trend.shade_limit)) + "): the " +
            fmt("%g", kTrendPercentile) + "th percentile of the cells' |log10 " + ratio +
            "| rounded up to a round number; " + std::to_string(beyond) + " of " +
-           std::to_string(finite) +
-           " cells lie beyond it and take the end colours. Dashed: the resonance harmonics "
+           std::to_string(finite) + " cells lie beyond it and take the end colours. " + span +
+           "Dashed: the resonance harmonics "
            "λ = n·2πv/ω0 (n = 1, 2, 3; 2πv/ω0 = " +
            fmt("%.3g", resonance) + " m), where the road's n-th harmonic meets the resonance.",
        "Growth " + ratio + " over the phase diagram, " + diagram.reading, "trend",

@@ -213,11 +213,11 @@ void grading_figure(const Facts& d, std::vector<FigureSpec>& out, int& next_numb
       }
     }
     if (p.lines.empty()) continue;
-    p.lines.push_back(
+    p.references.push_back(
         {"grading depth " + fmt("%.3g", depth_mm) + " mm", {x_min, x_max}, {depth_mm, depth_mm}});
-    p.lines.push_back({"2 G(0) = " + fmt("%.3g", doubling_mm) + " mm",
-                       {x_min, x_max},
-                       {doubling_mm, doubling_mm}});
+    p.references.push_back({"2 G(0) = " + fmt("%.3g", doubling_mm) + " mm",
+                            {x_min, x_max},
+                            {doubling_mm, doubling_mm}});
     p.log_x = p.log_y = true;
     p.x_label = "calendar time [days] (" + std::string(reading_name(reading)) + " reading)";
     p.y_label = "G [mm]";
@@ -235,7 +235,7 @@ void grading_figure(const Facts& d, std::vector<FigureSpec>& out, int& next_numb
            " m/s, top the height reading, bottom the settlement reading (quasi-static, the "
            "paper's grid, " +
            duration_text(d.settings.solver.duration_s) +
-           " of loading); horizontal lines: the grading depth and 2 G(0). Assumed: " +
+           " of loading); black lines: the grading depth (dotted) and 2 G(0) (dashed). Assumed: " +
            std::to_string(t.axles_per_vehicle) + " axles a vehicle, a tyre patch of " +
            fmt("%.3g", sim::patch_length_m(t, d.settings.vehicle)) +
            " m, every vehicle in the same wheel path, and no recovery between passes, no "
