@@ -1,6 +1,7 @@
 #include "report/findings.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "report/figure_data.h"
@@ -46,6 +47,48 @@ double max_relative_difference(const sim::CaseResult& a, const sim::CaseResult& 
 // G(T) − G(0) of a map's cell [m].
 double growth_m(const sim::SweepCell& c) {
   return c.growth_ratio > 0 ? c.final_amplitude_m - c.final_amplitude_m / c.growth_ratio : 0.0;
+}
+
+// A finding's paragraph is its one-sentence result: a longer text keeps its first sentence
+// there and gives every further sentence a list item of its own (Finding's contract). A
+// sentence ends at ". " before a capital or a quote, not after an abbreviation ("Fig.").
+constexpr int kParagraphWords = 60;
+
+int words_in(const std::string& text) {
+  int n = 0;
+  bool in_word = false;
+  for (char c : text) {
+    const bool space = c == ' ' || c == '\n';
+    n += !space && !in_word;
+    in_word = !space;
+  }
+  return n;
+}
+
+std::vector<std::string> sentences(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t begin = 0;
+  for (std::size_t i = 0; i + 2 < text.size(); ++i) {
+    if (text[i] != '.' && text[i] != '!' && text[i] != '?') continue;
+    const unsigned char next = static_cast<unsigned char>(text[i + 2]);
+    if (text[i + 1] != ' ' || !(std::isupper(next) || next == '"')) continue;
+    bool abbreviation = false;
+    for (const std::string a : {"Fig", "Figs", "e.g", "i.e", "cf", "Eq", "al"})
+      abbreviation |= i >= a.size() && text.compare(i - a.size(), a.size(), a) == 0;
+    if (abbreviation) continue;
+    out.push_back(text.substr(begin, i + 1 - begin));
+    begin = i + 2;
+  }
+  out.push_back(text.substr(begin));
+  return out;
+}
+
+void lead_then_list(Finding& f) {
+  if (!f.measured.empty() || words_in(f.text) <= kParagraphWords) return;
+  std::vector<std::string> parts = sentences(f.text);
+  if (parts.size() < 2) return;
+  f.text = parts.front();
+  f.details.insert(f.details.begin(), parts.begin() + 1, parts.end());
 }
 
 void failures_finding(const Facts& d, std::vector<Finding>& out) {
@@ -1223,6 +1266,7 @@ std::vector<Finding> report_findings(const Facts& d) {
   linear_finding(d, figures, out);
   fitted_laws_finding(d, out);
   vehicle_law_finding(d, out);
+  for (Finding& f : out) lead_then_list(f);
   return out;
 }
 

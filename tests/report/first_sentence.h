@@ -9,6 +9,8 @@
 namespace washboard::testing {
 
 inline constexpr int kFirstSentenceWords = 40;
+// A finding's paragraph (its lead, perhaps a short second sentence); the rest is a list.
+inline constexpr int kParagraphWords = 60;
 
 // Up to the first ". " (or "! ", "? ") followed by a capital, a digit-free quote or the
 // end, that does not end an abbreviation ("Fig.", "e.g.", "i.e.", "cf.", "Eq.").

@@ -561,6 +561,8 @@ TEST_CASE("findings: each leads with its result in one sentence of at most 40 wo
     const int words = word_count(first_sentence(f.text));
     CHECK(words >= 5);
     CHECK(words <= washboard::testing::kFirstSentenceWords);
+    // The paragraph is the lead; the numbers after it are list items.
+    CHECK(word_count(f.text) <= washboard::testing::kParagraphWords);
   }
 }
 

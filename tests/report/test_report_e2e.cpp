@@ -428,8 +428,10 @@ TEST_CASE("report: no legend or text label of any figure covers a data mark or a
   }
 }
 
-TEST_CASE("report: every finding leads with its result in one sentence of at most 40 words",
-          "[report][e2e]") {
+TEST_CASE(
+    "report: every finding leads with its result in one sentence of at most 40 words, "
+    "its numbers in a list",
+    "[report][e2e]") {
   using washboard::testing::first_sentence;
   using washboard::testing::word_count;
   const std::string html = slurp(shared_report() / "index.html");
@@ -449,6 +451,7 @@ TEST_CASE("report: every finding leads with its result in one sentence of at mos
     ++findings;
     CHECK(word_count(lead) >= 5);
     CHECK(word_count(lead) <= washboard::testing::kFirstSentenceWords);
+    CHECK(word_count(text) <= washboard::testing::kParagraphWords);  // the rest: a list
   }
   CHECK(findings >= 8);
 }
