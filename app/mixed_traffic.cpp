@@ -1,7 +1,5 @@
 #include "app/mixed_traffic.h"
 
-#include <algorithm>
-#include <cmath>
 #include <functional>
 #include <string>
 #include <utility>
@@ -13,28 +11,6 @@
 #include "sim/solver.h"
 
 namespace washboard::app {
-
-namespace {
-
-// The method's law at `pressure_Pa` from its P-laws (alpha, beta, gamma_a, gamma_b).
-sim::SoftnessLaw law_at(const fit::MethodResult& m, double pressure_Pa) {
-  double v[4];
-  for (int i = 0; i < 4; ++i) v[i] = fit::evaluate(m.plaws[i], pressure_Pa).value;
-  return {v[0], v[1], v[2], v[3]};
-}
-
-// The smallest and largest pressures of the loads the P-laws were fitted to (not excluded).
-std::pair<double, double> fitted_range_Pa(const fit::MethodResult& m) {
-  double min = HUGE_VAL, max = 0;
-  for (const fit::LoadResult& l : m.loads) {
-    if (l.excluded) continue;
-    min = std::min(min, l.pressure_Pa);
-    max = std::max(max, l.pressure_Pa);
-  }
-  return {min, max};
-}
-
-}  // namespace
 
 void stage_mixed_traffic(report::Facts& data, const Config& config, int jobs) {
   const MixedTrafficConfig& mc = config.mixed_traffic;
@@ -64,17 +40,16 @@ void stage_mixed_traffic(report::Facts& data, const Config& config, int jobs) {
       t.methods.push_back(std::move(tm));
       continue;
     }
-    // The vehicle's law is the method's own estimate at its pressure (the report's cases use
-    // it); the heavy class's the P-laws at its pressure.
-    tm.car_law = fitted_vehicle_law(m);
-    tm.heavy_law = law_at(m, t.heavy_pressure_Pa);
-    const auto [min_Pa, max_Pa] = fitted_range_Pa(m);
-    const FitExtrapolation e = fit_extrapolation(t.heavy_pressure_Pa, min_Pa, max_Pa);
+    // Each class's law is the method's at its pressure: the vehicle's is the fit's own
+    // estimate (the fit's vehicle pressure is the vehicle's, as the report's cases run it).
+    const law::PressureLaws laws = fit::pressure_laws(m);
+    tm.car_law = laws.at(t.car_pressure_Pa);
+    tm.heavy_law = laws.at(t.heavy_pressure_Pa);
+    const FitExtrapolation e = fit_extrapolation(laws.fitted, t.heavy_pressure_Pa);
     tm.outside_factor = e.factor;
     tm.extrapolated = e.beyond_paper;
-    if (t.fitted_max_Pa == 0) {  // the methods fit the same loads: the first says it
-      t.fitted_min_Pa = min_Pa;
-      t.fitted_max_Pa = max_Pa;
+    if (t.fitted.empty()) {  // the methods fit the same loads: the first says it
+      t.fitted = laws.fitted;
       t.outside_factor = e.factor;
       t.extrapolated = e.beyond_paper;
       t.far_extrapolated = e.factor > t.far_limit;

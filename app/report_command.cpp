@@ -129,7 +129,7 @@ void stage_cases(Facts& data, const Config& config, const core::FileCache& cache
     data.cases_quasi.push_back({c.name, law_name(config), law, quasi, c, {}, false});
     for (const fit::MethodResult& m : data.fit.methods) {
       if (m.status != "ok") continue;
-      const sim::SoftnessLaw fitted = fitted_vehicle_law(m);
+      const sim::SoftnessLaw fitted = m.vehicle.law();
       sim::Case fc = c;
       fc.snapshots_s.clear();
       data.cases_fitted.push_back({c.name, "fit: " + m.name, fitted, quasi, fc, {}, false});

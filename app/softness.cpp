@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/input_file.h"
 #include "fit/consolidation_data.h"
 #include "fit/fit.h"
 #include "fit/input_error.h"
-#include "core/input_file.h"
 
 namespace washboard::app {
 
@@ -37,34 +37,26 @@ nlohmann::json read_fit_json(const std::string& path) {
   return read_json_file(path, "the fit results (softness.fit_file)");
 }
 
-sim::SoftnessLaw vehicle_softness(const Config& config) {
+law::SoftnessLaw vehicle_softness(const Config& config) {
   switch (config.softness.source) {
     case SoftnessSource::kTable1:
-      return sim::SoftnessLaw{};
+      return law::SoftnessLaw{};
     case SoftnessSource::kCustom:
       return config.softness.custom;
     case SoftnessSource::kFit:
       break;
   }
   const std::string& path = config.softness.fit_file;
-  const nlohmann::json fit = read_fit_json(path);
-  const fit::VehicleLaw law = fit::vehicle_law_from_json(fit, config.softness.fit_method, path);
-  return {law.alpha_per_mm, law.beta_per_mm, law.gamma_a, law.gamma_b};
-}
-
-sim::SoftnessLaw fitted_vehicle_law(const fit::MethodResult& m) {
-  return {m.vehicle.alpha.value, m.vehicle.beta.value, m.vehicle.gamma_a.value,
-          m.vehicle.gamma_b.value};
+  return fit::vehicle_law_from_json(read_fit_json(path), config.softness.fit_method, path);
 }
 
 double paper_extrapolation_factor() {
-  const double vehicle = contact_pressure_Pa(sim::Vehicle{});  // 1000 kg on 0.16 m^2
-  return vehicle / fit::pressure_Pa(6.4, 0.06);
+  return law::paper_vehicle_pressure_Pa() / fit::pressure_Pa(6.4, 0.06);
 }
 
-FitExtrapolation fit_extrapolation(double pressure_Pa, double fitted_min_Pa, double fitted_max_Pa) {
+FitExtrapolation fit_extrapolation(const law::PressureRange& fitted, double pressure_Pa) {
   FitExtrapolation e;
-  e.factor = std::max({1.0, pressure_Pa / fitted_max_Pa, fitted_min_Pa / pressure_Pa});
+  e.factor = fitted.outside_factor(pressure_Pa);
   // The paper's own vehicle is exactly at the paper's factor: not beyond it.
   e.beyond_paper = e.factor > paper_extrapolation_factor() * (1 + 1e-9);
   return e;
@@ -124,11 +116,9 @@ ClassSoftness ClassSoftnessLaws::at(const sim::Vehicle& vehicle) const {
       s.law = custom_;
       break;
     case SoftnessSource::kFit: {
-      const fit::VehicleLaw v = laws_->at(s.pressure_Pa);
-      s.law = {v.alpha_per_mm, v.beta_per_mm, v.gamma_a, v.gamma_b};
+      s.law = laws_->at(s.pressure_Pa);
       s.from_fit = true;
-      const FitExtrapolation e =
-          fit_extrapolation(s.pressure_Pa, laws_->fitted_min_Pa, laws_->fitted_max_Pa);
+      const FitExtrapolation e = fit_extrapolation(laws_->fitted, s.pressure_Pa);
       s.outside_factor = e.factor;
       s.extrapolated = e.beyond_paper;
       break;

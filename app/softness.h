@@ -1,5 +1,6 @@
-// The vehicle softness law the road model runs with, as the configuration's [softness]
-// table says where it comes from.
+// The application's policy over the softness law (law/softness_law.h): which law a run takes,
+// as the configuration's [softness] table says where it comes from, for one vehicle and for
+// each class of mixed traffic; and what is said when a fitted law is extrapolated.
 #pragma once
 
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "app/config.h"
 #include "fit/fit.h"
+#include "law/softness_law.h"
 #include "sim/parameters.h"
 
 namespace washboard::app {
@@ -20,27 +22,17 @@ nlohmann::json read_fit_json(const std::string& path);
 
 // Table 1, custom lines, or a method's vehicle law read from a fit.json (ConfigError when
 // that file cannot be read or holds no such law).
-sim::SoftnessLaw vehicle_softness(const Config& config);
+law::SoftnessLaw vehicle_softness(const Config& config);
 
 using sim::contact_pressure_Pa;
 
-// A fit method's vehicle estimate as the road model's law.
-sim::SoftnessLaw fitted_vehicle_law(const fit::MethodResult& method);
-
-// The softness law of one class of mixed traffic (docs/model.md §2.9), at its own pressure
-// P = M g / S: Table 1 holds at the paper's vehicle pressure only (load_config refuses
-// a class at another); a custom law is taken as it is for every class; a fit's
-// P-laws are evaluated at P, and how far P lies outside the loads they were fitted to is
-// measured: outside_factor = P / largest (or smallest / P; 1 inside), an extrapolation when
-// beyond the paper's own, its vehicle pressure over its largest load (2.76).
-// How far a pressure lies outside [fitted_min_Pa, fitted_max_Pa], the pressures of the loads
-// a fit's P-laws were fitted to: factor = P / max above, min / P below, 1 inside; an
-// extrapolation when beyond the paper's own (paper_extrapolation_factor()).
+// How far a pressure lies outside a fit's range (law::PressureRange::outside_factor), and
+// whether that is an extrapolation beyond the paper's own (paper_extrapolation_factor()).
 struct FitExtrapolation {
   double factor = 1;
   bool beyond_paper = false;
 };
-FitExtrapolation fit_extrapolation(double pressure_Pa, double fitted_min_Pa, double fitted_max_Pa);
+FitExtrapolation fit_extrapolation(const law::PressureRange& fitted, double pressure_Pa);
 
 // A fitted law evaluated more than this many times outside the fitted loads' pressures (a
 // decade: the P-laws are straight lines in log P through the loads, with no data there) is
@@ -59,8 +51,12 @@ std::string far_extrapolation_warning(const std::string& names, double factor, b
 std::vector<std::string> far_extrapolation_warnings(
     const std::vector<std::pair<std::string, double>>& factors, bool up_to);
 
+// The softness law of one class of mixed traffic (docs/model.md §2.9), at its own pressure
+// P = M g / S: Table 1 holds at the paper's vehicle pressure only (load_config refuses a
+// class at another); a custom law is taken as it is for every class; a fit's law is taken at
+// P (law::PressureLaws::at), with how far P lies outside the fitted loads.
 struct ClassSoftness {
-  sim::SoftnessLaw law;
+  law::SoftnessLaw law;
   double pressure_Pa = 0;
   bool from_fit = false;
   double outside_factor = 1;  // from_fit only
@@ -77,12 +73,12 @@ class ClassSoftnessLaws {
 
  private:
   SoftnessSource source_;
-  sim::SoftnessLaw custom_;
-  std::optional<fit::PressureLaws> laws_;
+  law::SoftnessLaw custom_;
+  std::optional<law::PressureLaws> laws_;
 };
 
-// The paper's extrapolation: M = 1000 kg on 0.16 m^2 over the 6.4 kg load on the 6 cm
-// specimen, 61292 / 22198 = 2.761.
+// The paper's extrapolation: its vehicle pressure P_v (1000 kg on 0.16 m^2) over its heaviest
+// load's, 6.4 kg on the 6 cm specimen, 61292 / 22198 = 2.761.
 double paper_extrapolation_factor();
 
 // The classes a case runs under: the configuration's traffic with each class's law, and

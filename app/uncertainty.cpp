@@ -21,10 +21,6 @@ namespace washboard::app {
 
 namespace {
 
-sim::SoftnessLaw law_of(const fit::LawValues& v) {
-  return {v[0], v[1], v[2], v[3]};
-}
-
 int phase_index(sim::Phase p) {
   return p == sim::Phase::kCorrugated ? 0 : p == sim::Phase::kFlattened ? 1 : 2;
 }
@@ -257,10 +253,8 @@ std::vector<sim::SoftnessLaw> sweep_laws(const Config& config) {
     estimate.name = config.softness.fit_method;
     const nlohmann::json fj = read_fit_json(config.softness.fit_file);
     estimate.vehicle = fit::vehicle_estimate_from_json(fj, estimate.name, config.softness.fit_file);
-    for (const fit::LawValues& v : fit::sample_vehicle_laws(
-             estimate, u.samples, law_seed(u.seed, estimate.name), fit::LawSampling::kCovariance)) {
-      laws.push_back(law_of(v));
-    }
+    laws = fit::sample_vehicle_laws(estimate, u.samples, law_seed(u.seed, estimate.name),
+                                    fit::LawSampling::kCovariance);
   } catch (const fit::InputError& e) {
     throw ConfigError(e.what());
   } catch (const std::invalid_argument& e) {
@@ -295,13 +289,11 @@ void stage_uncertainty(report::Facts& data, const Config& config, const core::Fi
       u.source == "monte-carlo" ? fit::LawSampling::kMonteCarlo : fit::LawSampling::kCovariance;
   for (const fit::MethodResult& m : data.fit.methods) {
     if (m.status != "ok") continue;
-    const sim::SoftnessLaw point = fitted_vehicle_law(m);
+    const sim::SoftnessLaw point = m.vehicle.law();
     std::vector<sim::SoftnessLaw> laws;
     try {
       const std::uint64_t seed = law_seed(u.seed, m.name);
-      for (const fit::LawValues& v : fit::sample_vehicle_laws(m, u.samples, seed, sampling)) {
-        laws.push_back(law_of(v));
-      }
+      laws = fit::sample_vehicle_laws(m, u.samples, seed, sampling);
     } catch (const std::invalid_argument& e) {
       report::UncertaintyMethod failed;
       failed.method = m.name;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <mutex>
 #include <numeric>
+#include <stdexcept>
 
 #include <glog/logging.h>
 
@@ -202,14 +203,14 @@ void evaluate_laws(const LawSet& laws, double P, Estimate out[4], Estimate& dHc,
   }
   v = G * laws.theta;
   for (int q = 0; q < 4; ++q) out[q] = Estimate{v[q], std::nullopt};
-  const double a = v[kAlpha], b = v[kBeta], ga = v[kGammaA], gb = v[kGammaB];
-  dHc = Estimate{law::crossover_mm(a, b, ga, gb), std::nullopt};
+  const law::SoftnessLaw at{v[kAlpha], v[kBeta], v[kGammaA], v[kGammaB]};
+  dHc = Estimate{at.crossover_mm(), std::nullopt};
   if (cov4) cov4->reset();
   if (!laws.covariance) return;
   const Eigen::Matrix4d C = G * (*laws.covariance) * G.transpose();
   for (int q = 0; q < 4; ++q)
     if (C(q, q) > 0 && std::isfinite(C(q, q))) out[q].sigma = std::sqrt(C(q, q));
-  const law::CrossoverGradient g = law::crossover_gradient(a, b, dHc.value);
+  const law::CrossoverGradient g = law::crossover_gradient(at);
   Eigen::Vector4d grad;
   grad[kAlpha] = g.alpha;
   grad[kBeta] = g.beta;
@@ -354,9 +355,8 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
     lr.gamma_a.value = lr.right.intercept;
     lr.beta.value = lr.left.slope;
     lr.gamma_b.value = lr.left.intercept;
-    const double a = lr.alpha.value, b = lr.beta.value, ga = lr.gamma_a.value,
-                 gb = lr.gamma_b.value;
-    lr.dHc_mm.value = law::crossover_mm(a, b, ga, gb);
+    const law::SoftnessLaw lines{lr.alpha.value, lr.beta.value, lr.gamma_a.value, lr.gamma_b.value};
+    lr.dHc_mm.value = lines.crossover_mm();
     if (lr.right.covariance) {
       lr.alpha.sigma = std::sqrt((*lr.right.covariance)[0]);
       lr.gamma_a.sigma = std::sqrt((*lr.right.covariance)[3]);
@@ -369,7 +369,7 @@ MethodResult fit_paper(const Dataset& data, const FitOptions& options) {
       // The two lines use disjoint points: block-diagonal covariance.
       const auto& R = *lr.right.covariance;
       const auto& L = *lr.left.covariance;
-      const law::CrossoverGradient g = law::crossover_gradient(a, b, lr.dHc_mm.value);
+      const law::CrossoverGradient g = law::crossover_gradient(lines);
       const double g_a = g.alpha, g_b = g.beta, g_ga = g.gamma_a, g_gb = g.gamma_b;
       const double var = g_a * g_a * R[0] + 2 * g_a * g_ga * R[1] + g_ga * g_ga * R[3] +
                          g_b * g_b * L[0] + 2 * g_b * g_gb * L[1] + g_gb * g_gb * L[3];
@@ -729,17 +729,36 @@ FitReport fit_consolidation(const Dataset& data, const FitOptions& options,
 }
 
 Estimate evaluate(const PressureLaw& law, double pressure_Pa) {
+  Estimate e{law::quadratic_at(law.coefficients_P, pressure_Pa), std::nullopt};
+  if (!law.covariance_P) return e;
   const double g[3] = {1.0, pressure_Pa, pressure_Pa * pressure_Pa};
-  Estimate e{0.0, std::nullopt};
   double var = 0;
   for (int a = 0; a < 3; ++a) {
-    e.value += law.coefficients_P[a] * g[a];
-    if (law.covariance_P) {
-      for (int b = 0; b < 3; ++b) var += g[a] * (*law.covariance_P)[a][b] * g[b];
-    }
+    for (int b = 0; b < 3; ++b) var += g[a] * (*law.covariance_P)[a][b] * g[b];
   }
-  if (law.covariance_P) e.sigma = std::sqrt(std::max(0.0, var));
+  e.sigma = std::sqrt(std::max(0.0, var));
   return e;
+}
+
+law::PressureLaws pressure_laws(const MethodResult& method) {
+  if (method.plaws.size() != 4) {
+    throw std::invalid_argument("the " + method.name + " fit has no P-laws");
+  }
+  law::PressureLaws out;
+  std::vector<double> masses;  // the loads the P-laws were fitted to, as each lists them
+  for (std::size_t q = 0; q < 4; ++q) {
+    out.coefficients_P[q] = method.plaws[q].coefficients_P;
+    masses.insert(masses.end(), method.plaws[q].masses_kg.begin(), method.plaws[q].masses_kg.end());
+  }
+  std::vector<double> pressures;
+  for (const LoadResult& load : method.loads) {
+    if (std::find(masses.begin(), masses.end(), load.mass_kg) != masses.end())
+      pressures.push_back(load.pressure_Pa);
+  }
+  out.fitted = law::PressureRange::of(pressures);
+  out.anchor_pressure_Pa = method.vehicle.pressure_Pa;
+  out.anchor = method.vehicle.law();
+  return out;
 }
 
 }  // namespace washboard::fit

@@ -146,6 +146,8 @@ struct VehicleEstimate {
   double pressure_Pa = 0;
   Estimate alpha, beta, gamma_a, gamma_b, dHc_mm;
   std::optional<Matrix> covariance;  // 4x4 of alpha, beta, gamma_a, gamma_b
+  // The estimate's values as the law the road model runs with.
+  law::SoftnessLaw law() const { return {alpha.value, beta.value, gamma_a.value, gamma_b.value}; }
 };
 
 struct MonteCarloSummary {
@@ -179,10 +181,10 @@ struct MethodResult {
 struct TruthSummary {
   struct LoadTruth {
     double mass_kg, pressure_Pa;
-    TruthParameters parameters;
+    law::SoftnessLaw parameters;  // the recipe's law at the load's pressure (truth_at)
   };
   std::vector<LoadTruth> loads;
-  TruthParameters vehicle{};
+  law::SoftnessLaw vehicle;
   double vehicle_pressure_Pa = 0;
   std::uint64_t seed = 0;
 };
@@ -219,12 +221,11 @@ std::string to_json_text(const FitReport& report);
 // That reformatting alone, for any JSON text nlohmann::json::dump(indent) wrote.
 std::string compact_number_arrays(const std::string& json_text);
 
-// A method's vehicle law from a fit.json, for the simulation's softness law.
-struct VehicleLaw {
-  double alpha_per_mm, beta_per_mm, gamma_a, gamma_b;
-};
-VehicleLaw vehicle_law_from_json(const nlohmann::json& fit_json, const std::string& method,
-                                 const std::string& source_name = "fit.json");
+// A method's vehicle law from a fit.json (methods.<method>.vehicle's values), for the
+// simulation's softness law. InputError (naming `source_name`) when the method or a value is
+// missing or not finite.
+law::SoftnessLaw vehicle_law_from_json(const nlohmann::json& fit_json, const std::string& method,
+                                       const std::string& source_name = "fit.json");
 
 // A method's vehicle law with its 4 x 4 covariance (alpha, beta, gamma_a, gamma_b) from a
 // fit.json, for drawing sampled laws (fit/law_samples.h); the covariance is absent when the
@@ -233,18 +234,17 @@ VehicleEstimate vehicle_estimate_from_json(const nlohmann::json& fit_json,
                                            const std::string& method,
                                            const std::string& source_name = "fit.json");
 
-// A method's four P-laws from a fit.json, for the softness law of a vehicle at any pressure
-// (mixed traffic: each class at its own M g / S).
-struct PressureLaws {
-  std::array<PressureLaw, 4> laws;  // alpha, beta, gamma_a, gamma_b; coefficients_P only
-  double fitted_min_Pa = 0, fitted_max_Pa = 0;  // the loads they were fitted to
-  double vehicle_pressure_Pa = 0;               // where the fit evaluated `vehicle`
-  VehicleLaw vehicle;                           // the fit's own values there
-  // The law at `pressure_Pa`: `vehicle` itself at vehicle_pressure_Pa, else the P-laws.
-  VehicleLaw at(double pressure_Pa) const;
-};
-// InputError (naming `source_name`) when the method, a law or its loads are missing.
-PressureLaws pressure_laws_from_json(const nlohmann::json& fit_json, const std::string& method,
-                                     const std::string& source_name = "fit.json");
+// A method's softness law at any pressure (law::PressureLaws), for each vehicle at its own
+// M g / S (mixed traffic, a sweep's cells): the four P-laws' coefficients_P; the fitted range,
+// the pressures of the loads listed in the P-laws' masses_kg (those they were fitted to: an
+// excluded load is not, nor one without line-fit uncertainties in the paper method); the
+// anchor, the method's vehicle estimate at its vehicle pressure. The one place a method
+// becomes a law of pressure: pressure_laws_from_json reads a fit.json's fields into a
+// MethodResult and comes here. std::invalid_argument when the method has not 4 P-laws.
+law::PressureLaws pressure_laws(const MethodResult& method);
+// The same from a fit.json. InputError (naming `source_name`) when the method, a law, the
+// vehicle pressure or the fitted loads are missing.
+law::PressureLaws pressure_laws_from_json(const nlohmann::json& fit_json, const std::string& method,
+                                          const std::string& source_name = "fit.json");
 
 }  // namespace washboard::fit

@@ -62,12 +62,22 @@ json line(const LineFit& l) {
   return j;
 }
 
-json truth_params(const TruthParameters& t) {
+// A vehicle estimate of `law`'s values, without sigmas (a fit.json's law read back).
+VehicleEstimate estimate_of(const law::SoftnessLaw& law) {
+  VehicleEstimate out;
+  out.alpha.value = law.alpha_per_mm;
+  out.beta.value = law.beta_per_mm;
+  out.gamma_a.value = law.gamma_a;
+  out.gamma_b.value = law.gamma_b;
+  return out;
+}
+
+json truth_params(const law::SoftnessLaw& t) {
   return {{"alpha", t.alpha_per_mm},
           {"beta", t.beta_per_mm},
           {"gamma_a", t.gamma_a},
           {"gamma_b", t.gamma_b},
-          {"dHc_mm", t.dHc_mm}};
+          {"dHc_mm", t.crossover_mm()}};
 }
 
 json method_json(const MethodResult& m, bool with_points) {
@@ -242,9 +252,11 @@ std::string to_json_text(const FitReport& report) {
   return compact_number_arrays(to_json(report).dump(1)) + "\n";
 }
 
-VehicleLaw vehicle_law_from_json(const nlohmann::json& fj, const std::string& method,
-                                 const std::string& source) {
-  auto fail = [&](const std::string& what) -> VehicleLaw { throw InputError(source, 0, what); };
+law::SoftnessLaw vehicle_law_from_json(const nlohmann::json& fj, const std::string& method,
+                                       const std::string& source) {
+  auto fail = [&](const std::string& what) -> law::SoftnessLaw {
+    throw InputError(source, 0, what);
+  };
   if (!fj.is_object() || !fj.contains("methods") || !fj["methods"].is_object())
     return fail("not a fit.json: no 'methods' object");
   const auto& ms = fj["methods"];
@@ -269,19 +281,13 @@ VehicleLaw vehicle_law_from_json(const nlohmann::json& fj, const std::string& me
       throw InputError(source, 0, "methods." + method + ".vehicle." + key + ".value is not finite");
     return x;
   };
-  VehicleLaw law{get("alpha"), get("beta"), get("gamma_a"), get("gamma_b")};
-  return law;
+  return {get("alpha"), get("beta"), get("gamma_a"), get("gamma_b")};
 }
 
 VehicleEstimate vehicle_estimate_from_json(const nlohmann::json& fj, const std::string& method,
                                            const std::string& source) {
-  const VehicleLaw law = vehicle_law_from_json(fj, method, source);  // checks the values
+  VehicleEstimate out = estimate_of(vehicle_law_from_json(fj, method, source));  // checks them
   const auto& v = fj["methods"][method]["vehicle"];
-  VehicleEstimate out;
-  out.alpha.value = law.alpha_per_mm;
-  out.beta.value = law.beta_per_mm;
-  out.gamma_a.value = law.gamma_a;
-  out.gamma_b.value = law.gamma_b;
   if (v.contains("pressure_Pa") && v["pressure_Pa"].is_number()) {
     out.pressure_Pa = v["pressure_Pa"].get<double>();
   }
@@ -305,16 +311,12 @@ VehicleEstimate vehicle_estimate_from_json(const nlohmann::json& fj, const std::
   return out;
 }
 
-VehicleLaw PressureLaws::at(double pressure_Pa) const {
-  if (pressure_Pa == vehicle_pressure_Pa) return vehicle;
-  return {evaluate(laws[0], pressure_Pa).value, evaluate(laws[1], pressure_Pa).value,
-          evaluate(laws[2], pressure_Pa).value, evaluate(laws[3], pressure_Pa).value};
-}
-
-PressureLaws pressure_laws_from_json(const nlohmann::json& fj, const std::string& method,
-                                     const std::string& source) {
-  PressureLaws out;
-  out.vehicle = vehicle_law_from_json(fj, method, source);  // checks methods.<method>.vehicle
+law::PressureLaws pressure_laws_from_json(const nlohmann::json& fj, const std::string& method,
+                                          const std::string& source) {
+  // The fields pressure_laws() reads, from the file into a MethodResult.
+  MethodResult read;
+  read.name = method;
+  read.vehicle = estimate_of(vehicle_law_from_json(fj, method, source));  // checks them
   const auto& m = fj["methods"][method];
   const std::string where = "methods." + method;
   auto number = [&](const nlohmann::json& v, const std::string& what) {
@@ -322,38 +324,38 @@ PressureLaws pressure_laws_from_json(const nlohmann::json& fj, const std::string
       throw InputError(source, 0, where + "." + what + " is missing or not a finite number");
     return v.get<double>();
   };
-  out.vehicle_pressure_Pa =
+  read.vehicle.pressure_Pa =
       number(m["vehicle"].value("pressure_Pa", nlohmann::json()), "vehicle.pressure_Pa");
-  const char* names[4] = {"alpha", "beta", "gamma_a", "gamma_b"};
   if (!m.contains("plaws") || !m["plaws"].is_object())
     throw InputError(source, 0, where + ".plaws is missing (the fit has no P-laws)");
   std::vector<double> masses;
-  for (int i = 0; i < 4; ++i) {
-    const nlohmann::json pl = m["plaws"].value(names[i], nlohmann::json());
+  for (const char* name : kParamNames) {
+    const nlohmann::json pl = m["plaws"].value(name, nlohmann::json());
     const nlohmann::json coefficients =
         pl.is_object() ? pl.value("coefficients", nlohmann::json()) : nlohmann::json();
     if (!coefficients.is_array() || coefficients.size() != 3)
-      throw InputError(source, 0, where + ".plaws." + names[i] + ".coefficients must be 3 numbers");
-    out.laws[i].parameter = names[i];
+      throw InputError(source, 0, where + ".plaws." + name + ".coefficients must be 3 numbers");
+    PressureLaw& law = read.plaws.emplace_back();
+    law.parameter = name;
     for (int a = 0; a < 3; ++a) {
-      out.laws[i].coefficients_P[a] =
-          number(coefficients[a], std::string("plaws.") + names[i] + ".coefficients");
+      law.coefficients_P[a] =
+          number(coefficients[a], std::string("plaws.") + name + ".coefficients");
     }
     if (pl.contains("masses_kg") && pl["masses_kg"].is_array()) {
-      for (const auto& mass : pl["masses_kg"]) masses.push_back(number(mass, "masses_kg"));
+      for (const auto& mass : pl["masses_kg"]) law.masses_kg.push_back(number(mass, "masses_kg"));
     }
+    masses.insert(masses.end(), law.masses_kg.begin(), law.masses_kg.end());
   }
-  out.fitted_min_Pa = HUGE_VAL;
-  out.fitted_max_Pa = 0;
   for (const auto& load : m.value("loads", nlohmann::json::array())) {
     if (!load.is_object()) throw InputError(source, 0, where + ".loads[] must be objects");
-    const double mass = number(load.value("mass_kg", nlohmann::json()), "loads[].mass_kg");
-    if (std::find(masses.begin(), masses.end(), mass) == masses.end()) continue;
-    const double P = number(load.value("pressure_Pa", nlohmann::json()), "loads[].pressure_Pa");
-    out.fitted_min_Pa = std::min(out.fitted_min_Pa, P);
-    out.fitted_max_Pa = std::max(out.fitted_max_Pa, P);
+    LoadResult& lr = read.loads.emplace_back();
+    lr.mass_kg = number(load.value("mass_kg", nlohmann::json()), "loads[].mass_kg");
+    // Only the fitted loads' pressures are needed (and required).
+    if (std::find(masses.begin(), masses.end(), lr.mass_kg) == masses.end()) continue;
+    lr.pressure_Pa = number(load.value("pressure_Pa", nlohmann::json()), "loads[].pressure_Pa");
   }
-  if (!(out.fitted_max_Pa > 0))
+  law::PressureLaws out = pressure_laws(read);
+  if (out.fitted.empty())
     throw InputError(source, 0, where + ": the loads the P-laws were fitted to are not listed");
   return out;
 }

@@ -34,9 +34,9 @@ std::array<std::array<double, 4>, 4> cholesky(const Matrix& c, const std::string
 
 }  // namespace
 
-std::vector<LawValues> sample_vehicle_laws(const MethodResult& method, int count,
-                                           std::uint64_t seed, LawSampling sampling) {
-  std::vector<LawValues> out;
+std::vector<law::SoftnessLaw> sample_vehicle_laws(const MethodResult& method, int count,
+                                                  std::uint64_t seed, LawSampling sampling) {
+  std::vector<law::SoftnessLaw> out;
   if (sampling == LawSampling::kMonteCarlo) {
     const std::size_t have = method.monte_carlo ? method.monte_carlo->refits.size() : 0;
     if (have < static_cast<std::size_t>(count)) {
@@ -58,16 +58,16 @@ std::vector<LawValues> sample_vehicle_laws(const MethodResult& method, int count
                                 " has no covariance of its vehicle law to sample from");
   }
   const auto L = cholesky(*v.covariance, method.name);
-  const LawValues mean = {v.alpha.value, v.beta.value, v.gamma_a.value, v.gamma_b.value};
+  const std::array<double, 4> mean = v.law().parameters();
   core::NormalDeviates<std::mt19937_64> deviates(seed, core::UniformOffset::kHalf);
   for (int n = 0; n < count; ++n) {
     std::array<double, 4> z;
     for (int i = 0; i < 4; i += 2) deviates.pair(z[i], z[i + 1]);
-    LawValues law = mean;
+    std::array<double, 4> law = mean;
     for (int i = 0; i < 4; ++i) {
       for (int k = 0; k <= i; ++k) law[i] += L[i][k] * z[k];
     }
-    out.push_back(law);
+    out.push_back(law::SoftnessLaw::from_parameters(law));
   }
   return out;
 }

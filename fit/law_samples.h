@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fit/fit.h"
+#include "law/softness_law.h"
 
 namespace washboard::fit {
 
@@ -16,10 +17,7 @@ enum class LawSampling {
   kMonteCarlo,  // the fit's Monte-Carlo refits, in realisation order
 };
 
-// alpha [/mm], beta [/mm], gamma_a, gamma_b at the vehicle pressure.
-using LawValues = std::array<double, 4>;
-
-// `count` laws for `method`'s vehicle estimate, reproducibly from `seed`:
+// `count` laws at the vehicle pressure for `method`'s vehicle estimate, reproducibly from `seed`:
 //   kCovariance  mean + L z, C = L L^T the 4 x 4 covariance at the vehicle pressure (the laws
 //                are linear in the P-law coefficients, so this is the normal of the full
 //                12-coefficient covariance evaluated there, exactly), z standard normal from
@@ -27,7 +25,7 @@ using LawValues = std::array<double, 4>;
 //                that is not positive semi-definite to rounding, or missing, is refused.
 //   kMonteCarlo  the first `count` refits (seed unused): refused when the method has fewer.
 // Refusals are std::invalid_argument with one sentence saying why.
-std::vector<LawValues> sample_vehicle_laws(const MethodResult& method, int count,
-                                           std::uint64_t seed, LawSampling sampling);
+std::vector<law::SoftnessLaw> sample_vehicle_laws(const MethodResult& method, int count,
+                                                  std::uint64_t seed, LawSampling sampling);
 
 }  // namespace washboard::fit

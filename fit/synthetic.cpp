@@ -42,20 +42,15 @@ double eval_quadratic(const QuadraticHighFirst& q, double p) {
   return (q[0] * p + q[1]) * p + q[2];
 }
 
-TruthParameters truth_at(const SynthRecipe& r, double P) {
+law::SoftnessLaw truth_at(const SynthRecipe& r, double P) {
   const double p = P / r.pressure_scale_Pa;
-  TruthParameters t{};
-  t.alpha_per_mm = eval_quadratic(r.alpha_per_mm, p);
-  t.beta_per_mm = eval_quadratic(r.beta_per_mm, p);
-  t.gamma_a = eval_quadratic(r.gamma_a, p);
-  t.gamma_b = eval_quadratic(r.gamma_b, p);
-  t.dHc_mm = law::crossover_mm(t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b);
-  return t;
+  return {eval_quadratic(r.alpha_per_mm, p), eval_quadratic(r.beta_per_mm, p),
+          eval_quadratic(r.gamma_a, p), eval_quadratic(r.gamma_b, p)};
 }
 
 std::vector<double> truth_settlement_mm(const SynthRecipe& r, double mass_kg) {
   const double P = pressure_Pa(mass_kg, r.specimen_diameter_m, r.gravity_m_s2);
-  const TruthParameters q = truth_at(r, P);
+  const law::SoftnessLaw q = truth_at(r, P);
   const double s = r.smooth_min_width_log10c;
   auto rate = [&](double, double y) {
     return detail::settlement_rate_mm_s(y, q.alpha_per_mm, q.gamma_a, q.beta_per_mm, q.gamma_b, P,

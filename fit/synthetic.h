@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fit/consolidation_data.h"
+#include "law/softness_law.h"
 
 namespace washboard::fit {
 
@@ -36,11 +37,11 @@ struct SynthRecipe {
   std::string soil = "synthetic (docs/model.md section 4 truth; not a measurement)";
 };
 
-// The four truth parameters (and dHc) at a pressure.
-struct TruthParameters {
-  double alpha_per_mm, beta_per_mm, gamma_a, gamma_b, dHc_mm;
-};
-TruthParameters truth_at(const SynthRecipe& r, double pressure_Pa);
+// The truth's softness law at `pressure_Pa` [Pa]: the recipe's four quadratics in
+// p = P / pressure_scale_Pa (highest power first, eval_quadratic). The recipe is the truth a
+// synthetic data set was generated from, not a fitted law (law::PressureLaws): it has no
+// fitted range and no anchor, its quadratics are in p, and their arithmetic is the data's.
+law::SoftnessLaw truth_at(const SynthRecipe& r, double pressure_Pa);
 
 // Noise-free settlement at the recipe's reading times for one mass (adaptive Dormand–Prince,
 // relative tolerance r.ode_rtol).

@@ -21,21 +21,14 @@ const fit::Estimate& param_of(const fit::VehicleEstimate& v, int k) {
   return k == 0 ? v.alpha : k == 1 ? v.beta : k == 2 ? v.gamma_a : k == 3 ? v.gamma_b : v.dHc_mm;
 }
 
-double truth_of(const fit::TruthParameters& t, int k) {
-  return k == 0   ? t.alpha_per_mm
-         : k == 1 ? t.beta_per_mm
-         : k == 2 ? t.gamma_a
-         : k == 3 ? t.gamma_b
-                  : t.dHc_mm;
+double truth_of(const law::SoftnessLaw& t, int k) {
+  return k < 4 ? t.parameters()[k] : t.crossover_mm();
 }
 
-// Table 1 of the paper, from the one place it is written (sim's default law); its δH_c is
+// Table 1 of the paper, from the one place it is written (the law's default); its δH_c is
 // where the two lines cross (the paper prints it rounded, -9.23 mm).
 double table1(int k) {
-  const sim::SoftnessLaw t;
-  const double values[5] = {t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b,
-                            law::crossover_mm(t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b)};
-  return values[k];
+  return truth_of(law::SoftnessLaw{}, k);
 }
 
 const char* const kVehicleParams[5] = {"α [1/mm]", "β [1/mm]", "γ_a", "γ_b", "δH_c [mm]"};

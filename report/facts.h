@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fit/fit.h"
+#include "law/softness_law.h"
 #include "report/provenance.h"
 #include "sim/parameters.h"
 #include "sim/solver.h"
@@ -224,7 +225,7 @@ struct MixedTraffic {
   sim::Vehicle heavy;
   double heavy_damping_kg_s = 0;
   double car_pressure_Pa = 0, heavy_pressure_Pa = 0;
-  double fitted_min_Pa = 0, fitted_max_Pa = 0;  // the fitted loads' pressures (0: no fit)
+  law::PressureRange fitted;  // the fitted loads' pressures (empty: no fit)
   double outside_factor = 1;  // the heavy class's, beyond them (app::fit_extrapolation)
   bool extrapolated = false;  // beyond the paper's own factor
   double paper_factor = 0;    // the paper's own extrapolation, 2.76
@@ -361,7 +362,7 @@ const fit::MethodResult& paper_method(const Facts& d);
 const char* reading_name(sim::SoftnessArgument a);  // "height", "settlement"
 // Index k = 0..4 of the vehicle parameters alpha, beta, gamma_a, gamma_b, dHc_mm.
 const fit::Estimate& param_of(const fit::VehicleEstimate& v, int k);
-double truth_of(const fit::TruthParameters& t, int k);
+double truth_of(const law::SoftnessLaw& t, int k);  // k: alpha, beta, gamma_a, gamma_b, dHc
 double table1(int k);  // Table 1 of the paper; its dHc where the two lines cross
 extern const char* const kVehicleParams[5];  // "α [1/mm]", ...
 extern const char* const kVehicleKeys[5];    // "alpha", ...

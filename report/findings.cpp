@@ -123,11 +123,6 @@ std::string readings_verdict(const Facts& d) {
 
 // log10 c at softness argument `a_mm` on the line of paper eq. (2) that holds there, as the road
 // model takes it (docs/model.md §2.3): the primary line above δH_c, the secondary below.
-double log10_c(const sim::SoftnessLaw& law, double a_mm) {
-  const double dHc = (law.gamma_b - law.gamma_a) / (law.alpha_per_mm - law.beta_per_mm);
-  return a_mm > dHc ? law.alpha_per_mm * a_mm + law.gamma_a : law.beta_per_mm * a_mm + law.gamma_b;
-}
-
 // The initial state of the height reading: the sine's crest and trough are c's argument, so at
 // t = 0 they are not virgin soil (c(0) = 10^γ_a), which the settlement reading's start is.
 struct InitialSoftness {
@@ -135,9 +130,9 @@ struct InitialSoftness {
 };
 InitialSoftness initial_softness(const Facts& d, const sim::SoftnessLaw& law) {
   const double h0 = 1000 * d.settings.road.initial_amplitude_m;
-  const double virgin = log10_c(law, 0);
-  return {h0, (law.gamma_b - law.gamma_a) / (law.alpha_per_mm - law.beta_per_mm),
-          std::pow(10.0, log10_c(law, h0) - virgin), std::pow(10.0, log10_c(law, -h0) - virgin)};
+  const double virgin = law.log10_c(0);
+  return {h0, law.crossover_mm(), std::pow(10.0, law.log10_c(h0) - virgin),
+          std::pow(10.0, law.log10_c(-h0) - virgin)};
 }
 
 // The reading verdict's lead: the contradiction said where the reading that reproduces the paper
@@ -1183,8 +1178,8 @@ std::vector<std::string> report_failures(const Facts& d) {
 }
 
 std::string fitted_load_phrase(const MixedTraffic& t) {
-  if (t.fitted_max_Pa == 0) return "no fit to compare its pressure with";
-  const bool below = t.heavy_pressure_Pa < t.fitted_min_Pa;
+  if (t.fitted.empty()) return "no fit to compare its pressure with";
+  const bool below = t.heavy_pressure_Pa < t.fitted.min_Pa;
   std::string text = t.outside_factor == 1 ? std::string("within the fitted loads")
                                            : fmt("%.3g", t.outside_factor) + " times the " +
                                                  (below ? "smallest" : "largest") + " fitted load";

@@ -274,7 +274,7 @@ json traffic_json(const Facts& d) {
             {"damping_kg_s", t.heavy_damping_kg_s},
             {"pressure_Pa", t.heavy_pressure_Pa}}},
           {"vehicle_pressure_Pa", t.car_pressure_Pa},
-          {"fitted_max_pressure_Pa", t.fitted_max_Pa},
+          {"fitted_max_pressure_Pa", t.fitted.max_Pa},
           {"paper_extrapolation_factor", t.paper_factor},
           {"outside_fit_factor", t.outside_factor},
           {"far_extrapolation", t.far_extrapolated},

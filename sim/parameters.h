@@ -91,15 +91,10 @@ struct Road {
   bool measured_periodic = false;
 };
 
-// The vehicle-pressure softness law, paper eq. (2): log10 c [m/(Pa s)] against dH [mm],
-//   alpha dH + gamma_a  for dH > dHc,   beta dH + gamma_b  for dH < dHc,
-// dHc = (gamma_b - gamma_a) / (alpha - beta) (law::crossover_mm). Table 1 by default.
-struct SoftnessLaw {
-  double alpha_per_mm = 0.0900;
-  double beta_per_mm = 3.92;
-  double gamma_a = -8.64;
-  double gamma_b = 26.7;
-};
+// The softness law the road model runs with, paper eq. (2): log10 c [m/(Pa s)] against dH [mm]
+// (or, in the height reading, H), its two lines and their crossover δH_c, Table 1 by default.
+// The one type of fit, sim and the report (law/softness_law.h documents its fields).
+using SoftnessLaw = law::SoftnessLaw;
 
 enum class Method { kMacCormack, kHeunCentral, kQuasiStatic };
 const char* to_string(Method method);  // "maccormack" | "heun-central" | "quasi-static"

@@ -54,12 +54,8 @@ Softness softness_in_units(const SoftnessLaw& law, const Vehicle& vehicle, doubl
   soft.slope_b = ln10 * law.beta_per_mm * unit_mm;
   soft.offset_b = ln10 * law.gamma_b + ln_scale;
   // Parallel lines (e.g. constant softness, alpha = beta = 0) never cross: the primary
-  // line then holds everywhere.
-  if (law.alpha_per_mm != law.beta_per_mm) {
-    const double cross_mm =
-        law::crossover_mm(law.alpha_per_mm, law.beta_per_mm, law.gamma_a, law.gamma_b);
-    soft.a_cross = cross_mm / unit_mm;
-  }
+  // line then holds everywhere (a_cross = -inf).
+  soft.a_cross = law.primary_above_mm() / unit_mm;
   return soft;
 }
 

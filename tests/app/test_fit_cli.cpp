@@ -159,8 +159,8 @@ TEST_CASE("fit cli: dense data (a 1 Hz logger) are fitted with every reading", "
   CHECK(global["loads"][4]["reading_count"] == 21600);
   CHECK(global["loads"][4]["model_settlement_mm"].size() == 21600);
   // 86 400 readings pin the vehicle law down: beta within 4 sigma of the recipe's truth.
-  const washboard::fit::TruthParameters truth =
-      washboard::fit::truth_at(washboard::fit::SynthRecipe{}, 61291.6);
+  const washboard::law::SoftnessLaw truth = washboard::fit::truth_at(
+      washboard::fit::SynthRecipe{}, washboard::law::paper_vehicle_pressure_Pa());
   const double beta = global["vehicle"]["beta"]["value"].get<double>();
   const double sigma = global["vehicle"]["beta"]["sigma"].get<double>();
   CHECK(std::fabs(beta - truth.beta_per_mm) < 4 * sigma);

@@ -15,7 +15,7 @@ TEST_CASE("coverage: the global-ode vehicle sigma covers the truth 68 % of the t
   const Dataset truth = synthesize_truth(recipe);
   FitOptions options;
   options.monte_carlo_realisations = 0;
-  const TruthParameters t = truth_at(recipe, options.vehicle_pressure_Pa);
+  const washboard::law::SoftnessLaw t = truth_at(recipe, options.vehicle_pressure_Pa);
   const double truth_values[4] = {t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b};
 
   constexpr int kRealisations = 200;

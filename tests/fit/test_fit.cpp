@@ -37,9 +37,8 @@ const Estimate& vehicle_param(const MethodResult& m, int i) {
   return *e[i];
 }
 
-double truth_param(const TruthParameters& t, int i) {
-  const double v[5] = {t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b, t.dHc_mm};
-  return v[i];
+double truth_param(const washboard::law::SoftnessLaw& t, int i) {
+  return i < 4 ? t.parameters()[i] : t.crossover_mm();
 }
 
 const char* kNames[5] = {"alpha", "beta", "gamma_a", "gamma_b", "dHc_mm"};
@@ -56,10 +55,10 @@ TEST_CASE("fit: paper method on the 6.4 kg load is close to its truth", "[fit]")
   // The truth at 6.4 kg (the recipe's anchor, docs/model.md §4). Tolerances: a few stated sigmas
   // plus the bias of a straight line through points of a smooth curve: 4 % on alpha, 8 % on
   // beta, 0.1 mm on dHc.
-  const TruthParameters t = truth_at(SynthRecipe{}, l.pressure_Pa);
+  const washboard::law::SoftnessLaw t = truth_at(SynthRecipe{}, l.pressure_Pa);
   CHECK(l.alpha.value == Approx(t.alpha_per_mm).epsilon(0.04));
   CHECK(l.beta.value == Approx(t.beta_per_mm).epsilon(0.08));
-  CHECK(l.dHc_mm.value == Approx(t.dHc_mm).margin(0.1));
+  CHECK(l.dHc_mm.value == Approx(t.crossover_mm()).margin(0.1));
   REQUIRE(l.alpha.sigma);
   REQUIRE(l.beta.sigma);
   REQUIRE(l.dHc_mm.sigma);
@@ -196,7 +195,7 @@ TEST_CASE("fit: fit.json has the contract's shape and feeds vehicle_law_from_jso
       CHECK(m.at("statistics").contains(k));
     // The paper's vehicle, M g / S = 1000 kg x 9.80665 m/s2 / 0.16 m2 (law/softness_law.h).
     CHECK(m.at("vehicle").at("pressure_Pa") == 1000 * 9.80665 / 0.16);
-    const VehicleLaw law = vehicle_law_from_json(j, name);
+    const washboard::law::SoftnessLaw law = vehicle_law_from_json(j, name);
     CHECK(law.beta_per_mm == m.at("vehicle").at("beta").at("value").get<double>());
   }
   CHECK(j.at("truth").at("vehicle").at("dHc_mm").get<double>() == Approx(-9.23).margin(1e-5));

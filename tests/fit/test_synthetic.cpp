@@ -18,17 +18,18 @@ TEST_CASE("synthetic: the quadratics pass through the docs/model.md anchors", "[
   struct Anchor {
     double P, alpha, gamma_a, beta, dHc;
   };
-  const Anchor anchors[] = {{pressure_Pa(0.4, 0.06), 0.18, -8.2, 2.4, -4.5},
-                            {pressure_Pa(6.4, 0.06), 0.16, -8.75, 3.8, -7.8},
-                            {61291.6, 0.09, -8.64, 3.92, -9.23}};
+  const Anchor anchors[] = {
+      {pressure_Pa(0.4, 0.06), 0.18, -8.2, 2.4, -4.5},
+      {pressure_Pa(6.4, 0.06), 0.16, -8.75, 3.8, -7.8},
+      {washboard::law::paper_vehicle_pressure_Pa(), 0.09, -8.64, 3.92, -9.23}};
   for (const Anchor& a : anchors) {
-    const TruthParameters t = truth_at(r, a.P);
+    const washboard::law::SoftnessLaw t = truth_at(r, a.P);
     // docs/model.md §4 and samples/synthetic.toml print the coefficients to 8 digits: the anchors
     // hold to about 1e-7.
     CHECK(t.alpha_per_mm == Approx(a.alpha).margin(1e-6));
     CHECK(t.gamma_a == Approx(a.gamma_a).margin(1e-6));
     CHECK(t.beta_per_mm == Approx(a.beta).margin(1e-6));
-    CHECK(t.dHc_mm == Approx(a.dHc).margin(1e-5));
+    CHECK(t.crossover_mm() == Approx(a.dHc).margin(1e-5));
     CHECK(t.gamma_b == Approx(a.gamma_a + (a.alpha - a.beta) * a.dHc).margin(1e-4));
   }
 }
@@ -156,7 +157,7 @@ TEST_CASE("synthetic: every law is monotone in P over the loads, as the paper st
   // dHc, a ratio of quadratics, moves left with load (the paper's statement), up to P_v, sampled.
   double previous = 0;
   for (int i = 0; i <= 400; ++i) {
-    const double dHc = truth_at(r, (p0 + (pv - p0) * i / 400) * r.pressure_scale_Pa).dHc_mm;
+    const double dHc = truth_at(r, (p0 + (pv - p0) * i / 400) * r.pressure_scale_Pa).crossover_mm();
     CHECK(dHc < previous);
     previous = dHc;
   }

@@ -520,8 +520,7 @@ TEST_CASE("findings: a law extrapolated beyond 10 times is said in words and in 
   d.traffic.case_names = {"fig9"};
   d.traffic.shares = {0.0, 0.1};
   d.traffic.methods = {t};
-  d.traffic.fitted_min_Pa = 2000;
-  d.traffic.fitted_max_Pa = 22198;
+  d.traffic.fitted = {2000, 22198};
   d.traffic.heavy_pressure_Pa = 245166;
   d.traffic.outside_factor = 11.04;
   d.traffic.extrapolated = true;
