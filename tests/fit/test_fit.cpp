@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "fit/consolidation_data.h"
 #include "fit/detail/fit_internal.h"
@@ -210,6 +211,51 @@ TEST_CASE("fit: fit.json has the contract's shape and feeds vehicle_law_from_jso
   nlohmann::json broken = j;
   broken["methods"]["paper"]["vehicle"]["beta"]["value"] = nullptr;
   CHECK_THROWS_AS(vehicle_law_from_json(broken, "paper"), InputError);
+}
+
+TEST_CASE("fit: a method's law of pressure, in memory and read back from fit.json", "[fit]") {
+  namespace law = washboard::law;
+  const nlohmann::json j = nlohmann::json::parse(to_json_text(shipped()));
+  for (const char* name : {"paper", "global-ode"}) {
+    INFO(name);
+    const MethodResult& m = shipped().method(name);
+    const law::PressureLaws laws = pressure_laws(m);
+    // The fitted range: the loads the P-laws list (0.8 to 6.4 kg; 0.4 kg is excluded).
+    REQUIRE(m.loads.size() == 5);
+    CHECK(laws.fitted.min_Pa == m.loads[1].pressure_Pa);
+    CHECK(laws.fitted.max_Pa == m.loads[4].pressure_Pa);
+    CHECK(laws.fitted.outside_factor(m.loads[0].pressure_Pa) == Approx(2.0).epsilon(1e-12));
+    CHECK(laws.fitted.outside_factor(m.vehicle.pressure_Pa) == Approx(2.7612).epsilon(1e-4));
+    // At the vehicle pressure the method's own estimate; elsewhere the P-laws, as evaluate().
+    CHECK(laws.anchor_pressure_Pa == law::paper_vehicle_pressure_Pa());
+    CHECK(laws.at(m.vehicle.pressure_Pa) == m.vehicle.law());
+    const double heavy = 2 * m.vehicle.pressure_Pa;
+    const law::SoftnessLaw at = laws.at(heavy);
+    for (int k = 0; k < 4; ++k) CHECK(at.parameters()[k] == evaluate(m.plaws[k], heavy).value);
+    CHECK(at.beta_per_mm != m.vehicle.beta.value);
+    // fit.json gives the same law, bit for bit.
+    const law::PressureLaws read = pressure_laws_from_json(j, name);
+    CHECK(read.coefficients_P == laws.coefficients_P);
+    CHECK(read.fitted.min_Pa == laws.fitted.min_Pa);
+    CHECK(read.fitted.max_Pa == laws.fitted.max_Pa);
+    CHECK(read.anchor_pressure_Pa == laws.anchor_pressure_Pa);
+    CHECK(read.anchor == laws.anchor);
+    CHECK(read.at(heavy) == at);
+  }
+  // A load the P-laws do not list is outside the range, excluded or not.
+  MethodResult m = shipped().method("paper");
+  for (PressureLaw& pl : m.plaws) pl.masses_kg.pop_back();  // 6.4 kg
+  CHECK(pressure_laws(m).fitted.max_Pa == m.loads[3].pressure_Pa);
+  m.plaws.pop_back();
+  CHECK_THROWS_AS(pressure_laws(m), std::invalid_argument);
+  nlohmann::json no_loads = j;
+  no_loads["methods"]["paper"]["loads"] = nlohmann::json::array();
+  CHECK_THROWS_WITH(pressure_laws_from_json(no_loads, "paper"),
+                    Catch::Contains("the loads the P-laws were fitted to are not listed"));
+  nlohmann::json no_plaws = j;
+  no_plaws["methods"]["paper"].erase("plaws");
+  CHECK_THROWS_WITH(pressure_laws_from_json(no_plaws, "paper"),
+                    Catch::Contains("plaws is missing"));
 }
 
 TEST_CASE("fit: dropped intervals are counted", "[fit]") {
