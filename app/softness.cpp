@@ -1,7 +1,5 @@
 #include "app/softness.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <sstream>

@@ -136,10 +136,10 @@ struct PressureLaw {
   FitStatistics statistics;
 };
 
-// The law at pressure `pressure_Pa`: its value and, when the law has a covariance, the
-// delta-method sigma (the law is linear in its coefficients, so that sigma is exact for
-// Gaussian coefficients). For drawing a law with its band; the vehicle's four laws with
-// their joint covariance are VehicleEstimate.
+// The P-law at pressure `pressure_Pa`: its value (law::quadratic_at of coefficients_P) and,
+// when the law has a covariance, the delta-method sigma (the law is linear in its coefficients, so
+// that sigma is exact for Gaussian coefficients). For drawing a law with its band; the vehicle's
+// four laws with their joint covariance are VehicleEstimate.
 Estimate evaluate(const PressureLaw& law, double pressure_Pa);
 
 struct VehicleEstimate {

@@ -143,7 +143,7 @@ TEST_CASE("fit: per-load uncertainties and statistics are complete", "[fit]") {
     CHECK(pl.statistics.points == 4);
     REQUIRE(pl.covariance_P);
     // Coefficients in P and in p = P/1e4 describe the same curve.
-    const double P = 61291.6, p = P / 1e4;
+    const double P = washboard::law::paper_vehicle_pressure_Pa(), p = P / 1e4;
     const auto& a = pl.coefficients_P;
     const auto& b = pl.coefficients_p;
     CHECK(a[0] + a[1] * P + a[2] * P * P == Approx(b[0] + b[1] * p + b[2] * p * p));

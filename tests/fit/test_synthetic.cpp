@@ -121,7 +121,8 @@ TEST_CASE("synthetic: a heavier load settles more at every reading time", "[fit]
   // The truth over the whole window, from the lightest load to the vehicle pressure, 1 s to 6 h.
   SynthRecipe dense = r;
   dense.times_s = dense_times();
-  const double m_vehicle = 61291.56 / pressure_Pa(1.0, r.specimen_diameter_m);
+  const double m_vehicle =
+      washboard::law::paper_vehicle_pressure_Pa() / pressure_Pa(1.0, r.specimen_diameter_m);
   std::vector<double> lighter;
   for (int j = 0; j <= 48; ++j) {
     const double m = 0.4 * std::pow(m_vehicle / 0.4, j / 48.0);
@@ -139,7 +140,7 @@ TEST_CASE("synthetic: every law is monotone in P over the loads, as the paper st
   const SynthRecipe r;
   const double p0 = pressure_Pa(0.4, r.specimen_diameter_m) / r.pressure_scale_Pa;
   const double p6 = pressure_Pa(6.4, r.specimen_diameter_m) / r.pressure_scale_Pa;
-  const double pv = 61291.56 / r.pressure_scale_Pa;
+  const double pv = washboard::law::paper_vehicle_pressure_Pa() / r.pressure_scale_Pa;
   // A quadratic's derivative is linear: its sign at both ends is its sign throughout.
   auto slope = [](const QuadraticHighFirst& q, double p) { return 2 * q[0] * p + q[1]; };
   for (double p : {p0, p6}) {
