@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "fit/consolidation_data.h"
 #include "fit/detail/fit_internal.h"
@@ -37,9 +38,8 @@ const Estimate& vehicle_param(const MethodResult& m, int i) {
   return *e[i];
 }
 
-double truth_param(const TruthParameters& t, int i) {
-  const double v[5] = {t.alpha_per_mm, t.beta_per_mm, t.gamma_a, t.gamma_b, t.dHc_mm};
-  return v[i];
+double truth_param(const washboard::law::SoftnessLaw& t, int i) {
+  return i < 4 ? t.parameters()[i] : t.crossover_mm();
 }
 
 const char* kNames[5] = {"alpha", "beta", "gamma_a", "gamma_b", "dHc_mm"};
@@ -56,10 +56,10 @@ TEST_CASE("fit: paper method on the 6.4 kg load is close to its truth", "[fit]")
   // The truth at 6.4 kg (the recipe's anchor, docs/model.md §4). Tolerances: a few stated sigmas
   // plus the bias of a straight line through points of a smooth curve: 4 % on alpha, 8 % on
   // beta, 0.1 mm on dHc.
-  const TruthParameters t = truth_at(SynthRecipe{}, l.pressure_Pa);
+  const washboard::law::SoftnessLaw t = truth_at(SynthRecipe{}, l.pressure_Pa);
   CHECK(l.alpha.value == Approx(t.alpha_per_mm).epsilon(0.04));
   CHECK(l.beta.value == Approx(t.beta_per_mm).epsilon(0.08));
-  CHECK(l.dHc_mm.value == Approx(t.dHc_mm).margin(0.1));
+  CHECK(l.dHc_mm.value == Approx(t.crossover_mm()).margin(0.1));
   REQUIRE(l.alpha.sigma);
   REQUIRE(l.beta.sigma);
   REQUIRE(l.dHc_mm.sigma);
@@ -143,7 +143,7 @@ TEST_CASE("fit: per-load uncertainties and statistics are complete", "[fit]") {
     CHECK(pl.statistics.points == 4);
     REQUIRE(pl.covariance_P);
     // Coefficients in P and in p = P/1e4 describe the same curve.
-    const double P = 61291.6, p = P / 1e4;
+    const double P = washboard::law::paper_vehicle_pressure_Pa(), p = P / 1e4;
     const auto& a = pl.coefficients_P;
     const auto& b = pl.coefficients_p;
     CHECK(a[0] + a[1] * P + a[2] * P * P == Approx(b[0] + b[1] * p + b[2] * p * p));
@@ -196,7 +196,7 @@ TEST_CASE("fit: fit.json has the contract's shape and feeds vehicle_law_from_jso
       CHECK(m.at("statistics").contains(k));
     // The paper's vehicle, M g / S = 1000 kg x 9.80665 m/s2 / 0.16 m2 (law/softness_law.h).
     CHECK(m.at("vehicle").at("pressure_Pa") == 1000 * 9.80665 / 0.16);
-    const VehicleLaw law = vehicle_law_from_json(j, name);
+    const washboard::law::SoftnessLaw law = vehicle_law_from_json(j, name);
     CHECK(law.beta_per_mm == m.at("vehicle").at("beta").at("value").get<double>());
   }
   CHECK(j.at("truth").at("vehicle").at("dHc_mm").get<double>() == Approx(-9.23).margin(1e-5));
@@ -211,6 +211,51 @@ TEST_CASE("fit: fit.json has the contract's shape and feeds vehicle_law_from_jso
   nlohmann::json broken = j;
   broken["methods"]["paper"]["vehicle"]["beta"]["value"] = nullptr;
   CHECK_THROWS_AS(vehicle_law_from_json(broken, "paper"), InputError);
+}
+
+TEST_CASE("fit: a method's law of pressure, in memory and read back from fit.json", "[fit]") {
+  namespace law = washboard::law;
+  const nlohmann::json j = nlohmann::json::parse(to_json_text(shipped()));
+  for (const char* name : {"paper", "global-ode"}) {
+    INFO(name);
+    const MethodResult& m = shipped().method(name);
+    const law::PressureLaws laws = pressure_laws(m);
+    // The fitted range: the loads the P-laws list (0.8 to 6.4 kg; 0.4 kg is excluded).
+    REQUIRE(m.loads.size() == 5);
+    CHECK(laws.fitted.min_Pa == m.loads[1].pressure_Pa);
+    CHECK(laws.fitted.max_Pa == m.loads[4].pressure_Pa);
+    CHECK(laws.fitted.outside_factor(m.loads[0].pressure_Pa) == Approx(2.0).epsilon(1e-12));
+    CHECK(laws.fitted.outside_factor(m.vehicle.pressure_Pa) == Approx(2.7612).epsilon(1e-4));
+    // At the vehicle pressure the method's own estimate; elsewhere the P-laws, as evaluate().
+    CHECK(laws.anchor_pressure_Pa == law::paper_vehicle_pressure_Pa());
+    CHECK(laws.at(m.vehicle.pressure_Pa) == m.vehicle.law());
+    const double heavy = 2 * m.vehicle.pressure_Pa;
+    const law::SoftnessLaw at = laws.at(heavy);
+    for (int k = 0; k < 4; ++k) CHECK(at.parameters()[k] == evaluate(m.plaws[k], heavy).value);
+    CHECK(at.beta_per_mm != m.vehicle.beta.value);
+    // fit.json gives the same law, bit for bit.
+    const law::PressureLaws read = pressure_laws_from_json(j, name);
+    CHECK(read.coefficients_P == laws.coefficients_P);
+    CHECK(read.fitted.min_Pa == laws.fitted.min_Pa);
+    CHECK(read.fitted.max_Pa == laws.fitted.max_Pa);
+    CHECK(read.anchor_pressure_Pa == laws.anchor_pressure_Pa);
+    CHECK(read.anchor == laws.anchor);
+    CHECK(read.at(heavy) == at);
+  }
+  // A load the P-laws do not list is outside the range, excluded or not.
+  MethodResult m = shipped().method("paper");
+  for (PressureLaw& pl : m.plaws) pl.masses_kg.pop_back();  // 6.4 kg
+  CHECK(pressure_laws(m).fitted.max_Pa == m.loads[3].pressure_Pa);
+  m.plaws.pop_back();
+  CHECK_THROWS_AS(pressure_laws(m), std::invalid_argument);
+  nlohmann::json no_loads = j;
+  no_loads["methods"]["paper"]["loads"] = nlohmann::json::array();
+  CHECK_THROWS_WITH(pressure_laws_from_json(no_loads, "paper"),
+                    Catch::Contains("the loads the P-laws were fitted to are not listed"));
+  nlohmann::json no_plaws = j;
+  no_plaws["methods"]["paper"].erase("plaws");
+  CHECK_THROWS_WITH(pressure_laws_from_json(no_plaws, "paper"),
+                    Catch::Contains("plaws is missing"));
 }
 
 TEST_CASE("fit: dropped intervals are counted", "[fit]") {
