@@ -30,6 +30,8 @@ const char* method_name(sim::Method method) {
       return "heun-central";
     case sim::Method::kQuasiStatic:
       return "quasi-static";
+    case sim::Method::kCharacteristics:
+      return "characteristics";
   }
   return "?";
 }
@@ -109,7 +111,7 @@ void check_run(const std::string& what, const sim::SolverOptions& solver, const 
 }  // namespace
 
 double cpu_seconds(const sim::RunEstimate& explicit_run) {
-  return explicit_run.cell_updates * kCellUpdate_s;
+  return explicit_run.cell_updates * explicit_run.cost_per_cell_update * kCellUpdate_s;
 }
 
 double cpu_seconds(const sim::QuasiStaticWork& quasi_static_run) {

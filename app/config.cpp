@@ -368,7 +368,8 @@ std::vector<std::string> sweep_keys() {
   return keys;
 }
 
-const std::vector<std::string> kMethodNames = {"maccormack", "heun-central", "quasi-static"};
+const std::vector<std::string> kMethodNames = {"maccormack", "heun-central", "quasi-static",
+                                               "characteristics"};
 
 sim::Method method_of(const std::string& name) {
   return *parse_method(name);
@@ -711,27 +712,33 @@ void check_traffic_against_softness(const toml::table& root, const Config& c) {
   }
 }
 
-// Unilateral contact is MacCormack's (docs/model.md §2.11): the quasi-static steady response
-// and heun-central keep the tyre on the road.
+// Unilateral contact is MacCormack's and the characteristics' (docs/model.md §2.11): the
+// quasi-static steady response and heun-central keep the tyre on the road.
 void check_contact_against_solver(const toml::table& root, const Config& c) {
   if (c.vehicle.contact != sim::Contact::kUnilateral ||
-      c.solver.method == sim::Method::kMacCormack) {
+      c.solver.method == sim::Method::kMacCormack ||
+      c.solver.method == sim::Method::kCharacteristics) {
     return;
   }
   const toml::node* method = root.at_path("solver.method").node();
   fail(method ? *method : *root.at_path("vehicle.contact").node(),
        std::string("vehicle.contact = \"unilateral\" runs with solver.method = \"maccormack\" "
-                   "only, not \"") +
+                   "or \"characteristics\" only, not \"") +
            sim::to_string(c.solver.method) + "\" (its vehicle never leaves the road)");
 }
 
-// heun-central (the appendix as printed, kept to show its instability) runs one vehicle.
+// heun-central (the appendix as printed, kept to show its instability) and characteristics
+// (one speed: its step is the one vehicle's dx / v) run one vehicle.
 void check_traffic_against_solver(const toml::table& root, const Config& c) {
-  if (!c.has_mixed_traffic() || c.solver.method != sim::Method::kHeunCentral) return;
+  if (!c.has_mixed_traffic() || (c.solver.method != sim::Method::kHeunCentral &&
+                                 c.solver.method != sim::Method::kCharacteristics)) {
+    return;
+  }
   const toml::node* method = root.at_path("solver.method").node();
   fail(method ? *method : *root.get("vehicle"),
-       "solver.method = \"heun-central\" runs one vehicle, not mixed traffic (" +
-           std::to_string(c.traffic.size()) + " classes): use maccormack or quasi-static");
+       std::string("solver.method = \"") + sim::to_string(c.solver.method) +
+           "\" runs one vehicle, not mixed traffic (" + std::to_string(c.traffic.size()) +
+           " classes): use maccormack or quasi-static");
 }
 
 }  // namespace
@@ -757,11 +764,12 @@ void require_bilateral_contact(const Config& config, const std::string& what) {
 
 void require_sweep_contact(const Config& config) {
   if (config.vehicle.contact == sim::Contact::kBilateral ||
-      config.sweep.method == sim::Method::kMacCormack) {
+      config.sweep.method == sim::Method::kMacCormack ||
+      config.sweep.method == sim::Method::kCharacteristics) {
     return;
   }
   throw ConfigError(std::string("vehicle.contact = \"unilateral\" sweeps with sweep.method = "
-                                "\"maccormack\" only, not \"") +
+                                "\"maccormack\" or \"characteristics\" only, not \"") +
                     sim::to_string(config.sweep.method) + "\" (its vehicle never leaves the road)");
 }
 
@@ -1057,8 +1065,10 @@ void read_sweep(const toml::table& root, Config& c) {
     c.sweep.axes.push_back(std::move(read.axis));
     c.sweep.spacing.push_back(read.spacing);
   }
-  if (c.has_mixed_traffic() && c.sweep.method == sim::Method::kHeunCentral) {
-    fail(*r.get("method"), "sweep.method = \"heun-central\" runs one vehicle, not mixed traffic (" +
+  if (c.has_mixed_traffic() && (c.sweep.method == sim::Method::kHeunCentral ||
+                                 c.sweep.method == sim::Method::kCharacteristics)) {
+    fail(*r.get("method"), std::string("sweep.method = \"") + sim::to_string(c.sweep.method) +
+                               "\" runs one vehicle, not mixed traffic (" +
                                std::to_string(c.traffic.size()) +
                                " classes): use maccormack or quasi-static");
   }
@@ -1646,6 +1656,7 @@ std::optional<sim::Method> parse_method(const std::string& name) {
   if (name == "maccormack") return sim::Method::kMacCormack;
   if (name == "heun-central") return sim::Method::kHeunCentral;
   if (name == "quasi-static") return sim::Method::kQuasiStatic;
+  if (name == "characteristics") return sim::Method::kCharacteristics;
   return std::nullopt;
 }
 

@@ -104,6 +104,27 @@ void BM_QuasiStatic1hMapCell(benchmark::State& state) {
 }
 BENCHMARK(BM_QuasiStatic1hMapCell)->Arg(100)->Arg(130)->Arg(190)->Unit(benchmark::kMillisecond);
 
+// The scheme along the characteristics (docs/model.md §2.11), 60 s of fig9 on the default grid
+// (104 cells, dt = dx: 62 400 steps), bilateral (0) and unilateral (1) contact; beside it
+// MacCormack on the same grid (Courant 0.5: 124 800 steps).
+void BM_Characteristics(benchmark::State& state) {
+  ws::SolverOptions o;
+  o.method = state.range(0) == 2 ? ws::Method::kMacCormack : ws::Method::kCharacteristics;
+  o.duration_s = 60.0;
+  ws::Vehicle vehicle;
+  if (state.range(0) == 1) vehicle.contact = ws::Contact::kUnilateral;
+  long long updates = 0;
+  for (auto _ : state) {
+    const ws::CaseResult r = ws::run_case(vehicle, {}, {}, o, {"bench", 1.0, 2e4, {}});
+    updates += r.stats.cell_updates;
+    double last = r.amplitude_m.back();  // a mutable copy: DoNotOptimize(const&) is deprecated
+    benchmark::DoNotOptimize(last);
+  }
+  state.counters["cell_updates_per_s"] =
+      benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Characteristics)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
 // The paper's Fig. 9 case with the reference solver, 1 h: the full cost of one case.
 void BM_MacCormack1h(benchmark::State& state) {
   for (auto _ : state) {

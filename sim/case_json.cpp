@@ -206,7 +206,8 @@ CaseResult case_from_json(const nlohmann::json& json) {
   r.case_name = json.at("case").get<std::string>();
   const std::string solver = json.at("solver").get<std::string>();
   bool known = false;
-  for (Method m : {Method::kMacCormack, Method::kHeunCentral, Method::kQuasiStatic}) {
+  for (Method m : {Method::kMacCormack, Method::kHeunCentral, Method::kQuasiStatic,
+                   Method::kCharacteristics}) {
     if (solver == to_string(m)) r.method = m, known = true;
   }
   if (!known) throw std::runtime_error("case result: unknown solver \"" + solver + "\"");

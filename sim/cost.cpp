@@ -25,15 +25,17 @@ double memory_estimate(const SolverOptions& solver, double n, std::size_t snapsh
 }
 
 // T / dt with dx the sine's one-wavelength cell (as the solver has it), else the road's.
+// The characteristics' step is dx itself (Courant 1, solver.courant not read).
 double explicit_steps(const Vehicle& vehicle, const Road& road, const SolverOptions& solver,
                       const Case& c) {
+  const double courant = solver.method == Method::kCharacteristics ? 1.0 : solver.courant;
   if (road.initial == RoadInitial::kSine) {
     // w0 cancels: T / dt = (duration w0) / (courant lambda w0 / (v cells)).
     return solver.duration_s * vehicle.speed_m_s * grid_cells(vehicle, solver, c.wavelength_m) /
-           (solver.courant * c.wavelength_m);
+           (courant * c.wavelength_m);
   }
   const RoadGrid grid = road_grid(vehicle, road, solver, c.wavelength_m);
-  return solver.duration_s * vehicle.speed_m_s * grid.cells / (solver.courant * grid.length_m);
+  return solver.duration_s * vehicle.speed_m_s * grid.cells / (courant * grid.length_m);
 }
 
 }  // namespace
@@ -53,6 +55,11 @@ RunEstimate estimate_run(const Vehicle& vehicle, const Road& road, const SolverO
     e.steps = std::ceil(explicit_steps(vehicle, road, solver, c)) + solver.outputs +
               static_cast<double>(c.snapshots_s.size());
     e.cell_updates = e.steps * cells;
+    if (solver.method == Method::kCharacteristics) {
+      e.cost_per_cell_update = vehicle.contact == Contact::kUnilateral
+                                   ? kCharacteristicsUnilateralCellCost
+                                   : kCharacteristicsCellCost;
+    }
   }
   return e;
 }

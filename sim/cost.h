@@ -6,8 +6,10 @@
 //   steps = T / dt = duration_s * speed_m_s * cells / (courant * wavelength_m),
 // cells from the grid rule (sim/grid.h).
 // The paper's default case (64 cells, 1 m, 10 m/s, courant 0.5, 3600 s) is 4.6e6 steps and
-// 2.9e8 cell updates. The quasi-static solver's steps are adaptive and cannot be known in
-// advance: estimate_run gives its memory, quasi_static_work its steps from the road at t = 0.
+// 2.9e8 cell updates. The characteristics (docs/model.md §2.11) step dt = dx (courant 1),
+// each cell update costing kCharacteristicsCellCost MacCormack updates (measured). The quasi-static
+// solver's steps are adaptive and cannot be known in advance: estimate_run gives its memory,
+// quasi_static_work its steps from the road at t = 0.
 #pragma once
 
 #include "sim/parameters.h"
@@ -20,6 +22,9 @@ struct RunEstimate {
   double road_length_m = 0;  // the road's length: a whole number of wavelengths
   double steps = 0;
   double cell_updates = 0;
+  // The CPU time of one cell update in MacCormack's (app/budget.h kCellUpdate_s): 1 but for
+  // the characteristics, whose update is RK4 sub-steps of the vehicle and the road's points.
+  double cost_per_cell_update = 1;
   double memory_bytes = 0;  // peak, results included: an upper bound
 };
 
@@ -39,6 +44,8 @@ struct QuasiStaticStart {
   bool implicit_available = false;            // the grid is small enough for backward Euler
   bool rosenbrock_available = false;  // few enough stiff cells for the Rosenbrock integrator
 };
+inline constexpr double kCharacteristicsCellCost = 3.0;
+inline constexpr double kCharacteristicsUnilateralCellCost = 3.5;
 RunEstimate estimate_run(const Vehicle& vehicle, const Road& road, const SolverOptions& solver,
                          const Case& c);
 

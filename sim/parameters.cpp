@@ -10,6 +10,8 @@ const char* to_string(Method method) {
       return "heun-central";
     case Method::kQuasiStatic:
       return "quasi-static";
+    case Method::kCharacteristics:
+      return "characteristics";
   }
   return "maccormack";
 }

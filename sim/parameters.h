@@ -16,7 +16,7 @@ namespace washboard::sim {
 // How the tyre holds the road (docs/model.md §2.11): the paper's spring and damper act at
 // every point, pulling the vehicle down even where the contact force 1 + H - Z is tensile
 // (bilateral); or they act only where that force is compressive, and elsewhere the vehicle
-// flies under gravity until it lands (unilateral; MacCormack only).
+// flies under gravity until it lands (unilateral; MacCormack and characteristics only).
 enum class Contact { kBilateral, kUnilateral };
 // "bilateral" | "unilateral", as vehicle.contact spells them.
 inline const char* to_string(Contact contact) {
@@ -101,8 +101,9 @@ struct SoftnessLaw {
   double gamma_b = 26.7;
 };
 
-enum class Method { kMacCormack, kHeunCentral, kQuasiStatic };
-const char* to_string(Method method);  // "maccormack" | "heun-central" | "quasi-static"
+enum class Method { kMacCormack, kHeunCentral, kQuasiStatic, kCharacteristics };
+// "maccormack" | "heun-central" | "quasi-static" | "characteristics"
+const char* to_string(Method method);
 
 // How the grid over one wavelength is chosen (docs/model.md §2.4 f; sim/grid.h):
 //   kResonance     at least `cells` per road wavelength and `resonance_cells` per resonance
@@ -115,7 +116,8 @@ struct SolverOptions {
   Grid grid = Grid::kResonance;
   int cells = 64;            // grid cells over one wavelength (>= 8); at least, with kResonance
   int resonance_cells = 64;  // kResonance: cells per resonance wavelength (>= 8)
-  double courant = 0.5;      // dt = courant * dx for the explicit schemes, in (0, 1]
+  double courant = 0.5;      // dt = courant * dx for maccormack and heun-central, in (0, 1]
+                             // (characteristics: dt = dx always, not read)
   double duration_s = 3600;  // road time simulated
   int outputs = 60;          // K equally spaced output times after t = 0 (>= 2)
   double rtol = 1e-6;        // quasi-static: relative error tolerance of the H integrator

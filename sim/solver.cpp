@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/detail/characteristics.h"
 #include "sim/detail/model.h"
 
 namespace washboard::sim {
@@ -18,13 +19,16 @@ CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw&
 CaseResult run_traffic(const std::vector<VehicleClass>& traffic, const Road& road,
                        const SolverOptions& options, const Case& c, const RunControl& control) {
   if (traffic.empty()) throw std::invalid_argument("a traffic needs at least one vehicle class");
-  if (traffic.size() > 1 && options.method == Method::kHeunCentral) {
-    throw std::invalid_argument("heun-central runs one vehicle class, not a mixed traffic");
+  if (traffic.size() > 1 &&
+      (options.method == Method::kHeunCentral || options.method == Method::kCharacteristics)) {
+    throw std::invalid_argument(std::string(to_string(options.method)) +
+                                " runs one vehicle class, not a mixed traffic");
   }
   if (traffic.front().vehicle.contact == Contact::kUnilateral &&
-      options.method != Method::kMacCormack) {
-    throw std::invalid_argument(std::string("unilateral contact runs with maccormack, not ") +
-                                to_string(options.method));
+      options.method != Method::kMacCormack && options.method != Method::kCharacteristics) {
+    throw std::invalid_argument(
+        std::string("unilateral contact runs with maccormack or characteristics, not ") +
+        to_string(options.method));
   }
   const auto start = std::chrono::steady_clock::now();
   const detail::Model model = detail::make_model(traffic, road, options, c);
@@ -39,6 +43,9 @@ CaseResult run_traffic(const std::vector<VehicleClass>& traffic, const Road& roa
       break;
     case Method::kQuasiStatic:
       detail::run_quasi_static(model, options, control, recorder, stats);
+      break;
+    case Method::kCharacteristics:
+      detail::run_characteristics(model, options, control, recorder, stats);
       break;
   }
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,9 +1,11 @@
 // The road model of docs/model.md §2: one case in (SI), its time series out (SI).
 //
-// Three solvers share this interface (SolverOptions::method):
-//   maccormack    the full system H, Z, Y; predictor forward, corrector backward differences
-//   heun-central  appendix B as printed (Heun, central differences); unstable, and says so
-//   quasi-static  Z as the exact periodic steady response to H (FFT), H by adaptive RK
+// Four solvers share this interface (SolverOptions::method):
+//   maccormack       the full system H, Z, Y; predictor forward, corrector backward differences
+//   heun-central     appendix B as printed (Heun, central differences); unstable, and says so
+//   quasi-static     Z as the exact periodic steady response to H (FFT), H by adaptive RK
+//   characteristics  each vehicle moved one cell a step (dt = dx), its ODE by RK4 on its own;
+//                    H by the trapezoid under it (one vehicle; unilateral contact too)
 // Internally every solver works in the dimensionless units of appendix A (sim/detail/model.h).
 #pragma once
 
@@ -18,7 +20,6 @@
 #include "sim/phase.h"
 
 namespace washboard::sim {
-
 
 // H and Z over one wavelength at one time; x_m[j] = j * wavelength / cells.
 struct Snapshot {
