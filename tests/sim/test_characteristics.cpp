@@ -111,3 +111,207 @@ TEST_CASE("characteristics: measured agreement with maccormack", "[.characterist
     }
   }
 }
+
+namespace {
+
+// A flat rigid road under a vehicle whose state is the same in every cell (dx = the step),
+// so that every cell steps the one vehicle's ODE:
+//   airborne (Z >= 1):  Y' = -1;   in contact:  Y' = -2 Gamma Y - Z.
+struct FlatHop {
+  FlatHop(double z0, double y0, double gamma, double dx, int substeps)
+      : model(make(gamma, dx)), state(model, substeps) {
+    const std::vector<double> Z(model.cells, z0), Y(model.cells, y0);
+    state.set_vehicles(Z.data(), Y.data());
+  }
+  static wd::Model make(double gamma, double dx) {
+    ws::Road road;
+    road.initial_amplitude_m = 0;
+    ws::SolverOptions o;
+    o.grid = ws::Grid::kPerWavelength;
+    o.cells = 8;
+    ws::Vehicle v;
+    v.contact = ws::Contact::kUnilateral;
+    wd::Model m = wd::make_model(v, road, rigid_law(), o, {"hop", 1.0, 2e4, {}});
+    m.gamma = gamma;
+    m.dx = dx;
+    return m;
+  }
+  double Z() const { return state.Z()[3]; }
+  double Y() const { return state.Y()[3]; }
+  double energy() const {
+    const double s = std::max(0.0, 1.0 - Z());
+    return 0.5 * Y() * Y() + Z() + 0.5 * s * s;
+  }
+  wd::Model model;
+  wd::CharacteristicsState state;
+};
+
+// The contact phase of the flat hop, solved exactly: w = Z, w'' + 2 Gamma w' + w = 0 from
+// w = 1, w' = -v_land; the tyre leaves when w is back to 1, moving up.
+struct Contact {
+  double duration, takeoff_speed;
+  double w(double t) const { return std::exp(-g * t) * (std::cos(om * t) + B * std::sin(om * t)); }
+  double dw(double t) const {
+    return std::exp(-g * t) *
+           ((-g + om * B) * std::cos(om * t) + (-g * B - om) * std::sin(om * t));
+  }
+  double g, om, B;
+};
+Contact exact_contact(double v_land, double gamma) {
+  Contact c{0, 0, gamma, std::sqrt(1 - gamma * gamma), 0};
+  c.B = (-v_land + gamma) / c.om;
+  double lo = 1e-3;
+  while (!(c.w(lo) < 1 && c.w(lo + 1e-3) >= 1)) {
+    lo += 1e-3;
+    if (lo > 20) throw std::runtime_error("the hop does not take off again");
+  }
+  double hi = lo + 1e-3;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (c.w(mid) < 1 ? lo : hi) = mid;
+  }
+  c.duration = 0.5 * (lo + hi);
+  c.takeoff_speed = c.dw(c.duration);
+  return c;
+}
+
+// One flight read from a state inside it (exact: RK4 integrates Y' = -1 without error): the
+// parabola through (t, Z, Y) meets Z = 1 at the takeoff t - (v - Y) and the landing 2 v later,
+// v = sqrt(Y^2 + 2 (Z - 1)) the speed at Z = 1.
+struct Flight {
+  double takeoff, speed;
+  double landing() const { return takeoff + 2 * speed; }
+};
+Flight flight_through(double t, double Z, double Y) {
+  const double v = std::sqrt(Y * Y + 2 * (Z - 1));
+  return {t - (v - Y), v};
+}
+
+// RK4's global error bound on the contact phase x' = A x, x = (w, w'), over time T with step
+// h: the local error of a degree-4 Taylor step is at most (h a)^5 / 120 e^(h a) |x|, a = |A|
+// <= 1 + 2 Gamma, |x| <= sqrt(1 + v^2) (the oscillator's energy does not grow), T / h steps.
+double rk4_bound(double T, double h, double gamma, double v) {
+  const double a = 1 + 2 * gamma;
+  return T / h * std::pow(h * a, 5) / 120 * std::exp(h * a) * std::sqrt(1 + v * v);
+}
+
+// The located switch's error: the cubic Hermite of F over a sub-step h errs by at most
+// h^4 / 384 max|F''''| <= h^4 a^4 |x| / 384, a root by that over |F'| = the speed there.
+double switch_bound(double h, double gamma, double v, double speed) {
+  const double a = 1 + 2 * gamma;
+  return std::pow(h, 4) * std::pow(a, 4) * std::sqrt(1 + v * v) / 384 / speed;
+}
+
+}  // namespace
+
+TEST_CASE("characteristics: a hop takes the ballistic flight time", "[sim][characteristics]") {
+  // Launched upward at v0 = 2 (units g / w0) from where the spring goes slack (Z = 1): the
+  // flight is ballistic and lands after 2 v0 at -v0 (RK4 is exact on it, and the landing,
+  // located on the cubic Hermite of F = 1 - Z, a parabola, is exact too); the contact phase
+  // that follows is the damped oscillator solved exactly above, and the second flight
+  // leaves at its takeoff speed v1 and lasts 2 v1.
+  const double v0 = 2, gamma = 0.1;
+  const Contact contact = exact_contact(v0, gamma);
+  const double v1 = contact.takeoff_speed;
+  REQUIRE(v1 > 0.5);
+  REQUIRE(v1 < v0);
+  std::vector<double> errors;
+  for (double dx : {0.2, 0.1, 0.05}) {
+    for (int m : {1, 2}) {
+      INFO("dx " << dx << ", sub-steps " << m);
+      FlatHop hop(1.0, v0, gamma, dx, m);
+      const double h = dx / m;
+      std::vector<Flight> flights;
+      double worst_contact = 0, t = 0;
+      bool was_flying = true;
+      while (flights.size() < 2 || t < flights[1].landing() - dx) {
+        hop.state.step();
+        t += dx;
+        const bool flying = hop.Z() > 1.0;
+        if (flying && !was_flying) flights.push_back(flight_through(t, hop.Z(), hop.Y()));
+        if (flying && flights.empty()) flights.push_back(flight_through(t, hop.Z(), hop.Y()));
+        // The first contact phase against the exact one from the first landing at 2 v0.
+        const double tc = t - 2 * v0;
+        if (!flying && flights.size() == 1 && tc < contact.duration) {
+          worst_contact = std::max({worst_contact, std::fabs(hop.Z() - contact.w(tc)),
+                                    std::fabs(hop.Y() - contact.dw(tc))});
+        }
+        was_flying = flying;
+        REQUIRE(t < 40);
+      }
+      // The first flight: launched at t = 0 at v0, landed at 2 v0, to rounding.
+      CHECK(std::fabs(flights[0].takeoff) <= 1e-12);
+      CHECK(std::fabs(flights[0].speed - v0) <= 1e-12);
+      // The contact phase from that landing: RK4's error only (a landing misplaced by d
+      // would add 2 Gamma v0 d to Y).
+      const double rk4 = rk4_bound(contact.duration, h, gamma, v0);
+      CHECK(worst_contact <= rk4 + 1e-12);
+      // The second flight: its takeoff time and speed, hence its duration 2 v1.
+      const double located = switch_bound(h, gamma, v0, v1);
+      const double dt_off = std::fabs(flights[1].takeoff - (2 * v0 + contact.duration));
+      const double dv_off = std::fabs(flights[1].speed - v1);
+      CHECK(dt_off <= (rk4 + located) / v1 + 1e-12);
+      CHECK(dv_off <= rk4 + 2 * gamma * located + 1e-12);
+      CHECK(std::fabs(2 * flights[1].speed - 2 * v1) <= 2 * (rk4 + 2 * gamma * located) + 1e-12);
+      if (m == 1) errors.push_back(dt_off);
+    }
+  }
+  // Fourth order: halving the step divides the error by about 16 (between 8 and 32).
+  REQUIRE(errors.size() == 3);
+  for (std::size_t i = 1; i < errors.size(); ++i) {
+    CHECK(errors[i - 1] / errors[i] > 8);
+    CHECK(errors[i - 1] / errors[i] < 32);
+  }
+}
+
+TEST_CASE("characteristics: no energy is created", "[sim][characteristics]") {
+  const double v0 = 2, dx = 0.1;
+  SECTION("damped: each hop lower than the last, none above the start") {
+    FlatHop hop(1.0, v0, 0.1, dx, 1);
+    const double start = hop.energy();
+    std::vector<double> flights{start};  // each flight's energy (constant in it)
+    double largest = start, t = 0;
+    bool was_flying = true;
+    while (t < 60) {
+      hop.state.step();
+      t += dx;
+      largest = std::max(largest, hop.energy());
+      const bool flying = hop.Z() > 1.0;
+      if (flying && !was_flying) flights.push_back(hop.energy());
+      if (flying && was_flying) CHECK(std::fabs(hop.energy() - flights.back()) <= 1e-12);
+      was_flying = flying;
+    }
+    REQUIRE(flights.size() >= 2);
+    for (std::size_t i = 1; i < flights.size(); ++i) CHECK(flights[i] < flights[i - 1]);
+    // The exact flow's energy never grows; RK4 may err by its bound over the whole time.
+    CHECK(largest <= start + rk4_bound(t, dx, 0.1, v0) * std::sqrt(1 + v0 * v0));
+  }
+  SECTION("undamped: every hop as high as the first, to the scheme's error") {
+    // Without a damper the force is continuous at a switch (the spring is slack at Z = 1):
+    // each flight's energy is the start's within RK4's error over the contacts before it,
+    // and RK4's step on the undamped oscillator, |R(ih)|^2 = 1 - h^6/72 + h^8/576 < 1, never
+    // gains energy.
+    for (double h : {0.2, 0.1, 0.05}) {
+      FlatHop hop(1.0, v0, 0.0, h, 1);
+      const double start = hop.energy();
+      double t = 0;
+      bool was_flying = true;
+      int flights = 0;
+      while (t < 40) {
+        hop.state.step();
+        t += h;
+        const bool flying = hop.Z() > 1.0;
+        if (flying && !was_flying) {
+          ++flights;
+          const double e = hop.energy();
+          CHECK(e <= start + 1e-12);
+          CHECK(e >= start - rk4_bound(t, h, 0.0, v0) * std::sqrt(1 + v0 * v0));
+          const Flight f = flight_through(t, hop.Z(), hop.Y());
+          CHECK(std::fabs(f.speed - v0) <= rk4_bound(t, h, 0.0, v0) + 1e-12);
+        }
+        was_flying = flying;
+      }
+      CHECK(flights >= 3);
+    }
+  }
+}
