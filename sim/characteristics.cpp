@@ -91,8 +91,8 @@ WASHBOARD_AVX2_CLONE void road_cells(int n, int points, double dx, const double*
                                      const double* __restrict slope,
                                      const double* __restrict mu_node,
                                      const double* __restrict shift, const double* __restrict w,
-                                     Softness soft, double* __restrict rh,
-                                     double* __restrict rhx, double* __restrict rmu) {
+                                     Softness soft, double* __restrict rh, double* __restrict rhx,
+                                     double* __restrict rmu) {
   for (int i = 0; i < points; ++i) {
     const double* wi = w + 8 * i;
     double* h = rh + static_cast<std::ptrdiff_t>(i) * n;
@@ -117,15 +117,21 @@ WASHBOARD_AVX2_CLONE void road_cells(int n, int points, double dx, const double*
 
 // The road's rates at each cell at the step's two ends and its new height (Heun: the
 // trapezoid under the vehicle that was at the cell, Zold, and the one that came, Znew), and
-// the softness rate at the new height.
-WASHBOARD_AVX2_CLONE void settle_cells(int n, double dt, double* H, const double* Hold,
-                                       const double* shift, const double* Zold, const double* Znew,
-                                       double* mu_node, double* f0, double* f1, Softness soft) {
+// the softness rate at the new height (exactly: it is the next step's).
+WASHBOARD_AVX2_CLONE void settle_cells(int n, double dt, double* __restrict H,
+                                       const double* __restrict Hold,
+                                       const double* __restrict shift,
+                                       const double* __restrict Zold, const double* __restrict Znew,
+                                       double* __restrict mu_node, double* __restrict f0,
+                                       double* __restrict f1, Softness soft) {
   for (int j = 0; j < n; ++j) {
     const double h = Hold[j];
     const double a = -mu_node[j] * max0(1.0 + h - Zold[j]);
     const double hp = h + dt * a;
-    const double b = -soft.mu(hp - shift[j]) * max0(1.0 + hp - Znew[j]);
+    // mu at the predicted height from mu at the old one, exp(A dh) to first order (dh = dt a:
+    // an error O(dt^2) relative, below the trapezoid's own O(dt^3)), A the line's slope.
+    const double slope = h - shift[j] > soft.a_cross ? soft.slope_a : soft.slope_b;
+    const double b = -mu_node[j] * (1.0 + slope * (hp - h)) * max0(1.0 + hp - Znew[j]);
     const double hn = h + 0.5 * dt * (a + b);
     f0[j] = a;
     f1[j] = b;
@@ -152,48 +158,85 @@ double node_slope(const double* H, int i, double dx) {
   return (-H[i + 2] + 8.0 * H[i + 1] - 8.0 * H[i - 1] + H[i - 2]) / (12.0 * dx);
 }
 
+// The road at one point along a cell.
+struct RoadPoint {
+  double h, hx, mu;
+};
+
 // One cell's road (the nodes at its two ends) for the scalar sub-steps of a switch.
 struct Segment {
   double ha, hb, ta, tb, sa, sb, sta, stb, dx, g2;
   Softness soft;
-  void at(double s, double& h, double& hx, double& mu) const {
+  RoadPoint at(double s) const {
     double w[8];
     hermite_weights(s, w);
-    h = w[0] * ha + w[1] * dx * ta + w[2] * hb + w[3] * dx * tb;
-    hx = (w[4] * ha + w[6] * hb) / dx + w[5] * ta + w[7] * tb;
+    const double h = w[0] * ha + w[1] * dx * ta + w[2] * hb + w[3] * dx * tb;
+    const double hx = (w[4] * ha + w[6] * hb) / dx + w[5] * ta + w[7] * tb;
     const double shift = w[0] * sa + w[1] * dx * sta + w[2] * sb + w[3] * dx * stb;
-    mu = soft.mu(h - shift);
+    return {h, hx, soft.mu(h - shift)};
   }
-  double accel(double z, double y, double h, double hx, double mu, bool contact) const {
-    return contact ? held(z, y, h, hx, mu, g2) : -1.0;
+  double accel(double z, double y, const RoadPoint& p, bool contact) const {
+    return contact ? held(z, y, p.h, p.hx, p.mu, g2) : -1.0;
   }
-  // One RK4 step from s0 to s1 (fractions of the cell) in one contact state.
-  void rk4(double s0, double s1, double& z, double& y, bool contact) const {
+  // One RK4 step from s0 to s1 (fractions of the cell, the road p0, p1 there) in one
+  // contact state.
+  void rk4(double s0, const RoadPoint& p0, double s1, const RoadPoint& p1, double& z, double& y,
+           bool contact) const {
+    const RoadPoint pm = at(0.5 * (s0 + s1));
     const double hs = (s1 - s0) * dx, half = 0.5 * hs;
-    double h0, x0, u0, h1, x1, u1, h2, x2, u2;
-    at(s0, h0, x0, u0);
-    at(0.5 * (s0 + s1), h1, x1, u1);
-    at(s1, h2, x2, u2);
-    const double a1 = accel(z, y, h0, x0, u0, contact);
+    const double a1 = accel(z, y, p0, contact);
     const double z2 = z + half * y, y2 = y + half * a1;
-    const double a2 = accel(z2, y2, h1, x1, u1, contact);
+    const double a2 = accel(z2, y2, pm, contact);
     const double z3 = z + half * y2, y3 = y + half * a2;
-    const double a3 = accel(z3, y3, h1, x1, u1, contact);
+    const double a3 = accel(z3, y3, pm, contact);
     const double z4 = z + hs * y3, y4 = y + hs * a3;
-    const double a4 = accel(z4, y4, h2, x2, u2, contact);
+    const double a4 = accel(z4, y4, p1, contact);
     const double sixth = hs / 6.0;
     const double ze = z + sixth * (y + 2.0 * y2 + 2.0 * y3 + y4);
     y = y + sixth * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
     z = ze;
   }
-  // F = 1 + h - Z and its rate along the path, dF/dt = h_x + h_t - Y.
-  void contact_force(double s, double z, double y, double& F, double& dF) const {
-    double h, hx, mu;
-    at(s, h, hx, mu);
-    F = 1.0 + h - z;
-    dF = hx - mu * max0(F) - y;
-  }
 };
+
+// F = 1 + h - Z and its rate along the path, dF/dt = h_x + h_t - Y.
+void contact_force(const RoadPoint& p, double z, double y, double& F, double& dF) {
+  F = 1.0 + p.h - z;
+  dF = p.hx - p.mu * max0(F) - y;
+}
+
+// The first u in (0, 1] where the cubic Hermite of F (values Fa, Fb, rates dFa, dFb per unit
+// u at the ends) leaves the side `contact` says (F > 0 in contact, F <= 0 in flight): a scan
+// of 8 points, then Newton's method kept inside the bracket (bisection where it leaves it).
+// Negative when the scan finds no crossing.
+double first_crossing(double Fa, double dFa, double Fb, double dFb, bool contact) {
+  const auto left = [&](double v) { return contact ? !(v > 0.0) : v > 0.0; };
+  double w[8];
+  const auto F = [&](double u, double& dF) {
+    hermite_weights(u, w);
+    dF = w[4] * Fa + w[5] * dFa + w[6] * Fb + w[7] * dFb;
+    return w[0] * Fa + w[1] * dFa + w[2] * Fb + w[3] * dFb;
+  };
+  double lo = 0, hi = -1, d;
+  for (int q = 1; q <= 8; ++q) {
+    if (left(F(q / 8.0, d))) {
+      hi = q / 8.0;
+      break;
+    }
+    lo = q / 8.0;
+  }
+  if (hi < 0) return -1;
+  double u = 0.5 * (lo + hi);
+  for (int it = 0; it < 100; ++it) {
+    const double v = F(u, d);
+    (left(v) ? hi : lo) = u;
+    double next = d != 0.0 ? u - v / d : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const bool done = std::fabs(next - u) <= 1e-15 || hi - lo <= 1e-15;
+    u = next;
+    if (done) break;
+  }
+  return u;
+}
 
 }  // namespace
 
@@ -321,7 +364,7 @@ void CharacteristicsState::vehicles() {
 // The cells whose contact state changed within sub-step k: the sub-step again, scalar, in
 // two parts (or more, at most kMaxSwitches switches), the switch where the cubic Hermite of
 // F (its values and rates at the part's ends, the frozen state's path) first crosses 0,
-// found by a scan of 8 points and bisection. A sign change that the Hermite does not confirm
+// found by first_crossing. A sign change that the Hermite does not confirm
 // (a stage's predicted state only) keeps the frozen sub-step.
 void CharacteristicsState::fix_switches(int k) {
   constexpr int kMaxSwitches = 4;
@@ -329,59 +372,39 @@ void CharacteristicsState::fix_switches(int k) {
   const double* H = &H_[kGhost];
   const double s_begin = static_cast<double>(k) / substeps_;
   const double s_end = static_cast<double>(k + 1) / substeps_;
+  const std::size_t begin = static_cast<std::size_t>(2 * k) * n_;
+  const std::size_t end = static_cast<std::size_t>(2 * k + 2) * n_;
   for (int j = 0; j < n_; ++j) {
     if (flag[j] == 0.0) continue;
     const Segment seg{H[j - 1],  H[j],           slope_[j],       slope_[j + 1],
                       shift_[j], shift_[j + 1],  shift_slope_[j], shift_slope_[j + 1],
                       dx_,       2.0 * m_.gamma, m_.softness};
-    double z = Zs_[j], y = Ys_[j];
-    bool contact = 1.0 + rh_[static_cast<std::size_t>(2 * k) * n_ + j] - z > 0.0;
-    double sa = s_begin;
-    for (int switches = 0;; ++switches) {
-      if (!(s_end - sa > 1e-12)) break;  // a switch at the sub-step's end
-      double z1 = z, y1 = y;
-      seg.rk4(sa, s_end, z1, y1, contact);
-      if (switches == kMaxSwitches) {
-        z = z1, y = y1;
-        break;
-      }
+    const RoadPoint p_end{rh_[end + j], rhx_[end + j], rmu_[end + j]};
+    RoadPoint pa{rh_[begin + j], rhx_[begin + j], rmu_[begin + j]};
+    double z = Zs_[j], y = Ys_[j], sa = s_begin;
+    bool contact = 1.0 + pa.h - z > 0.0;
+    // The frozen state's sub-step is the vector loop's.
+    double z1 = Zn_[j], y1 = Yn_[j];
+    for (int switches = 0; switches < kMaxSwitches; ++switches) {
       double Fa, dFa, Fb, dFb;
-      seg.contact_force(sa, z, y, Fa, dFa);
-      seg.contact_force(s_end, z1, y1, Fb, dFb);
+      contact_force(pa, z, y, Fa, dFa);
+      contact_force(p_end, z1, y1, Fb, dFb);
       const double len = (s_end - sa) * dx_;
-      dFa *= len;
-      dFb *= len;
-      const auto F = [&](double u) {
-        double w[8];
-        hermite_weights(u, w);
-        return w[0] * Fa + w[1] * dFa + w[2] * Fb + w[3] * dFb;
-      };
-      const auto left = [&](double value) { return contact ? !(value > 0.0) : value > 0.0; };
-      double lo = 0, hi = -1;
-      for (int q = 1; q <= 8; ++q) {
-        const double u = q / 8.0;
-        if (left(F(u))) {
-          hi = u;
-          break;
-        }
-        lo = u;
-      }
-      if (hi < 0) {  // no crossing on the part's path: the frozen state holds
-        z = z1, y = y1;
-        break;
-      }
-      for (int it = 0; it < 60 && hi - lo > 1e-15; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (left(F(mid)) ? hi : lo) = mid;
-      }
-      const double sc = sa + hi * (s_end - sa);
-      seg.rk4(sa, sc, z, y, contact);
+      const double u = first_crossing(Fa, dFa * len, Fb, dFb * len, contact);
+      if (u < 0) break;  // no crossing on the part's path: the frozen state holds
+      const double sc = sa + u * (s_end - sa);
+      const RoadPoint pc = seg.at(sc);
+      seg.rk4(sa, pa, sc, pc, z, y, contact);
       ++switches_;
       contact = !contact;
       sa = sc;
+      pa = pc;
+      z1 = z, y1 = y;
+      if (!(s_end - sa > 1e-12)) break;  // a switch at the sub-step's end
+      seg.rk4(sa, pa, s_end, p_end, z1, y1, contact);
     }
-    Zn_[j] = z;
-    Yn_[j] = y;
+    Zn_[j] = z1;
+    Yn_[j] = y1;
   }
 }
 

@@ -44,8 +44,8 @@ struct QuasiStaticStart {
   bool implicit_available = false;            // the grid is small enough for backward Euler
   bool rosenbrock_available = false;  // few enough stiff cells for the Rosenbrock integrator
 };
-inline constexpr double kCharacteristicsCellCost = 3.0;
-inline constexpr double kCharacteristicsUnilateralCellCost = 3.5;
+inline constexpr double kCharacteristicsCellCost = 2.0;
+inline constexpr double kCharacteristicsUnilateralCellCost = 2.7;
 RunEstimate estimate_run(const Vehicle& vehicle, const Road& road, const SolverOptions& solver,
                          const Case& c);
 

@@ -15,7 +15,7 @@ namespace washboard::sim::detail {
 
 // RK4 sub-steps per step (dt = dx): the road's two ends of a cell and the sub-steps' midpoints
 // are where the road is evaluated (2 m + 1 points a cell). Chosen by measurement (§2.11).
-inline constexpr int kCharacteristicSubsteps = 2;
+inline constexpr int kCharacteristicSubsteps = 1;
 inline constexpr int kMaxCharacteristicSubsteps = 16;
 
 class CharacteristicsState {

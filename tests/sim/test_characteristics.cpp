@@ -98,8 +98,8 @@ TEST_CASE("characteristics: measured agreement with maccormack", "[.characterist
       const ws::CaseResult m = ws::run_case({}, {}, {}, mc, c);
       std::printf("%s res %d maccormack  G(T)/G(0) = %.9g  steps %lld wall %.2f\n", c.name.c_str(),
                   res, m.growth_ratio, m.stats.steps, m.stats.wall_s);
-      for (int sub : {1, 2, 4}) {
-        if (res == 128 && sub == 4) continue;
+      for (int sub : {1, 2}) {
+        if (res == 128 && sub == 2) continue;
         ws::SolverOptions o = characteristics(duration);
         o.resonance_cells = res;
         o.cells = res;
@@ -152,8 +152,7 @@ struct Contact {
   double duration, takeoff_speed;
   double w(double t) const { return std::exp(-g * t) * (std::cos(om * t) + B * std::sin(om * t)); }
   double dw(double t) const {
-    return std::exp(-g * t) *
-           ((-g + om * B) * std::cos(om * t) + (-g * B - om) * std::sin(om * t));
+    return std::exp(-g * t) * ((-g + om * B) * std::cos(om * t) + (-g * B - om) * std::sin(om * t));
   }
   double g, om, B;
 };
@@ -313,5 +312,99 @@ TEST_CASE("characteristics: no energy is created", "[sim][characteristics]") {
       }
       CHECK(flights >= 3);
     }
+  }
+}
+
+namespace {
+
+// The model itself along one characteristic, independently of the scheme: one vehicle from
+// x0 at rest on the rigid sine h(x) = h0 sin(k x), its ODE by RK4 at a fixed small step on
+// the analytic road, a contact switch located by bisection on the RK4 step's own length.
+struct Characteristic {
+  double h0, k, g2;
+  double x, z, y;
+  bool contact() const { return 1.0 + h0 * std::sin(k * x) - z > 0.0; }
+  void rk4(double dt, bool touching) {
+    const auto accel = [&](double xx, double zz, double yy) {
+      if (!touching) return -1.0;
+      const double h = h0 * std::sin(k * xx), hx = h0 * k * std::cos(k * xx);
+      return g2 * (hx - yy) - (zz - h);
+    };
+    const double a1 = accel(x, z, y);
+    const double z2 = z + 0.5 * dt * y, y2 = y + 0.5 * dt * a1;
+    const double a2 = accel(x + 0.5 * dt, z2, y2);
+    const double z3 = z + 0.5 * dt * y2, y3 = y + 0.5 * dt * a2;
+    const double a3 = accel(x + 0.5 * dt, z3, y3);
+    const double z4 = z + dt * y3, y4 = y + dt * a3;
+    const double a4 = accel(x + dt, z4, y4);
+    z += dt / 6 * (y + 2 * y2 + 2 * y3 + y4);
+    y += dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+    x += dt;
+  }
+  void advance(double dt) {
+    double left = dt;
+    for (int switches = 0; left > 0 && switches < 4; ++switches) {
+      const bool touching = contact();
+      Characteristic trial = *this;
+      trial.rk4(left, touching);
+      if (trial.contact() == touching) {
+        *this = trial;
+        return;
+      }
+      double lo = 0, hi = left;
+      for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        Characteristic t = *this;
+        t.rk4(mid, touching);
+        (t.contact() == touching ? lo : hi) = mid;
+      }
+      rk4(hi, touching);  // just past the switch: the other state from here
+      left -= hi;
+    }
+    if (left > 0) rk4(left, contact());
+  }
+};
+
+}  // namespace
+
+TEST_CASE("characteristics: fig9 against each characteristic integrated alone",
+          "[.characteristics-measure]") {
+  ws::Vehicle vehicle;
+  vehicle.contact = ws::Contact::kUnilateral;
+  ws::SolverOptions o = characteristics(5);
+  const ws::Case c{"fig9", 1.0, 2e4, {}};
+  const wd::Model m = wd::make_model(vehicle, {}, rigid_law(), o, c);
+  wd::CharacteristicsState s(m, std::getenv("WB_M") ? std::atoi(std::getenv("WB_M")) : 2);
+  const int n = m.cells;
+  std::vector<Characteristic> ref;
+  const double h0 = m.H0[n / 4];
+  for (int j = 0; j < n; ++j)
+    ref.push_back({h0, 2 * std::numbers::pi / m.length, 2 * m.gamma, j * m.dx, m.H0[j], 0.0});
+  const double fine = std::getenv("WB_FINE") ? std::atof(std::getenv("WB_FINE")) : 0.005;
+  const int per = static_cast<int>(std::ceil(m.dx / fine));
+  long long k = 0;
+  for (double t_s : {0.05, 0.1, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0}) {
+    const long long target = std::llround(t_s / m.time_unit_s / m.dx);
+    for (; k < target; ++k) {
+      s.step();
+      for (Characteristic& r : ref)
+        for (int q = 0; q < per; ++q) r.advance(m.dx / per);
+    }
+    double diff = 0, zmax = 0, zmax_ref = 0;
+    int air = 0, air_ref = 0;
+    for (int i = 0; i < n; ++i) {
+      const Characteristic& r = ref[((i - k) % n + n) % n];
+      diff = std::max(diff, std::fabs(s.Z()[i] - r.z));
+      zmax = std::max(zmax, s.Z()[i]);
+      zmax_ref = std::max(zmax_ref, r.z);
+      air += !(1.0 + s.H()[i] - s.Z()[i] > 0);
+      air_ref += !r.contact();
+    }
+    const double u = m.height_unit_m;
+    std::printf(
+        "t %.2f s: max|dZ| %.3g m, max Z %.4f m (ref %.4f m), airborne %.3f (ref %.3f), switches "
+        "%lld\n",
+        t_s, diff * u, zmax * u, zmax_ref * u, double(air) / n, double(air_ref) / n, s.switches());
+    std::fflush(stdout);
   }
 }
