@@ -365,46 +365,166 @@ struct Characteristic {
   }
 };
 
-}  // namespace
-
-TEST_CASE("characteristics: fig9 against each characteristic integrated alone",
-          "[.characteristics-measure]") {
+// The rigid fig9 (nothing settles) with each cell's vehicle integrated on its own: the
+// states of `times_s` (each a whole number of steps), max Z and the airborne fraction.
+struct Fig9Sample {
+  double t_s, max_difference_m, max_z_m, max_z_ref_m, airborne, airborne_ref;
+};
+std::vector<Fig9Sample> fig9_against_characteristics(const std::vector<double>& times_s,
+                                                     double fine_step) {
   ws::Vehicle vehicle;
   vehicle.contact = ws::Contact::kUnilateral;
-  ws::SolverOptions o = characteristics(5);
-  const ws::Case c{"fig9", 1.0, 2e4, {}};
-  const wd::Model m = wd::make_model(vehicle, {}, rigid_law(), o, c);
-  wd::CharacteristicsState s(m, std::getenv("WB_M") ? std::atoi(std::getenv("WB_M")) : 2);
+  const wd::Model m =
+      wd::make_model(vehicle, {}, rigid_law(), characteristics(1), {"fig9", 1.0, 2e4, {}});
+  wd::CharacteristicsState s(m);
   const int n = m.cells;
   std::vector<Characteristic> ref;
-  const double h0 = m.H0[n / 4];
-  for (int j = 0; j < n; ++j)
-    ref.push_back({h0, 2 * std::numbers::pi / m.length, 2 * m.gamma, j * m.dx, m.H0[j], 0.0});
-  const double fine = std::getenv("WB_FINE") ? std::atof(std::getenv("WB_FINE")) : 0.005;
-  const int per = static_cast<int>(std::ceil(m.dx / fine));
-  long long k = 0;
-  for (double t_s : {0.05, 0.1, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0}) {
+  const double h0 = 0.01 / m.height_unit_m, k = 2 * std::numbers::pi / m.length;
+  for (int j = 0; j < n; ++j) ref.push_back({h0, k, 2 * m.gamma, j * m.dx, m.H0[j], 0.0});
+  const int per = static_cast<int>(std::ceil(m.dx / fine_step));
+  std::vector<Fig9Sample> out;
+  long long steps = 0;
+  for (double t_s : times_s) {
     const long long target = std::llround(t_s / m.time_unit_s / m.dx);
-    for (; k < target; ++k) {
+    for (; steps < target; ++steps) {
       s.step();
       for (Characteristic& r : ref)
         for (int q = 0; q < per; ++q) r.advance(m.dx / per);
     }
-    double diff = 0, zmax = 0, zmax_ref = 0;
-    int air = 0, air_ref = 0;
+    Fig9Sample sample{t_s, 0, -HUGE_VAL, -HUGE_VAL, 0, 0};
     for (int i = 0; i < n; ++i) {
-      const Characteristic& r = ref[((i - k) % n + n) % n];
-      diff = std::max(diff, std::fabs(s.Z()[i] - r.z));
-      zmax = std::max(zmax, s.Z()[i]);
-      zmax_ref = std::max(zmax_ref, r.z);
-      air += !(1.0 + s.H()[i] - s.Z()[i] > 0);
-      air_ref += !r.contact();
+      // Cell i holds the vehicle that started `steps` cells behind it.
+      const Characteristic& r = ref[((i - steps) % n + n) % n];
+      sample.max_difference_m = std::max(sample.max_difference_m, std::fabs(s.Z()[i] - r.z));
+      sample.max_z_m = std::max(sample.max_z_m, s.Z()[i]);
+      sample.max_z_ref_m = std::max(sample.max_z_ref_m, r.z);
+      sample.airborne += !(1.0 + s.H()[i] - s.Z()[i] > 0) / static_cast<double>(n);
+      sample.airborne_ref += !r.contact() / static_cast<double>(n);
     }
     const double u = m.height_unit_m;
-    std::printf(
-        "t %.2f s: max|dZ| %.3g m, max Z %.4f m (ref %.4f m), airborne %.3f (ref %.3f), switches "
-        "%lld\n",
-        t_s, diff * u, zmax * u, zmax_ref * u, double(air) / n, double(air_ref) / n, s.switches());
-    std::fflush(stdout);
+    sample.max_difference_m *= u;
+    sample.max_z_m *= u;
+    sample.max_z_ref_m *= u;
+    out.push_back(sample);
   }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("characteristics: fig9 follows each characteristic integrated alone",
+          "[sim][characteristics]") {
+  // docs/model.md §2.11: MacCormack's field parts from the characteristics by 37 mm at
+  // 0.25 s and reaches max Z = 4.45 m at 5 s. The scheme moves each vehicle along its own
+  // characteristic, so it follows the independent integration (RK4 at 0.005 units on the
+  // analytic sine, switches bisected) to the scheme's own error, about 1e-8 m at first
+  // (measured 1.2e-8 m at 0.05 s, 9.2e-8 m at 0.25 s, 1.9e-6 m at 0.5 s), until the hops'
+  // sensitivity to their phase (a difference grows about 20-fold each 0.25 s) makes the two
+  // part; after that the two agree in what they say of the field (max Z, the airborne
+  // fraction), not point by point.
+  const std::vector<double> times = {0.05, 0.25, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5};
+  const std::vector<Fig9Sample> samples = fig9_against_characteristics(times, 0.005);
+  CHECK(samples[0].max_difference_m < 1e-7);
+  CHECK(samples[1].max_difference_m < 1e-6);
+  CHECK(samples[2].max_difference_m < 2e-5);
+  double top = 0, top_ref = 0, air = 0, air_ref = 0;
+  int late = 0;
+  for (const Fig9Sample& s : samples) {
+    INFO("t = " << s.t_s << " s: max Z " << s.max_z_m << " m against " << s.max_z_ref_m
+                << " m, airborne " << s.airborne << " against " << s.airborne_ref);
+    top = std::max(top, s.max_z_m);
+    top_ref = std::max(top_ref, s.max_z_ref_m);
+    if (s.t_s < 1) continue;
+    ++late;
+    air += s.airborne;
+    air_ref += s.airborne_ref;
+    // The tyre is off the road over most of the loop, never all of it.
+    CHECK(s.airborne > 0.7);
+    CHECK(s.airborne < 0.98);
+  }
+  air /= late;
+  air_ref /= late;
+  // Measured: 0.3764 m and 0.3647 m; mean airborne fraction 0.895 and 0.892.
+  CHECK(top > 0.3);
+  CHECK(top < 0.45);
+  CHECK(std::fabs(top / top_ref - 1) < 0.1);
+  CHECK(std::fabs(air - air_ref) < 0.03);
+}
+
+TEST_CASE("characteristics: fig9 against each characteristic integrated alone",
+          "[.characteristics-measure]") {
+  const double fine = std::getenv("WB_FINE") ? std::atof(std::getenv("WB_FINE")) : 0.005;
+  for (const Fig9Sample& s : fig9_against_characteristics(
+           {0.05, 0.1, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0}, fine)) {
+    std::printf("t %.2f s: max|dZ| %.3g m, max Z %.4f m (ref %.4f m), airborne %.3f (ref %.3f)\n",
+                s.t_s, s.max_difference_m, s.max_z_m, s.max_z_ref_m, s.airborne, s.airborne_ref);
+  }
+}
+
+namespace {
+
+// The model's energy bound (docs/model.md §2.11): in flight E = Y^2/2 + Z is constant along
+// the vehicle's characteristic, and the flight began on the road, where E = Y^2/2 + Z + F^2/2
+// was a contact energy; between two step ends a vehicle in contact gains at most
+// dt (F |DH| + Gamma DH^2 / 2) (dE/dt = F DH + 2 Gamma s (DH - s), s = DH - Y), taken twice
+// over with the step's largest F and road slope |DH| (the chord's, plus the road's own rate).
+// So no airborne vehicle may hold more than the most any vehicle held on the road before,
+// plus that. Steps `state` `steps` times, checking every step; returns the largest excess
+// over the bound (negative when it holds), the run's max Z and its mean airborne fraction.
+struct EnergyCheck {
+  double excess = -HUGE_VAL, max_z = -HUGE_VAL, airborne = 0;
+};
+EnergyCheck check_energy(wd::CharacteristicsState& s, const wd::Model& m, long long steps) {
+  const int n = s.cells();
+  const double dt = s.dt();
+  double allowed = -HUGE_VAL;
+  std::vector<double> before(s.H(), s.H() + n);
+  EnergyCheck out;
+  for (long long k = 0; k <= steps; ++k) {
+    if (k > 0) s.step();
+    const double *H = s.H(), *Z = s.Z(), *Y = s.Y();
+    double contact = -HUGE_VAL, f_max = 0, slope = 0, rate = 0;
+    int airborne = 0;
+    for (int j = 0; j < n; ++j) {
+      const double F = 1.0 + H[j] - Z[j];
+      const double e = 0.5 * Y[j] * Y[j] + Z[j];
+      if (F > 0) {
+        contact = std::max(contact, e + 0.5 * F * F);
+        f_max = std::max(f_max, F);
+      } else {
+        ++airborne;
+        out.excess = std::max(out.excess, e - allowed);
+      }
+      slope = std::max(slope, std::fabs(H[(j + 1) % n] - H[j]) / m.dx);
+      rate = std::max(rate, std::fabs(H[j] - before[j]) / dt);
+      out.max_z = std::max(out.max_z, Z[j]);
+    }
+    std::copy(H, H + n, before.begin());
+    const double DH = slope + rate;
+    allowed = std::max(allowed, contact + 2 * dt * (f_max * DH + 0.5 * m.gamma * DH * DH));
+    out.airborne += static_cast<double>(airborne) / n / static_cast<double>(steps + 1);
+  }
+  out.max_z *= m.height_unit_m;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("characteristics: fig9 unilateral keeps the model's energy bound",
+          "[sim][characteristics]") {
+  // The paper's fig9, its road settling under Table 1's law, 60 s: MacCormack's field broke
+  // this bound at 0.75 s (its guard, docs/model.md §2.11).
+  ws::Vehicle vehicle;
+  vehicle.contact = ws::Contact::kUnilateral;
+  const wd::Model m =
+      wd::make_model(vehicle, {}, ws::SoftnessLaw{}, characteristics(60), {"fig9", 1.0, 2e4, {}});
+  wd::CharacteristicsState s(m);
+  const EnergyCheck e = check_energy(s, m, std::llround(60 / m.time_unit_s / m.dx));
+  CHECK(e.excess <= 0.0);
+  // The tyre hops (0.3-0.4 m, the independent integration's), off the road most of the time.
+  CHECK(e.max_z > 0.2);
+  CHECK(e.max_z < 0.45);
+  CHECK(e.airborne > 0.7);
+  CHECK(e.airborne < 0.98);
+  CHECK(s.switches() > 1000);
 }
