@@ -197,8 +197,10 @@ TEST_CASE("config: wrong types and out-of-range values are refused, not clamped"
             .rfind(write_config("syntax.toml", "[solver\n") + ":1:", 0) == 0);
 }
 
-TEST_CASE("config: vehicle.contact is bilateral or unilateral, and unilateral runs maccormack",
-          "[config]") {
+TEST_CASE(
+    "config: vehicle.contact is bilateral or unilateral, and unilateral runs maccormack "
+    "or characteristics",
+    "[config]") {
   CHECK(wr::load_config("", {}).vehicle.contact == washboard::sim::Contact::kBilateral);
   CHECK(error_of("", {"vehicle.contact=sticky"}) ==
         "--set vehicle.contact=sticky: vehicle.contact must be one of \"bilateral\", "
@@ -208,10 +210,17 @@ TEST_CASE("config: vehicle.contact is bilateral or unilateral, and unilateral ru
                    "[vehicle]\ncontact = \"unilateral\"\n[solver]\nmethod = \"quasi-static\"\n");
   CHECK(error_of(quasi) == quasi +
                                ":4: vehicle.contact = \"unilateral\" runs with solver.method = "
-                               "\"maccormack\" only, not \"quasi-static\" (its vehicle never "
-                               "leaves the road)");
+                               "\"maccormack\" or \"characteristics\" only, not \"quasi-static\" "
+                               "(its vehicle never leaves the road)");
   CHECK(error_of("", {"vehicle.contact=unilateral", "solver.method=heun-central"})
-            .find("runs with solver.method = \"maccormack\" only") != std::string::npos);
+            .find("runs with solver.method = \"maccormack\" or \"characteristics\" only") !=
+        std::string::npos);
+  CHECK(wr::load_config("", {"vehicle.contact=unilateral", "solver.method=characteristics"})
+            .solver.method == washboard::sim::Method::kCharacteristics);
+  CHECK(error_of("",
+                 {"solver.method=characteristics", "vehicle.speed_m_s={mean=10, sd=2, classes=3}"})
+            .find("solver.method = \"characteristics\" runs one vehicle, not mixed traffic") !=
+        std::string::npos);
   CHECK(error_of("", {"vehicle.contact=unilateral", "vehicle.speed_m_s={mean=10, sd=2, classes=3}"})
             .find("vehicle.contact = \"unilateral\" runs one vehicle, not a speed distribution") !=
         std::string::npos);
@@ -223,9 +232,12 @@ TEST_CASE("config: vehicle.contact is bilateral or unilateral, and unilateral ru
   const wr::Config uni = wr::load_config("", {"vehicle.contact=unilateral"});
   CHECK_THROWS_WITH(wr::require_sweep_contact(uni),
                     "vehicle.contact = \"unilateral\" sweeps with sweep.method = \"maccormack\" "
-                    "only, not \"quasi-static\" (its vehicle never leaves the road)");
+                    "or \"characteristics\" only, not \"quasi-static\" (its vehicle never "
+                    "leaves the road)");
   CHECK_NOTHROW(wr::require_sweep_contact(
       wr::load_config("", {"vehicle.contact=unilateral", "sweep.method=maccormack"})));
+  CHECK_NOTHROW(wr::require_sweep_contact(
+      wr::load_config("", {"vehicle.contact=unilateral", "sweep.method=characteristics"})));
   CHECK_THROWS_WITH(wr::require_bilateral_contact(uni, "the report"),
                     Catch::StartsWith("the report runs the paper's bilateral contact"));
   CHECK_NOTHROW(wr::require_bilateral_contact(wr::load_config("", {}), "the report"));

@@ -214,8 +214,9 @@ TEST_CASE("unilateral contact: quasi-static and heun-central refuse it, naming m
     ws::SolverOptions options;
     options.method = m;
     options.duration_s = 1;
-    CHECK_THROWS_WITH(ws::run_case(vehicle, {}, ws::SoftnessLaw{}, options, {"a", 1.0, 2e4, {}}),
-                      Catch::StartsWith("unilateral contact runs with maccormack, not"));
+    CHECK_THROWS_WITH(
+        ws::run_case(vehicle, {}, ws::SoftnessLaw{}, options, {"a", 1.0, 2e4, {}}),
+        Catch::StartsWith("unilateral contact runs with maccormack or characteristics, not"));
   }
 }
 
