@@ -1066,7 +1066,7 @@ void read_sweep(const toml::table& root, Config& c) {
     c.sweep.spacing.push_back(read.spacing);
   }
   if (c.has_mixed_traffic() && (c.sweep.method == sim::Method::kHeunCentral ||
-                                 c.sweep.method == sim::Method::kCharacteristics)) {
+                                c.sweep.method == sim::Method::kCharacteristics)) {
     fail(*r.get("method"), std::string("sweep.method = \"") + sim::to_string(c.sweep.method) +
                                "\" runs one vehicle, not mixed traffic (" +
                                std::to_string(c.traffic.size()) +
