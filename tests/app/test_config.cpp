@@ -186,9 +186,10 @@ TEST_CASE("config: wrong types and out-of-range values are refused, not clamped"
             .find("contact_area_m2 must be > 0") != std::string::npos);
   CHECK(error_of(write_config("speed.toml", "[vehicle]\nspeed_m_s = nan\n"))
             .find("speed_m_s must be finite") != std::string::npos);
-  CHECK(error_of(write_config("method.toml", "[solver]\nmethod = \"euler\"\n"))
-            .find("solver.method must be one of \"maccormack\", \"heun-central\", \"quasi-static\" "
-                  "(got \"euler\")") != std::string::npos);
+  CHECK(
+      error_of(write_config("method.toml", "[solver]\nmethod = \"euler\"\n"))
+          .find("solver.method must be one of \"maccormack\", \"heun-central\", \"quasi-static\", "
+                "\"characteristics\" (got \"euler\")") != std::string::npos);
   CHECK(error_of(
             write_config("snap.toml",
                          "[[case]]\nname='a'\nwavelength_m=1\ndamping_kg_s=5\nsnapshots_s=[-1]\n"))
