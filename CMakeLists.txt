@@ -80,6 +80,8 @@ add_subdirectory(sim)
 add_subdirectory(profile)
 add_subdirectory(render)
 add_subdirectory(report)
+add_subdirectory(config)
+add_subdirectory(pipeline)
 add_subdirectory(app)
 
 include(CTest)

@@ -1,32 +1,23 @@
-# The application layer: the configuration, one driver per subcommand, the report's
-# orchestration (washboard_app), and main() (the washboard program).
+# The application layer: the `washboard` program (main.cpp: the command line, exit codes)
+# and one thin driver per subcommand (washboard_app), over the configuration (config/) and
+# the report's pipeline (pipeline/).
+#
+# The budget a configuration is held to and the softness law it names (budget.cpp,
+# softness.cpp) are read by the pipeline's stages too: a library of their own below
+# washboard_pipeline (washboard_app_rules), until the run's plan moves into sim and the
+# softness law into law (issue 30 items 2 and 3).
+add_library(washboard_app_rules STATIC budget.cpp softness.cpp)
+target_include_directories(washboard_app_rules PUBLIC ${WASHBOARD_INCLUDE_ROOT})
+target_link_libraries(washboard_app_rules PUBLIC washboard_config washboard_fit washboard_sim
+  washboard_core nlohmann_json::nlohmann_json)
+
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
+list(FILTER app_sources EXCLUDE REGEX "/(main|budget|softness)\\.cpp$")
 add_library(washboard_app STATIC ${app_sources})
 target_include_directories(washboard_app PUBLIC ${WASHBOARD_INCLUDE_ROOT})
-# The identity of the code that computes the cached runs (app/code_identity.h), refreshed at
-# every build: sim's sources and what they include, the compiler and the flags sim is built
-# with, and the libraries whose numbers it uses. The C library too: its libm's results.
-execute_process(COMMAND getconf GNU_LIBC_VERSION OUTPUT_VARIABLE libc_version
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
-set(sim_identity_header ${CMAKE_CURRENT_BINARY_DIR}/generated/sim_code_identity.h)
-set(sim_toolchain "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_SYSTEM_PROCESSOR}"
-    " ${libc_version} build ${CMAKE_BUILD_TYPE} flags ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}"
-    " options $<JOIN:$<TARGET_PROPERTY:washboard_sim,COMPILE_OPTIONS>, >"
-    " definitions $<JOIN:$<TARGET_PROPERTY:washboard_sim,COMPILE_DEFINITIONS>, >"
-    " fftw ${FFTW_VERSION} eigen ${Eigen3_VERSION} json ${nlohmann_json_VERSION}")
-string(JOIN "" sim_toolchain ${sim_toolchain})
-add_custom_target(washboard_sim_identity
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${WASHBOARD_SOURCE_DIR} -DROOTS=sim
-          -DNAME=WASHBOARD_SIM_CODE_IDENTITY -DOUTPUT=${sim_identity_header}
-          -DTOOLCHAIN=${sim_toolchain} -P ${WASHBOARD_SOURCE_DIR}/cmake/code_identity.cmake
-  BYPRODUCTS ${sim_identity_header}
-  COMMENT "" VERBATIM)
-add_dependencies(washboard_app washboard_sim_identity)
-target_include_directories(washboard_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(washboard_app PUBLIC washboard_report washboard_fit washboard_sim washboard_profile
-  washboard_render washboard_core tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(washboard_app PUBLIC washboard_pipeline washboard_config washboard_app_rules
+  washboard_report washboard_fit washboard_sim washboard_profile washboard_render washboard_core
+  nlohmann_json::nlohmann_json)
 
 add_executable(washboard main.cpp)
 target_link_libraries(washboard PRIVATE washboard_app CLI11::CLI11)

@@ -11,7 +11,7 @@
 #include <map>
 #include <string>
 
-#include "app/config.h"
+#include "config/config.h"
 #include "sim/cost.h"
 #include "sim/solver.h"
 

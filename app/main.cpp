@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "app/config.h"
-#include "app/fit_command.h"
+#include "config/config.h"
+#include "pipeline/fit.h"
 #include "app/profile_command.h"
-#include "app/report_command.h"
+#include "pipeline/report.h"
 #include "app/sim_command.h"
-#include "app/sweep_command.h"
+#include "pipeline/sweep.h"
 #include "app/synth_command.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/config.h"
+#include "config/config.h"
 #include "fit/fit.h"
 #include "sim/parameters.h"
 

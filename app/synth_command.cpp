@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "app/config.h"
+#include "config/config.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
 #include "core/owned_files.h"

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "app/case_cache.h"
-#include "app/code_identity.h"
+#include "pipeline/case_cache.h"
+#include "pipeline/code_identity.h"
 #include "core/file_cache.h"
 #include "run_washboard.h"
 
@@ -87,10 +87,10 @@ TEST_CASE(
 }
 
 TEST_CASE("code identity: the program's is its sources' as the build wrote it", "[identity]") {
-  // The header the build generated beside the program (app/CMakeLists.txt), regenerated from
+  // The header the build generated beside the program (pipeline/CMakeLists.txt), regenerated from
   // the sources now: the same, so the program was built from these sim sources.
   const fs::path generated =
-      fs::path(WASHBOARD_BINARY).parent_path() / "app" / "generated" / "sim_code_identity.h";
+      fs::path(WASHBOARD_BINARY).parent_path() / "pipeline" / "generated" / "sim_code_identity.h";
   const std::string text = slurp(generated);
   const std::string define = "#define WASHBOARD_SIM_CODE_IDENTITY \"";
   REQUIRE(text.find(define) != std::string::npos);

@@ -1,5 +1,5 @@
 #include "app/budget.h"
-#include "app/config.h"
+#include "config/config.h"
 
 #include "catch.h"
 

@@ -24,7 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
-#include "app/config.h"
+#include "config/config.h"
 #include "reduced_report.h"
 #include "run_washboard.h"
 #include "sim/cost.h"

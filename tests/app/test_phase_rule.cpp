@@ -7,9 +7,9 @@
 #include <string>
 
 #include "app/budget.h"
-#include "app/config.h"
-#include "app/map_checks.h"
-#include "app/sweep_command.h"
+#include "config/config.h"
+#include "pipeline/map_checks.h"
+#include "pipeline/sweep.h"
 #include "run_washboard.h"
 
 namespace wr = washboard::app;

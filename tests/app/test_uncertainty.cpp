@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/uncertainty.h"
+#include "pipeline/uncertainty.h"
 
 namespace wr = washboard::app;
 namespace rp = washboard::report;

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "app/budget.h"
-#include "app/config.h"
+#include "config/config.h"
 
 namespace washboard::fuzz {
 

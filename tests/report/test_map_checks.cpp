@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/map_checks.h"
+#include "pipeline/map_checks.h"
 #include "reduced_report.h"
 #include "run_washboard.h"
 

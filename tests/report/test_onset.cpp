@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/onset.h"
+#include "pipeline/onset.h"
 #include "report/facts.h"
 #include "report/first_sentence.h"
 #include "report/onset.h"

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "app/stripes.h"
+#include "pipeline/stripes.h"
 #include "report/facts.h"
 #include "report/findings.h"
 #include "report/stripes.h"

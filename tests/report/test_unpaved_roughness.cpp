@@ -4,7 +4,7 @@
 // extremely rough unpaved road).
 #include "catch.h"
 
-#include "app/config.h"
+#include "config/config.h"
 #include "profile/iri.h"
 #include "profile/iso8608.h"
 #include "sim/road_profile.h"

@@ -1,4 +1,4 @@
-#include "app/uncertainty.h"
+#include "pipeline/uncertainty.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
-#include "app/case_cache.h"
-#include "app/code_identity.h"
+#include "pipeline/case_cache.h"
+#include "pipeline/code_identity.h"
 #include "app/softness.h"
 #include "core/interrupt.h"
 #include "core/number_text.h"

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "app/config.h"
-#include "app/sweep_command.h"
+#include "config/config.h"
+#include "pipeline/sweep.h"
 #include "report/facts.h"
 
 namespace washboard::app {

@@ -1,4 +1,4 @@
-#include "app/sensitivity.h"
+#include "pipeline/sensitivity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "app/budget.h"
-#include "app/case_cache.h"
+#include "pipeline/case_cache.h"
 #include "app/softness.h"
 #include "core/task_pool.h"
 #include "report/findings.h"

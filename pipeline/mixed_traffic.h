@@ -3,7 +3,7 @@
 // method's P-laws, on the report's cases.
 #pragma once
 
-#include "app/config.h"
+#include "config/config.h"
 #include "report/facts.h"
 
 namespace washboard::app {

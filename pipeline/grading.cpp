@@ -1,10 +1,10 @@
-#include "app/grading.h"
+#include "pipeline/grading.h"
 
 #include <algorithm>
 #include <functional>
 
 #include "app/budget.h"
-#include "app/case_cache.h"
+#include "pipeline/case_cache.h"
 #include "app/softness.h"
 #include "core/task_pool.h"
 #include "report/findings.h"

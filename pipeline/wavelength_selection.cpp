@@ -1,4 +1,4 @@
-#include "app/wavelength_selection.h"
+#include "pipeline/wavelength_selection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "app/case_cache.h"
+#include "pipeline/case_cache.h"
 #include "app/softness.h"
 #include "core/task_pool.h"
 #include "profile/analysis.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "app/config.h"
+#include "config/config.h"
 #include "app/softness.h"
 #include "core/file_cache.h"
 #include "sim/sweep.h"

@@ -1,4 +1,4 @@
-#include "app/sweep_command.h"
+#include "pipeline/sweep.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
-#include "app/code_identity.h"
-#include "app/progress_line.h"
+#include "pipeline/code_identity.h"
+#include "pipeline/progress_line.h"
 #include "app/softness.h"
-#include "app/uncertainty.h"
+#include "pipeline/uncertainty.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"

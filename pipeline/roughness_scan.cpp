@@ -1,4 +1,4 @@
-#include "app/roughness_scan.h"
+#include "pipeline/roughness_scan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "app/budget.h"
-#include "app/case_cache.h"
+#include "pipeline/case_cache.h"
 #include "app/softness.h"
 #include "core/task_pool.h"
 #include "sim/cost.h"

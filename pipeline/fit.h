@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "app/config.h"
+#include "config/config.h"
 #include "fit/fit.h"
 
 namespace washboard::app {

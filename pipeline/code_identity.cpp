@@ -1,7 +1,7 @@
-#include "app/code_identity.h"
+#include "pipeline/code_identity.h"
 
 #include "core/version.h"
-#include "sim_code_identity.h"  // generated (app/CMakeLists.txt)
+#include "sim_code_identity.h"  // generated (pipeline/CMakeLists.txt)
 
 namespace washboard::app {
 

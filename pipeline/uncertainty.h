@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "app/config.h"
-#include "app/sweep_command.h"
+#include "config/config.h"
+#include "pipeline/sweep.h"
 #include "core/file_cache.h"
 #include "report/facts.h"
 

@@ -1,4 +1,4 @@
-#include "app/progress_line.h"
+#include "pipeline/progress_line.h"
 
 #include <cstdio>
 

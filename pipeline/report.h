@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "app/config.h"
+#include "config/config.h"
 #include "core/file_cache.h"
 #include "report/facts.h"
 

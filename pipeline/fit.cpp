@@ -1,4 +1,4 @@
-#include "app/fit_command.h"
+#include "pipeline/fit.h"
 
 #include <filesystem>
 #include <optional>

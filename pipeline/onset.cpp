@@ -1,4 +1,4 @@
-#include "app/onset.h"
+#include "pipeline/onset.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "app/stripes.h"
+#include "pipeline/stripes.h"
 
 #include <cmath>
 

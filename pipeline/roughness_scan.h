@@ -2,7 +2,7 @@
 // from smooth to field roughness, whether its relief grows or flattens.
 #pragma once
 
-#include "app/config.h"
+#include "config/config.h"
 #include "core/file_cache.h"
 #include "report/facts.h"
 

@@ -1,4 +1,4 @@
-#include "app/report_command.h"
+#include "pipeline/report.h"
 
 #include <atomic>
 #include <chrono>
@@ -16,20 +16,20 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
-#include "app/case_cache.h"
-#include "app/fit_command.h"
-#include "app/grading.h"
-#include "app/map_checks.h"
-#include "app/mixed_traffic.h"
-#include "app/onset.h"
-#include "app/roughness_scan.h"
-#include "app/sensitivity.h"
+#include "pipeline/case_cache.h"
+#include "pipeline/fit.h"
+#include "pipeline/grading.h"
+#include "pipeline/map_checks.h"
+#include "pipeline/mixed_traffic.h"
+#include "pipeline/onset.h"
+#include "pipeline/roughness_scan.h"
+#include "pipeline/sensitivity.h"
 #include "app/sim_command.h"
 #include "app/softness.h"
-#include "app/stripes.h"
-#include "app/sweep_command.h"
-#include "app/uncertainty.h"
-#include "app/wavelength_selection.h"
+#include "pipeline/stripes.h"
+#include "pipeline/sweep.h"
+#include "pipeline/uncertainty.h"
+#include "pipeline/wavelength_selection.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"

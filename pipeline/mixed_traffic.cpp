@@ -1,4 +1,4 @@
-#include "app/mixed_traffic.h"
+#include "pipeline/mixed_traffic.h"
 
 #include <algorithm>
 #include <cmath>

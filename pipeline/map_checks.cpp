@@ -1,4 +1,4 @@
-#include "app/map_checks.h"
+#include "pipeline/map_checks.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "app/case_cache.h"
+#include "pipeline/case_cache.h"
 
 #include <exception>
 #include <sstream>
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
-#include "app/code_identity.h"
+#include "pipeline/code_identity.h"
 #include "core/interrupt.h"
 #include "sim/case_json.h"
 #include "sim/sweep.h"

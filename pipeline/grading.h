@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "app/config.h"
+#include "config/config.h"
 #include "core/file_cache.h"
 #include "report/facts.h"
 

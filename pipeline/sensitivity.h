@@ -2,7 +2,7 @@
 // amplitudes and road times of [sensitivity], in both readings of c's argument.
 #pragma once
 
-#include "app/config.h"
+#include "config/config.h"
 #include "core/file_cache.h"
 #include "report/facts.h"
 
