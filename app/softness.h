@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/config.h"
+#include "config/config.h"
 #include "fit/fit.h"
 #include "law/softness_law.h"
 #include "sim/parameters.h"
