@@ -14,13 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "config/config.h"
-#include "pipeline/fit.h"
+#include "app/fit_command.h"
 #include "app/profile_command.h"
-#include "pipeline/report.h"
 #include "app/sim_command.h"
-#include "pipeline/sweep.h"
+#include "app/sweep_command.h"
 #include "app/synth_command.h"
+#include "config/config.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/input_error.h"
@@ -28,6 +27,7 @@
 #include "core/memory_tuning.h"
 #include "core/version.h"
 #include "fit/fit.h"
+#include "pipeline/report.h"
 #include "render/error.h"
 #include "render/gl_context.h"
 #include "report/compare.h"

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <functional>
 #include <map>
-#include <sstream>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -27,12 +26,6 @@ namespace washboard::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string number_text(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 // "; vehicle "truck" has its softness law from the fit extrapolated 3.2 times beyond the
 // fitted loads' pressures" for each such class: the likely reason a mixed run failed.
@@ -77,25 +70,6 @@ void add_class_softness(const Config& config, const std::vector<ClassSoftness>& 
 }
 
 }  // namespace
-
-void check_snapshot_times(const Config& config, const sim::Case& c) {
-  // In order and each once: the profiles are written and drawn in the order given, and a
-  // repeated time would be a second copy of one profile under two entries.
-  for (std::size_t i = 1; i < c.snapshots_s.size(); ++i) {
-    if (!(c.snapshots_s[i] > c.snapshots_s[i - 1])) {
-      throw ConfigError("case \"" + c.name + "\": snapshots_s must increase strictly, but " +
-                        number_text(c.snapshots_s[i]) + " s follows " +
-                        number_text(c.snapshots_s[i - 1]) + " s");
-    }
-  }
-  for (double t : c.snapshots_s) {
-    if (t > config.solver.duration_s) {
-      throw ConfigError("case \"" + c.name + "\": snapshot time " + number_text(t) +
-                        " s is after the end of the run (solver.duration_s = " +
-                        number_text(config.solver.duration_s) + " s)");
-    }
-  }
-}
 
 namespace {
 

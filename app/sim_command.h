@@ -9,11 +9,6 @@
 
 namespace washboard::app {
 
-// Refuses (ConfigError) snapshot times out of order or repeated, and a snapshot time after
-// the end of the run. Checked here, not when the configuration is read, because a --set may
-// shorten the run for a command (a sweep) that takes no snapshots.
-void check_snapshot_times(const Config& config, const sim::Case& c);
-
 // A case written by `washboard sim`: its file, and its summary line ("fig9: corrugated,
 // G(T)/G(0) = 1.0094; 3600 s of loading = 1.8e+05 tyre passes = 37.5 days at 240 vehicles a
 // day; 25 mm depth not within the run (G(T) = 20.2 mm, still growing)").

@@ -13,9 +13,9 @@
 
 #include <toml++/toml.h>
 
+#include "core/input_file.h"
 #include "core/sha256.h"
 #include "fit/input_error.h"
-#include "core/input_file.h"
 #include "profile/iso8608.h"
 #include "profile/profile_data.h"
 #include "sim/grid.h"
@@ -771,6 +771,36 @@ void require_sine_road(const Config& config, const std::string& what) {
                     " runs the sine of road.initial = \"sine\" (its cases and sweeps are "
                     "over the sine's wavelength); a road of road.initial = \"" +
                     sim::to_string(config.road.initial) + "\" runs with `washboard sim`");
+}
+
+namespace {
+
+// A snapshot time as the refusals quote it (six significant digits).
+std::string snapshot_number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+void check_snapshot_times(const Config& config, const sim::Case& c) {
+  // In order and each once: the profiles are written and drawn in the order given, and a
+  // repeated time would be a second copy of one profile under two entries.
+  for (std::size_t i = 1; i < c.snapshots_s.size(); ++i) {
+    if (!(c.snapshots_s[i] > c.snapshots_s[i - 1])) {
+      throw ConfigError("case \"" + c.name + "\": snapshots_s must increase strictly, but " +
+                        snapshot_number(c.snapshots_s[i]) + " s follows " +
+                        snapshot_number(c.snapshots_s[i - 1]) + " s");
+    }
+  }
+  for (double t : c.snapshots_s) {
+    if (t > config.solver.duration_s) {
+      throw ConfigError("case \"" + c.name + "\": snapshot time " + snapshot_number(t) +
+                        " s is after the end of the run (solver.duration_s = " +
+                        snapshot_number(config.solver.duration_s) + " s)");
+    }
+  }
 }
 
 namespace {

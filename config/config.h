@@ -245,6 +245,12 @@ std::string road_length_refusal(double length_m, const std::string& whose, doubl
 // `washboard sim`. `what` names the command ("the report", "a sweep").
 void require_sine_road(const Config& config, const std::string& what);
 
+// Refuses (ConfigError) snapshot times out of order or repeated, and a snapshot time after
+// the end of the run. Checked by the commands that run cases (sim, report), not when the
+// configuration is read, because a --set may shorten the run for a command (a sweep) that
+// takes no snapshots.
+void check_snapshot_times(const Config& config, const sim::Case& c);
+
 // Throws ConfigError for mixed traffic (more than one vehicle class): `what` (the report, a
 // sweep) runs one vehicle; mixed traffic runs with `washboard sim`.
 void require_one_vehicle(const Config& config, const std::string& what);

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
-#include "pipeline/code_identity.h"
 #include "core/interrupt.h"
+#include "pipeline/code_identity.h"
 #include "sim/case_json.h"
 #include "sim/sweep.h"
 

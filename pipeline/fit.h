@@ -1,4 +1,4 @@
-// `washboard fit`, and the fit stage the report runs.
+// The fit stage: the report's, and what `washboard fit` (app/fit_command.h) writes.
 #pragma once
 
 #include <string>
@@ -22,9 +22,5 @@ fit::FitReport compute_fit(const Config& config, const fit::Dataset& data);
 // synthetic with the seed of [fit].synth_recipe, that recipe as the truth (Monte-Carlo
 // re-fit, truth columns).
 fit::FitReport compute_fit(const Config& config, const std::string& data_file);
-
-// `washboard fit`: writes DIR/fit.json (whole, or not at all).
-std::string run_fit_command(const Config& config, const std::string& data_file,
-                            const std::string& out_dir);
 
 }  // namespace washboard::app

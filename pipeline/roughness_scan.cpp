@@ -7,9 +7,9 @@
 #include <string>
 
 #include "app/budget.h"
-#include "pipeline/case_cache.h"
 #include "app/softness.h"
 #include "core/task_pool.h"
+#include "pipeline/case_cache.h"
 #include "sim/cost.h"
 #include "sim/road_profile.h"
 

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "app/budget.h"
-#include "pipeline/case_cache.h"
 #include "app/softness.h"
 #include "core/task_pool.h"
-#include "report/findings.h"
+#include "pipeline/case_cache.h"
+#include "report/paper_cases.h"
 
 namespace washboard::app {
 

@@ -2,29 +2,23 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
-#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
-#include "pipeline/code_identity.h"
-#include "pipeline/progress_line.h"
 #include "app/softness.h"
-#include "pipeline/uncertainty.h"
-#include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"
 #include "core/number_text.h"
-#include "core/owned_files.h"
+#include "pipeline/code_identity.h"
+#include "pipeline/progress_line.h"
 #ifdef WASHBOARD_HAVE_MPI
 #include "sim/mpi_sweep.h"
 #endif
 
 namespace washboard::app {
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -115,10 +109,10 @@ sim::SweepInputs sweep_inputs(const Config& config, std::vector<ClassSoftness>& 
   return inputs;
 }
 
-// One sweep in this process or, under MPI, over every rank (a collective call); `what`
-// names it on the progress line. Throws core::Interrupted if stopped early.
-sim::SweepResult run_inputs(const sim::SweepInputs& inputs, const SweepRunOptions& options,
-                            const std::string& out_dir, const std::string& what) {
+}  // namespace
+
+sim::SweepResult run_sweep_inputs(const sim::SweepInputs& inputs, const SweepRunOptions& options,
+                                  const std::string& out_dir, const std::string& what) {
   sim::SweepOptions sweep;
   sweep.jobs = options.jobs;
   sweep.rank = options.rank;
@@ -155,8 +149,6 @@ sim::SweepResult run_inputs(const sim::SweepInputs& inputs, const SweepRunOption
   return result;
 }
 
-}  // namespace
-
 SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
                            const std::string& out_dir) {
   if (config.sweep.axes.empty()) throw ConfigError("the configuration has no [sweep] axes");
@@ -170,7 +162,7 @@ SweepOutcome compute_sweep(const Config& config, const SweepRunOptions& options,
     outcome.parameters.push_back(axis.label());
     outcome.axis_values.push_back(axis.values);
   }
-  outcome.result = run_inputs(outcome.inputs, options, out_dir, "sweep");
+  outcome.result = run_sweep_inputs(outcome.inputs, options, out_dir, "sweep");
   return outcome;
 }
 
@@ -277,44 +269,6 @@ std::string phase_json(const Config& config, const SweepOutcome& sweep) {
                   {"cells_from_cache", sweep.result.cached},
                   {"cell_updates", updates}};
   return j.dump(1) + "\n";
-}
-
-std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
-                                           const std::string& out_dir) {
-  check_sweep_uncertainty(config);
-  // Each CSV before its JSON, as printed.
-  std::vector<std::string> paths;
-  for (const char* stem : {"phase", "phase_uncertainty"}) {
-    if (std::string(stem) == "phase_uncertainty" && !config.uncertainty.enabled) continue;
-    paths.push_back((fs::path(out_dir) / (std::string(stem) + ".csv")).string());
-    paths.push_back((fs::path(out_dir) / (std::string(stem) + ".json")).string());
-  }
-  core::check_outputs(paths, core::OutputKind::kChosenName);  // before any cell runs
-  if (options.use_cache && options.rank == 0)
-    core::trim_cache(core::cache_dir_for(options.cache_dir, out_dir), options.cache_limit_bytes);
-  const std::vector<sim::SoftnessLaw> laws =
-      config.uncertainty.enabled ? sweep_laws(config) : std::vector<sim::SoftnessLaw>{};
-  const SweepOutcome sweep = compute_sweep(config, options, out_dir);
-  // Every rank runs the sampled laws' sweeps too (collective calls); rank 0 counts them.
-  std::optional<report::Uncertainty> doubt;
-  if (config.uncertainty.enabled) {
-    int sample = 0;
-    doubt = sweep_uncertainty(
-        config, sweep.inputs, laws, sweep.result, [&](const sim::SweepInputs& in) {
-          return run_inputs(in, options, out_dir,
-                            "uncertainty, law " + std::to_string(++sample) + " of " +
-                                std::to_string(config.uncertainty.samples));
-        });
-  }
-  if (options.rank != 0) return {};  // MPI: rank 0 has every cell and writes the files
-  std::vector<std::pair<std::string, std::string>> files = {{paths[0], phase_csv(config, sweep)},
-                                                            {paths[1], phase_json(config, sweep)}};
-  if (doubt) {
-    files.push_back({paths[2], doubt->csv});
-    files.push_back({paths[3], doubt->json});
-  }
-  core::write_outputs(files, core::OutputKind::kChosenName);
-  return paths;
 }
 
 }  // namespace washboard::app

@@ -1,12 +1,12 @@
-// `washboard sweep`: the configured [sweep] grid, as phase.csv and phase.json; and the
-// sweeps the report runs.
+// The configured [sweep] grid, as phase.csv and phase.json: the report's sweeps, and what
+// `washboard sweep` (app/sweep_command.h) writes.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "config/config.h"
 #include "app/softness.h"
+#include "config/config.h"
 #include "core/file_cache.h"
 #include "sim/sweep.h"
 
@@ -40,10 +40,10 @@ std::string phase_csv(const Config& config, const SweepOutcome& sweep);
 // phase.json: axes, cells, timings.
 std::string phase_json(const Config& config, const SweepOutcome& sweep);
 
-// `washboard sweep`: computes, then writes DIR/phase.csv and DIR/phase.json. With
-// options.ranks > 1 (MPI build) a collective call: every rank computes its share, rank 0
-// writes the files and returns them, the other ranks write and return nothing.
-std::vector<std::string> run_sweep_command(const Config& config, const SweepRunOptions& options,
-                                           const std::string& out_dir);
+// One sweep of `inputs` in this process or, under MPI (options.ranks > 1), over every rank
+// (a collective call), its cells cached as `options` say; `what` names it on the progress
+// line and in the message of core::Interrupted, thrown if stopped early.
+sim::SweepResult run_sweep_inputs(const sim::SweepInputs& inputs, const SweepRunOptions& options,
+                                  const std::string& out_dir, const std::string& what);
 
 }  // namespace washboard::app

@@ -8,13 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "app/budget.h"
-#include "pipeline/case_cache.h"
-#include "pipeline/code_identity.h"
 #include "app/softness.h"
 #include "core/interrupt.h"
 #include "core/number_text.h"
 #include "core/task_pool.h"
 #include "fit/law_samples.h"
+#include "pipeline/case_cache.h"
+#include "pipeline/code_identity.h"
 #include "sim/sweep.h"
 
 namespace washboard::app {

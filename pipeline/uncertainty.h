@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "config/config.h"
-#include "pipeline/sweep.h"
 #include "core/file_cache.h"
+#include "pipeline/sweep.h"
 #include "report/facts.h"
 
 namespace washboard::app {

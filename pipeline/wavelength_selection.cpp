@@ -7,9 +7,9 @@
 #include <functional>
 #include <string>
 
-#include "pipeline/case_cache.h"
 #include "app/softness.h"
 #include "core/task_pool.h"
+#include "pipeline/case_cache.h"
 #include "profile/analysis.h"
 #include "profile/iso8608.h"
 #include "sim/linear_theory.h"

@@ -1079,12 +1079,6 @@ void sensitivity_finding(const Facts& d, std::vector<Finding>& out) {
 
 }  // namespace
 
-const std::vector<PaperCase>& paper_cases() {
-  static const std::vector<PaperCase> cases = {{"fig9", 1.0, 2.0e4, sim::Phase::kCorrugated},
-                                               {"fig10", 1.0, 1.0e5, sim::Phase::kFlattened}};
-  return cases;
-}
-
 // Every run or check of the report's own that failed, one "what: why" each.
 std::vector<std::string> report_failures(const Facts& d) {
   std::vector<std::string> out;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "report/facts.h"
+#include "report/paper_cases.h"
 
 namespace washboard::report {
 
@@ -17,16 +18,6 @@ struct Finding {
   std::string measured;  // a measured time or speed-up: differs from run to run
   std::vector<std::string> details;
 };
-
-// What the paper states for its two cases (section III.D; docs/model.md §2.7): at
-// λ = 1.0 m, b = 2.0·10⁴ kg/s is corrugated and b = 1.0·10⁵ kg/s flattened. The report runs
-// these in both readings of c's argument (Facts::readings).
-struct PaperCase {
-  std::string name;
-  double wavelength_m, damping_kg_s;
-  sim::Phase stated;
-};
-const std::vector<PaperCase>& paper_cases();
 
 // The Monte-Carlo spread of a vehicle parameter above this many times its delta-method σ:
 // the delta method is called overconfident.

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <string>
 
+#include "core/file_cache.h"
 #include "pipeline/case_cache.h"
 #include "pipeline/code_identity.h"
-#include "core/file_cache.h"
 #include "run_washboard.h"
 
 namespace fs = std::filesystem;
