@@ -15,7 +15,7 @@ namespace washboard::app {
 void run_cached(report::CaseRun& run, const Config& config, const core::FileCache& cache);
 
 // The same with the entries keyed by `code_identity` (run_cached's is sim_code_identity(),
-// app/code_identity.h): a run cached under one identity is never another's.
+// pipeline/code_identity.h): a run cached under one identity is never another's.
 void run_cached(report::CaseRun& run, const Config& config, const core::FileCache& cache,
                 const std::string& code_identity);
 

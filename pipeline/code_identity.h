@@ -9,7 +9,7 @@ namespace washboard::app {
 
 // "washboard <version> sim <SHA-256>": the SHA-256 of sim/'s sources, of every file they
 // include (core/, profile/) and of the compiler, its version and flags, written at build
-// time by cmake/code_identity.cmake. Keys the case runs (app/case_cache.h) and the sweep
+// time by cmake/code_identity.cmake. Keys the case runs (pipeline/case_cache.h) and the sweep
 // cells (sim::SweepOptions::cache_salt), all of which sim computes.
 const std::string& sim_code_identity();
 

@@ -14,7 +14,7 @@ namespace washboard::app {
 namespace {
 
 // A reading's run of the paper's case at `speed`: as the readings' runs are made
-// (report_command.cpp stage_cases), quasi-static on the paper's grid, one wavelength.
+// (report.cpp stage_cases), quasi-static on the paper's grid, one wavelength.
 Config grading_config(const Config& config, sim::SoftnessArgument reading, double speed_m_s) {
   Config c = config;
   c.road.softness_argument = reading;

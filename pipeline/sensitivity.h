@@ -14,7 +14,7 @@ void check_sensitivity_budget(const Config& config);
 
 // Fills data.sensitivity (nothing when it is not enabled): one quasi-static run on the
 // paper's grid per reading, amplitude, case and time T, as the readings' runs are made
-// (report_command.cpp) but for the amplitude and T, its outputs at the report's spacing
+// (report.cpp) but for the amplitude and T, its outputs at the report's spacing
 // solver.duration_s / solver.outputs, labelled by the run's own phase rule. A run that fails
 // is recorded in its cell; core::Interrupted is thrown.
 void stage_sensitivity(report::Facts& data, const Config& config, const core::FileCache& cache,

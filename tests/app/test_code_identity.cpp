@@ -1,4 +1,4 @@
-// The identity that keys the cached runs (app/code_identity.h, cmake/code_identity.cmake):
+// The identity that keys the cached runs (pipeline/code_identity.h, cmake/code_identity.cmake):
 // it changes with the code that computes them and with nothing else, so a rebuilt program
 // can never be served a run that older code computed.
 #include "catch.h"

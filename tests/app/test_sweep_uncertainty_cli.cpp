@@ -1,4 +1,4 @@
-// `washboard sweep` with [uncertainty] (app/uncertainty.h sweep_uncertainty): the fit's
+// `washboard sweep` with [uncertainty] (pipeline/uncertainty.h sweep_uncertainty): the fit's
 // sampled vehicle laws over every cell of the sweep, phase_uncertainty.csv/.json beside
 // phase.csv; refusals one line, exit 2, nothing written.
 #include "catch.h"

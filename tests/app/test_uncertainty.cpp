@@ -1,4 +1,4 @@
-// The report's doubt (app/uncertainty.h): sampled vehicle laws counted over cases and cells.
+// The report's doubt (pipeline/uncertainty.h): sampled vehicle laws counted over cases and cells.
 #include "catch.h"
 
 #include <cmath>

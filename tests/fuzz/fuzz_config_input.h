@@ -1,5 +1,5 @@
 // Shared by the configuration fuzz targets: a configuration that loaded must satisfy what
-// the solvers rely on (app/config.h: "nothing is clamped", ranges are checked), and the
+// the solvers rely on (config/config.h: "nothing is clamped", ranges are checked), and the
 // budget check must turn it into a clean refusal or nothing.
 #pragma once
 

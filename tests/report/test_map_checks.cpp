@@ -1,4 +1,4 @@
-// The report's checks of its phase maps (app/map_checks.h; docs/model.md §2.4 d), through the
+// The report's checks of its phase maps (pipeline/map_checks.h; docs/model.md §2.4 d), through the
 // binary on the reduced configuration: a 4 x 3 map, 10 minutes of road time. The end-to-end
 // test is [slow] (its MacCormack runs on the grid rule cost a minute under the sanitizers);
 // every report test runs the checks' code, on the paper's grid.
