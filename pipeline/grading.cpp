@@ -4,17 +4,17 @@
 #include <functional>
 
 #include "app/budget.h"
-#include "pipeline/case_cache.h"
 #include "app/softness.h"
 #include "core/task_pool.h"
-#include "report/findings.h"
+#include "pipeline/case_cache.h"
+#include "report/paper_cases.h"
 
 namespace washboard::app {
 
 namespace {
 
 // A reading's run of the paper's case at `speed`: as the readings' runs are made
-// (report_command.cpp stage_cases), quasi-static on the paper's grid, one wavelength.
+// (report.cpp stage_cases), quasi-static on the paper's grid, one wavelength.
 Config grading_config(const Config& config, sim::SoftnessArgument reading, double speed_m_s) {
   Config c = config;
   c.road.softness_argument = reading;
