@@ -7,7 +7,7 @@
 #include "core/number_text.h"
 #include "sim/cost.h"
 #include "sim/grid.h"
-#include "sim/stability.h"
+#include "sim/run_plan.h"
 
 namespace washboard::app {
 
@@ -70,7 +70,7 @@ void check_courant(const std::string& what, const sim::SolverOptions& solver, do
                     "solver.courant");
 }
 
-void check_run(const std::string& what, const sim::SolverOptions& solver, const sim::RunEstimate& e,
+void check_run(const std::string& what, const sim::SolverOptions& solver, const sim::RunPlan& e,
                const BudgetLimits& limits, double courant_limit = 1) {
   if (e.cells > limits.max_cells) {
     refuse(what,
@@ -108,7 +108,7 @@ void check_run(const std::string& what, const sim::SolverOptions& solver, const 
 
 }  // namespace
 
-double cpu_seconds(const sim::RunEstimate& explicit_run) {
+double cpu_seconds(const sim::RunPlan& explicit_run) {
   return explicit_run.cell_updates * kCellUpdate_s;
 }
 
@@ -148,6 +148,20 @@ sim::Vehicle traffic_envelope(const Config& config) {
   return sim::envelope_vehicle(classes);
 }
 
+// The classes of a case as the run has them, but for their laws (which no plan reads): the
+// one vehicle with the case's damping, or each class with its own or the case's.
+std::vector<sim::VehicleClass> case_classes(const Config& config, const sim::Case& c) {
+  if (config.traffic.empty()) {
+    return std::vector<sim::VehicleClass>(
+        1, sim::VehicleClass{"", config.vehicle, c.damping_kg_s, 1.0, {}});
+  }
+  std::vector<sim::VehicleClass> classes;
+  for (const TrafficClass& k : config.traffic) {
+    classes.push_back({k.name, k.vehicle, k.damping_kg_s.value_or(c.damping_kg_s), k.share, {}});
+  }
+  return classes;
+}
+
 // Whether an axis naming `axis_class` sets the configured class called `name` (its own
 // name, or its speed distribution's).
 bool class_named(const Config& config, const std::string& name, const std::string& axis_class) {
@@ -155,14 +169,6 @@ bool class_named(const Config& config, const std::string& name, const std::strin
     if (k.name == name) return k.named(axis_class);
   }
   return false;
-}
-
-std::vector<double> class_dampings(const Config& config, const sim::Case& c) {
-  if (config.traffic.empty()) return {c.damping_kg_s};
-  std::vector<double> out;
-  for (const TrafficClass& k : config.traffic)
-    out.push_back(k.damping_kg_s.value_or(c.damping_kg_s));
-  return out;
 }
 
 }  // namespace
@@ -176,23 +182,16 @@ std::map<std::string, double> check_sim_budget(const Config& config,
         std::find(case_names.begin(), case_names.end(), c.name) == case_names.end()) {
       continue;
     }
-    // A traffic's grid and step are its most demanding class's (sim/grid.h envelope_vehicle);
-    // every class updates its own vertical state on each cell.
-    const sim::Vehicle vehicle = traffic_envelope(config);
-    sim::RunEstimate e = sim::estimate_run(vehicle, config.road, config.solver, c);
-    e.cell_updates *= std::max<double>(1, config.traffic.size());
+    // The run's own plan: a traffic's grid and step are its most demanding class's (sim/grid.h
+    // envelope_vehicle); every class updates its own vertical state on each cell.
+    const std::vector<sim::VehicleClass> classes = case_classes(config, c);
+    const sim::RunPlan plan = sim::plan_run(classes, config.road, config.solver, c, true);
     const std::string what = "case \"" + c.name + "\" (" + method_name(config.solver.method) + ")";
-    double limit = 1.0;
-    const std::vector<double> dampings = class_dampings(config, c);
-    for (double damping : dampings) {
-      if (config.solver.method != sim::Method::kMacCormack) break;
-      limit = std::min(limit,
-                       sim::maccormack_courant_limit(vehicle, e.cells, e.road_length_m, damping));
-    }
+    const double limit = *plan.courant_limit;
     // The size first: a Courant limit computed on an absurd grid means nothing.
-    check_run(what, config.solver, e, limits, limit);
-    check_courant(what, config.solver, limit, *std::min_element(dampings.begin(), dampings.end()));
-    if (e.steps_known) cpu_s[c.name] = cpu_seconds(e);
+    check_run(what, config.solver, plan, limits, limit);
+    check_courant(what, config.solver, limit, plan.least_damping_kg_s);
+    if (plan.steps_known) cpu_s[c.name] = cpu_seconds(plan);
   }
   return cpu_s;
 }
@@ -215,7 +214,7 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
     if (axis.parameter != "wavelength_m") continue;
     for (double v : axis.values) {
       if (sim::road_wavelengths(config.road, v) == 0) {
-        throw ConfigError(road_length_refusal(config.road.length_m, "the swept", v));
+        throw ConfigError(sim::road_length_refusal(config.road.length_m, "the swept", v));
       }
     }
   }
@@ -275,32 +274,32 @@ void check_sweep_budget(const Config& config, const BudgetLimits& limits) {
   // The slowest point alone must be within a single run's limits; MacCormack's least stable
   // point is the coarsest grid (largest dx in units of v / omega0) with the least damping
   // (Gamma = b / (2 M w0)).
-  sim::RunEstimate worst, corner_estimate;
+  sim::RunPlan worst;
   double updates = 0, coarsest = 0, courant_limit = 1;
   sim::Vehicle corner = config.vehicle;
+  sim::Case corner_case;
   for (const sim::Vehicle& v : vehicles) {
     for (double wavelength_m : wavelengths) {
       sim::Case c;
       c.wavelength_m = wavelength_m;
-      sim::RunEstimate e = sim::estimate_run(v, config.road, solver, c);
+      sim::RunPlan e = sim::plan_run(v, config.road, solver, c);
       e.cell_updates *= classes;
       if (worst.cells == 0 || e.cell_updates > worst.cell_updates ||
           (e.cell_updates == worst.cell_updates && e.cells > worst.cells)) {
         worst = e;
       }
       updates += others * e.cell_updates;
-      const double dx = e.road_length_m * v.omega0_rad_s / (v.speed_m_s * e.cells);
-      if (dx > coarsest) {
-        coarsest = dx;
+      if (e.dx > coarsest) {  // in units of v / omega0, as the run's
+        coarsest = e.dx;
         corner = v;
-        corner_estimate = e;
+        corner_case = c;
       }
     }
   }
   if (solver.method == sim::Method::kMacCormack) {
     corner.mass_kg = maximum_mass;  // the grid does not depend on the mass
-    courant_limit = sim::maccormack_courant_limit(corner, corner_estimate.cells,
-                                                  corner_estimate.road_length_m, minimum_damping);
+    corner_case.damping_kg_s = minimum_damping;
+    courant_limit = *sim::plan_run(corner, config.road, solver, corner_case, true).courant_limit;
     check_courant(what + " at its least damped, coarsest point", solver, courant_limit,
                   minimum_damping);
   }
@@ -321,7 +320,7 @@ double check_solver_checks_budget(const Config& config, const std::vector<sim::C
   solver.method = sim::Method::kMacCormack;
   double updates = 0;
   for (const sim::Case& c : cells) {
-    updates += maps * sim::estimate_run(config.vehicle, config.road, solver, c).cell_updates;
+    updates += maps * sim::plan_run(config.vehicle, config.road, solver, c).cell_updates;
   }
   if (!(updates <= limits.max_check_cell_updates)) {
     refuse("the report's maccormack checks of its phase maps",

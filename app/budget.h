@@ -13,6 +13,7 @@
 
 #include "app/config.h"
 #include "sim/cost.h"
+#include "sim/run_plan.h"
 #include "sim/solver.h"
 
 namespace washboard::app {
@@ -53,7 +54,7 @@ struct BudgetLimits {
 // 1.8 ns per unit).
 inline constexpr double kCellUpdate_s = 7e-9;
 inline constexpr double kFftWork_s = 2e-9;
-double cpu_seconds(const sim::RunEstimate& explicit_run);
+double cpu_seconds(const sim::RunPlan& explicit_run);
 double cpu_seconds(const sim::QuasiStaticWork& quasi_static_run);
 
 // "about 55 s", "about 4.1 min", "about 2.3 h".

@@ -682,12 +682,6 @@ void read_road(const toml::table& root, Config& c) {
 
 }  // namespace
 
-std::string road_length_refusal(double length_m, const std::string& whose, double wavelength_m) {
-  return "road.length_m = " + format_number(length_m) + " m is not a whole number (1 to 10^6) of " +
-         whose + " wavelength " + format_number(wavelength_m) +
-         " m: the initial sine must close on the loop";
-}
-
 namespace {
 
 // Table 1 is the law at the paper's vehicle pressure: a class pressing otherwise needs the
@@ -798,7 +792,7 @@ void check_road_against_cases(const toml::table& root, Config& c) {
   if (c.road.length_m == 0) return;
   const toml::node& node = *root.get("road")->as_table()->get("length_m");
   auto refuse = [&](const std::string& whose, double wavelength_m) {
-    fail(node, road_length_refusal(c.road.length_m, whose, wavelength_m));
+    fail(node, sim::road_length_refusal(c.road.length_m, whose, wavelength_m));
   };
   for (const sim::Case& k : c.cases) {
     if (sim::road_wavelengths(c.road, k.wavelength_m) == 0)
@@ -847,17 +841,17 @@ void read_solver(const toml::table& root, Config& c) {
   c.solver.grid = r.choice("grid", "resonance", {"resonance", "per-wavelength"}) == "resonance"
                       ? sim::Grid::kResonance
                       : sim::Grid::kPerWavelength;
-  c.solver.cells = static_cast<int>(r.integer("cells", c.solver.cells, 8));
+  // The ranges are sim's (sim/parameters.h); the messages name the key's line.
+  c.solver.cells = static_cast<int>(r.integer("cells", c.solver.cells, sim::kMinCells));
   c.solver.resonance_cells =
-      static_cast<int>(r.integer("resonance_cells", c.solver.resonance_cells, 8));
+      static_cast<int>(r.integer("resonance_cells", c.solver.resonance_cells, sim::kMinCells));
   const double courant = r.number("courant", c.solver.courant);
-  if (!(courant > 0 && courant <= 1)) {
-    fail(*t->get("courant"),
-         "solver.courant must be in (0, 1] (got " + format_number(courant) + ")");
-  }
+  const std::string courant_refusal =
+      sim::range_refusal("solver.courant", courant, sim::kCourantRange);
+  if (!courant_refusal.empty()) fail(*t->get("courant"), courant_refusal);
   c.solver.courant = courant;
   c.solver.duration_s = r.positive("duration_s", c.solver.duration_s);
-  c.solver.outputs = static_cast<int>(r.integer("outputs", c.solver.outputs, 2));
+  c.solver.outputs = static_cast<int>(r.integer("outputs", c.solver.outputs, sim::kMinOutputs));
   c.solver.rtol = r.positive("rtol", c.solver.rtol);
   r.finish();
 }
@@ -969,9 +963,14 @@ void check_axis_against_traffic(const toml::node& node, const Config& c, sim::Sw
   const toml::node& at =
       node.as_table() && node.as_table()->get("class") ? *node.as_table()->get("class") : node;
   std::string names;
-  for (const TrafficClass& k : c.traffic) names += (names.empty() ? "" : ", ") + k.name;
+  std::vector<sim::SweepClassName> classes;
+  for (const TrafficClass& k : c.traffic) {
+    names += (names.empty() ? "" : ", ") + k.name;
+    classes.push_back({k.name, k.group});
+  }
+  // The rules are sim's (sim/sweep_parameters.h check_sweep_axis); the words and lines here.
   if (axis.vehicle_class.empty()) {
-    if (!p.field) {
+    if (sim::check_sweep_axis(axis, classes).problem == sim::AxisProblem::kNeedsClass) {
       fail(node, key + " needs class = NAME, the [[vehicle]] class whose share it sets" +
                      (names.empty() ? std::string(" (the configuration has one vehicle)")
                                     : " (one of " + names + ")"));
@@ -984,35 +983,27 @@ void check_axis_against_traffic(const toml::node& node, const Config& c, sim::Sw
     }
     if (axis.vehicle_class.empty()) return;
   }
-  if (!p.class_field) {
-    fail(at, key + " is the " + (axis.parameter == "wavelength_m" ? "case's" : "road's") +
-                 ", not a vehicle class's: drop its class");
-  }
-  if (c.traffic.empty()) {
-    fail(at, key + ".class needs [[vehicle]] classes (the configuration has one [vehicle])");
-  }
-  std::size_t members = 0;
-  bool group = false;
-  for (const TrafficClass& k : c.traffic) {
-    members += k.named(axis.vehicle_class);
-    group = group || k.group == axis.vehicle_class;
-  }
-  if (members == 0) {
-    fail(at, key + ".class \"" + axis.vehicle_class +
-                 "\" names no vehicle class (the traffic has " + names + ")");
-  }
-  if (group && axis.parameter == "speed_m_s") {
-    fail(at, key + ": the speeds of \"" + axis.vehicle_class +
-                 "\" are its speed distribution's nodes: sweep one node (" + axis.vehicle_class +
-                 "-1, ...) or change its speed_m_s.mean");
-  }
-  if (axis.parameter == "share") {
-    if (members == c.traffic.size()) {
+  const sim::AxisCheck check = sim::check_sweep_axis(axis, classes);
+  switch (check.problem) {
+    case sim::AxisProblem::kOk:
+    case sim::AxisProblem::kNeedsClass:  // refused above (the axis has a class here)
+      break;
+    case sim::AxisProblem::kNotClassField:
+      fail(at, key + " is the " + (axis.parameter == "wavelength_m" ? "case's" : "road's") +
+                   ", not a vehicle class's: drop its class");
+    case sim::AxisProblem::kNoClasses:
+      fail(at, key + ".class needs [[vehicle]] classes (the configuration has one [vehicle])");
+    case sim::AxisProblem::kNoSuchClass:
+      fail(at, key + ".class \"" + axis.vehicle_class +
+                   "\" names no vehicle class (the traffic has " + names + ")");
+    case sim::AxisProblem::kGroupSpeed:
+      fail(at, key + ": the speeds of \"" + axis.vehicle_class +
+                   "\" are its speed distribution's nodes: sweep one node (" + axis.vehicle_class +
+                   "-1, ...) or change its speed_m_s.mean");
+    case sim::AxisProblem::kShareWithoutOthers:
       fail(at, key + " needs two vehicle classes or more: the other shares are rescaled");
-    }
-    for (double v : axis.values) {
-      if (!(v <= 1)) fail(node, key + " values must be <= 1 (got " + format_number(v) + ")");
-    }
+    case sim::AxisProblem::kShareOutOfRange:  // read_axis refused values below 0
+      fail(node, key + " values must be <= 1 (got " + format_number(check.value) + ")");
   }
   if ((axis.parameter == "mass_kg" || axis.parameter == "contact_area_m2") &&
       c.softness.source == SoftnessSource::kTable1) {

@@ -236,10 +236,6 @@ struct Config {
 // built-in and --set paths to the current directory.
 Config load_config(const std::string& path, const std::vector<std::string>& overrides);
 
-// "road.length_m = 2.5 m is not a whole number (1 to 10^6) of <whose> wavelength 1 m: ...":
-// the one wording of that refusal, for the configuration's cases and a sweep's wavelengths.
-std::string road_length_refusal(double length_m, const std::string& whose, double wavelength_m);
-
 // Throws ConfigError unless road.initial is "sine": the report reproduces the paper's sine
 // cases and a sweep maps the sine's wavelength; random and measured roads run with
 // `washboard sim`. `what` names the command ("the report", "a sweep").

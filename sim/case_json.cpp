@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "sim/grid.h"
+#include "sim/run_plan.h"
 
 namespace washboard::sim {
 namespace {
@@ -98,8 +98,12 @@ nlohmann::json calendar_to_json(const CaseCalendar& k) {
   return out;
 }
 
-nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
-                            const SolverOptions& options, const Case& c, const CaseResult& result) {
+namespace {
+
+// The file of one vehicle (`plan` its run's, or the traffic's whose first class it is).
+nlohmann::json case_json(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                         const SolverOptions& options, const Case& c, const RunPlan& plan,
+                         const CaseResult& result) {
   using nlohmann::json;
   json parameters = {
       {"mass_kg", vehicle.mass_kg},
@@ -107,7 +111,7 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
       {"contact_area_m2", vehicle.contact_area_m2},
       {"omega0_rad_s", vehicle.omega0_rad_s},
       {"initial_amplitude_m", road.initial_amplitude_m},
-      {"road_length_m", road_grid(vehicle, road, options, c.wavelength_m).length_m},
+      {"road_length_m", plan.road_length_m},
       {"softness_argument",
        road.softness_argument == SoftnessArgument::kHeight ? "height" : "settlement"},
       {"alpha_per_mm", law.alpha_per_mm},
@@ -119,7 +123,7 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
       {"grid", to_string(options.grid)},
       {"cells_per_wavelength", options.cells},
       {"resonance_cells", options.resonance_cells},
-      {"cells", road_cells(vehicle, road, options, c.wavelength_m)},
+      {"cells", plan.cells},
       {"courant", options.courant},
       {"duration_s", options.duration_s},
       {"outputs", options.outputs},
@@ -166,17 +170,23 @@ nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const Soft
   return out;
 }
 
+}  // namespace
+
+nlohmann::json case_to_json(const Vehicle& vehicle, const Road& road, const SoftnessLaw& law,
+                            const SolverOptions& options, const Case& c, const CaseResult& result) {
+  return case_json(vehicle, road, law, options, c, plan_run(vehicle, road, options, c), result);
+}
+
 nlohmann::json case_to_json(const std::vector<VehicleClass>& traffic, const Road& road,
                             const SolverOptions& options, const Case& c, const CaseResult& result) {
   const VehicleClass& first = traffic.front();
   Case with_damping = c;
   with_damping.damping_kg_s = first.damping_kg_s;
-  nlohmann::json out = case_to_json(first.vehicle, road, first.law, options, with_damping, result);
+  // The traffic's grid (its envelope's: sim/grid.h envelope_vehicle), as the run had it.
+  nlohmann::json out = case_json(first.vehicle, road, first.law, options, with_damping,
+                                 plan_run(traffic, road, options, c), result);
   if (traffic.size() == 1) return out;
   nlohmann::json& p = out["parameters"];
-  const Vehicle envelope = envelope_vehicle(traffic);
-  p["road_length_m"] = road_grid(envelope, road, options, c.wavelength_m).length_m;
-  p["cells"] = road_cells(envelope, road, options, c.wavelength_m);
   for (const char* key : {"mass_kg", "speed_m_s", "contact_area_m2", "omega0_rad_s", "damping_kg_s",
                           "alpha_per_mm", "beta_per_mm", "gamma_a", "gamma_b"}) {
     p.erase(key);

@@ -1,27 +1,16 @@
 // What a run will cost, known before it starts, so that one that would take absurd time or
 // memory can be refused up front.
 //
-// The explicit schemes (maccormack, heun-central) take a fixed number of steps:
-//   dimensionless L = lambda w0 / v, dx = L / cells, dt = courant dx, T = duration w0,
-//   steps = T / dt = duration_s * speed_m_s * cells / (courant * wavelength_m),
-// cells from the grid rule (sim/grid.h).
-// The paper's default case (64 cells, 1 m, 10 m/s, courant 0.5, 3600 s) is 4.6e6 steps and
-// 2.9e8 cell updates. The quasi-static solver's steps are adaptive and cannot be known in
-// advance: estimate_run gives its memory, quasi_static_work its steps from the road at t = 0.
+// The explicit schemes (maccormack, heun-central) take a fixed number of steps, which the
+// run's plan gives (sim/run_plan.h RunPlan::steps) with its grid and memory: the paper's
+// default case (104 cells, 1 m, 10 m/s, courant 0.5, 3600 s) is 7.5e6 steps and 7.8e8 cell
+// updates. The quasi-static solver's steps are adaptive and cannot be known in advance:
+// quasi_static_work estimates them from the road at t = 0.
 #pragma once
 
 #include "sim/parameters.h"
 
 namespace washboard::sim {
-
-struct RunEstimate {
-  bool steps_known = false;  // false for quasi-static (adaptive)
-  int cells = 0;             // over the whole road, by the grid rule (sim/grid.h road_cells)
-  double road_length_m = 0;  // the road's length: a whole number of wavelengths
-  double steps = 0;
-  double cell_updates = 0;
-  double memory_bytes = 0;  // peak, results included: an upper bound
-};
 
 // The road and its loading at t = 0 as the quasi-static solver starts from them, for the
 // budget's estimate of its work and its check of the model's domain (quasi_static_work;
@@ -39,8 +28,6 @@ struct QuasiStaticStart {
   bool implicit_available = false;            // the grid is small enough for backward Euler
   bool rosenbrock_available = false;  // few enough stiff cells for the Rosenbrock integrator
 };
-RunEstimate estimate_run(const Vehicle& vehicle, const Road& road, const SolverOptions& solver,
-                         const Case& c);
 
 // The quasi-static solver's work, estimated from the road at t = 0 (docs/model.md §5). The
 // road settles as the softness law's exponential lets it, about evenly in log t, from the

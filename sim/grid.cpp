@@ -83,6 +83,17 @@ int road_wavelengths(const Road& road, double wavelength_m) {
   return static_cast<int>(whole);
 }
 
+std::string road_length_refusal(double length_m, const std::string& whose, double wavelength_m) {
+  const auto text = [](double v) {
+    std::ostringstream out;
+    out.precision(12);
+    out << v;
+    return out.str();
+  };
+  return "road.length_m = " + text(length_m) + " m is not a whole number (1 to 10^6) of " + whose +
+         " wavelength " + text(wavelength_m) + " m: the initial sine must close on the loop";
+}
+
 HarmonicRange band_harmonics(double length_m, double n_min_cycles_per_m,
                              double n_max_cycles_per_m) {
   // A band edge on a harmonic, to rounding, includes it.

@@ -35,6 +35,11 @@ int grid_cells(const Vehicle& vehicle, const SolverOptions& options, double wave
 // configuration refuses such a road: its sine would not close on the loop).
 int road_wavelengths(const Road& road, double wavelength_m);
 
+// "road.length_m = 2.5 m is not a whole number (1 to 10^6) of <whose> wavelength 1 m: ...":
+// the one wording of that refusal (road_wavelengths 0), for the configuration's cases, a
+// sweep's wavelengths and sim's own check (sim/run_plan.h invalid_reason).
+std::string road_length_refusal(double length_m, const std::string& whose, double wavelength_m);
+
 // The loop's harmonics m / length inside [n_min, n_max] [cycles/m] (n_min 0: from the
 // fundamental): first and last m, last < first when the band holds none.
 struct HarmonicRange {

@@ -82,12 +82,12 @@ class HeunState {
 
 }  // namespace
 
-void run_heun_central(const Model& model, const SolverOptions& options, const RunControl& control,
-                      Recorder& recorder, RunStats& stats) {
+void run_heun_central(const Model& model, const SolverOptions& /*options*/,
+                      const RunControl& control, Recorder& recorder, RunStats& stats) {
   HeunState state(model);
   recorder.record_initial(state.H(), state.Z());
-  const double dt_max = options.courant * model.dx;
-  explicit_steps_within_budget("heun-central", recorder.event_times(), dt_max, model, control);
+  const double dt_max = model.dt_max;
+  explicit_steps_within_budget("heun-central", recorder.event_times(), model, control);
   // Every step checked: the scheme amplifies every mode, and the run should stop at the
   // step its state leaves the plausible, not a thousand steps later.
   stats.steps = march_explicit("heun-central", model, control, recorder, dt_max, 1, state);

@@ -136,14 +136,12 @@ class MixtureState {
   std::vector<double> H_, Hs_, f_, shift_, vertical_;
 };
 
-void run_maccormack_mixture(const Model& model, const SolverOptions& options,
+void run_maccormack_mixture(const Model& model, const SolverOptions& /*options*/,
                             const RunControl& control, Recorder& recorder, RunStats& stats) {
   MixtureState state(model);
   recorder.record_initial(state.H(), state.Z());
-  double fastest = 0;
-  for (const ClassTerms& k : model.mixture) fastest = std::max(fastest, k.u);
-  const double dt_max = options.courant * model.dx / fastest;
-  explicit_steps_within_budget("maccormack", recorder.event_times(), dt_max, model, control);
+  const double dt_max = model.dt_max;  // the fastest class's Courant step (sim/run_plan.h)
+  explicit_steps_within_budget("maccormack", recorder.event_times(), model, control);
   const long long per_step = static_cast<long long>(model.cells) * model.mixture.size();
   stats.steps = march_explicit("maccormack", model, control, recorder, dt_max,
                                check_interval(per_step), state);
@@ -295,8 +293,8 @@ void run_maccormack(const Model& model, const SolverOptions& options, const RunC
   }
   VehicleState state(model);
   recorder.record_initial(state.H(), state.Z());
-  const double dt_max = options.courant * model.dx;
-  explicit_steps_within_budget("maccormack", recorder.event_times(), dt_max, model, control);
+  const double dt_max = model.dt_max;
+  explicit_steps_within_budget("maccormack", recorder.event_times(), model, control);
   stats.steps = march_explicit("maccormack", model, control, recorder, dt_max,
                                check_interval(model.cells), state);
   stats.cell_updates = stats.steps * model.cells;

@@ -4,6 +4,7 @@
 // the solvers (sim/solver.h) read them. Defaults are the paper's values.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -23,13 +24,14 @@ inline const char* to_string(Contact contact) {
   return contact == Contact::kUnilateral ? "unilateral" : "bilateral";
 }
 
-// The vehicle as the paper's effective spring (section III.A).
+// The vehicle as the paper's effective spring (section III.A). Ranges as sim/run_plan.h
+// invalid_reason checks them: every number > 0 and finite.
 struct Vehicle {
-  double mass_kg = law::kPaperVehicleMass_kg;
-  double speed_m_s = 10.0;
-  double contact_area_m2 = law::kPaperContactArea_m2;  // four 20 cm x 20 cm tyre patches
-  double omega0_rad_s = 100.0;
-  Contact contact = Contact::kBilateral;
+  double mass_kg = law::kPaperVehicleMass_kg;          // M [kg], > 0, the paper's car
+  double speed_m_s = 10.0;                             // v [m/s], > 0, default 10
+  double contact_area_m2 = law::kPaperContactArea_m2;  // S [m^2], > 0: four 20 x 20 cm patches
+  double omega0_rad_s = 100.0;                         // omega0 [rad/s], > 0, default 100
+  Contact contact = Contact::kBilateral;               // default bilateral
 };
 
 // The static pressure a vehicle puts on the road, M g / S [Pa] (law/softness_law.h: the
@@ -68,8 +70,10 @@ struct Roughness {
   std::uint64_t seed = 1;
 };
 
+// Ranges as sim/run_plan.h invalid_reason checks them: lengths, rates and the band's top
+// > 0, the rest >= 0, all finite; n_min below n_max, the band holding a harmonic of the loop.
 struct Road {
-  double initial_amplitude_m = 0.01;  // h0 in H0(x) = h0 sin(2 pi x / lambda)
+  double initial_amplitude_m = 0.01;  // h0 [m] in H0(x) = h0 sin(2 pi x / lambda), >= 0
   // The loop's length: with a sine a whole number of the case's wavelengths
   // (sim/grid.h road_wavelengths), 0 meaning one wavelength, as the paper; with random
   // roughness required; with a measured profile the profile's (points x spacing).
@@ -110,15 +114,43 @@ const char* to_string(Method method);  // "maccormack" | "heun-central" | "quasi
 //   kPerWavelength exactly `cells` per road wavelength, as the paper (64)
 enum class Grid { kResonance, kPerWavelength };
 
+// The documented range of a number: lo < v (lo_open) or lo <= v, and v < hi (hi_open) or
+// v <= hi; finite. One rule for sim's check of its inputs (sim/run_plan.h invalid_reason) and
+// for the configuration's check of its keys, which names the file and line.
+struct Range {
+  double lo = 0;
+  bool lo_open = true;
+  double hi = HUGE_VAL;
+  bool hi_open = true;
+};
+inline constexpr Range kPositive{0, true};                // (0, inf)
+inline constexpr Range kNonNegative{0, false};            // [0, inf)
+inline constexpr Range kCourantRange{0, true, 1, false};  // (0, 1]
+inline constexpr Range kShareRange{0, false, 1, false};   // [0, 1]
+inline constexpr int kMinCells = 8;                       // solver.cells, solver.resonance_cells
+inline constexpr int kMinOutputs = 2;                     // solver.outputs
+inline constexpr Range kCellsRange{kMinCells, false};
+inline constexpr Range kOutputsRange{kMinOutputs, false};
+
+// "KEY must be > 0 (got V)", "KEY must be >= 8 (got V)", "KEY must be in (0, 1] (got V)",
+// "KEY must be finite (got V)"; "" when v lies in the range.
+std::string range_refusal(const std::string& key, double v, const Range& range);
+
+// The solvers' options. Each field: unit, range, default; sim/run_plan.h invalid_reason
+// refuses a value outside its range.
 struct SolverOptions {
-  Method method = Method::kMacCormack;
-  Grid grid = Grid::kResonance;
-  int cells = 64;            // grid cells over one wavelength (>= 8); at least, with kResonance
-  int resonance_cells = 64;  // kResonance: cells per resonance wavelength (>= 8)
-  double courant = 0.5;      // dt = courant * dx for the explicit schemes, in (0, 1]
-  double duration_s = 3600;  // road time simulated
-  int outputs = 60;          // K equally spaced output times after t = 0 (>= 2)
-  double rtol = 1e-6;        // quasi-static: relative error tolerance of the H integrator
+  Method method = Method::kMacCormack;  // default maccormack
+  Grid grid = Grid::kResonance;         // default resonance
+  // Grid cells over one wavelength [1], >= kMinCells (8), default 64: exactly (kPerWavelength)
+  // or at least (kResonance).
+  int cells = 64;
+  int resonance_cells = 64;  // kResonance: cells per resonance wavelength [1], >= 8, default 64
+  // dt = courant dx for the explicit schemes [1], kCourantRange (0, 1], default 0.5;
+  // MacCormack's own limit on a grid is lower (sim/stability.h, RunPlan::courant_limit).
+  double courant = 0.5;
+  double duration_s = 3600;  // road time simulated [s], > 0, default 3600
+  int outputs = 60;          // K equally spaced output times after t = 0 [1], >= 2, default 60
+  double rtol = 1e-6;        // quasi-static: relative tolerance of the H integrator, > 0, 1e-6
   PhaseRule phase_rule;      // how a run's G(t) is labelled ([phase] rule)
 };
 
@@ -130,16 +162,16 @@ struct SolverOptions {
 struct VehicleClass {
   std::string name;
   Vehicle vehicle;
-  double damping_kg_s = 2.0e4;
-  double share = 1.0;
+  double damping_kg_s = 2.0e4;  // [kg/s], >= 0
+  double share = 1.0;           // [1], in [0, 1]; a traffic's shares sum to 1
   SoftnessLaw law;
 };
 
 struct Case {
   std::string name;
-  double wavelength_m = 1.0;
-  double damping_kg_s = 2.0e4;
-  std::vector<double> snapshots_s;  // times at which H and Z profiles are kept
+  double wavelength_m = 1.0;        // lambda [m] of the sine, > 0, default 1 (unused otherwise)
+  double damping_kg_s = 2.0e4;      // b [kg/s], >= 0, default 2e4
+  std::vector<double> snapshots_s;  // times [s] at which H and Z are kept, in [0, duration_s]
 };
 
 }  // namespace washboard::sim

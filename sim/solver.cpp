@@ -17,16 +17,8 @@ CaseResult run_case(const Vehicle& vehicle, const Road& road, const SoftnessLaw&
 
 CaseResult run_traffic(const std::vector<VehicleClass>& traffic, const Road& road,
                        const SolverOptions& options, const Case& c, const RunControl& control) {
-  if (traffic.empty()) throw std::invalid_argument("a traffic needs at least one vehicle class");
-  if (traffic.size() > 1 && options.method == Method::kHeunCentral) {
-    throw std::invalid_argument("heun-central runs one vehicle class, not a mixed traffic");
-  }
-  if (traffic.front().vehicle.contact == Contact::kUnilateral &&
-      options.method != Method::kMacCormack) {
-    throw std::invalid_argument(std::string("unilateral contact runs with maccormack, not ") +
-                                to_string(options.method));
-  }
   const auto start = std::chrono::steady_clock::now();
+  // make_model refuses inputs sim::invalid_reason refuses (std::invalid_argument).
   const detail::Model model = detail::make_model(traffic, road, options, c);
   detail::Recorder recorder(model, options, c);
   RunStats stats;

@@ -90,34 +90,12 @@ bool named(const SweptClass& k, const std::string& name) {
   return k.vehicle_class.name == name || (!k.group.empty() && k.group == name);
 }
 
-// A class axis's refusals: no such class or group, a group's speed, a share with no other
-// class to rescale or beyond [0, 1].
-void check_class_axis(const SweepInputs& inputs, const SweepAxis& axis) {
-  std::size_t members = 0;
-  bool group = false;
-  for (const SweptClass& k : inputs.traffic) {
-    members += named(k, axis.vehicle_class);
-    group = group || (!k.group.empty() && k.group == axis.vehicle_class);
-  }
-  if (members == 0)
-    throw std::invalid_argument("sweep: no vehicle class '" + axis.vehicle_class + "'");
-  if (group && axis.parameter == "speed_m_s") {
-    throw std::invalid_argument("sweep: the speeds of '" + axis.vehicle_class +
-                                "' are a speed distribution's nodes");
-  }
-  if (axis.parameter != "share") return;
-  if (members == inputs.traffic.size()) {
-    throw std::invalid_argument("sweep: a share axis needs another vehicle class to rescale");
-  }
-  for (double v : axis.values) {
-    if (!(v >= 0 && v <= 1)) throw std::invalid_argument("sweep: a share must be in [0, 1]");
-  }
-}
-
 // Refuses, before any work, axes that name no parameter, a class the traffic does not have,
 // a place the parameter does not have, or law samples that are not there.
 void check_axes(const SweepInputs& inputs) {
   int shares = 0;
+  std::vector<SweepClassName> names;
+  for (const SweptClass& k : inputs.traffic) names.push_back({k.vehicle_class.name, k.group});
   for (const SweepAxis& axis : inputs.axes) {
     if (axis.parameter == kLawSampleAxis) {
       if (!inputs.traffic.empty()) {
@@ -132,17 +110,28 @@ void check_axes(const SweepInputs& inputs) {
       continue;
     }
     const SweepParameter& p = sweep_parameter(axis.parameter);  // unknown: throws
-    if (axis.vehicle_class.empty()) {
-      if (!p.field) throw std::invalid_argument("sweep: " + axis.parameter + " needs a class");
-      continue;
-    }
-    if (!p.class_field) {
-      throw std::invalid_argument("sweep: " + axis.parameter + " is not a vehicle class's");
-    }
-    if (axis.parameter == "share" && ++shares > 1) {
+    if (!axis.vehicle_class.empty() && p.class_field && axis.parameter == "share" && ++shares > 1) {
       throw std::invalid_argument("sweep: one share axis at most");
     }
-    check_class_axis(inputs, axis);
+    const std::string& k = axis.vehicle_class;
+    switch (check_sweep_axis(axis, names).problem) {  // the rules: sim/sweep_parameters.h
+      case AxisProblem::kOk:
+        break;
+      case AxisProblem::kNeedsClass:
+        throw std::invalid_argument("sweep: " + axis.parameter + " needs a class");
+      case AxisProblem::kNotClassField:
+        throw std::invalid_argument("sweep: " + axis.parameter + " is not a vehicle class's");
+      case AxisProblem::kNoClasses:
+      case AxisProblem::kNoSuchClass:
+        throw std::invalid_argument("sweep: no vehicle class '" + k + "'");
+      case AxisProblem::kGroupSpeed:
+        throw std::invalid_argument("sweep: the speeds of '" + k +
+                                    "' are a speed distribution's nodes");
+      case AxisProblem::kShareWithoutOthers:
+        throw std::invalid_argument("sweep: a share axis needs another vehicle class to rescale");
+      case AxisProblem::kShareOutOfRange:
+        throw std::invalid_argument("sweep: a share must be in [0, 1]");
+    }
   }
 }
 

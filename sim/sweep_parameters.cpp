@@ -46,4 +46,34 @@ const SweepParameter& sweep_parameter(const std::string& name) {
   throw std::invalid_argument("sweep: unknown parameter '" + name + "'");
 }
 
+AxisCheck check_sweep_axis(const SweepAxis& axis, const std::vector<SweepClassName>& traffic) {
+  const SweepParameter& p = sweep_parameter(axis.parameter);
+  AxisCheck out;
+  const auto fails = [&](AxisProblem problem) {
+    out.problem = problem;
+    return out;
+  };
+  if (axis.vehicle_class.empty()) return p.field ? out : fails(AxisProblem::kNeedsClass);
+  if (!p.class_field) return fails(AxisProblem::kNotClassField);
+  if (traffic.empty()) return fails(AxisProblem::kNoClasses);
+  std::size_t members = 0;
+  bool group = false;
+  for (const SweepClassName& k : traffic) {
+    const bool in_group = !k.group.empty() && k.group == axis.vehicle_class;
+    members += k.name == axis.vehicle_class || in_group;
+    group = group || in_group;
+  }
+  if (members == 0) return fails(AxisProblem::kNoSuchClass);
+  if (group && axis.parameter == "speed_m_s") return fails(AxisProblem::kGroupSpeed);
+  if (axis.parameter != "share") return out;
+  if (members == traffic.size()) return fails(AxisProblem::kShareWithoutOthers);
+  for (double v : axis.values) {
+    if (!(v >= 0 && v <= 1)) {
+      out.value = v;
+      return fails(AxisProblem::kShareOutOfRange);
+    }
+  }
+  return out;
+}
+
 }  // namespace washboard::sim

@@ -48,4 +48,31 @@ struct SweepAxis {
   }
 };
 
+// A class of a traffic as a sweep axis names it: its own name, and its speed distribution's
+// (empty: a class of its own; sim/sweep.h SweptClass::group).
+struct SweepClassName {
+  std::string name;
+  std::string group;
+};
+
+// The rules a sweep axis of a known parameter keeps, one place for the configuration (which
+// words each refusal with the key's line) and for run_sweep (std::invalid_argument). In the
+// order checked:
+enum class AxisProblem {
+  kOk,
+  kNeedsClass,          // no class, but the parameter is a class's only (share)
+  kNotClassField,       // a class, but the parameter is the case's or the road's
+  kNoClasses,           // a class, but the traffic has none (one vehicle)
+  kNoSuchClass,         // a class that no class of the traffic, nor a group, is called
+  kGroupSpeed,          // a speed axis naming a speed distribution: its speeds are its nodes'
+  kShareWithoutOthers,  // a share axis naming every class: no other share to rescale
+  kShareOutOfRange,     // a share value outside [0, 1] (AxisCheck::value)
+};
+struct AxisCheck {
+  AxisProblem problem = AxisProblem::kOk;
+  double value = 0;  // kShareOutOfRange: the first value outside
+};
+// std::invalid_argument for an unknown parameter (sweep_parameter).
+AxisCheck check_sweep_axis(const SweepAxis& axis, const std::vector<SweepClassName>& traffic);
+
 }  // namespace washboard::sim

@@ -71,9 +71,8 @@ std::vector<CaseResult> run_maccormack_batch(const Vehicle& vehicle, const Road&
   // states a single run shows it, and a blow-up is reported at the same step.
   const long long kCheckEvery = std::clamp<long long>(kCellUpdatesPerCheck / n, 1, 1024);
   constexpr long long kWatchEvery = 64;
-  const double dt_max = options.courant * model.dx;
-  explicit_steps_within_budget("maccormack", recorders.front().event_times(), dt_max, model,
-                               control);
+  const double dt_max = model.dt_max;
+  explicit_steps_within_budget("maccormack", recorders.front().event_times(), model, control);
   double t = 0;
   long long steps = 0;
   std::vector<long long> next(m);

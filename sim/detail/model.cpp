@@ -17,25 +17,24 @@ namespace washboard::sim::detail {
 namespace {
 
 // H0 on the model's grid, and the band its spectrum's peak is looked for in.
-void initial_profile(const Vehicle& vehicle, const Road& road, const SolverOptions& options,
-                     const Case& c, Model& m) {
+void initial_profile(const Road& road, Model& m) {
   const double cell_m = m.road_length_m / m.cells;
   if (road.initial == RoadInitial::kSine) {
-    const int per_wave = grid_cells(vehicle, options, c.wavelength_m);
+    const int per_wave = m.plan.cells_per_wavelength;
     const double h0 = road.initial_amplitude_m / m.height_unit_m;
     m.H0.resize(m.cells);
     for (int j = 0; j < m.cells; ++j) {
       // The one-wavelength run's value of this cell, exactly: the road repeats it.
       m.H0[j] = h0 * std::sin(2.0 * std::numbers::pi * (j % per_wave) / per_wave);
     }
-    m.keep_spectra = road.length_m != 0;
+    m.keep_spectra = m.plan.keep_spectra;
     m.band_min_m = 4 * cell_m;
     m.band_max_m = 0.5 * m.road_length_m;
     return;
   }
   m.H0 = road_heights(road_modes(road), m.cells);
   for (double& h : m.H0) h /= m.height_unit_m;
-  m.keep_spectra = true;
+  m.keep_spectra = m.plan.keep_spectra;
   m.band_min_m = 1.0 / road.n_max_cycles_per_m;
   const double longest = road.n_min_cycles_per_m > 0 ? 1.0 / road.n_min_cycles_per_m : HUGE_VAL;
   m.band_max_m = std::min(longest, 0.5 * m.road_length_m);
@@ -67,36 +66,29 @@ Softness softness_in_units(const SoftnessLaw& law, const Vehicle& vehicle, doubl
 
 Model make_model(const std::vector<VehicleClass>& traffic, const Road& road,
                  const SolverOptions& options, const Case& c) {
-  assert(options.cells >= 8 && !traffic.empty());
-  const Vehicle& vehicle = traffic.front().vehicle;
-  const Vehicle envelope = envelope_vehicle(traffic);
-  Model m;
-  const double w0 = vehicle.omega0_rad_s;
-  m.time_unit_s = 1.0 / w0;
-  m.length_unit_m = vehicle.speed_m_s / w0;
-  m.height_unit_m = core::kStandardGravity_m_s2 / (w0 * w0);
-  const RoadGrid grid = road_grid(envelope, road, options, c.wavelength_m);
-  if (grid.cells < 1) {  // the configuration refuses such a road; a library caller may not
-    std::ostringstream msg;
-    msg << "case '" << c.name << "': a road of " << road.length_m
-        << " m is not a whole number of its wavelength " << c.wavelength_m << " m";
-    throw std::invalid_argument(msg.str());
+  // The configuration refuses what sim refuses; a library caller may not.
+  if (const std::string why = invalid_reason(traffic, road, options, c); !why.empty()) {
+    throw std::invalid_argument(why);
   }
-  m.cells = grid.cells;
+  const Vehicle& vehicle = traffic.front().vehicle;
+  Model m;
+  m.plan = plan_run(traffic, road, options, c);
+  const RunPlan& plan = m.plan;
+  const double w0 = vehicle.omega0_rad_s;
+  m.time_unit_s = plan.time_unit_s;
+  m.length_unit_m = plan.length_unit_m;
+  m.height_unit_m = plan.height_unit_m;
+  m.cells = plan.cells;
   m.wavelength_m = c.wavelength_m;
-  m.road_length_m = grid.length_m;
-  m.length = m.road_length_m / m.length_unit_m;
-  m.dx = m.length / m.cells;
+  m.road_length_m = plan.road_length_m;
+  m.length = plan.length;
+  m.dx = plan.dx;
+  m.dt_max = plan.dt_max;
   const double unit_mm = m.height_unit_m * 1e3;
   m.gamma = traffic.front().damping_kg_s / (2.0 * vehicle.mass_kg * w0);
   m.softness = softness_in_units(traffic.front().law, vehicle, w0, unit_mm, 0.0);
   m.unilateral = vehicle.contact == Contact::kUnilateral;
   if (traffic.size() > 1) {
-    for (const VehicleClass& k : traffic) {
-      if (k.vehicle.contact == Contact::kUnilateral) {
-        throw std::invalid_argument("unilateral contact runs one vehicle, not a mixed traffic");
-      }
-    }
     for (const VehicleClass& k : traffic) {
       const double ratio = k.vehicle.omega0_rad_s / w0;
       m.mixture.push_back({k.vehicle.speed_m_s / vehicle.speed_m_s, ratio * ratio,
@@ -105,7 +97,7 @@ Model make_model(const std::vector<VehicleClass>& traffic, const Road& road,
     }
   }
 
-  initial_profile(envelope, road, options, c, m);
+  initial_profile(road, m);
   if (road.softness_argument == SoftnessArgument::kSettlement) {
     m.softness_shift = m.H0;
   } else {
@@ -116,17 +108,11 @@ Model make_model(const std::vector<VehicleClass>& traffic, const Road& road,
 
 Recorder::Recorder(const Model& model, const SolverOptions& options, const Case& c)
     : model_(model) {
+  // make_model refused inputs outside their ranges (sim::invalid_reason), snapshot times
+  // outside [0, duration] among them.
   assert(options.outputs >= 1 && options.duration_s > 0);
   const int K = options.outputs;
   const double T = options.duration_s;
-  for (double s : c.snapshots_s) {
-    if (!(s >= 0.0 && s <= T)) {
-      std::ostringstream msg;
-      msg << "case '" << c.name << "': snapshot time " << s << " s lies outside the run [0, " << T
-          << "] s";
-      throw std::invalid_argument(msg.str());
-    }
-  }
 
   // Output k and a snapshot closer than this share one event: no needless tiny step.
   const double merge_s = 1e-9 * T;
@@ -296,13 +282,8 @@ void check_stop(const RunControl& control, const char* scheme, double t_dimensio
 }
 
 long long explicit_steps_within_budget(const char* scheme, const std::vector<double>& events,
-                                       double dt_max, const Model& model,
-                                       const RunControl& control) {
-  double steps = 0, t = 0;
-  for (double e : events) {
-    steps += std::max(1.0, std::ceil((e - t) / dt_max));
-    t = e;
-  }
+                                       const Model& model, const RunControl& control) {
+  const double steps = static_cast<double>(explicit_steps(model.plan, events));
   // A mixture's class updates its own vertical state on every cell.
   const double updates = steps * model.cells * std::max<double>(1, model.mixture.size());
   const bool too_many_steps = control.max_steps > 0 && steps > control.max_steps;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/parameters.h"
+#include "sim/run_plan.h"
 #include "sim/solver.h"
 
 namespace washboard::sim::detail {
@@ -79,12 +80,15 @@ struct ClassTerms {
 };
 
 struct Model {
+  // The run's plan (sim/run_plan.h), which the fields below that it names are copied from.
+  RunPlan plan;
   // Unit conversions, SI per dimensionless unit.
   double time_unit_s = 0, length_unit_m = 0, height_unit_m = 0;
   int cells = 0;
   double length = 0;  // L, the road: n wavelengths
   double dx = 0;
-  double gamma = 0;  // Gamma = b / (2 M w0)
+  double dt_max = 0;  // explicit schemes: the longest step, courant dx / fastest class's u
+  double gamma = 0;   // Gamma = b / (2 M w0)
   Softness softness;
   // Contact::kUnilateral (docs/model.md §2.11): spring and damper act only where
   // 1 + H - Z > 0; elsewhere the vehicle's only force is gravity. One vehicle, MacCormack.
@@ -104,7 +108,8 @@ struct Model {
 };
 
 // The model of a traffic (one class or more; c.damping_kg_s is not read, each class has its
-// own). Units are the first class's.
+// own). Units are the first class's; grid, units and step the plan's (sim::plan_run).
+// Throws std::invalid_argument with sim::invalid_reason when the inputs cannot be run.
 Model make_model(const std::vector<VehicleClass>& traffic, const Road& road,
                  const SolverOptions& options, const Case& c);
 // One vehicle with the case's damping.
@@ -176,12 +181,11 @@ inline constexpr double kAbsurd = 1e6;
 void check_stop(const RunControl& control, const char* scheme, double t_dimensionless,
                 const Model& model);
 
-// The steps an explicit scheme of step dt_max takes through `events` (as run_maccormack
-// and run_heun_central divide them); throws SolverError, before any work, when they or
-// their cell updates exceed control's budget.
+// The steps an explicit scheme takes through `events` (sim::explicit_steps of the model's
+// plan: as run_maccormack and run_heun_central divide them); throws SolverError, before any
+// work, when they or their cell updates exceed control's budget.
 long long explicit_steps_within_budget(const char* scheme, const std::vector<double>& events,
-                                       double dt_max, const Model& model,
-                                       const RunControl& control);
+                                       const Model& model, const RunControl& control);
 
 // A run's result from its recorder: phase (by `rule`), final amplitude and growth ratio added.
 CaseResult finish_case(Recorder& recorder, const RunStats& stats, const PhaseRule& rule);

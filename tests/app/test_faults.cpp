@@ -27,7 +27,7 @@
 #include "app/config.h"
 #include "reduced_report.h"
 #include "run_washboard.h"
-#include "sim/cost.h"
+#include "sim/run_plan.h"
 #include "sim/stability.h"
 
 using washboard::testing::count_lines;
@@ -345,7 +345,7 @@ TEST_CASE("faults: the paper's defaults pass the budget with a wide margin", "[f
     const wr::Config c = wr::load_config(path, {});
     CHECK_NOTHROW(wr::check_sim_budget(c, {}));
     CHECK_NOTHROW(wr::check_sweep_budget(c));
-    const auto e = washboard::sim::estimate_run(c.vehicle, c.road, c.solver, c.cases.front());
+    const auto e = washboard::sim::plan_run(c.vehicle, c.road, c.solver, c.cases.front());
     // 3600 s x 10 m/s x 104 cells / (0.5 x 1 m), plus one per output and snapshot time: the
     // grid rule gives lambda = 1 m 104 cells (64 per resonance wavelength 0.628 m).
     CHECK(e.cells == 104);
@@ -365,11 +365,17 @@ TEST_CASE("faults: the step estimate is the solver's step count", "[faults][budg
   REQUIRE(run(args).status == 0);
   const nlohmann::json j = nlohmann::json::parse(slurp(dir / "fig9.json"));
   const wr::Config c = wr::load_config("", set);
-  const auto e = washboard::sim::estimate_run(c.vehicle, c.road, c.solver, *c.find_case("fig9"));
+  const auto e = washboard::sim::plan_run(c.vehicle, c.road, c.solver, *c.find_case("fig9"));
   // An upper bound, tight to the output and snapshot times the solver lands on.
   const double steps = j["stats"]["steps"].get<double>();
   CHECK(steps <= e.steps);
   CHECK(steps >= e.steps - c.solver.outputs - 2);
+  // The budget reads the plan the run marched: its grid, and its time from the plan's updates.
+  CHECK(j["parameters"]["cells"].get<int>() == e.cells);
+  CHECK(j["stats"]["cell_updates"].get<double>() == steps * e.cells);
+  const std::map<std::string, double> cpu_s = wr::check_sim_budget(c, {"fig9"});
+  REQUIRE(cpu_s.count("fig9") == 1);
+  CHECK(cpu_s.at("fig9") == e.cell_updates * wr::kCellUpdate_s);
 }
 
 TEST_CASE("faults: solver inputs at the edges give finite results or one clear error",

@@ -21,7 +21,7 @@ set(fuzz_config_sources
   ${WASHBOARD_SOURCE_DIR}/sim/cost.cpp ${WASHBOARD_SOURCE_DIR}/sim/grid.cpp
   ${WASHBOARD_SOURCE_DIR}/sim/stability.cpp ${WASHBOARD_SOURCE_DIR}/sim/traffic.cpp
   ${WASHBOARD_SOURCE_DIR}/sim/phase.cpp ${WASHBOARD_SOURCE_DIR}/sim/parameters.cpp
-  ${WASHBOARD_SOURCE_DIR}/sim/traffic_clock.cpp
+  ${WASHBOARD_SOURCE_DIR}/sim/traffic_clock.cpp ${WASHBOARD_SOURCE_DIR}/sim/run_plan.cpp
   ${WASHBOARD_SOURCE_DIR}/profile/profile_data.cpp ${WASHBOARD_SOURCE_DIR}/profile/iso8608.cpp
   ${fuzz_input_sources})
 set(fuzz_sources_config_toml ${fuzz_config_sources})

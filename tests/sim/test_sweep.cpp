@@ -238,7 +238,7 @@ TEST_CASE("sweep: a maccormack batch with lanes left over equals single runs", "
 TEST_CASE("sweep: a blow-up in a maccormack batch names its cell, as run_case does", "[sweep]") {
   SweepInputs in;
   in.solver.method = Method::kMacCormack;
-  in.solver.courant = 1.6;  // beyond the stability limit: every cell blows up
+  in.solver.courant = 1.0;  // beyond every cell's stability limit: they blow up
   in.solver.duration_s = 20;
   in.solver.outputs = 4;
   // 4 dampings: one full batch.
