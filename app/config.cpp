@@ -152,6 +152,14 @@ class TableReader {
     return v;
   }
 
+  // A number in a range that is sim's (sim/parameters.h), refused in sim's words.
+  double ranged(const std::string& key, double fallback, const sim::Range& range) {
+    const double v = number(key, fallback);
+    const std::string why = sim::range_refusal(name(key), v, range);
+    if (!why.empty()) fail(*table_.get(key), why);
+    return v;
+  }
+
   double non_negative(const std::string& key, double fallback) {
     const double v = number(key, fallback);
     if (!(v >= 0)) {
@@ -447,15 +455,16 @@ std::vector<TrafficClass> expand_speed_distribution(const toml::node& node,
 std::vector<TrafficClass> read_vehicle_class(const toml::table& t, TableReader& r,
                                              const std::string& prefix, TrafficClass cls,
                                              std::vector<std::string>& warnings) {
-  cls.vehicle.mass_kg = r.positive("mass_kg", cls.vehicle.mass_kg);
-  cls.vehicle.contact_area_m2 = r.positive("contact_area_m2", cls.vehicle.contact_area_m2);
-  cls.vehicle.omega0_rad_s = r.positive("omega0_rad_s", cls.vehicle.omega0_rad_s);
+  cls.vehicle.mass_kg = r.ranged("mass_kg", cls.vehicle.mass_kg, sim::kPositive);
+  cls.vehicle.contact_area_m2 =
+      r.ranged("contact_area_m2", cls.vehicle.contact_area_m2, sim::kPositive);
+  cls.vehicle.omega0_rad_s = r.ranged("omega0_rad_s", cls.vehicle.omega0_rad_s, sim::kPositive);
   const toml::node* speed = t.get("speed_m_s");
   if (speed && speed->is_table()) {
     r.get("speed_m_s");
     return expand_speed_distribution(*speed, prefix, cls, warnings);
   }
-  cls.vehicle.speed_m_s = r.positive("speed_m_s", cls.vehicle.speed_m_s);
+  cls.vehicle.speed_m_s = r.ranged("speed_m_s", cls.vehicle.speed_m_s, sim::kPositive);
   return {cls};
 }
 
@@ -487,7 +496,7 @@ void read_traffic(const toml::array& array, Config& c) {
     if (!names.insert(cls.name).second) {
       fail(*t->get("name"), "duplicate vehicle name \"" + cls.name + "\"");
     }
-    if (t->get("damping_kg_s")) cls.damping_kg_s = r.non_negative("damping_kg_s", 0);
+    if (t->get("damping_kg_s")) cls.damping_kg_s = r.ranged("damping_kg_s", 0, sim::kNonNegative);
     if (has_volume(i) != volumes) {
       fail(has_volume(i) ? *t->get("vehicles_per_day") : item,
            "vehicle \"" + cls.name + "\"" + (volumes ? " needs" : " has") +
@@ -664,7 +673,8 @@ void read_road(const toml::table& root, Config& c) {
   const toml::table* t = section(root, "road");
   if (!t) return;
   TableReader r(*t, "road.", kRoadKeys);
-  c.road.initial_amplitude_m = r.non_negative("initial_amplitude_m", c.road.initial_amplitude_m);
+  c.road.initial_amplitude_m =
+      r.ranged("initial_amplitude_m", c.road.initial_amplitude_m, sim::kNonNegative);
   const std::string arg = r.choice("softness_argument", "height", {"height", "settlement"});
   c.road.softness_argument =
       arg == "height" ? sim::SoftnessArgument::kHeight : sim::SoftnessArgument::kSettlement;
@@ -845,14 +855,10 @@ void read_solver(const toml::table& root, Config& c) {
   c.solver.cells = static_cast<int>(r.integer("cells", c.solver.cells, sim::kMinCells));
   c.solver.resonance_cells =
       static_cast<int>(r.integer("resonance_cells", c.solver.resonance_cells, sim::kMinCells));
-  const double courant = r.number("courant", c.solver.courant);
-  const std::string courant_refusal =
-      sim::range_refusal("solver.courant", courant, sim::kCourantRange);
-  if (!courant_refusal.empty()) fail(*t->get("courant"), courant_refusal);
-  c.solver.courant = courant;
-  c.solver.duration_s = r.positive("duration_s", c.solver.duration_s);
+  c.solver.courant = r.ranged("courant", c.solver.courant, sim::kCourantRange);
+  c.solver.duration_s = r.ranged("duration_s", c.solver.duration_s, sim::kPositive);
   c.solver.outputs = static_cast<int>(r.integer("outputs", c.solver.outputs, sim::kMinOutputs));
-  c.solver.rtol = r.positive("rtol", c.solver.rtol);
+  c.solver.rtol = r.ranged("rtol", c.solver.rtol, sim::kPositive);
   r.finish();
 }
 
@@ -886,8 +892,8 @@ void read_cases(const toml::table& root, Config& c) {
     const bool sine = c.road.initial == sim::RoadInitial::kSine;
     if (sine && !t->get("wavelength_m")) fail(item, "case \"" + k.name + "\" needs wavelength_m");
     if (!t->get("damping_kg_s")) fail(item, "case \"" + k.name + "\" needs damping_kg_s");
-    if (t->get("wavelength_m")) k.wavelength_m = r.positive("wavelength_m", 0);
-    k.damping_kg_s = r.non_negative("damping_kg_s", 0);
+    if (t->get("wavelength_m")) k.wavelength_m = r.ranged("wavelength_m", 0, sim::kPositive);
+    k.damping_kg_s = r.ranged("damping_kg_s", 0, sim::kNonNegative);
     k.snapshots_s = r.numbers("snapshots_s", {});
     for (double s : k.snapshots_s) {
       if (!(s >= 0)) {

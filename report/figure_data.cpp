@@ -11,6 +11,7 @@
 #include "report/number_format.h"
 #include "report/onset.h"
 #include "sim/linear_theory.h"
+#include "sim/run_plan.h"
 
 namespace washboard::report {
 namespace {
@@ -474,8 +475,8 @@ void profile_figures(const Facts& d, std::vector<FigureSpec>& out, int& next_num
              (profile.amplitude_log_y ? "-log" : " t") +
              "), the snapshots' times dotted; b = " + fmt("%g", run.c.damping_kg_s) + " kg/s, " +
              run.law + " softness, " + sim::to_string(run.solver.method) + ", " +
-             std::to_string(sim::road_cells(d.settings.vehicle, d.settings.road, run.solver,
-                                            run.c.wavelength_m)) +
+             std::to_string(
+                 sim::plan_run(d.settings.vehicle, d.settings.road, run.solver, run.c).cells) +
              " cells. Phase: " + sim::to_string(run.result.phase) +
              " (G(T)/G(0) = " + table_number(run.result.growth_ratio) + ")." +
              (run.name == "fig9"    ? " As paper Fig. 9."
