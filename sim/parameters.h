@@ -159,11 +159,12 @@ struct SolverOptions {
 // fraction of the road's loading time it has (the shares of a traffic sum to 1). The road
 // settles under the sum, H_t = -sum_i share_i c_i(H) P_i F_i; each class has its own
 // vertical state travelling at its own speed. One class of share 1 is the paper's model.
+// Ranges: damping_kg_s [kg/s] >= 0 (default 2e4), share [1] in [0, 1] (default 1).
 struct VehicleClass {
   std::string name;
   Vehicle vehicle;
-  double damping_kg_s = 2.0e4;  // [kg/s], >= 0
-  double share = 1.0;           // [1], in [0, 1]; a traffic's shares sum to 1
+  double damping_kg_s = 2.0e4;
+  double share = 1.0;
   SoftnessLaw law;
 };
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/case_json.h"
+#include "sim/cost.h"
 #include "sim/detail/model.h"
 #include "sim/run_plan.h"
 #include "sim/solver.h"
