@@ -152,6 +152,14 @@ class TableReader {
     return v;
   }
 
+  // A number in a range that is sim's (sim/parameters.h), refused in sim's words.
+  double ranged(const std::string& key, double fallback, const sim::Range& range) {
+    const double v = number(key, fallback);
+    const std::string why = sim::range_refusal(name(key), v, range);
+    if (!why.empty()) fail(*table_.get(key), why);
+    return v;
+  }
+
   double non_negative(const std::string& key, double fallback) {
     const double v = number(key, fallback);
     if (!(v >= 0)) {
@@ -448,15 +456,16 @@ std::vector<TrafficClass> expand_speed_distribution(const toml::node& node,
 std::vector<TrafficClass> read_vehicle_class(const toml::table& t, TableReader& r,
                                              const std::string& prefix, TrafficClass cls,
                                              std::vector<std::string>& warnings) {
-  cls.vehicle.mass_kg = r.positive("mass_kg", cls.vehicle.mass_kg);
-  cls.vehicle.contact_area_m2 = r.positive("contact_area_m2", cls.vehicle.contact_area_m2);
-  cls.vehicle.omega0_rad_s = r.positive("omega0_rad_s", cls.vehicle.omega0_rad_s);
+  cls.vehicle.mass_kg = r.ranged("mass_kg", cls.vehicle.mass_kg, sim::kPositive);
+  cls.vehicle.contact_area_m2 =
+      r.ranged("contact_area_m2", cls.vehicle.contact_area_m2, sim::kPositive);
+  cls.vehicle.omega0_rad_s = r.ranged("omega0_rad_s", cls.vehicle.omega0_rad_s, sim::kPositive);
   const toml::node* speed = t.get("speed_m_s");
   if (speed && speed->is_table()) {
     r.get("speed_m_s");
     return expand_speed_distribution(*speed, prefix, cls, warnings);
   }
-  cls.vehicle.speed_m_s = r.positive("speed_m_s", cls.vehicle.speed_m_s);
+  cls.vehicle.speed_m_s = r.ranged("speed_m_s", cls.vehicle.speed_m_s, sim::kPositive);
   return {cls};
 }
 
@@ -488,7 +497,7 @@ void read_traffic(const toml::array& array, Config& c) {
     if (!names.insert(cls.name).second) {
       fail(*t->get("name"), "duplicate vehicle name \"" + cls.name + "\"");
     }
-    if (t->get("damping_kg_s")) cls.damping_kg_s = r.non_negative("damping_kg_s", 0);
+    if (t->get("damping_kg_s")) cls.damping_kg_s = r.ranged("damping_kg_s", 0, sim::kNonNegative);
     if (has_volume(i) != volumes) {
       fail(has_volume(i) ? *t->get("vehicles_per_day") : item,
            "vehicle \"" + cls.name + "\"" + (volumes ? " needs" : " has") +
@@ -665,7 +674,8 @@ void read_road(const toml::table& root, Config& c) {
   const toml::table* t = section(root, "road");
   if (!t) return;
   TableReader r(*t, "road.", kRoadKeys);
-  c.road.initial_amplitude_m = r.non_negative("initial_amplitude_m", c.road.initial_amplitude_m);
+  c.road.initial_amplitude_m =
+      r.ranged("initial_amplitude_m", c.road.initial_amplitude_m, sim::kNonNegative);
   const std::string arg = r.choice("softness_argument", "height", {"height", "settlement"});
   c.road.softness_argument =
       arg == "height" ? sim::SoftnessArgument::kHeight : sim::SoftnessArgument::kSettlement;
@@ -682,12 +692,6 @@ void read_road(const toml::table& root, Config& c) {
 }
 
 }  // namespace
-
-std::string road_length_refusal(double length_m, const std::string& whose, double wavelength_m) {
-  return "road.length_m = " + format_number(length_m) + " m is not a whole number (1 to 10^6) of " +
-         whose + " wavelength " + format_number(wavelength_m) +
-         " m: the initial sine must close on the loop";
-}
 
 namespace {
 
@@ -836,7 +840,7 @@ void check_road_against_cases(const toml::table& root, Config& c) {
   if (c.road.length_m == 0) return;
   const toml::node& node = *root.get("road")->as_table()->get("length_m");
   auto refuse = [&](const std::string& whose, double wavelength_m) {
-    fail(node, road_length_refusal(c.road.length_m, whose, wavelength_m));
+    fail(node, sim::road_length_refusal(c.road.length_m, whose, wavelength_m));
   };
   for (const sim::Case& k : c.cases) {
     if (sim::road_wavelengths(c.road, k.wavelength_m) == 0)
@@ -885,18 +889,14 @@ void read_solver(const toml::table& root, Config& c) {
   c.solver.grid = r.choice("grid", "resonance", {"resonance", "per-wavelength"}) == "resonance"
                       ? sim::Grid::kResonance
                       : sim::Grid::kPerWavelength;
-  c.solver.cells = static_cast<int>(r.integer("cells", c.solver.cells, 8));
+  // The ranges are sim's (sim/parameters.h); the messages name the key's line.
+  c.solver.cells = static_cast<int>(r.integer("cells", c.solver.cells, sim::kMinCells));
   c.solver.resonance_cells =
-      static_cast<int>(r.integer("resonance_cells", c.solver.resonance_cells, 8));
-  const double courant = r.number("courant", c.solver.courant);
-  if (!(courant > 0 && courant <= 1)) {
-    fail(*t->get("courant"),
-         "solver.courant must be in (0, 1] (got " + format_number(courant) + ")");
-  }
-  c.solver.courant = courant;
-  c.solver.duration_s = r.positive("duration_s", c.solver.duration_s);
-  c.solver.outputs = static_cast<int>(r.integer("outputs", c.solver.outputs, 2));
-  c.solver.rtol = r.positive("rtol", c.solver.rtol);
+      static_cast<int>(r.integer("resonance_cells", c.solver.resonance_cells, sim::kMinCells));
+  c.solver.courant = r.ranged("courant", c.solver.courant, sim::kCourantRange);
+  c.solver.duration_s = r.ranged("duration_s", c.solver.duration_s, sim::kPositive);
+  c.solver.outputs = static_cast<int>(r.integer("outputs", c.solver.outputs, sim::kMinOutputs));
+  c.solver.rtol = r.ranged("rtol", c.solver.rtol, sim::kPositive);
   r.finish();
 }
 
@@ -930,8 +930,8 @@ void read_cases(const toml::table& root, Config& c) {
     const bool sine = c.road.initial == sim::RoadInitial::kSine;
     if (sine && !t->get("wavelength_m")) fail(item, "case \"" + k.name + "\" needs wavelength_m");
     if (!t->get("damping_kg_s")) fail(item, "case \"" + k.name + "\" needs damping_kg_s");
-    if (t->get("wavelength_m")) k.wavelength_m = r.positive("wavelength_m", 0);
-    k.damping_kg_s = r.non_negative("damping_kg_s", 0);
+    if (t->get("wavelength_m")) k.wavelength_m = r.ranged("wavelength_m", 0, sim::kPositive);
+    k.damping_kg_s = r.ranged("damping_kg_s", 0, sim::kNonNegative);
     k.snapshots_s = r.numbers("snapshots_s", {});
     for (double s : k.snapshots_s) {
       if (!(s >= 0)) {
@@ -1007,9 +1007,14 @@ void check_axis_against_traffic(const toml::node& node, const Config& c, sim::Sw
   const toml::node& at =
       node.as_table() && node.as_table()->get("class") ? *node.as_table()->get("class") : node;
   std::string names;
-  for (const TrafficClass& k : c.traffic) names += (names.empty() ? "" : ", ") + k.name;
+  std::vector<sim::SweepClassName> classes;
+  for (const TrafficClass& k : c.traffic) {
+    names += (names.empty() ? "" : ", ") + k.name;
+    classes.push_back({k.name, k.group});
+  }
+  // The rules are sim's (sim/sweep_parameters.h check_sweep_axis); the words and lines here.
   if (axis.vehicle_class.empty()) {
-    if (!p.field) {
+    if (sim::check_sweep_axis(axis, classes).problem == sim::AxisProblem::kNeedsClass) {
       fail(node, key + " needs class = NAME, the [[vehicle]] class whose share it sets" +
                      (names.empty() ? std::string(" (the configuration has one vehicle)")
                                     : " (one of " + names + ")"));
@@ -1022,35 +1027,27 @@ void check_axis_against_traffic(const toml::node& node, const Config& c, sim::Sw
     }
     if (axis.vehicle_class.empty()) return;
   }
-  if (!p.class_field) {
-    fail(at, key + " is the " + (axis.parameter == "wavelength_m" ? "case's" : "road's") +
-                 ", not a vehicle class's: drop its class");
-  }
-  if (c.traffic.empty()) {
-    fail(at, key + ".class needs [[vehicle]] classes (the configuration has one [vehicle])");
-  }
-  std::size_t members = 0;
-  bool group = false;
-  for (const TrafficClass& k : c.traffic) {
-    members += k.named(axis.vehicle_class);
-    group = group || k.group == axis.vehicle_class;
-  }
-  if (members == 0) {
-    fail(at, key + ".class \"" + axis.vehicle_class +
-                 "\" names no vehicle class (the traffic has " + names + ")");
-  }
-  if (group && axis.parameter == "speed_m_s") {
-    fail(at, key + ": the speeds of \"" + axis.vehicle_class +
-                 "\" are its speed distribution's nodes: sweep one node (" + axis.vehicle_class +
-                 "-1, ...) or change its speed_m_s.mean");
-  }
-  if (axis.parameter == "share") {
-    if (members == c.traffic.size()) {
+  const sim::AxisCheck check = sim::check_sweep_axis(axis, classes);
+  switch (check.problem) {
+    case sim::AxisProblem::kOk:
+    case sim::AxisProblem::kNeedsClass:  // refused above (the axis has a class here)
+      break;
+    case sim::AxisProblem::kNotClassField:
+      fail(at, key + " is the " + (axis.parameter == "wavelength_m" ? "case's" : "road's") +
+                   ", not a vehicle class's: drop its class");
+    case sim::AxisProblem::kNoClasses:
+      fail(at, key + ".class needs [[vehicle]] classes (the configuration has one [vehicle])");
+    case sim::AxisProblem::kNoSuchClass:
+      fail(at, key + ".class \"" + axis.vehicle_class +
+                   "\" names no vehicle class (the traffic has " + names + ")");
+    case sim::AxisProblem::kGroupSpeed:
+      fail(at, key + ": the speeds of \"" + axis.vehicle_class +
+                   "\" are its speed distribution's nodes: sweep one node (" + axis.vehicle_class +
+                   "-1, ...) or change its speed_m_s.mean");
+    case sim::AxisProblem::kShareWithoutOthers:
       fail(at, key + " needs two vehicle classes or more: the other shares are rescaled");
-    }
-    for (double v : axis.values) {
-      if (!(v <= 1)) fail(node, key + " values must be <= 1 (got " + format_number(v) + ")");
-    }
+    case sim::AxisProblem::kShareOutOfRange:  // read_axis refused values below 0
+      fail(node, key + " values must be <= 1 (got " + format_number(check.value) + ")");
   }
   if ((axis.parameter == "mass_kg" || axis.parameter == "contact_area_m2") &&
       c.softness.source == SoftnessSource::kTable1) {
