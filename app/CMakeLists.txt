@@ -1,21 +1,12 @@
 # The application layer: the `washboard` program (main.cpp: the command line, exit codes)
 # and one thin driver per subcommand (washboard_app), over the configuration (config/) and
 # the report's pipeline (pipeline/).
-#
-# The budget a configuration is held to and the softness law it names (budget.cpp,
-# softness.cpp) are read by the pipeline's stages too: a library of their own below
-# washboard_pipeline (washboard_app_rules), until the run's plan moves into sim and the
-# softness law into law (issue 30 items 2 and 3).
-add_library(washboard_app_rules STATIC budget.cpp softness.cpp)
-target_include_directories(washboard_app_rules PUBLIC ${WASHBOARD_INCLUDE_ROOT})
-target_link_libraries(washboard_app_rules PUBLIC washboard_config washboard_fit washboard_sim
-  washboard_core nlohmann_json::nlohmann_json)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER app_sources EXCLUDE REGEX "/(main|budget|softness)\\.cpp$")
+list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
 add_library(washboard_app STATIC ${app_sources})
 target_include_directories(washboard_app PUBLIC ${WASHBOARD_INCLUDE_ROOT})
-target_link_libraries(washboard_app PUBLIC washboard_pipeline washboard_config washboard_app_rules
+target_link_libraries(washboard_app PUBLIC washboard_pipeline washboard_config
   washboard_report washboard_fit washboard_sim washboard_profile washboard_render washboard_core
   nlohmann_json::nlohmann_json)
 

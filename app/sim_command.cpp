@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/budget.h"
+#include "config/budget.h"
 #include "app/run_progress.h"
-#include "app/softness.h"
+#include "config/softness.h"
 #include "core/atomic_file.h"
 #include "core/interrupt.h"
 #include "core/number_text.h"
@@ -40,7 +40,7 @@ std::string extrapolation_note(const Config& config, const std::vector<ClassSoft
   return note;
 }
 
-// One warning line per distinct far extrapolation (app/softness.h kFarExtrapolation): the
+// One warning line per distinct far extrapolation (config/softness.h kFarExtrapolation): the
 // classes of one speed distribution share their pressure, so they share one line.
 void warn_far_extrapolations(const Config& config, const std::vector<ClassSoftness>& softness) {
   std::vector<std::pair<std::string, double>> factors;

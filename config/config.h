@@ -175,7 +175,7 @@ struct TrafficClockConfig {
 // One class of mixed traffic as configured ([[vehicle]]; docs/architecture.md §5.2): the
 // vehicle, its damping (none: each case's), and its share of the road's loading time. A
 // speed distribution is already expanded into classes here (sim/traffic.h). The class's
-// softness law is the softness source's at its pressure (app/softness.h traffic_softness).
+// softness law is the softness source's at its pressure (config/softness.h traffic_softness).
 struct TrafficClass {
   std::string name;
   sim::Vehicle vehicle;

@@ -25,7 +25,7 @@ inline constexpr const char* kMethodPaper = "paper";
 inline constexpr const char* kMethodGlobalOde = "global-ode";
 
 // What fit_consolidation() is asked to do. The configuration's [fit] table fills it
-// (app/fit_command.cpp); fit_consolidation() refuses (InputError) a value out of its range.
+// (pipeline/fit.cpp); fit_consolidation() refuses (InputError) a value out of its range.
 struct FitOptions {
   // Loads left out of the P-laws (kept in fit.json, marked excluded), matched to 1e-9
   // relative. Default: the paper's, the lightest load. At least 3 loads must remain.

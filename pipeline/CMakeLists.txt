@@ -25,8 +25,6 @@ add_custom_target(washboard_sim_identity
   COMMENT "" VERBATIM)
 add_dependencies(washboard_pipeline washboard_sim_identity)
 target_include_directories(washboard_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# washboard_app_rules: app/budget.cpp and app/softness.cpp (app/CMakeLists.txt), until the
-# run's plan moves into sim and the softness law into law (issue 30 items 2 and 3).
-target_link_libraries(washboard_pipeline PUBLIC washboard_config washboard_app_rules
+target_link_libraries(washboard_pipeline PUBLIC washboard_config
   washboard_report washboard_fit washboard_sim washboard_profile washboard_render washboard_core
   nlohmann_json::nlohmann_json)

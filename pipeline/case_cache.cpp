@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/budget.h"
+#include "config/budget.h"
 #include "core/interrupt.h"
 #include "pipeline/code_identity.h"
 #include "sim/case_json.h"

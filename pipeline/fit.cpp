@@ -2,7 +2,7 @@
 
 #include <optional>
 
-#include "app/softness.h"
+#include "config/softness.h"
 #include "core/input_file.h"
 #include "core/interrupt.h"
 

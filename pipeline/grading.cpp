@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <functional>
 
-#include "app/budget.h"
-#include "app/softness.h"
+#include "config/budget.h"
+#include "config/softness.h"
 #include "core/task_pool.h"
 #include "pipeline/case_cache.h"
 #include "report/paper_cases.h"

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "app/budget.h"
+#include "config/budget.h"
 #include "sim/grid.h"
 #include "sim/solver.h"
 

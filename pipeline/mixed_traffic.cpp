@@ -4,8 +4,8 @@
 #include <string>
 #include <utility>
 
-#include "app/budget.h"
-#include "app/softness.h"
+#include "config/budget.h"
+#include "config/softness.h"
 #include "core/interrupt.h"
 #include "core/task_pool.h"
 #include "sim/solver.h"

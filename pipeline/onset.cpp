@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "app/budget.h"
+#include "config/budget.h"
 #include "report/onset.h"
 #include "sim/solver.h"
 

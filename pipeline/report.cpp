@@ -15,8 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/budget.h"
-#include "app/softness.h"
+#include "config/budget.h"
+#include "config/softness.h"
 #include "core/atomic_file.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"

@@ -6,8 +6,8 @@
 #include <functional>
 #include <string>
 
-#include "app/budget.h"
-#include "app/softness.h"
+#include "config/budget.h"
+#include "config/softness.h"
 #include "core/task_pool.h"
 #include "pipeline/case_cache.h"
 #include "sim/cost.h"

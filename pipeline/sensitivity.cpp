@@ -5,8 +5,8 @@
 #include <functional>
 #include <vector>
 
-#include "app/budget.h"
-#include "app/softness.h"
+#include "config/budget.h"
+#include "config/softness.h"
 #include "core/task_pool.h"
 #include "pipeline/case_cache.h"
 #include "report/paper_cases.h"

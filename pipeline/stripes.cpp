@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "app/budget.h"
+#include "config/budget.h"
 #include "sim/grid.h"
 #include "sim/solver.h"
 

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/budget.h"
-#include "app/softness.h"
+#include "config/budget.h"
+#include "config/softness.h"
 #include "core/file_cache.h"
 #include "core/interrupt.h"
 #include "core/number_text.h"
@@ -70,7 +70,7 @@ double farthest_outside_factor(const Config& config, const ClassSoftnessLaws& la
   return farthest;
 }
 
-// sim's warning (app/softness.h kFarExtrapolation), once for the whole sweep: each class at
+// sim's warning (config/softness.h kFarExtrapolation), once for the whole sweep: each class at
 // the farthest pressure its cells give it.
 void warn_far_extrapolations(const Config& config) {
   if (config.traffic.empty() || config.softness.source != SoftnessSource::kFit) return;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "app/softness.h"
+#include "config/softness.h"
 #include "config/config.h"
 #include "core/file_cache.h"
 #include "sim/sweep.h"

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/budget.h"
-#include "app/softness.h"
+#include "config/budget.h"
+#include "config/softness.h"
 #include "core/interrupt.h"
 #include "core/number_text.h"
 #include "core/task_pool.h"

@@ -20,7 +20,7 @@ namespace washboard::app {
 std::vector<sim::SweepAxis> uncertainty_axes(const Config& config);
 
 // Throws ConfigError when the runs [uncertainty] asks for (fit methods x samples x (cells of
-// the coarse map + cases)) exceed the sweep budget (app/budget.h).
+// the coarse map + cases)) exceed the sweep budget (config/budget.h).
 void check_uncertainty_budget(const Config& config);
 
 // Counts, per case and per cell of `axes`, the phases `laws` give (each law one sample) and

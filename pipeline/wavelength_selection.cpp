@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "app/softness.h"
+#include "config/softness.h"
 #include "core/task_pool.h"
 #include "pipeline/case_cache.h"
 #include "profile/analysis.h"

@@ -444,7 +444,8 @@ void run_characteristics(const Model& model, const SolverOptions& /*options*/,
   const double near = 1e-9 * dt;
   const long long total =
       std::max(1LL, static_cast<long long>(std::ceil((events.back() - near) / dt)));
-  explicit_steps_within_budget(scheme, events, dt, model, control);
+  explicit_steps_within_budget(scheme, events, model,
+                               control);  // an upper bound: no step lands on an event
   std::vector<double> H_at(model.cells), Z_at(model.cells);
   const long long check_every =
       check_interval(static_cast<long long>(model.cells) * (1 + substeps));

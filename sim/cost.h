@@ -46,7 +46,7 @@ inline constexpr double kCharacteristicsUnilateralCellCost = 2.7;
 inline constexpr double kQuasiStaticStepsPerEFold = 200;
 // An evaluation's FFTs (the steady response Z of H, forward and back) cost N log2 N, its
 // contact loop N: fft_work weighs each cell evaluation by log2 N, the measure the budget's
-// time estimate is calibrated on (app/budget.h, docs/model.md §5).
+// time estimate is calibrated on (config/budget.h, docs/model.md §5).
 struct QuasiStaticWork {
   double steps = 0;
   double cell_evaluations = 0;

@@ -1,6 +1,6 @@
 // The road model's inputs, in SI units, exactly as a configuration states them.
 //
-// These structs are plain data: the configuration layer (app/config.h) fills them,
+// These structs are plain data: the configuration layer (config/config.h) fills them,
 // the solvers (sim/solver.h) read them. Defaults are the paper's values.
 #pragma once
 

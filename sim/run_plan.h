@@ -4,7 +4,7 @@
 // the combinations the solvers refuse), or "" when they can. plan_run derives from valid
 // inputs everything a run's size follows from: the grid (sim/grid.h), the dimensionless
 // cell and time step the solvers march with, the step count, the memory, and on request
-// MacCormack's Courant limit. The budget (app/budget.cpp), the model the solvers run
+// MacCormack's Courant limit. The budget (config/budget.cpp), the model the solvers run
 // (sim/detail/model.cpp make_model) and the case JSON (sim/case_json.cpp) all read this one
 // plan, so that what is checked is what runs.
 //
@@ -60,7 +60,7 @@ struct RunPlan {
   // v the envelope's speed, over one wavelength of a sine, else over the road.
   double steps = 0;
   double cell_updates = 0;  // steps x cells x classes
-  // The CPU time of one cell update in MacCormack's (app/budget.h kCellUpdate_s): 1 but for
+  // The CPU time of one cell update in MacCormack's (config/budget.h kCellUpdate_s): 1 but for
   // the characteristics, whose update is RK4 sub-steps of the vehicle and the road's points.
   double cost_per_cell_update = 1;
 

@@ -23,7 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/budget.h"
+#include "config/budget.h"
 #include "config/config.h"
 #include "reduced_report.h"
 #include "run_washboard.h"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "app/budget.h"
+#include "config/budget.h"
 #include "config/config.h"
 #include "pipeline/map_checks.h"
 #include "pipeline/sweep.h"

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/softness.h"
+#include "config/softness.h"
 
 namespace wa = washboard::app;
 

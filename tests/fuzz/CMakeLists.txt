@@ -17,7 +17,7 @@ set(fuzz_sources_consolidation_csv
   ${WASHBOARD_SOURCE_DIR}/fit/consolidation_data.cpp ${fuzz_input_sources})
 set(fuzz_config_sources
   ${WASHBOARD_SOURCE_DIR}/config/config.cpp ${WASHBOARD_SOURCE_DIR}/core/sha256.cpp
-  ${WASHBOARD_SOURCE_DIR}/app/budget.cpp ${WASHBOARD_SOURCE_DIR}/sim/sweep_parameters.cpp
+  ${WASHBOARD_SOURCE_DIR}/config/budget.cpp ${WASHBOARD_SOURCE_DIR}/sim/sweep_parameters.cpp
   ${WASHBOARD_SOURCE_DIR}/sim/cost.cpp ${WASHBOARD_SOURCE_DIR}/sim/grid.cpp
   ${WASHBOARD_SOURCE_DIR}/sim/stability.cpp ${WASHBOARD_SOURCE_DIR}/sim/traffic.cpp
   ${WASHBOARD_SOURCE_DIR}/sim/phase.cpp ${WASHBOARD_SOURCE_DIR}/sim/parameters.cpp

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "app/budget.h"
+#include "config/budget.h"
 #include "config/config.h"
 
 namespace washboard::fuzz {

@@ -42,7 +42,7 @@ struct BudgetLimits {
   double max_quasi_static_cpu_s = 300;
   // A run estimated above this prints one line saying so, and how to follow it (`sim`).
   double note_cpu_s = 10;
-  // The report's other-solver checks of its maps (app/map_checks.h), maccormack, summed over
+  // The report's other-solver checks of its maps (pipeline/map_checks.h), maccormack, summed over
   // their cells and the two maps [15x the default's 6.6e9, about 45 s on one core].
   double max_check_cell_updates = 1e11;
 };

@@ -1,4 +1,4 @@
-#include "app/softness.h"
+#include "config/softness.h"
 
 #include <cstdio>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "app/budget.h"
+#include "config/budget.h"
 
 #include <algorithm>
 #include <cmath>
