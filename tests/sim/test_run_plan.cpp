@@ -243,7 +243,7 @@ TEST_CASE("invalid_reason: roads, snapshots and methods", "[sim][plan][validate]
   ws::Vehicle unilateral;
   unilateral.contact = ws::Contact::kUnilateral;
   CHECK(ws::invalid_reason(one(unilateral), {}, quasi, paper_case()) ==
-        "unilateral contact runs with maccormack, not quasi-static");
+        "unilateral contact runs with maccormack or characteristics, not quasi-static");
   CHECK(ws::invalid_reason({}, {}, options, paper_case()) ==
         "a traffic needs at least one vehicle class");
   std::vector<ws::VehicleClass> two = one();
