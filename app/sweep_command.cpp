@@ -6,6 +6,7 @@
 #include "core/file_cache.h"
 #include "core/owned_files.h"
 #include "pipeline/uncertainty.h"
+#include "report/uncertainty_data.h"
 
 namespace washboard::app {
 namespace fs = std::filesystem;
@@ -41,8 +42,8 @@ std::vector<std::string> run_sweep_command(const Config& config, const SweepRunO
   std::vector<std::pair<std::string, std::string>> files = {{paths[0], phase_csv(config, sweep)},
                                                             {paths[1], phase_json(config, sweep)}};
   if (doubt) {
-    files.push_back({paths[2], doubt->csv});
-    files.push_back({paths[3], doubt->json});
+    files.push_back({paths[2], report::uncertainty_csv(*doubt)});
+    files.push_back({paths[3], report::uncertainty_json(*doubt)});
   }
   core::write_outputs(files, core::OutputKind::kChosenName);
   return paths;

@@ -63,8 +63,4 @@ report::Uncertainty sweep_uncertainty(const Config& config, const sim::SweepInpu
 void stage_uncertainty(report::Facts& data, const Config& config, const core::FileCache& cache,
                        const SweepRunOptions& sweep);
 
-// data/phase_uncertainty.csv and .json (docs/architecture.md §6.6).
-std::string uncertainty_csv(const report::Uncertainty& u);
-std::string uncertainty_json(const report::Uncertainty& u);
-
 }  // namespace washboard::app

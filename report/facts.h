@@ -194,7 +194,6 @@ struct Uncertainty {
   sim::SoftnessArgument reading = sim::SoftnessArgument::kHeight;
   std::vector<std::vector<double>> axis_values;  // wavelength_m, damping_kg_s
   std::vector<UncertaintyMethod> methods;
-  std::string csv, json;  // data/phase_uncertainty.csv and .json
 };
 // The binomial estimate of a probability from `k` of `n` and its standard error
 // sqrt(p (1 - p) / n); NaN for n = 0.

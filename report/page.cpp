@@ -17,6 +17,7 @@
 #include "report/onset.h"
 #include "report/stripes.h"
 #include "report/summary_json.h"
+#include "report/uncertainty_data.h"
 #include "sim/case_json.h"
 
 namespace washboard::report {
@@ -748,8 +749,10 @@ void write_data_files(const Facts& d, const fs::path& data_dir) {
   core::write_file_atomic((data_dir / "phase.json").string(), d.sweep_height.json);
   core::write_file_atomic((data_dir / "phase_settlement.csv").string(), d.sweep_settlement.csv);
   if (d.uncertainty.ran) {
-    core::write_file_atomic((data_dir / "phase_uncertainty.csv").string(), d.uncertainty.csv);
-    core::write_file_atomic((data_dir / "phase_uncertainty.json").string(), d.uncertainty.json);
+    core::write_file_atomic((data_dir / "phase_uncertainty.csv").string(),
+                            uncertainty_csv(d.uncertainty));
+    core::write_file_atomic((data_dir / "phase_uncertainty.json").string(),
+                            uncertainty_json(d.uncertainty));
   }
   if (d.grading.ran) core::write_file_atomic((data_dir / "grading.json").string(), grading_json(d));
   core::write_file_atomic((data_dir / "config.toml").string(), d.settings.effective_toml + "\n");

@@ -6,6 +6,7 @@
 
 #include "report/onset.h"
 #include "report/stripes.h"
+#include "report/uncertainty_data.h"
 
 namespace washboard::report {
 namespace {
@@ -210,7 +211,7 @@ json wavelength_run_json(const WavelengthRun& r) {
 json uncertainty_json(const Facts& d) {
   const Uncertainty& u = d.uncertainty;
   if (!u.ran) return nullptr;
-  json j = json::parse(u.json);
+  json j = uncertainty_document(u);
   for (std::size_t i = 0; i < u.methods.size(); ++i) {
     const UncertaintyMethod& m = u.methods[i];
     json& jm = j["methods"][i];
