@@ -16,7 +16,9 @@ set(fuzz_input_sources ${WASHBOARD_SOURCE_DIR}/fit/input_error.cpp ${fuzz_core_i
 set(fuzz_sources_consolidation_csv
   ${WASHBOARD_SOURCE_DIR}/fit/consolidation_data.cpp ${fuzz_input_sources})
 set(fuzz_config_sources
-  ${WASHBOARD_SOURCE_DIR}/config/config.cpp ${WASHBOARD_SOURCE_DIR}/core/sha256.cpp
+  ${WASHBOARD_SOURCE_DIR}/config/config.cpp ${WASHBOARD_SOURCE_DIR}/config/vehicle_road.cpp
+  ${WASHBOARD_SOURCE_DIR}/config/cases_sweep.cpp ${WASHBOARD_SOURCE_DIR}/config/report_tables.cpp
+  ${WASHBOARD_SOURCE_DIR}/config/overrides.cpp ${WASHBOARD_SOURCE_DIR}/core/sha256.cpp
   ${WASHBOARD_SOURCE_DIR}/config/budget.cpp ${WASHBOARD_SOURCE_DIR}/sim/sweep_parameters.cpp
   ${WASHBOARD_SOURCE_DIR}/sim/cost.cpp ${WASHBOARD_SOURCE_DIR}/sim/grid.cpp
   ${WASHBOARD_SOURCE_DIR}/sim/stability.cpp ${WASHBOARD_SOURCE_DIR}/sim/traffic.cpp
