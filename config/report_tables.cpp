@@ -4,20 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <functional>
 #include <limits>
-#include <regex>
-#include <set>
-#include <sstream>
 
 #include <toml++/toml.h>
 
-#include "core/input_file.h"
-#include "core/sha256.h"
-#include "fit/input_error.h"
 #include "profile/iso8608.h"
 #include "profile/profile_data.h"
 #include "sim/grid.h"
