@@ -46,7 +46,7 @@ double paper_vehicle_pressure_Pa();
 // The law at one pressure.
 
 // The four parameters of eq. (2) at one pressure. Any finite values are a law (the road model
-// and the report take them as they are; the configuration's [softness] table, config/config.cpp,
+// and the report take them as they are; the configuration's [softness] table, config/vehicle_road.cpp,
 // refuses what is not a number). Default: the paper's Table 1, its vehicle law at P_v.
 struct SoftnessLaw {
   // Slope of the primary line, d log10 c / d dH [1/mm]. Default 0.0900.
