@@ -252,6 +252,7 @@ const std::vector<std::string>& valid_keys() {
     add("stripes", kStripesKeys);
     add("sensitivity", kSensitivityKeys);
     add("onset", kOnsetKeys);
+    add("contact", kContactKeys);
     return out;
   }();
   return keys;
@@ -304,6 +305,7 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   read_stripes(root, c);
   read_sensitivity(root, c);
   read_onset(root, c);
+  read_contact(root, c);
 
   std::ostringstream effective;
   effective << root;

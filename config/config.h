@@ -126,6 +126,22 @@ struct OnsetConfig {
   double damping_ratio = 0.1;  // ζ = b / (2 M ω0) of the row the finding quotes
 };
 
+// The report's tyres that leave the road (docs/model.md §2.12): the paper's two cases and
+// `dampings` cells (evenly spread, the first and the last among them) of the phase map's
+// column at the λ nearest `wavelength_m`, each run twice on the characteristics solver
+// (sim/characteristics.cpp), with bilateral and with unilateral contact: `duration_s` of
+// road time on `cells` cells per wavelength, `outputs` outputs. Short and coarse by design
+// (its runs are the characteristics' cost): the report states them. Not in the built-in
+// defaults, so that a configuration without the table keeps its SHA-256.
+struct ContactConfig {
+  bool enabled = true;
+  double wavelength_m = 1.0;  // the map's column nearest it
+  double duration_s = 300;    // road time of each run [s]
+  int cells = 64;             // cells per wavelength (the paper's grid)
+  int outputs = 60;           // output times after t = 0
+  int dampings = 8;           // cells of the column run
+};
+
 // Measured road profiles the report sets beside the model's selected wavelength
 // ([profiles]; docs/model.md §2.8): each file read as `washboard profile` reads it, with the
 // speed of the traffic that drove it. Not in the built-in defaults.
@@ -206,6 +222,7 @@ struct Config {
   StripesConfig stripes;
   SensitivityConfig sensitivity;
   OnsetConfig onset;
+  ContactConfig contact;
   ProfilesConfig profiles;
   UncertaintyConfig uncertainty;
   MixedTrafficConfig mixed_traffic;

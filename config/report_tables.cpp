@@ -1,5 +1,6 @@
 // The tables of the report's stages: [fit], [uncertainty], [mixed_traffic], [traffic],
-// [wavelength_selection], [profiles], [render], [phase], [stripes], [sensitivity], [onset].
+// [wavelength_selection], [profiles], [render], [phase], [stripes], [sensitivity], [onset],
+// [contact].
 #include "config/config.h"
 
 #include <algorithm>
@@ -117,6 +118,26 @@ void read_mixed_traffic(const toml::table& root, Config& c) {
       }
     }
   }
+  r.finish();
+}
+
+void read_contact(const toml::table& root, Config& c) {
+  const toml::table* t = section(root, "contact");
+  if (!t) return;
+  TableReader r(*t, "contact.", kContactKeys);
+  ContactConfig& o = c.contact;
+  o.enabled = r.boolean("enabled", true);
+  o.wavelength_m = r.positive("wavelength_m", o.wavelength_m);
+  if (!(o.wavelength_m >= 0.01 && o.wavelength_m <= 100))
+    fail(*t->get("wavelength_m"), "contact.wavelength_m must be in [0.01, 100] m (got " +
+                                      format_number(o.wavelength_m) + ")");
+  o.duration_s = r.positive("duration_s", o.duration_s);
+  if (!(o.duration_s <= 3600))
+    fail(*t->get("duration_s"),
+         "contact.duration_s must be at most 3600 s (got " + format_number(o.duration_s) + ")");
+  o.cells = static_cast<int>(r.integer("cells", o.cells, sim::kMinCells, 1024));
+  o.outputs = static_cast<int>(r.integer("outputs", o.outputs, 2, 10000));
+  o.dampings = static_cast<int>(r.integer("dampings", o.dampings, 0, 1024));
   r.finish();
 }
 

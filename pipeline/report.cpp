@@ -25,6 +25,7 @@
 #include "core/task_pool.h"
 #include "core/version.h"
 #include "pipeline/case_cache.h"
+#include "pipeline/contact.h"
 #include "pipeline/fit.h"
 #include "pipeline/grading.h"
 #include "pipeline/map_checks.h"
@@ -317,6 +318,7 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   check_sensitivity_budget(config);
   check_grading_budget(config);
   check_onset_budget(config);
+  check_contact_budget(config);
   std::vector<report::MeasuredProfile> measured = measured_profiles(config);
   report::build_epoch_s();
   const std::string wanted_cache =
@@ -399,6 +401,12 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
   if (config.onset.enabled) {
     stages.begin("onset");
     stage_onset(data, config, report_sweep_options(options, cache_dir), options.out_dir);
+    stages.end(data);
+  }
+  // After the sweeps: its column is the configured reading's map's.
+  if (config.contact.enabled) {
+    stages.begin("contact");
+    stage_contact(data, config, cache, jobs);
     stages.end(data);
   }
   stages.begin("checks");

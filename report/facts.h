@@ -316,6 +316,30 @@ struct Onset {
   std::vector<OnsetMap> maps;         // height, then settlement
 };
 
+// Tyres that leave the road (docs/model.md §2.12): runs of the characteristics solver, each
+// once with the paper's bilateral contact and once with unilateral contact.
+struct ContactRun {
+  std::string name;  // the paper's case, or "" for a cell of the map's column
+  double wavelength_m = 0, damping_kg_s = 0, speed_m_s = 0;
+  sim::Phase stated = sim::Phase::kCorrugated;   // the paper's, for its cases
+  sim::Phase map_phase = sim::Phase::kMarginal;  // the column's: the map's own label
+  std::size_t map_cell = 0;                      // the column's: the cell (grid order)
+  CaseRun bilateral, unilateral;                 // result.lifted_fraction at every output
+};
+struct ContactComparison {
+  bool ran = false;
+  double duration_s = 0;  // each run's road time
+  int cells = 0;          // per wavelength
+  int outputs = 0;
+  sim::SoftnessArgument reading = sim::SoftnessArgument::kHeight;  // the map's and the runs'
+  std::vector<ContactRun> cases;                                   // the paper's two
+  std::vector<ContactRun> column;  // the map's column, by increasing map index
+  double column_wavelength_m = 0;  // 0: no column (the map has no wavelength and damping axes)
+  std::string column_axis;         // the column's other axis: "damping_kg_s" or "speed_m_s"
+  std::string column_missing;      // why there is none, when there is none
+  double map_duration_s = 0;       // the map's road time, for its labels
+};
+
 struct Settings {
   sim::Vehicle vehicle;
   sim::Road road;
@@ -353,6 +377,7 @@ struct Facts {
   Sensitivity sensitivity;
   Grading grading;
   Onset onset;
+  ContactComparison contact;
   std::vector<std::pair<std::string, double>> timings;  // stage → seconds
 };
 

@@ -7,6 +7,7 @@
 
 #include "render/figures.h"
 #include "report/detail/drawn_by.h"
+#include "report/contact.h"
 #include "report/grading.h"
 #include "report/number_format.h"
 #include "report/onset.h"
@@ -903,7 +904,8 @@ std::vector<FigureSpec> report_figures(const Facts& d) {
   linear_theory_figure(d, out, next_number);
   traffic_figure(d, out, next_number);
   onset_figures(d, out, next_number);
-  grading_figure(d, out, next_number);  // last: the figures before keep their numbers
+  grading_figure(d, out, next_number);
+  contact_figure(d, out, next_number);  // last: the figures before keep their numbers
   out.push_back({"7", "fig7", "figures/fig07_spring_mass.png",
                  "The effective spring model: a vehicle of mass M on a spring of eigenfrequency "
                  "ω0 with damping b, travelling at v over the road surface H(x, t); Z is the "

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "report/contact.h"
 #include "report/figure_data.h"
 #include "report/grading.h"
 #include "report/number_format.h"
@@ -1205,6 +1206,20 @@ std::vector<std::string> report_failures(const Facts& d) {
     if (m.refined_outcome.failed)
       out.push_back(what + ", its rows on the refined grid: " + m.refined_outcome.message);
   }
+  for (const auto* list : {&d.contact.cases, &d.contact.column}) {
+    for (const ContactRun& r : *list) {
+      for (const CaseRun* run : {&r.bilateral, &r.unilateral}) {
+        if (!run->outcome.failed) continue;
+        out.push_back("the contact comparison's run " +
+                      (r.name.empty() ? "at λ = " + fmt("%g", r.wavelength_m) +
+                                            " m, b = " + fmt("%g", r.damping_kg_s) +
+                                            " kg/s, v = " + fmt("%g", r.speed_m_s) + " m/s"
+                                      : "of \"" + r.name + "\"") +
+                      " with " + (run == &r.unilateral ? "unilateral" : "bilateral") +
+                      " contact (characteristics): " + run->outcome.message);
+      }
+    }
+  }
   for (const RoughnessRun& r : d.roughness.runs) {
     if (!r.run.outcome.failed) continue;
     out.push_back("the roughness scan at rms " + fmt("%g", r.rms0_m * 1e3) +
@@ -1250,6 +1265,7 @@ std::vector<Finding> report_findings(const Facts& d) {
   uncertainty_finding(d, figures, out);
   traffic_finding(d, figures, out);
   grading_finding(d, figures, out);
+  contact_finding(d, figures, out);
   heun_finding(d, out);
   fast_solver_finding(d, out);
   linear_finding(d, figures, out);

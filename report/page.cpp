@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/task_pool.h"
+#include "report/contact.h"
 #include "report/figure_data.h"
 #include "report/findings.h"
 #include "report/grading.h"
@@ -709,6 +710,41 @@ void set_onset_section(const Facts& d, const FigureWriter& figures, data& view) 
                "(docs/model.md §3.5).");
 }
 
+// Tyres that leave the road (docs/model.md §2.12): a row per case or column cell, each
+// contact's label, G(T)/G(0) and time-averaged fraction off the road.
+void set_contact_section(const Facts& d, const FigureWriter& figures, data& view) {
+  const ContactComparison& o = d.contact;
+  view.set("has_contact", o.ran);
+  if (!o.ran) return;
+  view.set("figures_contact", figures.group("contact"));
+  view.set("contact_intro", contact_intro(d));
+  data list{data::type::list};
+  const auto add = [&](const ContactRun& row, bool column) {
+    data r;
+    r.set("what", column ? std::string("the map's column") : row.name);
+    r.set("wavelength", table_number(row.wavelength_m));
+    r.set("damping", table_number(row.damping_kg_s));
+    r.set("speed", table_number(row.speed_m_s));
+    r.set("reference", column ? std::string("map: ") + sim::to_string(row.map_phase)
+                              : std::string("paper: ") + sim::to_string(row.stated));
+    const ContactPair p = contact_pair(row);
+    const std::string failed = "failed";
+    r.set("bi_phase", p.ok ? sim::to_string(p.bilateral) : failed);
+    r.set("bi_ratio", p.ok ? table_number(p.bilateral_ratio) : failed);
+    r.set("bi_lifted", p.ok ? table_number(p.bilateral_lifted) : failed);
+    r.set("uni_phase",
+          p.ok ? std::string(sim::to_string(p.unilateral)) + (p.changed() ? " (changed)" : "")
+               : failed);
+    r.set("uni_ratio", p.ok ? table_number(p.unilateral_ratio) : failed);
+    r.set("uni_airborne", p.ok ? table_number(p.unilateral_airborne) : failed);
+    r.set("uni_final", p.ok ? table_number(p.unilateral_final_airborne) : failed);
+    list << r;
+  };
+  for (const ContactRun& row : o.cases) add(row, false);
+  for (const ContactRun& row : o.column) add(row, true);
+  view.set("contact_rows", list);
+}
+
 std::string index_html(const Facts& d, const FigureWriter& figures) {
   data view;
   set_header(d, figures, view);
@@ -723,6 +759,7 @@ std::string index_html(const Facts& d, const FigureWriter& figures) {
   set_onset_section(d, figures, view);
   set_traffic_table(d, view);
   set_grading_table(d, figures, view);
+  set_contact_section(d, figures, view);
   set_provenance(d, view);
   kainjow::mustache::mustache page{std::string(templates::index_html)};
   if (!page.is_valid()) throw std::logic_error("report template: " + page.error_message());
@@ -755,6 +792,8 @@ void write_data_files(const Facts& d, const fs::path& data_dir) {
                             uncertainty_json(d.uncertainty));
   }
   if (d.grading.ran) core::write_file_atomic((data_dir / "grading.json").string(), grading_json(d));
+  if (d.contact.ran)
+    core::write_file_atomic((data_dir / "contact.json").string(), contact_data_json(d));
   core::write_file_atomic((data_dir / "config.toml").string(), d.settings.effective_toml + "\n");
 }
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/contact.h"
 #include "report/onset.h"
 #include "report/stripes.h"
 #include "report/uncertainty_data.h"
@@ -421,6 +422,7 @@ std::string summary_json(const Facts& d, const std::vector<DrawnFigure>& figures
   if (d.stripes.ran) summary["stripes"] = stripes_json(d.stripes);
   if (d.sensitivity.ran) summary["sensitivity"] = sensitivity_json(d.sensitivity);
   if (d.onset.ran) summary["onset"] = onset_json(d);
+  if (d.contact.ran) summary["contact"] = contact_json(d);
   return summary.dump(1) + "\n";
 }
 

@@ -50,6 +50,7 @@ std::vector<double> increasing_positive(TableReader& r, const toml::table& t,
 void read_stripes(const toml::table& root, Config& c);
 void read_sensitivity(const toml::table& root, Config& c);
 void read_onset(const toml::table& root, Config& c);
+void read_contact(const toml::table& root, Config& c);
 
 // overrides.cpp: --set KEY=VALUE.
 void apply_override(toml::table& root, const std::string& assignment);

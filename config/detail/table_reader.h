@@ -243,13 +243,15 @@ inline const std::vector<std::string> kTopKeys = {"vehicle",  "road",        "so
                                                   "fit",      "render",      "wavelength_selection",
                                                   "profiles", "uncertainty", "mixed_traffic",
                                                   "stripes",  "sensitivity", "traffic",
-                                                  "phase",    "onset"};
+                                                  "phase",    "onset",       "contact"};
 inline const std::vector<std::string> kStripesKeys = {
     "enabled", "speeds_m_s", "omega0s_rad_s", "dampings_kg_s", "step", "harmonics"};
 inline const std::vector<std::string> kSensitivityKeys = {"enabled", "amplitudes_m", "durations_s"};
 inline const std::vector<std::string> kOnsetKeys = {
     "enabled", "wavelength_m", "speed_from_m_s", "speed_to_m_s",
     "speeds",  "dampings",     "refined_rows",   "damping_ratio"};
+inline const std::vector<std::string> kContactKeys = {"enabled", "wavelength_m", "duration_s",
+                                                      "cells",   "outputs",      "dampings"};
 inline const std::vector<std::string> kPhaseKeys = {"rule"};
 inline const std::vector<std::string> kMixedTrafficKeys = {
     "enabled",         "name",         "mass_kg",      "speed_m_s",
