@@ -256,8 +256,8 @@ std::string contact_intro(const Facts& d) {
   const ContactComparison& o = d.contact;
   std::string text = "The paper's two cases";
   if (o.column_wavelength_m > 0)
-    text += " and " + std::to_string(o.column.size()) + " cells of the " + reading_name(o.reading) +
-            " reading's phase map at λ = " + fmt("%.3g", o.column_wavelength_m) + " m";
+    text += " and " + std::to_string(o.column.size()) +
+            " cells of the phase map's column at λ = " + fmt("%.3g", o.column_wavelength_m) + " m";
   text +=
       ", each run with the paper's bilateral contact and with unilateral contact (the tyre "
       "leaves the road where 1 + H − Z ≤ 0), on " +
@@ -286,7 +286,7 @@ void contact_finding(const Facts& d, const std::vector<FigureSpec>& figures,
     uni.push_back(ratio_text(p.unilateral_ratio) + " (" + row.name + ", " +
                   sim::to_string(p.unilateral) + ")");
     bi.push_back(ratio_text(p.bilateral_ratio) + " (" + sim::to_string(p.bilateral) + ")");
-    air.push_back(percent(p.unilateral_airborne) + " (" + row.name + ")");
+    air.push_back(percent(p.unilateral_airborne));
     pulls.push_back(percent(p.bilateral_lifted));
     items.push_back(row.name + " (λ = " + fmt("%g", row.wavelength_m) +
                     " m, b = " + prose_number(row.damping_kg_s, "%.3g") + " kg/s; the paper: " +
@@ -302,13 +302,16 @@ void contact_finding(const Facts& d, const std::vector<FigureSpec>& figures,
   }
   std::string lead;
   if (!uni.empty()) {
-    lead = "After " + fmt("%g", o.duration_s) + " s on the characteristics solver (" +
-           std::to_string(o.cells) +
-           " cells per wavelength), unilateral contact gives G(T)/G(0) = " + joined(uni, ", ") +
-           " against bilateral " + joined(bi, ", ") + "; the tyre is off the road " +
-           joined(air, " and ") +
-           " of the time on average (the loop's cells where 1 + H − Z ≤ 0, at each output).";
+    lead = "Unilateral contact gives G(T)/G(0) = " + joined(uni, " and ") + " against bilateral " +
+           joined(bi, " and ") + ", with the tyre off the road " + joined(air, " and ") +
+           " of the time";
   }
+  if (!uni.empty())
+    items.push_back(
+        "Off the road: the fraction of the loop's cells where 1 + H − Z ≤ 0 (unilateral: the "
+        "tyre in flight; bilateral: where the paper's spring pulls the vehicle down), sampled at "
+        "t = 0 and each of the " +
+        std::to_string(o.outputs) + " outputs and averaged over the run (trapezoid).");
   // The column.
   std::size_t compared = 0, changed = 0, lower = 0, map_agrees = 0;
   std::vector<std::string> changes, map_differs;
@@ -335,13 +338,11 @@ void contact_finding(const Facts& d, const std::vector<FigureSpec>& figures,
   }
   if (o.column_wavelength_m > 0) {
     const std::string of = " of " + std::to_string(compared);
-    const std::string where = "In the map's column at λ = " + fmt("%.3g", o.column_wavelength_m) +
-                              " m (" + std::to_string(o.column.size()) + " cells, " +
-                              (o.column_axis == "speed_m_s" ? "speed" : "damping") + " " +
-                              (o.column.empty() ? std::string()
-                                                : axis_text(o, o.column.front()) + " to " +
-                                                      axis_text(o, o.column.back())) +
-                              ")";
+    std::string where = "In the map's column at λ = " + fmt("%.3g", o.column_wavelength_m) +
+                        " m (" + std::to_string(o.column.size()) + " cells";
+    if (!o.column.empty())
+      where += ", " + axis_text(o, o.column.front()) + " to " + axis_text(o, o.column.back());
+    where += ")";
     std::string text = where + ", " + std::to_string(changed) + of + " labels change";
     if (!changes.empty()) text += " (" + joined(changes, ", ") + ")";
     if (compared > 0) {
@@ -350,11 +351,9 @@ void contact_finding(const Facts& d, const std::vector<FigureSpec>& figures,
               " cells; off the road " + airborne.text(percent) + " of the time on average";
     }
     text += ".";
-    if (lead.empty()) {
-      lead = text;
-    } else {
-      lead += " " + text;
-    }
+    items.insert(items.begin(), text);
+    const std::string count = std::to_string(changed) + of + " column labels change";
+    lead = lead.empty() ? "With unilateral contact " + count : lead + "; " + count;
     if (compared > 0) {
       items.push_back("The short bilateral runs against the map itself (quasi-static, " +
                       fmt("%g", o.map_duration_s) +
@@ -372,14 +371,18 @@ void contact_finding(const Facts& d, const std::vector<FigureSpec>& figures,
   } else {
     items.push_back("No column of the map: " + o.column_missing + ".");
   }
-  if (lead.empty()) lead = "No run of the comparison ran (see the runs that failed).";
-  f.text = lead;
+  f.text = lead.empty()
+               ? "No run of the comparison ran (see the runs that failed)."
+               : lead + ". Each run is " + fmt("%g", o.duration_s) + " s on " +
+                     std::to_string(o.cells) + " cells per wavelength, the characteristics solver.";
   f.details = std::move(items);
   f.details.push_back(
       "Limits: each run is " + fmt("%g", o.duration_s) + " s of road time on " +
       std::to_string(o.cells) +
-      " cells per wavelength, so its labels and G(T)/G(0) are of that short run, not of the "
-      "paper's hour; the tyre leaves where the spring's compression 1 + H − Z vanishes (a "
+      " cells per wavelength, so its labels and G(T)/G(0) are of that short run, not of a run "
+      "of the map's " +
+      fmt("%g", o.map_duration_s) +
+      " s; the tyre leaves where the spring's compression 1 + H − Z vanishes (a "
       "massless tyre: no tyre dynamics, no impact beyond what the spring feels on landing); the "
       "loop's vehicles are independent (one vehicle at each point, docs/model.md §2.1), so the "
       "airborne fraction is of the loop's cells, a time fraction of one vehicle only where the "
