@@ -223,6 +223,51 @@ static void check_stripes_and_sensitivity(const fs::path& dir) {
   CHECK(html.find("<h3 id=\"onset\">The onset speed</h3>") != std::string::npos);
   CHECK(html.find("<strong>The onset speed.</strong>") != std::string::npos);
 
+  // Tyres that leave the road (model.md §2.12; tests/reduced_report.h: 60 s on 32 cells per
+  // wavelength, 3 dampings of the 4 x 3 map's column at λ = 1 m): every run ran, each
+  // airborne fraction is a fraction, the column's cell at fig10's damping is fig10's run.
+  const json& contact = summary["contact"];
+  REQUIRE(contact.is_object());
+  CHECK(contact["solver"] == "characteristics");
+  CHECK(contact["duration_s"] == 60.0);
+  CHECK(contact["cells_per_wavelength"] == 32);
+  CHECK(contact["column_wavelength_m"] == 1.0);
+  REQUIRE(contact["cases"].size() == 2);
+  REQUIRE(contact["column"].size() == 3);
+  int changed = 0;
+  for (const json* list : {&contact["cases"], &contact["column"]}) {
+    for (const json& r : *list) {
+      INFO(r.dump());
+      REQUIRE(r["bilateral"]["status"] == "ok");
+      REQUIRE(r["unilateral"]["status"] == "ok");
+      for (const char* c : {"bilateral", "unilateral"}) {
+        CHECK(r[c]["growth_ratio"].get<double>() > 0);
+        CHECK(r[c]["growth_ratio"].get<double>() < 10);
+      }
+      const double airborne = r["unilateral"]["airborne_time_mean"];
+      CHECK(airborne >= 0);
+      CHECK(airborne <= 1);
+      CHECK(r["bilateral"]["tensile_time_mean"].get<double>() >= 0);
+      CHECK(r["bilateral"]["tensile_time_mean"].get<double>() <= 1);
+      CHECK(r["phase_changed"] == (r["bilateral"]["phase"] != r["unilateral"]["phase"]));
+      if (list == &contact["column"]) changed += r["phase_changed"].get<bool>();
+    }
+  }
+  CHECK(contact["column_phase_changes"] == changed);
+  // fig9's 1 cm sine against a static compression of 0.98 mm: its tyre leaves the road.
+  CHECK(contact["cases"][0]["unilateral"]["airborne_time_mean"].get<double>() > 0.05);
+  const json& last = contact["column"][2];
+  REQUIRE(last["damping_kg_s"] == 1e5);
+  CHECK(last["unilateral"]["growth_ratio"] == contact["cases"][1]["unilateral"]["growth_ratio"]);
+  CHECK(last["bilateral"]["growth_ratio"] == contact["cases"][1]["bilateral"]["growth_ratio"]);
+  const json contact_data = json::parse(slurp(dir / "data" / "contact.json"));
+  CHECK(contact_data["cases"][0]["unilateral"]["lifted_fraction"].size() == 13);
+  CHECK(contact_data["column"][0]["bilateral"]["t_s"].size() == 13);
+  CHECK(summary["timings"].contains("contact"));
+  CHECK(html.find("<h3 id=\"contact\">Tyres that leave the road</h3>") != std::string::npos);
+  CHECK(html.find("<strong>Tyres that leave the road.</strong>") != std::string::npos);
+  CHECK(fs::exists(dir / "figures" / "fig23_contact.png"));
+
   const json& sens = summary["sensitivity"];
   REQUIRE(sens.is_object());
   REQUIRE(sens["cells"].size() == 2 * 3 * 2 * 2);
