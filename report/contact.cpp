@@ -36,6 +36,16 @@ double axis_value(const ContactComparison& o, const ContactRun& row) {
   return o.column_axis == "speed_m_s" ? row.speed_m_s : row.damping_kg_s;
 }
 
+// ", last off the road at t = 95 s: the mean is of the start's hops and falls with a longer
+// run" where the tyres stay on the road before the run's end.
+std::string last_airborne_text(const ContactPair& p, double duration_s) {
+  if (p.last_airborne_s < 0) return ", never off the road";
+  if (p.unilateral_final_airborne > 0) return "";
+  return " (last off the road at t = " + fmt("%g", p.last_airborne_s) +
+         " s: the mean is of the hops before, and falls with a longer run than " +
+         fmt("%g", duration_s) + " s)";
+}
+
 std::string design_text(const ContactComparison& o) {
   return "the characteristics solver, " + fmt("%g", o.duration_s) + " s of road time on " +
          std::to_string(o.cells) + " cells per wavelength, " + std::to_string(o.outputs) +
@@ -65,8 +75,13 @@ nlohmann::json run_json(const CaseRun& run, bool unilateral) {
   j["growth_ratio"] = run.result.growth_ratio;
   const double mean = airborne_time_mean(run.result);
   if (std::isfinite(mean)) j[unilateral ? "airborne_time_mean" : "tensile_time_mean"] = mean;
-  if (unilateral && !run.result.lifted_fraction.empty())
+  if (unilateral && !run.result.lifted_fraction.empty()) {
     j["airborne_final"] = run.result.lifted_fraction.back();
+    double last = -1;
+    for (std::size_t k = 0; k < run.result.lifted_fraction.size() && k < run.result.t_s.size(); ++k)
+      if (run.result.lifted_fraction[k] > 0) last = run.result.t_s[k];
+    if (last >= 0) j["last_airborne_s"] = last;
+  }
   return j;
 }
 
@@ -153,6 +168,9 @@ ContactPair contact_pair(const ContactRun& row) {
   p.unilateral_ratio = row.unilateral.result.growth_ratio;
   p.bilateral_lifted = airborne_time_mean(row.bilateral.result);
   p.unilateral_airborne = airborne_time_mean(row.unilateral.result);
+  const sim::CaseResult& u = row.unilateral.result;
+  for (std::size_t k = 0; k < u.lifted_fraction.size() && k < u.t_s.size(); ++k)
+    if (u.lifted_fraction[k] > 0) p.last_airborne_s = u.t_s[k];
   p.unilateral_final_airborne = row.unilateral.result.lifted_fraction.empty()
                                     ? std::numeric_limits<double>::quiet_NaN()
                                     : row.unilateral.result.lifted_fraction.back();
@@ -288,17 +306,17 @@ void contact_finding(const Facts& d, const std::vector<FigureSpec>& figures,
     bi.push_back(ratio_text(p.bilateral_ratio) + " (" + sim::to_string(p.bilateral) + ")");
     air.push_back(percent(p.unilateral_airborne));
     pulls.push_back(percent(p.bilateral_lifted));
-    items.push_back(row.name + " (λ = " + fmt("%g", row.wavelength_m) +
-                    " m, b = " + prose_number(row.damping_kg_s, "%.3g") + " kg/s; the paper: " +
-                    sim::to_string(row.stated) + "): bilateral " + sim::to_string(p.bilateral) +
-                    ", G(T)/G(0) = " + fmt("%.6g", p.bilateral_ratio) + "; unilateral " +
-                    sim::to_string(p.unilateral) + ", " + fmt("%.6g", p.unilateral_ratio) +
-                    (p.changed() ? " (the label changes)" : " (the same label)") +
-                    "; off the road " + percent(p.unilateral_airborne) +
-                    " of the time on average and " + percent(p.unilateral_final_airborne) +
-                    " of the loop at T, where the bilateral spring "
-                    "pulls over " +
-                    percent(p.bilateral_lifted) + " on average.");
+    items.push_back(
+        row.name + " (λ = " + fmt("%g", row.wavelength_m) +
+        " m, b = " + prose_number(row.damping_kg_s, "%.3g") +
+        " kg/s; the paper: " + sim::to_string(row.stated) + "): bilateral " +
+        sim::to_string(p.bilateral) + ", G(T)/G(0) = " + fmt("%.6g", p.bilateral_ratio) +
+        "; unilateral " + sim::to_string(p.unilateral) + ", " + fmt("%.6g", p.unilateral_ratio) +
+        (p.changed() ? " (the label changes)" : " (the same label)") + "; off the road " +
+        percent(p.unilateral_airborne) + " of the time on average and " +
+        percent(p.unilateral_final_airborne) + " of the loop at T" +
+        last_airborne_text(p, o.duration_s) + "; the bilateral spring pulls over " +
+        percent(p.bilateral_lifted) + " on average.");
   }
   std::string lead;
   if (!uni.empty()) {

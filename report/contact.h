@@ -27,6 +27,8 @@ struct ContactPair {
   double bilateral_ratio = 0, unilateral_ratio = 0;      // G(T)/G(0)
   double bilateral_lifted = 0, unilateral_airborne = 0;  // airborne_time_mean
   double unilateral_final_airborne = 0;                  // at T
+  // The last output time at which a unilateral tyre is off the road; -1: at none.
+  double last_airborne_s = -1;
   bool changed() const { return ok && bilateral != unilateral; }
 };
 ContactPair contact_pair(const ContactRun& row);

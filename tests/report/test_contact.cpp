@@ -179,6 +179,16 @@ TEST_CASE("contact: the finding says what changes, from the runs' numbers", "[re
   CHECK(washboard::testing::word_count(lead) <= washboard::testing::kFirstSentenceWords);
   CHECK(washboard::testing::word_count(f.text) <= washboard::testing::kParagraphWords);
 
+  CHECK_FALSE(has(text, "last off the road"));  // off the road at T
+  // Tyres back on the road before T: the mean is said to be of the hops before.
+  d.contact.cases[1].unilateral.result.lifted_fraction = {0, 0.5, 0};
+  CHECK(has(all_text(finding_of(d)),
+            "0 % of the loop at T (last off the road at t = 100 s: the mean is of the hops "
+            "before, and falls with a longer run than 200 s)"));
+  CHECK(wr::contact_pair(d.contact.cases[1]).last_airborne_s == 100);
+  d.contact.cases[1].unilateral.result.lifted_fraction = {0, 0, 0};
+  CHECK(has(all_text(finding_of(d)), "0 % of the loop at T, never off the road"));
+  CHECK(wr::contact_pair(d.contact.cases[1]).last_airborne_s == -1);
   // A second label that changes is counted and named.
   d.contact.column[2].unilateral.result.phase = Phase::kCorrugated;
   const std::string two = all_text(finding_of(d));
