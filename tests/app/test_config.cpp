@@ -705,6 +705,14 @@ std::map<std::string, KeyProbe> key_probes() {
        {{"onset.refined_rows=2"}, [](C c) { return c.onset.refined_rows == 2; }}},
       {"onset.damping_ratio",
        {{"onset.damping_ratio=0.2"}, [](C c) { return c.onset.damping_ratio == 0.2; }}},
+      {"contact.enabled", {{"contact.enabled=false"}, [](C c) { return !c.contact.enabled; }}},
+      {"contact.wavelength_m",
+       {{"contact.wavelength_m=1.5"}, [](C c) { return c.contact.wavelength_m == 1.5; }}},
+      {"contact.duration_s",
+       {{"contact.duration_s=120.0"}, [](C c) { return c.contact.duration_s == 120.0; }}},
+      {"contact.cells", {{"contact.cells=32"}, [](C c) { return c.contact.cells == 32; }}},
+      {"contact.outputs", {{"contact.outputs=30"}, [](C c) { return c.contact.outputs == 30; }}},
+      {"contact.dampings", {{"contact.dampings=4"}, [](C c) { return c.contact.dampings == 4; }}},
   };
 }
 
