@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 TEST_CASE("report anywhere: the default job runs from a directory without samples/", "[report]") {
   const fs::path cwd = fresh_dir("report-anywhere");
   // Small: the built-in configuration with a short run and a 2 x 2 sweep, every path relative;
-  // the stages that read no file (stripes, sensitivity, onset) off, the rough road short.
+  // the stages that read no file (stripes, sensitivity, onset, contact) off, the rough road short.
   const auto r = run_washboard(
       "report --quiet --out report --cache-dir cache --set solver.duration_s=300 "
       "--set 'case.fig9.snapshots_s=[0, 300]' --set 'case.fig10.snapshots_s=[0, 300]' "
@@ -27,7 +27,8 @@ TEST_CASE("report anywhere: the default job runs from a directory without sample
       "--set 'sweep={wavelength_m={from=0.8, to=1.2, count=2}, damping_kg_s={values=[2e4, 1e5]}}' "
       "--set 'wavelength_selection={length_m=5.0, n_min_cycles_per_m=0.4, "
       "n_max_cycles_per_m=3.0, speeds_m_s=[8.0, 12.0], snapshots=6}' "
-      "--set stripes.enabled=false --set sensitivity.enabled=false --set onset.enabled=false",
+      "--set stripes.enabled=false --set sensitivity.enabled=false --set onset.enabled=false "
+      "--set contact.enabled=false",
       "cd " + cwd.string() + " &&");
   INFO(r.err);
   REQUIRE(r.status == 0);
