@@ -15,7 +15,7 @@ else()
 endif()
 string(REPLACE ";" "\" \"" list_names_only "${list_names_only}")
 
-foreach(stage core law fit sim profile render report app)
+foreach(stage core law fit sim profile config render report pipeline app)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)
   if(NOT test_sources)
     continue()
