@@ -26,6 +26,11 @@ const std::string kSmall =
     " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.5, to=1.5, count=4}, "
     "damping_kg_s={from=1e4, to=1e5, count=3, spacing=\"log\"}}' --set solver.duration_s=900";
 
+// A sweep of 576 cells: long enough to be interrupted.
+const std::string kBig =
+    " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.4, to=2.0, count=24}, "
+    "damping_kg_s={from=5e3, to=2e5, count=24, spacing=\"log\"}}' --set solver.cells=128";
+
 }  // namespace
 
 TEST_CASE("sweep cli: the same files for --jobs 1 and --jobs 2", "[sweep][cli]") {
@@ -76,9 +81,7 @@ TEST_CASE("sweep cli: bad axes are refused with exit 2 and nothing written", "[s
 TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to the same files",
           "[sweep][cli][slow]") {
   const fs::path dir = fresh_dir("sweep-interrupt");
-  const std::string big =
-      " --set 'sweep={method=\"quasi-static\", wavelength_m={from=0.4, to=2.0, count=24}, "
-      "damping_kg_s={from=5e3, to=2e5, count=24, spacing=\"log\"}}' --set solver.cells=128";
+  const std::string& big = kBig;
   const fs::path cache = dir / "cache";
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
@@ -103,13 +106,11 @@ TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to th
   int raw = 0;
   waitpid(pid, &raw, 0);
   const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  if (status == 0) {
-    WARN("the sweep finished before the interrupt arrived; interruption not exercised");
-  } else {
-    CHECK(status == 130);
-    CHECK(slurp(dir / "err").find("interrupted after") != std::string::npos);
-    CHECK_FALSE(fs::exists(dir / "run" / "phase.csv"));
-  }
+  // Not exercised is not passed (issue 30 item 6): a CTest skip.
+  if (status == 0) WASHBOARD_SKIP("the sweep finished before the interrupt arrived");
+  CHECK(status == 130);
+  CHECK(slurp(dir / "err").find("interrupted after") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "run" / "phase.csv"));
   const auto resumed = run_washboard("sweep --jobs 2 --cache-dir " + cache.string() + " --out " +
                                      (dir / "run").string() + big);
   REQUIRE(resumed.status == 0);
@@ -117,8 +118,14 @@ TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to th
       run_washboard("sweep --no-cache --jobs 2 --out " + (dir / "fresh").string() + big);
   REQUIRE(fresh.status == 0);
   CHECK(slurp(dir / "run" / "phase.csv") == slurp(dir / "fresh" / "phase.csv"));
+}
 
-  // Without a cache the message promises no resume.
+// [slow]: a sweep and a kill; left out of the sanitizer run.
+TEST_CASE("sweep cli: an interrupted sweep without a cache promises no resume",
+          "[sweep][cli][slow]") {
+  const fs::path dir = fresh_dir("sweep-interrupt-uncached");
+  const std::string& big = kBig;
+  int raw = 0;
   const pid_t uncached = fork();
   REQUIRE(uncached >= 0);
   if (uncached == 0) {
@@ -131,16 +138,15 @@ TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to th
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   kill(uncached, SIGINT);
   waitpid(uncached, &raw, 0);
-  if (WIFEXITED(raw) && WEXITSTATUS(raw) == 0) {
-    WARN("the uncached sweep finished before the interrupt arrived; its message not exercised");
-  } else {
-    const std::string err = slurp(dir / "err2");
-    INFO(err);
-    CHECK(WEXITSTATUS(raw) == 130);
-    CHECK(err.find("no cache was kept") != std::string::npos);
-    CHECK(err.find("are cached") == std::string::npos);
-    CHECK_FALSE(fs::exists(dir / "uncached" / "phase.csv"));
-  }
+  if (WIFEXITED(raw) && WEXITSTATUS(raw) == 0)
+    WASHBOARD_SKIP("the uncached sweep finished before the interrupt arrived");
+  const std::string err = slurp(dir / "err2");
+  INFO(err);
+  CHECK(WIFEXITED(raw));
+  CHECK(WEXITSTATUS(raw) == 130);
+  CHECK(err.find("no cache was kept") != std::string::npos);
+  CHECK(err.find("are cached") == std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "uncached" / "phase.csv"));
 }
 
 TEST_CASE("sweep cli: --cache-limit-mb removes the least recently used entries, only entries",
