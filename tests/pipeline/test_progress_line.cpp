@@ -13,7 +13,6 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
-#include <regex>
 #include <string>
 
 #include "pipeline/progress_line.h"
@@ -56,7 +55,16 @@ TEST_CASE("progress line: the first and the last update are written, the last en
   });
   INFO(out);
   CHECK(out.rfind("\rsweep: 0/3 cells, 0.0 cells/s, ETA 0 s   \rsweep: 3/3 cells, ", 0) == 0);
-  CHECK(std::regex_search(out, std::regex(R"(3/3 cells, [0-9]+\.[0-9] cells/s, ETA 0 s   \n$)")));
+  // The last: its rate (cells done over the time taken, one decimal) and no time left.
+  const std::string last = out.substr(out.rfind('\r') + 1);
+  CHECK(last.rfind("sweep: 3/3 cells, ", 0) == 0);
+  const std::string tail = " cells/s, ETA 0 s   \n";
+  REQUIRE(last.size() > tail.size());
+  CHECK(last.compare(last.size() - tail.size(), tail.size(), tail) == 0);
+  const std::string rate = last.substr(18, last.size() - tail.size() - 18);
+  CHECK(rate.find_first_not_of("0123456789.") == std::string::npos);
+  CHECK(rate.size() >= 3);
+  CHECK(rate[rate.size() - 2] == '.');
   CHECK(count_of(out, '\r') == 2);
   CHECK(count_of(out, '\n') == 1);
 }
