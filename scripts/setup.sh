@@ -106,14 +106,15 @@ sanitized_tests() {
   cmake -S . -B build-asan -DWASHBOARD_SANITIZE=ON -DWASHBOARD_BENCH=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     "${launcher[@]}" >/dev/null
-  cmake --build build-asan -j "$jobs" --target washboard test_core test_fit test_sim test_profile test_app \
+  cmake --build build-asan -j "$jobs" --target washboard test_core test_fit test_sim test_profile \
+    test_config test_pipeline test_app \
     fuzz_replay_consolidation_csv fuzz_replay_config_toml fuzz_replay_set_override \
     fuzz_replay_profile_data fuzz_replay_compare_summary fuzz_replay_compare_png
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan -L '^(core|fit|sim|profile|app|fuzz)$' -LE '^slow$' -E 'toml\+\+' \
-    --output-on-failure -j "$jobs"
+    ctest --test-dir build-asan -L '^(core|fit|sim|profile|config|pipeline|app|fuzz)$' -LE '^slow$' \
+    -E 'toml\+\+' --output-on-failure -j "$jobs"
 }
 
 # The build without OSMesa (gone from Mesa 25.1): EGL only, the OSMesa package not even
