@@ -97,7 +97,8 @@ cmake --build build -j "$jobs"
 # stage but render, whose work happens inside Mesa, which is not instrumented, and report,
 # whose end-to-end tests each build whole reports: under the sanitizers the report's code
 # runs inside the instrumented program through the app tests that build reports (faults,
-# output safety, interrupts, the CLI); nothing labelled slow), and the fuzz-regression
+# output safety, interrupts, the CLI), as do pipeline's stages, whose unit tests would cost
+# 30 s of CPU to build instrumented; nothing labelled slow), and the fuzz-regression
 # replay. Only the executables those tests need are built: the whole job must stay under 30
 # minutes on 2 cores.
 sanitized_tests() {
@@ -107,13 +108,13 @@ sanitized_tests() {
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     "${launcher[@]}" >/dev/null
   cmake --build build-asan -j "$jobs" --target washboard test_core test_fit test_sim test_profile \
-    test_config test_pipeline test_app \
+    test_config test_app \
     fuzz_replay_consolidation_csv fuzz_replay_config_toml fuzz_replay_set_override \
     fuzz_replay_profile_data fuzz_replay_compare_summary fuzz_replay_compare_png
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
     LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-asan -L '^(core|fit|sim|profile|config|pipeline|app|fuzz)$' -LE '^slow$' \
+    ctest --test-dir build-asan -L '^(core|fit|sim|profile|config|app|fuzz)$' -LE '^slow$' \
     -E 'toml\+\+' --output-on-failure -j "$jobs"
 }
 
