@@ -3,6 +3,12 @@
 # sanitizer job can leave them out (ctest -LE slow).
 include(Catch)
 
+# The tests' own code is compiled at -O1 in a Release build: it only drives the stages'
+# libraries, which keep the program's -O3, so a test runs at the program's speed, and its
+# results are the same (no -ffast-math: the optimisation level does not change a floating-point
+# result). -O3's inlining of Catch2's assertion macros took half of the whole build's compile time.
+add_compile_options($<$<CONFIG:Release>:-O1>)
+
 # Catch2 3 is a compiled library (Catch2::Catch2, its main() in tests/catch_main.cpp);
 # Catch2 2 is headers only.
 add_library(washboard_catch_main OBJECT catch_main.cpp)

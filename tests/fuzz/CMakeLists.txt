@@ -60,17 +60,18 @@ function(washboard_fuzz_executable name target)
   endif()
 endfunction()
 
-# The configuration's replays link washboard_config, which the program's build compiles
-# anyway: the same objects instead of a second (and, under the sanitizers, a third) copy of
-# its twenty sources (CI time). The libFuzzer targets below still compile them directly.
-set(fuzz_replays_linking_config config_toml set_override)
+# The replays link the stage libraries the program's build compiles anyway: the same
+# objects instead of a second (and, under the sanitizers, a third) copy of their sources (CI
+# time). The libFuzzer targets below still compile the sources they exercise directly.
+set(fuzz_replay_library_consolidation_csv washboard_fit)
+set(fuzz_replay_library_config_toml washboard_config)
+set(fuzz_replay_library_set_override washboard_config)
+set(fuzz_replay_library_profile_data washboard_profile)
+set(fuzz_replay_library_compare_summary washboard_report)
+set(fuzz_replay_library_compare_png washboard_render)
 foreach(target ${fuzz_targets})
-  if(target IN_LIST fuzz_replays_linking_config)
-    add_executable(fuzz_replay_${target} replay_main.cpp fuzz_${target}.cpp)
-    target_link_libraries(fuzz_replay_${target} PRIVATE washboard_config)
-  else()
-    add_executable(fuzz_replay_${target} replay_main.cpp fuzz_${target}.cpp ${fuzz_sources_${target}})
-  endif()
+  add_executable(fuzz_replay_${target} replay_main.cpp fuzz_${target}.cpp)
+  target_link_libraries(fuzz_replay_${target} PRIVATE ${fuzz_replay_library_${target}})
   washboard_fuzz_executable(fuzz_replay_${target} ${target})
   add_test(NAME "fuzz: replay ${target}"
     COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/regression/${target}
