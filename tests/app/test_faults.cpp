@@ -9,6 +9,7 @@
 
 #include "catch.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -508,16 +509,21 @@ TEST_CASE("faults: SIGTERM or SIGINT in any stage of the report gives 130, the o
           "[faults][interrupt][slow]") {
   const fs::path dir = fresh_dir("faults-interrupt-report");
   const fs::path out = dir / "out", err = dir / "err";
-  // The paper's cases and sweeps, so that every stage lasts long enough to be hit.
-  const std::vector<std::string> args = {"report",   "--no-cache",
-                                         "--jobs",   "2",
-                                         "--config", WASHBOARD_SOURCE_DIR "/samples/paper.toml",
-                                         "--set",    "fit.monte_carlo_realisations=5",
-                                         "--out",    out.string()};
+  // The small report (tests/reduced_report.h), uncached, without --quiet: its stage lines say
+  // when to send the signal. Each of the three stages lasts a few tenths of a second; the
+  // signal follows its line by the 5 ms poll, and the check below that the next stage never
+  // began holds it to the stage named. (The paper's report took 310 s for this test on a
+  // loaded CI machine, and was starved of the 120 s the stage line may take.)
+  std::vector<std::string> args =
+      washboard::testing::small_report_argv(WASHBOARD_SOURCE_DIR "/samples/paper.toml");
+  args.erase(std::find(args.begin(), args.end(), "--quiet"));
+  args = with(args, {"--no-cache", "--jobs", "2", "--out", out.string()});
   REQUIRE(run(args).status == 0);
   const auto before = tree(out);
   int signal_number = SIGINT;
-  for (const std::string stage : {"cases", "sweeps", "figures and page"}) {
+  const std::vector<std::pair<std::string, std::string>> stages = {
+      {"cases", "sweeps"}, {"sweeps", "wavelength selection"}, {"figures and page", ""}};
+  for (const auto& [stage, next] : stages) {
     INFO("stage " << stage << ", signal " << signal_number);
     const pid_t pid = spawn(args, err);
     const bool reached = wait_for_text(pid, err, "washboard: " + stage + " ...", 120);
@@ -527,6 +533,7 @@ TEST_CASE("faults: SIGTERM or SIGINT in any stage of the report gives 130, the o
     REQUIRE(status.has_value());  // no hang
     INFO(slurp(err));
     CHECK(*status == 130);
+    if (!next.empty()) CHECK(slurp(err).find("washboard: " + next + " ...") == std::string::npos);
     CHECK(slurp(err).find("washboard: error: interrupted") != std::string::npos);
     CHECK(tree(out) == before);
     signal_number = signal_number == SIGTERM ? SIGINT : SIGTERM;
