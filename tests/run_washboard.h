@@ -2,6 +2,7 @@
 #pragma once
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,8 +12,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace washboard::testing {
@@ -96,6 +99,55 @@ inline pid_t spawn_washboard(const std::vector<std::string>& args,
   argv.push_back(nullptr);
   ::execv(WASHBOARD_BINARY, argv.data());
   _exit(127);
+}
+
+// Waits until the process `spawn_washboard` started catches SIGINT and SIGTERM, i.e. has run
+// into main() far enough to install its stop handlers (core/interrupt.cpp); a signal sent
+// before that ends it as it ends any program (the dynamic loader alone takes from 0.1 s on
+// an idle machine to over a second on a loaded one). Reads Linux's /proc/PID: the image is
+// washboard's (not the forked copy of the test, whose test framework catches both signals
+// too, and SIGILL, which washboard never catches) and SigCgt holds both signals. False if
+// the process ended first or `limit_s` passed; the process is not reaped.
+inline bool wait_until_catching_stop_signals(pid_t pid, double limit_s) {
+  namespace fs = std::filesystem;
+  const fs::path proc = "/proc/" + std::to_string(pid);
+  std::error_code ec;
+  const fs::path binary = fs::canonical(WASHBOARD_BINARY, ec);
+  const auto bit = [](int signal_number) { return 1ULL << (signal_number - 1); };
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  while (std::chrono::steady_clock::now() < until) {
+    siginfo_t info{};
+    if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0 ||
+        info.si_pid == pid)
+      return false;  // ended (or not our child)
+    if (fs::read_symlink(proc / "exe", ec) == binary && !ec) {
+      std::ifstream status(proc / "status");
+      std::string line;
+      while (std::getline(status, line)) {
+        if (line.rfind("SigCgt:", 0) != 0) continue;
+        const unsigned long long caught = std::strtoull(line.c_str() + 7, nullptr, 16);
+        if ((caught & bit(SIGINT)) && (caught & bit(SIGTERM)) && !(caught & bit(SIGILL)))
+          return true;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
+}
+
+// The CPU time (user + system, all its threads) the running process `pid` has used so far,
+// from Linux's /proc/PID/stat; nothing if it cannot be read.
+inline std::optional<double> cpu_seconds(pid_t pid) {
+  const std::string stat = slurp("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t end_of_name = stat.rfind(')');
+  if (end_of_name == std::string::npos) return std::nullopt;
+  std::istringstream fields(stat.substr(end_of_name + 1));
+  // Fields 3 to 13 (state ... cmajflt) come before utime (14) and stime (15).
+  std::string skipped;
+  for (int i = 3; i <= 13; ++i) fields >> skipped;
+  unsigned long long user = 0, system = 0;
+  if (!(fields >> user >> system)) return std::nullopt;
+  return static_cast<double>(user + system) / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
 // The exit status, or -1 if the process was ended by a signal.

@@ -6,6 +6,7 @@
 // it chooses into a directory that may hold anything else (sim, sweep, fit, profile), or the
 // one file it is given (synth). What each hostile --out must give follows from that kind.
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -432,9 +433,12 @@ TEST_CASE("every command: SIGINT or SIGTERM gives 130, the previous output intac
       const auto before = snapshot(watched);
       const std::vector<std::string> slow = c.slow(out, work);
       const pid_t pid = washboard::testing::spawn_washboard(slow, work / "err");
-      // Early, so that the fastest of them (profile reads and analyses 3 million points in
-      // about a second on an idle machine) is still running; handlers are installed at once.
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      // From when it catches the signals (a signal before that ends any program; its start
+      // takes over a second on a loaded machine), and early, so that the fastest of them
+      // (profile reads and analyses 3 million points in about a second on an idle machine)
+      // is still running.
+      const bool catching = washboard::testing::wait_until_catching_stop_signals(pid, 30);
+      if (catching) std::this_thread::sleep_for(std::chrono::milliseconds(300));
       ::kill(pid, signal_number);
       // A hang guard for a loaded machine, not a measure of speed.
       const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -450,6 +454,7 @@ TEST_CASE("every command: SIGINT or SIGTERM gives 130, the previous output intac
       }
       const std::string err = slurp(work / "err");
       INFO(c.name << ", signal " << signal_number << ": " << err);
+      REQUIRE(catching);
       REQUIRE(ended);
       CHECK(WIFEXITED(raw));
       CHECK(WEXITSTATUS(raw) == 130);
@@ -464,42 +469,59 @@ TEST_CASE("every command: SIGINT or SIGTERM gives 130, the previous output intac
   }
 }
 
-TEST_CASE("every command: compare ends within a second of SIGTERM at any stage of its figures",
-          "[safety][every][interrupt][slow]") {
+TEST_CASE(
+    "every command: compare ends within a second of its CPU time after SIGTERM at any stage of "
+    "its figures",
+    "[safety][every][interrupt][slow]") {
   // Its figures 4000 x 4000, every pixel changed: decoding, hashing, differencing and
   // writing the difference pictures each take long enough to be caught in. Each loop looks
   // at the stop flag per 64 rows, 4 MiB or 8 KiB read (render/image.cpp): 0.22 to 0.56 s
   // at load 20 on 2 cores for 5000 x 5000 figures (1.1 to 3.8 s before).
+  // The delays count from when it catches the signal (its start alone takes over a second on
+  // a loaded machine), and the latency is the CPU time it spends after the signal: what the
+  // program decides, where the wall time also holds the time other processes had the cores
+  // (2.1 s at nice 15 on a loaded host for 0.2-0.6 s of work). The wall time has a hang guard.
+  const auto cpu_s = [](const struct rusage& u) {
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  };
   for (const Command& c : commands()) {
     if (c.name != "compare") continue;
     const fs::path work = fresh_dir("every-command-compare-latency");
     const std::vector<std::string> slow = c.slow((work / "out").string(), work);
     for (int delay_ms : {400, 1200, 2500}) {
-      INFO("SIGTERM after " << delay_ms << " ms");
+      INFO("SIGTERM " << delay_ms << " ms after it catches it");
       const pid_t pid = washboard::testing::spawn_washboard(slow, work / "err");
-      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+      const bool catching = washboard::testing::wait_until_catching_stop_signals(pid, 30);
+      if (catching) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+      const std::optional<double> cpu_before_s = washboard::testing::cpu_seconds(pid);
       const auto sent = std::chrono::steady_clock::now();
       ::kill(pid, SIGTERM);
       int raw = 0;
+      struct rusage usage {};
       bool ended = false;
       const auto until = sent + std::chrono::seconds(30);  // a hang guard
       while (!ended && std::chrono::steady_clock::now() < until) {
-        ended = ::waitpid(pid, &raw, WNOHANG) == pid;
+        ended = ::wait4(pid, &raw, WNOHANG, &usage) == pid;
         if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(5));
       }
-      const double latency_s =
+      const double wall_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
       if (!ended) {
         ::kill(pid, SIGKILL);
         ::waitpid(pid, nullptr, 0);
       }
+      const double after_s = cpu_s(usage) - cpu_before_s.value_or(0.0);
       const std::string err = slurp(work / "err");
-      INFO(err << "latency " << latency_s << " s");
+      INFO(err << "after the signal: " << after_s << " s of CPU, " << wall_s << " s of wall time");
+      REQUIRE(catching);
+      REQUIRE(cpu_before_s.has_value());
       REQUIRE(ended);
       CHECK(WIFEXITED(raw));
       if (WIFEXITED(raw) && WEXITSTATUS(raw) == 0) continue;  // finished before the signal
       CHECK(WEXITSTATUS(raw) == 130);
-      CHECK(latency_s < 1.0);
+      CHECK(after_s >= 0.0);
+      CHECK(after_s < 1.0);
       CHECK_FALSE(fs::exists(work / "out"));
     }
   }

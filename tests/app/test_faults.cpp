@@ -490,9 +490,13 @@ TEST_CASE("faults: SIGTERM or SIGINT stops sim and sweep with 130, the old outpu
   for (const Long& r : runs) {
     INFO(r.what << ", signal " << signal_number);
     const pid_t pid = spawn(with(r.args, {"--out", out.string()}), err);
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));  // well into the run
+    // Well into the run: 700 ms after it catches the signals (its start alone takes over a
+    // second on a loaded machine, and a signal before the handlers ends any program).
+    const bool catching = washboard::testing::wait_until_catching_stop_signals(pid, kStopBound_s);
+    if (catching) std::this_thread::sleep_for(std::chrono::milliseconds(700));
     ::kill(pid, signal_number);
     const std::optional<int> status = wait_bounded(pid, kStopBound_s);
+    REQUIRE(catching);
     REQUIRE(status.has_value());  // no hang
     CHECK(*status == 130);
     const std::string error = washboard::testing::without_notes(slurp(err));
