@@ -680,6 +680,13 @@ TEST_CASE("faults: a second SIGTERM ends a command that has not stopped yet, out
   const pid_t pid = spawn({"fit", "--data", data, "--set", "fit.monte_carlo_realisations=100000",
                            "--out", out.string()},
                           err);
+  // 700 ms after it catches the signal: one before its handlers would end it as -1 too, and
+  // the first signal would not be tested.
+  if (!washboard::testing::wait_until_catching_stop_signals(pid, kStopBound_s)) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    FAIL("it ended or did not catch SIGINT and SIGTERM within 30 s");
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
   ::kill(pid, SIGTERM);
   // Where the loop polls the flag the first signal is enough (130); where it does not, the

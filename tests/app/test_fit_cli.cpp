@@ -212,6 +212,12 @@ TEST_CASE("fit cli: an interrupted fit is exit 130 and writes nothing", "[fit][c
     execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
+  // 2 s after it catches the signal (a signal before its handlers ends it as any program).
+  if (!washboard::testing::wait_until_catching_stop_signals(pid, 30)) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    FAIL("it ended or did not catch SIGINT and SIGTERM within 30 s");
+  }
   std::this_thread::sleep_for(std::chrono::seconds(2));
   kill(pid, SIGINT);
   int raw = 0;

@@ -128,6 +128,12 @@ TEST_CASE("sweep cli: an interrupted sweep writes no phase.csv and resumes to th
     execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
+  // 500 ms after it catches the signal (a signal before its handlers ends it as any program).
+  if (!washboard::testing::wait_until_catching_stop_signals(uncached, 30)) {
+    ::kill(uncached, SIGKILL);
+    ::waitpid(uncached, nullptr, 0);
+    FAIL("it ended or did not catch SIGINT and SIGTERM within 30 s");
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   kill(uncached, SIGINT);
   waitpid(uncached, &raw, 0);
