@@ -87,6 +87,15 @@ inline pid_t spawn_washboard(const std::vector<std::string>& args,
                              const std::filesystem::path& cwd = {}) {
   const pid_t pid = fork();
   if (pid != 0) return pid;
+  // The test framework's handlers of SIGINT and SIGTERM, copied by fork, dropped before the
+  // exec (which drops them too, but only after the image has changed): so that a process
+  // running washboard's image and catching them has installed washboard's own
+  // (wait_until_catching_stop_signals). An ignored signal stays ignored, as exec keeps it.
+  for (const int signal_number : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    if (::sigaction(signal_number, nullptr, &old) == 0 && old.sa_handler != SIG_IGN)
+      ::signal(signal_number, SIG_DFL);
+  }
   const int null = ::open("/dev/null", O_RDONLY);
   const int out = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -101,13 +110,15 @@ inline pid_t spawn_washboard(const std::vector<std::string>& args,
   _exit(127);
 }
 
-// Waits until the process `spawn_washboard` started catches SIGINT and SIGTERM, i.e. has run
-// into main() far enough to install its stop handlers (core/interrupt.cpp); a signal sent
-// before that ends it as it ends any program (the dynamic loader alone takes from 0.1 s on
-// an idle machine to over a second on a loaded one). Reads Linux's /proc/PID: the image is
-// washboard's (not the forked copy of the test, whose test framework catches both signals
-// too, and SIGILL, which washboard never catches) and SigCgt holds both signals. False if
-// the process ended first or `limit_s` passed; the process is not reaped.
+// Waits until the process `spawn_washboard` started (or one a shell started with `exec`)
+// catches SIGINT and SIGTERM, i.e. has run into main() far enough to install its stop
+// handlers (core/interrupt.cpp); a signal sent before that ends it as it ends any program
+// (loading its shared libraries alone takes 0.1 s on an idle machine, over a second on a
+// loaded one). Reads Linux's /proc/PID: the image is washboard's and SigCgt holds both
+// signals (the forked copy of the test dropped the test framework's handlers of the two
+// before its exec; other signals are not looked at: on Debian 13 a library washboard loads,
+// UCX's libucs, catches SIGILL, SIGSEGV, SIGBUS, SIGFPE and SIGHUP when it is loaded). False
+// if the process ended first or `limit_s` passed; the process is not reaped.
 inline bool wait_until_catching_stop_signals(pid_t pid, double limit_s) {
   namespace fs = std::filesystem;
   const fs::path proc = "/proc/" + std::to_string(pid);
@@ -126,8 +137,7 @@ inline bool wait_until_catching_stop_signals(pid_t pid, double limit_s) {
       while (std::getline(status, line)) {
         if (line.rfind("SigCgt:", 0) != 0) continue;
         const unsigned long long caught = std::strtoull(line.c_str() + 7, nullptr, 16);
-        if ((caught & bit(SIGINT)) && (caught & bit(SIGTERM)) && !(caught & bit(SIGILL)))
-          return true;
+        if ((caught & bit(SIGINT)) && (caught & bit(SIGTERM))) return true;
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
