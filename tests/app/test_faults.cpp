@@ -491,9 +491,13 @@ TEST_CASE("faults: SIGTERM or SIGINT stops sim and sweep with 130, the old outpu
   for (const Long& r : runs) {
     INFO(r.what << ", signal " << signal_number);
     const pid_t pid = spawn(with(r.args, {"--out", out.string()}), err);
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));  // well into the run
+    // Well into the run: 700 ms after it catches the signals (its start alone takes over a
+    // second on a loaded machine, and a signal before the handlers ends any program).
+    const bool catching = washboard::testing::wait_until_catching_stop_signals(pid, kStopBound_s);
+    if (catching) std::this_thread::sleep_for(std::chrono::milliseconds(700));
     ::kill(pid, signal_number);
     const std::optional<int> status = wait_bounded(pid, kStopBound_s);
+    REQUIRE(catching);
     REQUIRE(status.has_value());  // no hang
     CHECK(*status == 130);
     const std::string error = washboard::testing::without_notes(slurp(err));
@@ -526,7 +530,9 @@ TEST_CASE("faults: SIGTERM or SIGINT in any stage of the report gives 130, the o
   for (const auto& [stage, next] : stages) {
     INFO("stage " << stage << ", signal " << signal_number);
     const pid_t pid = spawn(args, err);
-    const bool reached = wait_for_text(pid, err, "washboard: " + stage + " ...", 120);
+    // A hang guard: a stage starts when the ones before it are done, and the cases and
+    // sweeps of the paper's report took over 120 s on 2 cores at load 12-17 (Debian 13).
+    const bool reached = wait_for_text(pid, err, "washboard: " + stage + " ...", 600);
     REQUIRE(reached);
     ::kill(pid, signal_number);
     const std::optional<int> status = wait_bounded(pid, kStopBound_s);
@@ -683,6 +689,13 @@ TEST_CASE("faults: a second SIGTERM ends a command that has not stopped yet, out
   const pid_t pid = spawn({"fit", "--data", data, "--set", "fit.monte_carlo_realisations=100000",
                            "--out", out.string()},
                           err);
+  // 700 ms after it catches the signal: one before its handlers would end it as -1 too, and
+  // the first signal would not be tested.
+  if (!washboard::testing::wait_until_catching_stop_signals(pid, kStopBound_s)) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    FAIL("it ended or did not catch SIGINT and SIGTERM within 30 s");
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
   ::kill(pid, SIGTERM);
   // Where the loop polls the flag the first signal is enough (130); where it does not, the
