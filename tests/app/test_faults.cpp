@@ -530,9 +530,8 @@ TEST_CASE("faults: SIGTERM or SIGINT in any stage of the report gives 130, the o
   for (const auto& [stage, next] : stages) {
     INFO("stage " << stage << ", signal " << signal_number);
     const pid_t pid = spawn(args, err);
-    // A hang guard: a stage starts when the ones before it are done, and the cases and
-    // sweeps of the paper's report took over 120 s on 2 cores at load 12-17 (Debian 13).
-    const bool reached = wait_for_text(pid, err, "washboard: " + stage + " ...", 600);
+    // A hang guard only (the small report reaches its last stage in about 2 s).
+    const bool reached = wait_for_text(pid, err, "washboard: " + stage + " ...", 120);
     REQUIRE(reached);
     ::kill(pid, signal_number);
     const std::optional<int> status = wait_bounded(pid, kStopBound_s);

@@ -385,6 +385,9 @@ TEST_CASE("compare: SIGINT or SIGTERM ends it within a second with 130, no page 
     const fs::path err = b.parent_path() / "err";
     const pid_t pid = washboard::testing::spawn_washboard(
         {"compare", a.string(), b.string(), "--out", out.string()}, err);
+    // From the moment its handlers are in place (loading the libraries may take a second on a
+    // loaded machine; a signal before that ends it as it ends any program).
+    REQUIRE(washboard::testing::wait_until_catching_stop_signals(pid, 30));
     std::this_thread::sleep_for(std::chrono::milliseconds(700));  // into the figures
     ::kill(pid, signal);
     // A hang guard for a loaded machine, not a measure of speed (measured: 0.2-0.6 s).
