@@ -76,6 +76,31 @@ add_subdirectory(fuzz)
 if(WASHBOARD_MPI AND TARGET test_app)
   # tests/app/test_sweep_mpi.cpp runs the program under the MPI launcher found with MPI.
   target_compile_definitions(test_app PRIVATE WASHBOARD_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  # Its options depend on the launcher's version (issue 28). OpenMPI 4's mpirun (OpenRTE) takes
+  # -q, which keeps its banner about a rank's non-zero exit out of stderr. OpenMPI 5's (PRRTE)
+  # refuses -q and --quiet and has no way to drop that banner short of reporting the job as a
+  # success (--runtime-options error-nonzero-status=false exits 0), so the test is told
+  # (WASHBOARD_MPIEXEC_BANNER) to expect it after the program's own line; and its TCP
+  # transport warns that it finds no pairing of this machine's interfaces, which the shared
+  # memory transport alone (btl self,sm: both ranks are on this machine) avoids. On OpenMPI 4
+  # that transport is called vader and btl=self,sm makes the run fail, so it is left alone.
+  execute_process(COMMAND "${MPIEXEC_EXECUTABLE}" --version OUTPUT_VARIABLE _mpiexec_version
+                  ERROR_QUIET TIMEOUT 30)
+  set(_mpiexec_env "")
+  set(_mpiexec_options "-q")
+  set(_mpiexec_banner 0)
+  if(_mpiexec_version MATCHES "\\(Open MPI\\) ([0-9]+)\\." AND CMAKE_MATCH_1 GREATER_EQUAL 5)
+    set(_mpiexec_env "OMPI_MCA_btl=self,sm")
+    set(_mpiexec_options "")
+    set(_mpiexec_banner 1)
+  endif()
+  string(REGEX MATCH "[^\n]*" _mpiexec_version "${_mpiexec_version}")
+  message(STATUS "MPI tests' launcher: ${_mpiexec_version}; environment '${_mpiexec_env}', "
+                 "options '${_mpiexec_options}', banner on a failed rank ${_mpiexec_banner}")
+  # On this one file: the rest of test_app is not recompiled when they change.
+  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/app/test_sweep_mpi.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    WASHBOARD_MPIEXEC_ENV="${_mpiexec_env}" WASHBOARD_MPIEXEC_OPTIONS="${_mpiexec_options}"
+    WASHBOARD_MPIEXEC_BANNER=${_mpiexec_banner})
 endif()
 
 # tests/app/test_code_identity.cpp runs cmake/code_identity.cmake on copies of the sources.

@@ -6,7 +6,9 @@
 #include "catch.h"
 
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "run_washboard.h"
 
@@ -19,11 +21,47 @@ namespace fs = std::filesystem;
 namespace {
 
 // CI runs as root, which OpenMPI refuses unless told twice; 2 ranks on a machine that may
-// have fewer free slots needs --oversubscribe; -q keeps mpirun's own banner about a rank's
-// non-zero exit out of stderr, so that what is left is the program's one line.
-const std::string kMpirun =
-    "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " WASHBOARD_MPIEXEC
-    " -q -np 2 --oversubscribe";
+// have fewer free slots needs --oversubscribe. The rest depends on the launcher's version
+// (tests/CMakeLists.txt): OpenMPI 4 gets -q, which keeps mpirun's own banner about a rank's
+// non-zero exit out of stderr; OpenMPI 5 refuses -q and gets the shared memory transport only.
+const std::string kMpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+                            std::string(WASHBOARD_MPIEXEC_ENV) + " " WASHBOARD_MPIEXEC " " +
+                            std::string(WASHBOARD_MPIEXEC_OPTIONS) + " -np 2 --oversubscribe";
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The program's own lines of a failed MPI run's stderr (those starting "washboard:"), checked:
+// everything else must be the launcher's. OpenMPI 5's launcher (PRRTE) prints a banner after a
+// rank's non-zero exit that no option drops (WASHBOARD_MPIEXEC_BANNER): there the other lines
+// must be that banner's, and it must be there; with OpenMPI 4's -q there must be none.
+std::vector<std::string> program_lines(const std::string& err) {
+  std::vector<std::string> own;
+  bool banner = false;
+  for (const std::string& line : lines_of(err)) {
+    if (line.rfind("washboard:", 0) == 0) {
+      own.push_back(line);
+      continue;
+    }
+    INFO("a line that is not the program's: " << line);
+    CHECK(WASHBOARD_MPIEXEC_BANNER == 1);
+    const bool ours = line.empty() || line.find_first_not_of('-') == std::string::npos ||
+                      line.find(
+                          "detected that one or more processes exited with non-zero "
+                          "status") != std::string::npos ||
+                      line.rfind("thus causing the job to be terminated.", 0) == 0 ||
+                      line.rfind("   Process name: ", 0) == 0 ||
+                      line.rfind("   Exit code: ", 0) == 0;
+    CHECK(ours);
+    banner = banner || line.find("detected that one or more processes exited") != std::string::npos;
+  }
+  CHECK(banner == (WASHBOARD_MPIEXEC_BANNER == 1));
+  return own;
+}
 
 // 13 cells: an odd count, so the ranks get unequal shares.
 const std::string kSmall =
@@ -115,8 +153,11 @@ TEST_CASE("sweep mpi: a failure ends every rank with one line and the same statu
   const auto bad = run_washboard(
       "sweep --out " + (dir / "bad").string() + " --set 'sweep.gravity={from=1, to=2, count=2}'",
       kMpirun);
+  INFO(bad.err);
   CHECK(bad.status == 2);
-  CHECK(count_lines(bad.err) == 1);
+  const auto bad_own = program_lines(bad.err);
+  REQUIRE(bad_own.size() == 1);
+  CHECK(bad_own[0].rfind("washboard: error: ", 0) == 0);
   CHECK_FALSE(fs::exists(dir / "bad"));
   // A solver blow-up inside the sweep (heun-central is unstable, docs/model.md §2.4 c): found
   // in a cell of some rank, reported once, exit 1, no files.
@@ -127,9 +168,10 @@ TEST_CASE("sweep mpi: a failure ends every rank with one line and the same statu
       kMpirun);
   INFO(blown.err);
   CHECK(blown.status == 1);
-  CHECK(count_lines(blown.err) == 1);
-  CHECK(blown.err.rfind("washboard: error: ", 0) == 0);
-  CHECK(blown.err.find("MPI rank") != std::string::npos);
+  const auto blown_own = program_lines(blown.err);
+  REQUIRE(blown_own.size() == 1);
+  CHECK(blown_own[0].rfind("washboard: error: ", 0) == 0);
+  CHECK(blown_own[0].find("MPI rank") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "blown" / "phase.csv"));
 }
 
