@@ -112,6 +112,9 @@ TEST_CASE("sweep mpi: sampled laws and a traffic's share are distributed like an
     const auto b = run_washboard("sweep --no-cache --jobs 1 --out " + two + args, kMpirun);
     INFO(b.err);
     REQUIRE(b.status == 0);
+    // Nothing else speaks on a good run: no MPI library warning (OpenMPI 5's TCP transport's
+    // about this machine's interfaces, kept away with btl self,sm) lands in the user's stderr.
+    CHECK(b.err.empty());
     CHECK(count_lines(b.out) == count_lines(a.out));
     for (const fs::path& f : fs::directory_iterator(one)) {
       const std::string name = f.filename().string();
@@ -137,6 +140,7 @@ TEST_CASE("sweep mpi: the cell cache is shared by the ranks and resumes a sweep"
       run_washboard("sweep --jobs 1 --out " + (dir / "two").string() + cache + kSmall, kMpirun);
   INFO(two.err);
   REQUIRE(two.status == 0);
+  CHECK(two.err.empty());
   const auto fresh =
       run_washboard("sweep --no-cache --jobs 1 --out " + (dir / "fresh").string() + kSmall);
   REQUIRE(fresh.status == 0);
