@@ -8,6 +8,7 @@
 
 #include "render/figures.h"
 #include "report/detail/drawn_by.h"
+#include "report/detail/span.h"
 #include "report/number_format.h"
 
 namespace washboard::report {
@@ -52,18 +53,7 @@ std::string design_text(const ContactComparison& o) {
          " outputs, the " + reading_name(o.reading) + " reading";
 }
 
-struct Span {
-  std::size_t n = 0;
-  double lo = HUGE_VAL, hi = -HUGE_VAL;
-  void add(double v) {
-    ++n;
-    lo = std::min(lo, v), hi = std::max(hi, v);
-  }
-  std::string text(const std::function<std::string(double)>& f) const {
-    const std::string a = f(lo), b = f(hi);
-    return a == b ? a : a + "–" + b;
-  }
-};
+using detail::Span;
 
 nlohmann::json run_json(const CaseRun& run, bool unilateral) {
   nlohmann::json j = {{"status", run.outcome.status()}};

@@ -9,6 +9,7 @@
 
 #include "render/figures.h"
 #include "report/detail/drawn_by.h"
+#include "report/detail/span.h"
 #include "report/number_format.h"
 
 namespace washboard::report {
@@ -310,18 +311,11 @@ std::string kind_of_onset(
   return "In the model, " + joined(parts, "; ") + ".";
 }
 
-struct Span {
-  std::size_t n = 0;
-  double lo = HUGE_VAL, hi = -HUGE_VAL;
-  void add(double v) {
-    ++n;
-    lo = std::min(lo, v), hi = std::max(hi, v);
-  }
-  std::string text(const char* unit = "") const {
-    const std::string a = fmt("%.3g", lo), b = fmt("%.3g", hi);
-    return (a == b ? a : a + "–" + b) + unit;
-  }
-};
+using detail::Span;
+
+std::string three_digits(double v) {
+  return fmt("%.3g", v);
+}
 
 // One map's rows: where it corrugates, its edges, how clean the windows are.
 std::string map_item(const Onset& o, const OnsetMap& m, const std::vector<RowOnset>& rows,
@@ -346,20 +340,23 @@ std::string map_item(const Onset& o, const OnsetMap& m, const std::vector<RowOns
   }
   const std::string of = " of " + std::to_string(rows.size()) + " rows";
   std::string text = "With the " + std::string(reading_name(m.reading)) + " reading ";
-  if (some_z.n == 0) return text + "no row corrugates at any speed (ζ = " + none_z.text() + ").";
-  text += std::to_string(some_z.n) + of + " (ζ = " + some_z.text() + ") corrugate at some speed";
+  if (some_z.n == 0)
+    return text + "no row corrugates at any speed (ζ = " + none_z.text(three_digits) + ").";
+  text += std::to_string(some_z.n) + of + " (ζ = " + some_z.text(three_digits) +
+          ") corrugate at some speed";
   if (onset_v.n)
-    text += ", from v_c = " + onset_v.text(" m/s") + " (" + std::to_string(onset_v.n) + " rows)";
+    text += ", from v_c = " + onset_v.text(three_digits) + " m/s" + " (" +
+            std::to_string(onset_v.n) + " rows)";
   if (from_lowest) text += ", " + std::to_string(from_lowest) + " already at the lowest speed";
   if (throughout) text += ", " + std::to_string(throughout) + " at every speed";
-  text += "; the highest corrugated speed is " + top_v.text(" m/s") +
+  text += "; the highest corrugated speed is " + top_v.text(three_digits) + " m/s" +
           ", below λω0/2π = " + speed(k1) + " (where k = 1) in " + std::to_string(below_k1) +
           " of them";
   text += "; the corrugated speeds form one window in " + std::to_string(one_window) +
           " rows and several (marginal or flattened speeds between) in " + std::to_string(several);
   if (none_z.n)
-    text +=
-        "; " + std::to_string(none_z.n) + " rows (ζ = " + none_z.text() + ") corrugate at no speed";
+    text += "; " + std::to_string(none_z.n) + " rows (ζ = " + none_z.text(three_digits) +
+            ") corrugate at no speed";
   return text + ".";
 }
 
