@@ -7,11 +7,10 @@
 // 32 cells, 3 dampings of its 4 x 3 map; tests/reduced_report.h).
 #include <benchmark/benchmark.h>
 
-#include <time.h>
-
 #include <string>
 #include <vector>
 
+#include "bench/process_cpu.h"
 #include "config/config.h"
 #include "core/file_cache.h"
 #include "pipeline/contact.h"
@@ -20,13 +19,9 @@
 namespace wa = washboard::app;
 namespace wr = washboard::report;
 
-namespace {
+using washboard::bench::process_cpu_s;
 
-double process_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+namespace {
 
 void BM_ContactStage(benchmark::State& state) {
   std::vector<std::string> overrides;

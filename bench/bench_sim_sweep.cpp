@@ -7,22 +7,17 @@
 // other work the wall figures understate what 2 free cores do, the CPU ones do not.
 #include <benchmark/benchmark.h>
 
-#include <time.h>
-
 #include <cmath>
 #include <vector>
 
+#include "bench/process_cpu.h"
 #include "sim/sweep.h"
 
 namespace ws = washboard::sim;
 
-namespace {
+using washboard::bench::process_cpu_s;
 
-double process_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+namespace {
 
 std::vector<double> linear(double from, double to, int count) {
   std::vector<double> v;

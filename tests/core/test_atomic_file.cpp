@@ -21,16 +21,13 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "run_washboard.h"
 
 namespace wc = washboard::core;
 namespace fs = std::filesystem;
+using washboard::testing::slurp;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 void spit(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
