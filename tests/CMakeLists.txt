@@ -8,6 +8,12 @@ include(Catch)
 # results are the same (no -ffast-math: the optimisation level does not change a floating-point
 # result). -O3's inlining of Catch2's assertion macros took half of the whole build's compile time.
 add_compile_options($<$<CONFIG:Release>:-O1>)
+# Under the sanitizers (scripts/setup.sh: -O1 -g1 for everything) the tests' own code at -O0,
+# for the same reason: the instrumented libraries keep -O1; a test unit compiles in less than
+# half the time (tests/app/test_faults.cpp: 12.5 s of CPU against 28.6 s).
+if(WASHBOARD_SANITIZE)
+  add_compile_options(-O0)
+endif()
 
 # Catch2 3 is a compiled library (Catch2::Catch2, its main() in tests/catch_main.cpp);
 # Catch2 2 is headers only.
