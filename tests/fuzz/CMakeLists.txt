@@ -5,8 +5,9 @@
 # test labelled "fuzz". With -DWASHBOARD_FUZZ=ON (clang): fuzz_<target> is the libFuzzer
 # binary; run it as scripts/fuzz.sh does.
 #
-# The targets compile the few sources they exercise directly instead of linking the stage
-# libraries: the fuzz build then needs neither Ceres nor OSMesa instrumented.
+# The libFuzzer targets compile the few sources they exercise directly instead of linking the
+# stage libraries: the fuzz build then needs neither Ceres nor OSMesa instrumented. The
+# replays link the libraries (below).
 set(fuzz_targets consolidation_csv config_toml set_override profile_data compare_summary
   compare_png)
 set(fuzz_core_input_sources
