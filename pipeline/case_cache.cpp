@@ -20,13 +20,16 @@ void run_cached(report::CaseRun& run, const Config& config, const core::FileCach
 void run_cached(report::CaseRun& run, const Config& config, const core::FileCache& cache,
                 const std::string& code_identity) {
   std::ostringstream key;
-  key << "case 2|"
+  key << "case 3|"
       << sim::cell_key(config.vehicle, config.road, run.softness, run.solver, run.c, code_identity)
       << "|name=" << run.c.name << "|snapshots=";
   for (double s : run.c.snapshots_s) key << s << ',';
   if (auto hit = cache.get(key.str())) {
     try {
-      run.result = sim::case_from_json(nlohmann::json::parse(*hit));
+      const nlohmann::json json = nlohmann::json::parse(*hit);
+      run.result = sim::case_from_json(json);
+      if (json.contains("tensile_fraction"))
+        run.result.lifted_fraction = json.at("tensile_fraction").get<std::vector<double>>();
       run.from_cache = true;
       return;
     } catch (const std::exception&) {
@@ -35,8 +38,12 @@ void run_cached(report::CaseRun& run, const Config& config, const core::FileCach
   }
   run.result = sim::run_case(config.vehicle, config.road, run.softness, run.solver, run.c,
                              run_control(&core::interrupt_flag()));
-  const nlohmann::json json =
+  nlohmann::json json =
       sim::case_to_json(config.vehicle, config.road, run.softness, run.solver, run.c, run.result);
+  // The fraction of cells where 1 + H - Z <= 0 at each output, which a bilateral case file
+  // leaves out (sim/case_json.h): a run from the cache says what a fresh one says.
+  if (!json.contains("airborne_fraction") && !run.result.lifted_fraction.empty())
+    json["tensile_fraction"] = run.result.lifted_fraction;
   cache.put(key.str(), json.dump());
 }
 

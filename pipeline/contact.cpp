@@ -2,20 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <functional>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "config/budget.h"
 #include "config/softness.h"
-#include "core/interrupt.h"
 #include "core/task_pool.h"
-#include "pipeline/code_identity.h"
+#include "pipeline/case_cache.h"
 #include "pipeline/onset.h"
 #include "report/paper_cases.h"
-#include "sim/case_json.h"
 #include "sim/sweep.h"
 
 namespace washboard::app {
@@ -42,40 +36,6 @@ sim::SolverOptions contact_solver(const Config& config) {
   s.duration_s = config.contact.duration_s;
   s.outputs = config.contact.outputs;
   return s;
-}
-
-// run_recorded's run, cached with the fraction of the cells where 1 + H − Z <= 0 at each
-// output, which a bilateral case file leaves out (sim/case_json.h): a run from the cache says
-// what a fresh one says.
-void run_with_fraction(report::CaseRun& run, const Config& config, const core::FileCache& cache) {
-  std::ostringstream key;
-  key << "contact 1|"
-      << sim::cell_key(config.vehicle, config.road, run.softness, run.solver, run.c,
-                       sim_code_identity())
-      << "|name=" << run.c.name;
-  if (auto hit = cache.get(key.str())) {
-    try {
-      const nlohmann::json json = nlohmann::json::parse(*hit);
-      run.result = sim::case_from_json(json.at("case"));
-      run.result.lifted_fraction = json.at("lifted_fraction").get<std::vector<double>>();
-      run.from_cache = true;
-      return;
-    } catch (const std::exception&) {
-      // A damaged entry: compute again.
-    }
-  }
-  try {
-    run.result = sim::run_case(config.vehicle, config.road, run.softness, run.solver, run.c,
-                               run_control(&core::interrupt_flag()));
-  } catch (const sim::SolverError& e) {
-    run.outcome = {true, e.what()};
-    run.result = {};
-    return;
-  }
-  const nlohmann::json json = {{"case", sim::case_to_json(config.vehicle, config.road, run.softness,
-                                                          run.solver, run.c, run.result)},
-                               {"lifted_fraction", run.result.lifted_fraction}};
-  cache.put(key.str(), json.dump());
 }
 
 struct Pending {
@@ -176,7 +136,8 @@ void stage_contact(report::Facts& data, const Config& config, const core::FileCa
     const bool damping_axis = column.axis == "damping_kg_s";
     row.damping_kg_s = damping_axis
                            ? column.values[k]
-                           : (config.cases.empty() ? 2.0e4 : config.cases.front().damping_kg_s);
+                           : (config.cases.empty() ? report::paper_cases().front().damping_kg_s
+                                                   : config.cases.front().damping_kg_s);
     row.speed_m_s = damping_axis ? config.vehicle.speed_m_s : column.values[k];
     row.map_cell = column.cells[k];
     if (row.map_cell < map.result.cells.size())
@@ -204,7 +165,7 @@ void stage_contact(report::Facts& data, const Config& config, const core::FileCa
   });
   std::vector<std::function<void()>> tasks;
   for (Pending& p : pending)
-    tasks.push_back([&p, &cache] { run_with_fraction(*p.run, p.config, cache); });
+    tasks.push_back([&p, &cache] { run_recorded(*p.run, p.config, cache); });
   core::run_parallel(tasks, jobs);
   o.ran = true;
 }
