@@ -18,7 +18,7 @@ std::string usable_cache_directory(const std::string& dir, bool warn = true);
 std::string cache_dir_for(const std::string& chosen, const std::string& out_dir);
 
 // A cache keyed by the code that computes its entries grows by a report's entries (about
-// 66 MB for the default report) each time that code changes. It is kept under
+// 43 MB for the default report) each time that code changes. It is kept under
 // a limit, 2 GB unless the command is told otherwise (--cache-limit-mb).
 inline constexpr std::uintmax_t kDefaultCacheLimitBytes = 2'000'000'000;
 

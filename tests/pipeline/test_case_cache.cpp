@@ -5,12 +5,15 @@
 // tests/app/test_code_identity.cpp.)
 #include "catch.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "config/config.h"
 #include "core/file_cache.h"
@@ -100,9 +103,12 @@ TEST_CASE("case cache: a damaged entry is computed again and replaced", "[pipeli
   auto first = fig9_run();
   wa::run_cached(first, one_minute(), cache, "identity B");
   REQUIRE(entries(dir).size() == 1);
-  // A whole entry (its checksum right) that is not a case's JSON.
+  // A whole entry (its checksum right) that is not a case's: bytes that are no MessagePack,
+  // text JSON (the format before), and MessagePack of something else.
   const std::string key = key_of(entries(dir).front());
-  for (const std::string& damaged : {std::string("not json"), std::string("{\"t_s\": [0]}")}) {
+  const std::vector<std::uint8_t> other = nlohmann::json::to_msgpack({{"t_s", {0}}});
+  for (const std::string& damaged : {std::string("not json"), std::string("{\"t_s\": [0]}"),
+                                     std::string(other.begin(), other.end())}) {
     INFO(damaged);
     cache.put(key, damaged);
     REQUIRE(cache.get(key) == damaged);
