@@ -33,6 +33,11 @@ if(WASHBOARD_SANITIZE)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
+  # Clang's UBSan checks float-to-integer casts too; the one a library header we cannot
+  # change makes is listed, with its reason, in tests/sanitizer/ubsan.ignore.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizer/ubsan.ignore)
+  endif()
 endif()
 if(WASHBOARD_NATIVE)
   add_compile_options(-march=native)

@@ -37,7 +37,8 @@ optional_packages=(libosmesa6-dev)
 # tests/catch.h takes either) and Google Benchmark; and, where the system packages it, a
 # headless browser for the compare page's test (Ubuntu ships Chromium as a snap only: the
 # test is skipped there, saying so).
-test_packages=(catch2 libbenchmark-dev)
+# clang and its sanitizer runtimes build the sanitizer tree (below).
+test_packages=(catch2 libbenchmark-dev clang libclang-rt-dev)
 optional_test_packages=(chromium)
 
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q '^install ok installed$'; }
@@ -104,7 +105,10 @@ cmake --build build -j "$jobs"
 sanitized_tests() {
   # -O1 -g1 (line tables: enough for the sanitizers' stack traces): the instrumented build
   # compiles in about 40 % of the time -O2 -g takes (fit/fit.cpp: 38 s against 110 s).
-  cmake -S . -B build-asan -DWASHBOARD_SANITIZE=ON -DWASHBOARD_BENCH=OFF \
+  # With clang, which compiles the instrumented tree in about two thirds of g++'s CPU time
+  # (docs/architecture.md §11), and whose warnings then hold our code too. CC and CXX choose
+  # the compiler of a new build-asan only: one configured before keeps its own.
+  CC=clang CXX=clang++ cmake -S . -B build-asan -DWASHBOARD_SANITIZE=ON -DWASHBOARD_BENCH=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     "${launcher[@]}" >/dev/null
   cmake --build build-asan -j "$jobs" --target washboard test_core test_fit test_sim test_profile \

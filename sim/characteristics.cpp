@@ -66,7 +66,7 @@ template <bool Unilateral>
     if constexpr (Unilateral) {
       const bool c2 = 1.0 + h1[j] - z2 > 0.0, c3 = 1.0 + h1[j] - z3 > 0.0;
       const bool c4 = 1.0 + h2[j] - z4 > 0.0, ce = 1.0 + h2[j] - ze > 0.0;
-      flag[j] = (c2 != chi) | (c3 != chi) | (c4 != chi) | (ce != chi) ? 1.0 : 0.0;
+      flag[j] = ((c2 != chi) | (c3 != chi) | (c4 != chi) | (ce != chi)) ? 1.0 : 0.0;
     }
   }
 }
