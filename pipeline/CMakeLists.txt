@@ -23,7 +23,25 @@ add_custom_target(washboard_sim_identity
           -DTOOLCHAIN=${sim_toolchain} -P ${WASHBOARD_SOURCE_DIR}/cmake/code_identity.cmake
   BYPRODUCTS ${sim_identity_header}
   COMMENT "" VERBATIM)
-add_dependencies(washboard_pipeline washboard_sim_identity)
+# The same for the fit the report caches (the fit stage, pipeline/fit.h): fit's and law's
+# sources and what they include, their compile options and definitions, and Ceres and Eigen,
+# whose numbers it uses (nlohmann_json: the cache's encoding, fit/report_codec.h).
+set(fit_identity_header ${CMAKE_CURRENT_BINARY_DIR}/generated/fit_code_identity.h)
+set(fit_toolchain "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_SYSTEM_PROCESSOR}"
+    " ${libc_version} build ${CMAKE_BUILD_TYPE} flags ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}"
+    " options $<JOIN:$<TARGET_PROPERTY:washboard_fit,COMPILE_OPTIONS>, >"
+    " definitions $<JOIN:$<TARGET_PROPERTY:washboard_fit,COMPILE_DEFINITIONS>, >"
+    " law options $<JOIN:$<TARGET_PROPERTY:washboard_law,COMPILE_OPTIONS>, >"
+    " definitions $<JOIN:$<TARGET_PROPERTY:washboard_law,COMPILE_DEFINITIONS>, >"
+    " ceres ${Ceres_VERSION} eigen ${Eigen3_VERSION} json ${nlohmann_json_VERSION}")
+string(JOIN "" fit_toolchain ${fit_toolchain})
+add_custom_target(washboard_fit_identity
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${WASHBOARD_SOURCE_DIR} -DROOTS=fit|law
+          -DNAME=WASHBOARD_FIT_CODE_IDENTITY -DOUTPUT=${fit_identity_header}
+          -DTOOLCHAIN=${fit_toolchain} -P ${WASHBOARD_SOURCE_DIR}/cmake/code_identity.cmake
+  BYPRODUCTS ${fit_identity_header}
+  COMMENT "" VERBATIM)
+add_dependencies(washboard_pipeline washboard_sim_identity washboard_fit_identity)
 target_include_directories(washboard_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(washboard_pipeline PUBLIC washboard_config
   washboard_report washboard_fit washboard_sim washboard_profile washboard_render washboard_core

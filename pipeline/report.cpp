@@ -99,14 +99,15 @@ std::string law_name(const Config& config) {
   return "?";
 }
 
-// The fit stage. Not cached: with 200 Monte-Carlo re-fits it takes under a second.
-void stage_fit(Facts& data, const Config& c) {
+// The fit stage, from the stage cache when its inputs and code are the same (pipeline/fit.h):
+// with 200 Monte-Carlo re-fits it took most of a warm report's time.
+void stage_fit(Facts& data, const Config& c, const core::FileCache& cache) {
   data.data_file = c.fit.data_file;
   data.data_name = c.fit.data_file.empty() ? std::string(kBuiltinDataName)
                                            : fs::path(c.fit.data_file).filename().string();
   // Read once (the data may come through a FIFO): the same bytes are fitted and hashed.
   const std::string text = consolidation_text(c.fit.data_file);
-  data.fit = compute_fit(c, parse_consolidation_data(text, c.fit.data_file));
+  data.fit = cached_fit(c, text, c.fit.data_file, cache);
   data.data_sha256 = core::sha256_hex(text);
   core::throw_if_interrupted();
   // A method the configuration takes its softness law from must succeed; any other is
@@ -360,7 +361,7 @@ ReportOutcome build_report(const Config& config, const ReportOptions& options) {
                    config.traffic_clock.trigger_depth_m};
   Stages stages(options.quiet);
   stages.begin("fit");
-  stage_fit(data, config);
+  stage_fit(data, config, cache);
   stages.end(data);
   stages.begin("cases");
   stage_cases(data, config, cache, jobs);
