@@ -1,6 +1,6 @@
-// The identity that keys the cached runs (pipeline/code_identity.h, cmake/code_identity.cmake):
-// it changes with the code that computes them and with nothing else, so a rebuilt program
-// can never be served a run that older code computed.
+// The identities that key the cached runs and the cached fit (pipeline/code_identity.h,
+// cmake/code_identity.cmake): each changes with the code that computes them and with nothing
+// else, so a rebuilt program can never be served a result that older code computed.
 #include "catch.h"
 
 #include <cstdlib>
@@ -22,10 +22,11 @@ namespace {
 
 // The identity cmake/code_identity.cmake writes for the sources under `root` ("" when the
 // script failed).
-std::string identity_of(const fs::path& root, const std::string& toolchain = "test toolchain") {
+std::string identity_of(const fs::path& root, const std::string& toolchain = "test toolchain",
+                        const std::string& roots = "sim") {
   const fs::path header = root / "identity.h";
   const std::string command = "\"" WASHBOARD_CMAKE_COMMAND "\" -DSOURCE_DIR=" + root.string() +
-                              " -DROOTS=sim -DNAME=ID -DOUTPUT=" + header.string() +
+                              " \"-DROOTS=" + roots + "\" -DNAME=ID -DOUTPUT=" + header.string() +
                               " \"-DTOOLCHAIN=" + toolchain + "\" -P " +
                               (root / "cmake" / "code_identity.cmake").string() + " >/dev/null";
   if (std::system(command.c_str()) != 0) return "";
@@ -86,26 +87,66 @@ TEST_CASE(
   CHECK(identity_of(root, "other toolchain") != identity_of(root));
 }
 
+TEST_CASE("code identity: fit's changes with fit, law and what they include, not with sim",
+          "[identity]") {
+  // The report's cached fit (pipeline/fit.h) is keyed by the identity of roots fit and law.
+  const fs::path root = fresh_dir("code-identity-fit") / "tree";
+  fs::create_directories(root);
+  for (const char* dir : {"fit", "law", "sim", "core", "profile", "report", "cmake"}) {
+    fs::copy(fs::path(WASHBOARD_SOURCE_DIR) / dir, root / dir, fs::copy_options::recursive);
+  }
+  auto fit_identity = [&](const std::string& toolchain = "test toolchain") {
+    return identity_of(root, toolchain, "fit|law");
+  };
+  const std::string before = fit_identity();
+  REQUIRE(before.size() == 64);
+  CHECK(identity_of(root) != before);  // sim's is another
+  // sim's code: every fit is reused.
+  append(root / "sim" / "grid.cpp", "\n// a change to the solver\n");
+  CHECK(fit_identity() == before);
+  // The fit, its codec, the law, a core file the fit includes: none is.
+  for (const char* file : {"fit/fit_global.cpp", "fit/report_codec.cpp", "fit/CMakeLists.txt",
+                           "law/softness_law.cpp", "core/normal_deviates.cpp"}) {
+    INFO(file);
+    const std::string text = slurp(root / file);
+    append(root / file, "\n// a change\n");
+    CHECK(fit_identity() != before);
+    std::ofstream(root / file, std::ios::trunc) << text;
+    CHECK(fit_identity() == before);
+  }
+  CHECK(fit_identity("other toolchain") != before);
+}
+
 TEST_CASE("code identity: the program's is its sources' as the build wrote it", "[identity]") {
-  // The header the build generated beside the program (pipeline/CMakeLists.txt), regenerated from
-  // the sources now: the same, so the program was built from these sim sources.
-  const fs::path generated =
-      fs::path(WASHBOARD_BINARY).parent_path() / "pipeline" / "generated" / "sim_code_identity.h";
-  const std::string text = slurp(generated);
-  const std::string define = "#define WASHBOARD_SIM_CODE_IDENTITY \"";
-  REQUIRE(text.find(define) != std::string::npos);
-  const std::size_t at = text.find("//   toolchain ") + 15;
-  const std::string toolchain = text.substr(at, text.find('\n', at) - at);
-  const fs::path root = fresh_dir("code-identity-program");
-  fs::create_directories(root / "cmake");
-  const std::string id = text.substr(text.find(define) + define.size(), 64);
-  const std::string command = "\"" WASHBOARD_CMAKE_COMMAND "\" -DSOURCE_DIR=" WASHBOARD_SOURCE_DIR
-                              " -DROOTS=sim -DNAME=ID -DOUTPUT=" +
-                              (root / "id.h").string() + " \"-DTOOLCHAIN=" + toolchain +
-                              "\" -P " WASHBOARD_SOURCE_DIR "/cmake/code_identity.cmake";
-  REQUIRE(std::system(command.c_str()) == 0);
-  CHECK(slurp(root / "id.h").find("#define ID \"" + id + "\"") != std::string::npos);
-  CHECK(wa::sim_code_identity().find(" sim " + id) != std::string::npos);
+  // The headers the build generated beside the program (pipeline/CMakeLists.txt), regenerated
+  // from the sources now: the same, so the program was built from these sim and fit sources.
+  const struct {
+    const char *header, *define, *roots, *word;
+    const std::string& identity;
+  } built[] = {{"sim_code_identity.h", "WASHBOARD_SIM_CODE_IDENTITY", "sim", " sim ",
+                wa::sim_code_identity()},
+               {"fit_code_identity.h", "WASHBOARD_FIT_CODE_IDENTITY", "fit|law", " fit ",
+                wa::fit_code_identity()}};
+  for (const auto& b : built) {
+    INFO(b.header);
+    const fs::path generated =
+        fs::path(WASHBOARD_BINARY).parent_path() / "pipeline" / "generated" / b.header;
+    const std::string text = slurp(generated);
+    const std::string define = std::string("#define ") + b.define + " \"";
+    REQUIRE(text.find(define) != std::string::npos);
+    const std::size_t at = text.find("//   toolchain ") + 15;
+    const std::string toolchain = text.substr(at, text.find('\n', at) - at);
+    const fs::path root = fresh_dir("code-identity-program");
+    fs::create_directories(root / "cmake");
+    const std::string id = text.substr(text.find(define) + define.size(), 64);
+    const std::string command =
+        "\"" WASHBOARD_CMAKE_COMMAND "\" -DSOURCE_DIR=" WASHBOARD_SOURCE_DIR " \"-DROOTS=" +
+        std::string(b.roots) + "\" -DNAME=ID -DOUTPUT=" + (root / "id.h").string() +
+        " \"-DTOOLCHAIN=" + toolchain + "\" -P " WASHBOARD_SOURCE_DIR "/cmake/code_identity.cmake";
+    REQUIRE(std::system(command.c_str()) == 0);
+    CHECK(slurp(root / "id.h").find("#define ID \"" + id + "\"") != std::string::npos);
+    CHECK(b.identity.find(b.word + id) != std::string::npos);
+  }
 }
 
 TEST_CASE("code identity: runs cached under one identity are not another's", "[identity]") {
