@@ -100,7 +100,7 @@ std::string law_name(const Config& config) {
 }
 
 // The fit stage, from the stage cache when its inputs and code are the same (pipeline/fit.h):
-// with 200 Monte-Carlo re-fits it took most of a warm report's time.
+// with 200 Monte-Carlo re-fits it took about a second of a warm report's two.
 void stage_fit(Facts& data, const Config& c, const core::FileCache& cache) {
   data.data_file = c.fit.data_file;
   data.data_name = c.fit.data_file.empty() ? std::string(kBuiltinDataName)
