@@ -26,6 +26,8 @@ inline constexpr const char* kMethodGlobalOde = "global-ode";
 
 // What fit_consolidation() is asked to do. The configuration's [fit] table fills it
 // (pipeline/fit.cpp); fit_consolidation() refuses (InputError) a value out of its range.
+// A field added here that changes the result belongs in the report's cached-fit key
+// (pipeline/fit.cpp, fit_key) and in the codec (fit/report_codec.cpp).
 struct FitOptions {
   // Loads left out of the P-laws (kept in fit.json, marked excluded), matched to 1e-9
   // relative. Default: the paper's, the lightest load. At least 3 loads must remain.
@@ -189,6 +191,8 @@ struct TruthSummary {
   std::uint64_t seed = 0;
 };
 
+// Every field is kept by fit/report_codec.h (the report's cached fit): a field added here is
+// added there, and to its test's list (tests/fit/test_report_codec.cpp).
 struct FitReport {
   std::string source;
   bool synthetic = false;

@@ -16,6 +16,7 @@ using QuadraticHighFirst = std::array<double, 3>;
 double eval_quadratic(const QuadraticHighFirst& q, double p);
 
 // docs/model.md §4 (samples/synthetic.toml), every number with its value there as the default.
+// Every field is in the report's cached-fit key when the recipe is the truth (pipeline/fit.cpp).
 struct SynthRecipe {
   std::vector<double> masses_kg{0.4, 0.8, 1.6, 3.2, 6.4};
   // JIS A 1217 reading times: 6 s ... 6 h (t = 0, dH = 0 is implied and not written).
