@@ -119,7 +119,11 @@ TEST_CASE("cli: the README's command list names every option of each subcommand'
   const std::map<std::string, std::string> usage = readme_usage();
   const auto top = run_washboard("--help");
   REQUIRE(top.status == 0);
-  const std::string list = top.out.substr(top.out.find("Subcommands:"));
+  // CLI11 before 2.5 heads the list "Subcommands:", 2.5 and later "SUBCOMMANDS:" (Debian testing).
+  std::size_t heading = top.out.find("Subcommands:");
+  if (heading == std::string::npos) heading = top.out.find("SUBCOMMANDS:");
+  REQUIRE(heading != std::string::npos);
+  const std::string list = top.out.substr(heading);
   std::size_t commands = 0;
   for (const char* name : {"report", "sim", "sweep", "fit", "synth", "compare", "profile"}) {
     const std::string command = name;
@@ -129,10 +133,13 @@ TEST_CASE("cli: the README's command list names every option of each subcommand'
     REQUIRE(help.status == 0);
     std::set<std::string> options;
     std::istringstream lines(help.out);
-    const std::regex option_line("^  (-h,)?(--[a-z][a-z-]*[a-z])");
+    // An option's own line: "  -h,--help", "  --config ..." (CLI11 before 2.5) or
+    // "  -h,     --help", "          --config ..." (2.5 and later); a description's
+    // continuation (30 spaces) never matches.
+    const std::regex option_line("^(?:  (?:-[a-zA-Z], *)?| {10})(--[a-z][a-z-]*[a-z])");
     for (std::string line; std::getline(lines, line);) {
       std::smatch m;
-      if (std::regex_search(line, m, option_line) && m[2] != "--help") options.insert(m[2]);
+      if (std::regex_search(line, m, option_line) && m[1] != "--help") options.insert(m[1]);
     }
     REQUIRE(usage.count(command) == 1);
     CHECK(options_in(usage.at(command)) == options);

@@ -302,7 +302,9 @@ TEST_CASE("every command: the table names every subcommand", "[safety][every]") 
   std::istringstream lines(help.out);
   bool in_subcommands = false;
   for (std::string line; std::getline(lines, line);) {
-    if (line == "Subcommands:") {
+    // "Subcommands:" before CLI11 2.5, "SUBCOMMANDS:" (and a trailing space) from 2.5 on.
+    const std::string heading = line.substr(0, line.find_last_not_of(' ') + 1);
+    if (heading == "Subcommands:" || heading == "SUBCOMMANDS:") {
       in_subcommands = true;
     } else if (in_subcommands && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ') {
       listed.insert(line.substr(2, line.find(' ', 2) - 2));
