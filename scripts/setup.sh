@@ -37,8 +37,10 @@ optional_packages=(libosmesa6-dev)
 # tests/catch.h takes either) and Google Benchmark; and, where the system packages it, a
 # headless browser for the compare page's test (Ubuntu ships Chromium as a snap only: the
 # test is skipped there, saying so).
-# clang and its sanitizer runtimes build the sanitizer tree (below).
-test_packages=(catch2 libbenchmark-dev clang libclang-rt-dev)
+# clang and its sanitizer runtimes build the sanitizer tree (below); llvm brings the
+# llvm-symbolizer they need to name a report's frames and to match the leak suppressions
+# (without it each such check prints a warning on stderr, which tests that count lines fail).
+test_packages=(catch2 libbenchmark-dev clang libclang-rt-dev llvm)
 optional_test_packages=(chromium)
 
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q '^install ok installed$'; }
