@@ -3,6 +3,7 @@
 // are in the key), a damaged one is computed again and replaced, and a side run's solver
 // failure is recorded while any other error still propagates. (Keys per code identity:
 // tests/app/test_code_identity.cpp.)
+#include "cache_entries.h"
 #include "catch.h"
 
 #include <cstdint>
@@ -25,31 +26,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::path(WASHBOARD_TEST_OUTPUT_DIR) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::vector<fs::path> entries(const fs::path& dir) {
-  std::vector<fs::path> out;
-  if (!fs::exists(dir)) return out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().extension() == ".entry") out.push_back(e.path());
-  }
-  return out;
-}
-
-// The key an entry is stored under (core/file_cache.cpp's layout: a magic line, then
-// "KEYLENGTH VALUELENGTH SHA256\n", the key, the value).
-std::string key_of(const fs::path& entry) {
-  std::ifstream in(entry, std::ios::binary);
-  const std::string all{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  const std::size_t header = all.find('\n') + 1, eol = all.find('\n', header);
-  const std::size_t key_length = std::stoul(all.substr(header, eol - header));
-  return all.substr(eol + 1, key_length);
-}
+using washboard::testing::entries;
+using washboard::testing::fresh;
+using washboard::testing::key_of;
 
 const wa::Config& one_minute() {
   static const wa::Config c =
