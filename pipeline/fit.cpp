@@ -1,6 +1,5 @@
 #include "pipeline/fit.h"
 
-#include <cstdio>
 #include <exception>
 #include <optional>
 #include <sstream>
@@ -9,6 +8,7 @@
 #include "config/softness.h"
 #include "core/input_file.h"
 #include "core/interrupt.h"
+#include "core/number_text.h"
 #include "core/sha256.h"
 #include "fit/report_codec.h"
 #include "pipeline/code_identity.h"
@@ -52,9 +52,7 @@ FitInputs fit_inputs(const Config& config, const fit::Dataset& data) {
 
 // Hex floats: exact, as in sim::cell_key.
 std::string exact(double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%a", v);
-  return buffer;
+  return core::formatted("%a", v);
 }
 
 // A string with its length first: no name can end a field early.
